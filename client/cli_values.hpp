@@ -1,0 +1,13 @@
+#pragma once
+// Parsing command-line values: "x,y,z" points and "w,x,y,z" quaternions, with errors that name
+// the option.
+#include <string>
+
+#include "core/types.hpp"
+
+namespace mimic::cli {
+
+Vec3 parse_point(const std::string& text, const std::string& option);
+Quat parse_quaternion(const std::string& text, const std::string& option);
+
+}  // namespace mimic::cli

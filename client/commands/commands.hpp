@@ -1,0 +1,11 @@
+#pragma once
+// The mimic CLI's subcommands. Each add_* registers one on the app; the callback runs it and
+// throws on failure (main prints one line and exits non-zero).
+#include <CLI/CLI.hpp>
+
+namespace mimic::cli {
+
+void add_learn(CLI::App& app);
+void add_rollout(CLI::App& app);
+
+}  // namespace mimic::cli

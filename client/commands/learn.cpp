@@ -1,0 +1,98 @@
+// mimic learn DEMO.csv|TRACK.json [params...] -o skill.json
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include "client/commands/commands.hpp"
+#include "client/files.hpp"
+#include "core/error.hpp"
+#include "core/json_codec.hpp"
+#include "learn/demonstration.hpp"
+#include "learn/dmp/learn_skill.hpp"
+#include "learn/recording/trajectory_csv.hpp"
+
+namespace mimic::cli {
+namespace {
+
+struct LearnOptions {
+  std::string demo, output, params_file;
+  std::map<std::string, std::string> text;    // option name -> value, for string params
+  std::map<std::string, double> numbers;      // for numeric params
+  std::map<std::string, long long> integers;  // for integer params
+};
+
+Demonstration load_demonstration(const std::string& path, const LearnParams& params) {
+  const std::string content = read_file(path);
+  if (ends_with(path, ".json")) {
+    Json j;
+    try {
+      j = Json::parse(content);
+    } catch (const Json::parse_error& e) {
+      throw InputError(path, std::string("is not valid JSON: ") + e.what());
+    }
+    return demonstration_from_track(hand_track_from_json(j), params);
+  }
+  return smooth_demonstration(parse_trajectory_csv(content), params.filter_window);
+}
+
+void run(const LearnOptions& o) {
+  Json overrides = Json::object();
+  for (const auto& [k, v] : o.integers) overrides[k] = v;
+  for (const auto& [k, v] : o.numbers) overrides[k] = v;
+  for (const auto& [k, v] : o.text) overrides[k] = v;
+  LearnParams base;
+  if (!o.params_file.empty()) {
+    Json file;
+    try {
+      file = Json::parse(read_file(o.params_file));
+    } catch (const Json::parse_error& e) {
+      throw InputError(o.params_file, std::string("is not valid JSON: ") + e.what());
+    }
+    base = learn_params_from_json(file, {}, "params");
+  }
+  const LearnParams params = learn_params_from_json(overrides, base, "params");
+  const Demonstration demo = load_demonstration(o.demo, params);
+  const Skill skill = learn_skill(demo, params);
+  write_file_atomically(o.output, to_json(skill).dump(1) + "\n");
+  std::fprintf(stderr,
+               "learned %s: %zu samples over %.3f s, reproduction RMSE %.3f mm (max %.3f mm)\n",
+               o.output.c_str(), skill.demo_samples, skill.tau,
+               skill.quality.reproduction_rmse * 1000, skill.quality.reproduction_max * 1000);
+}
+
+}  // namespace
+
+void add_learn(CLI::App& app) {
+  auto o = std::make_shared<LearnOptions>();
+  CLI::App* cmd = app.add_subcommand("learn", "Learn a skill from a demonstration (CSV or track JSON)");
+  cmd->add_option("demo", o->demo, "t,x,y,z[,qw,qx,qy,qz][,grip] CSV, or a hand track .json")
+      ->required();
+  cmd->add_option("-o,--output", o->output, "Skill file to write (JSON)")->required();
+  cmd->add_option("--params", o->params_file, "Learning parameters as JSON (options below override)");
+  auto integer = [&](const char* flag, const char* key, const char* help) {
+    cmd->add_option_function<long long>(flag, [o, key](long long v) { o->integers[key] = v; }, help);
+  };
+  auto number = [&](const char* flag, const char* key, const char* help) {
+    cmd->add_option_function<double>(flag, [o, key](double v) { o->numbers[key] = v; }, help);
+  };
+  auto text = [&](const char* flag, const char* key, const char* help) {
+    cmd->add_option_function<std::string>(flag, [o, key](const std::string& v) { o->text[key] = v; }, help);
+  };
+  integer("--bases", "bases", "Number of basis functions (2..500, default 30)");
+  number("--stiffness", "stiffness", "DMP stiffness K (default 156.25)");
+  number("--damping", "damping", "DMP damping D (default critically damped, 2 sqrt(K))");
+  number("--alpha-s", "alpha_s", "Phase decay alpha_s (default ln 100: s(tau) = 0.01)");
+  text("--formulation", "formulation", "modified (default, Pastor 2009) or original (Ijspeert 2002)");
+  text("--regression", "regression", "ridge (default) or lwr (the paper's)");
+  number("--ridge-lambda", "ridge_lambda", "Ridge regularization (default 1e-9)");
+  text("--integrator", "integrator", "rk4 (default) or euler");
+  integer("--filter-window", "filter_window", "Mean filter window k (default 10; 1 = off)");
+  number("--grasp-threshold", "grasp_threshold", "Thumb-index distance that closes the grasp, m");
+  number("--grasp-release", "grasp_release_threshold", "Distance that reopens it (hysteresis), m");
+  text("--orientation", "orientation", "replay (default, the paper) or dmp (quaternion DMP)");
+  text("--orientation-feature", "orientation_feature", "paper (default) or palm");
+  number("--max-gap", "max_gap", "Longest gap in a hand track to interpolate, s (default 0.5)");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace mimic::cli

@@ -1,0 +1,27 @@
+// mimic: the Mimic command line. Errors print as one line "mimic: ..." with a non-zero exit.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "client/commands/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"mimic: learn robot skills from hand demonstrations"};
+  app.require_subcommand(1);
+  mimic::cli::add_learn(app);
+  mimic::cli::add_rollout(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "mimic: %s (see mimic --help)\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mimic: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

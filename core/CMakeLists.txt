@@ -1,0 +1,12 @@
+# core: value types, geometry conventions and JSON codecs. No I/O.
+add_library(mimic_core
+  rotation.cpp
+  learn_params.cpp
+  json_reader.cpp
+  json_params.cpp
+  json_skill.cpp
+  json_hand_track.cpp
+  json_trajectory.cpp)
+target_include_directories(mimic_core PUBLIC ${MIMIC_ROOT})
+target_link_libraries(mimic_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+mimic_warnings(mimic_core)

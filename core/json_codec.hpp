@@ -1,0 +1,34 @@
+#pragma once
+// JSON codecs of the value types. Every document carries "kind" and "schema_version"; readers
+// reject other kinds, newer versions, unknown keys in params and wrongly typed fields with an
+// InputError naming the field (JSON-pointer-like path, e.g. "params.bases").
+// The JSON Schemas in schema/ describe exactly these documents.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/hand_track.hpp"
+#include "core/learn_params.hpp"
+#include "core/skill.hpp"
+#include "core/trajectory.hpp"
+
+namespace mimic {
+
+using Json = nlohmann::json;
+
+Json to_json(const LearnParams& p);
+// Starts from `base` and overrides the keys present in `j`; validates the result.
+LearnParams learn_params_from_json(const Json& j, const LearnParams& base = {},
+                                   const std::string& path = "params");
+
+Json to_json(const Skill& s);
+Skill skill_from_json(const Json& j);
+
+Json to_json(const HandTrack& t);
+HandTrack hand_track_from_json(const Json& j);
+
+Json to_json(const Trajectory& t);
+Trajectory trajectory_from_json(const Json& j);
+// CSV with a header: t,x,y,z,vx,vy,vz,ax,ay,az,qw,qx,qy,qz,wx,wy,wz,gripper
+std::string trajectory_to_csv(const Trajectory& t);
+
+}  // namespace mimic

@@ -1,0 +1,82 @@
+#include "core/learn_params.hpp"
+
+#include <array>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace mimic {
+namespace {
+
+std::string number(double v) {
+  std::ostringstream os;
+  os << std::setprecision(8) << v;
+  return os.str();
+}
+
+void require_range(const char* field, double v, double lo, double hi, bool lo_open = false) {
+  const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+  if (!ok)
+    throw InputError(field, "must be a finite number in " + std::string(lo_open ? "(" : "[") +
+                                number(lo) + ", " + number(hi) + "], got " + number(v));
+}
+
+template <class E, std::size_t N>
+E parse_enum(const std::string& s, const std::string& field, const std::array<E, N>& all) {
+  std::string names;
+  for (E e : all) {
+    if (s == to_string(e)) return e;
+    names += (names.empty() ? "" : ", ") + std::string(to_string(e));
+  }
+  throw InputError(field, "must be one of " + names + ", got '" + s + "'");
+}
+
+}  // namespace
+
+double LearnParams::damping_or_default() const {
+  return damping ? *damping : 2.0 * std::sqrt(stiffness);
+}
+
+void LearnParams::validate() const {
+  require_range("bases", bases, 2, 500);
+  require_range("stiffness", stiffness, 0, 1e6, true);
+  if (damping) require_range("damping", *damping, 0, 1e4);
+  require_range("alpha_s", alpha_s, 0, 50, true);
+  require_range("ridge_lambda", ridge_lambda, 0, 1e6);
+  require_range("filter_window", filter_window, 1, 301);
+  require_range("grasp_threshold", grasp_threshold, 0.001, 1.0);
+  if (grasp_release_threshold) {
+    require_range("grasp_release_threshold", *grasp_release_threshold, 0.001, 1.0);
+    if (*grasp_release_threshold < grasp_threshold)
+      throw InputError("grasp_release_threshold", "must not be below grasp_threshold");
+  }
+  require_range("max_gap", max_gap, 0, 60);
+}
+
+const char* to_string(Formulation v) { return v == Formulation::original ? "original" : "modified"; }
+const char* to_string(Regression v) { return v == Regression::ridge ? "ridge" : "lwr"; }
+const char* to_string(Integrator v) { return v == Integrator::rk4 ? "rk4" : "euler"; }
+const char* to_string(OrientationMode v) { return v == OrientationMode::replay ? "replay" : "dmp"; }
+const char* to_string(OrientationFeature v) {
+  return v == OrientationFeature::paper ? "paper" : "palm";
+}
+
+Formulation parse_formulation(const std::string& s, const std::string& field) {
+  return parse_enum(s, field, std::array{Formulation::modified, Formulation::original});
+}
+Regression parse_regression(const std::string& s, const std::string& field) {
+  return parse_enum(s, field, std::array{Regression::ridge, Regression::lwr});
+}
+Integrator parse_integrator(const std::string& s, const std::string& field) {
+  return parse_enum(s, field, std::array{Integrator::rk4, Integrator::euler});
+}
+OrientationMode parse_orientation_mode(const std::string& s, const std::string& field) {
+  return parse_enum(s, field, std::array{OrientationMode::replay, OrientationMode::dmp});
+}
+OrientationFeature parse_orientation_feature(const std::string& s, const std::string& field) {
+  return parse_enum(s, field, std::array{OrientationFeature::paper, OrientationFeature::palm});
+}
+
+}  // namespace mimic

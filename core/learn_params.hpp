@@ -1,0 +1,57 @@
+#pragma once
+// LearnParams: every knob of learning a skill, with the defaults of the paper where it has one,
+// and the bounds validate() enforces (InputError naming the field).
+#include <optional>
+#include <string>
+
+namespace mimic {
+
+// Original: Ijspeert 2002, tau v' = K (g - x) - D v + (g - x0) f(s). Scales the demo's shape
+// per axis by (g - x0); degenerate when an axis barely moves.
+// Modified: Pastor 2009, tau v' = K (g - x) - D v - K (g - x0) s + K f(s) (the paper's intent;
+// its print "- (g - x0) x" has no fixed point at g).
+enum class Formulation { original, modified };
+enum class Regression { ridge, lwr };  // batch ridge least squares, or the paper's LWR
+enum class Integrator { rk4, euler };
+// replay: the demo's orientation profile indexed by phase (the paper); dmp: a quaternion DMP
+// (Ude 2014) that reaches a requested goal orientation.
+enum class OrientationMode { replay, dmp };
+// paper: yaw/pitch/roll from thumb tip, index tip and wrist (paper eq. 7, with atan2);
+// palm: the frame of the palm plane through wrist, index MCP and pinky MCP.
+enum class OrientationFeature { paper, palm };
+
+struct LearnParams {
+  int bases = 30;
+  double stiffness = 156.25;       // K (a_z b_z with a_z = 25, b_z = a_z / 4)
+  std::optional<double> damping;   // D; unset: critically damped, 2 sqrt(K)
+  double alpha_s = 4.605170185988091;  // phase decay: s(tau) = 0.01
+  Formulation formulation = Formulation::modified;
+  Regression regression = Regression::ridge;
+  double ridge_lambda = 1e-9;
+  Integrator integrator = Integrator::rk4;
+  int filter_window = 10;          // the paper's k
+  double grasp_threshold = 0.10;   // metres; closed when thumb-index distance is below
+  std::optional<double> grasp_release_threshold;  // hysteresis: reopen only above this
+  OrientationMode orientation = OrientationMode::replay;
+  OrientationFeature orientation_feature = OrientationFeature::paper;
+  double max_gap = 0.5;            // seconds: longest gap in a track that is interpolated
+
+  double damping_or_default() const;
+  // Throws InputError naming the first field out of bounds.
+  void validate() const;
+};
+
+const char* to_string(Formulation v);
+const char* to_string(Regression v);
+const char* to_string(Integrator v);
+const char* to_string(OrientationMode v);
+const char* to_string(OrientationFeature v);
+// Each parse_* throws InputError(field, "must be one of ...") on an unknown name.
+Formulation parse_formulation(const std::string& s, const std::string& field = "formulation");
+Regression parse_regression(const std::string& s, const std::string& field = "regression");
+Integrator parse_integrator(const std::string& s, const std::string& field = "integrator");
+OrientationMode parse_orientation_mode(const std::string& s, const std::string& field = "orientation");
+OrientationFeature parse_orientation_feature(const std::string& s,
+                                             const std::string& field = "orientation_feature");
+
+}  // namespace mimic

@@ -1,0 +1,50 @@
+#pragma once
+// Orientation conventions of the paper (paper-notes.md items 2-5), and the Lie-group tools the
+// DMPs need. Euler angles are always (yaw psi, pitch theta, roll phi) with
+// q = q_z(psi) q_y(theta) q_x(phi): the paper's *expanded* formula, not the product order printed
+// above it (q_x q_y q_z), which is a different rotation.
+#include <span>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace mimic {
+
+struct EulerYpr {
+  double yaw = 0;    // psi, about Z
+  double pitch = 0;  // theta, about Y
+  double roll = 0;   // phi, about X
+};
+
+// The paper's expanded Z-Y-X formula, term by term.
+Quat quat_from_euler(const EulerYpr& e);
+// Inverse of quat_from_euler; pitch in [-pi/2, pi/2].
+EulerYpr euler_from_quat(const Quat& q);
+
+Quat quat_x(double angle);
+Quat quat_y(double angle);
+Quat quat_z(double angle);
+
+// The paper's gripper rotation q_d = q_h * q_y(pi/2): the gripper's approach axis points down
+// when the hand lies flat (right multiplication: about the hand's own Y axis).
+Quat gripper_from_hand(const Quat& hand);
+
+// Logarithmic map of a unit quaternion: the rotation vector divided by two (|v| = angle / 2),
+// taking the short way (w >= 0). quat_exp is its inverse.
+Vec3 quat_log(const Quat& q);
+Quat quat_exp(const Vec3& half_rotation_vector);
+// Rotation vector (axis * angle) taking a to b in the world frame: 2 log(b * conj(a)).
+Vec3 rotation_between(const Quat& a, const Quat& b);
+// Angle in radians between two orientations, in [0, pi].
+double angular_distance(const Quat& a, const Quat& b);
+
+// Spherical linear interpolation along the shorter arc, t in [0, 1].
+Quat slerp(const Quat& a, const Quat& b, double t);
+
+// Removes 2*pi jumps so that consecutive angles differ by less than pi.
+void unwrap_angles(std::span<double> angles);
+// Flips quaternion signs so that consecutive ones lie in the same hemisphere (q and -q are the
+// same rotation; interpolation and differencing need a continuous sign).
+void make_hemisphere_continuous(std::span<Quat> quats);
+
+}  // namespace mimic

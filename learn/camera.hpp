@@ -1,0 +1,54 @@
+#pragma once
+// Camera models: pixel + depth -> 3D point in the robot base frame.
+//
+// FovCamera is the paper's angular model exactly as printed (paper eq. 6, paper-notes.md item 1):
+//   x = d tan(((x_p - X/2) / X) theta_x), y = d tan(((y_p - Y/2) / Y) theta_y), z = H - d.
+// It already yields table-frame coordinates (z up from the table under a camera looking down).
+// PinholeCamera is the model a real deployment wants: intrinsics and optional Brown-Conrady
+// distortion, producing camera-frame points (x right, y down, z forward).
+// Either is followed by the camera-to-base transform (identity by default).
+#include <variant>
+
+#include "core/types.hpp"
+
+namespace mimic {
+
+struct FovCamera {
+  double mount_height = 1.0;   // H, metres above the table
+  double fov_x_deg = 69.0;     // theta_x
+  double fov_y_deg = 42.0;     // theta_y
+  int width = 640;             // X
+  int height = 480;            // Y
+  Vec3 deproject(double xp, double yp, double depth) const;
+  // Inverse of deproject: pixel of a table-frame point (for synthesis and tests).
+  Eigen::Vector2d project(const Vec3& p) const;
+};
+
+struct BrownConrady {
+  double k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0;
+  bool is_zero() const { return k1 == 0 && k2 == 0 && p1 == 0 && p2 == 0 && k3 == 0; }
+  // Distorts normalized image coordinates (OpenCV's convention).
+  Eigen::Vector2d distort(const Eigen::Vector2d& n) const;
+  // Inverts distort by fixed-point iteration (as OpenCV's undistortPoints does).
+  Eigen::Vector2d undistort(const Eigen::Vector2d& d) const;
+};
+
+struct PinholeCamera {
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+  int width = 0, height = 0;
+  BrownConrady distortion;
+  Vec3 deproject(double xp, double yp, double depth) const;
+  Eigen::Vector2d project(const Vec3& p) const;
+};
+
+struct CameraModel {
+  std::variant<FovCamera, PinholeCamera> intrinsics = FovCamera{};
+  Eigen::Isometry3d camera_to_base = Eigen::Isometry3d::Identity();
+
+  // Pixel (x right, y down, in pixels; pixel centres at i + 0.5) with depth in metres.
+  Vec3 to_base(double xp, double yp, double depth) const;
+  int width() const;
+  int height() const;
+};
+
+}  // namespace mimic

@@ -1,0 +1,48 @@
+#include "learn/demonstration.hpp"
+
+#include <vector>
+
+#include "core/error.hpp"
+#include "learn/hand_features.hpp"
+#include "learn/mean_filter.hpp"
+
+namespace mimic {
+
+Demonstration demonstration_from_track(HandTrack track, const LearnParams& params, GapReport* gaps) {
+  if (track.orientation_feature != to_string(params.orientation_feature))
+    throw InputError("orientation_feature", "the track was extracted with orientation_feature=" +
+                                                track.orientation_feature +
+                                                "; extract it again to learn with " +
+                                                to_string(params.orientation_feature));
+  const GapReport report = fill_gaps(track, params.max_gap);
+  if (gaps) *gaps = report;
+  // The grasp flag is thresholded before smoothing: averaging the distance across a pinch would
+  // move the transition by about a seventh of the window.
+  GraspDetector grasp(params.grasp_threshold, params.grasp_release_threshold);
+  Demonstration demo;
+  for (const HandSample& s : track.samples) demo.grip.push_back(grasp.update(s.thumb_index) ? 1.0 : 0.0);
+  if (track.filter_window <= 1 && params.filter_window > 1)
+    track = smooth_track(track, params.filter_window);
+  for (const HandSample& s : track.samples) {
+    demo.t.push_back(s.t);
+    demo.position.push_back(s.wrist);
+    demo.orientation.push_back(s.gripper.normalized());
+  }
+  return demo;
+}
+
+Demonstration smooth_demonstration(const Demonstration& demo, int k) {
+  if (k <= 1) return demo;
+  Demonstration out = demo;
+  const std::size_t n = demo.size();
+  std::vector<double> in(n), filtered(n);
+  for (int a = 0; a < 3; ++a) {
+    for (std::size_t i = 0; i < n; ++i) in[i] = demo.position[i][a];
+    mean_filter(in, filtered, k);
+    for (std::size_t i = 0; i < n; ++i) out.position[i][a] = filtered[i];
+  }
+  mean_filter_quaternions(demo.orientation, out.orientation, k);
+  return out;
+}
+
+}  // namespace mimic

@@ -1,0 +1,20 @@
+#pragma once
+// From sources to a learnable Demonstration: hand tracks (gaps filled, smoothed with the mean
+// filter, grasp re-thresholded with the skill's params) and plain trajectories (smoothed).
+#include "core/demonstration.hpp"
+#include "core/hand_track.hpp"
+#include "core/learn_params.hpp"
+#include "learn/gap_filling.hpp"
+
+namespace mimic {
+
+// A track that is still raw (filter_window 1) is smoothed with params.filter_window; a track that
+// extraction already smoothed is not filtered twice. The grasp flag is recomputed from the
+// thumb-index distance with params.grasp_threshold (and grasp_release_threshold).
+Demonstration demonstration_from_track(HandTrack track, const LearnParams& params,
+                                       GapReport* gaps = nullptr);
+
+// Mean filter on positions and, in the tangent space of each sample, orientations; grip as is.
+Demonstration smooth_demonstration(const Demonstration& demo, int k);
+
+}  // namespace mimic

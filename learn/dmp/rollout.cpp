@@ -1,0 +1,174 @@
+#include "learn/dmp/rollout.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/rotation.hpp"
+
+namespace mimic {
+namespace {
+
+void check_point(const std::optional<Vec3>& p, const char* field) {
+  if (p && (!p->allFinite() || p->cwiseAbs().maxCoeff() > 100))
+    throw InputError(field, "must be three finite coordinates within 100 m");
+}
+
+}  // namespace
+
+void Rollout::reset(const RolloutRequest& r) {
+  const Skill& sk = model_->skill();
+  check_point(r.start, "start");
+  check_point(r.goal, "goal");
+  if (r.start_orientation && !r.start_orientation->coeffs().allFinite())
+    throw InputError("start_orientation", "must be a finite quaternion");
+  if (r.goal_orientation && !r.goal_orientation->coeffs().allFinite())
+    throw InputError("goal_orientation", "must be a finite quaternion");
+  if (r.goal_orientation && sk.params.orientation != OrientationMode::dmp)
+    throw InputError("goal_orientation",
+                     "this skill replays the demo's orientation (orientation=replay); learn it "
+                     "with orientation=dmp to ask for a goal orientation");
+  const double tau = r.duration.value_or(sk.tau);
+  if (!std::isfinite(tau) || tau < 0.01 || tau > 3600)
+    throw InputError("duration", "must be between 0.01 and 3600 seconds");
+  if (!std::isfinite(r.dt) || r.dt < 1e-4 || r.dt > tau)
+    throw InputError("dt", "must be at least 0.0001 s and at most the duration");
+  if (!std::isfinite(r.goal_tolerance) || r.goal_tolerance <= 0 || r.goal_tolerance > 1)
+    throw InputError("goal_tolerance", "must be in (0, 1] metres");
+  if (!std::isfinite(r.max_overtime) || r.max_overtime < 0 ||
+      r.max_overtime > SkillModel::kTableSpan - 1)
+    throw InputError("max_overtime", "must be in [0, 2] (units of the duration)");
+  const double span = r.continue_past_tau ? tau * (1 + r.max_overtime) : tau;
+  const double samples = std::floor(span / r.dt + 1e-9) + 1;
+  if (samples > static_cast<double>(r.max_samples))
+    throw InputError("dt", "duration / dt gives " + std::to_string(static_cast<long long>(samples)) +
+                               " samples, more than the limit of " + std::to_string(r.max_samples));
+
+  request_ = r;
+  start_ = r.start.value_or(sk.start);
+  goal_ = r.goal.value_or(sk.goal);
+  original_ = sk.params.formulation == Formulation::original;
+  if (original_) {
+    for (int a = 0; a < 3; ++a)
+      if (std::abs(goal_[a] - start_[a]) < 1e-6)
+        throw InputError("goal", std::string("the original form scales the demo by goal - start "
+                                             "per axis, and start and goal coincide on ") +
+                                     (a == 0 ? "x" : a == 1 ? "y" : "z") +
+                                     ": learn the skill with formulation=modified");
+  }
+  rk4_ = sk.params.integrator == Integrator::rk4;
+  dmp_orientation_ = sk.params.orientation == OrientationMode::dmp;
+  tau_ = tau;
+  K_ = model_->stiffness();
+  D_ = model_->damping();
+  substeps_ = static_cast<int>(std::ceil(r.dt / kMaxSubstep - 1e-9));
+  h_ = r.dt / substeps_;
+  decay_h_ = std::exp(-model_->basis().alpha_s() * h_ / tau_);
+  decay_half_ = std::exp(-model_->basis().alpha_s() * 0.5 * h_ / tau_);
+  scale_ = original_ ? Vec3(goal_ - start_) : Vec3(K_ * (goal_ - start_));
+  on_time_ = static_cast<std::size_t>(std::floor(tau / r.dt + 1e-9)) + 1;
+  capacity_ = static_cast<std::size_t>(samples);
+
+  const Quat q_start = r.start_orientation ? r.start_orientation->normalized()
+                                           : (dmp_orientation_ ? sk.start_orientation : sk.profile.front());
+  offset_ = q_start * sk.profile.front().conjugate();
+  q_goal_ = r.goal_orientation ? r.goal_orientation->normalized() : Quat(offset_ * sk.goal_orientation);
+  if (!dmp_orientation_) offset_.normalize();
+
+  t_ = 0;
+  s_ = 1;
+  x_ = start_;
+  v_.setZero();
+  eta_.setZero();
+  q_ = q_start;
+  model_->forcing(0, f_now_);
+  emitted_ = 0;
+  done_ = false;
+}
+
+Rollout::Derivative Rollout::position_derivative(double, const Vec3& x, const Vec3& v, double s,
+                                                 const Forcing& f) const {
+  const Vec3 force(f[0], f[1], f[2]);
+  Vec3 dv = K_ * (goal_ - x) - D_ * v;
+  if (original_)
+    dv += scale_.cwiseProduct(force);
+  else
+    dv += K_ * force - s * scale_;
+  return {v / tau_, dv / tau_};
+}
+
+void Rollout::substep() {
+  const double u = t_ / tau_;
+  Forcing f_mid, f_end;
+  const double s_mid = s_ * decay_half_, s_end = s_ * decay_h_;
+  model_->forcing(u + 0.5 * h_ / tau_, f_mid);
+  model_->forcing(u + h_ / tau_, f_end);
+  const Derivative k1 = position_derivative(u, x_, v_, s_, f_now_);
+  if (rk4_) {
+    const Derivative k2 = position_derivative(u, x_ + 0.5 * h_ * k1.dx, v_ + 0.5 * h_ * k1.dv, s_mid, f_mid);
+    const Derivative k3 = position_derivative(u, x_ + 0.5 * h_ * k2.dx, v_ + 0.5 * h_ * k2.dv, s_mid, f_mid);
+    const Derivative k4 = position_derivative(u, x_ + h_ * k3.dx, v_ + h_ * k3.dv, s_end, f_end);
+    x_ += h_ / 6 * (k1.dx + 2 * k2.dx + 2 * k3.dx + k4.dx);
+    v_ += h_ / 6 * (k1.dv + 2 * k2.dv + 2 * k3.dv + k4.dv);
+  } else {
+    x_ += h_ * k1.dx;
+    v_ += h_ * k1.dv;
+  }
+  if (dmp_orientation_) {
+    // tau eta' = K 2 log(g q*) - D eta + f_o;  q' = (1/2) (eta / tau) q.
+    const Vec3 e = 2 * quat_log(q_goal_ * q_.conjugate());
+    const Vec3 fo(f_now_[3], f_now_[4], f_now_[5]);
+    eta_ += h_ / tau_ * (K_ * e - D_ * eta_ + fo);
+    q_ = (quat_exp(0.5 * h_ / tau_ * eta_) * q_).normalized();
+  }
+  t_ += h_;
+  s_ = s_end;
+  f_now_ = f_end;
+}
+
+void Rollout::emit() {
+  const double u = t_ / tau_;
+  out_.t = static_cast<double>(emitted_) * request_.dt;
+  out_.position = x_;
+  out_.velocity = v_ / tau_;
+  out_.acceleration = position_derivative(u, x_, v_, s_, f_now_).dv / tau_;
+  if (dmp_orientation_) {
+    out_.orientation = q_;
+    out_.angular_velocity = eta_ / tau_;
+  } else {
+    Quat q;
+    Vec3 w_u;
+    model_->profile(u, q, w_u);
+    out_.orientation = (offset_ * q).normalized();
+    out_.angular_velocity = offset_ * w_u / tau_;
+  }
+  out_.gripper = model_->gripper(u);
+  ++emitted_;
+  const bool past_tau = emitted_ >= on_time_;
+  const bool within = distance_to_goal() <= request_.goal_tolerance;
+  done_ = emitted_ >= capacity_ || (past_tau && (!request_.continue_past_tau || within));
+}
+
+const TrajectorySample& Rollout::next() {
+  if (emitted_ > 0)
+    for (int i = 0; i < substeps_; ++i) substep();
+  emit();
+  return out_;
+}
+
+void rollout_into(const SkillModel& model, const RolloutRequest& request, Trajectory& out) {
+  Rollout r(model);
+  r.reset(request);
+  out.samples.clear();
+  out.samples.reserve(r.capacity());
+  while (!r.done()) out.samples.push_back(r.next());
+  out.reached_goal = r.distance_to_goal() <= request.goal_tolerance;
+}
+
+Trajectory rollout(const SkillModel& model, const RolloutRequest& request) {
+  Trajectory t;
+  rollout_into(model, request, t);
+  return t;
+}
+
+}  // namespace mimic

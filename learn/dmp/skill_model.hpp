@@ -1,0 +1,60 @@
+#pragma once
+// SkillModel: a Skill compiled for fast rollouts; immutable and shareable between threads.
+//
+// The forcing terms depend on the phase only, so they are tabulated once per skill over phase
+// time u = t / tau in [0, kTableSpan] with their exact derivatives, and read back by cubic
+// Hermite interpolation (error below 2e-6 of the forcing's size, checked by a test against the
+// exact sum of Gaussians). That keeps a rollout step free of exp() calls: thirty Gaussians per
+// RK4 stage would cost more than the whole step budget.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/skill.hpp"
+#include "learn/dmp/basis.hpp"
+
+namespace mimic {
+
+inline constexpr int kForcingChannels = 6;  // position x y z, rotation x y z
+using Forcing = std::array<double, kForcingChannels>;
+
+class SkillModel {
+ public:
+  static constexpr double kTableSpan = 3.0;  // u covered by the table (rollouts may run past tau)
+  static constexpr int kNodesPerUnit = 512;
+  static constexpr int kProfileCells = 1024;  // uniform grid over u to find a profile segment
+
+  explicit SkillModel(Skill skill);
+
+  const Skill& skill() const { return skill_; }
+  const Basis& basis() const { return basis_; }
+  double stiffness() const { return skill_.params.stiffness; }
+  double damping() const { return damping_; }
+
+  // Forcing values s * sum(w psi) / sum(psi) for the six channels at phase time u (>= 0).
+  void forcing(double u, Forcing& out) const;
+  void forcing_exact(double u, Forcing& out) const;
+
+  // The demo's orientation at phase time u (clamped to [0, 1]) and its angular velocity
+  // d(rotation)/du in the world frame (radians per unit of u).
+  void profile(double u, Quat& q, Vec3& omega_u) const;
+
+  // The gripper schedule at phase time u.
+  double gripper(double u) const;
+
+ private:
+  Skill skill_;
+  Basis basis_;
+  double damping_;
+  // Per node: 6 values then 6 derivatives d/du.
+  std::vector<std::array<double, 2 * kForcingChannels>> table_;
+  // Orientation profile: samples (hemisphere-continuous), the rotation vector / 2 from each
+  // sample to the next, the angular velocity d/du at each sample, and per grid cell the segment
+  // where the cell starts.
+  std::vector<Quat> profile_q_;
+  std::vector<Vec3> profile_step_;
+  std::vector<Vec3> profile_w_;
+  std::vector<std::uint32_t> cell_segment_;
+};
+
+}  // namespace mimic

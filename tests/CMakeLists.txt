@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(mimic_testsupport support/smooth_demo.cpp)
+target_link_libraries(mimic_testsupport PUBLIC mimic_core)
+
+# mimic_test(name sources...): one GoogleTest executable, its tests registered with CTest.
+function(mimic_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE mimic_learn mimic_testsupport GTest::gtest GTest::gtest_main)
+  mimic_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+mimic_test(test_core unit/rotation_test.cpp unit/learn_params_test.cpp unit/json_codec_test.cpp)
+mimic_test(test_features unit/camera_test.cpp unit/depth_lookup_test.cpp unit/hand_features_test.cpp
+  unit/mean_filter_test.cpp unit/gap_filling_test.cpp unit/finite_difference_test.cpp
+  unit/demonstration_test.cpp unit/trajectory_csv_test.cpp)
+mimic_test(test_dmp unit/dmp_test.cpp)
+mimic_test(test_rollout_allocation unit/rollout_allocation_test.cpp)

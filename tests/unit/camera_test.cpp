@@ -1,0 +1,61 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "learn/camera.hpp"
+
+using namespace mimic;
+
+TEST(Camera, FovModelIsThePapersEquationAsPrinted) {
+  const FovCamera cam;  // H = 1.0 m, 69 x 42 deg, 640 x 480
+  const double d = 0.8, xp = 500, yp = 100;
+  const double deg = std::numbers::pi / 180;
+  const Vec3 p = cam.deproject(xp, yp, d);
+  EXPECT_DOUBLE_EQ(p.x(), d * std::tan(((xp - 320) / 640) * 69 * deg));
+  EXPECT_DOUBLE_EQ(p.y(), d * std::tan(((yp - 240) / 480) * 42 * deg));
+  EXPECT_DOUBLE_EQ(p.z(), 1.0 - d);
+  // Image centre: straight below the camera.
+  EXPECT_NEAR(cam.deproject(320, 240, 1.0).norm(), 0, 1e-15);
+  // Hand-computed: pixel (640, 480) edge at 1 m depth: tan(34.5 deg), tan(21 deg).
+  const Vec3 corner = cam.deproject(640, 480, 1.0);
+  EXPECT_NEAR(corner.x(), 0.6873, 1e-4);
+  EXPECT_NEAR(corner.y(), 0.3839, 1e-4);
+  const Eigen::Vector2d back = cam.project(p);
+  EXPECT_NEAR(back.x(), xp, 1e-9);
+  EXPECT_NEAR(back.y(), yp, 1e-9);
+}
+
+TEST(Camera, PinholeWithoutDistortion) {
+  PinholeCamera cam{615.0, 616.0, 320.5, 240.5, 640, 480, {}};
+  const Vec3 p = cam.deproject(400, 100, 0.5);
+  EXPECT_DOUBLE_EQ(p.x(), (400 - 320.5) * 0.5 / 615.0);
+  EXPECT_DOUBLE_EQ(p.y(), (100 - 240.5) * 0.5 / 616.0);
+  EXPECT_DOUBLE_EQ(p.z(), 0.5);
+}
+
+TEST(Camera, BrownConradyUndistortInvertsDistort) {
+  const BrownConrady dist{0.12, -0.25, 0.001, -0.0015, 0.08};
+  for (double x = -0.5; x <= 0.5; x += 0.1)
+    for (double y = -0.4; y <= 0.4; y += 0.1) {
+      const Eigen::Vector2d n(x, y);
+      EXPECT_NEAR((dist.undistort(dist.distort(n)) - n).norm(), 0, 1e-10);
+    }
+  PinholeCamera cam{600, 600, 320, 240, 640, 480, dist};
+  const Vec3 p(0.1, -0.05, 0.7);
+  const Eigen::Vector2d px = cam.project(p);
+  EXPECT_NEAR((cam.deproject(px.x(), px.y(), 0.7) - p).norm(), 0, 1e-9);
+}
+
+TEST(Camera, CameraToBaseTransformApplies) {
+  CameraModel model;
+  model.intrinsics = PinholeCamera{600, 600, 320, 240, 640, 480, {}};
+  // Camera 1 m above the base origin looking straight down: camera z = base -z.
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  T.translation() = Vec3(0.5, 0, 1.0);
+  model.camera_to_base = T;
+  const Vec3 p = model.to_base(320, 240, 0.9);
+  EXPECT_NEAR((p - Vec3(0.5, 0, 0.1)).norm(), 0, 1e-12);
+  EXPECT_EQ(model.width(), 640);
+}

@@ -1,0 +1,343 @@
+// The DMPs: accuracy targets, formulations as intended, time semantics, orientation, gripper.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "learn/dmp/fit.hpp"
+#include "learn/dmp/learn_skill.hpp"
+#include "learn/dmp/rollout.hpp"
+#include "tests/support/smooth_demo.hpp"
+
+using namespace mimic;
+constexpr double kDeg = std::numbers::pi / 180;
+
+namespace {
+LearnParams params(Formulation f = Formulation::modified, Regression r = Regression::ridge) {
+  LearnParams p;
+  p.formulation = f;
+  p.regression = r;
+  return p;
+}
+// The benchmark shift of dmp.md: start moved by [0.1, -0.05, 0.02], goal by [-0.05, 0.1, 0].
+RolloutRequest shifted(const Skill& s) {
+  RolloutRequest r;
+  r.start = s.start + Vec3(0.1, -0.05, 0.02);
+  r.goal = s.goal + Vec3(-0.05, 0.1, 0);
+  r.dt = 1e-3;
+  r.continue_past_tau = false;
+  return r;
+}
+}  // namespace
+
+TEST(Dmp, ReproducesItsOwnDemonstrationWithinTarget) {
+  // Target: reproduction RMSE <= 0.2 mm on a 2 s, 30 Hz demo with 30 bases.
+  for (Formulation f : {Formulation::modified, Formulation::original}) {
+    const Skill s = learn_skill(fixtures::smooth_demo(), params(f));
+    EXPECT_LE(s.quality.reproduction_rmse, 0.2e-3) << to_string(f);
+    EXPECT_LE(s.quality.reproduction_max, 0.5e-3) << to_string(f);
+  }
+}
+
+TEST(Dmp, OriginalFormGoalErrorAtTauWithinTarget) {
+  // Target: goal error at t = tau for a shifted start and goal <= 0.1 mm.
+  const Skill s = learn_skill(fixtures::smooth_demo(), params(Formulation::original));
+  const RolloutRequest r = shifted(s);
+  const Trajectory t = rollout(SkillModel(s), r);
+  ASSERT_NEAR(t.samples.back().t, s.tau, 1e-9);
+  EXPECT_LE((t.samples.back().position - *r.goal).norm(), 0.1e-3);
+  EXPECT_LE((t.samples.front().position - *r.start).norm(), 1e-15);
+}
+
+TEST(Dmp, OriginalFormScalesTheShapePerAxis) {
+  // tau v' = K (g - x) - D v + (g - x0) f: a new start/goal is an exact per-axis affine image.
+  const Skill s = learn_skill(fixtures::smooth_demo(), params(Formulation::original));
+  const SkillModel m(s);
+  RolloutRequest base;
+  base.continue_past_tau = false;
+  RolloutRequest moved = shifted(s);
+  moved.dt = base.dt;
+  const Trajectory a = rollout(m, base), b = rollout(m, moved);
+  ASSERT_EQ(a.size(), b.size());
+  const Vec3 ratio = (*moved.goal - *moved.start).cwiseQuotient(s.goal - s.start);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Vec3 expect = *moved.start + ratio.cwiseProduct(a.samples[i].position - s.start);
+    EXPECT_NEAR((b.samples[i].position - expect).norm(), 0, 1e-9) << i;
+  }
+}
+
+TEST(Dmp, ModifiedFormReachesTheGoalAndKeepsTheShape) {
+  const Skill s = learn_skill(fixtures::smooth_demo(), params());
+  RolloutRequest r = shifted(s);
+  // At tau Pastor's coupling term -K (g - x0) s still acts (s(tau) = 0.01): the new goal is a few
+  // millimetres away, and the rollout continues until within tolerance.
+  const Trajectory at_tau = rollout(SkillModel(s), r);
+  EXPECT_GT((at_tau.samples.back().position - *r.goal).norm(), 1e-3);
+  r.continue_past_tau = true;
+  const Trajectory t = rollout(SkillModel(s), r);
+  EXPECT_TRUE(t.reached_goal);
+  EXPECT_LE((t.samples.back().position - *r.goal).norm(), r.goal_tolerance);
+  EXPECT_GT(t.samples.back().t, s.tau);
+  // The lift over the obstacle (z bump) is kept in absolute size, not scaled.
+  double peak = 0;
+  for (const auto& x : t.samples) peak = std::max(peak, x.position.z() - (r.start->z() + (r.goal->z() - r.start->z()) * std::min(1.0, x.t / s.tau)));
+  EXPECT_GT(peak, 0.10);
+}
+
+TEST(Dmp, PrintedModifiedFormHasNoFixedPointAtTheGoal) {
+  // The paper prints tau v' = K (g - x) - D v - (g - x0) x + f. With f gone (s -> 0) its rest
+  // point solves K (g - x) = (g - x0) x, i.e. x* = K g / (K + g - x0), not g. The intended form,
+  // tau v' = K (g - x) - D v - K (g - x0) s + K f, rests at g.
+  const double K = 156.25, D = 25, x0 = 0.2, g = 0.6, tau = 1;
+  auto settle = [&](auto accel) {
+    double x = x0, v = 0;
+    for (double t = 0; t < 20; t += 1e-3) {
+      const double s = std::exp(-4.6 * t / tau);
+      const double a = accel(x, v, s) / tau;
+      v += 1e-3 * a;
+      x += 1e-3 * v / tau;
+    }
+    return x;
+  };
+  const double printed = settle([&](double x, double v, double) { return K * (g - x) - D * v - (g - x0) * x; });
+  const double intended = settle([&](double x, double v, double s) { return K * (g - x) - D * v - K * (g - x0) * s; });
+  EXPECT_NEAR(printed, K * g / (K + g - x0), 1e-9);
+  EXPECT_GT(std::abs(printed - g), 1e-3);
+  EXPECT_NEAR(intended, g, 1e-9);
+}
+
+TEST(Dmp, ModifiedFormLearnsADemoThatEndsWhereItStarts) {
+  // g == x0 on every axis: the original form cannot learn it; the modified form can.
+  Demonstration d;
+  for (int i = 0; i <= 60; ++i) {
+    const double t = i / 30.0, u = t / 2, a = 2 * std::numbers::pi * u * u * u * (10 - 15 * u + 6 * u * u);
+    d.t.push_back(t);
+    d.position.emplace_back(0.4 + 0.1 * std::sin(a), 0.1 * (1 - std::cos(a)), 0.3);
+    d.orientation.push_back(Quat::Identity());
+    d.grip.push_back(0);
+  }
+  EXPECT_THROW(learn_skill(d, params(Formulation::original)), InputError);
+  const Skill s = learn_skill(d, params());
+  EXPECT_LE(s.quality.reproduction_rmse, 0.5e-3);
+}
+
+TEST(Dmp, LwrIsThePapersRegressionAndLessAccurateThanRidge) {
+  const Skill lwr = learn_skill(fixtures::smooth_demo(), params(Formulation::modified, Regression::lwr));
+  const Skill ridge = learn_skill(fixtures::smooth_demo(), params());
+  EXPECT_LE(lwr.quality.reproduction_rmse, 3e-3);
+  EXPECT_GT(lwr.quality.reproduction_rmse, ridge.quality.reproduction_rmse);
+  // LWR with the consistent regressor also reproduces the original form (the printed one, dividing
+  // the target by (g - x0) *and* regressing on s (g - x0), would not).
+  const Skill lwr_orig = learn_skill(fixtures::smooth_demo(), params(Formulation::original, Regression::lwr));
+  EXPECT_LE(lwr_orig.quality.reproduction_rmse, 3e-3);
+}
+
+TEST(Dmp, EulerAndRk4AgreeAndRk4Converges) {
+  LearnParams pe = params();
+  pe.integrator = Integrator::euler;
+  const Skill rk = learn_skill(fixtures::smooth_demo(), params());
+  const Skill eu = learn_skill(fixtures::smooth_demo(), pe);
+  RolloutRequest r;
+  r.dt = 1e-3;
+  r.continue_past_tau = false;
+  const Trajectory a = rollout(SkillModel(rk), r), b = rollout(SkillModel(eu), r);
+  double diff = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    diff = std::max(diff, (a.samples[i].position - b.samples[i].position).norm());
+  EXPECT_LT(diff, 2e-3);
+  EXPECT_GT(diff, 1e-7);  // Euler is first order: visibly different
+  // RK4: halving the sub-step changes nothing measurable.
+  RolloutRequest fine = r;
+  fine.dt = 5e-4;
+  const Trajectory c = rollout(SkillModel(rk), fine);
+  EXPECT_NEAR((c.samples.back().position - a.samples.back().position).norm(), 0, 1e-9);
+}
+
+TEST(Dmp, TemporalScalingKeepsThePath) {
+  const Skill s = learn_skill(fixtures::smooth_demo(), params());
+  const SkillModel m(s);
+  RolloutRequest fast, slow;
+  fast.continue_past_tau = slow.continue_past_tau = false;
+  fast.dt = 0.002;
+  slow.dt = 0.004;
+  slow.duration = 2 * s.tau;
+  const Trajectory a = rollout(m, fast), b = rollout(m, slow);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_NEAR(b.samples.back().t, 2 * s.tau, 1e-9);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_NEAR((a.samples[i].position - b.samples[i].position).norm(), 0, 1e-7);
+    EXPECT_NEAR((a.samples[i].velocity - 2 * b.samples[i].velocity).norm(), 0, 1e-6);
+  }
+}
+
+TEST(Dmp, OutputSpacingAndDerivativesAreConsistent) {
+  const Skill s = learn_skill(fixtures::smooth_demo(), params());
+  RolloutRequest r;
+  r.dt = 0.01;
+  r.continue_past_tau = false;
+  EXPECT_EQ(rollout(SkillModel(s), r).size(), 201u);
+  r.dt = 0.002;
+  const Trajectory t = rollout(SkillModel(s), r);
+  EXPECT_EQ(t.size(), 1001u);
+  for (std::size_t i = 1; i + 1 < t.size(); ++i) {
+    EXPECT_NEAR(t.samples[i].t, 0.002 * static_cast<double>(i), 1e-12);
+    const Vec3 v_fd = (t.samples[i + 1].position - t.samples[i - 1].position) / 0.004;
+    EXPECT_NEAR((v_fd - t.samples[i].velocity).norm(), 0, 1e-4);
+    const Vec3 a_fd = (t.samples[i + 1].velocity - t.samples[i - 1].velocity) / 0.004;
+    EXPECT_NEAR((a_fd - t.samples[i].acceleration).norm(), 0, 5e-3);
+  }
+}
+
+TEST(Dmp, ContinuationStopsAtTheCap) {
+  const Skill s = learn_skill(fixtures::smooth_demo(), params());
+  RolloutRequest r = shifted(s);
+  r.continue_past_tau = true;
+  r.goal_tolerance = 1e-12;  // unreachable
+  r.max_overtime = 0.25;
+  r.dt = 0.01;
+  const Trajectory t = rollout(SkillModel(s), r);
+  EXPECT_FALSE(t.reached_goal);
+  EXPECT_NEAR(t.samples.back().t, 1.25 * s.tau, 1e-9);
+}
+
+TEST(Dmp, ReplayKeepsTheDemosOrientationProfile) {
+  const Demonstration demo = fixtures::smooth_demo();
+  const Skill s = learn_skill(demo, params());
+  const SkillModel m(s);
+  RolloutRequest r = shifted(s);
+  r.dt = 1.0 / 30;
+  const Trajectory t = rollout(m, r);
+  ASSERT_EQ(t.size(), demo.size());
+  for (std::size_t i = 0; i < t.size(); ++i)
+    EXPECT_LT(angular_distance(t.samples[i].orientation, demo.orientation[i]), 1e-6) << i;
+  // A requested start orientation rotates the whole profile so it starts there.
+  const Quat turn = quat_z(30 * kDeg);
+  r.start_orientation = turn * demo.orientation.front();
+  const Trajectory rotated = rollout(m, r);
+  for (std::size_t i = 0; i < t.size(); ++i)
+    EXPECT_LT(angular_distance(rotated.samples[i].orientation, turn * demo.orientation[i]), 1e-6);
+  // Angular velocity matches the profile's rate of turn.
+  const std::size_t k = 30;
+  const Vec3 w_fd = rotation_between(t.samples[k - 1].orientation, t.samples[k + 1].orientation) / (2 * r.dt);
+  EXPECT_NEAR((w_fd - t.samples[k].angular_velocity).norm(), 0, 0.02);
+}
+
+TEST(Dmp, ReplayRefusesAGoalOrientation) {
+  const Skill s = learn_skill(fixtures::smooth_demo(), params());
+  RolloutRequest r;
+  r.goal_orientation = Quat::Identity();
+  try {
+    rollout(SkillModel(s), r);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "goal_orientation");
+  }
+}
+
+TEST(Dmp, QuaternionDmpReachesARotatedGoalWithinTarget) {
+  // Target: goal orientation error <= 0.01 deg for a goal rotated 20 deg beyond the demo's.
+  LearnParams p = params();
+  p.orientation = OrientationMode::dmp;
+  const Skill s = learn_skill(fixtures::smooth_demo(), p);
+  EXPECT_LT(s.quality.orientation_rmse_deg, 0.1);
+  const Vec3 axis = rotation_between(s.start_orientation, s.goal_orientation).normalized();
+  const Quat beyond = quat_exp(0.5 * 20 * kDeg * axis) * s.goal_orientation;
+  RolloutRequest r;
+  r.dt = 1e-3;
+  r.goal_orientation = beyond;
+  r.continue_past_tau = false;
+  const Trajectory t = rollout(SkillModel(s), r);
+  EXPECT_LE(angular_distance(t.samples.back().orientation, beyond) / kDeg, 0.01);
+  EXPECT_NEAR(angular_distance(t.samples.front().orientation, s.start_orientation), 0, 1e-12);
+}
+
+TEST(Dmp, GripperTimingIsKeptByPhase) {
+  const Demonstration demo = fixtures::smooth_demo();
+  const Skill s = learn_skill(demo, params());
+  ASSERT_EQ(s.grip_events.size(), 2u);
+  RolloutRequest r = shifted(s);
+  r.duration = 3.0;
+  r.dt = 0.001;
+  const Trajectory t = rollout(SkillModel(s), r);
+  double closes = -1, opens = -1;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (t.samples[i].gripper > t.samples[i - 1].gripper) closes = t.samples[i].t;
+    if (t.samples[i].gripper < t.samples[i - 1].gripper) opens = t.samples[i].t;
+  }
+  // The demo closes between samples at 20 % and 23 % of its duration, opens near 80 %.
+  const double one_sample = 3.0 / 60;
+  EXPECT_NEAR(closes / 3.0, 0.2, one_sample / 3.0 + 1e-3);
+  EXPECT_NEAR(opens / 3.0, 0.8, one_sample / 3.0 + 1e-3);
+}
+
+TEST(Dmp, ForcingTableMatchesTheExactSum) {
+  LearnParams p = params();
+  p.orientation = OrientationMode::dmp;
+  const SkillModel m(learn_skill(fixtures::smooth_demo(), p));
+  double worst = 0, scale = 0;
+  for (double u = 0; u < 2.9; u += 0.000731) {
+    Forcing a, b;
+    m.forcing(u, a);
+    m.forcing_exact(u, b);
+    for (std::size_t c = 0; c < a.size(); ++c) {
+      worst = std::max(worst, std::abs(a[c] - b[c]));
+      scale = std::max(scale, std::abs(b[c]));
+    }
+  }
+  EXPECT_LT(worst, 2e-6 * scale);
+}
+
+TEST(Dmp, BadDemonstrationsAreRefusedWithTheField) {
+  auto field_of = [](Demonstration d, LearnParams p = {}) {
+    try {
+      learn_skill(d, p);
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("none");
+  };
+  Demonstration d = fixtures::smooth_demo();
+  EXPECT_EQ(field_of(fixtures::smooth_demo(0.5, 30)), "bases");  // 16 samples < 30 bases
+  Demonstration nan = d;
+  nan.position[7].y() = std::nan("");
+  EXPECT_EQ(field_of(nan), "demo.position");
+  Demonstration back = d;
+  back.t[10] = back.t[9];
+  EXPECT_EQ(field_of(back), "demo.t");
+  LearnParams bad;
+  bad.bases = 0;
+  EXPECT_EQ(field_of(d, bad), "bases");
+}
+
+TEST(Dmp, BadRequestsAreRefusedWithTheField) {
+  const SkillModel m(learn_skill(fixtures::smooth_demo(), params(Formulation::original)));
+  auto field_of = [&](RolloutRequest r) {
+    try {
+      rollout(m, r);
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("none");
+  };
+  RolloutRequest same;
+  same.start = same.goal = Vec3(0.4, 0.1, 0.3);
+  EXPECT_EQ(field_of(same), "goal");  // start == goal: the original form has nothing to scale
+  RolloutRequest nan;
+  nan.start = Vec3(std::nan(""), 0, 0);
+  EXPECT_EQ(field_of(nan), "start");
+  RolloutRequest far;
+  far.goal = Vec3(1e9, 0, 0);
+  EXPECT_EQ(field_of(far), "goal");
+  RolloutRequest tiny;
+  tiny.dt = 1e-4;
+  tiny.max_samples = 1000;
+  EXPECT_EQ(field_of(tiny), "dt");
+  RolloutRequest zero;
+  zero.duration = 0;
+  EXPECT_EQ(field_of(zero), "duration");
+  RolloutRequest inf;
+  inf.dt = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(field_of(inf), "dt");
+}

@@ -1,0 +1,91 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "core/error.hpp"
+#include "core/json_codec.hpp"
+#include "learn/dmp/learn_skill.hpp"
+#include "learn/dmp/rollout.hpp"
+#include "tests/support/smooth_demo.hpp"
+
+using namespace mimic;
+
+namespace {
+std::string error_field(auto&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.field();
+  }
+  return "none";
+}
+}  // namespace
+
+TEST(JsonCodec, SkillRoundTripIsExact) {
+  LearnParams p;
+  p.orientation = OrientationMode::dmp;
+  const Skill s = learn_skill(fixtures::smooth_demo(), p);
+  const Json j = to_json(s);
+  EXPECT_EQ(j["kind"], "skill");
+  EXPECT_EQ(j["schema_version"], 1);
+  const Skill back = skill_from_json(Json::parse(j.dump()));
+  EXPECT_EQ(to_json(back).dump(), j.dump());
+  // The same trajectories, bit for bit.
+  const Trajectory a = rollout(SkillModel(s), {}), b = rollout(SkillModel(back), {});
+  EXPECT_EQ(to_json(a).dump(), to_json(b).dump());
+}
+
+TEST(JsonCodec, SkillQuaternionsAreWxyz) {
+  Skill s = learn_skill(fixtures::smooth_demo(), {});
+  const Json j = to_json(s);
+  const Quat q = s.start_orientation;
+  EXPECT_DOUBLE_EQ(j["orientation"]["start"][0].get<double>(), q.w());
+  EXPECT_DOUBLE_EQ(j["orientation"]["start"][1].get<double>(), q.x());
+}
+
+TEST(JsonCodec, ReadersNameTheField) {
+  const Json skill = to_json(learn_skill(fixtures::smooth_demo(), {}));
+  EXPECT_EQ(error_field([&] { Json j = skill; j["kind"] = "track"; skill_from_json(j); }), "kind");
+  EXPECT_EQ(error_field([&] { Json j = skill; j["schema_version"] = 2; skill_from_json(j); }),
+            "schema_version");
+  EXPECT_EQ(error_field([&] { Json j = skill; j["position"]["goal"] = {1, 2}; skill_from_json(j); }),
+            "position.goal");
+  EXPECT_EQ(error_field([&] { Json j = skill; j["position"]["weights"][1][3] = "x"; skill_from_json(j); }),
+            "position.weights[1][3]");
+  EXPECT_EQ(error_field([&] { Json j = skill; j.erase("tau"); skill_from_json(j); }), "tau");
+  EXPECT_EQ(error_field([&] { Json j = skill; j["params"]["bases"] = 7; skill_from_json(j); }),
+            "position.weights[0]");
+  EXPECT_EQ(error_field([&] { Json j = skill; j["orientation"]["start"] = {0, 0, 0, 0}; skill_from_json(j); }),
+            "orientation.start");
+}
+
+TEST(JsonCodec, HandTrackRoundTripAndMonotonicTime) {
+  HandTrack t;
+  for (int i = 0; i < 4; ++i) {
+    HandSample s;
+    s.t = i * 0.033;
+    s.valid = i != 2;
+    s.wrist = Vec3(0.1 * i, 0.2, 0.3);
+    s.hand = quat_z(0.1 * i);
+    s.gripper = gripper_from_hand(s.hand);
+    s.euler = euler_from_quat(s.hand);
+    s.thumb_index = 0.05 * i;
+    s.grasp = i > 1;
+    t.samples.push_back(s);
+  }
+  const Json j = to_json(t);
+  EXPECT_EQ(to_json(hand_track_from_json(j)).dump(), j.dump());
+  Json bad = j;
+  bad["samples"][3]["t"] = 0.0;
+  EXPECT_EQ(error_field([&] { hand_track_from_json(bad); }), "samples[3].t");
+}
+
+TEST(JsonCodec, TrajectoryRoundTripAndCsv) {
+  const Skill s = learn_skill(fixtures::smooth_demo(), {});
+  const Trajectory traj = rollout(SkillModel(s), {});
+  const Json j = to_json(traj);
+  EXPECT_EQ(to_json(trajectory_from_json(Json::parse(j.dump()))).dump(), j.dump());
+  const std::string csv = trajectory_to_csv(traj);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,x,y,z,vx,vy,vz,ax,ay,az,qw,qx,qy,qz,wx,wy,wz,gripper");
+  EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), traj.size() + 1);
+}

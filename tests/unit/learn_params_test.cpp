@@ -1,0 +1,73 @@
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "core/json_codec.hpp"
+
+using namespace mimic;
+
+TEST(LearnParams, DefaultsFollowThePaper) {
+  const LearnParams p;
+  EXPECT_EQ(p.filter_window, 10);
+  EXPECT_DOUBLE_EQ(p.grasp_threshold, 0.10);
+  EXPECT_EQ(p.formulation, Formulation::modified);
+  EXPECT_EQ(p.orientation, OrientationMode::replay);
+  EXPECT_DOUBLE_EQ(p.damping_or_default(), 25.0);  // critically damped: 2 sqrt(156.25)
+  EXPECT_NO_THROW(p.validate());
+}
+
+TEST(LearnParams, BoundsNameTheField) {
+  auto field_of = [](auto mutate) {
+    LearnParams p;
+    mutate(p);
+    try {
+      p.validate();
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("none");
+  };
+  EXPECT_EQ(field_of([](LearnParams& p) { p.bases = 1; }), "bases");
+  EXPECT_EQ(field_of([](LearnParams& p) { p.bases = 501; }), "bases");
+  EXPECT_EQ(field_of([](LearnParams& p) { p.stiffness = 0; }), "stiffness");
+  EXPECT_EQ(field_of([](LearnParams& p) { p.stiffness = std::nan(""); }), "stiffness");
+  EXPECT_EQ(field_of([](LearnParams& p) { p.damping = -1; }), "damping");
+  EXPECT_EQ(field_of([](LearnParams& p) { p.alpha_s = 0; }), "alpha_s");
+  EXPECT_EQ(field_of([](LearnParams& p) { p.filter_window = 0; }), "filter_window");
+  EXPECT_EQ(field_of([](LearnParams& p) { p.grasp_threshold = 5; }), "grasp_threshold");
+  EXPECT_EQ(field_of([](LearnParams& p) { p.grasp_release_threshold = 0.05; }),
+            "grasp_release_threshold");
+  EXPECT_EQ(field_of([](LearnParams& p) { p.max_gap = -1; }), "max_gap");
+}
+
+TEST(LearnParams, JsonOverridesValidatesAndRejectsUnknownKeys) {
+  const LearnParams p = learn_params_from_json(
+      Json{{"bases", 12}, {"formulation", "original"}, {"orientation", "dmp"}, {"damping", 30.0}});
+  EXPECT_EQ(p.bases, 12);
+  EXPECT_EQ(p.formulation, Formulation::original);
+  EXPECT_EQ(p.orientation, OrientationMode::dmp);
+  EXPECT_DOUBLE_EQ(p.damping_or_default(), 30.0);
+  auto field_of = [](const Json& j) {
+    try {
+      learn_params_from_json(j);
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("none");
+  };
+  EXPECT_EQ(field_of(Json{{"bases", 1}}), "params.bases");
+  EXPECT_EQ(field_of(Json{{"bases", 2.5}}), "params.bases");
+  EXPECT_EQ(field_of(Json{{"formulation", "pastor"}}), "params.formulation");
+  EXPECT_EQ(field_of(Json{{"bogus", 1}}), "params.bogus");
+  EXPECT_EQ(field_of(Json{{"stiffness", "high"}}), "params.stiffness");
+}
+
+TEST(LearnParams, JsonRoundTrip) {
+  LearnParams p;
+  p.bases = 17;
+  p.regression = Regression::lwr;
+  p.integrator = Integrator::euler;
+  p.grasp_release_threshold = 0.12;
+  p.orientation_feature = OrientationFeature::palm;
+  const LearnParams back = learn_params_from_json(to_json(p));
+  EXPECT_EQ(to_json(back), to_json(p));
+}
