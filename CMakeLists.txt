@@ -13,6 +13,8 @@ option(MIMIC_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(MIMIC_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 
 include(cmake/warnings.cmake)
+# No code here reads errno after a math call; without the errno check sqrt() is one instruction.
+add_compile_options(-fno-math-errno)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)

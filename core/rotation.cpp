@@ -42,13 +42,6 @@ Vec3 quat_log(const Quat& qin) {
   return std::atan2(n, q.w()) / n * v;
 }
 
-Quat quat_exp(const Vec3& r) {
-  const double n = r.norm();
-  if (n < 1e-12) return Quat(1, r.x(), r.y(), r.z()).normalized();
-  const double s = std::sin(n) / n;
-  return Quat(std::cos(n), s * r.x(), s * r.y(), s * r.z());
-}
-
 Vec3 rotation_between(const Quat& a, const Quat& b) { return 2 * quat_log(b * a.conjugate()); }
 
 double angular_distance(const Quat& a, const Quat& b) { return rotation_between(a, b).norm(); }

@@ -3,6 +3,7 @@
 // DMPs need. Euler angles are always (yaw psi, pitch theta, roll phi) with
 // q = q_z(psi) q_y(theta) q_x(phi): the paper's *expanded* formula, not the product order printed
 // above it (q_x q_y q_z), which is a different rotation.
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -32,7 +33,7 @@ Quat gripper_from_hand(const Quat& hand);
 // Logarithmic map of a unit quaternion: the rotation vector divided by two (|v| = angle / 2),
 // taking the short way (w >= 0). quat_exp is its inverse.
 Vec3 quat_log(const Quat& q);
-Quat quat_exp(const Vec3& half_rotation_vector);
+inline Quat quat_exp(const Vec3& half_rotation_vector);
 // Rotation vector (axis * angle) taking a to b in the world frame: 2 log(b * conj(a)).
 Vec3 rotation_between(const Quat& a, const Quat& b);
 // Angle in radians between two orientations, in [0, pi].
@@ -46,5 +47,21 @@ void unwrap_angles(std::span<double> angles);
 // Flips quaternion signs so that consecutive ones lie in the same hemisphere (q and -q are the
 // same rotation; interpolation and differencing need a continuous sign).
 void make_hemisphere_continuous(std::span<Quat> quats);
+
+// Inline: a rollout step calls it every millisecond.
+inline Quat quat_exp(const Vec3& r) {
+  const double n2 = r.squaredNorm();
+  if (n2 < 1e-2) {
+    // Taylor series of cos |r| and sin |r| / |r|: exact to double precision below |r| = 0.1 (the
+    // first omitted term is |r|^10 / 10! < 3e-17), and free of the trigonometric calls that
+    // dominate a rollout step.
+    const double c = 1 - n2 / 2 * (1 - n2 / 12 * (1 - n2 / 30 * (1 - n2 / 56)));
+    const double s = 1 - n2 / 6 * (1 - n2 / 20 * (1 - n2 / 42 * (1 - n2 / 72)));
+    return Quat(c, s * r.x(), s * r.y(), s * r.z());
+  }
+  const double n = std::sqrt(n2);
+  const double s = std::sin(n) / n;
+  return Quat(std::cos(n), s * r.x(), s * r.y(), s * r.z());
+}
 
 }  // namespace mimic

@@ -1,6 +1,8 @@
 #include "learn/dmp/basis.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace mimic {
@@ -24,34 +26,52 @@ void Basis::activations(double s, double* out) const {
   }
 }
 
+// The normalized shapes only depend on ratios of activations, so every exponent is taken relative
+// to the smallest one: no underflow far from all centres (past the last one, u > 1), and
+// neighbours more than e^-60 below the largest are skipped.
+namespace {
+constexpr double kNegligible = 60;
+double smallest_exponent(const Eigen::VectorXd& c, const Eigen::VectorXd& h, double s) {
+  double m = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < c.size(); ++i) m = std::min(m, h[i] * (s - c[i]) * (s - c[i]));
+  return m;
+}
+}  // namespace
+
 void Basis::shape(double s, double* out) const {
-  activations(s, out);
+  const double x0 = smallest_exponent(centres_, widths_, s);
   double sum = 0;
-  for (int i = 0; i < size(); ++i) sum += out[i];
-  const double scale = sum > 1e-300 ? s / sum : 0;
+  for (int i = 0; i < size(); ++i) {
+    const double d = s - centres_[i];
+    const double x = widths_[i] * d * d - x0;
+    out[i] = x < kNegligible ? std::exp(-x) : 0.0;
+    sum += out[i];
+  }
+  const double scale = s / sum;  // sum >= 1: the nearest centre contributes exp(0)
   for (int i = 0; i < size(); ++i) out[i] *= scale;
 }
 
-void Basis::shape_and_derivative(double s, double* g, double* dg) const {
+std::pair<int, int> Basis::shape_and_derivative(double s, double* g, double* dg) const {
   // g_i = s psi_i / S, S = sum psi;  g_i' = psi_i / S + s psi_i' / S - s psi_i S' / S^2.
+  const double x0 = smallest_exponent(centres_, widths_, s);
   double sum = 0, dsum = 0;
+  int first = size(), last = 0;
   for (int i = 0; i < size(); ++i) {
     const double d = s - centres_[i];
-    const double p = std::exp(-widths_[i] * d * d);
+    const double x = widths_[i] * d * d - x0;
+    const double p = x < kNegligible ? std::exp(-x) : 0.0;
+    if (p > 0) first = std::min(first, i), last = i + 1;
     g[i] = p;
     dg[i] = -2 * widths_[i] * d * p;
     sum += p;
     dsum += dg[i];
-  }
-  if (sum <= 1e-300) {
-    for (int i = 0; i < size(); ++i) g[i] = dg[i] = 0;
-    return;
   }
   for (int i = 0; i < size(); ++i) {
     const double p = g[i];
     g[i] = s * p / sum;
     dg[i] = p / sum + s * dg[i] / sum - s * p * dsum / (sum * sum);
   }
+  return {first, last};
 }
 
 }  // namespace mimic

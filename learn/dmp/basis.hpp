@@ -5,6 +5,7 @@
 //   widths from the spacing so that neighbours cross at half height;
 //   the forcing shape s * psi_i(s) / sum_j psi_j(s), shared by every channel.
 #include <Eigen/Core>
+#include <utility>
 
 namespace mimic {
 
@@ -20,8 +21,9 @@ class Basis {
   void activations(double s, double* out) const;
   // s * psi_i(s) / sum psi(s): the regressors of the forcing term.
   void shape(double s, double* out) const;
-  // shape(s) and its derivative d/ds in one pass (for the Hermite tables of SkillModel).
-  void shape_and_derivative(double s, double* shape, double* derivative) const;
+  // shape(s) and its derivative d/ds in one pass (for the Hermite tables of SkillModel). Returns
+  // the index range [first, last) outside which both are zero.
+  std::pair<int, int> shape_and_derivative(double s, double* shape, double* derivative) const;
 
  private:
   double alpha_s_;

@@ -22,44 +22,54 @@ std::string num(double v) {
 }
 
 struct Design {
-  MatrixXd psi;    // N x B, raw activations (LWR)
-  MatrixXd shape;  // N x B, s * psi / sum psi (ridge)
+  MatrixXd psi;    // N x B, raw activations (LWR only)
+  MatrixXd shape;  // N x B, s * psi / sum psi
   VectorXd s;      // N
 };
 
-Design make_design(const Basis& basis, const std::vector<double>& u) {
+Design make_design(const Basis& basis, const std::vector<double>& u, bool raw_activations) {
   const auto n = static_cast<Eigen::Index>(u.size());
-  Design d{MatrixXd(n, basis.size()), MatrixXd(n, basis.size()), VectorXd(n)};
+  Design d{MatrixXd(raw_activations ? n : 0, basis.size()), MatrixXd(n, basis.size()), VectorXd(n)};
   Eigen::RowVectorXd row(basis.size());
   for (Eigen::Index i = 0; i < n; ++i) {
     const double s = basis.phase(u[static_cast<std::size_t>(i)]);
     d.s[i] = s;
-    basis.activations(s, row.data());
-    d.psi.row(i) = row;
-    const double sum = row.sum();
-    d.shape.row(i) = sum > 1e-300 ? Eigen::RowVectorXd(row * (s / sum)) : Eigen::RowVectorXd::Zero(basis.size());
+    basis.shape(s, row.data());
+    d.shape.row(i) = row;
+    if (raw_activations) {
+      basis.activations(s, row.data());
+      d.psi.row(i) = row;
+    }
   }
   return d;
 }
 
-// Weights w so that scale * shape * w ~ target.
-VectorXd regress(const Design& d, double scale, const VectorXd& target, const LearnParams& p) {
-  const Eigen::Index b = d.shape.cols();
+// Weights W (B x channels) so that shape * W * diag(scale) ~ targets (N x channels).
+// Ridge: one factorization of (shape^T shape + lambda I) serves every channel; the penalty is on
+// the forcing in the target's units (scale * w), so the original form's per-axis (g - x0) does
+// not change how strongly an axis is regularized.
+MatrixXd regress(const Design& d, const VectorXd& scale, const MatrixXd& targets,
+                 const LearnParams& p) {
+  const Eigen::Index b = d.shape.cols(), channels = targets.cols();
+  MatrixXd w(b, channels);
   if (p.regression == Regression::lwr) {
     // The paper's LWR: w_i = (xi^T Gamma_i F) / (xi^T Gamma_i xi), xi = s * scale.
-    VectorXd w(b);
-    const VectorXd xi = d.s * scale;
-    for (Eigen::Index i = 0; i < b; ++i) {
-      const double num_i = (d.psi.col(i).array() * xi.array() * target.array()).sum();
-      const double den_i = (d.psi.col(i).array() * xi.array().square()).sum();
-      w[i] = den_i > 1e-300 ? num_i / den_i : 0;
+    for (Eigen::Index c = 0; c < channels; ++c) {
+      const VectorXd xi = d.s * scale[c];
+      for (Eigen::Index i = 0; i < b; ++i) {
+        const double num_i = (d.psi.col(i).array() * xi.array() * targets.col(c).array()).sum();
+        const double den_i = (d.psi.col(i).array() * xi.array().square()).sum();
+        w(i, c) = den_i > 1e-300 ? num_i / den_i : 0;
+      }
     }
     return w;
   }
-  const MatrixXd a = scale * d.shape;
-  MatrixXd gram = a.transpose() * a;
+  MatrixXd gram = MatrixXd::Zero(b, b);
+  gram.selfadjointView<Eigen::Lower>().rankUpdate(d.shape.transpose());
   gram.diagonal().array() += p.ridge_lambda;
-  return gram.ldlt().solve(a.transpose() * target);
+  w = gram.selfadjointView<Eigen::Lower>().ldlt().solve(d.shape.transpose() * targets);
+  for (Eigen::Index c = 0; c < channels; ++c) w.col(c) /= scale[c];
+  return w;
 }
 
 }  // namespace
@@ -70,15 +80,15 @@ void validate_demonstration(const Demonstration& demo) {
     throw InputError("demo", "time, position, orientation and grip columns differ in length");
   if (n < 5) throw InputError("demo", "has " + std::to_string(n) + " samples; at least 5 are needed");
   for (std::size_t i = 0; i < n; ++i) {
-    const std::string at = " at sample " + std::to_string(i) + " (t=" + num(demo.t[i]) + ")";
-    if (!std::isfinite(demo.t[i])) throw InputError("demo.t", "is not finite" + at);
+    const auto at = [&] { return " at sample " + std::to_string(i) + " (t=" + num(demo.t[i]) + ")"; };
+    if (!std::isfinite(demo.t[i])) throw InputError("demo.t", "is not finite" + at());
     if (i > 0 && !(demo.t[i] > demo.t[i - 1]))
-      throw InputError("demo.t", "time must increase strictly" + at);
-    if (!demo.position[i].allFinite()) throw InputError("demo.position", "is not finite" + at);
+      throw InputError("demo.t", "time must increase strictly" + at());
+    if (!demo.position[i].allFinite()) throw InputError("demo.position", "is not finite" + at());
     if (!demo.orientation[i].coeffs().allFinite() ||
         std::abs(demo.orientation[i].norm() - 1) > 1e-6)
-      throw InputError("demo.orientation", "is not a unit quaternion" + at);
-    if (!std::isfinite(demo.grip[i])) throw InputError("demo.grip", "is not finite" + at);
+      throw InputError("demo.orientation", "is not a unit quaternion" + at());
+    if (!std::isfinite(demo.grip[i])) throw InputError("demo.grip", "is not finite" + at());
   }
 }
 
@@ -105,34 +115,36 @@ Skill fit_skill(const Demonstration& demo, const LearnParams& params) {
     u[i] = t[i] / tau;
   }
   const Basis basis(params.bases, params.alpha_s);
-  const Design design = make_design(basis, u);
+  const Design design = make_design(basis, u, params.regression == Regression::lwr);
   const Differentiator diff(t);
+  const auto rows = static_cast<Eigen::Index>(n);
 
   // Position.
   skill.start = demo.position.front();
   skill.goal = demo.position.back();
-  skill.position_weights.resize(3, params.bases);
+  MatrixXd targets(rows, 3);
+  VectorXd scale = VectorXd::Ones(3);
   for (int a = 0; a < 3; ++a) {
     const double x0 = skill.start[a], g = skill.goal[a];
-    if (params.formulation == Formulation::original && std::abs(g - x0) < 1e-4) {
-      const char* axis = a == 0 ? "x" : a == 1 ? "y" : "z";
-      throw InputError("formulation",
-                       std::string("the original form scales each axis by goal - start, and the "
-                                   "demo's ") +
-                           axis + " axis ends " + num(std::abs(g - x0) * 1000) +
-                           " mm from where it starts: use formulation=modified");
+    if (params.formulation == Formulation::original) {
+      if (std::abs(g - x0) < 1e-4) {
+        const char* axis = a == 0 ? "x" : a == 1 ? "y" : "z";
+        throw InputError("formulation",
+                         std::string("the original form scales each axis by goal - start, and the "
+                                     "demo's ") +
+                             axis + " axis ends " + num(std::abs(g - x0) * 1000) +
+                             " mm from where it starts: use formulation=modified");
+      }
+      scale[a] = g - x0;
     }
-    VectorXd target(static_cast<Eigen::Index>(n));
     for (std::size_t i = 0; i < n; ++i) {
       auto x = [&](std::size_t j) { return demo.position[j][a]; };
       const double xi = x(i), v = diff.at(i, 1, x), acc = diff.at(i, 2, x);
-      target[static_cast<Eigen::Index>(i)] =
-          params.formulation == Formulation::original
-              ? tau * tau * acc - K * (g - xi) + D * tau * v
-              : (tau * tau * acc + D * tau * v) / K - (g - xi) + (g - x0) * design.s[static_cast<Eigen::Index>(i)];
+      const auto r = static_cast<Eigen::Index>(i);
+      targets(r, a) = params.formulation == Formulation::original
+                          ? tau * tau * acc - K * (g - xi) + D * tau * v
+                          : (tau * tau * acc + D * tau * v) / K - (g - xi) + (g - x0) * design.s[r];
     }
-    const double scale = params.formulation == Formulation::original ? g - x0 : 1.0;
-    skill.position_weights.row(a) = regress(design, scale, target, params).transpose();
   }
 
   // Orientation: the profile to replay and a quaternion DMP.
@@ -149,16 +161,22 @@ Skill fit_skill(const Demonstration& demo, const LearnParams& params) {
       dq.coeffs()[c] = diff.at(i, 1, [&](std::size_t j) { return q[j].coeffs()[c]; });
     w[i] = 2 * (dq * q[i].conjugate()).vec();
   }
-  skill.orientation_weights.resize(3, params.bases);
-  for (int a = 0; a < 3; ++a) {
-    VectorXd target(static_cast<Eigen::Index>(n));
-    for (std::size_t i = 0; i < n; ++i) {
+  MatrixXd rot_targets(rows, 3);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 e = rotation_between(q[i], skill.goal_orientation);
+    for (int a = 0; a < 3; ++a) {
       const double dw = diff.at(i, 1, [&](std::size_t j) { return w[j][a]; });
-      const double e = rotation_between(q[i], skill.goal_orientation)[a];
-      target[static_cast<Eigen::Index>(i)] = tau * tau * dw - K * e + D * tau * w[i][a];
+      rot_targets(static_cast<Eigen::Index>(i), a) = tau * tau * dw - K * e[a] + D * tau * w[i][a];
     }
-    skill.orientation_weights.row(a) = regress(design, 1.0, target, params).transpose();
   }
+
+  MatrixXd all_targets(rows, 6);
+  all_targets << targets, rot_targets;
+  VectorXd all_scale(6);
+  all_scale << scale, VectorXd::Ones(3);
+  const MatrixXd weights = regress(design, all_scale, all_targets, params);
+  skill.position_weights = weights.leftCols(3).transpose();
+  skill.orientation_weights = weights.rightCols(3).transpose();
 
   // Gripper schedule: a change between two samples happens halfway between them.
   auto closed = [&](std::size_t i) { return demo.grip[i] >= 0.5 ? 1.0 : 0.0; };

@@ -9,6 +9,14 @@
 namespace mimic {
 namespace {
 
+// log of a unit quaternion (no normalization), the short way.
+Vec3 quat_log_unit(const Quat& q) {
+  const double sign = q.w() < 0 ? -1.0 : 1.0;
+  const Vec3 v = sign * q.vec();
+  const double n = v.norm();
+  return n < 1e-12 ? v : Vec3(std::atan2(n, sign * q.w()) / n * v);
+}
+
 void check_point(const std::optional<Vec3>& p, const char* field) {
   if (p && (!p->allFinite() || p->cwiseAbs().maxCoeff() > 100))
     throw InputError(field, "must be three finite coordinates within 100 m");
@@ -58,11 +66,14 @@ void Rollout::reset(const RolloutRequest& r) {
   }
   rk4_ = sk.params.integrator == Integrator::rk4;
   dmp_orientation_ = sk.params.orientation == OrientationMode::dmp;
+  channels_ = dmp_orientation_ ? kForcingChannels : 3;
   tau_ = tau;
   K_ = model_->stiffness();
   D_ = model_->damping();
   substeps_ = static_cast<int>(std::ceil(r.dt / kMaxSubstep - 1e-9));
   h_ = r.dt / substeps_;
+  inv_tau_ = 1 / tau;
+  h_over_tau_ = h_ / tau;
   decay_h_ = std::exp(-model_->basis().alpha_s() * h_ / tau_);
   decay_half_ = std::exp(-model_->basis().alpha_s() * 0.5 * h_ / tau_);
   scale_ = original_ ? Vec3(goal_ - start_) : Vec3(K_ * (goal_ - start_));
@@ -82,44 +93,67 @@ void Rollout::reset(const RolloutRequest& r) {
   eta_.setZero();
   q_ = q_start;
   model_->forcing(0, f_now_);
+  prepare_step_map();
   emitted_ = 0;
   done_ = false;
 }
 
-Rollout::Derivative Rollout::position_derivative(double, const Vec3& x, const Vec3& v, double s,
-                                                 const Forcing& f) const {
+Vec3 Rollout::drive(double s, const Forcing& f) const {
   const Vec3 force(f[0], f[1], f[2]);
-  Vec3 dv = K_ * (goal_ - x) - D_ * v;
-  if (original_)
-    dv += scale_.cwiseProduct(force);
-  else
-    dv += K_ * force - s * scale_;
-  return {v / tau_, dv / tau_};
+  return original_ ? Vec3(K_ * goal_ + scale_.cwiseProduct(force))
+                   : Vec3(K_ * goal_ + K_ * force - s * scale_);
+}
+
+void Rollout::prepare_step_map() {
+  // y' = M y + (0, c / tau), M = [[0, 1/tau], [-K/tau, -D/tau]]. Apply one step of the integrator
+  // to unit states and unit inputs to read off P, g0, gm, g1.
+  const double a = 1 / tau_, b = -K_ / tau_, d = -D_ / tau_;
+  struct Y {
+    double x, v;
+  };
+  auto f = [&](Y y, double c) { return Y{a * y.v, b * y.x + d * y.v + c / tau_}; };
+  auto step = [&](Y y, double c0, double cm, double c1) {
+    if (!rk4_) {
+      const Y k = f(y, c0);
+      return Y{y.x + h_ * k.x, y.v + h_ * k.v};
+    }
+    const Y k1 = f(y, c0);
+    const Y k2 = f({y.x + 0.5 * h_ * k1.x, y.v + 0.5 * h_ * k1.v}, cm);
+    const Y k3 = f({y.x + 0.5 * h_ * k2.x, y.v + 0.5 * h_ * k2.v}, cm);
+    const Y k4 = f({y.x + h_ * k3.x, y.v + h_ * k3.v}, c1);
+    return Y{y.x + h_ / 6 * (k1.x + 2 * k2.x + 2 * k3.x + k4.x),
+             y.v + h_ / 6 * (k1.v + 2 * k2.v + 2 * k3.v + k4.v)};
+  };
+  const Y px = step({1, 0}, 0, 0, 0), pv = step({0, 1}, 0, 0, 0);
+  const Y c0 = step({0, 0}, 1, 0, 0), cm = step({0, 0}, 0, 1, 0), c1 = step({0, 0}, 0, 0, 1);
+  p_xx_ = px.x, p_vx_ = px.v, p_xv_ = pv.x, p_vv_ = pv.v;
+  g0_x_ = c0.x, g0_v_ = c0.v, gm_x_ = cm.x, gm_v_ = cm.v, g1_x_ = c1.x, g1_v_ = c1.v;
 }
 
 void Rollout::substep() {
-  const double u = t_ / tau_;
-  Forcing f_mid, f_end;
+  const double u = t_ * inv_tau_;
   const double s_mid = s_ * decay_half_, s_end = s_ * decay_h_;
-  model_->forcing(u + 0.5 * h_ / tau_, f_mid);
-  model_->forcing(u + h_ / tau_, f_end);
-  const Derivative k1 = position_derivative(u, x_, v_, s_, f_now_);
+  Forcing f_end;
+  const Vec3 c0 = drive(s_, f_now_);
+  model_->forcing(u + h_over_tau_, f_end, channels_);
+  const Vec3 c1 = drive(s_end, f_end);
+  Vec3 cm = Vec3::Zero();
   if (rk4_) {
-    const Derivative k2 = position_derivative(u, x_ + 0.5 * h_ * k1.dx, v_ + 0.5 * h_ * k1.dv, s_mid, f_mid);
-    const Derivative k3 = position_derivative(u, x_ + 0.5 * h_ * k2.dx, v_ + 0.5 * h_ * k2.dv, s_mid, f_mid);
-    const Derivative k4 = position_derivative(u, x_ + h_ * k3.dx, v_ + h_ * k3.dv, s_end, f_end);
-    x_ += h_ / 6 * (k1.dx + 2 * k2.dx + 2 * k3.dx + k4.dx);
-    v_ += h_ / 6 * (k1.dv + 2 * k2.dv + 2 * k3.dv + k4.dv);
-  } else {
-    x_ += h_ * k1.dx;
-    v_ += h_ * k1.dv;
+    Forcing f_mid;
+    model_->forcing(u + 0.5 * h_over_tau_, f_mid, 3);  // the orientation step uses f at t only
+    cm = drive(s_mid, f_mid);
   }
+  const Vec3 x = x_;
+  x_ = p_xx_ * x + p_xv_ * v_ + g0_x_ * c0 + gm_x_ * cm + g1_x_ * c1;
+  v_ = p_vx_ * x + p_vv_ * v_ + g0_v_ * c0 + gm_v_ * cm + g1_v_ * c1;
   if (dmp_orientation_) {
     // tau eta' = K 2 log(g q*) - D eta + f_o;  q' = (1/2) (eta / tau) q.
-    const Vec3 e = 2 * quat_log(q_goal_ * q_.conjugate());
+    const Vec3 e = 2 * quat_log_unit(q_goal_ * q_.conjugate());
     const Vec3 fo(f_now_[3], f_now_[4], f_now_[5]);
-    eta_ += h_ / tau_ * (K_ * e - D_ * eta_ + fo);
-    q_ = (quat_exp(0.5 * h_ / tau_ * eta_) * q_).normalized();
+    eta_ += h_over_tau_ * (K_ * e - D_ * eta_ + fo);
+    q_ = quat_exp(0.5 * h_over_tau_ * eta_) * q_;
+    // One Newton step towards unit length (the product of unit quaternions drifts by ~1e-16).
+    q_.coeffs() *= 0.5 * (3 - q_.squaredNorm());
   }
   t_ += h_;
   s_ = s_end;
@@ -131,7 +165,7 @@ void Rollout::emit() {
   out_.t = static_cast<double>(emitted_) * request_.dt;
   out_.position = x_;
   out_.velocity = v_ / tau_;
-  out_.acceleration = position_derivative(u, x_, v_, s_, f_now_).dv / tau_;
+  out_.acceleration = (drive(s_, f_now_) - K_ * x_ - D_ * v_) / (tau_ * tau_);
   if (dmp_orientation_) {
     out_.orientation = q_;
     out_.angular_velocity = eta_ / tau_;
@@ -139,7 +173,7 @@ void Rollout::emit() {
     Quat q;
     Vec3 w_u;
     model_->profile(u, q, w_u);
-    out_.orientation = (offset_ * q).normalized();
+    out_.orientation = offset_ * q;
     out_.angular_velocity = offset_ * w_u / tau_;
   }
   out_.gripper = model_->gripper(u);

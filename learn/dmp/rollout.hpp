@@ -45,11 +45,9 @@ class Rollout {
   double distance_to_goal() const { return (x_ - goal_).norm(); }
 
  private:
-  struct Derivative {
-    Vec3 dx, dv;
-  };
-  Derivative position_derivative(double u, const Vec3& x, const Vec3& v, double s,
-                                 const Forcing& f) const;
+  // tau v' = K (g - x) - D v + c(t): c(t), the part that does not depend on the state.
+  Vec3 drive(double s, const Forcing& f) const;
+  void prepare_step_map();
   void substep();
   void emit();
 
@@ -57,9 +55,16 @@ class Rollout {
   RolloutRequest request_;
   bool original_ = false, rk4_ = true, dmp_orientation_ = false, done_ = true;
   double tau_ = 1, h_ = 1e-3, K_ = 0, D_ = 0, decay_h_ = 1, decay_half_ = 1;
+  double inv_tau_ = 1, h_over_tau_ = 1e-3;  // divisions hoisted out of the step
   int substeps_ = 1;
+  int channels_ = kForcingChannels;  // forcing channels in use: 3 when orientation is replayed
   std::size_t emitted_ = 0, on_time_ = 0, capacity_ = 0;
   Vec3 start_, goal_, scale_;  // scale_: (g - x0) (original) or K (g - x0) (modified)
+  // One sub-step of the chosen integrator on the linear system y' = M y + b(t), y = (x, v) per
+  // axis, written out once as y+ = P y + g0 c(t) + gm c(t + h/2) + g1 c(t + h): the same numbers
+  // RK4 (or Euler) would compute stage by stage, for a fraction of the work.
+  double p_xx_ = 1, p_xv_ = 0, p_vx_ = 0, p_vv_ = 1;
+  double g0_x_ = 0, g0_v_ = 0, gm_x_ = 0, gm_v_ = 0, g1_x_ = 0, g1_v_ = 0;
   Quat offset_ = Quat::Identity(), q_goal_ = Quat::Identity();
   // State.
   double t_ = 0, s_ = 1;

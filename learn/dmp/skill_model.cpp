@@ -31,13 +31,13 @@ SkillModel::SkillModel(Skill skill)
   for (int k = 0; k < nodes; ++k) {
     const double u = static_cast<double>(k) / kNodesPerUnit;
     const double s = basis_.phase(u);
-    basis_.shape_and_derivative(s, g.data(), dg.data());
+    const auto [first, last] = basis_.shape_and_derivative(s, g.data(), dg.data());
     const double ds_du = -basis_.alpha_s() * s;
     auto& node = table_[static_cast<std::size_t>(k)];
     for (int c = 0; c < kForcingChannels; ++c) {
       const auto& w = c < 3 ? skill_.position_weights : skill_.orientation_weights;
       double v = 0, dv = 0;
-      for (int i = 0; i < b; ++i) {
+      for (int i = first; i < last; ++i) {
         v += w(c % 3, i) * g[static_cast<std::size_t>(i)];
         dv += w(c % 3, i) * dg[static_cast<std::size_t>(i)];
       }
@@ -87,7 +87,7 @@ void SkillModel::forcing_exact(double u, Forcing& out) const {
   }
 }
 
-void SkillModel::forcing(double u, Forcing& out) const {
+void SkillModel::forcing(double u, Forcing& out, int channels) const {
   const double x = u * kNodesPerUnit;
   const auto last = static_cast<double>(table_.size() - 1);
   if (!(x < last)) {  // past the table: s < exp(-3 alpha_s), exact but slow (never in a rollout)
@@ -101,7 +101,7 @@ void SkillModel::forcing(double u, Forcing& out) const {
   constexpr double h = 1.0 / kNodesPerUnit;
   const auto& a = table_[k];
   const auto& b = table_[k + 1];
-  for (std::size_t c = 0; c < kForcingChannels; ++c)
+  for (std::size_t c = 0; c < static_cast<std::size_t>(channels); ++c)
     out[c] = h00 * a[c] + h10 * h * a[kForcingChannels + c] + h01 * b[c] +
              h11 * h * b[kForcingChannels + c];
 }

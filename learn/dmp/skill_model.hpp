@@ -31,8 +31,9 @@ class SkillModel {
   double stiffness() const { return skill_.params.stiffness; }
   double damping() const { return damping_; }
 
-  // Forcing values s * sum(w psi) / sum(psi) for the six channels at phase time u (>= 0).
-  void forcing(double u, Forcing& out) const;
+  // Forcing values s * sum(w psi) / sum(psi) at phase time u (>= 0) for the first `channels`
+  // channels (3: position only; 6: position and rotation).
+  void forcing(double u, Forcing& out, int channels = kForcingChannels) const;
   void forcing_exact(double u, Forcing& out) const;
 
   // The demo's orientation at phase time u (clamped to [0, 1]) and its angular velocity
