@@ -3,8 +3,10 @@
 // - odd k: the centred average of k samples;
 // - even k: the centred "2 x k" average over k + 1 samples with half weight on the two ends, so
 //   the output stays centred on the sample (a plain even window shifts it by half a sample);
-// - ends: the window shrinks symmetrically (to 2h + 1 samples, h the distance to the nearer end),
-//   so the ends stay centred too and a straight line passes through unchanged.
+// - ends: the signal is mirrored about each end (d c b a | a b c d ...), so every output sample
+//   averages a full window. The ends, where a demonstration starts and stops, are smoothed like
+//   the rest (the start and goal a DMP is learned from are not raw, noisy samples), and the
+//   mirrored signal has zero slope there, as a demonstration at rest does.
 // Angles must be unwrapped before filtering (unwrap_angles).
 #include <algorithm>
 #include <cstddef>
@@ -15,19 +17,21 @@
 namespace mimic {
 
 // Calls visit(j, weight) for each input sample j that output sample i of an n-sample signal
-// averages (weights sum to 1).
+// averages (weights sum to 1; j already mirrored into [0, n)).
 template <class Visit>
 void mean_filter_window(std::ptrdiff_t i, std::ptrdiff_t n, int k, Visit&& visit) {
+  auto mirror = [n](std::ptrdiff_t j) {
+    while (j < 0 || j >= n) j = j < 0 ? -j - 1 : 2 * n - j - 1;
+    return j;
+  };
   const std::ptrdiff_t half = k / 2;
-  const std::ptrdiff_t h = std::min({half, i, n - 1 - i});
-  if (h == half && k % 2 == 0 && h > 0) {
-    const double w = 1.0 / k;
-    visit(i - h, 0.5 * w);
-    for (std::ptrdiff_t j = i - h + 1; j <= i + h - 1; ++j) visit(j, w);
-    visit(i + h, 0.5 * w);
+  const double w = 1.0 / k;
+  if (k % 2 == 0 && half > 0) {
+    visit(mirror(i - half), 0.5 * w);
+    for (std::ptrdiff_t j = i - half + 1; j <= i + half - 1; ++j) visit(mirror(j), w);
+    visit(mirror(i + half), 0.5 * w);
   } else {
-    const double w = 1.0 / static_cast<double>(2 * h + 1);
-    for (std::ptrdiff_t j = i - h; j <= i + h; ++j) visit(j, w);
+    for (std::ptrdiff_t j = i - half; j <= i + half; ++j) visit(mirror(j), w);
   }
 }
 

@@ -18,3 +18,10 @@ mimic_test(test_features unit/camera_test.cpp unit/depth_lookup_test.cpp unit/ha
   unit/demonstration_test.cpp unit/trajectory_csv_test.cpp)
 mimic_test(test_dmp unit/dmp_test.cpp)
 mimic_test(test_rollout_allocation unit/rollout_allocation_test.cpp)
+
+# The wire contract: codec output validated against schema/ by an independent validator.
+add_executable(emit_documents tools/emit_documents.cpp)
+target_link_libraries(emit_documents PRIVATE mimic_learn mimic_testsupport)
+add_test(NAME schema.documents_match_json_schemas
+  COMMAND ${CMAKE_COMMAND} -E env bash -c
+    "d=$(mktemp -d) && $<TARGET_FILE:emit_documents> $d && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_documents.py ${MIMIC_ROOT}/schema $d; rc=$?; rm -rf $d; exit $rc")

@@ -115,9 +115,17 @@ Skill fit_skill(const Demonstration& demo, const LearnParams& params) {
     u[i] = t[i] / tau;
   }
   const Basis basis(params.bases, params.alpha_s);
-  const Design design = make_design(basis, u, params.regression == Regression::lwr);
+  // The regression also sees the demonstration at rest at its goal for a fifth of tau after it
+  // ends (x = g, v = a = 0). A DMP is meant to arrive and stay; without these samples the last
+  // basis weight, which alone shapes the forcing after tau, is set by the noisiest derivatives of
+  // the recording (its last few samples, where s is smallest), and a new goal then sees a slowly
+  // decaying push of centimetres after tau.
+  const std::size_t rest = std::max<std::size_t>(3, (n - 1) / 5);
+  std::vector<double> u_fit = u;
+  for (std::size_t j = 1; j <= rest; ++j) u_fit.push_back(1.0 + static_cast<double>(j) / static_cast<double>(n - 1));
+  const Design design = make_design(basis, u_fit, params.regression == Regression::lwr);
   const Differentiator diff(t);
-  const auto rows = static_cast<Eigen::Index>(n);
+  const auto rows = static_cast<Eigen::Index>(n + rest);
 
   // Position.
   skill.start = demo.position.front();
@@ -145,6 +153,8 @@ Skill fit_skill(const Demonstration& demo, const LearnParams& params) {
                           ? tau * tau * acc - K * (g - xi) + D * tau * v
                           : (tau * tau * acc + D * tau * v) / K - (g - xi) + (g - x0) * design.s[r];
     }
+    for (Eigen::Index r = static_cast<Eigen::Index>(n); r < rows; ++r)  // at rest at the goal
+      targets(r, a) = params.formulation == Formulation::original ? 0.0 : (g - x0) * design.s[r];
   }
 
   // Orientation: the profile to replay and a quaternion DMP.
@@ -161,7 +171,7 @@ Skill fit_skill(const Demonstration& demo, const LearnParams& params) {
       dq.coeffs()[c] = diff.at(i, 1, [&](std::size_t j) { return q[j].coeffs()[c]; });
     w[i] = 2 * (dq * q[i].conjugate()).vec();
   }
-  MatrixXd rot_targets(rows, 3);
+  MatrixXd rot_targets = MatrixXd::Zero(rows, 3);  // at rest at the goal: zero after the demo
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 e = rotation_between(q[i], skill.goal_orientation);
     for (int a = 0; a < 3; ++a) {

@@ -50,14 +50,36 @@ TEST(MeanFilter, InteriorIsTheExactWindowAverage) {
   }
 }
 
-TEST(MeanFilter, StraightLinesPassUnchangedEndsIncluded) {
-  // Symmetric windows everywhere, so no lag and no bias at the ends.
+TEST(MeanFilter, StraightLinesPassUnchangedInTheInterior) {
+  // Centred windows: no lag, so a ramp is unchanged wherever the window fits.
   std::vector<double> in(40), out(40);
   for (std::size_t i = 0; i < in.size(); ++i) in[i] = 0.3 - 0.02 * static_cast<double>(i);
   for (int k : {2, 3, 10, 11}) {
     mean_filter(in, out, k);
-    for (std::size_t i = 0; i < in.size(); ++i) EXPECT_NEAR(out[i], in[i], 1e-12) << "k=" << k;
+    const auto h = static_cast<std::size_t>(k / 2);
+    for (std::size_t i = h; i + h < in.size(); ++i) EXPECT_NEAR(out[i], in[i], 1e-12) << "k=" << k;
   }
+}
+
+TEST(MeanFilter, EndsAverageTheMirroredSignal) {
+  // d c b a | a b c d: output 0 with k = 5 averages x2, x1, x0, x0, x1 (... x1 x0 | x0 x1 x2).
+  const std::vector<double> in = {1, 2, 4, 8, 16, 32};
+  std::vector<double> out(in.size());
+  mean_filter(in, out, 5);
+  EXPECT_NEAR(out[0], (2 + 1 + 1 + 2 + 4) / 5.0, 1e-12);
+  EXPECT_NEAR(out[1], (1 + 1 + 2 + 4 + 8) / 5.0, 1e-12);
+  EXPECT_NEAR(out[5], (8 + 16 + 32 + 32 + 16) / 5.0, 1e-12);
+  // The noise at the ends is reduced as much as inside (the start and goal a DMP learns from).
+  std::mt19937 rng(5);
+  double var_raw = 0, var_end = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const auto x = random_signal(rng, 30);
+    std::vector<double> y(x.size());
+    mean_filter(x, y, 10);
+    var_raw += x[0] * x[0];
+    var_end += y[0] * y[0];
+  }
+  EXPECT_LT(var_end, var_raw / 4);
 }
 
 TEST(MeanFilter, ReducesNoiseAndHandlesShortSignals) {
@@ -72,8 +94,10 @@ TEST(MeanFilter, ReducesNoiseAndHandlesShortSignals) {
   }
   EXPECT_LT(var_out, var_in / 5);
   std::vector<double> tiny = {1, 2}, tiny_out(2);
-  mean_filter(tiny, tiny_out, 10);
-  EXPECT_EQ(tiny_out, tiny);  // ends keep their value: a window of one sample
+  mean_filter(tiny, tiny_out, 10);  // the window is longer than the signal: mirrored again
+  EXPECT_GT(tiny_out[0], 1);
+  EXPECT_LT(tiny_out[1], 2);
+  EXPECT_NEAR(tiny_out[0] + tiny_out[1], 3, 1e-12);
 }
 
 TEST(MeanFilter, SmoothTrackFiltersUnwrappedAngles) {
@@ -93,7 +117,9 @@ TEST(MeanFilter, SmoothTrackFiltersUnwrappedAngles) {
   }
   const HandTrack f = smooth_track(t, 10);
   EXPECT_EQ(f.filter_window, 10);
-  for (std::size_t i = 0; i < f.samples.size(); ++i) {
+  for (std::size_t i = 1; i < f.samples.size(); ++i)
+    EXPECT_LT(std::abs(f.samples[i].euler.yaw - f.samples[i - 1].euler.yaw), 0.03);
+  for (std::size_t i = 5; i + 5 < f.samples.size(); ++i) {
     EXPECT_NEAR(f.samples[i].euler.yaw, 3.0 + 0.02 * static_cast<double>(i), 1e-9);
     EXPECT_NEAR(f.samples[i].wrist.x(), 0.01 * static_cast<double>(i), 1e-12);
     EXPECT_NEAR(angular_distance(f.samples[i].hand, t.samples[i].hand), 0, 1e-9);

@@ -1,0 +1,48 @@
+// Writes one document of each kind the codecs produce into a folder, for the schema test.
+#include <fstream>
+#include <iostream>
+
+#include "core/json_codec.hpp"
+#include "learn/dmp/learn_skill.hpp"
+#include "learn/dmp/rollout.hpp"
+#include "tests/support/smooth_demo.hpp"
+
+using namespace mimic;
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::cerr << "usage: emit_documents DIR\n";
+    return 2;
+  }
+  const std::string dir = argv[1];
+  auto write = [&](const std::string& name, const Json& j) {
+    std::ofstream(dir + "/" + name) << j.dump(1) << "\n";
+  };
+  LearnParams p;
+  p.grasp_release_threshold = 0.12;
+  write("params.json", to_json(p));
+  const Skill replay = learn_skill(fixtures::smooth_demo(), {});
+  LearnParams pd;
+  pd.orientation = OrientationMode::dmp;
+  const Skill dmp = learn_skill(fixtures::smooth_demo(), pd);
+  write("skill-replay.json", to_json(replay));
+  write("skill-dmp.json", to_json(dmp));
+  write("trajectory.json", to_json(rollout(SkillModel(dmp), {})));
+  HandTrack track;
+  const Demonstration d = fixtures::smooth_demo();
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    HandSample s;
+    s.t = d.t[i];
+    s.valid = i % 7 != 3;
+    s.interpolated = !s.valid && i % 2 == 0;
+    s.wrist = d.position[i];
+    s.hand = d.orientation[i];
+    s.gripper = gripper_from_hand(s.hand);
+    s.euler = euler_from_quat(s.hand);
+    s.thumb_index = 0.05;
+    s.grasp = true;
+    track.samples.push_back(s);
+  }
+  write("hand_track.json", to_json(track));
+  return 0;
+}
