@@ -25,3 +25,7 @@ target_link_libraries(emit_documents PRIVATE mimic_learn mimic_testsupport)
 add_test(NAME schema.documents_match_json_schemas
   COMMAND ${CMAKE_COMMAND} -E env bash -c
     "d=$(mktemp -d) && $<TARGET_FILE:emit_documents> $d && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_documents.py ${MIMIC_ROOT}/schema $d; rc=$?; rm -rf $d; exit $rc")
+
+# The CLI as a user runs it: outputs, and one-line errors that write nothing.
+add_test(NAME cli.learn_rollout_and_bad_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:mimic> ${MIMIC_ROOT}/examples/pick-and-place.csv)

@@ -1,4 +1,5 @@
 // mimic rollout skill.json --start x,y,z [--goal x,y,z] [...] [-o out.csv|out.json]
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -51,7 +52,9 @@ void run(const RolloutOptions& o) {
   try {
     traj = rollout(model, req);
   } catch (const InputError& e) {
-    throw InputError("--" + e.field(), e.reason());  // request fields are the option names
+    std::string option = "--" + e.field();  // request fields are the option names
+    std::replace(option.begin(), option.end(), '_', '-');
+    throw InputError(option, e.reason());
   }
   std::string format = o.format;
   if (format.empty()) format = ends_with(o.output, ".json") ? "json" : "csv";

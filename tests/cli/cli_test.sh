@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# The mimic CLI end to end: learn and rollout work; every bad input gives one readable line on
+# stderr, a non-zero exit, and writes nothing (an existing output file is left as it was).
+# Usage: cli_test.sh MIMIC_BINARY EXAMPLE_CSV
+set -uo pipefail
+mimic=$1
+example=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+
+pass() { passed=$((passed + 1)); }
+fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
+
+# expect_error NAME EXPECTED_SUBSTRING OUTPUT_FILE -- ARGS...
+expect_error() {
+  local name=$1 want=$2 output=$3
+  shift 4
+  local before=""
+  [[ -e $output ]] && before=$(sha256sum "$output")
+  "$mimic" "$@" >"$work/stdout" 2>"$work/stderr"
+  local rc=$?
+  local lines
+  lines=$(wc -l <"$work/stderr")
+  if [[ $rc -eq 0 ]]; then fail "$name: exit 0"; return; fi
+  if [[ $lines -ne 1 ]]; then fail "$name: $lines lines on stderr: $(cat "$work/stderr")"; return; fi
+  if ! grep -qF -- "$want" "$work/stderr"; then fail "$name: '$want' not in: $(cat "$work/stderr")"; return; fi
+  if [[ -n $before ]]; then
+    [[ $(sha256sum "$output") == "$before" ]] || { fail "$name: $output was changed"; return; }
+  elif [[ -e $output ]]; then
+    fail "$name: $output was written"; return
+  fi
+  ls "$work" | grep -q '\.tmp-' && { fail "$name: a temporary file was left behind"; return; }
+  pass
+}
+
+# --- happy path -------------------------------------------------------------------------------
+if "$mimic" learn "$example" -o "$work/skill.json" 2>"$work/stderr" && [[ -s $work/skill.json ]]; then pass; else fail "learn: $(cat "$work/stderr")"; fi
+if "$mimic" rollout "$work/skill.json" --start 0.37,-0.34,0.22 --goal 0.51,0.11,0.31 -o "$work/t.csv" 2>"$work/stderr" \
+   && head -1 "$work/t.csv" | grep -q '^t,x,y,z,vx,vy,vz,ax,ay,az,qw,qx,qy,qz,wx,wy,wz,gripper$'; then
+  last=$(tail -1 "$work/t.csv")
+  # Ends within 1 mm of the goal.
+  if /usr/bin/python3 -c "import sys,math; r=[float(v) for v in sys.argv[1].split(',')]; sys.exit(0 if math.dist(r[1:4],[0.51,0.11,0.31])<1e-3 else 1)" "$last"; then pass; else fail "rollout does not end at the goal: $last"; fi
+else
+  fail "rollout csv: $(cat "$work/stderr")"
+fi
+if "$mimic" rollout "$work/skill.json" --start 0.37,-0.34,0.22 --format json >"$work/t.json" 2>/dev/null \
+   && /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d['kind']=='trajectory' and len(d['t'])>10 else 1)" "$work/t.json"; then pass; else fail "rollout json to stdout"; fi
+"$mimic" learn "$example" --bases 12 --formulation original --orientation dmp -o "$work/skill2.json" 2>/dev/null \
+  && /usr/bin/python3 -c "import json,sys; p=json.load(open(sys.argv[1]))['params']; sys.exit(0 if p['bases']==12 and p['formulation']=='original' and p['orientation']=='dmp' else 1)" "$work/skill2.json" \
+  && pass || fail "learn options are not applied"
+
+# --- bad input: one line, non-zero exit, nothing written -----------------------------------------
+printf 't,x,y,z\n0,0.1,0.2,0.3\n0.1,0.1,oops,0.3\n' >"$work/malformed.csv"
+expect_error "malformed csv" "line 3, column y" "$work/out.json" -- learn "$work/malformed.csv" -o "$work/out.json"
+printf '0,0.1,0.2,0.3\n0.2,0.1,0.2,0.3\n0.1,0.1,0.2,0.3\n' >"$work/backwards.csv"
+expect_error "time not increasing" "line 3: time 0.1 does not increase" "$work/out.json" -- learn "$work/backwards.csv" -o "$work/out.json"
+printf '0,0.1,0.2,0.3\n0.1,nan,0.2,0.3\n' >"$work/nan.csv"
+expect_error "nan" "line 2, column x: must be finite" "$work/out.json" -- learn "$work/nan.csv" -o "$work/out.json"
+printf '0,0.1,0.2,0.3\n0.1,inf,0.2,0.3\n' >"$work/inf.csv"
+expect_error "inf" "must be finite" "$work/out.json" -- learn "$work/inf.csv" -o "$work/out.json"
+head -12 "$example" >"$work/short.csv"
+expect_error "fewer samples than bases" "fewer than the 30 basis functions" "$work/out.json" -- learn "$work/short.csv" -o "$work/out.json"
+expect_error "bad param" "params.bases" "$work/out.json" -- learn "$example" --bases 1 -o "$work/out.json"
+expect_error "bad enum" "params.formulation: must be one of" "$work/out.json" -- learn "$example" --formulation pastor -o "$work/out.json"
+expect_error "unknown option" "--bogus" "$work/out.json" -- learn "$example" --bogus -o "$work/out.json"
+expect_error "missing file" "cannot read" "$work/out.json" -- learn "$work/nope.csv" -o "$work/out.json"
+expect_error "start == goal, original form" "start and goal coincide" "$work/out.csv" -- rollout "$work/skill2.json" --start 0.4,0.1,0.3 --goal 0.4,0.1,0.3 -o "$work/out.csv"
+expect_error "bad point" "--start: expected x,y,z" "$work/out.csv" -- rollout "$work/skill.json" --start 0.4,0.1 -o "$work/out.csv"
+expect_error "nan point" "--goal: expected x,y,z" "$work/out.csv" -- rollout "$work/skill.json" --start 0.4,0.1,0.2 --goal nan,0,0 -o "$work/out.csv"
+expect_error "too many samples" "--dt" "$work/out.csv" -- rollout "$work/skill.json" --start 0.4,0.1,0.2 --dt 0.0001 --duration 3000 -o "$work/out.csv"
+expect_error "negative duration" "--duration" "$work/out.csv" -- rollout "$work/skill.json" --start 0.4,0.1,0.2 --duration -1 -o "$work/out.csv"
+expect_error "not a skill" "is not a skill" "$work/out.csv" -- rollout "$work/t.json" --start 0.4,0.1,0.2 -o "$work/out.csv"
+expect_error "goal orientation on replay" "--goal-orientation: this skill replays" "$work/out.csv" -- rollout "$work/skill.json" --start 0.4,0.1,0.2 --goal-orientation 1,0,0,0 -o "$work/out.csv"
+# An existing output is left untouched by a failing command.
+echo "keep me" >"$work/existing.json"
+expect_error "existing output kept" "line 3, column y" "$work/existing.json" -- learn "$work/malformed.csv" -o "$work/existing.json"
+expect_error "no subcommand" "subcommand" "$work/none" --
+
+echo "$passed passed, $failed failed"
+[[ $failed -eq 0 ]]
