@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/demonstration.hpp"
 #include "core/hand_track.hpp"
 #include "core/learn_params.hpp"
 #include "core/skill.hpp"
@@ -25,6 +26,11 @@ Skill skill_from_json(const Json& j);
 
 Json to_json(const HandTrack& t);
 HandTrack hand_track_from_json(const Json& j);
+
+Json to_json(const Demonstration& d);
+Demonstration demonstration_from_json(const Json& j);
+// CSV with a header: t,x,y,z,qw,qx,qy,qz,grip (what the trajectory CSV reader reads back).
+std::string demonstration_to_csv(const Demonstration& d);
 
 Json to_json(const Trajectory& t);
 Trajectory trajectory_from_json(const Json& j);

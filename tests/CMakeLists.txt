@@ -18,6 +18,8 @@ mimic_test(test_features unit/camera_test.cpp unit/depth_lookup_test.cpp unit/ha
   unit/demonstration_test.cpp unit/trajectory_csv_test.cpp)
 mimic_test(test_dmp unit/dmp_test.cpp)
 mimic_test(test_rollout_allocation unit/rollout_allocation_test.cpp)
+mimic_test(test_storage unit/storage_test.cpp)
+target_link_libraries(test_storage PRIVATE mimic_storage)
 
 # The wire contract: codec output validated against schema/ by an independent validator.
 add_executable(emit_documents tools/emit_documents.cpp)

@@ -31,6 +31,7 @@ cases = {
     "skill-dmp.json": "skill",
     "trajectory.json": "trajectory",
     "hand_track.json": "hand_track",
+    "demonstration.json": "demonstration",
 }
 failures = 0
 for doc_name, schema_name in cases.items():

@@ -44,5 +44,6 @@ int main(int argc, char** argv) {
     track.samples.push_back(s);
   }
   write("hand_track.json", to_json(track));
+  write("demonstration.json", to_json(fixtures::smooth_demo()));
   return 0;
 }

@@ -6,6 +6,7 @@
 #include "core/json_codec.hpp"
 #include "learn/dmp/learn_skill.hpp"
 #include "learn/dmp/rollout.hpp"
+#include "learn/recording/trajectory_csv.hpp"
 #include "tests/support/smooth_demo.hpp"
 
 using namespace mimic;
@@ -88,4 +89,20 @@ TEST(JsonCodec, TrajectoryRoundTripAndCsv) {
   const std::string csv = trajectory_to_csv(traj);
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,x,y,z,vx,vy,vz,ax,ay,az,qw,qx,qy,qz,wx,wy,wz,gripper");
   EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), traj.size() + 1);
+}
+
+TEST(JsonCodec, DemonstrationRoundTripAndCsvReadsBack) {
+  const Demonstration d = fixtures::smooth_demo();
+  const Json j = to_json(d);
+  EXPECT_EQ(to_json(demonstration_from_json(Json::parse(j.dump()))).dump(), j.dump());
+  const Demonstration back = parse_trajectory_csv(demonstration_to_csv(d));
+  ASSERT_EQ(back.size(), d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    EXPECT_EQ(back.t[i], d.t[i]);
+    EXPECT_EQ(back.position[i], d.position[i]);
+    EXPECT_EQ(back.grip[i], d.grip[i]);
+  }
+  Json bad = j;
+  bad["grip"][2] = 3;
+  EXPECT_EQ(error_field([&] { demonstration_from_json(bad); }), "grip[2]");
 }

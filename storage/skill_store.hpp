@@ -1,0 +1,99 @@
+#pragma once
+// SkillStore: everything the server keeps, behind an interface sized so that another backend
+// (PostgreSQL) can be added without touching the server. Every method is one transaction.
+// Errors: NotFound, Conflict (both carry a message naming the thing), or the backend's own.
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "storage/records.hpp"
+
+namespace mimic::storage {
+
+class NotFound : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+class Conflict : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct LearnTarget {
+  std::string library, skill;
+  std::string params;  // JSON
+};
+
+class SkillStore {
+ public:
+  virtual ~SkillStore() = default;
+
+  // Recordings and demos. create_demo records the recording (once per sha256), the demo and
+  // its extract job together.
+  struct CreatedDemo {
+    DemoRow demo;
+    JobRow job;
+  };
+  virtual CreatedDemo create_demo(const RecordingRow& recording, const std::string& name,
+                                  const std::optional<LearnTarget>& learn) = 0;
+  virtual DemoRow demo(std::int64_t id) = 0;
+  virtual std::vector<DemoRow> demos(std::int64_t limit, std::int64_t after_id) = 0;
+  virtual void delete_demo(std::int64_t id) = 0;  // Conflict while a version depends on it
+  virtual bool recording_in_use(const std::string& sha256) = 0;
+
+  // Jobs. claim_job takes the oldest queued job and marks it running (nullopt: none).
+  virtual std::optional<JobRow> claim_job() = 0;
+  virtual JobRow job(std::int64_t id) = 0;
+  virtual JobRow enqueue_learn(std::int64_t demo_id, const LearnTarget& target) = 0;
+  virtual void set_progress(std::int64_t demo_id, std::int64_t done, std::int64_t total) = 0;
+  // Extraction finished: stores the content and report, marks demo and job done, and enqueues
+  // the learn job the upload asked for (returned).
+  virtual std::optional<JobRow> finish_extraction(std::int64_t job_id, const std::string& content_kind,
+                                                  const std::string& content,
+                                                  const std::string& report) = 0;
+  virtual void fail_job(std::int64_t job_id, const std::string& error_json) = 0;
+  // Learning finished: the new version (or the identical existing one), job done.
+  virtual VersionRow finish_learning(std::int64_t job_id, const NewVersion& v) = 0;
+  // After a restart: running jobs (and their demos) go back to the queue. Returns how many.
+  virtual int requeue_interrupted() = 0;
+  virtual std::map<std::string, std::int64_t> job_counts() = 0;
+
+  // Libraries, skills, versions, aliases, tags.
+  virtual LibraryRow create_library(const std::string& name, const std::string& description) = 0;
+  virtual std::vector<LibraryRow> libraries() = 0;
+  virtual LibraryRow library(const std::string& name) = 0;
+  virtual void delete_library(const std::string& name) = 0;
+  virtual std::vector<SkillRow> skills(const std::string& library) = 0;
+  virtual SkillRow skill(const std::string& library, const std::string& name) = 0;
+  virtual void update_skill(const std::string& library, const std::string& name,
+                            const std::optional<std::string>& description,
+                            const std::optional<std::map<std::string, std::string>>& tags) = 0;
+  virtual std::vector<VersionRow> versions(const std::string& library, const std::string& skill) = 0;
+  virtual VersionRow version(const std::string& library, const std::string& skill, std::int64_t n) = 0;
+  // The version an identical (demo, params) already produced, if any.
+  virtual std::optional<VersionRow> find_version(const std::string& library, const std::string& skill,
+                                                 std::int64_t demo_id, const std::string& params_digest) = 0;
+  virtual std::int64_t resolve_alias(const std::string& library, const std::string& skill,
+                                     const std::string& alias) = 0;
+  virtual void set_alias(const std::string& library, const std::string& skill,
+                         const std::string& alias, std::int64_t version) = 0;
+  virtual void delete_alias(const std::string& library, const std::string& skill,
+                            const std::string& alias) = 0;
+
+  // Export / import of a whole library (skills, versions, aliases, tags) as one document.
+  struct SkillExport {
+    SkillRow skill;
+    std::vector<VersionRow> versions;
+  };
+  struct LibraryExport {
+    LibraryRow library;
+    std::vector<SkillExport> skills;
+  };
+  virtual LibraryExport export_library(const std::string& name) = 0;
+  virtual void import_library(const LibraryExport& doc) = 0;  // Conflict if it exists
+
+  virtual std::int64_t database_bytes() = 0;
+};
+
+}  // namespace mimic::storage

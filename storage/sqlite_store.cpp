@@ -1,0 +1,347 @@
+// SqliteStore: the connection pool, recordings, demos and jobs.
+#include "storage/sqlite_store.hpp"
+
+#include "storage/migrations.hpp"
+#include "storage/sqlite_store_internal.hpp"
+
+namespace mimic::storage {
+
+const char* to_string(Status s) {
+  switch (s) {
+    case Status::queued: return "queued";
+    case Status::running: return "running";
+    case Status::done: return "done";
+    case Status::failed: return "failed";
+  }
+  return "failed";
+}
+
+Status parse_status(const std::string& s) {
+  if (s == "queued") return Status::queued;
+  if (s == "running") return Status::running;
+  if (s == "done") return Status::done;
+  return Status::failed;
+}
+
+const char* to_string(JobKind k) { return k == JobKind::extract ? "extract" : "learn"; }
+
+namespace rows {
+
+DemoRow demo(const Statement& st) {
+  DemoRow d;
+  d.id = st.integer(0);
+  d.name = st.text(1);
+  d.recording_sha256 = st.text(2);
+  d.format = st.text(3);
+  d.status = parse_status(st.text(4));
+  d.frames_done = st.integer(5);
+  d.frames_total = st.integer(6);
+  d.report = st.optional_text(7);
+  d.error = st.optional_text(8);
+  d.content_kind = st.optional_text(9);
+  d.content = st.optional_text(10);
+  d.created_at = st.text(11);
+  d.updated_at = st.text(12);
+  return d;
+}
+
+JobRow job(const Statement& st) {
+  JobRow j;
+  j.id = st.integer(0);
+  j.kind = st.text(1) == "extract" ? JobKind::extract : JobKind::learn;
+  j.demo_id = st.integer(2);
+  j.state = parse_status(st.text(3));
+  j.library = st.optional_text(4);
+  j.skill = st.optional_text(5);
+  j.params = st.optional_text(6);
+  j.result_version = st.optional_integer(7);
+  j.error = st.optional_text(8);
+  j.attempts = st.integer(9);
+  j.created_at = st.text(10);
+  j.updated_at = st.text(11);
+  return j;
+}
+
+VersionRow version(const Statement& st) {
+  VersionRow v;
+  v.library = st.text(0);
+  v.skill = st.text(1);
+  v.number = st.integer(2);
+  v.demo_id = st.optional_integer(3);
+  v.params = st.text(4);
+  v.params_digest = st.text(5);
+  v.skill_json = st.text(6);
+  v.digest = st.text(7);
+  v.quality = st.text(8);
+  v.lineage = st.text(9);
+  v.created_at = st.text(10);
+  return v;
+}
+
+}  // namespace rows
+
+namespace {
+constexpr const char* kNow = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
+
+JobRow load_job(Database& db, std::int64_t id) {
+  auto st = db.prepare(std::string("SELECT ") + rows::kJobColumns + " FROM jobs WHERE id = ?");
+  st.bind(1, id);
+  if (!st.step()) throw NotFound("job " + std::to_string(id) + " does not exist");
+  return rows::job(st);
+}
+
+JobRow insert_learn_job(Database& db, std::int64_t demo_id, const LearnTarget& t) {
+  db.prepare("INSERT INTO jobs (kind, demo_id, state, library, skill, params) VALUES ('learn', ?, 'queued', ?, ?, ?)")
+      .bind(1, demo_id)
+      .bind(2, t.library)
+      .bind(3, t.skill)
+      .bind(4, t.params)
+      .run();
+  return load_job(db, db.last_insert_id());
+}
+
+}  // namespace
+
+SqliteStore::SqliteStore(std::string path, int connections) : path_(std::move(path)) {
+  auto first = std::make_unique<Database>(path_);
+  migrate(*first);
+  idle_.push_back(std::move(first));
+  for (int i = 1; i < connections; ++i) idle_.push_back(std::make_unique<Database>(path_));
+}
+
+SqliteStore::Lease SqliteStore::connection() {
+  std::unique_lock lock(mutex_);
+  available_.wait(lock, [&] { return !idle_.empty(); });
+  auto db = std::move(idle_.back());
+  idle_.pop_back();
+  return Lease(*this, std::move(db));
+}
+
+SkillStore::CreatedDemo SqliteStore::create_demo(const RecordingRow& rec, const std::string& name,
+                                                 const std::optional<LearnTarget>& learn) {
+  auto db = connection();
+  Transaction tx(*db);
+  db->prepare("INSERT INTO recordings (sha256, size, format) VALUES (?, ?, ?) ON CONFLICT(sha256) DO NOTHING")
+      .bind(1, rec.sha256)
+      .bind(2, rec.size)
+      .bind(3, rec.format)
+      .run();
+  db->prepare("INSERT INTO demos (name, recording_sha256, format, status) VALUES (?, ?, ?, 'queued')")
+      .bind(1, name)
+      .bind(2, rec.sha256)
+      .bind(3, rec.format)
+      .run();
+  const std::int64_t demo_id = db->last_insert_id();
+  db->prepare("INSERT INTO jobs (kind, demo_id, state, library, skill, params) VALUES ('extract', ?, 'queued', ?, ?, ?)")
+      .bind(1, demo_id)
+      .bind(2, learn ? std::optional(learn->library) : std::nullopt)
+      .bind(3, learn ? std::optional(learn->skill) : std::nullopt)
+      .bind(4, learn ? std::optional(learn->params) : std::nullopt)
+      .run();
+  const std::int64_t job_id = db->last_insert_id();
+  tx.commit();
+  CreatedDemo out;
+  auto st = db->prepare(std::string("SELECT ") + rows::kDemoColumns + " FROM demos WHERE id = ?");
+  st.bind(1, demo_id);
+  st.step();
+  out.demo = rows::demo(st);
+  out.job = load_job(*db, job_id);
+  return out;
+}
+
+DemoRow SqliteStore::demo(std::int64_t id) {
+  auto db = connection();
+  auto st = db->prepare(std::string("SELECT ") + rows::kDemoColumns + " FROM demos WHERE id = ?");
+  st.bind(1, id);
+  if (!st.step()) throw NotFound("demo " + std::to_string(id) + " does not exist");
+  return rows::demo(st);
+}
+
+std::vector<DemoRow> SqliteStore::demos(std::int64_t limit, std::int64_t after_id) {
+  auto db = connection();
+  auto st = db->prepare(std::string("SELECT ") + rows::kDemoColumns +
+                        " FROM demos WHERE id > ? ORDER BY id LIMIT ?");
+  st.bind(1, after_id).bind(2, limit);
+  std::vector<DemoRow> out;
+  while (st.step()) out.push_back(rows::demo(st));
+  return out;
+}
+
+void SqliteStore::delete_demo(std::int64_t id) {
+  auto db = connection();
+  Transaction tx(*db);
+  {
+    auto st = db->prepare("SELECT 1 FROM demos WHERE id = ?");
+    st.bind(1, id);
+    if (!st.step()) throw NotFound("demo " + std::to_string(id) + " does not exist");
+  }
+  auto uses = db->prepare("SELECT library, skill, number FROM versions WHERE demo_id = ? ORDER BY library, skill, number LIMIT 1");
+  uses.bind(1, id);
+  if (uses.step())
+    throw Conflict("demo " + std::to_string(id) + " is the lineage of skill version " + uses.text(0) +
+                   "/" + uses.text(1) + " v" + std::to_string(uses.integer(2)) +
+                   "; delete the library (or that skill) first");
+  db->prepare("DELETE FROM demos WHERE id = ?").bind(1, id).run();
+  tx.commit();
+}
+
+bool SqliteStore::recording_in_use(const std::string& sha256) {
+  auto db = connection();
+  auto st = db->prepare("SELECT 1 FROM demos WHERE recording_sha256 = ? LIMIT 1");
+  st.bind(1, sha256);
+  return st.step();
+}
+
+std::optional<JobRow> SqliteStore::claim_job() {
+  auto db = connection();
+  Transaction tx(*db);
+  auto st = db->prepare(std::string("UPDATE jobs SET state = 'running', attempts = attempts + 1, updated_at = ") +
+                        kNow + " WHERE id = (SELECT id FROM jobs WHERE state = 'queued' ORDER BY id LIMIT 1) RETURNING " +
+                        rows::kJobColumns);
+  if (!st.step()) return std::nullopt;
+  JobRow job = rows::job(st);
+  st.reset();
+  if (job.kind == JobKind::extract)
+    db->prepare(std::string("UPDATE demos SET status = 'running', updated_at = ") + kNow + " WHERE id = ?")
+        .bind(1, job.demo_id)
+        .run();
+  tx.commit();
+  return job;
+}
+
+JobRow SqliteStore::job(std::int64_t id) {
+  auto db = connection();
+  return load_job(*db, id);
+}
+
+JobRow SqliteStore::enqueue_learn(std::int64_t demo_id, const LearnTarget& target) {
+  auto db = connection();
+  Transaction tx(*db);
+  JobRow j = insert_learn_job(*db, demo_id, target);
+  tx.commit();
+  return j;
+}
+
+void SqliteStore::set_progress(std::int64_t demo_id, std::int64_t done, std::int64_t total) {
+  auto db = connection();
+  db->prepare(std::string("UPDATE demos SET frames_done = ?, frames_total = ?, updated_at = ") + kNow + " WHERE id = ?")
+      .bind(1, done)
+      .bind(2, total)
+      .bind(3, demo_id)
+      .run();
+}
+
+std::optional<JobRow> SqliteStore::finish_extraction(std::int64_t job_id, const std::string& kind,
+                                                     const std::string& content, const std::string& report) {
+  auto db = connection();
+  Transaction tx(*db);
+  const JobRow job = load_job(*db, job_id);
+  db->prepare(std::string("UPDATE demos SET status = 'done', content_kind = ?, content = ?, report = ?, "
+                          "error = NULL, updated_at = ") + kNow + " WHERE id = ?")
+      .bind(1, kind)
+      .bind(2, content)
+      .bind(3, report)
+      .bind(4, job.demo_id)
+      .run();
+  db->prepare(std::string("UPDATE jobs SET state = 'done', error = NULL, updated_at = ") + kNow + " WHERE id = ?")
+      .bind(1, job_id)
+      .run();
+  std::optional<JobRow> learn;
+  if (job.library && job.skill)
+    learn = insert_learn_job(*db, job.demo_id, {*job.library, *job.skill, job.params.value_or("{}")});
+  tx.commit();
+  return learn;
+}
+
+void SqliteStore::fail_job(std::int64_t job_id, const std::string& error_json) {
+  auto db = connection();
+  Transaction tx(*db);
+  const JobRow job = load_job(*db, job_id);
+  db->prepare(std::string("UPDATE jobs SET state = 'failed', error = ?, updated_at = ") + kNow + " WHERE id = ?")
+      .bind(1, error_json)
+      .bind(2, job_id)
+      .run();
+  if (job.kind == JobKind::extract)
+    db->prepare(std::string("UPDATE demos SET status = 'failed', error = ?, updated_at = ") + kNow + " WHERE id = ?")
+        .bind(1, error_json)
+        .bind(2, job.demo_id)
+        .run();
+  tx.commit();
+}
+
+VersionRow SqliteStore::finish_learning(std::int64_t job_id, const NewVersion& v) {
+  auto db = connection();
+  Transaction tx(*db);
+  const JobRow job = load_job(*db, job_id);
+  if (!job.library || !job.skill) throw Conflict("job " + std::to_string(job_id) + " is not a learn job");
+  const std::string& lib = *job.library;
+  const std::string& skill = *job.skill;
+  {
+    auto st = db->prepare("SELECT 1 FROM libraries WHERE name = ?");
+    st.bind(1, lib);
+    if (!st.step()) throw NotFound("library '" + lib + "' does not exist");
+  }
+  db->prepare("INSERT INTO skills (library, name) VALUES (?, ?) ON CONFLICT DO NOTHING").bind(1, lib).bind(2, skill).run();
+  std::int64_t number = 0;
+  {
+    auto existing = db->prepare("SELECT number FROM versions WHERE library = ? AND skill = ? AND demo_id = ? AND params_digest = ?");
+    existing.bind(1, lib).bind(2, skill).bind(3, v.demo_id).bind(4, v.params_digest);
+    if (existing.step()) number = existing.integer(0);
+  }
+  if (number == 0) {
+    auto next = db->prepare("SELECT COALESCE(MAX(number), 0) + 1 FROM versions WHERE library = ? AND skill = ?");
+    next.bind(1, lib).bind(2, skill);
+    next.step();
+    number = next.integer(0);
+    db->prepare("INSERT INTO versions (library, skill, number, demo_id, params, params_digest, skill_json, digest, quality, lineage) "
+                "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
+        .bind(1, lib).bind(2, skill).bind(3, number).bind(4, v.demo_id).bind(5, v.params)
+        .bind(6, v.params_digest).bind(7, v.skill_json).bind(8, v.digest).bind(9, v.quality).bind(10, v.lineage)
+        .run();
+  }
+  db->prepare(std::string("UPDATE jobs SET state = 'done', result_version = ?, error = NULL, updated_at = ") + kNow + " WHERE id = ?")
+      .bind(1, number)
+      .bind(2, job_id)
+      .run();
+  auto st = db->prepare(std::string("SELECT ") + rows::kVersionColumns + " FROM versions WHERE library = ? AND skill = ? AND number = ?");
+  st.bind(1, lib).bind(2, skill).bind(3, number);
+  st.step();
+  VersionRow out = rows::version(st);
+  st.reset();
+  tx.commit();
+  return out;
+}
+
+int SqliteStore::requeue_interrupted() {
+  auto db = connection();
+  Transaction tx(*db);
+  db->exec("UPDATE demos SET status = 'queued' WHERE status = 'running'");
+  db->exec("UPDATE jobs SET state = 'queued' WHERE state = 'running'");
+  const int n = db->changes();
+  tx.commit();
+  return n;
+}
+
+std::map<std::string, std::int64_t> SqliteStore::job_counts() {
+  auto db = connection();
+  std::map<std::string, std::int64_t> out = {{"queued", 0}, {"running", 0}, {"done", 0}, {"failed", 0}};
+  auto st = db->prepare("SELECT state, COUNT(*) FROM jobs GROUP BY state");
+  while (st.step()) out[st.text(0)] = st.integer(1);
+  return out;
+}
+
+std::int64_t SqliteStore::database_bytes() {
+  auto db = connection();
+  auto st = db->prepare("SELECT page_count * page_size FROM pragma_page_count(), pragma_page_size()");
+  st.step();
+  return st.integer(0);
+}
+
+std::string SqliteStore::integrity_check() {
+  auto db = connection();
+  auto st = db->prepare("PRAGMA integrity_check");
+  st.step();
+  return st.text(0);
+}
+
+}  // namespace mimic::storage

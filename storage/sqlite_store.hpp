@@ -1,0 +1,73 @@
+#pragma once
+// The SQLite backend of SkillStore: one database file in WAL mode (readers never wait for the
+// writer), a small pool of connections so HTTP threads and job workers do not share one.
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "storage/skill_store.hpp"
+#include "storage/sqlite.hpp"
+
+namespace mimic::storage {
+
+class SqliteStore final : public SkillStore {
+ public:
+  // Opens (creating if needed) and migrates the database.
+  explicit SqliteStore(std::string path, int connections = 8);
+
+  CreatedDemo create_demo(const RecordingRow& recording, const std::string& name,
+                          const std::optional<LearnTarget>& learn) override;
+  DemoRow demo(std::int64_t id) override;
+  std::vector<DemoRow> demos(std::int64_t limit, std::int64_t after_id) override;
+  void delete_demo(std::int64_t id) override;
+  bool recording_in_use(const std::string& sha256) override;
+
+  std::optional<JobRow> claim_job() override;
+  JobRow job(std::int64_t id) override;
+  JobRow enqueue_learn(std::int64_t demo_id, const LearnTarget& target) override;
+  void set_progress(std::int64_t demo_id, std::int64_t done, std::int64_t total) override;
+  std::optional<JobRow> finish_extraction(std::int64_t job_id, const std::string& content_kind,
+                                          const std::string& content, const std::string& report) override;
+  void fail_job(std::int64_t job_id, const std::string& error_json) override;
+  VersionRow finish_learning(std::int64_t job_id, const NewVersion& v) override;
+  int requeue_interrupted() override;
+  std::map<std::string, std::int64_t> job_counts() override;
+
+  LibraryRow create_library(const std::string& name, const std::string& description) override;
+  std::vector<LibraryRow> libraries() override;
+  LibraryRow library(const std::string& name) override;
+  void delete_library(const std::string& name) override;
+  std::vector<SkillRow> skills(const std::string& library) override;
+  SkillRow skill(const std::string& library, const std::string& name) override;
+  void update_skill(const std::string& library, const std::string& name,
+                    const std::optional<std::string>& description,
+                    const std::optional<std::map<std::string, std::string>>& tags) override;
+  std::vector<VersionRow> versions(const std::string& library, const std::string& skill) override;
+  VersionRow version(const std::string& library, const std::string& skill, std::int64_t n) override;
+  std::optional<VersionRow> find_version(const std::string& library, const std::string& skill,
+                                         std::int64_t demo_id, const std::string& params_digest) override;
+  std::int64_t resolve_alias(const std::string& library, const std::string& skill,
+                             const std::string& alias) override;
+  void set_alias(const std::string& library, const std::string& skill, const std::string& alias,
+                 std::int64_t version) override;
+  void delete_alias(const std::string& library, const std::string& skill, const std::string& alias) override;
+
+  LibraryExport export_library(const std::string& name) override;
+  void import_library(const LibraryExport& doc) override;
+
+  std::int64_t database_bytes() override;
+  // PRAGMA integrity_check: "ok" when the file is sound.
+  std::string integrity_check();
+
+ private:
+  class Lease;  // a pooled connection, returned on destruction
+  Lease connection();
+
+  std::string path_;
+  std::mutex mutex_;
+  std::condition_variable available_;
+  std::vector<std::unique_ptr<Database>> idle_;
+};
+
+}  // namespace mimic::storage

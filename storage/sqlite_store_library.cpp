@@ -1,0 +1,252 @@
+// SqliteStore: libraries, skills, versions, aliases, tags, export and import.
+#include "storage/sqlite_store.hpp"
+#include "storage/sqlite_store_internal.hpp"
+
+namespace mimic::storage {
+namespace {
+
+void require_library(Database& db, const std::string& name) {
+  auto st = db.prepare("SELECT 1 FROM libraries WHERE name = ?");
+  st.bind(1, name);
+  if (!st.step()) throw NotFound("library '" + name + "' does not exist");
+}
+
+SkillRow load_skill(Database& db, const std::string& lib, const std::string& name) {
+  auto st = db.prepare(
+      "SELECT s.description, s.created_at, COALESCE(MAX(v.number), 0), COUNT(v.number) "
+      "FROM skills s LEFT JOIN versions v ON v.library = s.library AND v.skill = s.name "
+      "WHERE s.library = ? AND s.name = ? GROUP BY s.library, s.name");
+  st.bind(1, lib).bind(2, name);
+  if (!st.step()) throw NotFound("skill '" + lib + "/" + name + "' does not exist");
+  SkillRow s;
+  s.library = lib;
+  s.name = name;
+  s.description = st.text(0);
+  s.created_at = st.text(1);
+  s.latest_version = st.integer(2);
+  s.version_count = st.integer(3);
+  auto al = db.prepare("SELECT alias, version FROM aliases WHERE library = ? AND skill = ? ORDER BY alias");
+  al.bind(1, lib).bind(2, name);
+  while (al.step()) s.aliases[al.text(0)] = al.integer(1);
+  auto tg = db.prepare("SELECT key, value FROM tags WHERE library = ? AND skill = ? ORDER BY key");
+  tg.bind(1, lib).bind(2, name);
+  while (tg.step()) s.tags[tg.text(0)] = tg.text(1);
+  return s;
+}
+
+std::vector<VersionRow> load_versions(Database& db, const std::string& lib, const std::string& skill) {
+  auto st = db.prepare(std::string("SELECT ") + rows::kVersionColumns +
+                       " FROM versions WHERE library = ? AND skill = ? ORDER BY number");
+  st.bind(1, lib).bind(2, skill);
+  std::vector<VersionRow> out;
+  while (st.step()) out.push_back(rows::version(st));
+  return out;
+}
+
+}  // namespace
+
+LibraryRow SqliteStore::create_library(const std::string& name, const std::string& description) {
+  auto db = connection();
+  Transaction tx(*db);
+  {
+    auto st = db->prepare("SELECT 1 FROM libraries WHERE name = ?");
+    st.bind(1, name);
+    if (st.step()) throw Conflict("library '" + name + "' already exists");
+  }
+  db->prepare("INSERT INTO libraries (name, description) VALUES (?, ?)").bind(1, name).bind(2, description).run();
+  auto st = db->prepare("SELECT name, description, created_at FROM libraries WHERE name = ?");
+  st.bind(1, name);
+  st.step();
+  LibraryRow row{st.text(0), st.text(1), st.text(2)};
+  st.reset();
+  tx.commit();
+  return row;
+}
+
+std::vector<LibraryRow> SqliteStore::libraries() {
+  auto db = connection();
+  auto st = db->prepare("SELECT name, description, created_at FROM libraries ORDER BY name");
+  std::vector<LibraryRow> out;
+  while (st.step()) out.push_back({st.text(0), st.text(1), st.text(2)});
+  return out;
+}
+
+LibraryRow SqliteStore::library(const std::string& name) {
+  auto db = connection();
+  auto st = db->prepare("SELECT name, description, created_at FROM libraries WHERE name = ?");
+  st.bind(1, name);
+  if (!st.step()) throw NotFound("library '" + name + "' does not exist");
+  return {st.text(0), st.text(1), st.text(2)};
+}
+
+void SqliteStore::delete_library(const std::string& name) {
+  auto db = connection();
+  Transaction tx(*db);
+  require_library(*db, name);
+  db->prepare("DELETE FROM libraries WHERE name = ?").bind(1, name).run();  // cascades
+  tx.commit();
+}
+
+std::vector<SkillRow> SqliteStore::skills(const std::string& library) {
+  auto db = connection();
+  require_library(*db, library);
+  std::vector<std::string> names;
+  {
+    auto st = db->prepare("SELECT name FROM skills WHERE library = ? ORDER BY name");
+    st.bind(1, library);
+    while (st.step()) names.push_back(st.text(0));
+  }
+  std::vector<SkillRow> out;
+  for (const auto& n : names) out.push_back(load_skill(*db, library, n));
+  return out;
+}
+
+SkillRow SqliteStore::skill(const std::string& library, const std::string& name) {
+  auto db = connection();
+  require_library(*db, library);
+  return load_skill(*db, library, name);
+}
+
+void SqliteStore::update_skill(const std::string& library, const std::string& name,
+                               const std::optional<std::string>& description,
+                               const std::optional<std::map<std::string, std::string>>& tags) {
+  auto db = connection();
+  Transaction tx(*db);
+  require_library(*db, library);
+  load_skill(*db, library, name);  // NotFound
+  if (description)
+    db->prepare("UPDATE skills SET description = ? WHERE library = ? AND name = ?")
+        .bind(1, *description).bind(2, library).bind(3, name).run();
+  if (tags) {
+    db->prepare("DELETE FROM tags WHERE library = ? AND skill = ?").bind(1, library).bind(2, name).run();
+    auto ins = db->prepare("INSERT INTO tags (library, skill, key, value) VALUES (?, ?, ?, ?)");
+    for (const auto& [k, v] : *tags) {
+      ins.bind(1, library).bind(2, name).bind(3, k).bind(4, v);
+      ins.run();
+      ins.reset();
+    }
+  }
+  tx.commit();
+}
+
+std::vector<VersionRow> SqliteStore::versions(const std::string& library, const std::string& skill) {
+  auto db = connection();
+  require_library(*db, library);
+  load_skill(*db, library, skill);
+  return load_versions(*db, library, skill);
+}
+
+VersionRow SqliteStore::version(const std::string& library, const std::string& skill, std::int64_t n) {
+  auto db = connection();
+  auto st = db->prepare(std::string("SELECT ") + rows::kVersionColumns +
+                        " FROM versions WHERE library = ? AND skill = ? AND number = ?");
+  st.bind(1, library).bind(2, skill).bind(3, n);
+  if (st.step()) return rows::version(st);
+  require_library(*db, library);
+  load_skill(*db, library, skill);
+  throw NotFound("skill '" + library + "/" + skill + "' has no version " + std::to_string(n));
+}
+
+std::optional<VersionRow> SqliteStore::find_version(const std::string& library, const std::string& skill,
+                                                    std::int64_t demo_id, const std::string& params_digest) {
+  auto db = connection();
+  auto st = db->prepare(std::string("SELECT ") + rows::kVersionColumns +
+                        " FROM versions WHERE library = ? AND skill = ? AND demo_id = ? AND params_digest = ?");
+  st.bind(1, library).bind(2, skill).bind(3, demo_id).bind(4, params_digest);
+  if (st.step()) return rows::version(st);
+  return std::nullopt;
+}
+
+std::int64_t SqliteStore::resolve_alias(const std::string& library, const std::string& skill,
+                                        const std::string& alias) {
+  auto db = connection();
+  auto st = db->prepare("SELECT version FROM aliases WHERE library = ? AND skill = ? AND alias = ?");
+  st.bind(1, library).bind(2, skill).bind(3, alias);
+  if (st.step()) return st.integer(0);
+  require_library(*db, library);
+  load_skill(*db, library, skill);
+  throw NotFound("skill '" + library + "/" + skill + "' has no alias '" + alias + "'");
+}
+
+void SqliteStore::set_alias(const std::string& library, const std::string& skill, const std::string& alias,
+                            std::int64_t version) {
+  auto db = connection();
+  Transaction tx(*db);
+  require_library(*db, library);
+  load_skill(*db, library, skill);
+  {
+    auto st = db->prepare("SELECT 1 FROM versions WHERE library = ? AND skill = ? AND number = ?");
+    st.bind(1, library).bind(2, skill).bind(3, version);
+    if (!st.step())
+      throw NotFound("skill '" + library + "/" + skill + "' has no version " + std::to_string(version));
+  }
+  db->prepare("INSERT INTO aliases (library, skill, alias, version) VALUES (?, ?, ?, ?) "
+              "ON CONFLICT(library, skill, alias) DO UPDATE SET version = excluded.version")
+      .bind(1, library).bind(2, skill).bind(3, alias).bind(4, version).run();
+  tx.commit();
+}
+
+void SqliteStore::delete_alias(const std::string& library, const std::string& skill, const std::string& alias) {
+  auto db = connection();
+  Transaction tx(*db);
+  db->prepare("DELETE FROM aliases WHERE library = ? AND skill = ? AND alias = ?")
+      .bind(1, library).bind(2, skill).bind(3, alias).run();
+  if (db->changes() == 0) {
+    require_library(*db, library);
+    load_skill(*db, library, skill);
+    throw NotFound("skill '" + library + "/" + skill + "' has no alias '" + alias + "'");
+  }
+  tx.commit();
+}
+
+SkillStore::LibraryExport SqliteStore::export_library(const std::string& name) {
+  auto db = connection();
+  Transaction tx(*db);  // one consistent snapshot
+  LibraryExport out;
+  {
+    auto st = db->prepare("SELECT name, description, created_at FROM libraries WHERE name = ?");
+    st.bind(1, name);
+    if (!st.step()) throw NotFound("library '" + name + "' does not exist");
+    out.library = {st.text(0), st.text(1), st.text(2)};
+  }
+  std::vector<std::string> names;
+  {
+    auto st = db->prepare("SELECT name FROM skills WHERE library = ? ORDER BY name");
+    st.bind(1, name);
+    while (st.step()) names.push_back(st.text(0));
+  }
+  for (const auto& s : names) out.skills.push_back({load_skill(*db, name, s), load_versions(*db, name, s)});
+  tx.commit();
+  return out;
+}
+
+void SqliteStore::import_library(const LibraryExport& doc) {
+  auto db = connection();
+  Transaction tx(*db);
+  {
+    auto st = db->prepare("SELECT 1 FROM libraries WHERE name = ?");
+    st.bind(1, doc.library.name);
+    if (st.step()) throw Conflict("library '" + doc.library.name + "' already exists");
+  }
+  db->prepare("INSERT INTO libraries (name, description, created_at) VALUES (?, ?, ?)")
+      .bind(1, doc.library.name).bind(2, doc.library.description).bind(3, doc.library.created_at).run();
+  for (const SkillExport& s : doc.skills) {
+    db->prepare("INSERT INTO skills (library, name, description, created_at) VALUES (?, ?, ?, ?)")
+        .bind(1, doc.library.name).bind(2, s.skill.name).bind(3, s.skill.description).bind(4, s.skill.created_at).run();
+    for (const VersionRow& v : s.versions)
+      db->prepare("INSERT INTO versions (library, skill, number, demo_id, params, params_digest, skill_json, digest, "
+                  "quality, lineage, created_at) VALUES (?, ?, ?, NULL, ?, ?, ?, ?, ?, ?, ?)")
+          .bind(1, doc.library.name).bind(2, s.skill.name).bind(3, v.number).bind(4, v.params)
+          .bind(5, v.params_digest).bind(6, v.skill_json).bind(7, v.digest).bind(8, v.quality)
+          .bind(9, v.lineage).bind(10, v.created_at).run();
+    for (const auto& [alias, n] : s.skill.aliases)
+      db->prepare("INSERT INTO aliases (library, skill, alias, version) VALUES (?, ?, ?, ?)")
+          .bind(1, doc.library.name).bind(2, s.skill.name).bind(3, alias).bind(4, n).run();
+    for (const auto& [k, v] : s.skill.tags)
+      db->prepare("INSERT INTO tags (library, skill, key, value) VALUES (?, ?, ?, ?)")
+          .bind(1, doc.library.name).bind(2, s.skill.name).bind(3, k).bind(4, v).run();
+  }
+  tx.commit();
+}
+
+}  // namespace mimic::storage

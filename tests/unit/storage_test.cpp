@@ -1,0 +1,179 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <unistd.h>
+
+#include "storage/migrations.hpp"
+#include "storage/sqlite_store.hpp"
+
+using namespace mimic::storage;
+namespace fs = std::filesystem;
+
+namespace {
+struct TempDir {
+  fs::path path = fs::temp_directory_path() / ("mimic-storage-" + std::to_string(::getpid()) + "-" +
+                                               std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+  TempDir() { fs::create_directories(path); }
+  ~TempDir() { fs::remove_all(path); }
+  std::string db() const { return (path / "mimic.db").string(); }
+};
+
+RecordingRow recording(const std::string& sha) { return {sha, 123, "csv", ""}; }
+
+NewVersion new_version(std::int64_t demo, const std::string& digest) {
+  return {demo, R"({"bases":30})", digest, R"({"kind":"skill"})", "sha-" + digest, R"({"reproduction_rmse":0.1})",
+          R"({"demo_id":1})"};
+}
+
+// Runs the whole extract -> learn path for a new demo; returns the version.
+VersionRow learn(SqliteStore& s, const std::string& lib, const std::string& skill, const std::string& sha,
+                 const std::string& params_digest) {
+  auto created = s.create_demo(recording(sha), "demo", LearnTarget{lib, skill, "{}"});
+  auto job = s.claim_job();
+  EXPECT_TRUE(job && job->kind == JobKind::extract);
+  auto next = s.finish_extraction(job->id, "demonstration", "{}", "{}");
+  EXPECT_TRUE(next);
+  auto learn_job = s.claim_job();
+  EXPECT_TRUE(learn_job && learn_job->kind == JobKind::learn);
+  return s.finish_learning(learn_job->id, new_version(created.demo.id, params_digest));
+}
+}  // namespace
+
+TEST(Storage, MigratesAndRefusesANewerDatabase) {
+  TempDir dir;
+  { SqliteStore store(dir.db()); }
+  {
+    Database db(dir.db());
+    auto st = db.prepare("PRAGMA user_version");
+    st.step();
+    EXPECT_EQ(st.integer(0), latest_schema_version());
+    db.exec(("PRAGMA user_version = " + std::to_string(latest_schema_version() + 1)).c_str());
+  }
+  try {
+    SqliteStore again(dir.db());
+    FAIL() << "a newer database was opened";
+  } catch (const SqliteError& e) {
+    EXPECT_NE(std::string(e.what()).find("newer than this build"), std::string::npos);
+  }
+}
+
+TEST(Storage, DemoJobLifecycleAndRequeue) {
+  TempDir dir;
+  SqliteStore s(dir.db());
+  auto created = s.create_demo(recording("aa"), "first", std::nullopt);
+  EXPECT_EQ(created.demo.status, Status::queued);
+  EXPECT_EQ(created.job.state, Status::queued);
+  auto job = s.claim_job();
+  ASSERT_TRUE(job);
+  EXPECT_EQ(s.demo(created.demo.id).status, Status::running);
+  EXPECT_FALSE(s.claim_job());  // nothing else queued
+  // A crash here: after restart the running job is queued again and runs again.
+  EXPECT_EQ(s.requeue_interrupted(), 1);
+  auto again = s.claim_job();
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->id, job->id);
+  EXPECT_EQ(again->attempts, 2);
+  s.set_progress(created.demo.id, 5, 10);
+  EXPECT_EQ(s.demo(created.demo.id).frames_done, 5);
+  EXPECT_FALSE(s.finish_extraction(again->id, "demonstration", R"({"kind":"demonstration"})", R"({"frames_total":10})"));
+  const DemoRow d = s.demo(created.demo.id);
+  EXPECT_EQ(d.status, Status::done);
+  EXPECT_EQ(*d.content_kind, "demonstration");
+  EXPECT_EQ(s.job(job->id).state, Status::done);
+  EXPECT_EQ(s.job_counts()["done"], 1);
+}
+
+TEST(Storage, FailedJobMarksTheDemo) {
+  TempDir dir;
+  SqliteStore s(dir.db());
+  auto created = s.create_demo(recording("bb"), "bad", std::nullopt);
+  auto job = s.claim_job();
+  s.fail_job(job->id, R"({"code":"bad_recording","message":"line 3"})");
+  EXPECT_EQ(s.demo(created.demo.id).status, Status::failed);
+  EXPECT_NE(s.demo(created.demo.id).error->find("line 3"), std::string::npos);
+  EXPECT_EQ(s.job(job->id).state, Status::failed);
+}
+
+TEST(Storage, VersionsAreNumberedPerSkillAndIdenticalInputReturnsTheExistingOne) {
+  TempDir dir;
+  SqliteStore s(dir.db());
+  s.create_library("paper", "the paper's task");
+  const VersionRow v1 = learn(s, "paper", "sponge-to-box", "s1", "p1");
+  const VersionRow v2 = learn(s, "paper", "sponge-to-box", "s2", "p1");
+  const VersionRow other = learn(s, "paper", "wipe", "s3", "p1");
+  EXPECT_EQ(v1.number, 1);
+  EXPECT_EQ(v2.number, 2);
+  EXPECT_EQ(other.number, 1);
+  // The same demo and params again: the existing version, no new number.
+  auto learn_again = s.enqueue_learn(*v1.demo_id, {"paper", "sponge-to-box", "{}"});
+  ASSERT_EQ(s.claim_job()->id, learn_again.id);
+  EXPECT_EQ(s.finish_learning(learn_again.id, new_version(*v1.demo_id, "p1")).number, 1);
+  EXPECT_EQ(s.job(learn_again.id).result_version, 1);
+  EXPECT_EQ(s.versions("paper", "sponge-to-box").size(), 2u);
+  EXPECT_TRUE(s.find_version("paper", "sponge-to-box", *v1.demo_id, "p1"));
+  const SkillRow skill = s.skill("paper", "sponge-to-box");
+  EXPECT_EQ(skill.latest_version, 2);
+  EXPECT_EQ(skill.version_count, 2);
+}
+
+TEST(Storage, AliasesTagsAndNotFound) {
+  TempDir dir;
+  SqliteStore s(dir.db());
+  s.create_library("lib", "");
+  learn(s, "lib", "skill", "x1", "p");
+  learn(s, "lib", "skill", "x2", "p");
+  s.set_alias("lib", "skill", "stable", 1);
+  EXPECT_EQ(s.resolve_alias("lib", "skill", "stable"), 1);
+  s.set_alias("lib", "skill", "stable", 2);
+  EXPECT_EQ(s.resolve_alias("lib", "skill", "stable"), 2);
+  EXPECT_THROW(s.set_alias("lib", "skill", "stable", 9), NotFound);
+  EXPECT_THROW(s.resolve_alias("lib", "skill", "nope"), NotFound);
+  EXPECT_THROW(s.resolve_alias("lib", "nope", "stable"), NotFound);
+  s.update_skill("lib", "skill", "picks things", std::map<std::string, std::string>{{"robot", "panda"}});
+  const SkillRow row = s.skill("lib", "skill");
+  EXPECT_EQ(row.description, "picks things");
+  EXPECT_EQ(row.tags.at("robot"), "panda");
+  EXPECT_EQ(row.aliases.at("stable"), 2);
+  s.delete_alias("lib", "skill", "stable");
+  EXPECT_THROW(s.delete_alias("lib", "skill", "stable"), NotFound);
+  EXPECT_THROW(s.version("lib", "skill", 3), NotFound);
+  EXPECT_THROW(s.library("other"), NotFound);
+  EXPECT_THROW(s.create_library("lib", ""), Conflict);
+}
+
+TEST(Storage, DemoDeletionIsRefusedWhileAVersionDependsOnIt) {
+  TempDir dir;
+  SqliteStore s(dir.db());
+  s.create_library("lib", "");
+  const VersionRow v = learn(s, "lib", "skill", "y1", "p");
+  EXPECT_THROW(s.delete_demo(*v.demo_id), Conflict);
+  EXPECT_NO_THROW(s.demo(*v.demo_id));
+  s.delete_library("lib");
+  EXPECT_NO_THROW(s.delete_demo(*v.demo_id));
+  EXPECT_THROW(s.demo(*v.demo_id), NotFound);
+  EXPECT_THROW(s.delete_demo(*v.demo_id), NotFound);
+}
+
+TEST(Storage, ExportImportRoundTripAndNamesAreData) {
+  TempDir a, b;
+  SqliteStore s(a.db()), t(b.db());
+  const std::string lib = "robert'); DROP TABLE versions; --";
+  s.create_library(lib, "quotes are data");
+  learn(s, lib, "skill \"1\"", "z1", "p");
+  learn(s, lib, "skill \"1\"", "z2", "p");
+  s.set_alias(lib, "skill \"1\"", "stable", 1);
+  s.update_skill(lib, "skill \"1\"", std::nullopt, std::map<std::string, std::string>{{"k", "v"}});
+  const auto doc = s.export_library(lib);
+  t.import_library(doc);
+  const auto back = t.export_library(lib);
+  ASSERT_EQ(back.skills.size(), 1u);
+  EXPECT_EQ(back.skills[0].versions.size(), 2u);
+  EXPECT_EQ(back.skills[0].versions[1].skill_json, doc.skills[0].versions[1].skill_json);
+  EXPECT_FALSE(back.skills[0].versions[0].demo_id);  // lineage kept as text, not as a foreign key
+  EXPECT_EQ(back.skills[0].versions[0].lineage, doc.skills[0].versions[0].lineage);
+  EXPECT_EQ(back.skills[0].skill.aliases.at("stable"), 1);
+  EXPECT_EQ(back.skills[0].skill.tags.at("k"), "v");
+  EXPECT_THROW(t.import_library(doc), Conflict);
+  EXPECT_EQ(t.integrity_check(), "ok");
+  EXPECT_GT(t.database_bytes(), 0);
+}
