@@ -7,7 +7,8 @@ add_library(mimic_core
   json_skill.cpp
   json_hand_track.cpp
   json_trajectory.cpp
-  json_demonstration.cpp)
+  json_demonstration.cpp
+  trajectory_writer.cpp)
 target_include_directories(mimic_core PUBLIC ${MIMIC_ROOT})
 target_link_libraries(mimic_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 mimic_warnings(mimic_core)

@@ -1,4 +1,4 @@
-#include <cstdio>
+#include "core/trajectory_writer.hpp"
 
 #include "core/json_codec.hpp"
 #include "core/json_reader.hpp"
@@ -54,20 +54,8 @@ Trajectory trajectory_from_json(const Json& j) {
 }
 
 std::string trajectory_to_csv(const Trajectory& traj) {
-  std::string out = "t,x,y,z,vx,vy,vz,ax,ay,az,qw,qx,qy,qz,wx,wy,wz,gripper\n";
-  out.reserve(out.size() + traj.samples.size() * 300);
-  char buf[512];
-  for (const TrajectorySample& s : traj.samples) {
-    const int n = std::snprintf(
-        buf, sizeof buf,
-        "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
-        "%.17g,%.17g,%.17g,%.17g\n",
-        s.t, s.position.x(), s.position.y(), s.position.z(), s.velocity.x(), s.velocity.y(),
-        s.velocity.z(), s.acceleration.x(), s.acceleration.y(), s.acceleration.z(),
-        s.orientation.w(), s.orientation.x(), s.orientation.y(), s.orientation.z(),
-        s.angular_velocity.x(), s.angular_velocity.y(), s.angular_velocity.z(), s.gripper);
-    out.append(buf, static_cast<std::size_t>(n));
-  }
+  std::string out;
+  write_trajectory_csv(traj, out);
   return out;
 }
 

@@ -35,6 +35,16 @@ E parse_enum(const std::string& s, const std::string& field, const std::array<E,
 
 }  // namespace
 
+bool is_learn_param(const std::string& key) {
+  static const std::array<const char*, 14> names = {
+      "bases", "stiffness", "damping", "alpha_s", "formulation", "regression", "ridge_lambda",
+      "integrator", "filter_window", "grasp_threshold", "grasp_release_threshold", "orientation",
+      "orientation_feature", "max_gap"};
+  for (const char* n : names)
+    if (key == n) return true;
+  return false;
+}
+
 double LearnParams::damping_or_default() const {
   return damping ? *damping : 2.0 * std::sqrt(stiffness);
 }

@@ -41,6 +41,9 @@ struct LearnParams {
   void validate() const;
 };
 
+// True for the name of a LearnParams field as it appears in JSON ("bases", "alpha_s", ...).
+bool is_learn_param(const std::string& key);
+
 const char* to_string(Formulation v);
 const char* to_string(Regression v);
 const char* to_string(Integrator v);

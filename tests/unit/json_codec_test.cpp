@@ -7,6 +7,7 @@
 #include "learn/dmp/learn_skill.hpp"
 #include "learn/dmp/rollout.hpp"
 #include "learn/recording/trajectory_csv.hpp"
+#include "core/trajectory_writer.hpp"
 #include "tests/support/smooth_demo.hpp"
 
 using namespace mimic;
@@ -105,4 +106,15 @@ TEST(JsonCodec, DemonstrationRoundTripAndCsvReadsBack) {
   Json bad = j;
   bad["grip"][2] = 3;
   EXPECT_EQ(error_field([&] { demonstration_from_json(bad); }), "grip[2]");
+}
+
+TEST(JsonCodec, FastTrajectoryJsonEqualsTheCodec) {
+  LearnParams p;
+  p.orientation = OrientationMode::dmp;
+  const Trajectory traj = rollout(SkillModel(learn_skill(fixtures::smooth_demo(), p)), {});
+  std::string fast;
+  write_trajectory_json(traj, fast);
+  EXPECT_EQ(Json::parse(fast), to_json(traj));  // numbers round-trip exactly either way
+  const Trajectory back = trajectory_from_json(Json::parse(fast));
+  EXPECT_EQ(back.samples.back().position, traj.samples.back().position);
 }

@@ -1,0 +1,34 @@
+# server: mimicd, the HTTP API over the skill library.
+find_package(Boost 1.74 REQUIRED)
+find_package(OpenSSL REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_package(Threads REQUIRED)
+
+# The OpenAPI description, converted to JSON at build time and compiled in.
+set(OPENAPI_CPP ${CMAKE_CURRENT_BINARY_DIR}/openapi_json.cpp)
+add_custom_command(OUTPUT ${OPENAPI_CPP}
+  COMMAND /usr/bin/python3 ${MIMIC_ROOT}/scripts/yaml_to_cpp.py ${MIMIC_ROOT}/schema/openapi.yaml ${OPENAPI_CPP}
+  DEPENDS ${MIMIC_ROOT}/schema/openapi.yaml ${MIMIC_ROOT}/scripts/yaml_to_cpp.py
+  COMMENT "Embedding schema/openapi.yaml")
+
+add_library(mimic_server
+  app.cpp
+  data_dir.cpp
+  http_server.cpp
+  job_runner.cpp
+  jobs.cpp
+  metrics.cpp
+  query.cpp
+  router.cpp
+  routes_demos.cpp
+  routes_library.cpp
+  routes_ops.cpp
+  routes_trajectory.cpp
+  views.cpp
+  ${OPENAPI_CPP})
+target_link_libraries(mimic_server PUBLIC mimic_learn mimic_storage Boost::headers OpenSSL::Crypto Threads::Threads)
+mimic_warnings(mimic_server)
+
+add_executable(mimicd main.cpp)
+target_link_libraries(mimicd PRIVATE mimic_server CLI11::CLI11)
+mimic_warnings(mimicd)

@@ -1,0 +1,96 @@
+#include "server/app.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "core/error.hpp"
+#include "storage/sqlite.hpp"
+
+namespace mimic::server {
+
+App::App(ServerConfig config, DataDir& data, storage::SkillStore& store, JobRunner& jobs)
+    : config_(std::move(config)), data_(data), store_(store), jobs_(jobs) {
+  add_ops_routes(router_, *this);
+  add_demo_routes(router_, *this);
+  add_library_routes(router_, *this);
+  add_trajectory_routes(router_, *this);
+}
+
+void require_name(const std::string& v, const std::string& field) {
+  bool ok = !v.empty() && v.size() <= 64 && v.front() != '.';
+  for (char c : v) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-');
+  if (!ok)
+    throw ApiError(http::status::bad_request, "invalid_name",
+                   field + " must be 1 to 64 letters, digits, '.', '_' or '-' (not starting with '.'), got '" + v + "'",
+                   field);
+}
+
+Json json_body(const Request& r) {
+  const std::string type = r.header(http::field::content_type);
+  if (!type.empty() && type.rfind("application/json", 0) != 0)
+    throw ApiError(http::status::unsupported_media_type, "unsupported_media_type",
+                   "the request body must be application/json, got " + type, "Content-Type");
+  try {
+    return r.body.empty() ? Json::object() : Json::parse(r.body);
+  } catch (const Json::parse_error& e) {
+    throw ApiError(http::status::bad_request, "invalid_json", std::string("the body is not valid JSON: ") + e.what(), "body");
+  }
+}
+
+bool App::is_upload(const Request& r) const { return r.method == http::verb::post && r.path == "/v1/demos"; }
+
+std::optional<Response> App::check_auth(const Request& r) const {
+  if (config_.token.empty()) return std::nullopt;
+  const bool write = r.method != http::verb::get && r.method != http::verb::head;
+  const bool open = r.path == "/healthz" || r.path == "/readyz";
+  if (open || (!write && !config_.token_for_reads)) return std::nullopt;
+  const std::string given = r.header(http::field::authorization);
+  const std::string expected = "Bearer " + config_.token;
+  // Constant-time comparison: the time taken does not tell how much of a guess was right.
+  unsigned diff = given.size() == expected.size() ? 0u : 1u;
+  for (std::size_t i = 0; i < given.size() && i < expected.size(); ++i)
+    diff |= static_cast<unsigned>(given[i] ^ expected[i]);
+  if (diff == 0) return std::nullopt;
+  Response res = error_response(http::status::unauthorized, "unauthorized",
+                                given.empty() ? "this request needs Authorization: Bearer <token>"
+                                              : "the bearer token is not valid",
+                                "Authorization");
+  res.headers["WWW-Authenticate"] = "Bearer";
+  return res;
+}
+
+Response App::handle(Request& request) {
+  const auto started = std::chrono::steady_clock::now();
+  std::string route = "unmatched";
+  Response res;
+  try {
+    if (auto denied = check_auth(request))
+      res = *denied;
+    else
+      res = router_.dispatch(request, route);
+  } catch (const ApiError& e) {
+    res = error_response(e.status(), e.code(), e.what(), e.field());
+  } catch (const InputError& e) {
+    res = error_response(http::status::unprocessable_entity, "invalid_input", e.what(), e.field());
+  } catch (const storage::NotFound& e) {
+    res = error_response(http::status::not_found, "not_found", e.what());
+  } catch (const storage::Conflict& e) {
+    res = error_response(http::status::conflict, "conflict", e.what());
+  } catch (const storage::SqliteError& e) {
+    if (e.is_full())
+      res = error_response(http::status::insufficient_storage, "disk_full", "the data folder is full; nothing was stored");
+    else if ((e.code() & 0xff) == SQLITE_BUSY || (e.code() & 0xff) == SQLITE_LOCKED)
+      res = error_response(http::status::service_unavailable, "busy", "the database is busy; try again");
+    else
+      res = error_response(http::status::internal_server_error, "internal", e.what());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mimicd: %s %s: %s\n", std::string(http::to_string(request.method)).c_str(),
+                 request.path.c_str(), e.what());
+    res = error_response(http::status::internal_server_error, "internal", e.what());
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  metrics_.observe(route, std::string(http::to_string(request.method)), static_cast<int>(res.status), seconds);
+  return res;
+}
+
+}  // namespace mimic::server

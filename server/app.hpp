@@ -1,0 +1,60 @@
+#pragma once
+// App: mimicd's API, independent of the transport. It owns the routes and turns every failure
+// into the JSON error body with the right status; the HTTP server (http_server.hpp) only moves
+// bytes. Tests drive it through the real server on 127.0.0.1.
+#include <atomic>
+#include <memory>
+
+#include "server/config.hpp"
+#include "server/data_dir.hpp"
+#include "server/job_runner.hpp"
+#include "server/metrics.hpp"
+#include "server/model_cache.hpp"
+#include "server/router.hpp"
+#include "storage/skill_store.hpp"
+
+namespace mimic::server {
+
+class App {
+ public:
+  App(ServerConfig config, DataDir& data, storage::SkillStore& store, JobRunner& jobs);
+
+  // Handles one request: auth, routing, error mapping, metrics. Never throws.
+  Response handle(Request& request);
+  // Auth check on the header alone (uploads are refused before their body is read).
+  std::optional<Response> check_auth(const Request& request) const;
+  bool is_upload(const Request& request) const;
+
+  const ServerConfig& config() const { return config_; }
+  DataDir& data() { return data_; }
+  storage::SkillStore& store() { return store_; }
+  JobRunner& jobs() { return jobs_; }
+  ModelCache& models() { return models_; }
+  Metrics& metrics() { return metrics_; }
+  const Router& router() const { return router_; }
+  void set_draining(bool v) { draining_ = v; }
+  bool draining() const { return draining_; }
+
+ private:
+  ServerConfig config_;
+  DataDir& data_;
+  storage::SkillStore& store_;
+  JobRunner& jobs_;
+  ModelCache models_;
+  Metrics metrics_;
+  Router router_;
+  std::atomic<bool> draining_{false};
+};
+
+// Route registration, one file each.
+void add_demo_routes(Router& r, App& app);
+void add_library_routes(Router& r, App& app);
+void add_trajectory_routes(Router& r, App& app);
+void add_ops_routes(Router& r, App& app);
+
+// Library, skill and alias names: 1 to 64 of [A-Za-z0-9._-], not starting with '.'.
+void require_name(const std::string& value, const std::string& field);
+// A JSON request body, or 400/415.
+Json json_body(const Request& r);
+
+}  // namespace mimic::server

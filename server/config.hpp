@@ -1,0 +1,25 @@
+#pragma once
+// mimicd's settings: flags, each with an environment variable of the same meaning (flags win).
+#include <cstdint>
+#include <string>
+
+namespace mimic::server {
+
+struct ServerConfig {
+  std::string address = "127.0.0.1";     // MIMIC_ADDRESS
+  std::uint16_t port = 8080;             // MIMIC_PORT; 0 picks a free port (printed at start)
+  std::string data_dir = "data";         // MIMIC_DATA_DIR
+  std::string models_dir = "models";     // MIMIC_MODELS_DIR (hand-landmark models)
+  int threads = 2;                       // MIMIC_THREADS: HTTP threads
+  int job_workers = 1;                   // MIMIC_JOB_WORKERS
+  std::uint64_t upload_limit = 2ull << 30;  // MIMIC_UPLOAD_LIMIT, bytes
+  std::uint64_t body_limit = 64ull << 20;   // JSON request bodies (imports can be large)
+  std::string token;                     // MIMIC_TOKEN: when set, writes need "Authorization: Bearer <token>"
+  bool token_for_reads = false;          // MIMIC_TOKEN_FOR_READS: reads need it too
+  std::size_t max_trajectory_samples = 100000;  // MIMIC_MAX_SAMPLES: per trajectory
+  std::size_t max_batch = 100;           // start/goal pairs per POST .../trajectories
+  int request_timeout_s = 30;            // a request's header (and each body chunk) must arrive within this
+  std::string port_file;                 // write the bound port here once listening (tests)
+};
+
+}  // namespace mimic::server

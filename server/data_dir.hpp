@@ -1,0 +1,43 @@
+#pragma once
+// The data folder: the SQLite database, recordings stored by content (sha256), uploads in
+// progress, and a lock file so that two servers cannot share (and corrupt) one folder.
+#include <cstdint>
+#include <string>
+
+namespace mimic::server {
+
+class DataDir {
+ public:
+  // Creates the layout, takes the lock (throws a clear error when another mimicd holds it) and
+  // removes partial uploads a crash left behind.
+  explicit DataDir(std::string root);
+  ~DataDir();
+  DataDir(const DataDir&) = delete;
+  DataDir& operator=(const DataDir&) = delete;
+
+  const std::string& root() const { return root_; }
+  std::string database_path() const { return root_ + "/mimic.db"; }
+  // A fresh path for an upload in progress.
+  std::string new_upload_path();
+  // Moves a finished upload to recordings/<sha256>.<format> (or drops it when that recording is
+  // already stored: re-uploading is free). Returns the sha256 and size.
+  struct Stored {
+    std::string sha256;
+    std::int64_t size = 0;
+    bool already_stored = false;
+  };
+  Stored store_upload(const std::string& upload_path, const std::string& format);
+  std::string recording_path(const std::string& sha256, const std::string& format) const;
+  std::size_t partial_uploads_removed() const { return partial_removed_; }
+
+ private:
+  std::string root_;
+  int lock_fd_ = -1;
+  std::size_t partial_removed_ = 0;
+};
+
+// Hex SHA-256 of a file, read in chunks (never whole in memory).
+std::string sha256_file(const std::string& path);
+std::string sha256_hex(std::string_view data);
+
+}  // namespace mimic::server

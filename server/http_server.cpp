@@ -1,0 +1,221 @@
+#include "server/http_server.hpp"
+
+#include <boost/asio/strand.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+#include "server/query.hpp"
+
+namespace mimic::server {
+namespace beast = boost::beast;
+namespace net = boost::asio;
+using tcp = net::ip::tcp;
+
+namespace {
+
+class Session : public std::enable_shared_from_this<Session> {
+ public:
+  Session(tcp::socket socket, App& app) : stream_(std::move(socket)), app_(app) {}
+
+  void start() {
+    net::dispatch(stream_.get_executor(), beast::bind_front_handler(&Session::read_header, shared_from_this()));
+  }
+
+ private:
+  std::chrono::seconds timeout() const { return std::chrono::seconds(app_.config().request_timeout_s); }
+
+  void read_header() {
+    header_.emplace();
+    header_->header_limit(16 * 1024);
+    header_->body_limit(app_.config().body_limit);
+    req_ = Request{};
+    stream_.expires_after(timeout());
+    http::async_read_header(stream_, buffer_, *header_,
+                            beast::bind_front_handler(&Session::on_header, shared_from_this()));
+  }
+
+  void on_header(beast::error_code ec, std::size_t) {
+    if (ec == http::error::end_of_stream || ec == beast::error::timeout || ec == net::error::operation_aborted ||
+        ec == net::error::connection_reset || ec == net::error::eof)
+      return close();
+    if (ec == http::error::header_limit)
+      return reply(error_response(http::status::request_header_fields_too_large, "header_too_large",
+                                  "the request header is larger than 16 KiB"), true);
+    if (ec)
+      return reply(error_response(http::status::bad_request, "bad_request", "malformed HTTP request: " + ec.message()), true);
+    const auto& h = header_->get();
+    keep_alive_ = h.keep_alive();
+    req_.method = h.method();
+    req_.headers = h.base();
+    try {
+      const std::string_view target(h.target().data(), h.target().size());
+      const auto q = target.find('?');
+      req_.path = percent_decode(target.substr(0, q), false, "the path");
+      if (req_.path.empty() || req_.path.front() != '/') throw ApiError(http::status::bad_request, "bad_request", "the path must start with /");
+      if (q != std::string_view::npos) req_.query = parse_query(target.substr(q + 1));
+    } catch (const ApiError& e) {
+      return reply(error_response(e.status(), e.code(), e.what(), e.field()), true);
+    }
+    if (app_.is_upload(req_)) {
+      if (auto denied = app_.check_auth(req_)) return reply(*denied, true);  // before reading a byte of body
+      if (h.payload_size() && *h.payload_size() > app_.config().upload_limit)
+        return reply(error_response(http::status::payload_too_large, "too_large",
+                                    "the recording is larger than the upload limit of " +
+                                        std::to_string(app_.config().upload_limit) + " bytes", "body"), true);
+      file_.emplace(std::move(*header_));
+      file_->body_limit(app_.config().upload_limit);
+      upload_path_ = app_.data().new_upload_path();
+      beast::error_code fec;
+      file_->get().body().open(upload_path_.c_str(), beast::file_mode::write, fec);
+      if (fec) return reply(error_response(http::status::insufficient_storage, "cannot_store", "cannot store the upload: " + fec.message()), true);
+      return continue_then(&Session::read_upload);
+    }
+    text_.emplace(std::move(*header_));
+    text_->body_limit(app_.config().body_limit);
+    continue_then(&Session::read_text_body);
+  }
+
+  // Answers "Expect: 100-continue" (curl sends it for bodies over 1 KiB) before reading the body.
+  void continue_then(void (Session::*next)()) {
+    const auto expect = req_.headers[http::field::expect];
+    if (!beast::iequals(expect, "100-continue")) return (this->*next)();
+    auto res = std::make_shared<http::response<http::empty_body>>(http::status::continue_, 11);
+    http::async_write(stream_, *res, [self = shared_from_this(), res, next](beast::error_code ec, std::size_t) {
+      if (ec) return self->close();
+      ((*self).*next)();
+    });
+  }
+
+  void read_text_body() {
+    stream_.expires_after(timeout());
+    http::async_read(stream_, buffer_, *text_, beast::bind_front_handler(&Session::on_text_body, shared_from_this()));
+  }
+
+  void on_text_body(beast::error_code ec, std::size_t) {
+    if (ec == http::error::body_limit)
+      return reply(error_response(http::status::payload_too_large, "too_large", "the request body is larger than " +
+                                  std::to_string(app_.config().body_limit) + " bytes", "body"), true);
+    if (ec) return close();
+    req_.body = std::move(text_->get().body());
+    text_.reset();
+    respond();
+  }
+
+  void read_upload() {
+    stream_.expires_after(timeout());  // per chunk: a large upload may take long, a stalled one may not
+    http::async_read_some(stream_, buffer_, *file_, beast::bind_front_handler(&Session::on_upload, shared_from_this()));
+  }
+
+  void on_upload(beast::error_code ec, std::size_t) {
+    if (ec) {
+      drop_upload();
+      if (ec == http::error::body_limit)
+        return reply(error_response(http::status::payload_too_large, "too_large", "the recording is larger than the upload limit of " +
+                                    std::to_string(app_.config().upload_limit) + " bytes", "body"), true);
+      if (ec.category() == beast::system_category() && ec.value() == ENOSPC)
+        return reply(error_response(http::status::insufficient_storage, "disk_full", "the data folder is full; nothing was stored"), true);
+      return close();
+    }
+    if (!file_->is_done()) return read_upload();
+    file_->get().body().close();
+    req_.upload_path = upload_path_;
+    std::error_code fec;
+    req_.upload_size = static_cast<std::size_t>(std::filesystem::file_size(upload_path_, fec));
+    file_.reset();
+    respond();
+    drop_upload();  // stored by the handler, or to be discarded
+  }
+
+  void drop_upload() {
+    if (file_) file_->get().body().close();
+    file_.reset();
+    if (!upload_path_.empty()) {
+      std::error_code ec;
+      std::filesystem::remove(upload_path_, ec);
+      upload_path_.clear();
+    }
+  }
+
+  void respond() { reply(app_.handle(req_), false); }
+
+  void reply(const Response& r, bool close_after) {
+    auto res = std::make_shared<http::response<http::string_body>>(r.status, 11);
+    res->set(http::field::server, "mimicd");
+    if (!r.body.empty() || r.status != http::status::no_content) res->set(http::field::content_type, r.content_type);
+    for (const auto& [k, v] : r.headers) res->set(k, v);
+    res->body() = r.body;
+    const bool close = close_after || !keep_alive_ || app_.draining();
+    res->keep_alive(!close);
+    res->prepare_payload();
+    stream_.expires_after(timeout());
+    http::async_write(stream_, *res, [self = shared_from_this(), res, close](beast::error_code ec, std::size_t) {
+      if (ec || close) return self->close();
+      self->read_header();
+    });
+  }
+
+  void close() {
+    drop_upload();
+    beast::error_code ec;
+    stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
+  }
+
+  beast::tcp_stream stream_;
+  beast::flat_buffer buffer_;
+  App& app_;
+  std::optional<http::request_parser<http::empty_body>> header_;
+  std::optional<http::request_parser<http::string_body>> text_;
+  std::optional<http::request_parser<http::file_body>> file_;
+  std::string upload_path_;
+  Request req_;
+  bool keep_alive_ = true;
+};
+
+}  // namespace
+
+HttpServer::HttpServer(App& app) : app_(app), acceptor_(net::make_strand(ioc_)) {}
+
+HttpServer::~HttpServer() { stop(); }
+
+std::uint16_t HttpServer::listen(const std::string& address, std::uint16_t port) {
+  const tcp::endpoint endpoint(net::ip::make_address(address), port);
+  acceptor_.open(endpoint.protocol());
+  acceptor_.set_option(net::socket_base::reuse_address(true));
+  acceptor_.bind(endpoint);
+  acceptor_.listen(net::socket_base::max_listen_connections);
+  accept();
+  return acceptor_.local_endpoint().port();
+}
+
+void HttpServer::accept() {
+  acceptor_.async_accept(net::make_strand(ioc_), [this](beast::error_code ec, tcp::socket socket) {
+    if (ec) {
+      if (ec == net::error::operation_aborted) return;
+      std::fprintf(stderr, "mimicd: accept: %s\n", ec.message().c_str());
+    } else {
+      std::make_shared<Session>(std::move(socket), app_)->start();
+    }
+    if (acceptor_.is_open()) accept();
+  });
+}
+
+void HttpServer::run(int threads) {
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back([this] { ioc_.run(); });
+  ioc_.run();
+  for (auto& t : pool) t.join();
+}
+
+void HttpServer::stop() {
+  net::post(acceptor_.get_executor(), [this] {
+    beast::error_code ec;
+    acceptor_.close(ec);
+  });
+  ioc_.stop();
+}
+
+}  // namespace mimic::server

@@ -1,0 +1,58 @@
+#include "server/job_runner.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "server/jobs.hpp"
+
+namespace mimic::server {
+
+JobRunner::JobRunner(storage::SkillStore& store, DataDir& data, int workers) : store_(store), data_(data) {
+  for (int i = 0; i < workers; ++i) threads_.emplace_back([this] { work(); });
+}
+
+JobRunner::~JobRunner() { stop(); }
+
+void JobRunner::notify() {
+  {
+    std::lock_guard lock(mutex_);
+    ++pending_wakeups_;
+  }
+  wake_.notify_one();
+}
+
+void JobRunner::stop() {
+  stopping_ = true;
+  wake_.notify_all();
+  for (auto& t : threads_)
+    if (t.joinable()) t.join();
+  threads_.clear();
+}
+
+void JobRunner::work() {
+  while (!stopping_) {
+    std::optional<storage::JobRow> job;
+    try {
+      job = store_.claim_job();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "mimicd: cannot claim a job: %s\n", e.what());
+    }
+    if (!job) {
+      // Sleep until notified; the timeout also picks up jobs queued by another path.
+      std::unique_lock lock(mutex_);
+      wake_.wait_for(lock, std::chrono::milliseconds(500), [&] { return stopping_ || pending_wakeups_ > 0; });
+      if (pending_wakeups_ > 0) --pending_wakeups_;
+      continue;
+    }
+    ++active_;
+    if (job->kind == storage::JobKind::extract) {
+      run_extract(*job, store_, data_);
+      notify();  // extraction may have queued a learn job
+    } else {
+      run_learn(*job, store_);
+    }
+    --active_;
+  }
+}
+
+}  // namespace mimic::server

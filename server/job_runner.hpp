@@ -1,0 +1,40 @@
+#pragma once
+// A pool of job workers. Jobs live in the store (SQLite): a worker claims the oldest queued job,
+// runs it and records the result, so a crash loses nothing: at start-up interrupted jobs are put
+// back in the queue and run again. HTTP threads never run jobs, so trajectory requests are not
+// blocked by them.
+#include <atomic>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "server/data_dir.hpp"
+#include "storage/skill_store.hpp"
+
+namespace mimic::server {
+
+class JobRunner {
+ public:
+  JobRunner(storage::SkillStore& store, DataDir& data, int workers);
+  ~JobRunner();  // stop()
+  // Wakes a worker (a job was queued).
+  void notify();
+  // Lets running jobs finish, then joins the workers; queued jobs stay queued for next start.
+  void stop();
+  int active() const { return active_.load(); }
+
+ private:
+  void work();
+
+  storage::SkillStore& store_;
+  DataDir& data_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::atomic<bool> stopping_{false};
+  std::atomic<int> active_{0};
+  std::uint64_t pending_wakeups_ = 0;
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace mimic::server

@@ -1,0 +1,130 @@
+#include "server/jobs.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/json_codec.hpp"
+#include "learn/demonstration.hpp"
+#include "learn/dmp/fit.hpp"
+#include "learn/dmp/learn_skill.hpp"
+#include "learn/recording/trajectory_csv.hpp"
+#include "server/api.hpp"
+
+namespace mimic::server {
+namespace {
+
+std::string error_doc(const std::string& code, const std::string& message, const std::string& field) {
+  return error_json(code, message, field).dump();
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("the stored recording " + path + " cannot be read");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Json demonstration_report(const Demonstration& d, const char* source) {
+  return {{"source", source},
+          {"frames_total", d.size()},
+          {"frames_with_hand", d.size()},
+          {"duration", d.t.back() - d.t.front()}};
+}
+
+}  // namespace
+
+bool is_supported_format(const std::string& format) { return format == "csv" || format == "json"; }
+
+void run_extract(const storage::JobRow& job, storage::SkillStore& store, DataDir& data) {
+  try {
+    const storage::DemoRow demo = store.demo(job.demo_id);
+    const std::string path = data.recording_path(demo.recording_sha256, demo.format);
+    std::string kind, content;
+    Json report;
+    if (demo.format == "csv") {
+      std::ifstream in(path, std::ios::binary);
+      const Demonstration d = read_trajectory_csv(in);
+      validate_demonstration(d);
+      kind = "demonstration";
+      content = to_json(d).dump();
+      report = demonstration_report(d, "trajectory_csv");
+    } else if (demo.format == "json") {
+      Json j;
+      try {
+        j = Json::parse(read_all(path));
+      } catch (const Json::parse_error& e) {
+        throw InputError("body", std::string("is not valid JSON: ") + e.what());
+      }
+      const std::string doc_kind = j.is_object() && j.contains("kind") && j["kind"].is_string() ? j["kind"].get<std::string>() : "";
+      if (doc_kind == "hand_track") {
+        const HandTrack t = hand_track_from_json(j);
+        std::size_t valid = 0;
+        for (const auto& s : t.samples) valid += s.valid;
+        if (valid < 2) throw InputError("samples", "the hand is seen in fewer than 2 frames; nothing to learn from");
+        kind = "hand_track";
+        content = to_json(t).dump();
+        report = {{"source", "hand_track"},
+                  {"frames_total", t.samples.size()},
+                  {"frames_with_hand", valid},
+                  {"duration", t.samples.back().t - t.samples.front().t}};
+      } else if (doc_kind == "demonstration") {
+        const Demonstration d = demonstration_from_json(j);
+        validate_demonstration(d);
+        kind = "demonstration";
+        content = to_json(d).dump();
+        report = demonstration_report(d, "demonstration_json");
+      } else {
+        throw InputError("kind", "a JSON recording must be a hand_track or a demonstration document");
+      }
+    } else {
+      throw InputError("format", "recordings in format '" + demo.format + "' cannot be read by this build");
+    }
+    const auto frames = report["frames_total"].get<std::int64_t>();
+    store.set_progress(job.demo_id, frames, frames);
+    store.finish_extraction(job.id, kind, content, report.dump());
+  } catch (const InputError& e) {
+    store.fail_job(job.id, error_doc("unusable_recording", e.what(), e.field()));
+  } catch (const storage::NotFound& e) {
+    store.fail_job(job.id, error_doc("not_found", e.what(), ""));
+  } catch (const std::exception& e) {
+    store.fail_job(job.id, error_doc("extraction_failed", e.what(), ""));
+  }
+}
+
+void run_learn(const storage::JobRow& job, storage::SkillStore& store) {
+  try {
+    const storage::DemoRow demo = store.demo(job.demo_id);
+    if (demo.status != storage::Status::done || !demo.content)
+      throw InputError("demo", "demo " + std::to_string(demo.id) + " has no extracted content");
+    const LearnParams params = learn_params_from_json(Json::parse(job.params.value_or("{}")));
+    const Json content = Json::parse(*demo.content);
+    const Demonstration d = *demo.content_kind == "hand_track"
+                                ? demonstration_from_track(hand_track_from_json(content), params)
+                                : smooth_demonstration(demonstration_from_json(content), params.filter_window);
+    const Skill skill = learn_skill(d, params);
+    storage::NewVersion v;
+    v.demo_id = demo.id;
+    v.params = to_json(skill.params).dump();
+    v.params_digest = sha256_hex(to_json(params).dump());
+    v.skill_json = to_json(skill).dump();
+    v.digest = sha256_hex(v.skill_json);
+    v.quality = Json{{"reproduction_rmse", skill.quality.reproduction_rmse},
+                     {"reproduction_max", skill.quality.reproduction_max},
+                     {"orientation_rmse_deg", skill.quality.orientation_rmse_deg},
+                     {"demo_samples", skill.demo_samples},
+                     {"tau", skill.tau}}
+                    .dump();
+    v.lineage = Json{{"demo_id", demo.id}, {"demo_name", demo.name}, {"recording_sha256", demo.recording_sha256}}.dump();
+    store.finish_learning(job.id, v);
+  } catch (const InputError& e) {
+    store.fail_job(job.id, error_doc("unlearnable", e.what(), e.field()));
+  } catch (const storage::NotFound& e) {
+    store.fail_job(job.id, error_doc("not_found", e.what(), ""));
+  } catch (const std::exception& e) {
+    store.fail_job(job.id, error_doc("learning_failed", e.what(), ""));
+  }
+}
+
+}  // namespace mimic::server

@@ -1,0 +1,161 @@
+// Demos (uploads of recordings) and jobs.
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "core/json_codec.hpp"
+#include "server/app.hpp"
+#include "server/jobs.hpp"
+#include "server/query.hpp"
+#include "server/views.hpp"
+
+namespace mimic::server {
+namespace {
+
+const std::set<std::string> kIntegerParams = {"bases", "filter_window"};
+const std::set<std::string> kTextParams = {"formulation", "regression", "integrator", "orientation",
+                                           "orientation_feature"};
+
+// Learning parameters given as query parameters (?bases=20&formulation=original).
+Json params_from_query(const Request& r, const std::set<std::string>& reserved) {
+  Json j = Json::object();
+  QueryReader q(r);
+  for (const auto& [key, value] : r.query) {
+    if (reserved.count(key)) continue;
+    if (kTextParams.count(key))
+      j[key] = value;
+    else if (kIntegerParams.count(key))
+      j[key] = *q.integer(key, -1000000, 1000000);
+    else if (is_learn_param(key))
+      j[key] = *q.number(key, -1e12, 1e12);
+    else
+      throw ApiError(http::status::bad_request, "invalid_parameter", "unknown query parameter '" + key + "'", key);
+  }
+  return j;
+}
+
+std::string format_of(const Request& r) {
+  if (auto f = QueryReader(r).text("format")) return *f;
+  std::string type = r.header(http::field::content_type);
+  type = type.substr(0, type.find(';'));
+  if (type == "text/csv") return "csv";
+  if (type == "application/json") return "json";
+  if (type.empty() || type == "application/octet-stream")
+    throw ApiError(http::status::unsupported_media_type, "unsupported_media_type",
+                   "say what the recording is: ?format=csv|json or a Content-Type (text/csv, application/json)",
+                   "format");
+  return type;
+}
+
+std::int64_t demo_id(const Request& r) {
+  try {
+    std::size_t used = 0;
+    const std::string& s = r.param("id");
+    const long long v = std::stoll(s, &used);
+    if (used == s.size() && v > 0) return v;
+  } catch (const std::exception&) {
+  }
+  throw ApiError(http::status::not_found, "not_found", "no demo '" + r.param("id") + "'");
+}
+
+Response upload(App& app, Request& r) {
+  if (!r.upload_path) throw ApiError(http::status::bad_request, "bad_request", "the recording is the request body");
+  struct Cleanup {  // the partial upload never outlives the request
+    std::string path;
+    ~Cleanup() {
+      std::error_code ec;
+      std::filesystem::remove(path, ec);
+    }
+  } cleanup{*r.upload_path};
+  const std::string format = format_of(r);
+  if (!is_supported_format(format))
+    throw ApiError(http::status::unsupported_media_type, "unsupported_format",
+                   "recordings in '" + format + "' are not readable by this build (readable: csv, json)", "format");
+  if (r.upload_size == 0) throw ApiError(http::status::bad_request, "empty_body", "the recording is empty", "body");
+  QueryReader q(r);
+  std::optional<storage::LearnTarget> learn;
+  if (auto target = q.text("learn")) {
+    const auto slash = target->find('/');
+    if (slash == std::string::npos)
+      throw ApiError(http::status::bad_request, "invalid_parameter", "learn must be LIBRARY/SKILL", "learn");
+    const std::string lib = target->substr(0, slash), skill = target->substr(slash + 1);
+    require_name(lib, "learn");
+    require_name(skill, "learn");
+    app.store().library(lib);  // 404 now rather than a failed job later
+    const LearnParams params = learn_params_from_json(params_from_query(r, {"format", "name", "learn"}));
+    learn = storage::LearnTarget{lib, skill, to_json(params).dump()};
+  } else if (r.query.size() > (q.has("format") ? 1u : 0u) + (q.has("name") ? 1u : 0u)) {
+    params_from_query(r, {"format", "name"});  // rejects unknown parameters
+    throw ApiError(http::status::bad_request, "invalid_parameter", "learning parameters need ?learn=LIBRARY/SKILL", "learn");
+  }
+  const std::string name = q.text("name").value_or("demo");
+  if (name.size() > 200) throw ApiError(http::status::bad_request, "invalid_parameter", "name is longer than 200 characters", "name");
+  const DataDir::Stored stored = app.data().store_upload(*r.upload_path, format);
+  const auto created = app.store().create_demo({stored.sha256, stored.size, format, ""}, name, learn);
+  app.jobs().notify();
+  Json body = {{"demo", demo_view(created.demo)}, {"job", job_view(created.job)},
+               {"recording", {{"sha256", stored.sha256}, {"size", stored.size}, {"already_stored", stored.already_stored}}}};
+  Response res = json_response(http::status::accepted, body);
+  res.headers["Location"] = "/v1/demos/" + std::to_string(created.demo.id);
+  return res;
+}
+
+}  // namespace
+
+void add_demo_routes(Router& router, App& app) {
+  router.add(http::verb::post, "/v1/demos", [&app](Request& r) { return upload(app, r); });
+  router.add(http::verb::get, "/v1/demos", [&app](Request& r) {
+    QueryReader q(r);
+    const auto limit = q.integer("limit", 1, 1000).value_or(100);
+    const auto after = q.integer("after", 0, INT64_MAX).value_or(0);
+    Json items = Json::array();
+    const auto rows = app.store().demos(limit, after);
+    for (const auto& d : rows) items.push_back(demo_view(d));
+    Json body = {{"demos", items}};
+    body["next_after"] = static_cast<std::int64_t>(rows.size()) == limit ? Json(rows.back().id) : Json(nullptr);
+    return json_response(http::status::ok, body);
+  });
+  router.add(http::verb::get, "/v1/demos/{id}", [&app](Request& r) {
+    return json_response(http::status::ok, demo_view(app.store().demo(demo_id(r))));
+  });
+  router.add(http::verb::delete_, "/v1/demos/{id}", [&app](Request& r) {
+    app.store().delete_demo(demo_id(r));
+    return Response{http::status::no_content, "application/json", "", {}};
+  });
+  router.add(http::verb::get, "/v1/demos/{id}/track", [&app](Request& r) {
+    const storage::DemoRow d = app.store().demo(demo_id(r));
+    if (d.status != storage::Status::done || !d.content)
+      throw ApiError(http::status::conflict, "not_ready",
+                     "demo " + std::to_string(d.id) + " is " + storage::to_string(d.status) + "; its track exists once it is done");
+    const std::string format = QueryReader(r).text("format").value_or(
+        r.header(http::field::accept).find("text/csv") != std::string::npos ? "csv" : "json");
+    if (format == "json") return Response{http::status::ok, "application/json", *d.content + "\n", {}};
+    if (format != "csv")
+      throw ApiError(http::status::bad_request, "invalid_parameter", "format must be json or csv", "format");
+    const Json content = Json::parse(*d.content);
+    if (*d.content_kind == "demonstration")
+      return Response{http::status::ok, "text/csv", demonstration_to_csv(demonstration_from_json(content)), {}};
+    std::string csv = "t,valid,interpolated,x,y,z,qw,qx,qy,qz,yaw,pitch,roll,thumb_index,grasp\n";
+    for (const HandSample& s : hand_track_from_json(content).samples) {
+      char buf[512];
+      std::snprintf(buf, sizeof buf, "%.17g,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n",
+                    s.t, s.valid, s.interpolated, s.wrist.x(), s.wrist.y(), s.wrist.z(), s.hand.w(), s.hand.x(),
+                    s.hand.y(), s.hand.z(), s.euler.yaw, s.euler.pitch, s.euler.roll, s.thumb_index, s.grasp);
+      csv += buf;
+    }
+    return Response{http::status::ok, "text/csv", csv, {}};
+  });
+  router.add(http::verb::get, "/v1/jobs/{id}", [&app](Request& r) {
+    std::int64_t id = 0;
+    try {
+      std::size_t used = 0;
+      id = std::stoll(r.param("id"), &used);
+      if (used != r.param("id").size()) id = 0;
+    } catch (const std::exception&) {
+    }
+    if (id <= 0) throw ApiError(http::status::not_found, "not_found", "no job '" + r.param("id") + "'");
+    return json_response(http::status::ok, job_view(app.store().job(id)));
+  });
+}
+
+}  // namespace mimic::server

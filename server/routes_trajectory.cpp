@@ -1,0 +1,187 @@
+// Trajectories for new start/goal poses: GET one, POST a batch.
+#include <charconv>
+#include <set>
+
+#include "core/error.hpp"
+#include "core/json_codec.hpp"
+#include "core/json_reader.hpp"
+#include "core/trajectory_writer.hpp"
+#include "learn/dmp/rollout.hpp"
+#include "server/app.hpp"
+#include "server/query.hpp"
+
+namespace mimic::server {
+namespace {
+
+constexpr double kWorkspace = 10.0;  // metres: any start or goal farther than this is an error
+
+struct Resolved {
+  std::int64_t version = 0;
+  std::string digest;
+  std::shared_ptr<const SkillModel> model;
+};
+
+Resolved resolve(App& app, const std::string& lib, const std::string& skill, std::optional<std::int64_t> version,
+                 const std::optional<std::string>& alias) {
+  require_name(lib, "library");
+  require_name(skill, "skill");
+  if (version && alias)
+    throw ApiError(http::status::bad_request, "invalid_parameter", "give version or alias, not both", "alias");
+  std::int64_t n = 0;
+  if (version) {
+    n = *version;
+  } else if (alias) {
+    require_name(*alias, "alias");
+    n = app.store().resolve_alias(lib, skill, *alias);
+  } else {
+    n = app.store().skill(lib, skill).latest_version;
+    if (n == 0) throw ApiError(http::status::not_found, "not_found", "skill '" + lib + "/" + skill + "' has no version yet");
+  }
+  const storage::VersionRow v = app.store().version(lib, skill, n);
+  auto model = app.models().get(v.digest, [&] { return SkillModel(skill_from_json(Json::parse(v.skill_json))); });
+  return {n, v.digest, std::move(model)};
+}
+
+// The samples a request asks for, checked against the server's limit before any work.
+void check_size(const App& app, const RolloutRequest& req, const SkillModel& model) {
+  const double tau = req.duration.value_or(model.skill().tau);
+  const double span = req.continue_past_tau ? tau * (1 + req.max_overtime) : tau;
+  if (span / req.dt + 1 > static_cast<double>(app.config().max_trajectory_samples))
+    throw ApiError(http::status::bad_request, "too_many_samples",
+                   "duration / dt asks for more than " + std::to_string(app.config().max_trajectory_samples) +
+                       " samples (the rollout may run up to (1 + max_overtime) x duration); raise dt",
+                   "dt");
+}
+
+RolloutRequest request_from_query(const Request& r) {
+  QueryReader q(r);
+  RolloutRequest req;
+  req.start = q.point("start", kWorkspace);
+  req.goal = q.point("goal", kWorkspace);
+  if (!req.start) throw ApiError(http::status::bad_request, "missing_parameter", "start=x,y,z is required", "start");
+  if (!req.goal) throw ApiError(http::status::bad_request, "missing_parameter", "goal=x,y,z is required", "goal");
+  req.start_orientation = q.quaternion("start_orientation");
+  req.goal_orientation = q.quaternion("goal_orientation");
+  req.duration = q.number("duration", 0.01, 3600);
+  req.dt = q.number("dt", 1e-4, 10).value_or(0.01);
+  req.goal_tolerance = q.number("goal_tolerance", 1e-6, 1).value_or(req.goal_tolerance);
+  req.continue_past_tau = q.boolean("continue_past_tau").value_or(true);
+  req.max_overtime = q.number("max_overtime", 0, 2).value_or(req.max_overtime);
+  return req;
+}
+
+RolloutRequest request_from_json(const Json& j, const std::string& path) {
+  using namespace json_detail;
+  if (!j.is_object()) throw InputError(path, "must be an object");
+  RolloutRequest req;
+  for (const auto& [key, value] : j.items()) {
+    const std::string f = join(path, key);
+    if (key == "start") req.start = vec3(value, f);
+    else if (key == "goal") req.goal = vec3(value, f);
+    else if (key == "start_orientation") req.start_orientation = quat_wxyz(value, f);
+    else if (key == "goal_orientation") req.goal_orientation = quat_wxyz(value, f);
+    else if (key == "duration") req.duration = number(value, f);
+    else if (key == "dt") req.dt = number(value, f);
+    else if (key == "goal_tolerance") req.goal_tolerance = number(value, f);
+    else if (key == "continue_past_tau") req.continue_past_tau = boolean(value, f);
+    else if (key == "max_overtime") req.max_overtime = number(value, f);
+    else throw InputError(f, "is not a trajectory request field");
+  }
+  if (!req.start) throw InputError(join(path, "start"), "is required");
+  if (!req.goal) throw InputError(join(path, "goal"), "is required");
+  for (const auto* p : {&*req.start, &*req.goal})
+    if (p->cwiseAbs().maxCoeff() > kWorkspace) throw InputError(path, "start and goal must be within 10 m");
+  return req;
+}
+
+Trajectory run(const App& app, const SkillModel& model, RolloutRequest req) {
+  req.max_samples = app.config().max_trajectory_samples;
+  check_size(app, req, model);
+  return rollout(model, req);
+}
+
+std::string format_of(const Request& r) {
+  if (auto f = QueryReader(r).text("format")) {
+    if (*f != "json" && *f != "csv" && *f != "msgpack")
+      throw ApiError(http::status::bad_request, "invalid_parameter", "format must be json, csv or msgpack", "format");
+    return *f;
+  }
+  const std::string accept = r.header(http::field::accept);
+  if (accept.find("text/csv") != std::string::npos) return "csv";
+  if (accept.find("application/msgpack") != std::string::npos || accept.find("application/x-msgpack") != std::string::npos)
+    return "msgpack";
+  return "json";
+}
+
+}  // namespace
+
+void add_trajectory_routes(Router& router, App& app) {
+  router.add(http::verb::get, "/v1/libraries/{lib}/skills/{skill}/trajectory", [&app](Request& r) {
+    QueryReader q(r);
+    const RolloutRequest req = request_from_query(r);
+    const std::string format = format_of(r);
+    const Resolved skill = resolve(app, r.param("lib"), r.param("skill"), q.integer("version", 1, INT64_MAX), q.text("alias"));
+    for (const auto& [key, value] : r.query) {
+      static const std::set<std::string> known = {"start", "goal", "start_orientation", "goal_orientation", "duration", "dt",
+                                                  "goal_tolerance", "continue_past_tau", "max_overtime", "format", "version", "alias"};
+      if (!known.count(key))
+        throw ApiError(http::status::bad_request, "invalid_parameter", "unknown query parameter '" + key + "'", key);
+    }
+    const Trajectory traj = run(app, *skill.model, req);
+    Response res;
+    if (format == "csv") {
+      res.content_type = "text/csv";
+      write_trajectory_csv(traj, res.body);
+    } else if (format == "msgpack") {
+      res.content_type = "application/msgpack";
+      const auto bytes = Json::to_msgpack(to_json(traj));
+      res.body.assign(bytes.begin(), bytes.end());
+    } else {
+      write_trajectory_json(traj, res.body);
+    }
+    res.headers["X-Mimic-Skill-Version"] = std::to_string(skill.version);
+    res.headers["X-Mimic-Skill-Digest"] = skill.digest;
+    return res;
+  });
+  router.add(http::verb::post, "/v1/libraries/{lib}/skills/{skill}/trajectories", [&app](Request& r) {
+    const Json body = json_body(r);
+    if (!body.is_object() || !body.contains("requests") || !body["requests"].is_array())
+      throw ApiError(http::status::bad_request, "invalid_field", "requests (an array of {start, goal, ...}) is required", "requests");
+    const Json& list = body["requests"];
+    if (list.empty() || list.size() > app.config().max_batch)
+      throw ApiError(http::status::bad_request, "invalid_field",
+                     "requests must hold 1 to " + std::to_string(app.config().max_batch) + " start/goal pairs", "requests");
+    std::optional<std::int64_t> version;
+    std::optional<std::string> alias;
+    if (body.contains("version")) {
+      if (!body["version"].is_number_integer() || body["version"].get<std::int64_t>() < 1)
+        throw ApiError(http::status::bad_request, "invalid_field", "version must be a positive integer", "version");
+      version = body["version"].get<std::int64_t>();
+    }
+    if (body.contains("alias")) {
+      if (!body["alias"].is_string()) throw ApiError(http::status::bad_request, "invalid_field", "alias must be a string", "alias");
+      alias = body["alias"].get<std::string>();
+    }
+    const Resolved skill = resolve(app, r.param("lib"), r.param("skill"), version, alias);
+    std::vector<RolloutRequest> requests;
+    for (std::size_t i = 0; i < list.size(); ++i) requests.push_back(request_from_json(list[i], "requests[" + std::to_string(i) + "]"));
+    std::string out = "{\"version\":" + std::to_string(skill.version) + ",\"digest\":\"" + skill.digest + "\",\"trajectories\":[";
+    std::string one;
+    for (std::size_t i = 0; i < requests.size(); ++i) {
+      Trajectory traj;
+      try {
+        traj = run(app, *skill.model, requests[i]);
+      } catch (const InputError& e) {
+        throw InputError("requests[" + std::to_string(i) + "]." + e.field(), e.reason());
+      }
+      write_trajectory_json(traj, one);
+      one.pop_back();  // the newline
+      if (i) out += ',';
+      out += one;
+    }
+    out += "]}\n";
+    return Response{http::status::ok, "application/json", out, {}};
+  });
+}
+
+}  // namespace mimic::server
