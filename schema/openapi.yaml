@@ -1,1 +1,557 @@
 openapi: 3.1.0
+info:
+  title: Mimic API
+  version: "1"
+  description: |
+    mimicd turns a demonstration recording into versioned robot skills and serves trajectories
+    for new start/goal poses. Quaternions are (w, x, y, z) everywhere; lengths are metres, times
+    seconds. Every error is `{"error": {"code", "message", "field"}}`. When the server has a token,
+    every write (and, with --token-for-reads, every read) needs `Authorization: Bearer <token>`.
+    Skill documents, trajectories, demonstrations and hand tracks are described by the JSON
+    Schemas beside this file; the served /v1/openapi.json has them bundled under components.
+servers:
+  - url: http://127.0.0.1:8080
+components:
+  securitySchemes:
+    bearer: {type: http, scheme: bearer}
+  parameters:
+    lib: {name: lib, in: path, required: true, schema: {$ref: "#/components/schemas/Name"}}
+    skill: {name: skill, in: path, required: true, schema: {$ref: "#/components/schemas/Name"}}
+    alias: {name: alias, in: path, required: true, schema: {$ref: "#/components/schemas/Name"}}
+    demo_id: {name: id, in: path, required: true, schema: {type: integer, minimum: 1}}
+  responses:
+    Error:
+      description: An error, with the field at fault when there is one.
+      content:
+        application/json: {schema: {$ref: "#/components/schemas/Error"}}
+  schemas:
+    Name:
+      type: string
+      pattern: "^[A-Za-z0-9_-][A-Za-z0-9._-]{0,63}$"
+    Error:
+      type: object
+      additionalProperties: false
+      required: [error]
+      properties:
+        error:
+          type: object
+          additionalProperties: false
+          required: [code, message, field]
+          properties:
+            code: {type: string, description: "Stable, machine-readable: invalid_parameter, not_found, conflict, unauthorized, too_large, unsupported_format, ..."}
+            message: {type: string}
+            field: {type: [string, "null"], description: "The parameter, header or JSON path at fault."}
+    JobError:
+      type: [object, "null"]
+      properties:
+        code: {type: string}
+        message: {type: string}
+        field: {type: [string, "null"]}
+    Status: {enum: [queued, running, done, failed]}
+    Demo:
+      type: object
+      additionalProperties: false
+      required: [id, name, status, format, recording, progress, report, error, content_kind, created_at, updated_at, links]
+      properties:
+        id: {type: integer}
+        name: {type: string}
+        status: {$ref: "#/components/schemas/Status"}
+        format: {type: string, description: "csv or json (a hand_track or demonstration document)"}
+        recording:
+          type: object
+          required: [sha256]
+          properties: {sha256: {type: string, pattern: "^[0-9a-f]{64}$"}}
+        progress:
+          type: object
+          required: [frames_done, frames_total]
+          properties: {frames_done: {type: integer}, frames_total: {type: integer}}
+        report:
+          type: [object, "null"]
+          description: Quality report of the extraction (frames total, frames with a hand, duration, ...).
+          properties:
+            source: {type: string}
+            frames_total: {type: integer}
+            frames_with_hand: {type: integer}
+            duration: {type: number}
+        error: {$ref: "#/components/schemas/JobError"}
+        content_kind: {enum: [demonstration, hand_track, null]}
+        created_at: {type: string}
+        updated_at: {type: string}
+        links:
+          type: object
+          properties: {self: {type: string}, track: {type: string}}
+    Job:
+      type: object
+      additionalProperties: false
+      required: [id, kind, state, demo, learn, params, result_version, error, attempts, created_at, updated_at, links]
+      properties:
+        id: {type: integer}
+        kind: {enum: [extract, learn]}
+        state: {$ref: "#/components/schemas/Status"}
+        demo: {type: integer}
+        learn:
+          type: [object, "null"]
+          properties: {library: {type: string}, skill: {type: string}}
+        params: {oneOf: [{$ref: "learn_params.schema.json"}, {type: "null"}]}
+        result_version: {type: [integer, "null"], description: "The version a learn job produced (or found identical)."}
+        error: {$ref: "#/components/schemas/JobError"}
+        attempts: {type: integer}
+        created_at: {type: string}
+        updated_at: {type: string}
+        links: {type: object}
+    DemoCreated:
+      type: object
+      additionalProperties: false
+      required: [demo, job, recording]
+      properties:
+        demo: {$ref: "#/components/schemas/Demo"}
+        job: {$ref: "#/components/schemas/Job"}
+        recording:
+          type: object
+          required: [sha256, size, already_stored]
+          properties:
+            sha256: {type: string}
+            size: {type: integer}
+            already_stored: {type: boolean, description: "The same bytes were uploaded before: stored once."}
+    Library:
+      type: object
+      additionalProperties: false
+      required: [name, description, created_at]
+      properties:
+        name: {$ref: "#/components/schemas/Name"}
+        description: {type: string}
+        created_at: {type: string}
+    Skill:
+      type: object
+      additionalProperties: false
+      required: [library, name, description, created_at, latest_version, version_count, aliases, tags]
+      properties:
+        library: {type: string}
+        name: {type: string}
+        description: {type: string}
+        created_at: {type: string}
+        latest_version: {type: [integer, "null"]}
+        version_count: {type: integer}
+        aliases: {type: object, additionalProperties: {type: integer}}
+        tags: {type: object, additionalProperties: {type: string}}
+    Version:
+      type: object
+      additionalProperties: false
+      required: [library, skill, number, demo, params, quality, lineage, digest, created_at]
+      properties:
+        library: {type: string}
+        skill: {type: string}
+        number: {type: integer, minimum: 1}
+        demo: {type: [integer, "null"], description: "The demo it was learned from (null when imported)."}
+        params: {$ref: "learn_params.schema.json"}
+        quality:
+          type: object
+          properties:
+            reproduction_rmse: {type: number}
+            reproduction_max: {type: number}
+            orientation_rmse_deg: {type: number}
+            demo_samples: {type: integer}
+            tau: {type: number}
+        lineage:
+          type: object
+          properties: {demo_id: {type: integer}, demo_name: {type: string}, recording_sha256: {type: string}}
+        digest: {type: string, description: "sha256 of the skill document"}
+        created_at: {type: string}
+        skill_document: {$ref: "skill.schema.json"}
+    LearnRequest:
+      type: object
+      additionalProperties: false
+      required: [demo]
+      properties:
+        demo: {type: integer}
+        params: {$ref: "learn_params.schema.json"}
+    TrajectoryRequest:
+      type: object
+      additionalProperties: false
+      required: [start, goal]
+      properties:
+        start: {$ref: "common.schema.json#/$defs/vec3"}
+        goal: {$ref: "common.schema.json#/$defs/vec3"}
+        start_orientation: {$ref: "common.schema.json#/$defs/quaternion"}
+        goal_orientation: {$ref: "common.schema.json#/$defs/quaternion"}
+        duration: {type: number}
+        dt: {type: number}
+        goal_tolerance: {type: number}
+        continue_past_tau: {type: boolean}
+        max_overtime: {type: number}
+    LibraryExport:
+      type: object
+      required: [kind, schema_version, library, skills]
+      properties:
+        kind: {const: library_export}
+        schema_version: {const: 1}
+        library: {$ref: "#/components/schemas/Library"}
+        skills:
+          type: array
+          items:
+            type: object
+            required: [name, versions, aliases, tags]
+            properties:
+              name: {type: string}
+              description: {type: string}
+              created_at: {type: string}
+              aliases: {type: object, additionalProperties: {type: integer}}
+              tags: {type: object, additionalProperties: {type: string}}
+              versions:
+                type: array
+                items:
+                  type: object
+                  required: [number, params, params_digest, skill, digest, quality, lineage]
+                  properties:
+                    number: {type: integer}
+                    params: {$ref: "learn_params.schema.json"}
+                    params_digest: {type: string}
+                    skill: {$ref: "skill.schema.json"}
+                    digest: {type: string}
+                    quality: {type: object}
+                    lineage: {type: object}
+                    created_at: {type: string}
+security:
+  - {}
+  - bearer: []
+paths:
+  /healthz:
+    get:
+      summary: Liveness
+      responses:
+        "200":
+          description: The process answers.
+          content: {application/json: {schema: {type: object, required: [status], properties: {status: {const: ok}}}}}
+  /readyz:
+    get:
+      summary: Readiness (the database answers, not shutting down)
+      responses:
+        "200":
+          description: Ready.
+          content: {application/json: {schema: {type: object, required: [status], properties: {status: {const: ready}}}}}
+        "503": {$ref: "#/components/responses/Error"}
+  /metrics:
+    get:
+      summary: Prometheus metrics (requests and latency per route, jobs by state, database size)
+      responses:
+        "200":
+          description: Text exposition format.
+          content: {text/plain: {schema: {type: string}}}
+  /v1/openapi.json:
+    get:
+      summary: This document, with the JSON Schemas bundled
+      responses:
+        "200":
+          description: OpenAPI 3.1.
+          content: {application/json: {schema: {type: object}}}
+  /v1/demos:
+    post:
+      summary: Upload a recording (streamed to disk; stored once per content)
+      description: |
+        The body is the recording: a trajectory CSV (`t,x,y,z[,qw,qx,qy,qz][,grip]`, text/csv) or a
+        hand_track / demonstration JSON document (application/json). Extraction runs as a job.
+        With `learn=LIBRARY/SKILL` a new skill version is learned when extraction succeeds; any
+        learning parameter (schema learn_params) may then be given as a query parameter.
+      parameters:
+        - {name: format, in: query, schema: {enum: [csv, json]}, description: "Overrides the Content-Type."}
+        - {name: name, in: query, schema: {type: string, maxLength: 200}}
+        - {name: learn, in: query, schema: {type: string, pattern: "^[^/]+/[^/]+$"}}
+      requestBody:
+        required: true
+        content:
+          text/csv: {schema: {type: string}}
+          application/json: {schema: {type: object}}
+      responses:
+        "202":
+          description: Stored; extraction queued.
+          headers: {Location: {schema: {type: string}}}
+          content: {application/json: {schema: {$ref: "#/components/schemas/DemoCreated"}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "413": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
+        "507": {$ref: "#/components/responses/Error"}
+    get:
+      summary: List demos
+      parameters:
+        - {name: limit, in: query, schema: {type: integer, minimum: 1, maximum: 1000, default: 100}}
+        - {name: after, in: query, schema: {type: integer, minimum: 0}, description: "Return demos with a larger id (paging)."}
+      responses:
+        "200":
+          description: Demos by id.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [demos, next_after]
+                properties:
+                  demos: {type: array, items: {$ref: "#/components/schemas/Demo"}}
+                  next_after: {type: [integer, "null"]}
+        "400": {$ref: "#/components/responses/Error"}
+  /v1/demos/{id}:
+    parameters: [{$ref: "#/components/parameters/demo_id"}]
+    get:
+      summary: A demo, with its status, progress, quality report and error
+      responses:
+        "200": {description: The demo., content: {application/json: {schema: {$ref: "#/components/schemas/Demo"}}}}
+        "404": {$ref: "#/components/responses/Error"}
+    delete:
+      summary: Delete a demo (refused while a skill version depends on it)
+      responses:
+        "204": {description: Deleted.}
+        "404": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+  /v1/demos/{id}/track:
+    parameters: [{$ref: "#/components/parameters/demo_id"}]
+    get:
+      summary: The extracted track (a demonstration or a hand track), as JSON or CSV
+      parameters:
+        - {name: format, in: query, schema: {enum: [json, csv]}}
+      responses:
+        "200":
+          description: The track.
+          content:
+            application/json: {schema: {oneOf: [{$ref: "demonstration.schema.json"}, {$ref: "hand_track.schema.json"}]}}
+            text/csv: {schema: {type: string}}
+        "400": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+  /v1/jobs/{id}:
+    parameters: [{name: id, in: path, required: true, schema: {type: integer, minimum: 1}}]
+    get:
+      summary: A job (extract or learn)
+      responses:
+        "200": {description: The job., content: {application/json: {schema: {$ref: "#/components/schemas/Job"}}}}
+        "404": {$ref: "#/components/responses/Error"}
+  /v1/libraries:
+    post:
+      summary: Create a library
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [name]
+              properties: {name: {$ref: "#/components/schemas/Name"}, description: {type: string}}
+      responses:
+        "201": {description: Created., content: {application/json: {schema: {$ref: "#/components/schemas/Library"}}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/Error"}
+    get:
+      summary: List libraries
+      responses:
+        "200":
+          description: Libraries by name.
+          content:
+            application/json:
+              schema: {type: object, required: [libraries], properties: {libraries: {type: array, items: {$ref: "#/components/schemas/Library"}}}}
+  /v1/libraries/import:
+    post:
+      summary: Import a library from an export document (every digest is checked)
+      requestBody:
+        required: true
+        content: {application/json: {schema: {$ref: "#/components/schemas/LibraryExport"}}}
+      responses:
+        "201": {description: Imported., content: {application/json: {schema: {$ref: "#/components/schemas/Library"}}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
+  /v1/libraries/{lib}:
+    parameters: [{$ref: "#/components/parameters/lib"}]
+    get:
+      summary: A library and its skills
+      responses:
+        "200":
+          description: The library.
+          content:
+            application/json:
+              schema:
+                type: object
+                additionalProperties: false
+                required: [name, description, created_at, skills]
+                properties:
+                  name: {$ref: "#/components/schemas/Name"}
+                  description: {type: string}
+                  created_at: {type: string}
+                  skills: {type: array, items: {$ref: "#/components/schemas/Skill"}}
+        "400": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+    delete:
+      summary: Delete a library with all its skills, versions, aliases and tags
+      responses:
+        "204": {description: Deleted.}
+        "404": {$ref: "#/components/responses/Error"}
+  /v1/libraries/{lib}/export:
+    parameters: [{$ref: "#/components/parameters/lib"}]
+    get:
+      summary: Export a library as one JSON document (every skill, version, alias and tag)
+      responses:
+        "200": {description: The export., content: {application/json: {schema: {$ref: "#/components/schemas/LibraryExport"}}}}
+        "404": {$ref: "#/components/responses/Error"}
+  /v1/libraries/{lib}/skills:
+    parameters: [{$ref: "#/components/parameters/lib"}]
+    get:
+      summary: Skills of a library
+      responses:
+        "200":
+          description: Skills by name.
+          content:
+            application/json:
+              schema: {type: object, required: [skills], properties: {skills: {type: array, items: {$ref: "#/components/schemas/Skill"}}}}
+        "404": {$ref: "#/components/responses/Error"}
+  /v1/libraries/{lib}/skills/{skill}:
+    parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}]
+    get:
+      summary: A skill (latest version, aliases, tags)
+      responses:
+        "200": {description: The skill., content: {application/json: {schema: {$ref: "#/components/schemas/Skill"}}}}
+        "404": {$ref: "#/components/responses/Error"}
+    patch:
+      summary: Change a skill's description or tags (tags are replaced as a whole)
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              properties:
+                description: {type: string}
+                tags: {type: object, additionalProperties: {type: string}}
+      responses:
+        "200": {description: The skill., content: {application/json: {schema: {$ref: "#/components/schemas/Skill"}}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+  /v1/libraries/{lib}/skills/{skill}/versions:
+    parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}]
+    post:
+      summary: Learn a new version from a demo (identical demo + params returns the existing version)
+      requestBody:
+        required: true
+        content: {application/json: {schema: {$ref: "#/components/schemas/LearnRequest"}}}
+      responses:
+        "200":
+          description: An identical version exists.
+          content:
+            application/json:
+              schema: {type: object, required: [version, job], properties: {version: {$ref: "#/components/schemas/Version"}, job: {type: "null"}}}
+        "202":
+          description: Learning queued; poll the job.
+          headers: {Location: {schema: {type: string}}}
+          content:
+            application/json:
+              schema: {type: object, required: [version, job], properties: {version: {type: "null"}, job: {$ref: "#/components/schemas/Job"}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
+    get:
+      summary: Versions of a skill, oldest first
+      responses:
+        "200":
+          description: Versions.
+          content:
+            application/json:
+              schema: {type: object, required: [versions], properties: {versions: {type: array, items: {$ref: "#/components/schemas/Version"}}}}
+        "404": {$ref: "#/components/responses/Error"}
+  /v1/libraries/{lib}/skills/{skill}/versions/{n}:
+    parameters:
+      - {$ref: "#/components/parameters/lib"}
+      - {$ref: "#/components/parameters/skill"}
+      - {name: n, in: path, required: true, schema: {type: integer, minimum: 1}}
+    get:
+      summary: One version (params, quality, lineage, digest; the skill document with include_skill=true)
+      parameters:
+        - {name: include_skill, in: query, schema: {type: boolean}}
+      responses:
+        "200": {description: The version., content: {application/json: {schema: {$ref: "#/components/schemas/Version"}}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+  /v1/libraries/{lib}/skills/{skill}/aliases/{alias}:
+    parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}, {$ref: "#/components/parameters/alias"}]
+    put:
+      summary: Point an alias (e.g. stable) at a version
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {type: object, required: [version], properties: {version: {type: integer, minimum: 1}}}
+      responses:
+        "200":
+          description: The alias.
+          content:
+            application/json:
+              schema: {type: object, required: [alias, version], properties: {alias: {type: string}, version: {type: integer}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+    delete:
+      summary: Remove an alias
+      responses:
+        "204": {description: Removed.}
+        "404": {$ref: "#/components/responses/Error"}
+  /v1/libraries/{lib}/skills/{skill}/trajectory:
+    parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}]
+    get:
+      summary: A trajectory for a new start and goal (the latest version unless version or alias is given)
+      parameters:
+        - {name: start, in: query, required: true, schema: {type: string}, description: "x,y,z"}
+        - {name: goal, in: query, required: true, schema: {type: string}, description: "x,y,z"}
+        - {name: version, in: query, schema: {type: integer, minimum: 1}}
+        - {name: alias, in: query, schema: {$ref: "#/components/schemas/Name"}}
+        - {name: start_orientation, in: query, schema: {type: string}, description: "w,x,y,z"}
+        - {name: goal_orientation, in: query, schema: {type: string}, description: "w,x,y,z (skills learned with orientation=dmp)"}
+        - {name: duration, in: query, schema: {type: number, minimum: 0.01, maximum: 3600}, description: "tau; default the demo's"}
+        - {name: dt, in: query, schema: {type: number, minimum: 0.0001, maximum: 10, default: 0.01}}
+        - {name: goal_tolerance, in: query, schema: {type: number, minimum: 0.000001, maximum: 1, default: 0.0001}}
+        - {name: continue_past_tau, in: query, schema: {type: boolean, default: true}}
+        - {name: max_overtime, in: query, schema: {type: number, minimum: 0, maximum: 2, default: 2}}
+        - {name: format, in: query, schema: {enum: [json, csv, msgpack]}, description: "Or the Accept header."}
+      responses:
+        "200":
+          description: The trajectory.
+          headers:
+            X-Mimic-Skill-Version: {schema: {type: integer}}
+            X-Mimic-Skill-Digest: {schema: {type: string}}
+          content:
+            application/json: {schema: {$ref: "trajectory.schema.json"}}
+            text/csv: {schema: {type: string}}
+            application/msgpack: {schema: {type: string, contentEncoding: binary}}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
+  /v1/libraries/{lib}/skills/{skill}/trajectories:
+    parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}]
+    post:
+      summary: Trajectories for a batch of start/goal pairs from one version
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [requests]
+              properties:
+                requests: {type: array, minItems: 1, maxItems: 100, items: {$ref: "#/components/schemas/TrajectoryRequest"}}
+                version: {type: integer, minimum: 1}
+                alias: {type: string}
+      responses:
+        "200":
+          description: One trajectory per request, in order.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [version, digest, trajectories]
+                properties:
+                  version: {type: integer}
+                  digest: {type: string}
+                  trajectories: {type: array, items: {$ref: "trajectory.schema.json"}}
+        "400": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}

@@ -4,11 +4,12 @@ find_package(OpenSSL REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_package(Threads REQUIRED)
 
-# The OpenAPI description, converted to JSON at build time and compiled in.
+# The OpenAPI description, bundled with the JSON Schemas at build time and compiled in.
+file(GLOB MIMIC_SCHEMAS ${MIMIC_ROOT}/schema/*.schema.json)
 set(OPENAPI_CPP ${CMAKE_CURRENT_BINARY_DIR}/openapi_json.cpp)
 add_custom_command(OUTPUT ${OPENAPI_CPP}
   COMMAND /usr/bin/python3 ${MIMIC_ROOT}/scripts/yaml_to_cpp.py ${MIMIC_ROOT}/schema/openapi.yaml ${OPENAPI_CPP}
-  DEPENDS ${MIMIC_ROOT}/schema/openapi.yaml ${MIMIC_ROOT}/scripts/yaml_to_cpp.py
+  DEPENDS ${MIMIC_ROOT}/schema/openapi.yaml ${MIMIC_ROOT}/scripts/yaml_to_cpp.py ${MIMIC_SCHEMAS}
   COMMENT "Embedding schema/openapi.yaml")
 
 add_library(mimic_server

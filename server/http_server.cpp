@@ -62,7 +62,7 @@ class Session : public std::enable_shared_from_this<Session> {
     }
     if (app_.is_upload(req_)) {
       if (auto denied = app_.check_auth(req_)) return reply(*denied, true);  // before reading a byte of body
-      if (h.payload_size() && *h.payload_size() > app_.config().upload_limit)
+      if (header_->content_length() && *header_->content_length() > app_.config().upload_limit)
         return reply(error_response(http::status::payload_too_large, "too_large",
                                     "the recording is larger than the upload limit of " +
                                         std::to_string(app_.config().upload_limit) + " bytes", "body"), true);
@@ -91,6 +91,7 @@ class Session : public std::enable_shared_from_this<Session> {
   }
 
   void read_text_body() {
+    if (text_->is_done()) return on_text_body({}, 0);
     stream_.expires_after(timeout());
     http::async_read(stream_, buffer_, *text_, beast::bind_front_handler(&Session::on_text_body, shared_from_this()));
   }
@@ -106,6 +107,7 @@ class Session : public std::enable_shared_from_this<Session> {
   }
 
   void read_upload() {
+    if (file_->is_done()) return on_upload({}, 0);  // an empty body
     stream_.expires_after(timeout());  // per chunk: a large upload may take long, a stalled one may not
     http::async_read_some(stream_, buffer_, *file_, beast::bind_front_handler(&Session::on_upload, shared_from_this()));
   }

@@ -31,3 +31,8 @@ add_test(NAME schema.documents_match_json_schemas
 # The CLI as a user runs it: outputs, and one-line errors that write nothing.
 add_test(NAME cli.learn_rollout_and_bad_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:mimic> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+
+# mimicd over HTTP on 127.0.0.1: every route against schema/openapi.yaml, restarts, lock, auth.
+add_test(NAME api.mimicd_http
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_api.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+set_tests_properties(api.mimicd_http PROPERTIES TIMEOUT 300)

@@ -1,0 +1,152 @@
+"""Starting and stopping mimicd for tests (127.0.0.1 only, bounded waits), plain HTTP requests,
+and a checker that holds every response to schema/openapi.yaml (as served at /v1/openapi.json)."""
+import http.client
+import json
+import os
+import re
+import signal
+import subprocess
+import tempfile
+import time
+
+import jsonschema
+
+
+class Server:
+    def __init__(self, binary, data_dir=None, args=()):
+        self.binary = binary
+        self.own_dir = data_dir is None
+        self.data_dir = data_dir or tempfile.mkdtemp(prefix="mimicd-test-")
+        self.args = list(args)
+        self.proc = None
+        self.port = None
+
+    def start(self, expect_failure=False):
+        port_file = os.path.join(self.data_dir, "port")
+        if os.path.exists(port_file):
+            os.remove(port_file)
+        if getattr(self, "log", None):
+            self.log.close()
+        self.log = open(os.path.join(tempfile.gettempdir(), f"mimicd-{os.getpid()}-{id(self)}.log"), "w+")
+        self.proc = subprocess.Popen(
+            [self.binary, "--port", "0", "--data-dir", self.data_dir, "--port-file", port_file] + self.args,
+            stdout=self.log, stderr=subprocess.STDOUT)
+        deadline = time.time() + 15
+        while time.time() < deadline:
+            if os.path.exists(port_file):
+                self.port = int(open(port_file).read())
+                return self
+            if self.proc.poll() is not None:
+                if expect_failure:
+                    return self
+                raise RuntimeError("mimicd exited: " + self.output())
+            time.sleep(0.02)
+        self.kill()
+        raise RuntimeError("mimicd did not start within 15 s")
+
+    def output(self):
+        self.log.flush()
+        self.log.seek(0)
+        return self.log.read()
+
+    def stop(self):
+        """SIGTERM and wait (bounded); returns the exit code."""
+        if self.proc and self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGTERM)
+            try:
+                self.proc.wait(timeout=15)
+            except subprocess.TimeoutExpired:
+                self.kill()
+        return self.proc.returncode if self.proc else None
+
+    def close_log(self):
+        if getattr(self, "log", None):
+            self.log.close()
+
+    def kill(self):
+        if self.proc and self.proc.poll() is None:
+            self.proc.kill()
+            self.proc.wait(timeout=15)
+
+    def request(self, method, path, body=None, headers=None, content_type=None):
+        conn = http.client.HTTPConnection("127.0.0.1", self.port, timeout=30)
+        h = dict(headers or {})
+        if isinstance(body, (dict, list)):
+            body = json.dumps(body).encode()
+            h.setdefault("Content-Type", "application/json")
+        if content_type:
+            h["Content-Type"] = content_type
+        conn.request(method, path, body=body, headers=h)
+        r = conn.getresponse()
+        data = r.read()
+        conn.close()
+        return Reply(r.status, {k.lower(): v for k, v in r.getheaders()}, data, method, path)
+
+    def wait_job(self, job_id, timeout=30):
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            job = self.request("GET", f"/v1/jobs/{job_id}").json()
+            if job["state"] in ("done", "failed"):
+                return job
+            time.sleep(0.02)
+        raise AssertionError(f"job {job_id} did not finish within {timeout} s")
+
+
+class Reply:
+    def __init__(self, status, headers, body, method, path):
+        self.status, self.headers, self.body, self.method, self.path = status, headers, body, method, path
+
+    def json(self):
+        return json.loads(self.body)
+
+    def __repr__(self):
+        return f"{self.method} {self.path} -> {self.status} {self.body[:300]!r}"
+
+
+class Contract:
+    """Validates replies against the OpenAPI document and records which operations were seen."""
+
+    def __init__(self, spec):
+        self.spec = spec
+        self.seen = set()
+        self.routes = []
+        for template, item in spec["paths"].items():
+            rx = "^" + re.sub(r"\{[^/]+\}", "[^/]+", template) + "$"
+            self.routes.append((re.compile(rx), template, item))
+        self.validator_class = jsonschema.validators.validator_for({"$schema": "https://json-schema.org/draft/2020-12/schema"})
+        self.resolver = jsonschema.RefResolver(base_uri="", referrer=spec)
+
+    def check(self, reply):
+        path = reply.path.split("?")[0]
+        for rx, template, item in self.routes:
+            if rx.match(path) and reply.method.lower() in item:
+                op = item[reply.method.lower()]
+                break
+        else:
+            return f"{reply.method} {path} is not in the OpenAPI document"
+        key = (reply.method, template)
+        self.seen.add(key)
+        responses = op["responses"]
+        spec_resp = responses.get(str(reply.status))
+        if spec_resp is None:
+            return f"{reply.method} {template}: status {reply.status} is not documented ({sorted(responses)})"
+        if "$ref" in spec_resp:
+            spec_resp = self.resolver.resolve(spec_resp["$ref"])[1]
+        content = spec_resp.get("content")
+        if not content:
+            return None if not reply.body else f"{key}: {reply.status} should have no body"
+        ctype = reply.headers.get("content-type", "").split(";")[0]
+        if ctype not in content:
+            return f"{key}: content type {ctype} is not documented for {reply.status}"
+        if ctype == "application/json":
+            schema = content[ctype]["schema"]
+            v = self.validator_class(schema, resolver=self.resolver)
+            errors = list(v.iter_errors(reply.json()))
+            if errors:
+                e = errors[0]
+                return f"{key} {reply.status}: {e.json_path}: {e.message[:300]}"
+        return None
+
+    def operations(self):
+        return {(m.upper(), t) for t, item in self.spec["paths"].items() for m in item
+                if m in ("get", "post", "put", "patch", "delete")}

@@ -1,0 +1,389 @@
+#!/usr/bin/python3
+"""mimicd's API end to end over HTTP on 127.0.0.1: every route, happy paths and errors, each
+response held to the OpenAPI document; restart with pending and interrupted jobs; the data-folder
+lock; a newer database refused; auth; upload limits; export -> import -> identical trajectories.
+Usage: test_api.py MIMICD_BINARY EXAMPLE_CSV"""
+import json
+import os
+import shutil
+import sqlite3
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mimicd_harness import Contract, Server  # noqa: E402
+
+MIMICD, EXAMPLE = sys.argv[1], sys.argv[2]
+CSV = open(EXAMPLE, "rb").read()
+PAIRS = [((0.37, -0.34, 0.22), (0.51, 0.11, 0.31)), ((0.50, -0.25, 0.21), (0.50, 0.19, 0.30)),
+         ((0.55, -0.34, 0.28), (0.50, 0.28, 0.32))]
+
+
+def q(p):
+    return ",".join(repr(v) for v in p)
+
+
+class Api(unittest.TestCase):
+    server = None
+    contract = None
+
+    @classmethod
+    def setUpClass(cls):
+        cls.server = Server(MIMICD).start()
+        cls.contract = Contract(cls.server.request("GET", "/v1/openapi.json").json())
+
+    @classmethod
+    def tearDownClass(cls):
+        assert cls.server.stop() == 0, cls.server.output()
+        shutil.rmtree(cls.server.data_dir, ignore_errors=True)
+
+    def call(self, method, path, body=None, status=None, server=None, **kw):
+        r = (server or self.server).request(method, path, body, **kw)
+        problem = self.contract.check(r)
+        self.assertIsNone(problem, repr(r))
+        if status is not None:
+            self.assertEqual(r.status, status, repr(r))
+        if r.status >= 400 and r.headers.get("content-type", "").startswith("application/json"):
+            err = r.json()["error"]
+            self.assertTrue(err["message"])
+        return r
+
+    def learned_skill(self, lib="paper", skill="sponge-to-box"):
+        """Creates the library if needed, uploads the example with learn=, waits, returns (demo, version)."""
+        self.server.request("POST", "/v1/libraries", {"name": lib})
+        r = self.call("POST", f"/v1/demos?learn={lib}/{skill}&name=example", CSV, 202, content_type="text/csv")
+        demo = r.json()["demo"]["id"]
+        extract = self.server.wait_job(r.json()["job"]["id"])
+        self.assertEqual(extract["state"], "done", extract)
+        learn_jobs = [j for j in range(extract["id"] + 1, extract["id"] + 10)
+                      if self.server.request("GET", f"/v1/jobs/{j}").status == 200
+                      and self.server.request("GET", f"/v1/jobs/{j}").json()["demo"] == demo]
+        job = self.server.wait_job(learn_jobs[0])
+        self.assertEqual(job["state"], "done", job)
+        return demo, job["result_version"]
+
+    # --- operations ------------------------------------------------------------------------------
+
+    def test_ops_routes(self):
+        self.assertEqual(self.call("GET", "/healthz", status=200).json(), {"status": "ok"})
+        self.call("GET", "/readyz", status=200)
+        metrics = self.call("GET", "/metrics", status=200).body.decode()
+        self.assertIn("mimic_http_requests_total{", metrics)
+        self.assertIn("mimic_http_request_duration_seconds_bucket{", metrics)
+        self.assertIn('mimic_jobs{state="queued"}', metrics)
+        self.assertIn("mimic_database_bytes ", metrics)
+        spec = self.call("GET", "/v1/openapi.json", status=200).json()
+        self.assertEqual(spec["openapi"], "3.1.0")
+        self.assertIn("trajectory", spec["components"]["schemas"])
+        self.assertEqual(self.server.request("GET", "/v1/nothing").status, 404)
+        r = self.server.request("PUT", "/v1/demos")
+        self.assertEqual(r.status, 405)
+        self.assertIn("GET", r.headers["allow"])
+
+    # --- libraries -------------------------------------------------------------------------------
+
+    def test_libraries(self):
+        r = self.call("POST", "/v1/libraries", {"name": "lib-a", "description": "first"}, 201)
+        self.assertEqual(r.headers["location"], "/v1/libraries/lib-a")
+        self.call("POST", "/v1/libraries", {"name": "lib-a"}, 409)
+        bad = self.call("POST", "/v1/libraries", {"name": "../etc"}, 400).json()["error"]
+        self.assertEqual(bad["field"], "name")
+        self.call("POST", "/v1/libraries", {"name": ""}, 400)
+        self.call("POST", "/v1/libraries", {}, 400)
+        self.call("POST", "/v1/libraries", b"{not json", 400, content_type="application/json")
+        self.call("POST", "/v1/libraries", b"name=x", 415, content_type="application/x-www-form-urlencoded")
+        names = [lib["name"] for lib in self.call("GET", "/v1/libraries", status=200).json()["libraries"]]
+        self.assertIn("lib-a", names)
+        got = self.call("GET", "/v1/libraries/lib-a", status=200).json()
+        self.assertEqual(got["description"], "first")
+        self.assertEqual(got["skills"], [])
+        self.call("GET", "/v1/libraries/nope", status=404)
+        self.call("GET", "/v1/libraries/bad%20name", status=400)
+        self.call("DELETE", "/v1/libraries/lib-a", status=204)
+        self.call("DELETE", "/v1/libraries/lib-a", status=404)
+
+    # --- demos, jobs, versions, aliases ------------------------------------------------------------
+
+    def test_upload_learn_version_alias_and_trajectories(self):
+        demo, v1 = self.learned_skill()
+        self.assertEqual(v1, 1)
+        d = self.call("GET", f"/v1/demos/{demo}", status=200).json()
+        self.assertEqual(d["status"], "done")
+        self.assertEqual(d["report"]["frames_total"], 121)
+        self.assertEqual(d["progress"], {"frames_done": 121, "frames_total": 121})
+        listing = self.call("GET", "/v1/demos?limit=1000", status=200).json()
+        self.assertIn(demo, [x["id"] for x in listing["demos"]])
+        track = self.call("GET", f"/v1/demos/{demo}/track", status=200).json()
+        self.assertEqual(track["kind"], "demonstration")
+        self.assertEqual(len(track["t"]), 121)
+        csv = self.call("GET", f"/v1/demos/{demo}/track?format=csv", status=200).body.decode()
+        self.assertTrue(csv.startswith("t,x,y,z,qw,qx,qy,qz,grip\n"))
+        self.call("GET", f"/v1/demos/{demo}/track?format=xml", status=400)
+
+        # Identical demo + params: the existing version, at once.
+        same = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/versions", {"demo": demo}, 200).json()
+        self.assertEqual(same["version"]["number"], 1)
+        # Other params: version 2, through a job.
+        r = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/versions",
+                      {"demo": demo, "params": {"bases": 40, "orientation": "dmp"}}, 202)
+        job = self.server.wait_job(r.json()["job"]["id"])
+        self.assertEqual(job["result_version"], 2)
+        self.call("GET", f"/v1/jobs/{job['id']}", status=200)
+        bad = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/versions",
+                        {"demo": demo, "params": {"bases": 1}}, 422).json()["error"]
+        self.assertEqual(bad["field"], "params.bases")
+        self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/versions", {"demo": 99999}, 404)
+        self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/versions", {"params": {}}, 400)
+
+        versions = self.call("GET", "/v1/libraries/paper/skills/sponge-to-box/versions", status=200).json()["versions"]
+        self.assertEqual([v["number"] for v in versions], [1, 2])
+        self.assertEqual(versions[0]["lineage"]["demo_id"], demo)
+        one = self.call("GET", "/v1/libraries/paper/skills/sponge-to-box/versions/2?include_skill=true", status=200).json()
+        self.assertEqual(one["params"]["bases"], 40)
+        self.assertEqual(one["skill_document"]["kind"], "skill")
+        self.call("GET", "/v1/libraries/paper/skills/sponge-to-box/versions/7", status=404)
+        self.call("GET", "/v1/libraries/paper/skills/sponge-to-box/versions/x", status=404)
+
+        self.call("PUT", "/v1/libraries/paper/skills/sponge-to-box/aliases/stable", {"version": 1}, 200)
+        self.call("PUT", "/v1/libraries/paper/skills/sponge-to-box/aliases/stable", {"version": 9}, 404)
+        self.call("PUT", "/v1/libraries/paper/skills/sponge-to-box/aliases/stable", {"version": "1"}, 400)
+        skill = self.call("GET", "/v1/libraries/paper/skills/sponge-to-box", status=200).json()
+        self.assertEqual(skill["aliases"], {"stable": 1})
+        self.assertEqual(skill["latest_version"], 2)
+        self.call("PATCH", "/v1/libraries/paper/skills/sponge-to-box",
+                  {"description": "the paper's task", "tags": {"robot": "panda"}}, 200)
+        self.call("PATCH", "/v1/libraries/paper/skills/sponge-to-box", {"name": "x"}, 400)
+        skills = self.call("GET", "/v1/libraries/paper/skills", status=200).json()["skills"]
+        self.assertEqual(skills[0]["tags"], {"robot": "panda"})
+        self.call("GET", "/v1/libraries/nope/skills", status=404)
+        self.call("GET", "/v1/libraries/paper/skills/nope", status=404)
+
+        # Trajectories: the three new start/goal pairs of the paper, each ending within 1 mm.
+        for start, goal in PAIRS:
+            for selector in ("", "&alias=stable", "&version=1"):
+                r = self.call("GET", f"/v1/libraries/paper/skills/sponge-to-box/trajectory?start={q(start)}&goal={q(goal)}{selector}", status=200)
+                t = r.json()
+                end = t["position"][-1]
+                self.assertLess(sum((a - b) ** 2 for a, b in zip(end, goal)) ** 0.5, 1e-3)
+                self.assertEqual(t["position"][0], list(start))
+                self.assertEqual(r.headers["x-mimic-skill-version"], "1" if selector else "2")
+        base = f"/v1/libraries/paper/skills/sponge-to-box/trajectory?start={q(PAIRS[0][0])}&goal={q(PAIRS[0][1])}"
+        csv = self.call("GET", base + "&format=csv&dt=0.02", status=200)
+        self.assertTrue(csv.body.startswith(b"t,x,y,z,vx"))
+        self.assertEqual(self.call("GET", base, headers={"Accept": "text/csv"}, status=200).headers["content-type"], "text/csv")
+        mp = self.call("GET", base + "&format=msgpack", status=200)
+        self.assertEqual(mp.headers["content-type"], "application/msgpack")
+        self.call("GET", base + "&duration=8&dt=0.004&continue_past_tau=false", status=200)
+        # Bad values, each naming its parameter.
+        for query, field, status in [
+            ("start=0.4,0.1&goal=0.5,0.1,0.3", "start", 400),
+            ("start=0.4,0.1,nan&goal=0.5,0.1,0.3", "start", 400),
+            ("start=0.4,0.1,inf&goal=0.5,0.1,0.3", "start", 400),
+            ("start=0.4,0.1,1e400&goal=0.5,0.1,0.3", "start", 400),
+            ("start=0.4,0.1,0.2&goal=0.5,0.1,1e6", "goal", 400),
+            ("goal=0.5,0.1,0.3", "start", 400),
+            ("start=0.4,0.1,0.2", "goal", 400),
+            ("start=0.4,0.1,0.2&goal=0.5,0.1,0.3&dt=0", "dt", 400),
+            ("start=0.4,0.1,0.2&goal=0.5,0.1,0.3&dt=0.0001&duration=3600", "dt", 400),
+            ("start=0.4,0.1,0.2&goal=0.5,0.1,0.3&duration=-1", "duration", 400),
+            ("start=0.4,0.1,0.2&goal=0.5,0.1,0.3&format=xml", "format", 400),
+            ("start=0.4,0.1,0.2&goal=0.5,0.1,0.3&bogus=1", "bogus", 400),
+            ("start=0.4,0.1,0.2&goal=0.5,0.1,0.3&version=1&alias=stable", "alias", 400),
+            ("start=0.4,0.1,0.2&goal=0.5,0.1,0.3&start=1,1,1", "start", 400),
+            ("start=0.4,0.1,0.2&goal=0.5,0.1,0.3&start_orientation=0,0,0,0", "start_orientation", 400),
+            ("start=0.4,0.1,0.2&goal=0.5,0.1,0.3&goal_orientation=1,0,0,0&version=1", "goal_orientation", 422),
+        ]:
+            err = self.call("GET", f"/v1/libraries/paper/skills/sponge-to-box/trajectory?{query}", status=status).json()["error"]
+            self.assertEqual(err["field"], field, query)
+        self.call("GET", "/v1/libraries/paper/skills/sponge-to-box/trajectory?start=0,0,0&goal=1,1,1&version=9", status=404)
+        self.call("GET", "/v1/libraries/paper/skills/sponge-to-box/trajectory?start=0,0,0&goal=1,1,1&alias=nope", status=404)
+        self.call("GET", "/v1/libraries/paper/skills/nope/trajectory?start=0,0,0&goal=1,1,1", status=404)
+        # A goal orientation with the quaternion DMP version.
+        self.call("GET", base + "&version=2&goal_orientation=0.5,0.5,0.5,0.5", status=200)
+
+        # Batch.
+        batch = {"alias": "stable", "requests": [{"start": list(s), "goal": list(g)} for s, g in PAIRS]}
+        out = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/trajectories", batch, 200).json()
+        self.assertEqual(out["version"], 1)
+        self.assertEqual(len(out["trajectories"]), 3)
+        single = self.call("GET", f"/v1/libraries/paper/skills/sponge-to-box/trajectory?start={q(PAIRS[1][0])}&goal={q(PAIRS[1][1])}&alias=stable", status=200).json()
+        self.assertEqual(out["trajectories"][1], single)
+        self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/trajectories", {"requests": []}, 400)
+        err = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/trajectories",
+                        {"requests": [{"start": [0, 0, 0]}]}, 422).json()["error"]
+        self.assertEqual(err["field"], "requests[0].goal")
+
+        # Deleting a demo a version depends on is refused, and nothing is lost.
+        self.call("DELETE", f"/v1/demos/{demo}", status=409)
+        self.call("GET", f"/v1/demos/{demo}", status=200)
+        self.call("DELETE", "/v1/libraries/paper/skills/sponge-to-box/aliases/stable", status=204)
+        self.call("DELETE", "/v1/libraries/paper/skills/sponge-to-box/aliases/stable", status=404)
+
+    def test_export_import_gives_identical_trajectories(self):
+        demo, _ = self.learned_skill("exp", "skill")
+        self.call("PUT", "/v1/libraries/exp/skills/skill/aliases/stable", {"version": 1}, 200)
+        doc = self.call("GET", "/v1/libraries/exp/export", status=200)
+        other = Server(MIMICD).start()
+        try:
+            self.call("POST", "/v1/libraries/import", doc.body, 201, server=other, content_type="application/json")
+            self.call("POST", "/v1/libraries/import", doc.body, 409, server=other, content_type="application/json")
+            for start, goal in PAIRS:
+                path = f"/v1/libraries/exp/skills/skill/trajectory?start={q(start)}&goal={q(goal)}&alias=stable"
+                self.assertEqual(self.server.request("GET", path).body, other.request("GET", path).body)
+            tampered = json.loads(doc.body)
+            tampered["library"]["name"] = "exp2"
+            tampered["skills"][0]["versions"][0]["skill"]["tau"] = 99.0
+            err = self.call("POST", "/v1/libraries/import", tampered, 422, server=other).json()["error"]
+            self.assertIn("digest", err["field"])
+            self.call("GET", "/v1/libraries/exp2", status=404, server=other)
+        finally:
+            self.assertEqual(other.stop(), 0)
+            shutil.rmtree(other.data_dir, ignore_errors=True)
+
+    def test_upload_errors_and_content_addressing(self):
+        self.call("POST", "/v1/demos", CSV, 415)  # no format, no Content-Type
+        self.call("POST", "/v1/demos?format=bag", CSV, 415)
+        self.call("POST", "/v1/demos", CSV, 415, content_type="application/zip")
+        self.call("POST", "/v1/demos?format=csv", b"", 400)
+        self.call("POST", "/v1/demos?format=csv&learn=nolib/skill", CSV, 404)
+        self.call("POST", "/v1/demos?format=csv&learn=noslash", CSV, 400)
+        self.call("POST", "/v1/demos?format=csv&bases=10", CSV, 400)  # params without learn=
+        self.server.request("POST", "/v1/libraries", {"name": "uplib"})
+        err = self.call("POST", "/v1/demos?format=csv&learn=uplib/s&bases=1", CSV, 422).json()["error"]
+        self.assertEqual(err["field"], "params.bases")
+        first = self.call("POST", "/v1/demos?format=csv&name=twice", CSV, 202).json()
+        again = self.call("POST", "/v1/demos?format=csv&name=twice", CSV, 202).json()
+        self.assertEqual(first["recording"]["sha256"], again["recording"]["sha256"])
+        self.assertTrue(again["recording"]["already_stored"])
+        rec_dir = os.path.join(self.server.data_dir, "recordings")
+        self.assertEqual(len([f for f in os.listdir(rec_dir) if f.startswith(first["recording"]["sha256"])]), 1)
+        self.assertEqual(os.listdir(os.path.join(self.server.data_dir, "uploads")), [])
+        # A malformed recording: the job and the demo fail with the line at fault.
+        bad = self.call("POST", "/v1/demos?format=csv", b"t,x,y,z\n0,0.1,0.2,0.3\n0.1,0.1,oops,0.3\n", 202).json()
+        job = self.server.wait_job(bad["job"]["id"])
+        self.assertEqual(job["state"], "failed")
+        self.assertIn("line 3", job["error"]["message"])
+        d = self.call("GET", f"/v1/demos/{bad['demo']['id']}", status=200).json()
+        self.assertEqual(d["status"], "failed")
+        self.call("GET", f"/v1/demos/{bad['demo']['id']}/track", status=409)
+        self.call("POST", "/v1/libraries/uplib/skills/s/versions", {"demo": bad["demo"]["id"]}, 409)
+        self.call("DELETE", f"/v1/demos/{bad['demo']['id']}", status=204)
+        self.call("GET", f"/v1/demos/{bad['demo']['id']}", status=404)
+        self.call("GET", "/v1/demos/abc", status=404)
+        self.call("GET", "/v1/jobs/0", status=404)
+        self.call("GET", "/v1/demos?limit=0", status=400)
+        # A JSON demonstration document uploads too.
+        doc = {"kind": "demonstration", "schema_version": 1, "t": [i / 30 for i in range(40)],
+               "position": [[0.3 + 0.005 * i, 0.0, 0.2] for i in range(40)],
+               "orientation": [[1, 0, 0, 0]] * 40, "grip": [0] * 40}
+        up = self.call("POST", "/v1/demos", json.dumps(doc).encode(), 202, content_type="application/json").json()
+        self.assertEqual(self.server.wait_job(up["job"]["id"])["state"], "done")
+
+    def test_zz_every_operation_is_exercised(self):
+        missing = self.contract.operations() - self.contract.seen
+        self.assertEqual(missing, set(), "operations in the OpenAPI document that no test called")
+
+
+class Lifecycle(unittest.TestCase):
+    """Restarts, crashes, locks, limits and auth, each on its own server."""
+
+    def test_restart_runs_pending_and_interrupted_jobs(self):
+        s = Server(MIMICD).start()
+        s.request("POST", "/v1/libraries", {"name": "lib"})
+        up = s.request("POST", "/v1/demos?format=csv&learn=lib/skill", CSV).json()
+        s.wait_job(up["job"]["id"])
+        self.assertEqual(s.stop(), 0)
+        # As if the server had died mid-job: the extract job running, a learn job still queued.
+        db = sqlite3.connect(os.path.join(s.data_dir, "mimic.db"))
+        db.execute("UPDATE jobs SET state='running' WHERE kind='extract'")
+        db.execute("UPDATE demos SET status='running'")
+        db.execute("DELETE FROM versions")
+        db.execute("UPDATE jobs SET state='queued', result_version=NULL WHERE kind='learn'")
+        db.commit()
+        db.close()
+        s.start()
+        try:
+            self.assertIn("1 interrupted job(s) requeued", s.output())
+            job = s.wait_job(up["job"]["id"])
+            self.assertEqual(job["state"], "done")
+            self.assertEqual(job["attempts"], 2)
+            deadline = __import__("time").time() + 20
+            versions = []
+            while __import__("time").time() < deadline and not versions:
+                versions = s.request("GET", "/v1/libraries/lib/skills/skill/versions").json().get("versions", [])
+            self.assertTrue(versions)
+            db = sqlite3.connect(os.path.join(s.data_dir, "mimic.db"))
+            self.assertEqual(db.execute("PRAGMA integrity_check").fetchone()[0], "ok")
+            db.close()
+        finally:
+            self.assertEqual(s.stop(), 0)
+            shutil.rmtree(s.data_dir, ignore_errors=True)
+
+    def test_two_servers_cannot_share_a_data_folder(self):
+        a = Server(MIMICD).start()
+        b = Server(MIMICD, data_dir=a.data_dir).start(expect_failure=True)
+        try:
+            self.assertNotEqual(b.proc.wait(timeout=15), 0)
+            self.assertIn("in use by another mimicd", b.output())
+            self.assertEqual(a.request("GET", "/readyz").status, 200)
+        finally:
+            a.stop()
+            shutil.rmtree(a.data_dir, ignore_errors=True)
+
+    def test_a_newer_database_is_refused(self):
+        s = Server(MIMICD).start()
+        self.assertEqual(s.stop(), 0)
+        db = sqlite3.connect(os.path.join(s.data_dir, "mimic.db"))
+        db.execute("PRAGMA user_version = 999")
+        db.commit()
+        db.close()
+        s.start(expect_failure=True)
+        self.assertNotEqual(s.proc.wait(timeout=15), 0)
+        self.assertIn("newer than this build", s.output())
+        shutil.rmtree(s.data_dir, ignore_errors=True)
+
+    def test_upload_limit_and_partial_uploads(self):
+        s = Server(MIMICD, args=["--upload-limit", "1000"]).start()
+        try:
+            r = s.request("POST", "/v1/demos?format=csv", CSV)
+            self.assertEqual(r.status, 413)
+            self.assertEqual(r.json()["error"]["code"], "too_large")
+            self.assertEqual(os.listdir(os.path.join(s.data_dir, "uploads")), [])
+        finally:
+            s.stop()
+        # A partial upload left by a crash is removed at start.
+        open(os.path.join(s.data_dir, "uploads", "crashed.part"), "w").write("half")
+        s.start()
+        try:
+            self.assertEqual(os.listdir(os.path.join(s.data_dir, "uploads")), [])
+            self.assertIn("1 partial upload(s) removed", s.output())
+        finally:
+            s.stop()
+            shutil.rmtree(s.data_dir, ignore_errors=True)
+
+    def test_token_protects_writes(self):
+        s = Server(MIMICD, args=["--token", "s3cret"]).start()
+        try:
+            r = s.request("POST", "/v1/libraries", {"name": "x"})
+            self.assertEqual(r.status, 401)
+            self.assertEqual(r.json()["error"]["field"], "Authorization")
+            self.assertEqual(s.request("POST", "/v1/libraries", {"name": "x"}, headers={"Authorization": "Bearer wrong"}).status, 401)
+            self.assertEqual(s.request("POST", "/v1/demos?format=csv", CSV).status, 401)
+            self.assertEqual(s.request("POST", "/v1/libraries", {"name": "x"}, headers={"Authorization": "Bearer s3cret"}).status, 201)
+            self.assertEqual(s.request("GET", "/v1/libraries").status, 200)  # reads stay open
+        finally:
+            s.stop()
+            shutil.rmtree(s.data_dir, ignore_errors=True)
+        r = Server(MIMICD, args=["--token", "s3cret", "--token-for-reads"]).start()
+        try:
+            self.assertEqual(r.request("GET", "/v1/libraries").status, 401)
+            self.assertEqual(r.request("GET", "/healthz").status, 200)
+            self.assertEqual(r.request("GET", "/v1/libraries", headers={"Authorization": "Bearer s3cret"}).status, 200)
+        finally:
+            r.stop()
+            shutil.rmtree(r.data_dir, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=[sys.argv[0], "-v"])
