@@ -4,6 +4,9 @@ add_executable(mimic
   cli_values.cpp
   files.cpp
   commands/learn.cpp
-  commands/rollout.cpp)
-target_link_libraries(mimic PRIVATE mimic_learn CLI11::CLI11)
+  commands/rollout.cpp
+  commands/server_commands.cpp
+  http_client.cpp)
+find_package(Boost 1.74 REQUIRED)
+target_link_libraries(mimic PRIVATE mimic_learn CLI11::CLI11 Boost::headers)
 mimic_warnings(mimic)

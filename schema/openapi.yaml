@@ -83,7 +83,7 @@ components:
     Job:
       type: object
       additionalProperties: false
-      required: [id, kind, state, demo, learn, params, result_version, error, attempts, created_at, updated_at, links]
+      required: [id, kind, state, demo, learn, params, result_version, next_job, error, attempts, created_at, updated_at, links]
       properties:
         id: {type: integer}
         kind: {enum: [extract, learn]}
@@ -94,6 +94,7 @@ components:
           properties: {library: {type: string}, skill: {type: string}}
         params: {oneOf: [{$ref: "learn_params.schema.json"}, {type: "null"}]}
         result_version: {type: [integer, "null"], description: "The version a learn job produced (or found identical)."}
+        next_job: {type: [integer, "null"], description: "The learn job a finished extraction queued (upload with learn=)."}
         error: {$ref: "#/components/schemas/JobError"}
         attempts: {type: integer}
         created_at: {type: string}

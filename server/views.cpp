@@ -31,6 +31,7 @@ Json job_view(const storage::JobRow& j) {
           {"learn", target},
           {"params", parsed_or_null(j.params)},
           {"result_version", j.result_version ? Json(*j.result_version) : Json(nullptr)},
+          {"next_job", j.next_job ? Json(*j.next_job) : Json(nullptr)},
           {"error", parsed_or_null(j.error)},
           {"attempts", j.attempts},
           {"created_at", j.created_at},

@@ -41,6 +41,7 @@ CREATE TABLE jobs (
   skill          TEXT,
   params         TEXT,
   result_version INTEGER,
+  next_job       INTEGER,
   error          TEXT,
   attempts       INTEGER NOT NULL DEFAULT 0,
   created_at     TEXT NOT NULL DEFAULT )sql" MIMIC_NOW R"sql(,

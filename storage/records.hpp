@@ -46,6 +46,7 @@ struct JobRow {
   std::optional<std::string> library, skill;  // learn target
   std::optional<std::string> params;          // JSON
   std::optional<std::int64_t> result_version;
+  std::optional<std::int64_t> next_job;  // the learn job an extraction queued
   std::optional<std::string> error;  // JSON {code, message, field}
   std::int64_t attempts = 0;
   std::string created_at, updated_at;

@@ -59,6 +59,7 @@ JobRow job(const Statement& st) {
   j.attempts = st.integer(9);
   j.created_at = st.text(10);
   j.updated_at = st.text(11);
+  j.next_job = st.optional_integer(12);
   return j;
 }
 
@@ -247,8 +248,10 @@ std::optional<JobRow> SqliteStore::finish_extraction(std::int64_t job_id, const 
       .bind(1, job_id)
       .run();
   std::optional<JobRow> learn;
-  if (job.library && job.skill)
+  if (job.library && job.skill) {
     learn = insert_learn_job(*db, job.demo_id, {*job.library, *job.skill, job.params.value_or("{}")});
+    db->prepare("UPDATE jobs SET next_job = ? WHERE id = ?").bind(1, learn->id).bind(2, job_id).run();
+  }
   tx.commit();
   return learn;
 }

@@ -32,7 +32,7 @@ DemoRow demo(const Statement& st);
 
 inline constexpr const char* kJobColumns =
     "id, kind, demo_id, state, library, skill, params, result_version, error, attempts, created_at, "
-    "updated_at";
+    "updated_at, next_job";
 JobRow job(const Statement& st);
 
 inline constexpr const char* kVersionColumns =

@@ -36,3 +36,6 @@ add_test(NAME cli.learn_rollout_and_bad_input
 add_test(NAME api.mimicd_http
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_api.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(api.mimicd_http PROPERTIES TIMEOUT 300)
+add_test(NAME cli.server_commands
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/server_cli_test.sh $<TARGET_FILE:mimic> $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+set_tests_properties(cli.server_commands PROPERTIES TIMEOUT 300)

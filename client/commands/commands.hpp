@@ -7,5 +7,7 @@ namespace mimic::cli {
 
 void add_learn(CLI::App& app);
 void add_rollout(CLI::App& app);
+// upload, demos, skills, versions, alias, trajectory, export, import (talk to mimicd).
+void add_server_commands(CLI::App& app);
 
 }  // namespace mimic::cli

@@ -56,10 +56,7 @@ class Api(unittest.TestCase):
         demo = r.json()["demo"]["id"]
         extract = self.server.wait_job(r.json()["job"]["id"])
         self.assertEqual(extract["state"], "done", extract)
-        learn_jobs = [j for j in range(extract["id"] + 1, extract["id"] + 10)
-                      if self.server.request("GET", f"/v1/jobs/{j}").status == 200
-                      and self.server.request("GET", f"/v1/jobs/{j}").json()["demo"] == demo]
-        job = self.server.wait_job(learn_jobs[0])
+        job = self.server.wait_job(extract["next_job"])
         self.assertEqual(job["state"], "done", job)
         return demo, job["result_version"]
 
