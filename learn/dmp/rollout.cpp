@@ -46,6 +46,8 @@ void Rollout::reset(const RolloutRequest& r) {
   if (!std::isfinite(r.max_overtime) || r.max_overtime < 0 ||
       r.max_overtime > SkillModel::kTableSpan - 1)
     throw InputError("max_overtime", "must be in [0, 2] (units of the duration)");
+  if (!std::isfinite(r.max_substep) || r.max_substep < 1e-5 || r.max_substep > 0.1)
+    throw InputError("max_substep", "must be between 0.00001 and 0.1 seconds");
   const double span = r.continue_past_tau ? tau * (1 + r.max_overtime) : tau;
   const double samples = std::floor(span / r.dt + 1e-9) + 1;
   if (samples > static_cast<double>(r.max_samples))
@@ -70,10 +72,11 @@ void Rollout::reset(const RolloutRequest& r) {
   tau_ = tau;
   K_ = model_->stiffness();
   D_ = model_->damping();
-  substeps_ = static_cast<int>(std::ceil(r.dt / kMaxSubstep - 1e-9));
+  substeps_ = static_cast<int>(std::ceil(r.dt / r.max_substep - 1e-9));
   h_ = r.dt / substeps_;
   inv_tau_ = 1 / tau;
   h_over_tau_ = h_ / tau;
+  verlet_damping_ = 1 / (1 + 0.5 * h_over_tau_ * D_);
   decay_h_ = std::exp(-model_->basis().alpha_s() * h_ / tau_);
   decay_half_ = std::exp(-model_->basis().alpha_s() * 0.5 * h_ / tau_);
   scale_ = original_ ? Vec3(goal_ - start_) : Vec3(K_ * (goal_ - start_));
@@ -93,12 +96,15 @@ void Rollout::reset(const RolloutRequest& r) {
   eta_.setZero();
   q_ = q_start;
   model_->forcing(0, f_now_);
+  accel_ = dmp_orientation_ ? Vec3((K_ * 2 * quat_log_unit(q_goal_ * q_.conjugate()) +
+                                    Vec3(f_now_[3], f_now_[4], f_now_[5])) / tau_)
+                            : Vec3::Zero();
   prepare_step_map();
   emitted_ = 0;
   done_ = false;
 }
 
-Vec3 Rollout::drive(double s, const Forcing& f) const {
+inline Vec3 Rollout::drive(double s, const Forcing& f) const {
   const Vec3 force(f[0], f[1], f[2]);
   return original_ ? Vec3(K_ * goal_ + scale_.cwiseProduct(force))
                    : Vec3(K_ * goal_ + K_ * force - s * scale_);
@@ -147,13 +153,16 @@ void Rollout::substep() {
   x_ = p_xx_ * x + p_xv_ * v_ + g0_x_ * c0 + gm_x_ * cm + g1_x_ * c1;
   v_ = p_vx_ * x + p_vv_ * v_ + g0_v_ * c0 + gm_v_ * cm + g1_v_ * c1;
   if (dmp_orientation_) {
-    // tau eta' = K 2 log(g q*) - D eta + f_o;  q' = (1/2) (eta / tau) q.
-    const Vec3 e = 2 * quat_log_unit(q_goal_ * q_.conjugate());
-    const Vec3 fo(f_now_[3], f_now_[4], f_now_[5]);
-    eta_ += h_over_tau_ * (K_ * e - D_ * eta_ + fo);
-    q_ = quat_exp(0.5 * h_over_tau_ * eta_) * q_;
-    // One Newton step towards unit length (the product of unit quaternions drifts by ~1e-16).
-    q_.coeffs() *= 0.5 * (3 - q_.squaredNorm());
+    // tau eta' = K 2 log(g q*) - D eta + f_o,  q' = (1/2) (eta / tau) q: velocity Verlet on the
+    // rotation group (second order, one log and one exp per step), the damping taken
+    // trapezoidally so the step stays stable for any D.
+    const double half = 0.5 * h_over_tau_;
+    const Vec3 eta_half = eta_ + (0.5 * h_) * accel_;
+    q_ = quat_exp(half * eta_half) * q_;
+    q_.coeffs() *= 0.5 * (3 - q_.squaredNorm());  // one Newton step towards unit length
+    const Vec3 spring = K_ * 2 * quat_log_unit(q_goal_ * q_.conjugate()) + Vec3(f_end[3], f_end[4], f_end[5]);
+    eta_ = (eta_half + half * spring) * verlet_damping_;
+    accel_ = (spring - D_ * eta_) * inv_tau_;
   }
   t_ += h_;
   s_ = s_end;
@@ -161,20 +170,20 @@ void Rollout::substep() {
 }
 
 void Rollout::emit() {
-  const double u = t_ / tau_;
+  const double u = t_ * inv_tau_;
   out_.t = static_cast<double>(emitted_) * request_.dt;
   out_.position = x_;
-  out_.velocity = v_ / tau_;
-  out_.acceleration = (drive(s_, f_now_) - K_ * x_ - D_ * v_) / (tau_ * tau_);
+  out_.velocity = v_ * inv_tau_;
+  out_.acceleration = (drive(s_, f_now_) - K_ * x_ - D_ * v_) * (inv_tau_ * inv_tau_);
   if (dmp_orientation_) {
     out_.orientation = q_;
-    out_.angular_velocity = eta_ / tau_;
+    out_.angular_velocity = eta_ * inv_tau_;
   } else {
     Quat q;
     Vec3 w_u;
     model_->profile(u, q, w_u);
     out_.orientation = offset_ * q;
-    out_.angular_velocity = offset_ * w_u / tau_;
+    out_.angular_velocity = offset_ * w_u * inv_tau_;
   }
   out_.gripper = model_->gripper(u);
   ++emitted_;

@@ -3,10 +3,10 @@
 //
 // Rollout is the scratch state (Pinocchio's Data beside the immutable SkillModel): reset() checks
 // a request and may allocate nothing; next() integrates up to the next output sample and
-// allocates nothing (a test counts allocations). Integration runs in sub-steps of at most 1 ms
-// whatever the output spacing dt, RK4 (default) or explicit Euler for the position; the
-// quaternion DMP uses a semi-implicit step on the rotation group (exp map), which keeps the
-// quaternion unit-length by construction.
+// allocates nothing (a test counts allocations). Integration runs in sub-steps of at most
+// max_substep whatever the output spacing dt: RK4 (default) or explicit Euler for the position;
+// velocity Verlet on the rotation group (exp map, second order) for the quaternion DMP, which
+// keeps the quaternion unit-length by construction.
 // Time semantics: tau is the duration (the demo's by default); output samples are at t = k dt.
 // After tau the rollout continues, while the position is farther than goal_tolerance from the
 // goal, for at most max_overtime * tau (continue_past_tau = false stops at tau).
@@ -27,13 +27,14 @@ struct RolloutRequest {
   double goal_tolerance = 1e-4;  // metres
   bool continue_past_tau = true;
   double max_overtime = 2.0;  // in units of tau
+  // Seconds: the integration step never exceeds this (or dt). At 5 ms the rollout differs from a
+  // 0.1 ms one by under 1e-8 m and 2e-5 rad (a test holds it to that).
+  double max_substep = 5e-3;
   std::size_t max_samples = 100000;
 };
 
 class Rollout {
  public:
-  static constexpr double kMaxSubstep = 1e-3;
-
   explicit Rollout(const SkillModel& model) : model_(&model) {}
   // Throws InputError naming the request field at fault.
   void reset(const RolloutRequest& request);
@@ -55,7 +56,7 @@ class Rollout {
   RolloutRequest request_;
   bool original_ = false, rk4_ = true, dmp_orientation_ = false, done_ = true;
   double tau_ = 1, h_ = 1e-3, K_ = 0, D_ = 0, decay_h_ = 1, decay_half_ = 1;
-  double inv_tau_ = 1, h_over_tau_ = 1e-3;  // divisions hoisted out of the step
+  double inv_tau_ = 1, h_over_tau_ = 1e-3, verlet_damping_ = 1;  // divisions hoisted out of the step
   int substeps_ = 1;
   int channels_ = kForcingChannels;  // forcing channels in use: 3 when orientation is replayed
   std::size_t emitted_ = 0, on_time_ = 0, capacity_ = 0;
@@ -69,6 +70,7 @@ class Rollout {
   // State.
   double t_ = 0, s_ = 1;
   Vec3 x_, v_, eta_;
+  Vec3 accel_ = Vec3::Zero();  // d(eta)/dt at the current state (orientation DMP)
   Quat q_ = Quat::Identity();
   Forcing f_now_{};
   TrajectorySample out_;

@@ -87,25 +87,6 @@ void SkillModel::forcing_exact(double u, Forcing& out) const {
   }
 }
 
-void SkillModel::forcing(double u, Forcing& out, int channels) const {
-  const double x = u * kNodesPerUnit;
-  const auto last = static_cast<double>(table_.size() - 1);
-  if (!(x < last)) {  // past the table: s < exp(-3 alpha_s), exact but slow (never in a rollout)
-    forcing_exact(u, out);
-    return;
-  }
-  const auto k = static_cast<std::size_t>(x > 0 ? x : 0);
-  const double t = x - static_cast<double>(k), t2 = t * t, t3 = t2 * t;
-  const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2,
-               h11 = t3 - t2;
-  constexpr double h = 1.0 / kNodesPerUnit;
-  const auto& a = table_[k];
-  const auto& b = table_[k + 1];
-  for (std::size_t c = 0; c < static_cast<std::size_t>(channels); ++c)
-    out[c] = h00 * a[c] + h10 * h * a[kForcingChannels + c] + h01 * b[c] +
-             h11 * h * b[kForcingChannels + c];
-}
-
 void SkillModel::profile(double u, Quat& q, Vec3& omega_u) const {
   const auto& us = skill_.profile_u;
   const std::size_t n = profile_q_.size();

@@ -341,3 +341,36 @@ TEST(Dmp, BadRequestsAreRefusedWithTheField) {
   inf.dt = std::numeric_limits<double>::infinity();
   EXPECT_EQ(field_of(inf), "dt");
 }
+
+TEST(Dmp, DefaultSubstepIsAccurate) {
+  // The default sub-step (5 ms) against a 0.1 ms reference: position RK4 and the second-order
+  // quaternion step both far below any robot's resolution.
+  LearnParams p = params();
+  p.orientation = OrientationMode::dmp;
+  const SkillModel m(learn_skill(fixtures::smooth_demo(), p));
+  RolloutRequest r = shifted(m.skill());
+  r.dt = 0.01;
+  const Trajectory coarse = rollout(m, r);
+  r.max_substep = 1e-4;
+  const Trajectory fine = rollout(m, r);
+  ASSERT_EQ(coarse.size(), fine.size());
+  for (std::size_t i = 0; i < coarse.size(); ++i) {
+    EXPECT_LT((coarse.samples[i].position - fine.samples[i].position).norm(), 1e-8);
+    EXPECT_LT(angular_distance(coarse.samples[i].orientation, fine.samples[i].orientation), 2e-5);
+  }
+  // The quaternion step is second order: halving the step quarters the error.
+  auto error_at = [&](double h) {
+    RolloutRequest q = r;
+    q.max_substep = h;
+    q.dt = 0.008;
+    const Trajectory a = rollout(m, q);
+    q.max_substep = 1e-4;
+    const Trajectory b = rollout(m, q);
+    double e = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) e = std::max(e, angular_distance(a.samples[i].orientation, b.samples[i].orientation));
+    return e;
+  };
+  const double ratio = error_at(0.008) / error_at(0.004);
+  EXPECT_GT(ratio, 3.0);
+  EXPECT_LT(ratio, 5.0);
+}
