@@ -48,8 +48,12 @@ class ApiError : public std::runtime_error {
   std::string field_;
 };
 
+// Serializes JSON that may carry bytes from a request (an echoed query value, a demo name):
+// invalid UTF-8 is replaced, never thrown on.
+inline std::string dump_json(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
+
 inline Response json_response(http::status status, const Json& body) {
-  return {status, "application/json", body.dump() + "\n", {}};
+  return {status, "application/json", dump_json(body) + "\n", {}};
 }
 
 inline Json error_json(const std::string& code, const std::string& message, const std::string& field) {

@@ -45,11 +45,17 @@ void JobRunner::work() {
       continue;
     }
     ++active_;
-    if (job->kind == storage::JobKind::extract) {
-      run_extract(*job, store_, data_);
-      notify();  // extraction may have queued a learn job
-    } else {
-      run_learn(*job, store_);
+    try {
+      if (job->kind == storage::JobKind::extract) {
+        run_extract(*job, store_, data_);
+        notify();  // extraction may have queued a learn job
+      } else {
+        run_learn(*job, store_);
+      }
+    } catch (const std::exception& e) {
+      // The job could not even record its failure (the database refused): it stays running and
+      // is requeued at the next start. The worker carries on.
+      std::fprintf(stderr, "mimicd: job %lld: %s\n", static_cast<long long>(job->id), e.what());
     }
     --active_;
   }

@@ -15,7 +15,7 @@ namespace mimic::server {
 namespace {
 
 std::string error_doc(const std::string& code, const std::string& message, const std::string& field) {
-  return error_json(code, message, field).dump();
+  return dump_json(error_json(code, message, field));
 }
 
 std::string read_all(const std::string& path) {
@@ -116,7 +116,7 @@ void run_learn(const storage::JobRow& job, storage::SkillStore& store) {
                      {"demo_samples", skill.demo_samples},
                      {"tau", skill.tau}}
                     .dump();
-    v.lineage = Json{{"demo_id", demo.id}, {"demo_name", demo.name}, {"recording_sha256", demo.recording_sha256}}.dump();
+    v.lineage = dump_json(Json{{"demo_id", demo.id}, {"demo_name", demo.name}, {"recording_sha256", demo.recording_sha256}});
     store.finish_learning(job.id, v);
   } catch (const InputError& e) {
     store.fail_job(job.id, error_doc("unlearnable", e.what(), e.field()));

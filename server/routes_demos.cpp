@@ -90,6 +90,11 @@ Response upload(App& app, Request& r) {
   }
   const std::string name = q.text("name").value_or("demo");
   if (name.size() > 200) throw ApiError(http::status::bad_request, "invalid_parameter", "name is longer than 200 characters", "name");
+  try {
+    (void)Json(name).dump();  // strict: the name must be valid UTF-8
+  } catch (const Json::type_error&) {
+    throw ApiError(http::status::bad_request, "invalid_parameter", "name must be valid UTF-8", "name");
+  }
   const DataDir::Stored stored = app.data().store_upload(*r.upload_path, format);
   const auto created = app.store().create_demo({stored.sha256, stored.size, format, ""}, name, learn);
   app.jobs().notify();

@@ -270,6 +270,13 @@ class Api(unittest.TestCase):
         self.call("GET", "/v1/demos/abc", status=404)
         self.call("GET", "/v1/jobs/0", status=404)
         self.call("GET", "/v1/demos?limit=0", status=400)
+        # Bytes that are not UTF-8, echoed in an error or given as a name, never break a reply.
+        err = self.call("GET", "/v1/libraries/uplib/skills/s/trajectory?start=%FF%FE,1,2&goal=1,1,1", status=400).json()["error"]
+        self.assertEqual(err["field"], "start")
+        self.call("POST", "/v1/demos?format=csv&name=%C3%28", CSV, 400)
+        junk = self.call("POST", "/v1/demos?format=csv", bytes(range(256)) * 8, 202).json()
+        self.assertEqual(self.server.wait_job(junk["job"]["id"])["state"], "failed")
+        self.call("GET", f"/v1/demos/{junk['demo']['id']}", status=200)
         # A JSON demonstration document uploads too.
         doc = {"kind": "demonstration", "schema_version": 1, "t": [i / 30 for i in range(40)],
                "position": [[0.3 + 0.005 * i, 0.0, 0.2] for i in range(40)],
