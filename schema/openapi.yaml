@@ -271,6 +271,7 @@ paths:
         "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "413": {$ref: "#/components/responses/Error"}
+        "411": {$ref: "#/components/responses/Error"}
         "415": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
         "507": {$ref: "#/components/responses/Error"}
@@ -512,6 +513,10 @@ paths:
         - {name: continue_past_tau, in: query, schema: {type: boolean, default: true}}
         - {name: max_overtime, in: query, schema: {type: number, minimum: 0, maximum: 2, default: 2}}
         - {name: format, in: query, schema: {enum: [json, csv, msgpack]}, description: "Or the Accept header."}
+        - name: precision
+          in: query
+          schema: {oneOf: [{const: full}, {type: integer, minimum: 0, maximum: 15}], default: 9}
+          description: "Decimals of every number in JSON and CSV (trailing zeros dropped); 9 resolves a nanometre. full: the shortest form that reads back to the same double."
       responses:
         "200":
           description: The trajectory.
@@ -541,6 +546,7 @@ paths:
                 requests: {type: array, minItems: 1, maxItems: 100, items: {$ref: "#/components/schemas/TrajectoryRequest"}}
                 version: {type: integer, minimum: 1}
                 alias: {type: string}
+                precision: {oneOf: [{const: full}, {type: integer, minimum: 0, maximum: 15}], default: 9}
       responses:
         "200":
           description: One trajectory per request, in order.

@@ -1,11 +1,17 @@
 #include "server/http_server.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <boost/asio/strand.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <optional>
 
 #include "server/query.hpp"
@@ -31,7 +37,9 @@ class Session : public std::enable_shared_from_this<Session> {
   void read_header() {
     header_.emplace();
     header_->header_limit(16 * 1024);
-    header_->body_limit(app_.config().body_limit);
+    // The limit depends on the route and is set once it is known. (Not boost::none: Beast 1.74
+    // compares the Content-Length against the optional, and any length exceeds "none".)
+    header_->body_limit(std::numeric_limits<std::uint64_t>::max());
     req_ = Request{};
     stream_.expires_after(timeout());
     http::async_read_header(stream_, buffer_, *header_,
@@ -66,12 +74,15 @@ class Session : public std::enable_shared_from_this<Session> {
         return reply(error_response(http::status::payload_too_large, "too_large",
                                     "the recording is larger than the upload limit of " +
                                         std::to_string(app_.config().upload_limit) + " bytes", "body"), true);
-      file_.emplace(std::move(*header_));
-      file_->body_limit(app_.config().upload_limit);
+      if (!header_->content_length())
+        return reply(error_response(http::status::length_required, "length_required",
+                                    "an upload needs a Content-Length (chunked uploads are not accepted)", "Content-Length"), true);
+      upload_remaining_ = *header_->content_length();
       upload_path_ = app_.data().new_upload_path();
-      beast::error_code fec;
-      file_->get().body().open(upload_path_.c_str(), beast::file_mode::write, fec);
-      if (fec) return reply(error_response(http::status::insufficient_storage, "cannot_store", "cannot store the upload: " + fec.message()), true);
+      upload_fd_ = ::open(upload_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+      if (upload_fd_ < 0)
+        return reply(error_response(http::status::insufficient_storage, "cannot_store",
+                                    std::string("cannot store the upload: ") + std::strerror(errno)), true);
       return continue_then(&Session::read_upload);
     }
     text_.emplace(std::move(*header_));
@@ -106,35 +117,60 @@ class Session : public std::enable_shared_from_this<Session> {
     respond();
   }
 
+  // The body goes straight from the socket to the file in chunks of up to 1 MiB (the bytes that
+  // arrived with the header first), so memory stays flat whatever the size.
   void read_upload() {
-    if (file_->is_done()) return on_upload({}, 0);  // an empty body
+    if (!upload_buffer_) upload_buffer_ = std::make_unique<char[]>(kUploadChunk);
+    const auto leftover = std::min<std::uint64_t>(buffer_.size(), upload_remaining_);
+    if (leftover > 0) {
+      if (!write_upload(static_cast<const char*>(buffer_.data().data()), static_cast<std::size_t>(leftover))) return;
+      buffer_.consume(static_cast<std::size_t>(leftover));
+    }
+    if (upload_remaining_ == 0) return finish_upload();
     stream_.expires_after(timeout());  // per chunk: a large upload may take long, a stalled one may not
-    http::async_read_some(stream_, buffer_, *file_, beast::bind_front_handler(&Session::on_upload, shared_from_this()));
+    stream_.async_read_some(net::buffer(upload_buffer_.get(), static_cast<std::size_t>(std::min<std::uint64_t>(kUploadChunk, upload_remaining_))),
+                            beast::bind_front_handler(&Session::on_upload, shared_from_this()));
   }
 
-  void on_upload(beast::error_code ec, std::size_t) {
-    if (ec) {
-      drop_upload();
-      if (ec == http::error::body_limit)
-        return reply(error_response(http::status::payload_too_large, "too_large", "the recording is larger than the upload limit of " +
-                                    std::to_string(app_.config().upload_limit) + " bytes", "body"), true);
-      if (ec.category() == beast::system_category() && ec.value() == ENOSPC)
-        return reply(error_response(http::status::insufficient_storage, "disk_full", "the data folder is full; nothing was stored"), true);
-      return close();
+  void on_upload(beast::error_code ec, std::size_t n) {
+    if (ec) return close();  // the client went away or stalled: the partial file is removed
+    if (!write_upload(upload_buffer_.get(), n)) return;
+    if (upload_remaining_ == 0) return finish_upload();
+    read_upload();
+  }
+
+  bool write_upload(const char* p, std::size_t n) {
+    upload_remaining_ -= n;
+    while (n > 0) {
+      const ssize_t w = ::write(upload_fd_, p, n);
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) {
+        const bool full = errno == ENOSPC || errno == EDQUOT;
+        drop_upload();
+        reply(full ? error_response(http::status::insufficient_storage, "disk_full", "the data folder is full; nothing was stored")
+                   : error_response(http::status::internal_server_error, "cannot_store", std::string("cannot store the upload: ") + std::strerror(errno)),
+              true);
+        return false;
+      }
+      p += w;
+      n -= static_cast<std::size_t>(w);
     }
-    if (!file_->is_done()) return read_upload();
-    file_->get().body().close();
+    return true;
+  }
+
+  void finish_upload() {
+    ::close(upload_fd_);
+    upload_fd_ = -1;
     req_.upload_path = upload_path_;
     std::error_code fec;
     req_.upload_size = static_cast<std::size_t>(std::filesystem::file_size(upload_path_, fec));
-    file_.reset();
     respond();
     drop_upload();  // stored by the handler, or to be discarded
   }
 
   void drop_upload() {
-    if (file_) file_->get().body().close();
-    file_.reset();
+    if (upload_fd_ >= 0) ::close(upload_fd_);
+    upload_fd_ = -1;
     if (!upload_path_.empty()) {
       std::error_code ec;
       std::filesystem::remove(upload_path_, ec);
@@ -144,12 +180,12 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void respond() { reply(app_.handle(req_), false); }
 
-  void reply(const Response& r, bool close_after) {
+  void reply(Response r, bool close_after) {
     auto res = std::make_shared<http::response<http::string_body>>(r.status, 11);
     res->set(http::field::server, "mimicd");
     if (!r.body.empty() || r.status != http::status::no_content) res->set(http::field::content_type, r.content_type);
     for (const auto& [k, v] : r.headers) res->set(k, v);
-    res->body() = r.body;
+    res->body() = std::move(r.body);
     const bool close = close_after || !keep_alive_ || app_.draining();
     res->keep_alive(!close);
     res->prepare_payload();
@@ -171,7 +207,10 @@ class Session : public std::enable_shared_from_this<Session> {
   App& app_;
   std::optional<http::request_parser<http::empty_body>> header_;
   std::optional<http::request_parser<http::string_body>> text_;
-  std::optional<http::request_parser<http::file_body>> file_;
+  static constexpr std::size_t kUploadChunk = 1 << 20;
+  std::unique_ptr<char[]> upload_buffer_;
+  std::uint64_t upload_remaining_ = 0;
+  int upload_fd_ = -1;
   std::string upload_path_;
   Request req_;
   bool keep_alive_ = true;

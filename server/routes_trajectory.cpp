@@ -34,12 +34,15 @@ Resolved resolve(App& app, const std::string& lib, const std::string& skill, std
     require_name(*alias, "alias");
     n = app.store().resolve_alias(lib, skill, *alias);
   } else {
-    n = app.store().skill(lib, skill).latest_version;
-    if (n == 0) throw ApiError(http::status::not_found, "not_found", "skill '" + lib + "/" + skill + "' has no version yet");
+    n = app.store().latest_version(lib, skill);
   }
-  const storage::VersionRow v = app.store().version(lib, skill, n);
-  auto model = app.models().get(v.digest, [&] { return SkillModel(skill_from_json(Json::parse(v.skill_json))); });
-  return {n, v.digest, std::move(model)};
+  // Versions are immutable and content-addressed: the digest finds the compiled model, and the
+  // skill document is read only the first time.
+  const std::string digest = app.store().version_digest(lib, skill, n);
+  auto model = app.models().get(digest, [&] {
+    return SkillModel(skill_from_json(Json::parse(app.store().version(lib, skill, n).skill_json)));
+  });
+  return {n, digest, std::move(model)};
 }
 
 // The samples a request asks for, checked against the server's limit before any work.
@@ -100,6 +103,14 @@ Trajectory run(const App& app, const SkillModel& model, RolloutRequest req) {
   return rollout(model, req);
 }
 
+// precision=full (every double exactly) or a number of decimals, 0 to 15 (default 9: nm, nrad).
+NumberFormat precision_of(const QueryReader& q) {
+  const auto p = q.text("precision");
+  if (!p) return NumberFormat::fixed(9);
+  if (*p == "full") return NumberFormat::full();
+  return NumberFormat::fixed(static_cast<int>(*q.integer("precision", 0, 15)));
+}
+
 std::string format_of(const Request& r) {
   if (auto f = QueryReader(r).text("format")) {
     if (*f != "json" && *f != "csv" && *f != "msgpack")
@@ -123,21 +134,23 @@ void add_trajectory_routes(Router& router, App& app) {
     const Resolved skill = resolve(app, r.param("lib"), r.param("skill"), q.integer("version", 1, INT64_MAX), q.text("alias"));
     for (const auto& [key, value] : r.query) {
       static const std::set<std::string> known = {"start", "goal", "start_orientation", "goal_orientation", "duration", "dt",
-                                                  "goal_tolerance", "continue_past_tau", "max_overtime", "format", "version", "alias"};
+                                                  "goal_tolerance", "continue_past_tau", "max_overtime", "format", "version", "alias",
+                                                  "precision"};
       if (!known.count(key))
         throw ApiError(http::status::bad_request, "invalid_parameter", "unknown query parameter '" + key + "'", key);
     }
+    const NumberFormat precision = precision_of(q);
     const Trajectory traj = run(app, *skill.model, req);
     Response res;
     if (format == "csv") {
       res.content_type = "text/csv";
-      write_trajectory_csv(traj, res.body);
+      write_trajectory_csv(traj, res.body, precision);
     } else if (format == "msgpack") {
       res.content_type = "application/msgpack";
       const auto bytes = Json::to_msgpack(to_json(traj));
       res.body.assign(bytes.begin(), bytes.end());
     } else {
-      write_trajectory_json(traj, res.body);
+      write_trajectory_json(traj, res.body, precision);
     }
     res.headers["X-Mimic-Skill-Version"] = std::to_string(skill.version);
     res.headers["X-Mimic-Skill-Digest"] = skill.digest;
@@ -162,6 +175,16 @@ void add_trajectory_routes(Router& router, App& app) {
       if (!body["alias"].is_string()) throw ApiError(http::status::bad_request, "invalid_field", "alias must be a string", "alias");
       alias = body["alias"].get<std::string>();
     }
+    NumberFormat precision = NumberFormat::fixed(9);
+    if (body.contains("precision")) {
+      const Json& p = body["precision"];
+      if (p.is_string() && p.get<std::string>() == "full")
+        precision = NumberFormat::full();
+      else if (p.is_number_integer() && p.get<int>() >= 0 && p.get<int>() <= 15)
+        precision = NumberFormat::fixed(p.get<int>());
+      else
+        throw ApiError(http::status::bad_request, "invalid_field", "precision must be \"full\" or 0 to 15 decimals", "precision");
+    }
     const Resolved skill = resolve(app, r.param("lib"), r.param("skill"), version, alias);
     std::vector<RolloutRequest> requests;
     for (std::size_t i = 0; i < list.size(); ++i) requests.push_back(request_from_json(list[i], "requests[" + std::to_string(i) + "]"));
@@ -174,7 +197,7 @@ void add_trajectory_routes(Router& router, App& app) {
       } catch (const InputError& e) {
         throw InputError("requests[" + std::to_string(i) + "]." + e.field(), e.reason());
       }
-      write_trajectory_json(traj, one);
+      write_trajectory_json(traj, one, precision);
       one.pop_back();  // the newline
       if (i) out += ',';
       out += one;

@@ -71,6 +71,10 @@ class SkillStore {
                             const std::optional<std::map<std::string, std::string>>& tags) = 0;
   virtual std::vector<VersionRow> versions(const std::string& library, const std::string& skill) = 0;
   virtual VersionRow version(const std::string& library, const std::string& skill, std::int64_t n) = 0;
+  // Cheap look-ups for the trajectory hot path (no skill document read): the highest version
+  // number (NotFound when the skill has none), and a version's digest.
+  virtual std::int64_t latest_version(const std::string& library, const std::string& skill) = 0;
+  virtual std::string version_digest(const std::string& library, const std::string& skill, std::int64_t n) = 0;
   // The version an identical (demo, params) already produced, if any.
   virtual std::optional<VersionRow> find_version(const std::string& library, const std::string& skill,
                                                  std::int64_t demo_id, const std::string& params_digest) = 0;

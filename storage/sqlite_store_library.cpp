@@ -147,6 +147,26 @@ VersionRow SqliteStore::version(const std::string& library, const std::string& s
   throw NotFound("skill '" + library + "/" + skill + "' has no version " + std::to_string(n));
 }
 
+std::int64_t SqliteStore::latest_version(const std::string& library, const std::string& skill) {
+  auto db = connection();
+  auto st = db->prepare("SELECT MAX(number) FROM versions WHERE library = ? AND skill = ?");
+  st.bind(1, library).bind(2, skill);
+  if (st.step() && !st.is_null(0)) return st.integer(0);
+  require_library(*db, library);
+  load_skill(*db, library, skill);
+  throw NotFound("skill '" + library + "/" + skill + "' has no version yet");
+}
+
+std::string SqliteStore::version_digest(const std::string& library, const std::string& skill, std::int64_t n) {
+  auto db = connection();
+  auto st = db->prepare("SELECT digest FROM versions WHERE library = ? AND skill = ? AND number = ?");
+  st.bind(1, library).bind(2, skill).bind(3, n);
+  if (st.step()) return st.text(0);
+  require_library(*db, library);
+  load_skill(*db, library, skill);
+  throw NotFound("skill '" + library + "/" + skill + "' has no version " + std::to_string(n));
+}
+
 std::optional<VersionRow> SqliteStore::find_version(const std::string& library, const std::string& skill,
                                                     std::int64_t demo_id, const std::string& params_digest) {
   auto db = connection();

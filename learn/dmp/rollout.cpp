@@ -100,6 +100,7 @@ void Rollout::reset(const RolloutRequest& r) {
                                     Vec3(f_now_[3], f_now_[4], f_now_[5])) / tau_)
                             : Vec3::Zero();
   prepare_step_map();
+  c_now_ = drive(s_, f_now_);
   emitted_ = 0;
   done_ = false;
 }
@@ -140,7 +141,7 @@ void Rollout::substep() {
   const double u = t_ * inv_tau_;
   const double s_mid = s_ * decay_half_, s_end = s_ * decay_h_;
   Forcing f_end;
-  const Vec3 c0 = drive(s_, f_now_);
+  const Vec3 c0 = c_now_;
   model_->forcing(u + h_over_tau_, f_end, channels_);
   const Vec3 c1 = drive(s_end, f_end);
   Vec3 cm = Vec3::Zero();
@@ -167,6 +168,7 @@ void Rollout::substep() {
   t_ += h_;
   s_ = s_end;
   f_now_ = f_end;
+  c_now_ = c1;
 }
 
 void Rollout::emit() {
@@ -174,7 +176,7 @@ void Rollout::emit() {
   out_.t = static_cast<double>(emitted_) * request_.dt;
   out_.position = x_;
   out_.velocity = v_ * inv_tau_;
-  out_.acceleration = (drive(s_, f_now_) - K_ * x_ - D_ * v_) * (inv_tau_ * inv_tau_);
+  out_.acceleration = (c_now_ - K_ * x_ - D_ * v_) * (inv_tau_ * inv_tau_);
   if (dmp_orientation_) {
     out_.orientation = q_;
     out_.angular_velocity = eta_ * inv_tau_;

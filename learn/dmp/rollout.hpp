@@ -73,6 +73,7 @@ class Rollout {
   Vec3 accel_ = Vec3::Zero();  // d(eta)/dt at the current state (orientation DMP)
   Quat q_ = Quat::Identity();
   Forcing f_now_{};
+  Vec3 c_now_ = Vec3::Zero();  // drive(s_, f_now_), shared by the next step and the output
   TrajectorySample out_;
 };
 

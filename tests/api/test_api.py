@@ -3,6 +3,7 @@
 response held to the OpenAPI document; restart with pending and interrupted jobs; the data-folder
 lock; a newer database refused; auth; upload limits; export -> import -> identical trajectories.
 Usage: test_api.py MIMICD_BINARY EXAMPLE_CSV"""
+import http.client
 import json
 import os
 import shutil
@@ -253,6 +254,14 @@ class Api(unittest.TestCase):
         again = self.call("POST", "/v1/demos?format=csv&name=twice", CSV, 202).json()
         self.assertEqual(first["recording"]["sha256"], again["recording"]["sha256"])
         self.assertTrue(again["recording"]["already_stored"])
+        # A chunked upload (no Content-Length) is refused before any byte is stored.
+        conn = http.client.HTTPConnection("127.0.0.1", self.server.port, timeout=30)
+        conn.request("POST", "/v1/demos?format=csv", body=iter([CSV[:100], CSV[100:]]), encode_chunked=True,
+                     headers={"Content-Type": "text/csv"})
+        chunked = conn.getresponse()
+        self.assertEqual(chunked.status, 411)
+        self.assertEqual(json.loads(chunked.read())["error"]["field"], "Content-Length")
+        conn.close()
         rec_dir = os.path.join(self.server.data_dir, "recordings")
         self.assertEqual(len([f for f in os.listdir(rec_dir) if f.startswith(first["recording"]["sha256"])]), 1)
         self.assertEqual(os.listdir(os.path.join(self.server.data_dir, "uploads")), [])

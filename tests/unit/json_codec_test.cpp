@@ -118,3 +118,28 @@ TEST(JsonCodec, FastTrajectoryJsonEqualsTheCodec) {
   const Trajectory back = trajectory_from_json(Json::parse(fast));
   EXPECT_EQ(back.samples.back().position, traj.samples.back().position);
 }
+
+TEST(JsonCodec, FixedDecimalsRoundAndTrim) {
+  auto fmt = [](double v, int d) {
+    std::string s;
+    append_number(s, v, NumberFormat::fixed(d));
+    return s;
+  };
+  EXPECT_EQ(fmt(0.5099005905518310, 9), "0.509900591");
+  EXPECT_EQ(fmt(-0.34, 9), "-0.34");
+  EXPECT_EQ(fmt(2.0, 9), "2");
+  EXPECT_EQ(fmt(-1e-12, 9), "0");
+  EXPECT_EQ(fmt(123456.0000000004, 9), "123456");
+  EXPECT_EQ(fmt(1e300, 9), "1e+300");  // too large for fixed: the full form
+  EXPECT_EQ(fmt(0.1, 0), "0");  // no decimals
+  std::string full;
+  append_number(full, 0.1 + 0.2, NumberFormat::full());
+  EXPECT_EQ(full, "0.30000000000000004");
+  // Fixed output reads back within half a unit of the last decimal.
+  const Trajectory traj = rollout(SkillModel(learn_skill(fixtures::smooth_demo(), {})), {});
+  std::string text;
+  write_trajectory_json(traj, text, NumberFormat::fixed(9));
+  const Trajectory back = trajectory_from_json(Json::parse(text));
+  for (std::size_t i = 0; i < traj.size(); ++i)
+    EXPECT_LT((back.samples[i].position - traj.samples[i].position).cwiseAbs().maxCoeff(), 0.51e-9);
+}
