@@ -29,7 +29,12 @@ body=$(curl -sf "$url$(head -1 "$work/targets")" | wc -c)
 echo "one response: $body bytes (401 samples); server threads ${MIMIC_THREADS:-2}; $connections connections for $seconds s"
 ticks() { awk '{print $14 + $15}' /proc/$pid/stat; }
 before=$(ticks)
-"$build/bench/http_load" --port "$(cat "$work/port")" --connections "$connections" --seconds "$seconds" --threads "${LOAD_THREADS:-2}" "$work/targets"
+if command -v wrk >/dev/null && [[ ${LOAD_TOOL:-wrk} == wrk ]]; then
+  # wrk (Debian's), the lean generator: it leaves most of the two cores to the server.
+  TARGETS="$work/targets" wrk -t2 -c"$connections" -d"${seconds}s" -s bench/targets.lua "$url" | grep -E 'Requests/sec|Transfer|wrk:'
+else
+  "$build/bench/http_load" --port "$(cat "$work/port")" --connections "$connections" --seconds "$seconds" --threads "${LOAD_THREADS:-2}" "$work/targets"
+fi
 after=$(ticks)
 echo "server CPU: $(( (after - before) * 100 / $(getconf CLK_TCK) / seconds ))% of one core (the load generator shares the same 2 cores)"
 echo "server peak RSS: $(grep VmHWM /proc/$pid/status | awk '{print $2, $3}')"

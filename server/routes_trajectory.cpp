@@ -27,20 +27,12 @@ Resolved resolve(App& app, const std::string& lib, const std::string& skill, std
   require_name(skill, "skill");
   if (version && alias)
     throw ApiError(http::status::bad_request, "invalid_parameter", "give version or alias, not both", "alias");
-  std::int64_t n = 0;
-  if (version) {
-    n = *version;
-  } else if (alias) {
-    require_name(*alias, "alias");
-    n = app.store().resolve_alias(lib, skill, *alias);
-  } else {
-    n = app.store().latest_version(lib, skill);
-  }
+  if (alias) require_name(*alias, "alias");
+  const auto [n, digest] = app.store().resolve_version(lib, skill, version, alias);
   // Versions are immutable and content-addressed: the digest finds the compiled model, and the
   // skill document is read only the first time.
-  const std::string digest = app.store().version_digest(lib, skill, n);
-  auto model = app.models().get(digest, [&] {
-    return SkillModel(skill_from_json(Json::parse(app.store().version(lib, skill, n).skill_json)));
+  auto model = app.models().get(digest, [&, number = n] {
+    return SkillModel(skill_from_json(Json::parse(app.store().version(lib, skill, number).skill_json)));
   });
   return {n, digest, std::move(model)};
 }

@@ -75,6 +75,14 @@ class SkillStore {
   // number (NotFound when the skill has none), and a version's digest.
   virtual std::int64_t latest_version(const std::string& library, const std::string& skill) = 0;
   virtual std::string version_digest(const std::string& library, const std::string& skill, std::int64_t n) = 0;
+  // Version number and digest of LIB/SKILL at version n, else at alias, else the latest, in one
+  // query (NotFound naming what is missing).
+  struct ResolvedVersion {
+    std::int64_t number = 0;
+    std::string digest;
+  };
+  virtual ResolvedVersion resolve_version(const std::string& library, const std::string& skill,
+                                          std::optional<std::int64_t> n, const std::optional<std::string>& alias) = 0;
   // The version an identical (demo, params) already produced, if any.
   virtual std::optional<VersionRow> find_version(const std::string& library, const std::string& skill,
                                                  std::int64_t demo_id, const std::string& params_digest) = 0;

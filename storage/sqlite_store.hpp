@@ -47,6 +47,8 @@ class SqliteStore final : public SkillStore {
   VersionRow version(const std::string& library, const std::string& skill, std::int64_t n) override;
   std::int64_t latest_version(const std::string& library, const std::string& skill) override;
   std::string version_digest(const std::string& library, const std::string& skill, std::int64_t n) override;
+  ResolvedVersion resolve_version(const std::string& library, const std::string& skill, std::optional<std::int64_t> n,
+                                  const std::optional<std::string>& alias) override;
   std::optional<VersionRow> find_version(const std::string& library, const std::string& skill,
                                          std::int64_t demo_id, const std::string& params_digest) override;
   std::int64_t resolve_alias(const std::string& library, const std::string& skill,

@@ -167,6 +167,25 @@ std::string SqliteStore::version_digest(const std::string& library, const std::s
   throw NotFound("skill '" + library + "/" + skill + "' has no version " + std::to_string(n));
 }
 
+SkillStore::ResolvedVersion SqliteStore::resolve_version(const std::string& library, const std::string& skill,
+                                                         std::optional<std::int64_t> n,
+                                                         const std::optional<std::string>& alias) {
+  {
+    auto db = connection();
+    auto st = db->prepare(
+        "SELECT number, digest FROM versions WHERE library = ?1 AND skill = ?2 AND number = COALESCE(?3, "
+        "(SELECT version FROM aliases WHERE library = ?1 AND skill = ?2 AND alias = ?4), "
+        "CASE WHEN ?4 IS NULL THEN (SELECT MAX(number) FROM versions WHERE library = ?1 AND skill = ?2) END)");
+    st.bind(1, library).bind(2, skill).bind(3, n).bind(4, alias);
+    if (st.step()) return {st.integer(0), st.text(1)};
+  }
+  // Not found: the slower calls say what is missing.
+  if (n) version_digest(library, skill, *n);
+  if (alias) resolve_alias(library, skill, *alias);
+  latest_version(library, skill);
+  throw NotFound("skill '" + library + "/" + skill + "' has no such version");
+}
+
 std::optional<VersionRow> SqliteStore::find_version(const std::string& library, const std::string& skill,
                                                     std::int64_t demo_id, const std::string& params_digest) {
   auto db = connection();

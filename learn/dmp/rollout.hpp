@@ -27,9 +27,9 @@ struct RolloutRequest {
   double goal_tolerance = 1e-4;  // metres
   bool continue_past_tau = true;
   double max_overtime = 2.0;  // in units of tau
-  // Seconds: the integration step never exceeds this (or dt). At 5 ms the rollout differs from a
-  // 0.1 ms one by under 1e-8 m and 2e-5 rad (a test holds it to that).
-  double max_substep = 5e-3;
+  // Seconds: the integration step never exceeds this (or dt). At 10 ms the rollout differs from
+  // a 0.1 ms one by under 1e-7 m and 1e-4 rad (a test holds it to that).
+  double max_substep = 1e-2;
   std::size_t max_samples = 100000;
 };
 

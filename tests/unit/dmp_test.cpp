@@ -343,7 +343,7 @@ TEST(Dmp, BadRequestsAreRefusedWithTheField) {
 }
 
 TEST(Dmp, DefaultSubstepIsAccurate) {
-  // The default sub-step (5 ms) against a 0.1 ms reference: position RK4 and the second-order
+  // The default sub-step (10 ms) against a 0.1 ms reference: position RK4 and the second-order
   // quaternion step both far below any robot's resolution.
   LearnParams p = params();
   p.orientation = OrientationMode::dmp;
@@ -355,8 +355,8 @@ TEST(Dmp, DefaultSubstepIsAccurate) {
   const Trajectory fine = rollout(m, r);
   ASSERT_EQ(coarse.size(), fine.size());
   for (std::size_t i = 0; i < coarse.size(); ++i) {
-    EXPECT_LT((coarse.samples[i].position - fine.samples[i].position).norm(), 1e-8);
-    EXPECT_LT(angular_distance(coarse.samples[i].orientation, fine.samples[i].orientation), 2e-5);
+    EXPECT_LT((coarse.samples[i].position - fine.samples[i].position).norm(), 1e-7);
+    EXPECT_LT(angular_distance(coarse.samples[i].orientation, fine.samples[i].orientation), 1e-4);
   }
   // The quaternion step is second order: halving the step quarters the error.
   auto error_at = [&](double h) {

@@ -131,6 +131,10 @@ TEST(JsonCodec, FixedDecimalsRoundAndTrim) {
   EXPECT_EQ(fmt(-1e-12, 9), "0");
   EXPECT_EQ(fmt(123456.0000000004, 9), "123456");
   EXPECT_EQ(fmt(1e300, 9), "1e+300");  // too large for fixed: the full form
+  EXPECT_EQ(fmt(0.9999999999, 9), "1");  // rounds up into the whole part
+  EXPECT_EQ(fmt(-2.0000000004, 9), "-2");
+  EXPECT_EQ(fmt(3.000000001, 9), "3.000000001");
+  EXPECT_EQ(fmt(1.5, 0), "2");
   EXPECT_EQ(fmt(0.1, 0), "0");  // no decimals
   std::string full;
   append_number(full, 0.1 + 0.2, NumberFormat::full());
