@@ -83,9 +83,18 @@ char* put_fixed(char* p, double v, int d) {
   if (frac != 0) {
     *p++ = '.';
     fixed_width(frac, d, p);
-    char* last = p + d;
-    while (last[-1] == '0') --last;  // frac != 0: stops at a non-zero digit
-    p = last;
+    // Trailing zeros dropped. For up to 9 decimals (at most 8 zeros) they are counted from the
+    // value without a data-dependent loop, whose mispredictions cost more than the digits.
+    int zeros = 0;
+    if (d <= 9) {
+      if (frac % 100000 == 0) zeros += 5, frac /= 100000;
+      if (frac % 100 == 0) zeros += 2, frac /= 100;
+      if (frac % 100 == 0) zeros += 2, frac /= 100;
+      if (frac % 10 == 0) zeros += 1;
+    } else {
+      while (frac % 10 == 0) ++zeros, frac /= 10;
+    }
+    p += d - zeros;
   }
   return p;
 }

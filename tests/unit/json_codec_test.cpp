@@ -135,6 +135,11 @@ TEST(JsonCodec, FixedDecimalsRoundAndTrim) {
   EXPECT_EQ(fmt(-2.0000000004, 9), "-2");
   EXPECT_EQ(fmt(3.000000001, 9), "3.000000001");
   EXPECT_EQ(fmt(1.5, 0), "2");
+  EXPECT_EQ(fmt(0.25, 12), "0.25");  // more than 9 decimals: the general path
+  EXPECT_EQ(fmt(0.000000000001, 12), "0.000000000001");
+  EXPECT_EQ(fmt(0.1, 9), "0.1");
+  EXPECT_EQ(fmt(0.000001, 9), "0.000001");
+  EXPECT_EQ(fmt(0.12345, 9), "0.12345");
   EXPECT_EQ(fmt(0.1, 0), "0");  // no decimals
   std::string full;
   append_number(full, 0.1 + 0.2, NumberFormat::full());
