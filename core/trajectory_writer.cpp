@@ -75,11 +75,15 @@ char* put_fixed(char* p, double v, int d) {
     return p;
   }
   if (v < 0) *p++ = '-';
-  char buf[24];
-  char* first = digits_backwards(whole, buf + sizeof buf);
-  const auto n = static_cast<std::size_t>(buf + sizeof buf - first);
-  std::memcpy(p, first, n);
-  p += n;
+  if (whole < 10) {  // by far the most common: positions, quaternions, velocities, gripper
+    *p++ = static_cast<char>('0' + whole);
+  } else {
+    char buf[24];
+    char* first = digits_backwards(whole, buf + sizeof buf);
+    const auto n = static_cast<std::size_t>(buf + sizeof buf - first);
+    std::memcpy(p, first, n);
+    p += n;
+  }
   if (frac != 0) {
     *p++ = '.';
     fixed_width(frac, d, p);

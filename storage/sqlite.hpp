@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 
 namespace mimic::storage {
 
@@ -26,6 +27,8 @@ class SqliteError : public std::runtime_error {
 class Statement {
  public:
   Statement(sqlite3* db, std::string_view sql);
+  // A borrowed statement from a connection's cache: reset (not finalized) when done.
+  Statement(sqlite3* db, sqlite3_stmt* cached) : db_(db), stmt_(cached), owned_(false) {}
   ~Statement();
   Statement(const Statement&) = delete;
   Statement& operator=(const Statement&) = delete;
@@ -58,6 +61,7 @@ class Statement {
  private:
   sqlite3* db_;
   sqlite3_stmt* stmt_ = nullptr;
+  bool owned_ = true;
 };
 
 class Database {
@@ -70,11 +74,15 @@ class Database {
   sqlite3* handle() const { return db_; }
   void exec(const char* sql);  // trusted, constant SQL only (migrations, pragmas)
   Statement prepare(std::string_view sql) { return Statement(db_, sql); }
+  // For statements on hot paths: compiled once per connection and kept. The same SQL must not be
+  // in use twice at once on one connection.
+  Statement prepare_cached(const std::string& sql);
   std::int64_t last_insert_id() const { return sqlite3_last_insert_rowid(db_); }
   int changes() const { return sqlite3_changes(db_); }
 
  private:
   sqlite3* db_ = nullptr;
+  std::unordered_map<std::string, sqlite3_stmt*> cache_;
 };
 
 // BEGIN IMMEDIATE (takes the write lock up front, so busy_timeout applies) ... COMMIT; rolls

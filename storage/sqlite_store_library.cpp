@@ -172,7 +172,7 @@ SkillStore::ResolvedVersion SqliteStore::resolve_version(const std::string& libr
                                                          const std::optional<std::string>& alias) {
   {
     auto db = connection();
-    auto st = db->prepare(
+    auto st = db->prepare_cached(
         "SELECT number, digest FROM versions WHERE library = ?1 AND skill = ?2 AND number = COALESCE(?3, "
         "(SELECT version FROM aliases WHERE library = ?1 AND skill = ?2 AND alias = ?4), "
         "CASE WHEN ?4 IS NULL THEN (SELECT MAX(number) FROM versions WHERE library = ?1 AND skill = ?2) END)");
