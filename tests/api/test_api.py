@@ -173,6 +173,15 @@ class Api(unittest.TestCase):
         mp = self.call("GET", base + "&format=msgpack", status=200)
         self.assertEqual(mp.headers["content-type"], "application/msgpack")
         self.call("GET", base + "&duration=8&dt=0.004&continue_past_tau=false", status=200)
+        # Numbers: 9 decimals by default, exact doubles with precision=full, fewer on request.
+        default = self.call("GET", base, status=200).json()
+        full = self.call("GET", base + "&precision=full", status=200).json()
+        coarse = self.call("GET", base + "&precision=3", status=200).json()
+        for i in range(0, len(full["t"]), 37):
+            for a, b, c in zip(default["position"][i], full["position"][i], coarse["position"][i]):
+                self.assertLessEqual(abs(a - b), 0.5e-9 + 1e-15)
+                self.assertLessEqual(abs(c - b), 0.5e-3 + 1e-15)
+        self.call("GET", base + "&precision=16", status=400)
         # Bad values, each naming its parameter.
         for query, field, status in [
             ("start=0.4,0.1&goal=0.5,0.1,0.3", "start", 400),
