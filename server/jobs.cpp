@@ -33,12 +33,28 @@ Json demonstration_report(const Demonstration& d, const char* source) {
           {"duration", d.t.back() - d.t.front()}};
 }
 
+// Runs a job's body; a failure is recorded on the job as {code, message, field}: bad input as
+// `input_code`, a missing row as not_found, anything else as `failed_code`.
+template <class Body>
+void recording_failures(storage::SkillStore& store, std::int64_t job_id, const char* input_code,
+                        const char* failed_code, Body&& body) {
+  try {
+    body();
+  } catch (const InputError& e) {
+    store.fail_job(job_id, error_doc(input_code, e.what(), e.field()));
+  } catch (const storage::NotFound& e) {
+    store.fail_job(job_id, error_doc("not_found", e.what(), ""));
+  } catch (const std::exception& e) {
+    store.fail_job(job_id, error_doc(failed_code, e.what(), ""));
+  }
+}
+
 }  // namespace
 
 bool is_supported_format(const std::string& format) { return format == "csv" || format == "json"; }
 
 void run_extract(const storage::JobRow& job, storage::SkillStore& store, DataDir& data) {
-  try {
+  recording_failures(store, job.id, "unusable_recording", "extraction_failed", [&] {
     const storage::DemoRow demo = store.demo(job.demo_id);
     const std::string path = data.recording_path(demo.recording_sha256, demo.format);
     std::string kind, content;
@@ -84,17 +100,11 @@ void run_extract(const storage::JobRow& job, storage::SkillStore& store, DataDir
     const auto frames = report["frames_total"].get<std::int64_t>();
     store.set_progress(job.demo_id, frames, frames);
     store.finish_extraction(job.id, kind, content, report.dump());
-  } catch (const InputError& e) {
-    store.fail_job(job.id, error_doc("unusable_recording", e.what(), e.field()));
-  } catch (const storage::NotFound& e) {
-    store.fail_job(job.id, error_doc("not_found", e.what(), ""));
-  } catch (const std::exception& e) {
-    store.fail_job(job.id, error_doc("extraction_failed", e.what(), ""));
-  }
+  });
 }
 
 void run_learn(const storage::JobRow& job, storage::SkillStore& store) {
-  try {
+  recording_failures(store, job.id, "unlearnable", "learning_failed", [&] {
     const storage::DemoRow demo = store.demo(job.demo_id);
     if (demo.status != storage::Status::done || !demo.content)
       throw InputError("demo", "demo " + std::to_string(demo.id) + " has no extracted content");
@@ -118,13 +128,7 @@ void run_learn(const storage::JobRow& job, storage::SkillStore& store) {
                     .dump();
     v.lineage = dump_json(Json{{"demo_id", demo.id}, {"demo_name", demo.name}, {"recording_sha256", demo.recording_sha256}});
     store.finish_learning(job.id, v);
-  } catch (const InputError& e) {
-    store.fail_job(job.id, error_doc("unlearnable", e.what(), e.field()));
-  } catch (const storage::NotFound& e) {
-    store.fail_job(job.id, error_doc("not_found", e.what(), ""));
-  } catch (const std::exception& e) {
-    store.fail_job(job.id, error_doc("learning_failed", e.what(), ""));
-  }
+  });
 }
 
 }  // namespace mimic::server

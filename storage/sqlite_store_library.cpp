@@ -43,6 +43,13 @@ std::vector<VersionRow> load_versions(Database& db, const std::string& lib, cons
   return out;
 }
 
+// Something of LIB/SKILL was not found: says whether it is the library, the skill, or `what`.
+[[noreturn]] void missing(Database& db, const std::string& lib, const std::string& skill, const std::string& what) {
+  require_library(db, lib);
+  load_skill(db, lib, skill);
+  throw NotFound("skill '" + lib + "/" + skill + "' " + what);
+}
+
 }  // namespace
 
 LibraryRow SqliteStore::create_library(const std::string& name, const std::string& description) {
@@ -142,9 +149,7 @@ VersionRow SqliteStore::version(const std::string& library, const std::string& s
                         " FROM versions WHERE library = ? AND skill = ? AND number = ?");
   st.bind(1, library).bind(2, skill).bind(3, n);
   if (st.step()) return rows::version(st);
-  require_library(*db, library);
-  load_skill(*db, library, skill);
-  throw NotFound("skill '" + library + "/" + skill + "' has no version " + std::to_string(n));
+  missing(*db, library, skill, "has no version " + std::to_string(n));
 }
 
 std::int64_t SqliteStore::latest_version(const std::string& library, const std::string& skill) {
@@ -152,9 +157,7 @@ std::int64_t SqliteStore::latest_version(const std::string& library, const std::
   auto st = db->prepare("SELECT MAX(number) FROM versions WHERE library = ? AND skill = ?");
   st.bind(1, library).bind(2, skill);
   if (st.step() && !st.is_null(0)) return st.integer(0);
-  require_library(*db, library);
-  load_skill(*db, library, skill);
-  throw NotFound("skill '" + library + "/" + skill + "' has no version yet");
+  missing(*db, library, skill, "has no version yet");
 }
 
 std::string SqliteStore::version_digest(const std::string& library, const std::string& skill, std::int64_t n) {
@@ -162,9 +165,7 @@ std::string SqliteStore::version_digest(const std::string& library, const std::s
   auto st = db->prepare("SELECT digest FROM versions WHERE library = ? AND skill = ? AND number = ?");
   st.bind(1, library).bind(2, skill).bind(3, n);
   if (st.step()) return st.text(0);
-  require_library(*db, library);
-  load_skill(*db, library, skill);
-  throw NotFound("skill '" + library + "/" + skill + "' has no version " + std::to_string(n));
+  missing(*db, library, skill, "has no version " + std::to_string(n));
 }
 
 SkillStore::ResolvedVersion SqliteStore::resolve_version(const std::string& library, const std::string& skill,
@@ -202,9 +203,7 @@ std::int64_t SqliteStore::resolve_alias(const std::string& library, const std::s
   auto st = db->prepare("SELECT version FROM aliases WHERE library = ? AND skill = ? AND alias = ?");
   st.bind(1, library).bind(2, skill).bind(3, alias);
   if (st.step()) return st.integer(0);
-  require_library(*db, library);
-  load_skill(*db, library, skill);
-  throw NotFound("skill '" + library + "/" + skill + "' has no alias '" + alias + "'");
+  missing(*db, library, skill, "has no alias '" + alias + "'");
 }
 
 void SqliteStore::set_alias(const std::string& library, const std::string& skill, const std::string& alias,
@@ -230,11 +229,7 @@ void SqliteStore::delete_alias(const std::string& library, const std::string& sk
   Transaction tx(*db);
   db->prepare("DELETE FROM aliases WHERE library = ? AND skill = ? AND alias = ?")
       .bind(1, library).bind(2, skill).bind(3, alias).run();
-  if (db->changes() == 0) {
-    require_library(*db, library);
-    load_skill(*db, library, skill);
-    throw NotFound("skill '" + library + "/" + skill + "' has no alias '" + alias + "'");
-  }
+  if (db->changes() == 0) missing(*db, library, skill, "has no alias '" + alias + "'");
   tx.commit();
 }
 
