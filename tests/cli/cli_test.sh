@@ -51,6 +51,34 @@ if "$mimic" rollout "$work/skill.json" --start 0.37,-0.34,0.22 --format json >"$
   && /usr/bin/python3 -c "import json,sys; p=json.load(open(sys.argv[1]))['params']; sys.exit(0 if p['bases']==12 and p['formulation']=='original' and p['orientation']=='dmp' else 1)" "$work/skill2.json" \
   && pass || fail "learn options are not applied"
 
+# A hand track (JSON) learns too: gaps filled, smoothed, grasp thresholded from thumb-index distance.
+/usr/bin/python3 - "$work/track.json" <<'PY'
+import json, math, sys
+samples = []
+for i in range(91):
+    t = i / 30
+    u = t / 3
+    mj = u ** 3 * (10 - 15 * u + 6 * u * u)
+    yaw = 0.7 * (1 - mj)
+    s = {"t": t, "valid": i not in (40, 41, 42), "interpolated": False}
+    if s["valid"]:
+        hand = [math.cos(yaw / 2), 0, 0, math.sin(yaw / 2)]
+        c = math.cos(math.pi / 4)
+        grip = [hand[0] * c, -hand[3] * c, hand[0] * c, hand[3] * c]  # hand * q_y(pi/2)
+        s.update({"wrist": [0.4 + 0.1 * mj, -0.3 + 0.5 * mj, 0.2 + 0.1 * math.sin(math.pi * u) ** 2],
+                  "hand": hand, "gripper": grip, "euler": {"yaw": yaw, "pitch": 0, "roll": 0},
+                  "thumb_index": 0.03 if 0.2 < u < 0.8 else 0.15, "grasp": 0.2 < u < 0.8})
+    samples.append(s)
+json.dump({"kind": "hand_track", "schema_version": 1, "orientation_feature": "paper", "grasp_threshold": 0.1,
+           "filter_window": 1, "samples": samples}, open(sys.argv[1], "w"))
+PY
+"$mimic" learn "$work/track.json" -o "$work/skill-track.json" 2>/dev/null \
+  && /usr/bin/python3 -c "import json,sys; s=json.load(open(sys.argv[1])); g=s['gripper']; sys.exit(0 if s['demo_samples']==91 and len(g['events'])==2 and s['quality']['reproduction_rmse']<1e-3 else 1)" "$work/skill-track.json" \
+  && pass || fail "learn from a hand track"
+/usr/bin/python3 -c "
+import json,sys
+d=json.load(open(sys.argv[1])); d['samples'][60]['t']=0.1; json.dump(d,open(sys.argv[2],'w'))" "$work/track.json" "$work/track-bad.json"
+
 # --- bad input: one line, non-zero exit, nothing written -----------------------------------------
 printf 't,x,y,z\n0,0.1,0.2,0.3\n0.1,0.1,oops,0.3\n' >"$work/malformed.csv"
 expect_error "malformed csv" "line 3, column y" "$work/out.json" -- learn "$work/malformed.csv" -o "$work/out.json"
@@ -76,6 +104,8 @@ expect_error "goal orientation on replay" "--goal-orientation: this skill replay
 # An existing output is left untouched by a failing command.
 echo "keep me" >"$work/existing.json"
 expect_error "existing output kept" "line 3, column y" "$work/existing.json" -- learn "$work/malformed.csv" -o "$work/existing.json"
+expect_error "track with backwards time" "samples[60].t" "$work/out.json" -- learn "$work/track-bad.json" -o "$work/out.json"
+expect_error "track learned with another feature" "orientation_feature" "$work/out.json" -- learn "$work/track.json" --orientation-feature palm -o "$work/out.json"
 expect_error "no subcommand" "subcommand" "$work/none" --
 
 echo "$passed passed, $failed failed"
