@@ -200,6 +200,20 @@ class Session : public std::enable_shared_from_this<Session> {
     drop_upload();
     beast::error_code ec;
     stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
+    drain(0);
+  }
+
+  // A lingering close: after the reply, whatever the client is still sending (the body of a
+  // refused upload) is read and dropped for a moment, so its side sees the reply instead of a
+  // reset connection. Bounded: 2 s and 8 MiB at most.
+  void drain(std::size_t drained) {
+    if (drained > (8u << 20)) return;
+    if (!drain_buffer_) drain_buffer_ = std::make_unique<char[]>(kDrainChunk);
+    stream_.expires_after(std::chrono::seconds(2));
+    stream_.async_read_some(net::buffer(drain_buffer_.get(), kDrainChunk),
+                            [self = shared_from_this(), drained](beast::error_code ec, std::size_t n) {
+                              if (!ec) self->drain(drained + n);
+                            });
   }
 
   beast::tcp_stream stream_;
@@ -208,6 +222,8 @@ class Session : public std::enable_shared_from_this<Session> {
   std::optional<http::request_parser<http::empty_body>> header_;
   std::optional<http::request_parser<http::string_body>> text_;
   static constexpr std::size_t kUploadChunk = 1 << 20;
+  static constexpr std::size_t kDrainChunk = 64 << 10;
+  std::unique_ptr<char[]> drain_buffer_;
   std::unique_ptr<char[]> upload_buffer_;
   std::uint64_t upload_remaining_ = 0;
   int upload_fd_ = -1;
@@ -238,6 +254,9 @@ void HttpServer::accept() {
       if (ec == net::error::operation_aborted) return;
       std::fprintf(stderr, "mimicd: accept: %s\n", ec.message().c_str());
     } else {
+      // Replies are written whole: Nagle's algorithm would only hold back their last segment.
+      beast::error_code opt;
+      socket.set_option(tcp::no_delay(true), opt);
       std::make_shared<Session>(std::move(socket), app_)->start();
     }
     if (acceptor_.is_open()) accept();

@@ -3,10 +3,10 @@
 response held to the OpenAPI document; restart with pending and interrupted jobs; the data-folder
 lock; a newer database refused; auth; upload limits; export -> import -> identical trajectories.
 Usage: test_api.py MIMICD_BINARY EXAMPLE_CSV"""
-import http.client
 import json
 import os
 import shutil
+import socket
 import sqlite3
 import sys
 import tempfile
@@ -263,14 +263,16 @@ class Api(unittest.TestCase):
         again = self.call("POST", "/v1/demos?format=csv&name=twice", CSV, 202).json()
         self.assertEqual(first["recording"]["sha256"], again["recording"]["sha256"])
         self.assertTrue(again["recording"]["already_stored"])
-        # A chunked upload (no Content-Length) is refused before any byte is stored.
-        conn = http.client.HTTPConnection("127.0.0.1", self.server.port, timeout=30)
-        conn.request("POST", "/v1/demos?format=csv", body=iter([CSV[:100], CSV[100:]]), encode_chunked=True,
-                     headers={"Content-Type": "text/csv"})
-        chunked = conn.getresponse()
-        self.assertEqual(chunked.status, 411)
-        self.assertEqual(json.loads(chunked.read())["error"]["field"], "Content-Length")
-        conn.close()
+        # A chunked upload (no Content-Length) is refused before any byte is stored, and the client
+        # still reads the reply while it sends (the server drains before closing).
+        with socket.create_connection(("127.0.0.1", self.server.port), timeout=30) as sock:
+            sock.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: text/csv\r\n"
+                         b"Transfer-Encoding: chunked\r\n\r\n")
+            for _ in range(20):
+                sock.sendall(b"400\r\n" + b"x" * 1024 + b"\r\n")
+            reply = sock.makefile("rb").read()
+        self.assertTrue(reply.startswith(b"HTTP/1.1 411"), reply[:200])
+        self.assertIn(b'"field":"Content-Length"', reply)
         rec_dir = os.path.join(self.server.data_dir, "recordings")
         self.assertEqual(len([f for f in os.listdir(rec_dir) if f.startswith(first["recording"]["sha256"])]), 1)
         self.assertEqual(os.listdir(os.path.join(self.server.data_dir, "uploads")), [])
