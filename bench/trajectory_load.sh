@@ -31,7 +31,7 @@ ticks() { awk '{print $14 + $15}' /proc/$pid/stat; }
 before=$(ticks)
 if command -v wrk >/dev/null && [[ ${LOAD_TOOL:-wrk} == wrk ]]; then
   # wrk (Debian's), the lean generator: it leaves most of the two cores to the server.
-  TARGETS="$work/targets" wrk -t2 -c"$connections" -d"${seconds}s" -s bench/targets.lua "$url" | grep -E 'Requests/sec|Transfer|wrk:'
+  TARGETS="$work/targets" wrk -t"${WRK_THREADS:-2}" -c"$connections" -d"${seconds}s" -s bench/targets.lua "$url" | grep -E 'Requests/sec|Transfer|wrk:'
 else
   "$build/bench/http_load" --port "$(cat "$work/port")" --connections "$connections" --seconds "$seconds" --threads "${LOAD_THREADS:-2}" "$work/targets"
 fi
