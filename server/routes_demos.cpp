@@ -124,7 +124,12 @@ void add_demo_routes(Router& router, App& app) {
     return json_response(http::status::ok, demo_view(app.store().demo(demo_id(r))));
   });
   router.add(http::verb::delete_, "/v1/demos/{id}", [&app](Request& r) {
-    app.store().delete_demo(demo_id(r));
+    const storage::DemoRow d = app.store().demo(demo_id(r));
+    app.store().delete_demo(d.id);
+    if (!app.store().recording_in_use(d.recording_sha256)) {  // no other demo shares these bytes
+      std::error_code ec;
+      std::filesystem::remove(app.data().recording_path(d.recording_sha256, d.format), ec);
+    }
     return Response{http::status::no_content, "application/json", "", {}};
   });
   router.add(http::verb::get, "/v1/demos/{id}/track", [&app](Request& r) {

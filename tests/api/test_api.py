@@ -285,7 +285,10 @@ class Api(unittest.TestCase):
         self.assertEqual(d["status"], "failed")
         self.call("GET", f"/v1/demos/{bad['demo']['id']}/track", status=409)
         self.call("POST", "/v1/libraries/uplib/skills/s/versions", {"demo": bad["demo"]["id"]}, 409)
+        bad_file = os.path.join(rec_dir, bad["demo"]["recording"]["sha256"] + ".csv")
+        self.assertTrue(os.path.exists(bad_file))
         self.call("DELETE", f"/v1/demos/{bad['demo']['id']}", status=204)
+        self.assertFalse(os.path.exists(bad_file))  # no other demo used these bytes
         self.call("GET", f"/v1/demos/{bad['demo']['id']}", status=404)
         self.call("GET", "/v1/demos/abc", status=404)
         self.call("GET", "/v1/jobs/0", status=404)
