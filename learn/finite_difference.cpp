@@ -58,4 +58,14 @@ void Differentiator::apply(std::span<const double> x, std::span<double> out, int
     out[i] = at(i, order, [&](std::size_t k) { return x[k]; });
 }
 
+std::vector<Vec3> angular_velocities(const Differentiator& d, std::span<const Quat> q) {
+  std::vector<Vec3> w(q.size());
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    Quat dq;
+    for (int c = 0; c < 4; ++c) dq.coeffs()[c] = d.at(i, 1, [&](std::size_t j) { return q[j].coeffs()[c]; });
+    w[i] = 2 * (dq * q[i].conjugate()).vec();
+  }
+  return w;
+}
+
 }  // namespace mimic

@@ -7,6 +7,8 @@
 #include <span>
 #include <vector>
 
+#include "core/types.hpp"
+
 namespace mimic {
 
 class Differentiator {
@@ -30,5 +32,9 @@ class Differentiator {
   std::vector<std::size_t> first_;
   std::vector<std::array<double, 5>> d1_, d2_;
 };
+
+// World-frame angular velocity w = 2 q' q* at each sample of hemisphere-continuous unit
+// quaternions, q' by the same five-point stencils (per unit of whatever `d` was built on).
+std::vector<Vec3> angular_velocities(const Differentiator& d, std::span<const Quat> q);
 
 }  // namespace mimic

@@ -164,13 +164,7 @@ Skill fit_skill(const Demonstration& demo, const LearnParams& params) {
   skill.profile = q;
   skill.start_orientation = q.front();
   skill.goal_orientation = q.back();
-  std::vector<Vec3> w(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    Quat dq;
-    for (int c = 0; c < 4; ++c)
-      dq.coeffs()[c] = diff.at(i, 1, [&](std::size_t j) { return q[j].coeffs()[c]; });
-    w[i] = 2 * (dq * q[i].conjugate()).vec();
-  }
+  const std::vector<Vec3> w = angular_velocities(diff, q);
   MatrixXd rot_targets = MatrixXd::Zero(rows, 3);  // at rest at the goal: zero after the demo
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 e = rotation_between(q[i], skill.goal_orientation);

@@ -57,13 +57,7 @@ SkillModel::SkillModel(Skill skill)
   for (std::size_t i = 0; i + 1 < n; ++i)
     profile_step_[i] = quat_log(profile_q_[i].conjugate() * profile_q_[i + 1]);
   if (n >= 3) {
-    Differentiator diff(u);
-    for (std::size_t i = 0; i < n; ++i) {
-      Quat dq;
-      for (int c = 0; c < 4; ++c)
-        dq.coeffs()[c] = diff.at(i, 1, [&](std::size_t j) { return profile_q_[j].coeffs()[c]; });
-      profile_w_[i] = 2 * (dq * profile_q_[i].conjugate()).vec();
-    }
+    profile_w_ = angular_velocities(Differentiator(u), profile_q_);
   } else {
     profile_w_[0] = profile_w_[1] = rotation_between(profile_q_[0], profile_q_[1]) / (u[1] - u[0]);
   }
