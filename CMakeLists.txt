@@ -56,6 +56,7 @@ set(MIMIC_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(core)
 add_subdirectory(learn)
 add_subdirectory(storage)
+add_subdirectory(sim)
 add_subdirectory(server)
 add_subdirectory(client)
 

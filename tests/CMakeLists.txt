@@ -96,3 +96,7 @@ add_test(NAME recording.realsense_bag
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recording/bag_test.py $<TARGET_FILE:mimic>
     $<TARGET_FILE:make_test_recording> ${MIMIC_TESTDATA_DIR}/hands)
 set_tests_properties(recording.realsense_bag PROPERTIES TIMEOUT 600)
+
+# The simulator: the arm model against the DH table, finite differences and Bullet's dynamics.
+mimic_test(test_sim unit/sim_model_test.cpp)
+target_link_libraries(test_sim PRIVATE mimic_sim)
