@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
@@ -126,6 +127,7 @@ TEST(ArmModel, DynamicsEqualBulletsForwardDynamics) {
     worst = std::max(worst, (qdd_bullet - qdd_model).cwiseAbs().maxCoeff());
     largest = std::max(largest, qdd_model.cwiseAbs().maxCoeff());
   }
+  std::printf("worst qdd mismatch %.3g rad/s^2 (largest |qdd| %.1f)\n", worst, largest);
   EXPECT_LT(worst, 1e-5) << "largest |qdd| " << largest;
   EXPECT_GT(largest, 10.0);  // the test moved the arm hard
 }
