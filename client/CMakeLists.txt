@@ -9,7 +9,8 @@ add_executable(mimic
   commands/track.cpp
   commands/synth.cpp
   commands/server_commands.cpp
+  commands/execute.cpp
   http_client.cpp)
 find_package(Boost 1.74 REQUIRED)
-target_link_libraries(mimic PRIVATE mimic_learn mimic_hands mimic_imageio mimic_extract mimic_synth CLI11::CLI11 Boost::headers)
+target_link_libraries(mimic PRIVATE mimic_learn mimic_hands mimic_imageio mimic_extract mimic_synth mimic_sim CLI11::CLI11 Boost::headers)
 mimic_warnings(mimic)

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   mimic::cli::add_track(app);
   mimic::cli::add_synth(app);
   mimic::cli::add_server_commands(app);
+  mimic::cli::add_execute(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -23,6 +24,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "mimic: %s (see mimic --help)\n", e.what());
     return 2;
+  } catch (const mimic::cli::ExitStatus& e) {
+    std::fprintf(stderr, "mimic: %s\n", e.message.c_str());
+    return e.code;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mimic: %s\n", e.what());
     return 1;

@@ -41,5 +41,7 @@ Json to_json(const Trajectory& t);
 Trajectory trajectory_from_json(const Json& j);
 // CSV with a header: t,x,y,z,vx,vy,vz,ax,ay,az,qw,qx,qy,qz,wx,wy,wz,gripper
 std::string trajectory_to_csv(const Trajectory& t);
+// Reads that CSV back (columns by header name; InputError naming the line and column).
+Trajectory trajectory_from_csv(const std::string& text);
 
 }  // namespace mimic

@@ -12,7 +12,13 @@ add_library(mimic_sim
   robot_description.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/panda_urdf.cpp
   arm_model.cpp
-  panda_sim.cpp)
+  panda_sim.cpp
+  impedance_controller.cpp
+  inverse_kinematics.cpp
+  trajectory_target.cpp
+  scene.cpp
+  execution.cpp
+  execution_output.cpp)
 target_include_directories(mimic_sim PUBLIC ${MIMIC_ROOT})
 target_include_directories(mimic_sim SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(mimic_sim PUBLIC mimic_core Eigen3::Eigen PkgConfig::BULLET PRIVATE ${urdfdom_LIBRARIES})

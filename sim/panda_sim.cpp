@@ -1,10 +1,7 @@
 #include "sim/panda_sim.hpp"
 
 #include <btBulletDynamicsCommon.h>
-#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
-#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
-#include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
-#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -15,6 +12,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -105,6 +103,7 @@ PandaSim::PandaSim(const RobotDescription& robot, const SimOptions& options)
   w.world = std::make_unique<btMultiBodyDynamicsWorld>(&w.dispatcher, &w.broadphase, &w.solver, &w.config);
   w.world->setGravity(btVector3(0, 0, options.gravity ? -9.81 : 0));
   w.world->getSolverInfo().m_numIterations = options.solver_iterations;
+  w.world->getSolverInfo().m_leastSquaresResidualThreshold = 1e-7;  // stop early once converged (as PyBullet)
 
   const ArmModel& arm = ArmModel::panda();
   const std::size_t n = robot.links.size();
@@ -201,7 +200,8 @@ PandaSim::PandaSim(const RobotDescription& robot, const SimOptions& options)
         case CollisionShape::Kind::sphere: w.shapes.push_back(std::make_unique<btSphereShape>(s.radius)); break;
         case CollisionShape::Kind::capsule: w.shapes.push_back(std::make_unique<btCapsuleShapeZ>(s.radius, s.length)); break;
       }
-      compound_for(b)->addChildShape(bt_pose(owner_frame.inverse() * link_in_owner * s.origin), w.shapes.back().get());
+      btCollisionShape* piece = w.shapes.back().get();  // before compound_for, which may add the compound
+      compound_for(b)->addChildShape(bt_pose(owner_frame.inverse() * link_in_owner * s.origin), piece);
     }
   }
   for (int b = -1; b < links; ++b) {
@@ -216,7 +216,8 @@ PandaSim::PandaSim(const RobotDescription& robot, const SimOptions& options)
     w.world->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
     if (b < 0) mb.setBaseCollider(col.get());
     else mb.getLink(b).m_collider = col.get();
-    for (int k = 0; k < c->getNumChildShapes(); ++k)
+    // The fixed base sits on the table; its distance to obstacles says nothing.
+    for (int k = 0; b >= 0 && k < c->getNumChildShapes(); ++k)
       w.robot_pieces.push_back({col.get(), static_cast<const btConvexShape*>(c->getChildShape(k)), c->getChildTransform(k)});
     w.colliders.push_back(std::move(col));
   }
@@ -340,20 +341,30 @@ void PandaSim::step() {
 double PandaSim::distance_to_obstacles() const {
   const World& w = *w_;
   double best = std::numeric_limits<double>::infinity();
-  btVoronoiSimplexSolver simplex;
-  btGjkEpaPenetrationDepthSolver epa;
+  const auto aabb_gap = [](const btVector3& a0, const btVector3& a1, const btVector3& b0, const btVector3& b1) {
+    double g2 = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double d = std::max({0.0, static_cast<double>(b0[i] - a1[i]), static_cast<double>(a0[i] - b1[i])});
+      g2 += d * d;
+    }
+    return std::sqrt(g2);
+  };
   for (std::size_t o = 0; o < w.objects.size(); ++o) {
     if (!w.obstacle[o]) continue;
     const btRigidBody& obj = *w.objects[o];
     const auto* shape = static_cast<const btConvexShape*>(obj.getCollisionShape());
+    btVector3 o0, o1;
+    shape->getAabb(obj.getWorldTransform(), o0, o1);
     for (const auto& piece : w.robot_pieces) {
-      btGjkPairDetector gjk(piece.shape, shape, &simplex, &epa);
-      btGjkPairDetector::ClosestPointInput in;
-      in.m_transformA = piece.object->getWorldTransform() * piece.local;
-      in.m_transformB = obj.getWorldTransform();
-      btPointCollector out;
-      gjk.getClosestPoints(in, out, nullptr);
-      if (out.m_hasResult) best = std::min(best, static_cast<double>(out.m_distance));
+      const btTransform a = piece.object->getWorldTransform() * piece.local;
+      btVector3 p0, p1;
+      piece.shape->getAabb(a, p0, p1);
+      if (aabb_gap(p0, p1, o0, o1) >= best) continue;  // cannot be closer than what we have
+      btGjkEpaSolver2::sResults result;
+      // Signed (negative: penetration) between the shapes' cores; their margins (a capsule's
+      // radius, a box's rounding) lie outside the cores.
+      if (btGjkEpaSolver2::SignedDistance(piece.shape, a, shape, obj.getWorldTransform(), btVector3(1, 0, 0), result))
+        best = std::min(best, static_cast<double>(result.distance - piece.shape->getMargin() - shape->getMargin()));
     }
   }
   return best;

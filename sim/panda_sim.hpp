@@ -15,7 +15,7 @@ namespace mimic::sim {
 
 struct SimOptions {
   double time_step = 0.001;     // s
-  int solver_iterations = 20;
+  int solver_iterations = 30;
   bool freeze_fingers = false;  // fingers welded to the hand (an arm-only plant, for model tests)
   bool gravity = true;
 };

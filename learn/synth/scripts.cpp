@@ -36,21 +36,23 @@ std::vector<ScriptFrame> sample_script(const std::vector<Keyframe>& keys, double
 }
 
 std::vector<Keyframe> paper_keyframes() {
-  // Camera above (0.45, 0, 1.0); the forearm comes in from -x.
+  // Camera above (0.45, 0, 1.0); the forearm comes in from -x. The hand starts right above the
+  // sponge and ends right above the box, as a robot starts over its pick and ends over its place
+  // (a generalized DMP then keeps the descent onto the sponge nearly vertical); start and end
+  // differ by (0.03, 0.50, 0.07) m, the middle of the paper's three new start/goal pairs.
   return {
-      {0.0, {0.28, -0.14, 0.20}, 0, 0, 0, 0},      // start, hand spread
-      {1.2, {0.36, -0.10, 0.14}, 40, 10, 0, 0},    // over the sponge, turned to its 40 deg
-      {1.8, {0.37, -0.09, 0.125}, 40, 15, 0, 0},   // down to it
-      {2.4, {0.37, -0.09, 0.125}, 40, 15, 0, 1},   // pinch
-      {3.4, {0.42, -0.02, 0.24}, 20, 0, 0, 1},     // lift
-      {4.6, {0.50, 0.06, 0.25}, 0, 0, 0, 1},       // over the cup
+      {0.0, {0.40, -0.22, 0.21}, 40, 10, 0, 0},    // over the sponge, turned to its 40 deg
+      {1.3, {0.40, -0.22, 0.125}, 40, 15, 0, 0},   // down to it
+      {1.5, {0.40, -0.22, 0.125}, 40, 15, 0, 1},   // pinch
+      {2.5, {0.41, -0.11, 0.24}, 20, 0, 0, 1},     // lift
+      {3.7, {0.43, 0.06, 0.27}, 0, 0, 0, 1},       // over the cup
       // Into the box sloped at 50 deg: the hand pitches 30 deg. MediaPipe loses pinches pitched
-      // 45-60 deg down (synthetic-hands.md); measured here, at 40 deg the grasp flag and at 50 deg
-      // also the wrist (2.02 cm max) leave the accuracy targets.
-      {5.8, {0.55, 0.13, 0.17}, 0, 30, 0, 1},
-      {6.4, {0.55, 0.13, 0.17}, 0, 30, 0, 1},      // hold
-      {7.0, {0.55, 0.13, 0.17}, 0, 30, 0, 0},      // release
-      {8.0, {0.49, 0.16, 0.23}, 0, 10, 0, 0},      // retreat
+      // 45-60 deg down (synthetic-hands.md); measured on the first version of this script, at
+      // 40 deg the grasp flag and at 50 deg also the wrist (2.02 cm max) left the accuracy targets.
+      {4.9, {0.44, 0.27, 0.17}, 0, 30, 0, 1},
+      {5.5, {0.44, 0.27, 0.17}, 0, 30, 0, 1},      // hold
+      {5.9, {0.44, 0.27, 0.17}, 0, 30, 0, 0},      // release
+      {6.9, {0.43, 0.28, 0.28}, 0, 10, 0, 0},      // up, over the box
   };
 }
 
@@ -69,19 +71,27 @@ std::vector<std::vector<SceneBox>> paper_scene(const std::vector<ScriptFrame>& f
     return Eigen::Vector3d(0.5 * (g.landmarks[4] + g.landmarks[8]));
   };
   const Eigen::Vector3d sponge_half(0.045, 0.03, 0.02), yellow(225, 200, 70);
-  // The cup under the carry, the box under the release (low walls, so the fingers stay in view).
-  std::vector<SceneBox> fixed = {
-      box({0.50, 0.02, 0.05}, 0, 0, {0.035, 0.035, 0.05}, {215, 215, 225}),
-      box({0.62, 0.13, 0.025}, 0, 0, {0.0035, 0.10, 0.025}, {160, 120, 80}),   // walls
-      box({0.78, 0.13, 0.025}, 0, 0, {0.0035, 0.10, 0.025}, {160, 120, 80}),
-      box({0.70, 0.03, 0.025}, 0, 0, {0.08, 0.0035, 0.025}, {160, 120, 80}),
-      box({0.70, 0.23, 0.025}, 0, 0, {0.08, 0.0035, 0.025}, {160, 120, 80}),
-      box({0.70, 0.13, 0.03}, 0, 50, {0.045, 0.095, 0.004}, {140, 105, 70}),  // the floor, sloped 50 deg
-  };
   std::size_t pick = frames.size(), release = frames.size();
   for (std::size_t i = 0; i < frames.size(); ++i) {
     if (pick == frames.size() && frames[i].closure >= 0.5) pick = i;
     if (pick < frames.size() && release == frames.size() && i > pick && frames[i].closure < 0.5) release = i;
+  }
+  // The box where the pinch opens (low walls, so the fingers stay in view; the floor sloped
+  // 50 deg), the cup midway under the carry.
+  std::vector<SceneBox> fixed;
+  if (pick < frames.size() && release < frames.size()) {
+    const Eigen::Vector3d drop = pads(frames[release]), from = pads(frames[pick]);
+    const Eigen::Vector3d b(drop.x() + 0.05, drop.y(), 0);
+    const Eigen::Vector3d wood(160, 120, 80), floor(140, 105, 70);
+    fixed = {
+        box(Eigen::Vector3d(0.5 * (from.x() + drop.x()), 0.5 * (from.y() + drop.y()), 0.05), 0, 0, {0.035, 0.035, 0.05},
+            {215, 215, 225}),
+        box(b + Eigen::Vector3d(-0.08, 0, 0.025), 0, 0, {0.0035, 0.10, 0.025}, wood),  // walls
+        box(b + Eigen::Vector3d(0.08, 0, 0.025), 0, 0, {0.0035, 0.10, 0.025}, wood),
+        box(b + Eigen::Vector3d(0, -0.10, 0.025), 0, 0, {0.08, 0.0035, 0.025}, wood),
+        box(b + Eigen::Vector3d(0, 0.10, 0.025), 0, 0, {0.08, 0.0035, 0.025}, wood),
+        box(b + Eigen::Vector3d(0, 0, 0.03), 0, 50, {0.045, 0.095, 0.004}, floor),  // the floor, sloped 50 deg
+    };
   }
   std::vector<std::vector<SceneBox>> out(frames.size(), fixed);
   if (pick == frames.size()) return out;

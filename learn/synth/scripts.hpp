@@ -23,12 +23,13 @@ struct ScriptFrame {
 
 std::vector<ScriptFrame> sample_script(const std::vector<Keyframe>& keys, double fps);
 
-// The paper's demonstration (camera 1 m above the table): reach a sponge lying at 40 deg yaw,
-// pinch it, carry it over a cup, place it into a box sloped at 50 deg pitch, release, retreat.
+// The paper's demonstration (camera 1 m above the table): from right above a sponge lying at
+// 40 deg yaw, down to it, pinch, carry it over a cup, place it into a box sloped at 50 deg pitch,
+// release, up over the box.
 std::vector<Keyframe> paper_keyframes();
 // The paper's objects, per frame: the sponge (9 x 6 x 4 cm, at 40 deg yaw under the first pinch;
 // carried between the fingertips while pinched; dropped into the box at the release), the cup
-// under the carry, and the box (low walls, floor sloped 50 deg) under the release.
+// midway under the carry, and the box (low walls, floor sloped 50 deg) under the release.
 std::vector<std::vector<SceneBox>> paper_scene(const std::vector<ScriptFrame>& frames);
 
 // Random smooth motions within the camera's view, poses and grasps, from a seed.

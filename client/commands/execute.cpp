@@ -1,0 +1,131 @@
+// mimic execute: a trajectory (from mimicd, or a file) on the simulated Panda in Bullet, under
+// Cartesian impedance control, in the paper's scene or a scene file; reports tracking and the task.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "client/cli_values.hpp"
+#include "client/commands/commands.hpp"
+#include "client/commands/server_options.hpp"
+#include "client/files.hpp"
+#include "core/error.hpp"
+#include "core/json_codec.hpp"
+#include "sim/execution.hpp"
+#include "sim/execution_output.hpp"
+#include "sim/scene.hpp"
+
+namespace mimic::cli {
+
+namespace {
+
+struct Options {
+  std::string ref, start, goal, trajectory_file, scene = "paper", write_scene, law = "tracking";
+  std::string log_file, plot_file, report_file;
+  sim::ExecutionOptions run;
+};
+
+Trajectory fetch(const Options& o, const ServerOptions& server) {
+  if (!o.trajectory_file.empty()) {
+    if (!o.ref.empty()) throw InputError("--trajectory", "give a skill or a trajectory file, not both");
+    const std::string text = read_file(o.trajectory_file);
+    if (ends_with(o.trajectory_file, ".csv")) return trajectory_from_csv(text);
+    Json j;
+    try {
+      j = Json::parse(text);
+    } catch (const Json::parse_error& e) {
+      throw InputError("--trajectory", std::string("not JSON or CSV: ") + e.what());
+    }
+    return trajectory_from_json(j);
+  }
+  if (o.ref.empty()) throw InputError("skill", "give LIB/SKILL with --start and --goal, or --trajectory FILE");
+  if (o.start.empty() || o.goal.empty()) throw InputError("--start", "a skill needs --start and --goal");
+  const SkillRef r = parse_skill_ref(o.ref, true);
+  parse_point(o.start, "--start");
+  parse_point(o.goal, "--goal");
+  HttpClient c = server.client();
+  const std::string target = r.path() + "/trajectory?start=" + url_encode(o.start) + "&goal=" + url_encode(o.goal) +
+                             r.selector + "&format=json";
+  return trajectory_from_json(HttpClient::expect_ok(c.request("GET", target)).json());
+}
+
+std::optional<sim::Scene> load_scene(const Options& o, const Trajectory& t) {
+  if (o.scene == "none") return std::nullopt;
+  if (o.scene == "paper") return sim::paper_scene(t);
+  Json j;
+  try {
+    j = Json::parse(read_file(o.scene));
+  } catch (const Json::parse_error& e) {
+    throw InputError("--scene", std::string("not JSON: ") + e.what());
+  }
+  return sim::scene_from_json(j);
+}
+
+}  // namespace
+
+void add_execute(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "execute", "Execute a trajectory on the simulated Panda (Bullet, Cartesian impedance control) and report");
+  auto server = add_server_options(cmd);
+  cmd->add_option("skill", o->ref, "LIB/SKILL, LIB/SKILL:N or LIB/SKILL@alias (fetched from mimicd)");
+  cmd->add_option("--start", o->start, "Start x,y,z (with a skill)");
+  cmd->add_option("--goal", o->goal, "Goal x,y,z (with a skill)");
+  cmd->add_option("--trajectory", o->trajectory_file, "A trajectory file (.json or .csv) instead of a skill")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--scene", o->scene, "paper (built around the trajectory), none, or a scene JSON file")
+      ->capture_default_str();
+  cmd->add_option("--write-scene", o->write_scene, "Write the scene used as JSON");
+  cmd->add_option("--law", o->law, "tracking (damped velocity error + feed-forward) or paper (-D xdot)")
+      ->check(CLI::IsMember({"tracking", "paper"}))
+      ->capture_default_str();
+  cmd->add_option("--stiffness", o->run.control.translational_stiffness, "Translational stiffness, N/m")
+      ->check(CLI::Range(1.0, 5000.0))
+      ->capture_default_str();
+  cmd->add_option("--rotational-stiffness", o->run.control.rotational_stiffness, "Rotational stiffness, Nm/rad")
+      ->check(CLI::Range(0.1, 300.0))
+      ->capture_default_str();
+  cmd->add_option("--nullspace-stiffness", o->run.control.nullspace_stiffness, "Posture stiffness, Nm/rad")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  cmd->add_option("--gripper-force", o->run.gripper_force, "Finger force limit, N")
+      ->check(CLI::Range(0.5, 100.0))
+      ->capture_default_str();
+  cmd->add_option("--solver-iterations", o->run.sim.solver_iterations, "Bullet constraint solver iterations")
+      ->check(CLI::Range(1, 500))
+      ->capture_default_str();
+  cmd->add_option("--log", o->log_file, "Write the run as CSV (100 Hz)");
+  cmd->add_option("--plot", o->plot_file, "Write desired vs actual X, Y, Z, yaw, pitch, roll, gripper as SVG");
+  cmd->add_option("--report", o->report_file, "Write the report as JSON");
+  cmd->callback([o, server] {
+    o->run.control.law = o->law == "paper" ? sim::ImpedanceLaw::paper : sim::ImpedanceLaw::tracking;
+    const Trajectory trajectory = fetch(*o, *server);
+    const std::optional<sim::Scene> scene = load_scene(*o, trajectory);
+    if (!o->write_scene.empty() && scene) write_file_atomically(o->write_scene, sim::scene_to_json(*scene).dump(1) + "\n");
+    std::vector<sim::ExecutionSample> log;
+    const sim::ExecutionReport r = sim::execute(trajectory, scene, o->run, &log);
+    const Json report = sim::execution_report_json(r);
+    if (!o->log_file.empty()) write_file_atomically(o->log_file, sim::execution_log_csv(log));
+    if (!o->plot_file.empty())
+      write_file_atomically(o->plot_file, sim::execution_plot_svg(log, o->ref.empty() ? o->trajectory_file : o->ref));
+    if (!o->report_file.empty()) write_file_atomically(o->report_file, report.dump(1) + "\n");
+    std::printf("tracking: position rms %.2f mm, max %.2f mm; orientation rms %.2f deg, max %.2f deg\n",
+                report["position_rms_mm"].get<double>(), report["position_max_mm"].get<double>(),
+                report["orientation_rms_deg"].get<double>(), report["orientation_max_deg"].get<double>());
+    std::printf("limits: joint margin %.3f rad, torque saturated %.3f s; obstacles: %s\n", r.joint_limit_margin,
+                r.saturation_time,
+                std::isfinite(r.min_obstacle_distance)
+                    ? (std::to_string(r.min_obstacle_distance * 1e3).substr(0, 6) + " mm closest").c_str()
+                    : "none");
+    std::printf("simulated %.2f s in %.2f s (%.0fx real time)\n", r.simulated_time, r.wall_time,
+                r.wall_time > 0 ? r.simulated_time / r.wall_time : 0.0);
+    if (r.has_task) {
+      std::printf("task: %s (payload at %.3f, %.3f, %.3f)\n", r.success ? "success" : "FAILED", r.payload_final.x(),
+                  r.payload_final.y(), r.payload_final.z());
+      if (!r.success) throw ExitStatus{3, "task failed: the payload did not end inside the goal region"};
+    }
+  });
+}
+
+}  // namespace mimic::cli

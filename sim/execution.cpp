@@ -1,0 +1,130 @@
+#include "sim/execution.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+#include "sim/inverse_kinematics.hpp"
+#include "sim/trajectory_target.hpp"
+
+namespace mimic::sim {
+
+namespace {
+
+constexpr double kFingerOpen = 0.04;
+
+Eigen::Quaterniond gripper_from_tcp(const Eigen::Quaterniond& tcp) {
+  // tcp_from_gripper(g) = g * offset, so g = tcp * offset^-1.
+  static const Eigen::Quaterniond offset_inverse = tcp_from_gripper(Eigen::Quaterniond::Identity()).inverse();
+  return (tcp * offset_inverse).normalized();
+}
+
+}  // namespace
+
+ExecutionReport execute(const Trajectory& trajectory, const std::optional<Scene>& scene, const ExecutionOptions& options,
+                        std::vector<ExecutionSample>* log) {
+  if (trajectory.samples.empty()) throw InputError("trajectory", "has no samples");
+  const auto wall_start = std::chrono::steady_clock::now();
+  const ArmModel& model = ArmModel::panda();
+  ExecutionReport report;
+
+  const TrajectoryPoint first = trajectory_point(trajectory, trajectory.samples.front().t);
+  Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+  start.translation() = first.target.position;
+  start.linear() = first.target.orientation.toRotationMatrix();
+  const auto ik = solve_ik_best(model, start);
+  if (!ik) {
+    const Eigen::Vector3d p = first.target.position;
+    throw InputError("trajectory", "its first pose (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " +
+                                       std::to_string(p.z()) + ") is out of the Panda's reach");
+  }
+  report.start_q = ik->q;
+
+  PandaSim sim(panda_description(), options.sim);
+  std::optional<int> payload;
+  if (scene) {
+    for (const SceneObject& o : scene->objects) {
+      const int id = sim.add_object(o);
+      if (o.name == scene->payload) payload = id;
+    }
+    report.has_task = payload.has_value();
+  }
+  sim.set_arm_state(ik->q, JointVector::Zero());
+  sim.set_finger_position(first.gripper_closed ? 0.0 : kFingerOpen);
+
+  ArmData data;
+  ImpedanceController controller(model, options.control);
+  controller.reset(ik->q, gravity_torques(model, data, ik->q));
+
+  const double dt = options.sim.time_step;
+  const double t0 = trajectory.samples.front().t, t1 = trajectory.samples.back().t;
+  const long settle_steps = std::lround(options.settle / dt), follow_steps = std::lround((t1 - t0) / dt),
+             hold_steps = std::lround(options.hold / dt);
+  const long log_every = std::max(1L, std::lround(options.log_interval / dt));
+  double sum_sq_position = 0, sum_sq_orientation = 0;
+  long followed = 0, saturated_steps = 0;
+  report.min_obstacle_distance = std::numeric_limits<double>::infinity();
+  report.joint_limit_margin = std::numeric_limits<double>::infinity();
+
+  for (long k = -settle_steps; k <= follow_steps + hold_steps; ++k) {
+    const double t = t0 + static_cast<double>(k) * dt;
+    const TrajectoryPoint point = trajectory_point(trajectory, t);
+    const JointVector q = sim.q(), qd = sim.qd();
+    const JointVector& tau = controller.update(q, qd, point.target);
+    const ControlStatus& status = controller.status();
+    sim.apply_arm_torque(tau);
+    sim.set_gripper_target(point.gripper_closed ? 0.0 : kFingerOpen, options.gripper_force);
+
+    const bool following = k >= 0 && k <= follow_steps;
+    if (following) {
+      const double e = status.position_error.norm(), o = status.orientation_error;
+      sum_sq_position += e * e;
+      sum_sq_orientation += o * o;
+      report.position_max = std::max(report.position_max, e);
+      report.orientation_max = std::max(report.orientation_max, o);
+      report.joint_limit_margin = std::min(report.joint_limit_margin, joint_limit_margin(model, q));
+      ++followed;
+    }
+    if (status.saturated) ++saturated_steps;
+    const bool log_now = (k - (-settle_steps)) % log_every == 0;
+    double distance = std::numeric_limits<double>::quiet_NaN();
+    if (log_now && scene) {
+      distance = sim.distance_to_obstacles();
+      if (k >= 0) report.min_obstacle_distance = std::min(report.min_obstacle_distance, distance);
+    }
+    if (log && log_now) {
+      ExecutionSample row;
+      row.t = t - t0;
+      row.desired_position = point.target.position;
+      row.position = status.tool.translation();
+      row.desired_orientation = gripper_from_tcp(point.target.orientation);
+      row.orientation = gripper_from_tcp(Eigen::Quaterniond(status.tool.linear()));
+      row.desired_gripper = point.gripper_closed ? 1 : 0;
+      row.finger_width = 2 * sim.finger_position();
+      row.obstacle_distance = distance;
+      if (payload) row.payload = sim.object_pose(*payload).translation();
+      row.q = q;
+      row.tau = tau;
+      row.saturated = status.saturated;
+      log->push_back(row);
+    }
+    sim.step();
+  }
+
+  report.position_rms = std::sqrt(sum_sq_position / static_cast<double>(std::max(1L, followed)));
+  report.orientation_rms = std::sqrt(sum_sq_orientation / static_cast<double>(std::max(1L, followed)));
+  report.final_position_error = controller.status().position_error.norm();
+  report.saturation_time = static_cast<double>(saturated_steps) * dt;
+  report.duration = t1 - t0;
+  report.simulated_time = sim.time();
+  if (payload) {
+    report.payload_final = sim.object_pose(*payload).translation();
+    report.success = scene->goal.contains(report.payload_final);
+  }
+  if (!scene) report.min_obstacle_distance = std::numeric_limits<double>::infinity();
+  report.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return report;
+}
+
+}  // namespace mimic::sim

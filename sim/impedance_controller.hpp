@@ -1,0 +1,69 @@
+#pragma once
+// Cartesian impedance control at 1 kHz, the law of Franka's example controllers with the
+// trajectory terms a tracking task needs (panda.md section 3):
+//   tau = J^T (-K e - D (xd - xd_des) + Lambda xdd_des) + N^T tau_posture + C qd + G
+// e: position error and quaternion orientation error (e_o = -R vec(Q^-1 Q_des)); Lambda the
+// operational-space inertia (J M^-1 J^T)^-1; N^T = I - J^T Lambda J M^-1 the dynamically
+// consistent nullspace projector (the damped-pseudoinverse one leaks: 23 mm measured);
+// tau_posture = k_n (q_n - q) - 2 sqrt(k_n) qd. The command is limited to the Panda's torque
+// and torque-rate (1000 Nm/s) limits. The paper's form, damping on the absolute velocity with no
+// feed-forward (tau = J^T(-K e - D xd) + ...), is selectable to show what it costs.
+#include <Eigen/Geometry>
+
+#include "sim/arm_model.hpp"
+
+namespace mimic::sim {
+
+enum class ImpedanceLaw {
+  tracking,  // -D (xd - xd_des) + Lambda xdd_des
+  paper,     // -D xd, no feed-forward
+};
+
+struct ImpedanceOptions {
+  double translational_stiffness = 600;  // N/m
+  double rotational_stiffness = 40;      // Nm/rad (effective K/2 per rad: |vec(Q_e)| = sin(theta/2))
+  double nullspace_stiffness = 10;       // Nm/rad
+  ImpedanceLaw law = ImpedanceLaw::tracking;
+  bool limit_torque = true;
+  double max_torque_rate = 1000;  // Nm/s
+  double dt = 0.001;
+};
+
+struct CartesianTarget {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // base frame
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
+  Eigen::Vector3d angular_acceleration = Eigen::Vector3d::Zero();
+};
+
+struct ControlStatus {
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  // measured TCP pose
+  Eigen::Vector3d position_error = Eigen::Vector3d::Zero();  // p - p_des
+  double orientation_error = 0;                              // rad, angle between Q and Q_des
+  bool saturated = false;                                    // a torque or rate limit clipped the command
+};
+
+class ImpedanceController {
+ public:
+  explicit ImpedanceController(const ArmModel& model, const ImpedanceOptions& options = {});
+  // The posture the nullspace term holds, and the torque last commanded (the rate limit's start).
+  void reset(const JointVector& posture, const JointVector& last_torque);
+  // The joint torques for this tick, gravity included (a simulator must add it, the robot does).
+  const JointVector& update(const JointVector& q, const JointVector& qd, const CartesianTarget& target);
+  const ControlStatus& status() const { return status_; }
+  const ImpedanceOptions& options() const { return options_; }
+
+ private:
+  const ArmModel& model_;
+  ImpedanceOptions options_;
+  ArmData data_;
+  JointVector posture_ = JointVector::Zero(), tau_ = JointVector::Zero();
+  ControlStatus status_;
+};
+
+// The gravity torques alone: what holds a pose without any stiffness.
+JointVector gravity_compensation(const ArmModel& model, ArmData& data, const JointVector& q);
+
+}  // namespace mimic::sim

@@ -1,0 +1,194 @@
+#include "sim/scene.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "core/json_reader.hpp"
+#include "sim/trajectory_target.hpp"
+
+namespace mimic::sim {
+
+namespace {
+
+using namespace mimic::json_detail;
+constexpr double deg = std::numbers::pi / 180;
+
+Eigen::Isometry3d pose(const Eigen::Vector3d& p, double yaw, double pitch = 0) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = p;
+  t.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
+                   .toRotationMatrix();
+  return t;
+}
+
+SceneObject box(std::string name, const Eigen::Isometry3d& at, const Eigen::Vector3d& size) {
+  SceneObject o;
+  o.name = std::move(name);
+  o.pose = at;
+  o.half_extents = 0.5 * size;
+  return o;
+}
+
+}  // namespace
+
+bool GoalRegion::contains(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d local = pose.inverse() * p;
+  return std::abs(local.x()) <= half_extents.x() && std::abs(local.y()) <= half_extents.y() && local.z() >= 0 &&
+         local.z() <= 2 * half_extents.z();
+}
+
+Scene paper_scene(const Trajectory& trajectory) {
+  const auto& s = trajectory.samples;
+  std::size_t close = s.size(), open = s.size();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (close == s.size() && s[i].gripper > 0.5) close = i;
+    else if (close < s.size() && open == s.size() && s[i].gripper < 0.5) open = i;
+  }
+  if (close == s.size()) throw InputError("trajectory", "the gripper never closes: the paper scene has nothing to pick");
+  if (open == s.size()) throw InputError("trajectory", "the gripper never opens after closing: nothing is placed");
+
+  Scene scene;
+  scene.objects.push_back(box("table", pose({0.45, 0, -0.025}, 0), {1.3, 1.5, 0.05}));
+
+  // The sponge, its long side along the TCP's x (the hand's fingers) when the gripper closes,
+  // centred on the pads then (its centre of mass on the pinch line: nothing to pivot about). It
+  // lies where the TCP is when the fingertips come down past its top: a generalized trajectory
+  // drifts sideways on its way down (the DMP's pull toward a new goal), and a finger landing on
+  // the sponge would push it off; drift after that only slides it between the open fingers, on a
+  // stand wide enough to keep it.
+  const Eigen::Vector3d grasp = s[close].position;
+  const Eigen::Matrix3d tcp = tcp_from_gripper(s[close].orientation).toRotationMatrix();
+  const double sponge_yaw = std::atan2(tcp(1, 0), tcp(0, 0));
+  const Eigen::Vector3d sponge_size(0.09, 0.06, 0.04);
+  constexpr double fingertip_below_tcp = 0.0097;  // pad bottom, z_hand 0.1131 vs TCP 0.1034
+  const double sponge_top = grasp.z() + 0.5 * sponge_size.z();
+  if (grasp.z() < 0.5 * sponge_size.z())
+    throw InputError("trajectory", "the gripper closes too low to pinch a sponge on the table (TCP z " +
+                                       std::to_string(grasp.z()) + " m)");
+  std::size_t dip = close;
+  while (dip > 0 && s[dip - 1].position.z() - fingertip_below_tcp < sponge_top) --dip;
+  const Eigen::Vector3d sponge_centre(s[dip].position.x(), s[dip].position.y(), sponge_top - 0.5 * sponge_size.z());
+  SceneObject sponge = box("sponge", pose(sponge_centre, sponge_yaw), sponge_size);
+  sponge.mass = 0.03;
+  sponge.friction = 1.0;
+  sponge.spinning_friction = 0.001;
+  sponge.contact_stiffness = 1e4;  // soft: a sponge gives under the pads
+  sponge.contact_damping = 300;
+  sponge.obstacle = false;
+  scene.payload = sponge.name;
+  const double stand_height = sponge_top - sponge_size.z();
+  if (stand_height > 0.002)
+    scene.objects.push_back(box("stand", pose({sponge_centre.x(), sponge_centre.y(), 0.5 * stand_height}, sponge_yaw),
+                                {0.16, 0.14, stand_height}));
+  else
+    sponge.pose.translation().z() = 0.5 * sponge_size.z();
+  scene.objects.push_back(sponge);
+
+  // The box where the gripper opens; its x axis points away from the robot's base.
+  const Eigen::Vector3d release = s[open].position;
+  const double box_yaw = std::atan2(release.y(), release.x());
+  const Eigen::Vector2d inside(0.12, 0.20);
+  const double wall = 0.01, height = 0.17, slope = 50 * deg;
+  const Eigen::Isometry3d frame = pose({release.x(), release.y(), 0}, box_yaw);
+  const auto part = [&](const std::string& name, const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pitch = 0) {
+    SceneObject o = box(name, frame * pose(centre, 0, pitch), size);
+    o.friction = 0.8;
+    scene.objects.push_back(o);
+  };
+  part("box_near_wall", {-(0.5 * inside.x() + 0.5 * wall), 0, 0.5 * height}, {wall, inside.y() + 2 * wall, height});
+  part("box_far_wall", {0.5 * inside.x() + 0.5 * wall, 0, 0.5 * height}, {wall, inside.y() + 2 * wall, height});
+  part("box_left_wall", {0, 0.5 * inside.y() + 0.5 * wall, 0.5 * height}, {inside.x(), wall, height});
+  part("box_right_wall", {0, -(0.5 * inside.y() + 0.5 * wall), 0.5 * height}, {inside.x(), wall, height});
+  // The floor: a slab at 50 deg from the near wall's top side down to the far wall's foot.
+  const double rise = inside.x() * std::tan(slope), length = inside.x() / std::cos(slope), thick = 0.01;
+  const Eigen::Vector3d normal(std::sin(slope), 0, std::cos(slope));  // of the slab pitched by +slope
+  part("box_floor", Eigen::Vector3d(0, 0, 0.5 * rise) - 0.5 * thick * normal, {length, inside.y(), thick}, slope);
+  scene.goal.pose = frame;
+  scene.goal.half_extents = Eigen::Vector3d(0.5 * inside.x(), 0.5 * inside.y(), 0.5 * height);
+
+  // The cup midway between the two, on the table, under the carry.
+  const Eigen::Vector3d mid = 0.5 * (grasp + release);
+  SceneObject cup;
+  cup.name = "cup";
+  cup.shape = SceneObject::Shape::cylinder;
+  cup.pose = pose({mid.x(), mid.y(), 0.06}, 0);
+  cup.half_extents = Eigen::Vector3d(0.04, 0.04, 0.06);
+  scene.objects.push_back(cup);
+  return scene;
+}
+
+Scene scene_from_json(const nlohmann::json& j) {
+  check_header(j, "scene", 1);
+  Scene scene;
+  const Json& objects = array(member(j, "objects", ""), "objects");
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const std::string at = index("objects", i);
+    const Json& o = objects[i];
+    SceneObject out;
+    out.name = string(member(o, "name", at), join(at, "name"));
+    const std::string shape = o.contains("shape") ? string(o["shape"], join(at, "shape")) : "box";
+    if (shape == "box") out.shape = SceneObject::Shape::box;
+    else if (shape == "cylinder") out.shape = SceneObject::Shape::cylinder;
+    else throw InputError(join(at, "shape"), "must be box or cylinder, not " + shape);
+    const Vec3 size = vec3(member(o, "size", at), join(at, "size"));
+    if (!(size.minCoeff() > 0) || size.maxCoeff() > 100) throw InputError(join(at, "size"), "each side must be in (0, 100] m");
+    out.half_extents = 0.5 * size;
+    out.pose.translation() = vec3(member(o, "position", at), join(at, "position"));
+    if (o.contains("orientation")) out.pose.linear() = quat_wxyz(o["orientation"], join(at, "orientation")).toRotationMatrix();
+    const auto optional_number = [&](const char* key, double fallback, double lo, double hi) {
+      if (!o.contains(key)) return fallback;
+      const double v = number(o[key], join(at, key));
+      if (!(v >= lo && v <= hi))
+        throw InputError(join(at, key), "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      return v;
+    };
+    out.mass = optional_number("mass", 0, 0, 1000);
+    out.friction = optional_number("friction", out.friction, 0, 10);
+    out.spinning_friction = optional_number("spinning_friction", 0, 0, 10);
+    out.rolling_friction = optional_number("rolling_friction", 0, 0, 10);
+    out.contact_stiffness = optional_number("contact_stiffness", 0, 0, 1e9);
+    out.contact_damping = optional_number("contact_damping", 0, 0, 1e9);
+    out.obstacle = o.contains("obstacle") ? boolean(o["obstacle"], join(at, "obstacle")) : out.mass == 0;
+    scene.objects.push_back(out);
+  }
+  scene.payload = string(member(j, "payload", ""), "payload");
+  bool found = false;
+  for (const auto& o : scene.objects) found |= o.name == scene.payload && o.mass > 0;
+  if (!found) throw InputError("payload", "must name an object of the scene with a mass");
+  const Json& goal = member(j, "goal", "");
+  scene.goal.pose.translation() = vec3(member(goal, "position", "goal"), "goal.position");
+  if (goal.contains("orientation")) scene.goal.pose.linear() = quat_wxyz(goal["orientation"], "goal.orientation").toRotationMatrix();
+  const Vec3 size = vec3(member(goal, "size", "goal"), "goal.size");
+  if (!(size.minCoeff() > 0)) throw InputError("goal.size", "each side must be positive");
+  scene.goal.half_extents = 0.5 * size;
+  return scene;
+}
+
+nlohmann::json scene_to_json(const Scene& s) {
+  Json objects = Json::array();
+  for (const auto& o : s.objects) {
+    objects.push_back({{"name", o.name},
+                       {"shape", o.shape == SceneObject::Shape::box ? "box" : "cylinder"},
+                       {"size", vec3_json(2 * o.half_extents)},
+                       {"position", vec3_json(o.pose.translation())},
+                       {"orientation", quat_json(Quat(o.pose.linear()))},
+                       {"mass", o.mass},
+                       {"friction", o.friction},
+                       {"spinning_friction", o.spinning_friction},
+                       {"rolling_friction", o.rolling_friction},
+                       {"contact_stiffness", o.contact_stiffness},
+                       {"contact_damping", o.contact_damping},
+                       {"obstacle", o.obstacle}});
+  }
+  return {{"kind", "scene"},
+          {"schema_version", 1},
+          {"objects", objects},
+          {"payload", s.payload},
+          {"goal",
+           {{"position", vec3_json(s.goal.pose.translation())},
+            {"orientation", quat_json(Quat(s.goal.pose.linear()))},
+            {"size", vec3_json(2 * s.goal.half_extents)}}}};
+}
+
+}  // namespace mimic::sim
