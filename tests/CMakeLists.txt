@@ -98,5 +98,5 @@ add_test(NAME recording.realsense_bag
 set_tests_properties(recording.realsense_bag PROPERTIES TIMEOUT 600)
 
 # The simulator: the arm model against the DH table, finite differences and Bullet's dynamics.
-mimic_test(test_sim unit/sim_model_test.cpp)
+mimic_test(test_sim unit/sim_model_test.cpp unit/sim_control_test.cpp)
 target_link_libraries(test_sim PRIVATE mimic_sim)
