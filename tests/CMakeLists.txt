@@ -100,3 +100,8 @@ set_tests_properties(recording.realsense_bag PROPERTIES TIMEOUT 600)
 # The simulator: the arm model against the DH table, finite differences and Bullet's dynamics.
 mimic_test(test_sim unit/sim_model_test.cpp unit/sim_control_test.cpp)
 target_link_libraries(test_sim PRIVATE mimic_sim)
+# mimic execute as a user runs it: the paper's task from a synthesized video on the simulated Panda.
+add_test(NAME sim.execute_paper_task
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sim/execute_test.py $<TARGET_FILE:mimic> $<TARGET_FILE:mimicd>
+    ${MIMIC_ROOT}/schema ${MIMIC_SYNTH_MODE})
+set_tests_properties(sim.execute_paper_task PROPERTIES TIMEOUT 900)
