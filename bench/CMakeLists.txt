@@ -24,3 +24,9 @@ target_link_libraries(bench_hands PRIVATE mimic_hands mimic_imageio benchmark::b
 target_compile_definitions(bench_hands PRIVATE MIMIC_MODELS_DIR_DEFAULT="${MIMIC_MODELS_DIR}"
   MIMIC_TESTDATA_DIR_DEFAULT="${MIMIC_TESTDATA_DIR}")
 mimic_warnings(bench_hands)
+
+# bench_sim: the simulator (arm model, controller tick, a free-space step, the paper task against
+# real time in its contact scene).
+add_executable(bench_sim sim_bench.cpp)
+target_link_libraries(bench_sim PRIVATE mimic_sim mimic_synth mimic_learn benchmark::benchmark)
+mimic_warnings(bench_sim)

@@ -113,13 +113,20 @@ const Jacobian& tool_jacobian(const ArmModel& m, ArmData& d) {
   return d.jacobian;
 }
 
-JointVector inverse_dynamics(const ArmModel& m, ArmData& d, const JointVector& q, const JointVector& qd,
-                             const JointVector& qdd, double g) {
+namespace {
+
+// Each body's rotation relative to its parent at q: computed once per configuration, shared by
+// the several Newton-Euler passes a control tick makes (the mass matrix alone takes seven).
+void set_configuration(const ArmModel& m, ArmData& d, const JointVector& q) {
+  for (int i = 0; i < kArmDof; ++i)
+    d.rotation[i] = m.bodies[i].joint_origin.linear() * Eigen::AngleAxisd(q[i], m.bodies[i].axis).toRotationMatrix();
+}
+
+JointVector newton_euler(const ArmModel& m, ArmData& d, const JointVector& qd, const JointVector& qdd, double g) {
   Eigen::Vector3d w = Eigen::Vector3d::Zero(), wd = Eigen::Vector3d::Zero(), a(0, 0, g);  // gravity as base acceleration
   for (int i = 0; i < kArmDof; ++i) {
     const ArmBody& b = m.bodies[i];
     const Eigen::Vector3d& p = b.joint_origin.translation();
-    d.rotation[i] = b.joint_origin.linear() * Eigen::AngleAxisd(q[i], b.axis).toRotationMatrix();
     const Eigen::Matrix3d rt = d.rotation[i].transpose();
     const Eigen::Vector3d a_next = rt * (a + wd.cross(p) + w.cross(w.cross(p)));
     const Eigen::Vector3d w_in = rt * w;
@@ -150,6 +157,14 @@ JointVector inverse_dynamics(const ArmModel& m, ArmData& d, const JointVector& q
   return tau;
 }
 
+}  // namespace
+
+JointVector inverse_dynamics(const ArmModel& m, ArmData& d, const JointVector& q, const JointVector& qd,
+                             const JointVector& qdd, double g) {
+  set_configuration(m, d, q);
+  return newton_euler(m, d, qd, qdd, g);
+}
+
 JointVector gravity_torques(const ArmModel& m, ArmData& d, const JointVector& q, double g) {
   return inverse_dynamics(m, d, q, JointVector::Zero(), JointVector::Zero(), g);
 }
@@ -160,8 +175,9 @@ JointVector coriolis_torques(const ArmModel& m, ArmData& d, const JointVector& q
 
 JointMatrix mass_matrix(const ArmModel& m, ArmData& d, const JointVector& q) {
   // Column j is the torque that unit acceleration of joint j needs, without velocity or gravity.
+  set_configuration(m, d, q);
   JointMatrix mm;
-  for (int j = 0; j < kArmDof; ++j) mm.col(j) = inverse_dynamics(m, d, q, JointVector::Zero(), JointVector::Unit(j), 0.0);
+  for (int j = 0; j < kArmDof; ++j) mm.col(j) = newton_euler(m, d, JointVector::Zero(), JointVector::Unit(j), 0.0);
   return 0.5 * (mm + mm.transpose());
 }
 

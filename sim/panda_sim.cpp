@@ -71,6 +71,15 @@ struct PandaSim::World {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+  // Joint limits, in the solver only while a joint is near one: 18 rows fewer on most steps
+  // (a third of the multibody rows of a grasp).
+  struct Limit {
+    int link;
+    double lower, upper;
+    std::unique_ptr<btMultiBodyJointLimitConstraint> constraint;
+    bool armed = false;
+  };
+  std::vector<Limit> limits;
   std::vector<std::unique_ptr<btRigidBody>> objects;
   std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
   std::vector<bool> obstacle;
@@ -91,6 +100,8 @@ struct PandaSim::World {
   ~World() {
     if (!world) return;
     for (auto& c : constraints) world->removeMultiBodyConstraint(c.get());
+    for (auto& l : limits)
+      if (l.armed) world->removeMultiBodyConstraint(l.constraint.get());
     for (auto& o : objects) world->removeRigidBody(o.get());
     for (auto& c : colliders) world->removeCollisionObject(c.get());
     if (body) world->removeMultiBody(body.get());
@@ -228,7 +239,8 @@ PandaSim::PandaSim(const RobotDescription& robot, const SimOptions& options)
     const bool moving = mb.getLink(i).m_jointType == btMultibodyLink::eRevolute ||
                         mb.getLink(i).m_jointType == btMultibodyLink::ePrismatic;
     if (!moving) continue;
-    w.constraints.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(&mb, i, jd.lower, jd.upper));
+    w.limits.push_back({i, jd.lower, jd.upper, std::make_unique<btMultiBodyJointLimitConstraint>(&mb, i, jd.lower, jd.upper)});
+    w.limits.back().constraint->finalizeMultiDof();
     if (jd.type == Type::prismatic) {
       w.finger_links.push_back(i);
       auto motor = std::make_unique<btMultiBodyJointMotor>(&mb, i, 0, 0.0, 0.0);
@@ -327,6 +339,19 @@ void PandaSim::set_gripper_target(double each, double max_force, double speed) {
 
 void PandaSim::step() {
   World& w = *w_;
+  // Arm a limit within 0.1 rad (or m) of it, disarm it past 0.15: at the Panda's top joint speed
+  // (2.6 rad/s) a joint moves 0.003 rad per step.
+  for (auto& l : w.limits) {
+    const double q = w.body->getJointPos(l.link), margin = std::min(q - l.lower, l.upper - q);
+    const double span = l.upper - l.lower, arm = std::min(0.1, 0.25 * span), disarm = std::min(0.15, 0.4 * span);
+    if (!l.armed && margin < arm) {
+      w.world->addMultiBodyConstraint(l.constraint.get());
+      l.armed = true;
+    } else if (l.armed && margin > disarm) {
+      w.world->removeMultiBodyConstraint(l.constraint.get());
+      l.armed = false;
+    }
+  }
   // A velocity servo toward the target, its impulse limited to force x dt: a force-limited grip.
   for (std::size_t k = 0; k < w.finger_motors.size(); ++k) {
     const double error = w.finger_target - w.body->getJointPos(w.finger_links[k]);

@@ -166,6 +166,30 @@ TEST(Control, CommandsStayWithinTheTorqueAndTorqueRateLimits) {
   EXPECT_TRUE(saturated);
 }
 
+// Joint limits hold against a torque pushing a joint into them (they enter the solver only
+// near a limit, so this also checks that they arm in time).
+TEST(Plant, JointLimitsStopAJointDrivenIntoThem) {
+  const ArmModel& m = ArmModel::panda();
+  ArmData d;
+  PandaSim sim(panda_description());
+  JointVector q = ready();
+  q[6] = 2.5;  // joint 7, limit 2.8973
+  q[3] = -0.4;  // joint 4, limit -0.0698
+  sim.set_arm_state(q, JointVector::Zero());
+  double worst = -1;
+  for (int k = 0; k < 1500; ++k) {
+    JointVector tau = gravity_compensation(m, d, sim.q());
+    tau[6] += 5.0;   // toward the upper limit
+    tau[3] += 30.0;  // toward the upper limit
+    sim.apply_arm_torque(tau);
+    sim.step();
+    worst = std::max({worst, sim.q()[6] - m.upper[6], sim.q()[3] - m.upper[3]});
+  }
+  EXPECT_LT(worst, 0.02);  // the impact overshoots by a few mrad (Bullet's limits are soft, ERP 0.2)
+  EXPECT_NEAR(sim.q()[6], m.upper[6], 0.01);  // it got there and stopped
+  EXPECT_NEAR(sim.q()[3], m.upper[3], 0.01);
+}
+
 // The fingers close on whatever is between them, symmetric about the hand (the gear), and
 // squeeze with at most the force limit: friction (mu = 1 on both pads) then holds up to twice
 // that force, so a 0.6 kg block (5.9 N) slips out of a 2 N grip and stays in a 20 N one.
