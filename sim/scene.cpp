@@ -1,5 +1,6 @@
 #include "sim/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -52,12 +53,14 @@ Scene paper_scene(const Trajectory& trajectory) {
   scene.objects.push_back(box("table", pose({0.45, 0, -0.025}, 0), {1.3, 1.5, 0.05}));
 
   // The sponge, its long side along the TCP's x (the hand's fingers) when the gripper closes,
-  // centred on the pads then (its centre of mass on the pinch line: nothing to pivot about). It
-  // lies where the TCP is when the fingertips come down past its top: a generalized trajectory
-  // drifts sideways on its way down (the DMP's pull toward a new goal), and a finger landing on
-  // the sponge would push it off; drift after that only slides it between the open fingers, on a
-  // stand wide enough to keep it.
-  const Eigen::Vector3d grasp = s[close].position;
+  // its centre at the lowest the TCP goes while the gripper closes and holds before the lift (a
+  // generalized trajectory can still sink a little after the close: the pads then slide down to
+  // the sponge's middle instead of pressing it into its stand). It lies where the TCP is when the
+  // fingertips come down past its top: a generalized trajectory drifts sideways on its way down
+  // (the DMP's pull toward a new goal), and a finger landing on the sponge would push it off;
+  // drift after that only slides it between the open fingers, on a stand wide enough to keep it.
+  Eigen::Vector3d grasp = s[close].position;
+  for (std::size_t i = close; i < open && s[i].t <= s[close].t + 1.0; ++i) grasp.z() = std::min(grasp.z(), s[i].position.z());
   const Eigen::Matrix3d tcp = tcp_from_gripper(s[close].orientation).toRotationMatrix();
   const double sponge_yaw = std::atan2(tcp(1, 0), tcp(0, 0));
   const Eigen::Vector3d sponge_size(0.09, 0.06, 0.04);

@@ -41,18 +41,18 @@ std::vector<Keyframe> paper_keyframes() {
   // (a generalized DMP then keeps the descent onto the sponge nearly vertical); start and end
   // differ by (0.03, 0.50, 0.07) m, the middle of the paper's three new start/goal pairs.
   return {
-      {0.0, {0.40, -0.22, 0.21}, 40, 10, 0, 0},    // over the sponge, turned to its 40 deg
-      {1.3, {0.40, -0.22, 0.125}, 40, 15, 0, 0},   // down to it
-      {1.5, {0.40, -0.22, 0.125}, 40, 15, 0, 1},   // pinch
-      {2.5, {0.41, -0.11, 0.24}, 20, 0, 0, 1},     // lift
-      {3.7, {0.43, 0.06, 0.27}, 0, 0, 0, 1},       // over the cup
+      {0.0, {0.40, -0.26, 0.21}, 40, 10, 0, 0},    // over the sponge, turned to its 40 deg
+      {1.3, {0.40, -0.26, 0.125}, 40, 15, 0, 0},   // down to it
+      {1.5, {0.40, -0.26, 0.125}, 40, 15, 0, 1},   // pinch
+      {2.5, {0.41, -0.15, 0.24}, 20, 0, 0, 1},     // lift
+      {3.7, {0.43, 0.02, 0.27}, 0, 0, 0, 1},       // over the cup
       // Into the box sloped at 50 deg: the hand pitches 30 deg. MediaPipe loses pinches pitched
       // 45-60 deg down (synthetic-hands.md); measured on the first version of this script, at
       // 40 deg the grasp flag and at 50 deg also the wrist (2.02 cm max) left the accuracy targets.
-      {4.9, {0.44, 0.27, 0.17}, 0, 30, 0, 1},
-      {5.5, {0.44, 0.27, 0.17}, 0, 30, 0, 1},      // hold
-      {5.9, {0.44, 0.27, 0.17}, 0, 30, 0, 0},      // release
-      {6.9, {0.43, 0.28, 0.28}, 0, 10, 0, 0},      // up, over the box
+      {4.9, {0.44, 0.23, 0.17}, 0, 30, 0, 1},
+      {5.5, {0.44, 0.23, 0.17}, 0, 30, 0, 1},      // hold
+      {5.9, {0.44, 0.23, 0.17}, 0, 30, 0, 0},      // release
+      {6.9, {0.43, 0.24, 0.28}, 0, 10, 0, 0},      // up, over the box
   };
 }
 

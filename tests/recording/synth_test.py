@@ -100,12 +100,17 @@ with tempfile.TemporaryDirectory() as work:
     if run("track", paper, "--filter-window", "3", "-o", out).returncode == 0:
         track, truth = json.load(open(out)), ground_truth(paper)
         errors = []
-        for s, f in zip(track["samples"], truth["frames"]):
-            if not f["grasp"] and abs(s["t"] - f["t"]) < 1e-6:
+        frames = truth["frames"]
+        # Away from the pinch and the release: the 3-frame filter there averages open and closed
+        # frames (46 deg on the last open frame before this demo's 0.2 s pinch).
+        changes = [i for i in range(1, len(frames)) if frames[i]["grasp"] != frames[i - 1]["grasp"]]
+        for k, (s, f) in enumerate(zip(track["samples"], frames)):
+            near_change = any(abs(k - c) <= 2 or abs(k - (c - 1)) <= 2 for c in changes)
+            if not f["grasp"] and not near_change and abs(s["t"] - f["t"]) < 1e-6:
                 want = synth_accuracy.quat_from_euler(*synth_accuracy.paper_orientation(f["landmarks"]))
                 errors.append(synth_accuracy.quat_angle_deg(s["hand"], want))
         mean = sum(errors) / len(errors)
-        check(mean <= 6, f"paper formula on open-hand frames: mean error {mean:.1f} <= 6 deg (measured 4.7)")
+        check(mean <= 6, f"paper formula on open-hand frames: mean error {mean:.1f} <= 6 deg (measured 4.9)")
 
     rand = os.path.join(work, "random.tar.gz")
     check(run("synth", "random", rand, "--layout", "tum", "--duration", "6", "--fps", "10", "--seed", "3", *noise).returncode == 0,
