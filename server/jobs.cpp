@@ -67,7 +67,7 @@ namespace {
 // An RGB-D recording (archive of frames or RealSense .bag) -> a raw hand track (the mean filter is applied per skill version,
 // with that version's filter_window), progress written as frames are done.
 ExtractionResult extract_archive_recording(const std::string& path, std::int64_t demo_id, storage::SkillStore& store,
-                                           DataDir& data, HandModelsProvider& models) {
+                                           DataDir& data, HandModelsProvider& models, OrientationFeature feature) {
   const auto source = recording::open_recording(path, data.scratch_dir());
   std::unique_ptr<hands::HandLandmarker> landmarker;
   if (source->info().landmarks.empty()) {
@@ -77,6 +77,7 @@ ExtractionResult extract_archive_recording(const std::string& path, std::int64_t
   }
   ExtractionOptions options;
   options.filter_window = 1;
+  options.orientation_feature = feature;
   auto last = std::chrono::steady_clock::now();
   return extract_hand_track(*source, landmarker.get(), options, [&](std::size_t done, std::size_t total) {
     const auto now = std::chrono::steady_clock::now();
@@ -132,7 +133,11 @@ void run_extract(const storage::JobRow& job, storage::SkillStore& store, DataDir
       }
     } else if (demo.format == "archive" || demo.format == "bag") {
       try {
-        const auto result = extract_archive_recording(path, demo.id, store, data, models);
+        // The track's orientation is computed once, with the feature the upload asked to learn with
+        // (a version asking for the other one later is refused with a clear error).
+        const OrientationFeature feature =
+            job.params ? learn_params_from_json(Json::parse(*job.params)).orientation_feature : LearnParams{}.orientation_feature;
+        const auto result = extract_archive_recording(path, demo.id, store, data, models, feature);
         kind = "hand_track";
         content = to_json(result.track).dump();
         report = result.report.to_json();

@@ -85,10 +85,10 @@ std::string execution_plot_svg(const std::vector<ExecutionSample>& log, const st
        [](const ExecutionSample& s) { return angles(s.orientation).pitch * to_deg; }},
       {"roll [deg]", [](const ExecutionSample& s) { return angles(s.desired_orientation).roll * to_deg; },
        [](const ExecutionSample& s) { return angles(s.orientation).roll * to_deg; }},
-      {"gripper (closed / width 8 cm = 0)", [](const ExecutionSample& s) { return s.desired_gripper; },
+      {"gripper: 1 closed; 1 - width / 8 cm", [](const ExecutionSample& s) { return s.desired_gripper; },
        [](const ExecutionSample& s) { return 1 - s.finger_width / 0.08; }},
   };
-  const double width = 900, panel_h = 130, left = 80, right = 20, top = 40, gap = 22;
+  const double width = 900, panel_h = 130, left = 60, right = 20, top = 40, gap = 22;
   const double height = top + static_cast<double>(panels.size()) * (panel_h + gap) + 30;
   std::string out;
   append(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" font-family=\"sans-serif\" font-size=\"11\">\n",
@@ -123,7 +123,7 @@ std::string execution_plot_svg(const std::vector<ExecutionSample>& log, const st
     const auto py = [&](double v) { return y0 + panel_h - (v - lo) / (hi - lo) * panel_h; };
     append(out, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" stroke=\"#888\"/>\n", left, y0,
            width - left - right, panel_h);
-    append(out, "<text x=\"4\" y=\"%.1f\">%s</text>\n", y0 + 12, panels[p].label);
+    append(out, "<text x=\"%.1f\" y=\"%.1f\" font-weight=\"bold\">%s</text>\n", left + 6, y0 + 14, panels[p].label);
     append(out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%.3g</text>\n", left - 4, y0 + 10, hi);
     append(out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%.3g</text>\n", left - 4, y0 + panel_h, lo);
     for (int which = 0; which < 2; ++which) {

@@ -74,6 +74,24 @@ class Recordings(unittest.TestCase):
         self.assertEqual(t["kind"], "trajectory")
         self.assertGreater(len(t["t"]), 10)
 
+    def test_extraction_uses_the_orientation_feature_it_is_asked_to_learn_with(self):
+        self.call("POST", "/v1/libraries", {"name": "feat"}, 201)
+        body = read(archives.make_tar(self.recording("good"), os.path.join(self.work, "feat.tar"), "w"))
+        r = self.call("POST", "/v1/demos?learn=feat/palm&bases=10&orientation_feature=palm", body, 202,
+                      content_type="application/x-tar")
+        extract = self.server.wait_job(r.json()["job"]["id"], timeout=120)
+        self.assertEqual(extract["state"], "done", extract)
+        track = self.call("GET", f"/v1/demos/{r.json()['demo']['id']}/track", status=200).json()
+        self.assertEqual(track["orientation_feature"], "palm")
+        learn = self.server.wait_job(extract["next_job"], timeout=60)
+        self.assertEqual(learn["state"], "done", learn)
+        # A version asking for the other feature fails its job, naming the field.
+        r = self.call("POST", "/v1/libraries/feat/skills/palm/versions",
+                      {"demo": r.json()["demo"]["id"], "params": {"orientation_feature": "paper"}}, 202)
+        other = self.server.wait_job(r.json()["job"]["id"], timeout=60)
+        self.assertEqual(other["state"], "failed", other)
+        self.assertEqual(other["error"]["field"], "orientation_feature")
+
     def test_tar_gz_by_content_type_and_format_parameter(self):
         folder = self.recording("good")
         gz = read(archives.make_tar(folder, os.path.join(self.work, "good.tar.gz"), "w:gz"))
