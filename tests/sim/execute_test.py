@@ -119,6 +119,15 @@ with tempfile.TemporaryDirectory(prefix="mimic-execute-") as tmp:
         check(valid(scene, "scene")[0], f"pair {i}: written scene matches its schema {valid(scene, 'scene')[1]}")
         names = {o["name"] for o in scene["objects"]}
         check({"table", "sponge", "cup", "box_floor"} <= names, f"pair {i}: the paper scene's objects ({sorted(names)})")
+        sponge = next(o for o in scene["objects"] if o["name"] == "sponge")
+        w, x, y, z = sponge["orientation"]
+        yaw = math.degrees(2 * math.atan2(z, w)) % 180  # a box is the same turned by 180 deg
+        check(abs(yaw - 40) <= 5 and abs(x) < 1e-9 and abs(y) < 1e-9 and sorted(sponge["size"]) == [0.04, 0.06, 0.09],
+              f"pair {i}: a 9 x 6 x 4 cm sponge lying at 40 deg yaw (the demo's; {yaw:.1f})")
+        floor = next(o for o in scene["objects"] if o["name"] == "box_floor")
+        fw, fx, fy, fz = floor["orientation"]
+        tilt = math.degrees(math.acos(max(-1.0, min(1.0, 1 - 2 * (fx * fx + fy * fy)))))
+        check(abs(tilt - 50) < 1e-6, f"pair {i}: the box floor slopes 50 deg ({tilt:.2f})")
         log = files["csv"].read_text().splitlines()
         header = log[0].split(",")
         expected_rows = (rep["duration_s"] + 0.5 + 1.5) * 100
