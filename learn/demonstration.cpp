@@ -21,6 +21,11 @@ Demonstration demonstration_from_track(HandTrack track, const LearnParams& param
   GraspDetector grasp(params.grasp_threshold, params.grasp_release_threshold);
   Demonstration demo;
   for (const HandSample& s : track.samples) demo.grip.push_back(grasp.update(s.thumb_index) ? 1.0 : 0.0);
+  // One frame the landmarker gets wrong (a pinch seen open for a frame) must not open the
+  // gripper mid-carry: a flag that differs from both neighbours takes theirs. Real transitions
+  // (two frames or more on each side) stay where they are.
+  for (std::size_t i = 1; i + 1 < demo.grip.size(); ++i)
+    if (demo.grip[i - 1] == demo.grip[i + 1] && demo.grip[i] != demo.grip[i - 1]) demo.grip[i] = demo.grip[i - 1];
   if (track.filter_window <= 1 && params.filter_window > 1)
     track = smooth_track(track, params.filter_window);
   for (const HandSample& s : track.samples) {

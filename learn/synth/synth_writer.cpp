@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
+#include "core/rotation.hpp"
 #include "learn/synth/renderer.hpp"
 
 namespace mimic::synth {
@@ -122,8 +123,11 @@ std::size_t write_synth_recording(const std::vector<ScriptFrame>& frames, const 
     truth.push_back({{"t", frames[i].t}, {"wrist", vec(g.landmarks[0])}, {"visible_wrist", visible},
                      {"hand", {q.w(), q.x(), q.y(), q.z()}}, {"landmarks", lm}, {"thumb_index", thumb_index},
                      {"grasp", grasp}, {"closure", frames[i].closure}});
+    // A trajectory demo is in end-effector terms: the paper's gripper frame q_hand q_y(pi/2), as a
+    // hand track's `gripper` (what a robot executes; a flat hand gives a gripper pointing down).
+    const Quat gq = gripper_from_hand(q);
     csv << frames[i].t << "," << g.landmarks[0].x() << "," << g.landmarks[0].y() << "," << g.landmarks[0].z() << ","
-        << q.w() << "," << q.x() << "," << q.y() << "," << q.z() << "," << (grasp ? 1 : 0) << "\n";
+        << gq.w() << "," << gq.x() << "," << gq.y() << "," << gq.z() << "," << (grasp ? 1 : 0) << "\n";
     cv::Mat rgb(frame.color.height, frame.color.width, CV_8UC3, frame.color.pixels.data()), bgr;
     cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
     const cv::Mat depth(frame.depth.height, frame.depth.width, CV_16UC1, frame.depth.data.data());

@@ -55,13 +55,6 @@ def valid(doc, name):
     return not errors, errors[:1]
 
 
-def quat_mul(a, b):
-    aw, ax, ay, az = a
-    bw, bx, by, bz = b
-    return (aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
-            aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw)
-
-
 def one_line_error(r, rc, needle, what):
     lines = r.stderr.strip().splitlines()
     check(r.returncode == rc and len(lines) == 1 and lines[0].startswith("mimic: ") and needle in lines[0],
@@ -76,15 +69,8 @@ with tempfile.TemporaryDirectory(prefix="mimic-execute-") as tmp:
     check(r.returncode == 0, f"synthesize the paper demo ({r.stderr.strip()[:200]})")
     skill = tmp / "skill.json"
     if sanitized:
-        # The ground truth, its hand orientation turned into the paper's gripper frame q_h q_y(pi/2).
-        rows = (demo / "trajectory.csv").read_text().splitlines()
-        qy = (math.cos(math.pi / 4), 0.0, math.sin(math.pi / 4), 0.0)
-        out = ["t,x,y,z,qw,qx,qy,qz,grip"]
-        for row in rows[1:]:
-            t, x, y, z, qw, qx, qy_, qz, grip = row.split(",")
-            g = quat_mul((float(qw), float(qx), float(qy_), float(qz)), qy)
-            out.append(",".join([t, x, y, z, *(f"{v:.9f}" for v in g), grip]))
-        (tmp / "demo.csv").write_text("\n".join(out) + "\n")
+        # The ground truth's trajectory demo (gripper frame, as a robot executes it).
+        (tmp / "demo.csv").write_text((demo / "trajectory.csv").read_text())
         r = run("learn", tmp / "demo.csv", "-o", skill)
     else:
         track = tmp / "track.json"

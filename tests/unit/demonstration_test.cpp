@@ -52,6 +52,17 @@ TEST(Demonstration, GraspThresholdComesFromTheParams) {
   for (double g : d.grip) EXPECT_EQ(g, 0.0);
 }
 
+TEST(Demonstration, ASingleFrameGraspGlitchIsIgnoredButTransitionsStay) {
+  HandTrack t = track_of_demo();
+  const Demonstration truth = fixtures::smooth_demo();
+  std::size_t closed = 0;
+  while (truth.grip[closed] < 0.5) ++closed;
+  t.samples[closed + 5].thumb_index = 0.14;  // one frame seen open in the middle of the pinch
+  t.samples[2].thumb_index = 0.03;           // one frame seen closed before it
+  const Demonstration d = demonstration_from_track(t, {});
+  for (std::size_t i = 0; i < d.size(); ++i) EXPECT_EQ(d.grip[i], truth.grip[i]) << i;
+}
+
 TEST(Demonstration, AlreadySmoothedTracksAreNotFilteredTwice) {
   HandTrack t = track_of_demo();
   for (auto& s : t.samples) s.valid = true;

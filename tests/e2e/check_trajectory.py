@@ -1,0 +1,42 @@
+#!/usr/bin/python3
+"""Checks a trajectory served for a new start/goal against the same skill's trajectory for its own
+start and goal (the demo reproduced): it ends within 1 mm of its goal, its orientation profile is
+the demo's (replayed: the same quaternion at the same time, within 0.01 deg) and so is its grasp
+timing (the gripper channel closes and opens at the same times). Prints one line: "ok: ..." or
+"bad: ...".
+
+Usage: check_trajectory.py NEW.json OWN.json GOAL_X,GOAL_Y,GOAL_Z"""
+import json
+import math
+import sys
+
+new, own = (json.load(open(p)) for p in sys.argv[1:3])
+goal = [float(v) for v in sys.argv[3].split(",")]
+
+
+def angle_deg(a, b):
+    dot = abs(sum(x * y for x, y in zip(a, b)))
+    return math.degrees(2 * math.acos(min(1.0, dot)))
+
+
+def switches(traj):
+    g = traj["gripper"]
+    return [round(traj["t"][i], 6) for i in range(1, len(g)) if (g[i] > 0.5) != (g[i - 1] > 0.5)]
+
+
+problems = []
+end = new["position"][-1]
+miss = math.dist(end, goal)
+if miss > 1e-3:
+    problems.append(f"ends {miss * 1e3:.2f} mm from its goal")
+common = min(len(new["t"]), len(own["t"]))
+worst = max(angle_deg(new["orientation"][i], own["orientation"][i]) for i in range(common))
+if worst > 0.01:
+    problems.append(f"orientation differs from the demo's by up to {worst:.3f} deg")
+if switches(new) != switches(own) or len(switches(new)) != 2:
+    problems.append(f"grasp timing {switches(new)} vs the demo's {switches(own)}")
+if problems:
+    print("bad: " + "; ".join(problems))
+else:
+    print(f"ok: ends {miss * 1e3:.3f} mm from its goal, the demo's orientation profile (max {worst:.4f} deg) "
+          f"and grasp timing (close/open at {switches(new)} s)")
