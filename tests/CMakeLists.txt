@@ -105,3 +105,18 @@ add_test(NAME sim.execute_paper_task
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sim/execute_test.py $<TARGET_FILE:mimic> $<TARGET_FILE:mimicd>
     ${MIMIC_ROOT}/schema ${MIMIC_SYNTH_MODE})
 set_tests_properties(sim.execute_paper_task PROPERTIES TIMEOUT 900)
+
+# The paper's experiment end to end (tests/e2e/run.sh, the script the containers run too): curl
+# uploads in every format, jobs, versions, alias, the three pairs executed on the simulated
+# Panda, kill -9 and restart, export -> import. Left to the unsanitized build: under a sanitizer
+# its four synthesized videos alone take over ten minutes; the sanitized suite covers the same
+# code through api.*, recording.* and sim.execute_paper_task.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME e2e.paper_experiment
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run.sh --mimic $<TARGET_FILE:mimic> --mimicd $<TARGET_FILE:mimicd>)
+  set_tests_properties(e2e.paper_experiment PROPERTIES TIMEOUT 900)
+endif()
+
+# docker/: the Dockerfile and compose file hold together with the repository and the e2e script.
+add_test(NAME docker.files_hold_together
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docker/check_docker_files.py ${MIMIC_ROOT})
