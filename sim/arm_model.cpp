@@ -10,7 +10,8 @@ namespace {
 
 using Type = JointDescription::Type;
 
-Eigen::Matrix3d skew_free_parallel_axis(double m, const Eigen::Vector3d& c) {
+// Steiner's term: the inertia of a point mass m at c about the origin.
+Eigen::Matrix3d parallel_axis_term(double m, const Eigen::Vector3d& c) {
   return m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
 }
 
@@ -75,7 +76,7 @@ ArmModel ArmModel::from_description(const RobotDescription& d, std::string_view 
     const Eigen::Vector3d c = in_owner[l] * in.com;
     mass[b] += in.mass;
     moment[b] += in.mass * c;
-    inertia_at_origin[b] += r * in.inertia * r.transpose() + skew_free_parallel_axis(in.mass, c);
+    inertia_at_origin[b] += r * in.inertia * r.transpose() + parallel_axis_term(in.mass, c);
   }
   if (owner[tool_link] != kArmDof - 1) throw std::runtime_error("robot model: the tool is not on the last body");
   m.tool_in_last = in_owner[tool_link];
@@ -83,7 +84,7 @@ ArmModel ArmModel::from_description(const RobotDescription& d, std::string_view 
     if (mass[b] <= 0) throw std::runtime_error("robot model: body " + std::to_string(b + 1) + " has no mass");
     m.bodies[b].mass = mass[b];
     m.bodies[b].com = moment[b] / mass[b];
-    m.bodies[b].inertia = inertia_at_origin[b] - skew_free_parallel_axis(mass[b], m.bodies[b].com);
+    m.bodies[b].inertia = inertia_at_origin[b] - parallel_axis_term(mass[b], m.bodies[b].com);
   }
   return m;
 }

@@ -72,8 +72,4 @@ const JointVector& ImpedanceController::update(const JointVector& q, const Joint
   return tau_;
 }
 
-JointVector gravity_compensation(const ArmModel& model, ArmData& data, const JointVector& q) {
-  return gravity_torques(model, data, q);
-}
-
 }  // namespace mimic::sim

@@ -63,7 +63,4 @@ class ImpedanceController {
   ControlStatus status_;
 };
 
-// The gravity torques alone: what holds a pose without any stiffness.
-JointVector gravity_compensation(const ArmModel& model, ArmData& data, const JointVector& q);
-
 }  // namespace mimic::sim

@@ -113,11 +113,11 @@ void add_execute(CLI::App& app) {
     std::printf("tracking: position rms %.2f mm, max %.2f mm; orientation rms %.2f deg, max %.2f deg\n",
                 report["position_rms_mm"].get<double>(), report["position_max_mm"].get<double>(),
                 report["orientation_rms_deg"].get<double>(), report["orientation_max_deg"].get<double>());
+    char obstacles[64] = "none";
+    if (std::isfinite(r.min_obstacle_distance))
+      std::snprintf(obstacles, sizeof obstacles, "%.1f mm closest", r.min_obstacle_distance * 1e3);
     std::printf("limits: joint margin %.3f rad, torque saturated %.3f s; obstacles: %s\n", r.joint_limit_margin,
-                r.saturation_time,
-                std::isfinite(r.min_obstacle_distance)
-                    ? (std::to_string(r.min_obstacle_distance * 1e3).substr(0, 6) + " mm closest").c_str()
-                    : "none");
+                r.saturation_time, obstacles);
     std::printf("simulated %.2f s in %.2f s (%.0fx real time)\n", r.simulated_time, r.wall_time,
                 r.wall_time > 0 ? r.simulated_time / r.wall_time : 0.0);
     if (r.has_task) {

@@ -96,7 +96,7 @@ TEST(Control, GravityCompensationHoldsAPoseWithin1mmOver2s) {
   const Eigen::Vector3d start = forward_kinematics(m, d, q0).translation();
   double drift = 0;
   for (int k = 0; k < 2000; ++k) {
-    sim.apply_arm_torque(gravity_compensation(m, d, sim.q()));
+    sim.apply_arm_torque(gravity_torques(m, d, sim.q()));
     sim.step();
     drift = std::max(drift, (forward_kinematics(m, d, sim.q()).translation() - start).norm());
   }
@@ -178,7 +178,7 @@ TEST(Plant, JointLimitsStopAJointDrivenIntoThem) {
   sim.set_arm_state(q, JointVector::Zero());
   double worst = -1;
   for (int k = 0; k < 1500; ++k) {
-    JointVector tau = gravity_compensation(m, d, sim.q());
+    JointVector tau = gravity_torques(m, d, sim.q());
     tau[6] += 5.0;   // toward the upper limit
     tau[3] += 30.0;  // toward the upper limit
     sim.apply_arm_torque(tau);
@@ -211,7 +211,7 @@ TEST(Gripper, ClosesSymmetricallyOnAnObjectAndHoldsWithItsForceLimit) {
     sim.set_finger_position(mass > 0 ? 0.025 : 0.04);  // touching a free block, open for a fixed one
     sim.set_gripper_target(0.0, force);
     for (int k = 0; k < 1000; ++k) {
-      sim.apply_arm_torque(gravity_compensation(m, d, sim.q()));
+      sim.apply_arm_torque(gravity_torques(m, d, sim.q()));
       sim.step();
     }
     if (width) *width = 2 * sim.finger_position();
@@ -229,7 +229,7 @@ TEST(Gripper, ClosesSymmetricallyOnAnObjectAndHoldsWithItsForceLimit) {
   empty.set_finger_position(0.04);
   empty.set_gripper_target(0.0, 20);
   for (int k = 0; k < 1000; ++k) {
-    empty.apply_arm_torque(gravity_compensation(m, d, empty.q()));
+    empty.apply_arm_torque(gravity_torques(m, d, empty.q()));
     empty.step();
   }
   EXPECT_LT(empty.finger_position(), 1e-3);
