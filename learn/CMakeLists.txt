@@ -78,4 +78,7 @@ mimic_warnings(mimic_extract)
 add_library(mimic_synth synth/hand_model.cpp synth/renderer.cpp synth/scripts.cpp synth/synth_writer.cpp)
 target_link_libraries(mimic_synth PUBLIC mimic_learn mimic_extract PRIVATE Threads::Threads LibArchive::LibArchive ${OpenCV_LIBS})
 target_include_directories(mimic_synth SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# The sphere tracer is the test suite's hottest loop: optimized in every build (the sanitizer
+# preset compiles the rest at -O1 to keep its build short).
+target_compile_options(mimic_synth PRIVATE -O2)
 mimic_warnings(mimic_synth)

@@ -116,7 +116,8 @@ PandaSim::PandaSim(const RobotDescription& robot, const SimOptions& options)
   w.world->getSolverInfo().m_numIterations = options.solver_iterations;
   w.world->getSolverInfo().m_leastSquaresResidualThreshold = 1e-7;  // stop early once converged (as PyBullet)
 
-  const ArmModel& arm = ArmModel::panda();
+  // The arm's joints, found the way the controller's model finds them, in this description.
+  const ArmModel arm = ArmModel::from_description(robot, robot.links.front().name, "panda_tcp");
   const std::size_t n = robot.links.size();
   // Which Bullet link each description link belongs to (massless links merge into their parent)
   // and its pose in that link's description frame.

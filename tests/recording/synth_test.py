@@ -72,7 +72,7 @@ def sanitized_run(work):
         rep = json.loads(r.stdout) if r.returncode == 0 else {}
         check(r.returncode == 0 and rep["frames_with_hand"] >= 0.9 * rep["frames_total"] >= 5, f"sanitized: track {name} {rep}")
     raw = os.path.join(work, "raw")
-    check(run("synth", "paper", raw, "--layout", "raw", "--fps", "2").returncode == 0, "sanitized: synth paper, raw")
+    check(run("synth", "paper", raw, "--layout", "raw", "--fps", "4").returncode == 0, "sanitized: synth paper, raw")
     bag = os.path.join(work, "r.bag")
     subprocess.run(["/usr/bin/python3", os.path.join(os.path.dirname(os.path.abspath(__file__)), "write_bag.py"), raw, bag], check=True)
     r = run("track", bag, "--report", "--filter-window", "1")

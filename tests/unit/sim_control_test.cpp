@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
@@ -100,6 +101,7 @@ TEST(Control, GravityCompensationHoldsAPoseWithin1mmOver2s) {
     sim.step();
     drift = std::max(drift, (forward_kinematics(m, d, sim.q()).translation() - start).norm());
   }
+  std::printf("TCP drift under gravity compensation over 2 s: %.3g mm\n", drift * 1e3);
   EXPECT_LT(drift, 1e-3);
   // Without it the arm falls: the test can tell.
   PandaSim falling(panda_description());
