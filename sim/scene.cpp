@@ -54,8 +54,9 @@ Scene paper_scene(const Trajectory& trajectory) {
 
   // The sponge, its long side along the TCP's x (the hand's fingers) when the gripper closes,
   // its centre at the lowest the TCP goes while the gripper closes and holds before the lift (a
-  // generalized trajectory can still sink a little after the close: the pads then slide down to
-  // the sponge's middle instead of pressing it into its stand). It lies where the TCP is when the
+  // generalized trajectory can still sink after the close; centred there, the pads close on it
+  // a little above its middle and the held sponge is pressed into its stand only by what is left
+  // of the sinking, the largest tracking error of a run, under 1 cm). It lies where the TCP is when the
   // fingertips come down past its top: a generalized trajectory drifts sideways on its way down
   // (the DMP's pull toward a new goal), and a finger landing on the sponge would push it off;
   // drift after that only slides it between the open fingers, on a stand wide enough to keep it.
