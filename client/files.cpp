@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "core/error.hpp"
+
 namespace mimic::cli {
 
 std::string read_file(const std::string& path) {
@@ -16,6 +18,14 @@ std::string read_file(const std::string& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+nlohmann::json read_json_file(const std::string& path, const std::string& field) {
+  try {
+    return nlohmann::json::parse(read_file(path));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(field, std::string("is not valid JSON: ") + e.what());
+  }
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {

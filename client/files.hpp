@@ -1,11 +1,15 @@
 #pragma once
 // Whole-file reads and all-or-nothing writes (a temporary file renamed into place, so a failed
 // command leaves no half-written output behind).
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace mimic::cli {
 
 std::string read_file(const std::string& path);
+// A JSON document from a file; malformed JSON is an InputError naming `field` (the option or
+// the path the user gave).
+nlohmann::json read_json_file(const std::string& path, const std::string& field);
 void write_file_atomically(const std::string& path, const std::string& content);
 bool ends_with(const std::string& s, const std::string& suffix);
 

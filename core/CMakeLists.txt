@@ -9,6 +9,7 @@ add_library(mimic_core
   json_hands.cpp
   json_trajectory.cpp
   json_demonstration.cpp
+  csv.cpp
   trajectory_writer.cpp)
 target_include_directories(mimic_core PUBLIC ${MIMIC_ROOT})
 target_link_libraries(mimic_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)

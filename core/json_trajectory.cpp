@@ -3,10 +3,11 @@
 #include "core/json_codec.hpp"
 #include "core/json_reader.hpp"
 
-#include <charconv>
+#include <array>
 #include <cmath>
-#include <map>
 #include <sstream>
+
+#include "core/csv.hpp"
 
 namespace mimic {
 using namespace json_detail;
@@ -66,50 +67,44 @@ std::string trajectory_to_csv(const Trajectory& traj) {
 
 Trajectory trajectory_from_csv(const std::string& text) {
   std::istringstream in(text);
-  std::string line;
-  if (!std::getline(in, line)) throw InputError("csv", "empty");
-  const auto split = [](const std::string& l) {
-    std::vector<std::string> cells;
-    std::string cell;
-    std::istringstream s(l);
-    while (std::getline(s, cell, ',')) {
-      while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' ')) cell.pop_back();
-      cells.push_back(cell);
-    }
-    return cells;
-  };
-  const std::vector<std::string> header = split(line);
-  const std::vector<std::string> names = {"t",  "x",  "y",  "z",  "vx", "vy", "vz", "ax", "ay",
-                                          "az", "qw", "qx", "qy", "qz", "wx", "wy", "wz", "gripper"};
+  const std::vector<std::string_view> names = {"t",  "x",  "y",  "z",  "vx", "vy", "vz", "ax", "ay",
+                                               "az", "qw", "qx", "qy", "qz", "wx", "wy", "wz", "gripper"};
   std::vector<int> column(names.size(), -1);
-  for (std::size_t c = 0; c < header.size(); ++c)
-    for (std::size_t n = 0; n < names.size(); ++n)
-      if (header[c] == names[n]) column[n] = static_cast<int>(c);
-  for (std::size_t n = 0; n < 4; ++n)
-    if (column[n] < 0) throw InputError("csv.header", "needs a column " + names[n]);
+  bool header_seen = false;
   Trajectory traj;
-  int line_number = 1;
-  while (std::getline(in, line)) {
+  std::string raw;
+  int line_number = 0;
+  while (std::getline(in, raw)) {
     ++line_number;
-    if (line.empty() || line == "\r") continue;
-    const std::vector<std::string> cells = split(line);
+    const std::string_view line = csv::trim(raw);
+    if (line.empty() || line.front() == '#') continue;
+    const std::vector<std::string_view> cells = csv::split(line);
+    if (!header_seen) {
+      header_seen = true;
+      for (std::size_t c = 0; c < cells.size(); ++c)
+        for (std::size_t n = 0; n < names.size(); ++n)
+          if (cells[c] == names[n]) column[n] = static_cast<int>(c);
+      for (std::size_t n = 0; n < 4; ++n)
+        if (column[n] < 0) throw InputError("csv.header", "needs a column " + std::string(names[n]));
+      continue;
+    }
     std::array<double, 18> v{};
     v[10] = 1;  // qw of the identity when absent
     for (std::size_t n = 0; n < names.size(); ++n) {
       if (column[n] < 0) continue;
-      const std::string field = "csv.line " + std::to_string(line_number) + "." + names[n];
+      const std::string field = "csv.line " + std::to_string(line_number) + "." + std::string(names[n]);
       if (static_cast<std::size_t>(column[n]) >= cells.size()) throw InputError(field, "missing");
-      const std::string& cell = cells[column[n]];
-      const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v[n]);
-      if (ec != std::errc() || end != cell.data() + cell.size() || !std::isfinite(v[n]))
-        throw InputError(field, "not a finite number: '" + cell + "'");
+      const std::optional<double> value = csv::number(cells[column[n]]);
+      if (!value || !std::isfinite(*value))
+        throw InputError(field, "not a finite number: '" + std::string(cells[column[n]]) + "'");
+      v[n] = *value;
     }
     TrajectorySample s;
     s.t = v[0];
     s.position = Vec3(v[1], v[2], v[3]);
     s.velocity = Vec3(v[4], v[5], v[6]);
     s.acceleration = Vec3(v[7], v[8], v[9]);
-    Quat q(v[10], v[11], v[12], v[13]);
+    const Quat q(v[10], v[11], v[12], v[13]);
     if (q.norm() < 1e-9) throw InputError("csv.line " + std::to_string(line_number) + ".qw", "zero quaternion");
     s.orientation = q.normalized();
     s.angular_velocity = Vec3(v[14], v[15], v[16]);
@@ -118,6 +113,7 @@ Trajectory trajectory_from_csv(const std::string& text) {
       throw InputError("csv.line " + std::to_string(line_number) + ".t", "times must increase");
     traj.samples.push_back(s);
   }
+  if (!header_seen) throw InputError("csv", "empty");
   if (traj.samples.empty()) throw InputError("csv", "no samples");
   return traj;
 }

@@ -135,8 +135,7 @@ void run_extract(const storage::JobRow& job, storage::SkillStore& store, DataDir
       try {
         // The track's orientation is computed once, with the feature the upload asked to learn with
         // (a version asking for the other one later is refused with a clear error).
-        const OrientationFeature feature =
-            job.params ? learn_params_from_json(Json::parse(*job.params)).orientation_feature : LearnParams{}.orientation_feature;
+        const OrientationFeature feature = learn_params_from_json(Json::parse(job.params.value_or("{}"))).orientation_feature;
         const auto result = extract_archive_recording(path, demo.id, store, data, models, feature);
         kind = "hand_track";
         content = to_json(result.track).dump();

@@ -11,15 +11,7 @@
 namespace mimic::sim {
 
 namespace {
-
-constexpr double kFingerOpen = 0.04;
-
-Eigen::Quaterniond gripper_from_tcp(const Eigen::Quaterniond& tcp) {
-  // tcp_from_gripper(g) = g * offset, so g = tcp * offset^-1.
-  static const Eigen::Quaterniond offset_inverse = tcp_from_gripper(Eigen::Quaterniond::Identity()).inverse();
-  return (tcp * offset_inverse).normalized();
-}
-
+constexpr double kFingerOpen = 0.04;  // m per finger
 }  // namespace
 
 ExecutionReport execute(const Trajectory& trajectory, const std::optional<Scene>& scene, const ExecutionOptions& options,

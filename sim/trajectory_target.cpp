@@ -5,11 +5,16 @@
 
 namespace mimic::sim {
 
-Eigen::Quaterniond tcp_from_gripper(const Eigen::Quaterniond& gripper) {
-  static const Eigen::Quaterniond offset =
-      Eigen::Quaterniond(Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitY())) *
-      Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()));
-  return (gripper * offset).normalized();
+namespace {
+// R_tcp = R_gripper * Ry(-pi/2) Rx(pi) (the header says why).
+const Eigen::Quaterniond kTcpInGripper =
+    Eigen::Quaterniond(Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitY())) *
+    Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()));
+}  // namespace
+
+Eigen::Quaterniond tcp_from_gripper(const Eigen::Quaterniond& gripper) { return (gripper * kTcpInGripper).normalized(); }
+Eigen::Quaterniond gripper_from_tcp(const Eigen::Quaterniond& tcp) {
+  return (tcp * kTcpInGripper.conjugate()).normalized();
 }
 
 TrajectoryPoint trajectory_point(const Trajectory& trajectory, double t) {

@@ -12,6 +12,7 @@
 namespace mimic::sim {
 
 Eigen::Quaterniond tcp_from_gripper(const Eigen::Quaterniond& gripper);
+Eigen::Quaterniond gripper_from_tcp(const Eigen::Quaterniond& tcp);  // the inverse
 
 struct TrajectoryPoint {
   CartesianTarget target;  // TCP

@@ -29,15 +29,8 @@ struct Options {
 Trajectory fetch(const Options& o, const ServerOptions& server) {
   if (!o.trajectory_file.empty()) {
     if (!o.ref.empty()) throw InputError("--trajectory", "give a skill or a trajectory file, not both");
-    const std::string text = read_file(o.trajectory_file);
-    if (ends_with(o.trajectory_file, ".csv")) return trajectory_from_csv(text);
-    Json j;
-    try {
-      j = Json::parse(text);
-    } catch (const Json::parse_error& e) {
-      throw InputError("--trajectory", std::string("not JSON or CSV: ") + e.what());
-    }
-    return trajectory_from_json(j);
+    if (ends_with(o.trajectory_file, ".csv")) return trajectory_from_csv(read_file(o.trajectory_file));
+    return trajectory_from_json(read_json_file(o.trajectory_file, "--trajectory"));
   }
   if (o.ref.empty()) throw InputError("skill", "give LIB/SKILL with --start and --goal, or --trajectory FILE");
   if (o.start.empty() || o.goal.empty()) throw InputError("--start", "a skill needs --start and --goal");
@@ -45,21 +38,13 @@ Trajectory fetch(const Options& o, const ServerOptions& server) {
   parse_point(o.start, "--start");
   parse_point(o.goal, "--goal");
   HttpClient c = server.client();
-  const std::string target = r.path() + "/trajectory?start=" + url_encode(o.start) + "&goal=" + url_encode(o.goal) +
-                             r.selector + "&format=json";
-  return trajectory_from_json(HttpClient::expect_ok(c.request("GET", target)).json());
+  return trajectory_from_json(HttpClient::expect_ok(c.request("GET", r.trajectory_query(o.start, o.goal, "json"))).json());
 }
 
 std::optional<sim::Scene> load_scene(const Options& o, const Trajectory& t) {
   if (o.scene == "none") return std::nullopt;
   if (o.scene == "paper") return sim::paper_scene(t);
-  Json j;
-  try {
-    j = Json::parse(read_file(o.scene));
-  } catch (const Json::parse_error& e) {
-    throw InputError("--scene", std::string("not JSON: ") + e.what());
-  }
-  return sim::scene_from_json(j);
+  return sim::scene_from_json(read_json_file(o.scene, "--scene"));
 }
 
 }  // namespace

@@ -42,13 +42,7 @@ void run(const LearnOptions& o) {
   for (const auto& [k, v] : o.text) overrides[k] = v;
   LearnParams base;
   if (!o.params_file.empty()) {
-    Json file;
-    try {
-      file = Json::parse(read_file(o.params_file));
-    } catch (const Json::parse_error& e) {
-      throw InputError(o.params_file, std::string("is not valid JSON: ") + e.what());
-    }
-    base = learn_params_from_json(file, {}, "params");
+    base = learn_params_from_json(read_json_file(o.params_file, o.params_file), {}, "params");
   }
   const LearnParams params = learn_params_from_json(overrides, base, "params");
   const Demonstration demo = load_demonstration(o.demo, params);

@@ -22,12 +22,7 @@ struct RolloutOptions {
 };
 
 Skill load_skill(const std::string& path) {
-  Json j;
-  try {
-    j = Json::parse(read_file(path));
-  } catch (const Json::parse_error& e) {
-    throw InputError(path, std::string("is not valid JSON: ") + e.what());
-  }
+  const Json j = read_json_file(path, path);
   try {
     return skill_from_json(j);
   } catch (const InputError& e) {

@@ -213,8 +213,7 @@ void add_trajectory(CLI::App& app) {
     HttpClient c = server->client();
     const SkillRef r = parse_skill_ref(o->ref, true);
     std::string format = o->format.empty() ? (ends_with(o->output, ".csv") ? "csv" : "json") : o->format;
-    std::string target = r.path() + "/trajectory?start=" + url_encode(o->start) + "&goal=" + url_encode(o->goal) +
-                         r.selector + "&format=" + url_encode(format);
+    std::string target = r.trajectory_query(o->start, o->goal, format);
     if (!o->start_orientation.empty()) target += "&start_orientation=" + url_encode(o->start_orientation);
     if (!o->goal_orientation.empty()) target += "&goal_orientation=" + url_encode(o->goal_orientation);
     if (o->duration) target += "&duration=" + std::to_string(*o->duration);

@@ -27,6 +27,11 @@ inline std::shared_ptr<ServerOptions> add_server_options(CLI::App* cmd) {
 struct SkillRef {
   std::string library, skill, selector;  // selector: "&version=N", "&alias=A" or ""
   std::string path() const { return "/v1/libraries/" + url_encode(library) + "/skills/" + url_encode(skill); }
+  // GET target of a trajectory from `start` to `goal` ("x,y,z") in `format`.
+  std::string trajectory_query(const std::string& start, const std::string& goal, const std::string& format) const {
+    return path() + "/trajectory?start=" + url_encode(start) + "&goal=" + url_encode(goal) + selector +
+           "&format=" + url_encode(format);
+  }
 };
 SkillRef parse_skill_ref(const std::string& text, bool allow_selector);
 

@@ -1,13 +1,13 @@
 #include "learn/recording/trajectory_csv.hpp"
 
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "core/csv.hpp"
 #include "core/error.hpp"
 
 namespace mimic {
@@ -17,30 +17,8 @@ enum Col { T, X, Y, Z, QW, QX, QY, QZ, GRIP, kCols };
 constexpr std::array<std::string_view, kCols> kNames = {"t",  "x",  "y",  "z",   "qw",
                                                         "qx", "qy", "qz", "grip"};
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
-
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    out.push_back(trim(line.substr(start, comma - start)));
-    if (comma == std::string_view::npos) return out;
-    start = comma + 1;
-  }
-}
-
-std::optional<double> to_number(std::string_view s) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  double v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || s.empty()) return std::nullopt;
-  return v;
-}
+using csv::split;
+using csv::trim;
 
 std::string at_line(std::size_t n) { return "line " + std::to_string(n); }
 
@@ -62,7 +40,7 @@ Demonstration read_trajectory_csv(std::istream& in) {
     if (!layout_known) {
       layout_known = true;
       columns = fields.size();
-      if (!to_number(fields[0])) {  // a header
+      if (!csv::number(fields[0])) {  // a header
         for (std::size_t c = 0; c < fields.size(); ++c) {
           std::size_t k = 0;
           while (k < kCols && kNames[k] != fields[c]) ++k;
@@ -99,7 +77,7 @@ Demonstration read_trajectory_csv(std::istream& in) {
     for (std::size_t k = 0; k < kCols; ++k) {
       if (index[k] < 0) continue;
       const std::string_view f = fields[static_cast<std::size_t>(index[k])];
-      const auto num = to_number(f);
+      const auto num = csv::number(f);
       const std::string where = at_line(line_no) + ", column " + std::string(kNames[k]);
       if (!num) throw InputError(where, "'" + std::string(f) + "' is not a number");
       if (!std::isfinite(*num)) throw InputError(where, "must be finite");

@@ -90,6 +90,23 @@ TEST(JsonCodec, TrajectoryRoundTripAndCsv) {
   const std::string csv = trajectory_to_csv(traj);
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,x,y,z,vx,vy,vz,ax,ay,az,qw,qx,qy,qz,wx,wy,wz,gripper");
   EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), traj.size() + 1);
+  // Read back (what mimic execute --trajectory FILE.csv does): the same samples, to the digits written.
+  const Trajectory back = trajectory_from_csv("# a comment\n" + csv + "\n");
+  ASSERT_EQ(back.size(), traj.size());
+  for (std::size_t i = 0; i < traj.size(); i += 37) {
+    EXPECT_NEAR(back.samples[i].t, traj.samples[i].t, 1e-9);
+    EXPECT_LT((back.samples[i].position - traj.samples[i].position).norm(), 1e-6);
+    EXPECT_LT((back.samples[i].velocity - traj.samples[i].velocity).norm(), 1e-6);
+    EXPECT_LT(back.samples[i].orientation.angularDistance(traj.samples[i].orientation), 1e-5);
+    EXPECT_EQ(back.samples[i].gripper, traj.samples[i].gripper);
+  }
+  try {
+    trajectory_from_csv("t,x,y,z\n0,1,2,3\n0,1,2,3\n");
+    ADD_FAILURE() << "accepted a time that does not increase";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "csv.line 3.t");
+  }
+  EXPECT_THROW(trajectory_from_csv("t,x,y\n0,1,2\n"), InputError);
 }
 
 TEST(JsonCodec, DemonstrationRoundTripAndCsvReadsBack) {

@@ -20,8 +20,7 @@ JointVector ready() { return (JointVector() << 0, -pi / 4, 0, -3 * pi / 4, 0, pi
 
 // The gripper-frame orientation (what a trajectory carries) of a TCP pointing down, x along +x.
 Eigen::Quaterniond gripper_pointing_down() {
-  const Eigen::Quaterniond offset = tcp_from_gripper(Eigen::Quaterniond::Identity());
-  return Eigen::Quaterniond(Eigen::AngleAxisd(pi, Eigen::Vector3d::UnitX())) * offset.inverse();
+  return gripper_from_tcp(Eigen::Quaterniond(Eigen::AngleAxisd(pi, Eigen::Vector3d::UnitX())));
 }
 
 // A minimum-jerk line, sampled at 100 Hz, TCP pointing down.
@@ -47,6 +46,7 @@ TEST(TrajectoryTarget, TcpOfAFlatHandPointsDown) {
   const Eigen::Quaterniond gripper(Eigen::AngleAxisd(pi / 2, Eigen::Vector3d::UnitY()));
   const Eigen::Matrix3d r = tcp_from_gripper(gripper).toRotationMatrix();
   EXPECT_LT((r - Eigen::Vector3d(1, -1, -1).asDiagonal().toDenseMatrix()).norm(), 1e-12);
+  EXPECT_LT(gripper_from_tcp(tcp_from_gripper(gripper)).angularDistance(gripper), 1e-12);
 }
 
 TEST(TrajectoryTarget, InterpolatesBetweenSamplesAndHoldsTheEnds) {
