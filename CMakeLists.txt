@@ -50,6 +50,14 @@ if(NOT EXISTS "${MIMIC_TESTDATA_DIR}/hands/golden.json")
                   "Set MIMIC_TESTDATA_DIR to the shared testdata folder.")
 endif()
 
+# Fuzzing (tests/fuzz): with clang, the libraries that read a user's bytes get libFuzzer's coverage
+# instrumentation and the harnesses link libFuzzer. Not the model runner's kernels: they are hot
+# in every other test, and the fuzzer checks the loader, not the arithmetic.
+option(MIMIC_FUZZ "Build the fuzz harnesses with libFuzzer (clang only)" OFF)
+if(MIMIC_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "MIMIC_FUZZ needs clang (libFuzzer); configure with CMAKE_CXX_COMPILER=clang++")
+endif()
+
 # Every target includes from the repository root: #include "core/rotation.hpp".
 set(MIMIC_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -59,6 +67,14 @@ add_subdirectory(storage)
 add_subdirectory(sim)
 add_subdirectory(server)
 add_subdirectory(client)
+
+if(MIMIC_FUZZ)
+  foreach(lib mimic_core mimic_learn mimic_extract mimic_storage mimic_server)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+  set_source_files_properties(tflite/model_file.cpp tflite/model.cpp tflite/memory_plan.cpp DIRECTORY learn
+                              PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

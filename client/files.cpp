@@ -23,7 +23,7 @@ std::string read_file(const std::string& path) {
 nlohmann::json read_json_file(const std::string& path, const std::string& field) {
   try {
     return nlohmann::json::parse(read_file(path));
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range (1e400)
     throw InputError(field, std::string("is not valid JSON: ") + e.what());
   }
 }

@@ -14,7 +14,7 @@ using tcp = net::ip::tcp;
 nlohmann::json HttpReply::json() const {
   try {
     return nlohmann::json::parse(body);
-  } catch (const nlohmann::json::parse_error&) {
+  } catch (const nlohmann::json::exception&) {
     throw ServerError("the server's answer is not JSON (HTTP " + std::to_string(status) + ")");
   }
 }

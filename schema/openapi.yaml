@@ -9,6 +9,8 @@ info:
     every write (and, with --token-for-reads, every read) needs `Authorization: Bearer <token>`.
     Skill documents, trajectories, demonstrations and hand tracks are described by the JSON
     Schemas beside this file; the served /v1/openapi.json has them bundled under components.
+    Any request may also get 503 too_many_connections (the server's connection cap), 431 (a
+    header over 16 KiB), 413 (a body over the limit) or 408 (a request too slow to arrive).
 servers:
   - url: http://127.0.0.1:8080
 components:
@@ -22,6 +24,13 @@ components:
   responses:
     Error:
       description: An error, with the field at fault when there is one.
+      content:
+        application/json: {schema: {$ref: "#/components/schemas/Error"}}
+    TooMany:
+      description: |
+        Too many uploads at once (too_many_uploads) or too many jobs waiting (too_many_jobs);
+        Retry-After says when to try again.
+      headers: {Retry-After: {schema: {type: integer}}}
       content:
         application/json: {schema: {$ref: "#/components/schemas/Error"}}
   schemas:
@@ -281,7 +290,9 @@ paths:
         "413": {$ref: "#/components/responses/Error"}
         "411": {$ref: "#/components/responses/Error"}
         "415": {$ref: "#/components/responses/Error"}
+        "408": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
+        "429": {$ref: "#/components/responses/TooMany"}
         "507": {$ref: "#/components/responses/Error"}
     get:
       summary: List demos
@@ -369,7 +380,10 @@ paths:
       responses:
         "201": {description: Imported., content: {application/json: {schema: {$ref: "#/components/schemas/Library"}}}}
         "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
+        "413": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}:
     parameters: [{$ref: "#/components/parameters/lib"}]
@@ -460,6 +474,7 @@ paths:
         "404": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
+        "429": {$ref: "#/components/responses/TooMany"}
     get:
       summary: Versions of a skill, oldest first
       responses:

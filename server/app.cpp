@@ -32,9 +32,43 @@ Json json_body(const Request& r) {
                    "the request body must be application/json, got " + type, "Content-Type");
   try {
     return r.body.empty() ? Json::object() : Json::parse(r.body);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number past double's range (1e400)
     throw ApiError(http::status::bad_request, "invalid_json", std::string("the body is not valid JSON: ") + e.what(), "body");
   }
+}
+
+std::optional<Response> App::admit_upload(std::uint64_t content_length) {
+  const std::uint64_t free = data_.free_space();
+  if (content_length + config_.min_free_space > free)
+    return error_response(http::status::insufficient_storage, "disk_full",
+                          "the data folder has " + std::to_string(free) + " bytes free; this upload of " +
+                              std::to_string(content_length) + " bytes would leave less than the " +
+                              std::to_string(config_.min_free_space) + " kept free; nothing was stored",
+                          "body");
+  if (++uploads_in_flight_ > config_.max_uploads) {
+    --uploads_in_flight_;
+    Response res = error_response(http::status::too_many_requests, "too_many_uploads",
+                                  std::to_string(config_.max_uploads) + " uploads are already in progress; try again shortly");
+    res.headers["Retry-After"] = "1";
+    return res;
+  }
+  try {
+    require_job_capacity();
+  } catch (const ApiError& e) {
+    end_upload();
+    Response res = error_response(e.status(), e.code(), e.what(), e.field());
+    res.headers["Retry-After"] = "5";
+    return res;
+  }
+  return std::nullopt;
+}
+
+void App::require_job_capacity() {
+  const auto counts = store_.job_counts();
+  const auto queued = counts.find("queued");
+  if (queued != counts.end() && queued->second >= static_cast<std::int64_t>(config_.max_queued_jobs))
+    throw ApiError(http::status::too_many_requests, "too_many_jobs",
+                   std::to_string(queued->second) + " jobs are waiting to run; try again when some have finished");
 }
 
 bool App::is_upload(const Request& r) const { return r.method == http::verb::post && r.path == "/v1/demos"; }
@@ -70,6 +104,7 @@ Response App::handle(Request& request) {
       res = router_.dispatch(request, route);
   } catch (const ApiError& e) {
     res = error_response(e.status(), e.code(), e.what(), e.field());
+    if (e.status() == http::status::too_many_requests) res.headers["Retry-After"] = "5";
   } catch (const InputError& e) {
     res = error_response(http::status::unprocessable_entity, "invalid_input", e.what(), e.field());
   } catch (const storage::NotFound& e) {

@@ -32,6 +32,14 @@ class App {
   ModelCache& models() { return models_; }
   Metrics& metrics() { return metrics_; }
   const Router& router() const { return router_; }
+  // Admission control. An upload holds one of config.max_uploads slots from its header to its
+  // reply; a full set, or a job queue of config.max_queued_jobs, is a 429 (Retry-After) before a
+  // byte of body is read, so a flood of uploads cannot starve trajectory reads.
+  std::optional<Response> admit_upload(std::uint64_t content_length);
+  void end_upload() { --uploads_in_flight_; }
+  // 429 when the job queue is full (uploads and learn requests). Throws ApiError.
+  void require_job_capacity();
+  std::atomic<int>& connections() { return connections_; }
   void set_draining(bool v) { draining_ = v; }
   bool draining() const { return draining_; }
 
@@ -44,6 +52,8 @@ class App {
   Metrics metrics_;
   Router router_;
   std::atomic<bool> draining_{false};
+  std::atomic<int> uploads_in_flight_{0};
+  std::atomic<int> connections_{0};
 };
 
 // Route registration, one file each.

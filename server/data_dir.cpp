@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <openssl/evp.h>
 #include <sys/file.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -10,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -88,6 +90,12 @@ DataDir::DataDir(std::string root) : root_(std::move(root)) {
 
 DataDir::~DataDir() {
   if (lock_fd_ >= 0) ::close(lock_fd_);  // releases the flock
+}
+
+std::uint64_t DataDir::free_space() const {
+  struct statvfs fs_info {};
+  if (::statvfs(root_.c_str(), &fs_info) != 0) return std::numeric_limits<std::uint64_t>::max();  // unknown: let the write tell
+  return static_cast<std::uint64_t>(fs_info.f_bavail) * fs_info.f_frsize;
 }
 
 std::string DataDir::new_upload_path() {

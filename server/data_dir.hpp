@@ -31,6 +31,8 @@ class DataDir {
   // Where extraction unpacks archives (emptied at start: a crash may leave files behind).
   std::string scratch_dir() const { return root_ + "/scratch"; }
   std::size_t partial_uploads_removed() const { return partial_removed_; }
+  // Bytes an unprivileged writer may still put in the data folder's file system.
+  std::uint64_t free_space() const;
 
  private:
   std::string root_;

@@ -25,9 +25,24 @@ namespace {
 
 class Session : public std::enable_shared_from_this<Session> {
  public:
-  Session(tcp::socket socket, App& app) : stream_(std::move(socket)), app_(app) {}
+  Session(tcp::socket socket, App& app) : stream_(std::move(socket)), app_(app) { ++app_.connections(); }
+  ~Session() {
+    if (upload_slot_) app_.end_upload();
+    --app_.connections();
+  }
 
   void start() {
+    if (app_.connections() > app_.config().max_connections) {
+      // Over the cap (idle or slow clients holding the others): say so and close.
+      keep_alive_ = false;
+      auto self = shared_from_this();
+      return net::dispatch(stream_.get_executor(), [self] {
+        self->reply(error_response(http::status::service_unavailable, "too_many_connections",
+                                   "the server has " + std::to_string(self->app_.config().max_connections) +
+                                       " connections open; try again shortly"),
+                    true);
+      });
+    }
     net::dispatch(stream_.get_executor(), beast::bind_front_handler(&Session::read_header, shared_from_this()));
   }
 
@@ -60,11 +75,7 @@ class Session : public std::enable_shared_from_this<Session> {
     req_.method = h.method();
     req_.headers = h.base();
     try {
-      const std::string_view target(h.target().data(), h.target().size());
-      const auto q = target.find('?');
-      req_.path = percent_decode(target.substr(0, q), false, "the path");
-      if (req_.path.empty() || req_.path.front() != '/') throw ApiError(http::status::bad_request, "bad_request", "the path must start with /");
-      if (q != std::string_view::npos) req_.query = parse_query(target.substr(q + 1));
+      parse_target(std::string_view(h.target().data(), h.target().size()), req_);
     } catch (const ApiError& e) {
       return reply(error_response(e.status(), e.code(), e.what(), e.field()), true);
     }
@@ -77,7 +88,11 @@ class Session : public std::enable_shared_from_this<Session> {
       if (!header_->content_length())
         return reply(error_response(http::status::length_required, "length_required",
                                     "an upload needs a Content-Length (chunked uploads are not accepted)", "Content-Length"), true);
+      if (auto refused = app_.admit_upload(*header_->content_length())) return reply(*refused, true);
+      upload_slot_ = true;
       upload_remaining_ = *header_->content_length();
+      header_content_length_ = upload_remaining_;
+      upload_started_ = std::chrono::steady_clock::now();
       upload_path_ = app_.data().new_upload_path();
       upload_fd_ = ::open(upload_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
       if (upload_fd_ < 0)
@@ -85,6 +100,10 @@ class Session : public std::enable_shared_from_this<Session> {
                                     std::string("cannot store the upload: ") + std::strerror(errno)), true);
       return continue_then(&Session::read_upload);
     }
+    // Refused on its Content-Length, before the body is awaited.
+    if (header_->content_length() && *header_->content_length() > app_.config().body_limit)
+      return reply(error_response(http::status::payload_too_large, "too_large", "the request body is larger than " +
+                                  std::to_string(app_.config().body_limit) + " bytes", "body"), true);
     text_.emplace(std::move(*header_));
     text_->body_limit(app_.config().body_limit);
     continue_then(&Session::read_text_body);
@@ -136,7 +155,23 @@ class Session : public std::enable_shared_from_this<Session> {
     if (ec) return close();  // the client went away or stalled: the partial file is removed
     if (!write_upload(upload_buffer_.get(), n)) return;
     if (upload_remaining_ == 0) return finish_upload();
+    if (too_slow()) {
+      drop_upload();
+      return reply(error_response(http::status::request_timeout, "too_slow",
+                                  "the upload arrives slower than " + std::to_string(app_.config().min_upload_rate) +
+                                      " bytes/s; nothing was stored", "body"),
+                   true);
+    }
     read_upload();
+  }
+
+  // A client trickling bytes resets the per-chunk timer forever (slowloris on the body): after
+  // the first timeout period the average rate must stay above min_upload_rate.
+  bool too_slow() const {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - upload_started_).count();
+    if (elapsed <= app_.config().request_timeout_s) return false;
+    const double received = static_cast<double>(*header_content_length_ - upload_remaining_);
+    return received < static_cast<double>(app_.config().min_upload_rate) * elapsed;
   }
 
   bool write_upload(const char* p, std::size_t n) {
@@ -145,7 +180,8 @@ class Session : public std::enable_shared_from_this<Session> {
       const ssize_t w = ::write(upload_fd_, p, n);
       if (w < 0 && errno == EINTR) continue;
       if (w <= 0) {
-        const bool full = errno == ENOSPC || errno == EDQUOT;
+        // EFBIG: a file-size limit (RLIMIT_FSIZE, a quota) is a full disk to the client too.
+        const bool full = errno == ENOSPC || errno == EDQUOT || errno == EFBIG;
         drop_upload();
         reply(full ? error_response(http::status::insufficient_storage, "disk_full", "the data folder is full; nothing was stored")
                    : error_response(http::status::internal_server_error, "cannot_store", std::string("cannot store the upload: ") + std::strerror(errno)),
@@ -169,6 +205,8 @@ class Session : public std::enable_shared_from_this<Session> {
   }
 
   void drop_upload() {
+    if (upload_slot_) app_.end_upload();
+    upload_slot_ = false;
     if (upload_fd_ >= 0) ::close(upload_fd_);
     upload_fd_ = -1;
     if (!upload_path_.empty()) {
@@ -226,6 +264,9 @@ class Session : public std::enable_shared_from_this<Session> {
   std::unique_ptr<char[]> drain_buffer_;
   std::unique_ptr<char[]> upload_buffer_;
   std::uint64_t upload_remaining_ = 0;
+  std::optional<std::uint64_t> header_content_length_;
+  std::chrono::steady_clock::time_point upload_started_;
+  bool upload_slot_ = false;
   int upload_fd_ = -1;
   std::string upload_path_;
   Request req_;

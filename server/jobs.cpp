@@ -107,7 +107,7 @@ void run_extract(const storage::JobRow& job, storage::SkillStore& store, DataDir
       Json j;
       try {
         j = Json::parse(read_all(path));
-      } catch (const Json::parse_error& e) {
+      } catch (const Json::exception& e) {  // parse_error, or out_of_range (1e400)
         throw InputError("body", std::string("is not valid JSON: ") + e.what());
       }
       const std::string doc_kind = j.is_object() && j.contains("kind") && j["kind"].is_string() ? j["kind"].get<std::string>() : "";

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <boost/asio/signal_set.hpp>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -47,6 +48,12 @@ int main(int argc, char** argv) {
     from_env("MIMIC_TOKEN", config.token);
     from_env("MIMIC_TOKEN_FOR_READS", config.token_for_reads);
     from_env("MIMIC_MAX_SAMPLES", config.max_trajectory_samples);
+    from_env("MIMIC_REQUEST_TIMEOUT", config.request_timeout_s);
+    from_env("MIMIC_MIN_UPLOAD_RATE", config.min_upload_rate);
+    from_env("MIMIC_MAX_CONNECTIONS", config.max_connections);
+    from_env("MIMIC_MAX_UPLOADS", config.max_uploads);
+    from_env("MIMIC_MAX_QUEUED_JOBS", config.max_queued_jobs);
+    from_env("MIMIC_MIN_FREE_SPACE", config.min_free_space);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mimicd: %s\n", e.what());
     return 2;
@@ -61,6 +68,12 @@ int main(int argc, char** argv) {
   cli.add_option("--token", config.token, "Bearer token required for writes (MIMIC_TOKEN)");
   cli.add_flag("--token-for-reads", config.token_for_reads, "Reads need the token too (MIMIC_TOKEN_FOR_READS)");
   cli.add_option("--max-samples", config.max_trajectory_samples, "Most samples in one trajectory (MIMIC_MAX_SAMPLES)")->capture_default_str();
+  cli.add_option("--request-timeout", config.request_timeout_s, "Seconds a request header (and each body chunk) may take (MIMIC_REQUEST_TIMEOUT)")->check(CLI::Range(1, 3600))->capture_default_str();
+  cli.add_option("--min-upload-rate", config.min_upload_rate, "Bytes/s an upload must average after the first timeout period (MIMIC_MIN_UPLOAD_RATE)")->capture_default_str();
+  cli.add_option("--max-connections", config.max_connections, "Open connections; more are answered 503 (MIMIC_MAX_CONNECTIONS)")->check(CLI::Range(1, 1 << 20))->capture_default_str();
+  cli.add_option("--max-uploads", config.max_uploads, "Uploads streaming at once; more are answered 429 (MIMIC_MAX_UPLOADS)")->check(CLI::Range(1, 1024))->capture_default_str();
+  cli.add_option("--max-queued-jobs", config.max_queued_jobs, "Waiting jobs; more uploads or learn requests are answered 429 (MIMIC_MAX_QUEUED_JOBS)")->check(CLI::Range(1, 1 << 20))->capture_default_str();
+  cli.add_option("--min-free-space", config.min_free_space, "Bytes an upload must leave free in the data folder, else 507 (MIMIC_MIN_FREE_SPACE)")->capture_default_str();
   cli.add_option("--port-file", config.port_file, "Write the bound port to this file once listening");
   try {
     cli.parse(argc, argv);
@@ -71,6 +84,9 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  // Past a file-size limit (RLIMIT_FSIZE) a write fails with EFBIG, answered 507, instead of
+  // the signal ending the server.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     DataDir data(config.data_dir);
     mimic::storage::SqliteStore store(data.database_path(), config.threads + config.job_workers + 2);

@@ -69,6 +69,14 @@ std::string percent_decode(std::string_view s, bool plus_is_space, const std::st
   return out;
 }
 
+void parse_target(std::string_view target, Request& request) {
+  const auto q = target.find('?');
+  request.path = percent_decode(target.substr(0, q), false, "the path");
+  if (request.path.empty() || request.path.front() != '/')
+    throw ApiError(http::status::bad_request, "bad_request", "the path must start with /");
+  if (q != std::string_view::npos) request.query = parse_query(target.substr(q + 1));
+}
+
 std::map<std::string, std::string> parse_query(std::string_view query) {
   std::map<std::string, std::string> out;
   std::size_t start = 0;

@@ -13,6 +13,9 @@ namespace mimic::server {
 std::string percent_decode(std::string_view s, bool plus_is_space, const std::string& what);
 // Splits "a=1&b=2" into decoded pairs; a repeated key is an error.
 std::map<std::string, std::string> parse_query(std::string_view query);
+// A request target ("/v1/x?a=1") into request.path (decoded, starting with '/') and
+// request.query. Throws ApiError 400.
+void parse_target(std::string_view target, Request& request);
 
 class QueryReader {
  public:

@@ -207,6 +207,7 @@ void add_library_routes(Router& router, App& app) {
     if (demo.status == storage::Status::done)
       if (auto existing = store.find_version(lib, skill, demo_id, sha256_hex(to_json(params).dump())))
         return json_response(http::status::ok, {{"version", version_view(*existing, false)}, {"job", nullptr}});
+    app.require_job_capacity();
     const storage::JobRow job = store.enqueue_learn(demo_id, {lib, skill, to_json(params).dump()});
     app.jobs().notify();
     Response res = json_response(http::status::accepted, {{"version", nullptr}, {"job", job_view(job)}});

@@ -120,3 +120,11 @@ endif()
 # docker/: the Dockerfile and compose file hold together with the repository and the e2e script.
 add_test(NAME docker.files_hold_together
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docker/check_docker_files.py ${MIMIC_ROOT})
+
+# Fuzz harnesses and their seed corpora (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)
+
+# Reliability (tests/reliability): hostile clients and limits; kill -9 at random points; a full disk.
+add_test(NAME reliability.limits_and_abuse
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_limits.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+set_tests_properties(reliability.limits_and_abuse PROPERTIES TIMEOUT 300)

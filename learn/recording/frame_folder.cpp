@@ -28,7 +28,7 @@ nlohmann::json read_json(const fs::path& p, const std::string& name) {
   std::ifstream in(p);
   try {
     return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range (1e400)
     throw InputError(name, std::string("is not valid JSON: ") + e.what());
   }
 }

@@ -34,7 +34,8 @@ class Server:
         deadline = time.time() + 15
         while time.time() < deadline:
             if os.path.exists(port_file):
-                self.port = int(open(port_file).read())
+                with open(port_file) as f:
+                    self.port = int(f.read())
                 return self
             if self.proc.poll() is not None:
                 if expect_failure:

@@ -5,7 +5,8 @@ Depth_0 and Color_0 camera_info, the depth -> color extrinsics (Color_0/tf/0), i
 messages with the float32 depth_units librealsense >= 2.49 appends, unaligned depth.
 usage: write_bag.py RAW_FOLDER OUT.bag [--compression none|lz4|bz2] [--encoding rgb8|bgr8|yuv422]
        [--old-units-topic] [--no-depth] [--frames N] [--backwards-time]
-RAW_FOLDER: make_test_recording --raw output (640x480 color; depth 640x480 or 320x240)."""
+RAW_FOLDER: make_test_recording --raw output (640x480 color; depth 640x480 or 320x240), or any
+colour size that RAW_FOLDER/camera.json gives as width and height (depth full or half size)."""
 import argparse
 import json
 import io
@@ -32,13 +33,14 @@ a = ap.parse_args()
 names = sorted(f[:-4] for f in os.listdir(os.path.join(a.raw, "color")) if f.endswith(".rgb"))
 if a.frames:
     names = names[: a.frames]
-depth_bytes = os.path.getsize(os.path.join(a.raw, "depth", names[0] + ".u16"))
-dw, dh = (640, 480) if depth_bytes == 640 * 480 * 2 else (320, 240)
 # The colour camera and the baseline: camera.json (mimic synth --layout raw) or the test recording's.
-cam = {"fx": 600.0, "cx": 320.0, "cy": 240.0, "baseline": 0.015, "fps": 30.0}
+cam = {"fx": 600.0, "cx": 320.0, "cy": 240.0, "baseline": 0.015, "fps": 30.0, "width": 640, "height": 480}
 if os.path.exists(os.path.join(a.raw, "camera.json")):
     cam.update(json.load(open(os.path.join(a.raw, "camera.json"))))
-dfx = cam["fx"] * dw / 640
+cw, ch = cam["width"], cam["height"]
+depth_bytes = os.path.getsize(os.path.join(a.raw, "depth", names[0] + ".u16"))
+dw, dh = (cw, ch) if depth_bytes == cw * ch * 2 else (cw // 2, ch // 2)
+dfx = cam["fx"] * dw / cw
 
 STATIC = genpy.Time(0, 1)
 DEPTH, COLOR = "/device_0/sensor_0/Depth_0", "/device_0/sensor_1/Color_0"
@@ -69,8 +71,8 @@ with rosbag.Bag(a.out, "w", compression=a.compression) as bag:
     bag.write("/file_version", UInt32(4), STATIC)
     units_topic = "/device_0/sensor_0/option/Depth Units/value" if a.old_units_topic else "/device_0/sensor_0/option/Depth_Units/value"
     bag.write(units_topic, Float32(0.001), STATIC)
-    bag.write(DEPTH + "/info/camera_info", info(dw, dh, dfx, cam["cx"] * dw / 640, cam["cy"] * dw / 640, "Brown Conrady"), STATIC)
-    bag.write(COLOR + "/info/camera_info", info(640, 480, cam["fx"], cam["cx"], cam["cy"], "Inverse Brown Conrady"), STATIC)
+    bag.write(DEPTH + "/info/camera_info", info(dw, dh, dfx, cam["cx"] * dw / cw, cam["cy"] * dw / cw, "Brown Conrady"), STATIC)
+    bag.write(COLOR + "/info/camera_info", info(cw, ch, cam["fx"], cam["cx"], cam["cy"], "Inverse Brown Conrady"), STATIC)
     tf = Transform()
     tf.translation.x, tf.translation.y, tf.translation.z = cam["baseline"], 0.0, 0.0
     tf.rotation.x, tf.rotation.y, tf.rotation.z, tf.rotation.w = 0.0, 0.0, 0.0, -1.0  # -q: the same rotation
@@ -84,10 +86,10 @@ with rosbag.Bag(a.out, "w", compression=a.compression) as bag:
         rgb = open(os.path.join(a.raw, "color", name + ".rgb"), "rb").read()
         if a.encoding == "bgr8":
             rgb = b"".join(rgb[i + 2:i + 3] + rgb[i + 1:i + 2] + rgb[i:i + 1] for i in range(0, len(rgb), 3))
-        step = 640 * 3 if a.encoding in ("rgb8", "bgr8") else 640 * 2
+        step = cw * 3 if a.encoding in ("rgb8", "bgr8") else cw * 2
         if a.encoding == "yuv422":
-            rgb = bytes(640 * 480 * 2)
-        bag.write(COLOR + "/image/data", image_raw(640, 480, a.encoding, step, rgb, stamp, k), t, raw=True)
+            rgb = bytes(cw * ch * 2)
+        bag.write(COLOR + "/image/data", image_raw(cw, ch, a.encoding, step, rgb, stamp, k), t, raw=True)
         if not a.no_depth:
             depth = open(os.path.join(a.raw, "depth", name + ".u16"), "rb").read()
             bag.write(DEPTH + "/image/data", image_raw(dw, dh, "mono16", dw * 2, depth, stamp, k),

@@ -43,7 +43,7 @@ void run_all(ModelComplexity complexity, const std::string& oracle_file, bool in
   }
   if (include_shared) {
     for (const auto& [name, w] : want) {
-      if (std::any_of(derived().begin(), derived().end(), [&](const auto& d) { return d.name == name; })) continue;
+      if (std::any_of(derived().begin(), derived().end(), [&name = name](const auto& d) { return d.name == name; })) continue;
       const auto image = read_image(test::testdata_dir() + "/hands/" + name);
       test::expect_matches_official(landmarker.detect(image.view()), w, name, &worst);
       ++compared;

@@ -1,0 +1,24 @@
+// Fuzzes the RealSense .bag reader (rosbag v2 records, connection headers, camera_info, the
+// depth-units option, extrinsics and image messages parsed from their raw bytes). The only way
+// out allowed is InputError.
+#include <cstdint>
+
+#include "core/error.hpp"
+#include "learn/recording/realsense_bag.hpp"
+#include "tests/fuzz/fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace mimic;
+  const auto bag = mimic::fuzz::scratch() / "recording.bag";
+  fuzz::write_file(bag, data, size);
+  try {
+    if (!recording::looks_like_bag(bag.string())) return 0;
+    auto source = recording::open_realsense_bag(bag.string());
+    recording::RgbdFrame frame;
+    for (int i = 0; i < 3 && source->next(frame); ++i) {
+    }
+  } catch (const InputError& e) {
+    fuzz::expected(e);
+  }
+  return 0;
+}

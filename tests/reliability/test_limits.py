@@ -1,0 +1,298 @@
+#!/usr/bin/python3
+"""Hostile clients against mimicd on 127.0.0.1, each a test with bounded waits: slow headers and
+slow bodies (slowloris) cut off by the timeouts, oversized headers and bodies refused, the
+connection cap, a flood of uploads limited with 429 while trajectory reads go on, a full job
+queue, path traversal, NaN/inf/huge numbers, wrong content types, bad tokens.
+Usage: test_limits.py MIMICD_BINARY EXAMPLE_CSV"""
+import json
+import os
+import shutil
+import socket
+import sys
+import threading
+import time
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "api"))
+from mimicd_harness import Contract, Server  # noqa: E402
+
+MIMICD, EXAMPLE = sys.argv[1], sys.argv[2]
+CSV = open(EXAMPLE, "rb").read()
+TOKEN = "s3cret"
+AUTH = {"Authorization": f"Bearer {TOKEN}"}
+TRAJ = "/v1/libraries/lab/skills/pick/trajectory"
+GOOD_QUERY = "start=0.4,-0.2,0.2&goal=0.5,0.1,0.3"
+
+
+def read_reply(sock, limit=10.0):
+    """The bytes the server sends until it closes (or `limit` seconds pass)."""
+    sock.settimeout(limit)
+    out = b""
+    end = time.time() + limit
+    try:
+        while time.time() < end:
+            chunk = sock.recv(65536)
+            if not chunk:
+                break
+            out += chunk
+    except (socket.timeout, ConnectionResetError):
+        pass
+    return out
+
+
+class Limits(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.server = Server(MIMICD, args=["--token", TOKEN, "--request-timeout", "2", "--max-connections", "24",
+                                          "--max-uploads", "2", "--max-queued-jobs", "3"]).start()
+        cls.contract = Contract(cls.server.request("GET", "/v1/openapi.json").json())
+        s = cls.server
+        assert s.request("POST", "/v1/libraries", {"name": "lab"}, headers=AUTH).status == 201
+        r = s.request("POST", "/v1/demos?format=csv&learn=lab/pick", CSV, headers=AUTH, content_type="text/csv")
+        assert r.status == 202, r
+        extract = s.wait_job(r.json()["job"]["id"])
+        assert s.wait_job(extract["next_job"])["state"] == "done"
+        cls.demo = r.json()["demo"]["id"]
+
+    @classmethod
+    def tearDownClass(cls):
+        assert cls.server.stop() == 0, cls.server.output()
+        shutil.rmtree(cls.server.data_dir, ignore_errors=True)
+
+    def call(self, method, path, body=None, status=None, **kw):
+        r = self.server.request(method, path, body, **kw)
+        self.assertIsNone(self.contract.check(r), repr(r))
+        if status is not None:
+            self.assertEqual(r.status, status, repr(r))
+        return r
+
+    def error(self, r, status, field=None, code=None):
+        self.assertEqual(r.status, status, repr(r))
+        err = r.json()["error"]
+        self.assertTrue(err["message"])
+        if field is not None:
+            self.assertEqual(err["field"], field, repr(r))
+        if code is not None:
+            self.assertEqual(err["code"], code, repr(r))
+        return err
+
+    def connect(self):
+        return socket.create_connection(("127.0.0.1", self.server.port), timeout=10)
+
+    def assert_reads_work(self):
+        r = self.server.request("GET", f"{TRAJ}?{GOOD_QUERY}")
+        self.assertEqual(r.status, 200, repr(r))
+
+    # --- slow and oversized requests -------------------------------------------------------------
+
+    def test_slow_header_is_cut_off(self):
+        start = time.time()
+        with self.connect() as sock:
+            sock.sendall(b"GET /healthz HTTP/1.1\r\n")
+            closed = False
+            for _ in range(40):  # one header byte every 0.2 s: never finishes within the 2 s timeout
+                try:
+                    sock.sendall(b"X")
+                except (BrokenPipeError, ConnectionResetError):
+                    closed = True
+                    break
+                time.sleep(0.2)
+                sock.settimeout(0.01)
+                try:
+                    if sock.recv(1) == b"":
+                        closed = True
+                        break
+                except socket.timeout:
+                    pass
+        self.assertTrue(closed, "a header trickling for 8 s was not cut off")
+        self.assertLess(time.time() - start, 5)
+        self.assert_reads_work()
+
+    def test_slow_upload_body_is_cut_off(self):
+        with self.connect() as sock:
+            sock.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: x\r\nContent-Type: text/csv\r\n"
+                         b"Authorization: Bearer " + TOKEN.encode() + b"\r\nContent-Length: 100000\r\n\r\n")
+            start, reply = time.time(), b""
+            sock.settimeout(0.05)
+            while time.time() - start < 10 and not reply:  # 20 bytes every 0.1 s: under the 16 KiB/s floor
+                try:
+                    sock.sendall(b"#" * 20)
+                    reply = sock.recv(65536)
+                except socket.timeout:
+                    pass
+                except (BrokenPipeError, ConnectionResetError):
+                    break
+                time.sleep(0.1)
+            reply += read_reply(sock, 2)
+        self.assertTrue(reply.startswith(b"HTTP/1.1 408"), reply[:200])
+        self.assertIn(b'"code":"too_slow"', reply)
+        self.assertLess(time.time() - start, 6)
+        self.assertEqual(os.listdir(os.path.join(self.server.data_dir, "uploads")), [])
+
+    def test_stalled_json_body_is_cut_off(self):
+        with self.connect() as sock:
+            sock.sendall(b"POST /v1/libraries HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                         b"Authorization: Bearer " + TOKEN.encode() + b"\r\nContent-Length: 50\r\n\r\n{\"na")
+            start = time.time()
+            reply = read_reply(sock, 8)
+        self.assertLess(time.time() - start, 5, "a stalled body held the connection")
+        self.assertNotIn(b"201", reply[:20])
+
+    def test_oversized_header_and_body(self):
+        with self.connect() as sock:
+            sock.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\nX-Big: " + b"a" * 20000 + b"\r\n\r\n")
+            reply = read_reply(sock, 5)
+        self.assertTrue(reply.startswith(b"HTTP/1.1 431"), reply[:200])
+        with self.connect() as sock:
+            sock.sendall(b"POST /v1/libraries/import HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                         b"Authorization: Bearer " + TOKEN.encode() + b"\r\nContent-Length: " +
+                         str(100 << 20).encode() + b"\r\n\r\n")
+            reply = read_reply(sock, 5)
+        self.assertTrue(reply.startswith(b"HTTP/1.1 413"), reply[:200])
+        self.assertIn(b'"field":"body"', reply)
+        self.assert_reads_work()
+
+    def test_connection_cap(self):
+        held = []
+        try:
+            for _ in range(24):
+                held.append(self.connect())
+            time.sleep(0.2)
+            with self.connect() as extra:
+                extra.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n")
+                reply = read_reply(extra, 3)
+            self.assertTrue(reply.startswith(b"HTTP/1.1 503"), reply[:200])
+            self.assertIn(b"too_many_connections", reply)
+        finally:
+            for s in held:
+                s.close()
+        # The idle ones are gone (closed here, or timed out there): service is back.
+        deadline = time.time() + 5
+        while time.time() < deadline and self.server.request("GET", "/healthz").status != 200:
+            time.sleep(0.1)
+        self.assert_reads_work()
+
+    # --- floods -----------------------------------------------------------------------------------
+
+    def test_upload_flood_is_limited_and_reads_go_on(self):
+        # Two uploads hold both slots (headers sent, bodies trickling); the third is refused at once.
+        holders = []
+        try:
+            for _ in range(2):
+                s = self.connect()
+                s.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: x\r\nContent-Type: text/csv\r\n"
+                          b"Authorization: Bearer " + TOKEN.encode() + b"\r\nContent-Length: 100000\r\n\r\n# ")
+                holders.append(s)
+            time.sleep(0.3)
+            r = self.call("POST", "/v1/demos?format=csv", CSV, headers=AUTH, content_type="text/csv")
+            err = self.error(r, 429, code="too_many_uploads")
+            self.assertEqual(r.headers.get("retry-after"), "1")
+            # Reads are not starved: a burst of trajectories while the uploads hold their slots.
+            t0 = time.time()
+            for _ in range(50):
+                self.assert_reads_work()
+            self.assertLess(time.time() - t0, 10)
+            self.assertIn("uploads", err["message"])
+        finally:
+            for s in holders:
+                s.close()
+        deadline = time.time() + 5  # the slots free when the server sees the closed connections
+        while time.time() < deadline:
+            r = self.server.request("POST", "/v1/demos?format=csv&name=after", CSV, headers=AUTH, content_type="text/csv")
+            if r.status != 429:
+                break
+            time.sleep(0.1)
+        self.assertEqual(r.status, 202, repr(r))
+        self.server.wait_job(r.json()["job"]["id"])
+
+    def test_full_job_queue(self):
+        # Stop the workers from draining the queue: a second server on a copy would be cleaner,
+        # but queueing faster than one CSV extraction finishes is enough here: queue learn jobs
+        # until the cap answers (bounded), then check that the 429 names the queue.
+        statuses = []
+        for i in range(40):
+            r = self.call("POST", "/v1/libraries/lab/skills/flood/versions",
+                          {"demo": self.demo, "params": {"bases": 10 + i}}, headers=AUTH)
+            statuses.append(r.status)
+            if r.status == 429:
+                self.error(r, 429, code="too_many_jobs")
+                self.assertEqual(r.headers.get("retry-after"), "5")
+                break
+        self.assertIn(429, statuses, f"40 learn requests never met the queue cap of 3: {statuses}")
+        self.assertTrue(all(s in (202, 429) for s in statuses), statuses)
+        self.assert_reads_work()
+
+    # --- hostile values ---------------------------------------------------------------------------
+
+    def test_path_traversal(self):
+        for path in ["/v1/libraries/..%2F..%2Fetc", "/v1/libraries/../../etc/passwd", "/v1/libraries/%2e%2e",
+                     "/v1/libraries/lab/skills/..%2Fpick", "/v1/demos/..%2F1", "/v1/demos/1%2F..%2F..%2Fmimic.db",
+                     "/v1/libraries/lab%00/skills", "/../mimic.db"]:
+            r = self.server.request("GET", path)
+            self.assertIn(r.status, (400, 404), f"{path}: {r!r}")
+            self.assertNotIn(b"SQLite format", r.body)
+        r = self.call("POST", "/v1/libraries", {"name": "../x"}, headers=AUTH)
+        self.error(r, 400, field="name", code="invalid_name")
+        r = self.call("POST", "/v1/libraries", {"name": ".hidden"}, headers=AUTH)
+        self.error(r, 400, field="name")
+        r = self.call("POST", "/v1/demos?format=..%2F..%2Fcsv", CSV, headers=AUTH, content_type="text/csv")
+        self.error(r, 415, field="format")
+        r = self.call("POST", "/v1/demos?format=csv&learn=..%2Flab/pick", CSV, headers=AUTH, content_type="text/csv")
+        self.error(r, 400, field="learn")
+        r = self.call("PUT", "/v1/libraries/lab/skills/pick/aliases/..", {"version": 1}, headers=AUTH)
+        self.error(r, 400)
+        self.assertFalse(os.path.exists(os.path.join(os.path.dirname(self.server.data_dir), "x")))
+
+    def test_nan_inf_and_huge_numbers(self):
+        cases = [("start=nan,0,0&goal=0.5,0.1,0.3", "start"), ("start=0.4,-0.2,0.2&goal=inf,0,0", "goal"),
+                 ("start=0.4,-0.2,0.2&goal=1e308,0,0", "goal"), ("start=0.4,-0.2,0.2&goal=0.5,0.1,0.3&duration=1e300", "duration"),
+                 ("start=0.4,-0.2,0.2&goal=0.5,0.1,0.3&dt=1e-300", "dt"), ("start=0.4,-0.2,0.2&goal=0.5,0.1,0.3&duration=-1", "duration"),
+                 ("start=0.4,-0.2,0.2&goal=0.5,0.1,0.3&version=99999999999999999999999", "version"),
+                 ("start=0x1p3,0,0&goal=0.5,0.1,0.3", "start"), ("start=1e999,0,0&goal=0.5,0.1,0.3", "start"),
+                 ("start=0.4,-0.2,0.2&goal=0.5,0.1,0.3&start_orientation=nan,0,0,0", "start_orientation")]
+        for query, field in cases:
+            r = self.call("GET", f"{TRAJ}?{query}")
+            self.assertIn(r.status, (400, 422), f"{query}: {r!r}")
+            self.assertEqual(r.json()["error"]["field"], field, f"{query}: {r!r}")
+        # JSON bodies: NaN is not JSON; huge and non-integer numbers are named.
+        for body, field in [(b'{"demo": NaN}', "body"), (b'{"demo": 1e400}', "body"), (b'{"demo": 1.5}', "demo"),
+                            (b'{"demo": 1, "params": {"bases": 1e12}}', "params.bases"),
+                            (b'{"demo": 1, "params": {"damping": -Infinity}}', "body")]:
+            r = self.call("POST", "/v1/libraries/lab/skills/pick/versions", body, headers=AUTH, content_type="application/json")
+            self.assertIn(r.status, (400, 422), f"{body}: {r!r}")
+            self.assertEqual(r.json()["error"]["field"], field, f"{body}: {r!r}")
+        r = self.call("POST", "/v1/libraries/lab/skills/pick/trajectories",
+                      {"requests": [{"start": [1e308, 0, 0], "goal": [0.5, 0.1, 0.3]}]}, headers=AUTH)
+        self.assertIn(r.status, (400, 422), repr(r))
+        self.assertEqual(r.json()["error"]["field"], "requests[0]", repr(r))
+        self.assert_reads_work()
+
+    def test_wrong_content_types(self):
+        r = self.call("POST", "/v1/libraries", b'{"name": "ct"}', headers=AUTH, content_type="text/plain")
+        self.error(r, 415, field="Content-Type")
+        r = self.call("POST", "/v1/libraries/import", b"<xml/>", headers=AUTH, content_type="application/xml")
+        self.error(r, 415, field="Content-Type")
+        r = self.call("POST", "/v1/demos", CSV, headers=AUTH, content_type="image/png")
+        self.error(r, 415, field="format")
+        r = self.call("POST", "/v1/demos", CSV, headers=AUTH, content_type="application/zip")
+        self.error(r, 415)
+        r = self.call("POST", "/v1/libraries", b'{"name": ', headers=AUTH, content_type="application/json")
+        self.error(r, 400, field="body", code="invalid_json")
+        r = self.call("GET", f"{TRAJ}?{GOOD_QUERY}&format=xml")
+        self.error(r, 400, field="format")
+
+    def test_bad_tokens(self):
+        for value in [None, "", "Bearer", "Bearer ", "Bearer wrong", "bearer " + TOKEN, "Basic " + TOKEN,
+                      "Bearer " + TOKEN + "x", "Bearer " + TOKEN[:-1], "Bearer  " + TOKEN, TOKEN]:
+            headers = {} if value is None else {"Authorization": value}
+            r = self.call("POST", "/v1/libraries", {"name": "tok"}, headers=headers)
+            self.error(r, 401, field="Authorization", code="unauthorized")
+            self.assertEqual(r.headers.get("www-authenticate"), "Bearer")
+        r = self.call("POST", "/v1/demos?format=csv", CSV, headers={"Authorization": "Bearer nope"}, content_type="text/csv")
+        self.error(r, 401, field="Authorization")
+        self.call("GET", "/v1/libraries/tok", status=404)  # nothing was created
+        self.call("POST", "/v1/libraries", {"name": "tok"}, 201, headers=AUTH)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=[sys.argv[0], "-v"])
