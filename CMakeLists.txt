@@ -72,7 +72,7 @@ if(MIMIC_FUZZ)
   foreach(lib mimic_core mimic_learn mimic_extract mimic_storage mimic_server)
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
   endforeach()
-  set_source_files_properties(tflite/model_file.cpp tflite/model.cpp tflite/memory_plan.cpp DIRECTORY learn
+  set_source_files_properties(learn/tflite/model_file.cpp learn/tflite/model.cpp learn/tflite/memory_plan.cpp DIRECTORY learn
                               PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
 

@@ -60,6 +60,7 @@ add_library(mimic_extract
   recording/open_recording.cpp
   recording/depth_align.cpp
   recording/realsense_bag.cpp
+  recording/bag_structure.cpp
   extraction.cpp)
 # rosbag_storage from Debian, found by hand: its CMake config needs catkin's python and omits
 # libraries, and its pkg-config file needs a missing pluginlib.pc (recording-formats.md).

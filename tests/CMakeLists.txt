@@ -128,3 +128,10 @@ add_subdirectory(fuzz)
 add_test(NAME reliability.limits_and_abuse
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_limits.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(reliability.limits_and_abuse PROPERTIES TIMEOUT 300)
+add_test(NAME reliability.kill9_loop
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_crash_safety.py $<TARGET_FILE:mimicd>
+    $<TARGET_FILE:make_test_recording> ${MIMIC_TESTDATA_DIR}/hands)
+set_tests_properties(reliability.kill9_loop PROPERTIES TIMEOUT 1200)
+add_test(NAME reliability.disk_full
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_disk_full.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+set_tests_properties(reliability.disk_full PROPERTIES TIMEOUT 300)

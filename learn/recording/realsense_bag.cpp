@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "core/error.hpp"
+#include "learn/recording/bag_structure.hpp"
 #include "learn/recording/depth_align.hpp"
 
 namespace mimic::recording {
@@ -162,6 +163,7 @@ class BagSource final : public FrameSource {
  public:
   explicit BagSource(const std::string& path) {
     try {
+      check_bag_structure(path);  // rosbag_storage trusts the lengths it reads
       bag_.open(path, rosbag::bagmode::Read);
       read_static();
       view_ = std::make_unique<rosbag::View>(bag_, rosbag::TopicQuery({color_topic_, depth_topic_}));
