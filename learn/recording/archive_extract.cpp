@@ -17,6 +17,12 @@ namespace {
 
 [[noreturn]] void refuse(const std::string& why) { throw InputError("recording", why); }
 
+// libarchive's message for the last failure; it may have none (NULL), found by the fuzzer.
+std::string error_of(archive* a) {
+  const char* e = archive_error_string(a);
+  return e ? e : "no reason given";
+}
+
 // A relative path of plain components ("a/b.png"); refuses absolute paths, "..", and empties.
 fs::path safe_relative(const std::string& name) {
   if (name.empty() || name.front() == '/' || name.find('\\') != std::string::npos)
@@ -59,7 +65,7 @@ std::uint64_t extract_archive(const std::string& path, const std::string& dest, 
   archive_read_support_format_tar(a.get());
   archive_read_support_format_gnutar(a.get());
   if (archive_read_open_filename(a.get(), path.c_str(), 1 << 16) != ARCHIVE_OK)
-    refuse(std::string("not a readable archive: ") + archive_error_string(a.get()));
+    refuse(std::string("not a readable archive: ") + error_of(a.get()));
 
   const fs::path root(dest);
   fs::create_directories(root.parent_path());
@@ -71,7 +77,7 @@ std::uint64_t extract_archive(const std::string& path, const std::string& dest, 
     for (;;) {
       const int rc = archive_read_next_header(a.get(), &entry);
       if (rc == ARCHIVE_EOF) break;
-      if (rc != ARCHIVE_OK && rc != ARCHIVE_WARN) refuse(std::string("corrupt archive: ") + archive_error_string(a.get()));
+      if (rc != ARCHIVE_OK && rc != ARCHIVE_WARN) refuse(std::string("corrupt archive: ") + error_of(a.get()));
       if (++entries > limits.max_entries) refuse("archive has more than " + std::to_string(limits.max_entries) + " entries");
       const char* raw_name = archive_entry_pathname(entry);
       const std::string name = raw_name ? raw_name : "";
@@ -95,7 +101,7 @@ std::uint64_t extract_archive(const std::string& path, const std::string& dest, 
       std::uint64_t written = 0;
       for (;;) {
         const la_ssize_t got = archive_read_data(a.get(), buffer.data(), buffer.size());
-        if (got < 0) refuse("corrupt archive entry '" + name + "': " + archive_error_string(a.get()));
+        if (got < 0) refuse("corrupt archive entry '" + name + "': " + error_of(a.get()));
         if (got == 0) break;
         written += static_cast<std::uint64_t>(got), total += static_cast<std::uint64_t>(got);
         if (written > limits.max_entry_bytes)

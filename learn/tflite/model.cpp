@@ -27,16 +27,24 @@ class ModelBuilder {
     // fp16 weights never exist twice in fp32 (once dequantized, once re-laid out for GEMM).
     tensor_slot_.assign(file_.tensors.size(), -1);
     source_.assign(file_.tensors.size(), -1);
-    std::size_t bound = 0;
+    std::size_t bound = 0, data_bytes = 0;
     for (std::size_t t = 0; t < file_.tensors.size(); ++t) {
       const auto& d = file_.tensors[t];
       if (d.quantized) fail("tensor '" + d.name + "'", "quantized tensors are not supported");
       if (d.sparse) fail("tensor '" + d.name + "'", "sparse tensors are not supported");
-      if (!d.data.empty() && d.type == TensorType::Float32) source_[t] = static_cast<int>(t), bound += count(d.shape);
+      data_bytes += d.data.size();
+      if (!d.data.empty() && d.type == TensorType::Float32) {
+        if (d.data.size() != count(d.shape) * 4) fail("tensor '" + d.name + "'", "buffer size does not match its shape");
+        source_[t] = static_cast<int>(t), bound += count(d.shape);
+      }
     }
     for (const auto& op : file_.ops)
-      if (op.code == static_cast<int>(OpCode::Dequantize) && !op.outputs.empty()) bound += count(file_.tensors[op.outputs[0]].shape);
-    m_.constants_.reserve(bound);  // one allocation: no reallocation copies while loading
+      if (op.code == static_cast<int>(OpCode::Dequantize) && !op.outputs.empty() && op.outputs[0] >= 0 &&
+          static_cast<std::size_t>(op.outputs[0]) < file_.tensors.size())
+        bound += count(file_.tensors[op.outputs[0]].shape);
+    // One allocation, no reallocation copies while loading; never more than the file's weights
+    // can fill (fp16 doubles in fp32), whatever the shapes claim.
+    m_.constants_.reserve(std::min(bound, data_bytes / 2));
     for (int t : file_.inputs) require_float_activation(t, "model input");
     for (std::size_t k = 0; k < file_.ops.size(); ++k) add_op(file_.ops[k], k);
     for (int t : file_.outputs) {
@@ -55,10 +63,14 @@ class ModelBuilder {
     throw ModelError(file_.origin + ": " + where + ": " + why);
   }
 
-  static std::size_t count(const std::vector<int>& shape) {
+  // Elements of a shape; a shape past kMaxTensorElements (a hostile file's [65536, 65536, ...])
+  // is refused rather than allocated.
+  static constexpr std::size_t kMaxTensorElements = std::size_t{1} << 28;
+  std::size_t count(const std::vector<int>& shape) const {
     std::size_t n = 1;
     for (int d : shape) {
       if (d < 0) return 0;
+      if (d > 0 && n > kMaxTensorElements / static_cast<std::size_t>(d)) fail("a tensor", "has more than 2^28 elements");
       n *= static_cast<std::size_t>(d);
     }
     return n;
@@ -132,7 +144,7 @@ class ModelBuilder {
   }
   const Model::Slot& slot(int s) const { return m_.slots_[s]; }
 
-  static Hwc hwc(const std::vector<int>& shape) {
+  Hwc hwc(const std::vector<int>& shape) const {
     if (shape.size() == 4) return {shape[1], shape[2], shape[3]};
     return {1, 1, static_cast<int>(count(shape))};
   }

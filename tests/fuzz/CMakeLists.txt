@@ -4,7 +4,8 @@
 # replay_main.cpp and CTest replays the corpus once (fuzz.<name>.seeds), a regression test.
 # Long runs: scripts/fuzz (README, "Reliability").
 set(MIMIC_FUZZ_SECONDS 7 CACHE STRING "Seconds each harness fuzzes in the test command")
-set(MIMIC_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+set(MIMIC_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)            # seeds (make_seeds.py writes them)
+set(MIMIC_FUZZ_REGRESSIONS ${CMAKE_CURRENT_SOURCE_DIR}/regressions)  # inputs that once failed, kept
 
 function(mimic_fuzzer name)
   add_executable(${name}_fuzzer ${name}_fuzzer.cpp)
@@ -19,11 +20,11 @@ function(mimic_fuzzer name)
     # New inputs go to a scratch folder (the first one named); the committed corpus is only read.
     add_test(NAME fuzz.${name}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh $<TARGET_FILE:${name}_fuzzer> ${MIMIC_FUZZ_SECONDS}
-              ${MIMIC_FUZZ_CORPUS}/${name} ${extra_seeds})
+              ${MIMIC_FUZZ_CORPUS}/${name} ${MIMIC_FUZZ_REGRESSIONS}/${name} ${extra_seeds})
     set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 120)
   else()
     target_sources(${name}_fuzzer PRIVATE replay_main.cpp)
-    add_test(NAME fuzz.${name}.seeds COMMAND ${name}_fuzzer ${MIMIC_FUZZ_CORPUS}/${name})
+    add_test(NAME fuzz.${name}.seeds COMMAND ${name}_fuzzer ${MIMIC_FUZZ_CORPUS}/${name} ${MIMIC_FUZZ_REGRESSIONS}/${name})
   endif()
 endfunction()
 

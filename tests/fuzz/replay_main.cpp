@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   std::vector<std::filesystem::path> inputs;
   for (int i = 1; i < argc; ++i) {
     const std::filesystem::path p(argv[i]);
+    if (!std::filesystem::exists(p)) continue;  // e.g. a harness with no regressions yet
     if (std::filesystem::is_directory(p)) {
       for (const auto& e : std::filesystem::recursive_directory_iterator(p))
         if (e.is_regular_file()) inputs.push_back(e.path());
