@@ -1,7 +1,11 @@
 // http_load: a loopback HTTP/1.1 load generator (keep-alive, N connections, fixed duration) that
 // reports throughput and latency percentiles. It refuses any host but 127.0.0.1 / localhost.
-// Usage: http_load --port P [--connections 64] [--seconds 10] [--threads 1] TARGET_FILE
+// Usage: http_load --port P [--connections 64] [--seconds 10] [--threads 1] [--rate R] TARGET_FILE
 //   TARGET_FILE: one request target (path?query) per line, used round-robin.
+//   Without --rate each connection sends its next request as soon as the last is answered (a
+//   closed loop: the server saturates, latency is queueing). With --rate R the connections share
+//   a fixed schedule of R requests/s (an open loop, as wrk2 does), and each latency counts from
+//   the moment its request was due, so a stalled server is not excused (coordinated omission).
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <boost/asio.hpp>
@@ -57,8 +61,13 @@ struct Stats {
 class Connection : public std::enable_shared_from_this<Connection> {
  public:
   Connection(net::io_context& ioc, tcp::endpoint ep, const std::vector<std::string>& targets, std::size_t offset,
-             Clock::time_point stop_at, Stats& stats)
-      : stream_(ioc), ep_(ep), targets_(targets), next_(offset), stop_at_(stop_at), stats_(stats) {}
+             Clock::time_point stop_at, Stats& stats, Clock::duration interval = {}, Clock::time_point first_due = {})
+      : stream_(ioc), timer_(ioc), ep_(ep), targets_(targets), next_(offset), stop_at_(stop_at), stats_(stats),
+        interval_(interval), due_(first_due) {
+    // Beast reads as much as the buffer has room for (at least 512 bytes): room for 64 KiB keeps
+    // an 80 KB reply at two reads instead of a hundred and sixty.
+    buffer_.reserve(1 << 16);
+  }
 
   void start() {
     stream_.async_connect(ep_, [self = shared_from_this()](beast::error_code ec) {
@@ -71,12 +80,25 @@ class Connection : public std::enable_shared_from_this<Connection> {
   }
 
  private:
+  // Paced: wait for the next due time (if it has not passed), and time from it.
   void send() {
+    if (interval_ == Clock::duration{}) return send_now(Clock::now());
+    const auto due = due_;
+    due_ += interval_;
+    if (due >= stop_at_) return;
+    if (due <= Clock::now()) return send_now(due);
+    timer_.expires_at(due);
+    timer_.async_wait([self = shared_from_this(), due](beast::error_code ec) {
+      if (!ec) self->send_now(due);
+    });
+  }
+
+  void send_now(Clock::time_point timed_from) {
     if (Clock::now() >= stop_at_) return;
     req_ = {http::verb::get, targets_[next_++ % targets_.size()], 11};
     req_.set(http::field::host, "127.0.0.1");
     req_.keep_alive(true);
-    sent_ = Clock::now();
+    sent_ = timed_from;
     http::async_write(stream_, req_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
       if (ec) {
         ++self->stats_.errors;
@@ -97,6 +119,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
   }
 
   beast::tcp_stream stream_;
+  net::steady_timer timer_;
   tcp::endpoint ep_;
   const std::vector<std::string>& targets_;
   std::size_t next_;
@@ -106,6 +129,8 @@ class Connection : public std::enable_shared_from_this<Connection> {
   http::request<http::empty_body> req_;
   http::response<CountingBody> res_;
   Clock::time_point sent_;
+  Clock::duration interval_;  // zero: closed loop
+  Clock::time_point due_;
 };
 
 double percentile(std::vector<double>& v, double p) {
@@ -122,11 +147,13 @@ int main(int argc, char** argv) {
   std::string host = "127.0.0.1", target_file;
   unsigned short port = 0;
   int connections = 64, seconds = 10, threads = 1;
+  double rate = 0;
   app.add_option("--host", host, "127.0.0.1 or localhost only");
   app.add_option("--port", port)->required();
   app.add_option("--connections", connections)->check(CLI::Range(1, 1024));
   app.add_option("--seconds", seconds)->check(CLI::Range(1, 600));
   app.add_option("--threads", threads)->check(CLI::Range(1, 16));
+  app.add_option("--rate", rate, "Requests/s on a fixed schedule (0: as fast as answered)")->check(CLI::Range(0.0, 1e6));
   app.add_option("targets", target_file, "File with one request target per line")->required();
   CLI11_PARSE(app, argc, argv);
   if (host != "127.0.0.1" && host != "localhost") {
@@ -148,7 +175,12 @@ int main(int argc, char** argv) {
   const auto stop_at = started + std::chrono::seconds(seconds);
   for (int i = 0; i < connections; ++i) {
     stats[static_cast<std::size_t>(i)].latencies_ms.reserve(200000);
-    std::make_shared<Connection>(ioc, ep, targets, static_cast<std::size_t>(i) * 7919, stop_at, stats[static_cast<std::size_t>(i)])->start();
+    // Paced: each connection sends every connections/rate seconds, the connections spread evenly.
+    const auto interval = rate > 0 ? std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(connections / rate))
+                                   : Clock::duration{};
+    const auto first_due = started + std::chrono::milliseconds(200) + interval * i / connections;
+    std::make_shared<Connection>(ioc, ep, targets, static_cast<std::size_t>(i) * 7919, stop_at,
+                                 stats[static_cast<std::size_t>(i)], interval, first_due)->start();
   }
   std::vector<std::thread> pool;
   for (int i = 1; i < threads; ++i) pool.emplace_back([&] { ioc.run(); });
@@ -163,6 +195,7 @@ int main(int argc, char** argv) {
     bytes += s.bytes;
   }
   const double n = static_cast<double>(all.size());
+  if (rate > 0) std::printf("offered %.0f req/s on a fixed schedule; latency from each request's due time\n", rate);
   std::printf("requests %zu in %.1f s: %.0f req/s, %.1f MB/s, errors %llu\n", all.size(), elapsed, n / elapsed,
               static_cast<double>(bytes) / elapsed / 1e6, static_cast<unsigned long long>(errors));
   std::printf("latency ms: p50 %.2f  p90 %.2f  p99 %.2f  max %.2f\n", percentile(all, 0.5), percentile(all, 0.9),
