@@ -59,6 +59,9 @@ std::optional<Response> App::admit_upload(std::uint64_t content_length) {
     Response res = error_response(e.status(), e.code(), e.what(), e.field());
     res.headers["Retry-After"] = "5";
     return res;
+  } catch (const std::exception& e) {  // the database busy or full: this runs on an I/O thread, never throw
+    end_upload();
+    return error_response(http::status::service_unavailable, "busy", std::string("cannot queue the upload now: ") + e.what());
   }
   return std::nullopt;
 }

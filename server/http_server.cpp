@@ -91,7 +91,7 @@ class Session : public std::enable_shared_from_this<Session> {
       if (auto refused = app_.admit_upload(*header_->content_length())) return reply(*refused, true);
       upload_slot_ = true;
       upload_remaining_ = *header_->content_length();
-      header_content_length_ = upload_remaining_;
+      upload_length_ = upload_remaining_;
       upload_started_ = std::chrono::steady_clock::now();
       upload_path_ = app_.data().new_upload_path();
       upload_fd_ = ::open(upload_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -170,7 +170,7 @@ class Session : public std::enable_shared_from_this<Session> {
   bool too_slow() const {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - upload_started_).count();
     if (elapsed <= app_.config().request_timeout_s) return false;
-    const double received = static_cast<double>(*header_content_length_ - upload_remaining_);
+    const double received = static_cast<double>(upload_length_ - upload_remaining_);
     return received < static_cast<double>(app_.config().min_upload_rate) * elapsed;
   }
 
@@ -264,7 +264,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::unique_ptr<char[]> drain_buffer_;
   std::unique_ptr<char[]> upload_buffer_;
   std::uint64_t upload_remaining_ = 0;
-  std::optional<std::uint64_t> header_content_length_;
+  std::uint64_t upload_length_ = 0;
   std::chrono::steady_clock::time_point upload_started_;
   bool upload_slot_ = false;
   int upload_fd_ = -1;

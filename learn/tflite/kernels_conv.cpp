@@ -126,9 +126,11 @@ void depthwise_pixel(const ConvJob& j, int oy, int ox) {
     Vec8 a[4];
     for (int v = 0; v < 4; ++v) a[v] = j.bias ? load8(j.bias + ch + 8 * v) : Vec8{};
     for (int ky = ky_lo; ky < ky_hi; ++ky) {
-      const float* x = j.in + (static_cast<std::size_t>(iy0 + ky) * j.in_shape.w + ix0) * c + ch;
-      const float* w = j.weights + static_cast<std::size_t>(ky) * j.kw * c + ch;
-      for (int kx = kx_lo; kx < kx_hi; ++kx) {
+      // From the window's first column inside the image: a pointer to the padding left of it
+      // would point before the buffer (undefined, even unread).
+      const float* x = j.in + (static_cast<std::size_t>(iy0 + ky) * j.in_shape.w + (ix0 + kx_lo)) * c + ch;
+      const float* w = j.weights + (static_cast<std::size_t>(ky) * j.kw + kx_lo) * c + ch;
+      for (int kx = 0; kx < kx_hi - kx_lo; ++kx) {
         const std::size_t at = static_cast<std::size_t>(kx) * c;
         for (int v = 0; v < 4; ++v) a[v] += load8(x + at + 8 * v) * load8(w + at + 8 * v);
       }
@@ -138,9 +140,9 @@ void depthwise_pixel(const ConvJob& j, int oy, int ox) {
   for (; ch + 8 <= c; ch += 8) {
     Vec8 acc = j.bias ? load8(j.bias + ch) : Vec8{};
     for (int ky = ky_lo; ky < ky_hi; ++ky) {
-      const float* x = j.in + (static_cast<std::size_t>(iy0 + ky) * j.in_shape.w + ix0) * c + ch;
-      const float* w = j.weights + static_cast<std::size_t>(ky) * j.kw * c + ch;
-      for (int kx = kx_lo; kx < kx_hi; ++kx) acc += load8(x + static_cast<std::size_t>(kx) * c) * load8(w + static_cast<std::size_t>(kx) * c);
+      const float* x = j.in + (static_cast<std::size_t>(iy0 + ky) * j.in_shape.w + (ix0 + kx_lo)) * c + ch;
+      const float* w = j.weights + (static_cast<std::size_t>(ky) * j.kw + kx_lo) * c + ch;
+      for (int kx = 0; kx < kx_hi - kx_lo; ++kx) acc += load8(x + static_cast<std::size_t>(kx) * c) * load8(w + static_cast<std::size_t>(kx) * c);
     }
     store8(o + ch, activate8(j.act, acc));
   }

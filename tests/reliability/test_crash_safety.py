@@ -138,6 +138,8 @@ class CrashSafety(unittest.TestCase):
         self.server = Server(MIMICD, data_dir=os.path.join(self.work, "data"))
 
     def tearDown(self):
+        if self.server.proc and self.server.proc.poll() not in (None, -9, 0):
+            print("mimicd died:\n" + self.server.output()[-5000:], file=sys.stderr)
         self.server.kill()
         self.server.close_log()
         shutil.rmtree(self.work, ignore_errors=True)
