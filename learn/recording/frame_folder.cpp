@@ -189,8 +189,13 @@ std::vector<std::pair<double, fs::path>> tum_list(const fs::path& root, const st
     double t;
     std::string file;
     if (!(s >> t >> file)) throw InputError(name, "line " + std::to_string(n) + ": expected 'timestamp filename'");
-    const fs::path p = root / file;
-    if (file.find("..") != std::string::npos || !fs::is_regular_file(p)) throw InputError(name, "line " + std::to_string(n) + ": no file " + file);
+    // Inside the recording only: "/etc/x" would replace the root, ".." leave it. The error_code
+    // overload: a name too long for the file system is a missing file, not an exception.
+    const fs::path rel(file);
+    std::error_code ec;
+    if (rel.is_absolute() || file.find("..") != std::string::npos || !fs::is_regular_file(root / rel, ec))
+      throw InputError(name, "line " + std::to_string(n) + ": no file " + file + " in the recording");
+    const fs::path p = root / rel;
     out.emplace_back(t, p);
   }
   std::vector<double> times;

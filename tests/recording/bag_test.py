@@ -57,6 +57,17 @@ with tempfile.TemporaryDirectory() as work:
     truncated = os.path.join(work, "truncated.bag")
     open(truncated, "wb").write(open(good, "rb").read()[: os.path.getsize(good) // 2])
     expect_error(truncated, "corrupt or truncated", "truncated bag")
+    # A record claiming a length past the end of the file (rosbag_storage would allocate it):
+    # the first record after the bag header gets a header length of 2^31 - 1.
+    data = bytearray(open(good, "rb").read())
+    first = 13
+    header_len = int.from_bytes(data[first:first + 4], "little")
+    data_len = int.from_bytes(data[first + 4 + header_len:first + 8 + header_len], "little")
+    second = first + 8 + header_len + data_len
+    data[second:second + 4] = (0x7FFFFFFF).to_bytes(4, "little")
+    lying = os.path.join(work, "lying.bag")
+    open(lying, "wb").write(bytes(data))
+    expect_error(lying, "past the end", "a record length past the end of the file")
     expect_error(bag(os.path.join(work, "yuv.bag"), "--encoding", "yuv422"), "yuv422", "unknown colour encoding")
     expect_error(bag(os.path.join(work, "nodepth.bag"), "--no-depth"), "no depth stream", "no depth")
     expect_error(bag(os.path.join(work, "back.bag"), "--backwards-time"), "timestamps must increase", "time going back")

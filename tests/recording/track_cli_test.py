@@ -107,6 +107,17 @@ with tempfile.TemporaryDirectory() as work:
     expect_error(make(os.path.join(work, "mm"), "--size-mismatch"), "depth must be aligned", "size mismatch")
     expect_error(make(os.path.join(work, "ni"), "--no-intrinsics"), "no intrinsics", "no intrinsics")
     expect_error(make(os.path.join(work, "bt"), "--layout", "tum", "--backwards-time"), "timestamps must increase", "time going back")
+    # A TUM list may only name files inside the recording: not an absolute path, not "..", and a
+    # name too long for the file system is a missing file, not a crash.
+    for label, name in [("absolute", "/etc/hostname"), ("dotdot", "../rgb.txt"), ("too long", "x" * 5000 + ".png")]:
+        tum = make(os.path.join(work, "tum-" + label.replace(" ", "-")), "--layout", "tum", "--frames", "3")
+        with open(os.path.join(tum, "rgb.txt")) as f:
+            lines = f.read().splitlines()
+        last = [i for i, l in enumerate(lines) if l and not l.startswith("#")][-1]
+        lines[last] = lines[last].split()[0] + " " + name
+        with open(os.path.join(tum, "rgb.txt"), "w") as f:
+            f.write("\n".join(lines) + "\n")
+        expect_error(tum, "in the recording", f"TUM list naming a file outside ({label})")
     nodepth = make(os.path.join(work, "nodepth"))
     for f in os.listdir(os.path.join(nodepth, "depth")):
         os.remove(os.path.join(nodepth, "depth", f))
