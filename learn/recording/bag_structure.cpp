@@ -1,11 +1,14 @@
 #include "learn/recording/bag_structure.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <map>
 #include <optional>
-#include <string_view>
 #include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -53,69 +56,114 @@ std::optional<std::uint64_t> integer_field(const std::map<std::string, std::stri
   return v;
 }
 
-// Walks the records in [begin, end) of the file, reading headers only and seeking past data (a
-// .bag may be gigabytes); an uncompressed chunk's records are walked in turn.
-void walk(std::ifstream& in, std::uint64_t begin, std::uint64_t end, std::uint64_t file_size, const BagLimits& limits,
-          bool top_level) {
-  std::uint64_t pos = begin;
-  std::string header;
-  char len[4];
-  while (pos < end) {
-    const std::uint64_t at = pos;
-    if (end - pos < 4) refuse(at, "is cut short");
-    in.seekg(static_cast<std::streamoff>(pos));
-    in.read(len, 4);
-    const std::uint32_t header_len = u32(len);
-    if (header_len > limits.max_header_bytes || header_len > end - pos - 4)
-      refuse(at, "has a header of " + std::to_string(header_len) + " bytes, past the end of its space");
-    header.resize(header_len);
-    in.read(header.data(), header_len);
-    pos += 4 + header_len;
-    if (end - pos < 4) refuse(at, "has no data length");
-    in.read(len, 4);
-    const std::uint32_t data_len = u32(len);
-    if (!in) refuse(at, "cannot be read");
-    if (data_len > end - pos - 4) refuse(at, "has " + std::to_string(data_len) + " bytes of data, past the end of its space");
-    const std::uint64_t data_begin = pos + 4;
-    pos = data_begin + data_len;
+// Walks the records, reading headers only and seeking past data (a .bag may be gigabytes); an
+// uncompressed chunk's records are walked in turn. rosbag_storage later jumps to the offsets the
+// index gives (the bag header's index_pos, each chunk info's chunk_pos, each index record's
+// offsets into its chunk), so those must land on a record this walk saw.
+class Walk {
+ public:
+  Walk(std::ifstream& in, std::uint64_t file_size, const BagLimits& limits) : in_(in), size_(file_size), limits_(limits) {}
 
+  void run() {
+    records(kMagic.size(), size_, true);
+    if (index_pos_ && *index_pos_ != 0 && !std::binary_search(top_.begin(), top_.end(), *index_pos_))
+      refuse(0, "(the bag header) points its index at no record");
+    for (const auto& [at, where] : chunk_pos_)
+      if (!std::binary_search(chunks_.begin(), chunks_.end(), where)) refuse(at, "points at no chunk");
+  }
+
+ private:
+  void records(std::uint64_t begin, std::uint64_t end, bool top_level) {
+    std::uint64_t pos = begin;
+    std::string header;
+    char len[4];
+    while (pos < end) {
+      const std::uint64_t at = pos;
+      if (end - pos < 8) refuse(at, "is cut short");
+      in_.seekg(static_cast<std::streamoff>(pos));
+      in_.read(len, 4);
+      const std::uint32_t header_len = u32(len);
+      if (header_len > limits_.max_header_bytes || header_len > end - pos - 8)
+        refuse(at, "has a header of " + std::to_string(header_len) + " bytes, past the end of its space");
+      header.resize(header_len);
+      in_.read(header.data(), header_len);
+      in_.read(len, 4);
+      const std::uint32_t data_len = u32(len);
+      if (!in_) refuse(at, "cannot be read");
+      const std::uint64_t data_begin = pos + 8 + header_len;
+      if (data_len > end - data_begin) refuse(at, "has " + std::to_string(data_len) + " bytes of data, past the end of its space");
+      pos = data_begin + data_len;
+      if (top_level)
+        top_.push_back(at);
+      else
+        inner_.push_back(at - begin);  // index records give offsets within the decompressed chunk
+      record(at, header, data_begin, data_len, top_level);
+    }
+  }
+
+  void record(std::uint64_t at, const std::string& header, std::uint64_t data_begin, std::uint32_t data_len, bool top_level) {
     const auto f = fields_of(header, at);
     const auto op = integer_field(f, "op", 1, at);
     if (!op) refuse(at, "has no 'op' field");
+    if (!top_level && *op != message_data && *op != connection) refuse(at, "is a record a chunk cannot hold");
     switch (*op) {
       case bag_header:
-        if (!top_level) refuse(at, "is a bag header inside a chunk");
-        if (auto index = integer_field(f, "index_pos", 8, at); index && *index > file_size)
-          refuse(at, "points its index past the end of the file");
+        index_pos_ = integer_field(f, "index_pos", 8, at);
         break;
       case chunk: {
-        if (!top_level) refuse(at, "is a chunk inside a chunk");
         const auto size = integer_field(f, "size", 4, at);
         const auto compression = f.find("compression");
         if (!size || compression == f.end()) refuse(at, "is a chunk without its size or compression");
-        if (*size > limits.max_chunk_bytes)
+        if (*size > limits_.max_chunk_bytes)
           refuse(at, "is a chunk of " + std::to_string(*size) + " bytes decompressed, over the limit of " +
-                         std::to_string(limits.max_chunk_bytes));
-        if (compression->second == "none") {
+                         std::to_string(limits_.max_chunk_bytes));
+        chunks_.push_back(at);
+        inner_.clear();
+        chunk_size_ = *size;
+        chunk_walked_ = compression->second == "none";
+        if (chunk_walked_) {
           if (*size != data_len) refuse(at, "is an uncompressed chunk whose size is not its data length");
-          walk(in, data_begin, data_begin + data_len, file_size, limits, false);
+          records(data_begin, data_begin + data_len, false);
         } else if (compression->second != "lz4" && compression->second != "bz2") {
           refuse(at, "is a chunk with an unknown compression");
         }
         break;
       }
-      case chunk_info:
-        if (!top_level) refuse(at, "is a chunk info inside a chunk");
-        if (auto where = integer_field(f, "chunk_pos", 8, at); !where || *where >= file_size)
-          refuse(at, "points at a chunk outside the file");
+      case index_data: {  // follows its chunk: count x (time: 8 bytes, offset into the chunk: 4)
+        const auto count = integer_field(f, "count", 4, at);
+        if (!count || static_cast<std::uint64_t>(*count) * 12 != data_len) refuse(at, "is an index whose count is not its length");
+        std::string data(data_len, '\0');
+        in_.seekg(static_cast<std::streamoff>(data_begin));
+        in_.read(data.data(), data_len);
+        for (std::uint64_t k = 0; k < *count; ++k) {
+          const std::uint32_t offset = u32(data.data() + 12 * k + 8);
+          const bool ok = chunk_walked_ ? std::binary_search(inner_.begin(), inner_.end(), offset) : offset + 8 <= chunk_size_;
+          if (!ok) refuse(at, "indexes a message at an offset where its chunk has none");
+        }
         break;
-      case message_data: case index_data: case connection:
+      }
+      case chunk_info: {
+        const auto where = integer_field(f, "chunk_pos", 8, at);
+        if (!where) refuse(at, "is a chunk info without its chunk_pos");
+        chunk_pos_.emplace_back(at, *where);
+        break;
+      }
+      case message_data: case connection:
         break;
       default:
         refuse(at, "has an unknown op " + std::to_string(*op));
     }
   }
-}
+
+  std::ifstream& in_;
+  std::uint64_t size_;
+  const BagLimits& limits_;
+  std::vector<std::uint64_t> top_, chunks_, inner_;  // record starts (increasing)
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> chunk_pos_;
+  std::optional<std::uint64_t> index_pos_;
+  std::uint64_t chunk_size_ = 0;
+  bool chunk_walked_ = false;
+};
 
 }  // namespace
 
@@ -127,7 +175,7 @@ void check_bag_structure(const std::string& path, const BagLimits& limits) {
   in.seekg(0);
   in.read(magic, 13);
   if (size < kMagic.size() || std::string_view(magic, 13) != kMagic) throw InputError("recording", "not a rosbag v2 (.bag) file");
-  walk(in, kMagic.size(), size, size, limits, true);
+  Walk(in, size, limits).run();
 }
 
 }  // namespace mimic::recording

@@ -11,7 +11,9 @@
 namespace mimic::recording {
 
 struct BagLimits {
-  std::uint64_t max_chunk_bytes = 256ull << 20;  // one decompressed chunk
+  // One decompressed chunk, which rosbag_storage allocates whole: rosbag and realsense-viewer
+  // write chunks of about 768 KiB, or one message (a 1280x720 RGB frame is 2.8 MB) when larger.
+  std::uint64_t max_chunk_bytes = 64ull << 20;
   std::uint32_t max_header_bytes = 1u << 20;      // one record header
 };
 

@@ -9,7 +9,6 @@
 #include <optional>
 
 #include "core/error.hpp"
-#include "learn/recording/bag_structure.hpp"
 #include "learn/recording/depth_align.hpp"
 
 namespace mimic::recording {
@@ -161,9 +160,9 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 
 class BagSource final : public FrameSource {
  public:
-  explicit BagSource(const std::string& path) {
+  BagSource(const std::string& path, const BagLimits& limits) {
     try {
-      check_bag_structure(path);  // rosbag_storage trusts the lengths it reads
+      check_bag_structure(path, limits);  // rosbag_storage trusts the lengths it reads
       bag_.open(path, rosbag::bagmode::Read);
       read_static();
       view_ = std::make_unique<rosbag::View>(bag_, rosbag::TopicQuery({color_topic_, depth_topic_}));
@@ -306,6 +305,8 @@ bool looks_like_bag(const std::string& path) {
   return in.gcount() == 13 && std::memcmp(head, "#ROSBAG V2.0\n", 13) == 0;
 }
 
-std::unique_ptr<FrameSource> open_realsense_bag(const std::string& path) { return std::make_unique<BagSource>(path); }
+std::unique_ptr<FrameSource> open_realsense_bag(const std::string& path, const BagLimits& limits) {
+  return std::make_unique<BagSource>(path, limits);
+}
 
 }  // namespace mimic::recording

@@ -8,12 +8,13 @@
 #include <memory>
 #include <string>
 
+#include "learn/recording/bag_structure.hpp"
 #include "learn/recording/recording.hpp"
 
 namespace mimic::recording {
 
 bool looks_like_bag(const std::string& path);
-// Throws InputError("recording", ...) for anything unreadable or unsupported.
-std::unique_ptr<FrameSource> open_realsense_bag(const std::string& path);
+// Throws InputError("recording", ...) for anything unreadable or unsupported, or past `limits`.
+std::unique_ptr<FrameSource> open_realsense_bag(const std::string& path, const BagLimits& limits = {});
 
 }  // namespace mimic::recording

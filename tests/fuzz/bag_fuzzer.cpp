@@ -13,7 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::write_file(bag, data, size);
   try {
     if (!recording::looks_like_bag(bag.string())) return 0;
-    auto source = recording::open_realsense_bag(bag.string());
+    // A small chunk limit: rosbag_storage allocates each chunk whole, and slow inputs starve the fuzzer.
+    auto source = recording::open_realsense_bag(bag.string(), {.max_chunk_bytes = 4 << 20});
     recording::RgbdFrame frame;
     for (int i = 0; i < 3 && source->next(frame); ++i) {
     }
