@@ -133,13 +133,18 @@ class ModelBuilder {
     activation_slot(t);
   }
 
+  // The tensor index of input i (a ModelError when the op has fewer).
+  int tensor_input(const OpDesc& op, std::size_t i, const std::string& where) const {
+    if (i >= op.inputs.size() || op.inputs[i] < 0) fail(where, "input " + std::to_string(i) + " is missing");
+    return op.inputs[i];
+  }
+
   // An input that must already exist (a model input, an earlier op's output or a constant).
   int input_slot(const OpDesc& op, std::size_t i, const std::string& where) {
-    if (i >= op.inputs.size() || op.inputs[i] < 0) fail(where, "input " + std::to_string(i) + " is missing");
-    const int t = op.inputs[i];
+    const int t = tensor_input(op, i, where);
     if (is_pending_constant(t)) tensor_slot_[t] = add_constant(file_.tensors[t].shape, values_of(t));
     const int s = tensor_slot_[t];
-    if (s < 0) fail(where, "input '" + file_.tensors[op.inputs[i]].name + "' is used before it is computed");
+    if (s < 0) fail(where, "input '" + file_.tensors[t].name + "' is used before it is computed");
     return s;
   }
   const Model::Slot& slot(int s) const { return m_.slots_[s]; }
@@ -253,12 +258,13 @@ class ModelBuilder {
       case OpCode::Pad: {
         const int x = input_slot(op, 0, where);
         require_nhwc(slot(x), where, "input");
-        const auto p = read_i32(op.inputs.at(1), where + " paddings");
+        const auto p = read_i32(tensor_input(op, 1, where), where + " paddings");
         if (p.size() != 8) fail(where, "paddings must be 4x2");
+        if (out_shape.size() != 4) fail(where, "output must be NHWC");
         for (int d = 0; d < 4; ++d) {
           st.pad_before[d] = p[2 * d], st.pad_after[d] = p[2 * d + 1];
           if (p[2 * d] < 0 || p[2 * d + 1] < 0) fail(where, "negative padding");
-          if (slot(x).shape[d] + p[2 * d] + p[2 * d + 1] != out_shape.at(d)) fail(where, "output shape does not match the paddings");
+          if (slot(x).shape[d] + p[2 * d] + p[2 * d + 1] != out_shape[d]) fail(where, "output shape does not match the paddings");
         }
         if (st.pad_before[0] || st.pad_after[0]) fail(where, "padding the batch axis is not supported");
         st.in = {x};
@@ -267,7 +273,7 @@ class ModelBuilder {
       case OpCode::ResizeBilinear: {
         const int x = input_slot(op, 0, where);
         require_nhwc(slot(x), where, "input");
-        const auto size = read_i32(op.inputs.at(1), where + " size");
+        const auto size = read_i32(tensor_input(op, 1, where), where + " size");
         if (size.size() != 2 || out_shape.size() != 4 || size[0] != out_shape[1] || size[1] != out_shape[2] ||
             out_shape[3] != slot(x).shape[3])
           fail(where, "size does not match the output shape");
@@ -279,7 +285,7 @@ class ModelBuilder {
       case OpCode::Mean: {
         const int x = input_slot(op, 0, where);
         require_nhwc(slot(x), where, "input");
-        auto axes = read_i32(op.inputs.at(1), where + " axes");
+        auto axes = read_i32(tensor_input(op, 1, where), where + " axes");
         std::sort(axes.begin(), axes.end());
         if (axes != std::vector<int>{1, 2}) fail(where, "only the mean over axes [1, 2] is supported");
         if (count(out_shape) != static_cast<std::size_t>(slot(x).shape[3])) fail(where, "output shape does not match");
