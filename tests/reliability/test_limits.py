@@ -206,9 +206,8 @@ class Limits(unittest.TestCase):
         self.server.wait_job(r.json()["job"]["id"])
 
     def test_full_job_queue(self):
-        # Stop the workers from draining the queue: a second server on a copy would be cleaner,
-        # but queueing faster than one CSV extraction finishes is enough here: queue learn jobs
-        # until the cap answers (bounded), then check that the 429 names the queue.
+        # Learn requests queue faster than the one worker learns: the cap of 3 answers within a
+        # few (bounded at 40), and its 429 names the queue.
         statuses = []
         for i in range(40):
             r = self.call("POST", "/v1/libraries/lab/skills/flood/versions",
