@@ -99,13 +99,14 @@ int main(int argc, char** argv) {
     App app(config, data, store, jobs);
     HttpServer server(app);
     const std::uint16_t port = server.listen(config.address, config.port);
+    // Said before the port file appears: whoever waits for the file finds this line written.
+    std::fprintf(stderr, "mimicd: listening on http://%s:%u, data in %s (%d interrupted job(s) requeued, %zu partial upload(s) removed)\n",
+                 config.address.c_str(), port, config.data_dir.c_str(), requeued, data.partial_uploads_removed());
     if (!config.port_file.empty()) {
       const std::string tmp = config.port_file + ".tmp";
       std::ofstream(tmp) << port << "\n";
       std::rename(tmp.c_str(), config.port_file.c_str());
     }
-    std::fprintf(stderr, "mimicd: listening on http://%s:%u, data in %s (%d interrupted job(s) requeued, %zu partial upload(s) removed)\n",
-                 config.address.c_str(), port, config.data_dir.c_str(), requeued, data.partial_uploads_removed());
     boost::asio::signal_set signals(server.io(), SIGINT, SIGTERM);
     signals.async_wait([&](const boost::system::error_code& ec, int sig) {
       if (ec) return;

@@ -208,7 +208,13 @@ class CrashSafety(unittest.TestCase):
             self.assertIsNone(client.failure)
             self.integrity()
             s.start()
-            m = re.search(r"\((\d+) interrupted job\(s\) requeued, (\d+) partial upload\(s\) removed\)", s.output())
+            m = None
+            for _ in range(100):  # mimicd writes the line before its port file; a bounded wait all the same
+                m = re.search(r"\((\d+) interrupted job\(s\) requeued, (\d+) partial upload\(s\) removed\)", s.output())
+                if m:
+                    break
+                time.sleep(0.05)
+            self.assertIsNotNone(m, s.output())
             requeued += int(m.group(1)) > 0
             removed += int(m.group(2)) > 0
             self.check_visible_state(client)
