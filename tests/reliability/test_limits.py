@@ -4,12 +4,11 @@ slow bodies (slowloris) cut off by the timeouts, oversized headers and bodies re
 connection cap, a flood of uploads limited with 429 while trajectory reads go on, a full job
 queue, path traversal, NaN/inf/huge numbers, wrong content types, bad tokens.
 Usage: test_limits.py MIMICD_BINARY EXAMPLE_CSV"""
-import json
 import os
+import re
 import shutil
 import socket
 import sys
-import threading
 import time
 import unittest
 
@@ -220,6 +219,15 @@ class Limits(unittest.TestCase):
         self.assertIn(429, statuses, f"40 learn requests never met the queue cap of 3: {statuses}")
         self.assertTrue(all(s in (202, 429) for s in statuses), statuses)
         self.assert_reads_work()
+        # The queue drains (bounded), so the tests after this one can upload again.
+        deadline = time.time() + 120
+        while time.time() < deadline:
+            m = re.search(r'mimic_jobs\{state="queued"\} (\d+)', self.server.request("GET", "/metrics").body.decode())
+            if not m or int(m.group(1)) == 0:
+                break
+            time.sleep(0.1)
+        else:
+            self.fail("the job queue did not drain within 120 s")
 
     # --- hostile values ---------------------------------------------------------------------------
 
