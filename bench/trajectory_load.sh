@@ -10,24 +10,7 @@ set -euo pipefail
 build=${1:-build/release}
 seconds=${2:-10}
 connections=${3:-64}
-work=$(mktemp -d)
-"$build/server/mimicd" --port 0 --data-dir "$work/data" --port-file "$work/port" --threads "${MIMIC_THREADS:-2}" >"$work/log" 2>&1 &
-pid=$!
-trap 'kill $pid 2>/dev/null; wait $pid 2>/dev/null; rm -rf "$work"' EXIT
-for _ in $(seq 100); do [[ -s $work/port ]] && break; sleep 0.1; done
-url="http://127.0.0.1:$(cat "$work/port")"
-curl -sf -XPOST "$url/v1/libraries" -H 'Content-Type: application/json' -d '{"name":"bench"}' >/dev/null
-"$build/client/mimic" upload examples/pick-and-place.csv --learn bench/pick --wait --server "$url" >/dev/null
-/usr/bin/python3 - "$work/targets" <<'PY'
-import random, sys
-random.seed(1)
-with open(sys.argv[1], "w") as f:
-    for _ in range(512):
-        s = [random.uniform(0.35, 0.55), random.uniform(-0.35, -0.25), random.uniform(0.2, 0.3)]
-        g = [random.uniform(0.45, 0.55), random.uniform(0.1, 0.3), random.uniform(0.28, 0.34)]
-        fmt = lambda p: ",".join(f"{v:.4f}" for v in p)
-        f.write(f"/v1/libraries/bench/skills/pick/trajectory?start={fmt(s)}&goal={fmt(g)}&duration=4&dt=0.01&continue_past_tau=false\n")
-PY
+source "$(dirname "$0")/bench_server.sh"
 body=$(curl -sf "$url$(head -1 "$work/targets")" | wc -c)
 echo "one response: $body bytes (401 samples); server threads ${MIMIC_THREADS:-2}; $connections connections for $seconds s"
 ticks() { awk '{print $14 + $15}' /proc/$pid/stat; }

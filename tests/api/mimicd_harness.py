@@ -5,6 +5,7 @@ import json
 import os
 import re
 import signal
+import socket
 import subprocess
 import tempfile
 import time
@@ -92,6 +93,22 @@ class Server:
                 return job
             time.sleep(0.02)
         raise AssertionError(f"job {job_id} did not finish within {timeout} s")
+
+
+def read_reply(sock, limit=10.0):
+    """The bytes a raw socket receives until the server closes it (or `limit` seconds pass)."""
+    sock.settimeout(limit)
+    out = b""
+    end = time.time() + limit
+    try:
+        while time.time() < end:
+            chunk = sock.recv(65536)
+            if not chunk:
+                break
+            out += chunk
+    except (socket.timeout, ConnectionResetError):
+        pass
+    return out
 
 
 class Reply:

@@ -25,7 +25,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "api"))
 sys.path.insert(0, os.path.join(HERE, "..", "recording"))
 import archives  # noqa: E402
-from mimicd_harness import Server  # noqa: E402
+from mimicd_harness import Server, read_reply  # noqa: E402
 
 MIMICD, MAKE_RECORDING, HANDS = sys.argv[1:4]
 ITERATIONS = int(sys.argv[4]) if len(sys.argv) > 4 else 50
@@ -93,12 +93,7 @@ class Client:
             for i in range(0, len(body), 65536):
                 s.sendall(body[i:i + 65536])
                 time.sleep(0.01)
-            reply = b""
-            while True:
-                chunk = s.recv(65536)
-                if not chunk:
-                    break
-                reply += chunk
+            reply = read_reply(s, 30)
         if reply.startswith(b"HTTP/1.1 202"):
             m = re.search(rb'"demo":\{[^}]*?"id":(\d+)', reply)
             sha = re.search(rb'"sha256":"([0-9a-f]{64})"', reply)

@@ -18,7 +18,7 @@ import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "api"))
-from mimicd_harness import Server  # noqa: E402
+from mimicd_harness import Server, read_reply  # noqa: E402
 
 MIMICD, EXAMPLE = sys.argv[1], sys.argv[2]
 CSV = open(EXAMPLE, "rb").read()
@@ -43,16 +43,7 @@ def finish_upload(s, body):
         s.sendall(body)
     except (BrokenPipeError, ConnectionResetError):
         pass  # refused mid-body: the reply is already there
-    reply = b""
-    s.settimeout(10)
-    try:
-        while True:
-            chunk = s.recv(65536)
-            if not chunk:
-                break
-            reply += chunk
-    except (socket.timeout, ConnectionResetError):
-        pass
+    reply = read_reply(s)
     s.close()
     return reply
 

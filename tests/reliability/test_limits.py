@@ -13,7 +13,7 @@ import time
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "api"))
-from mimicd_harness import Contract, Server  # noqa: E402
+from mimicd_harness import Contract, Server, read_reply  # noqa: E402
 
 MIMICD, EXAMPLE = sys.argv[1], sys.argv[2]
 CSV = open(EXAMPLE, "rb").read()
@@ -21,22 +21,6 @@ TOKEN = "s3cret"
 AUTH = {"Authorization": f"Bearer {TOKEN}"}
 TRAJ = "/v1/libraries/lab/skills/pick/trajectory"
 GOOD_QUERY = "start=0.4,-0.2,0.2&goal=0.5,0.1,0.3"
-
-
-def read_reply(sock, limit=10.0):
-    """The bytes the server sends until it closes (or `limit` seconds pass)."""
-    sock.settimeout(limit)
-    out = b""
-    end = time.time() + limit
-    try:
-        while time.time() < end:
-            chunk = sock.recv(65536)
-            if not chunk:
-                break
-            out += chunk
-    except (socket.timeout, ConnectionResetError):
-        pass
-    return out
 
 
 class Limits(unittest.TestCase):
