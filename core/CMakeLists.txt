@@ -1,6 +1,7 @@
 # core: value types, geometry conventions and JSON codecs. No I/O.
 add_library(mimic_core
   rotation.cpp
+  hand_track.cpp
   learn_params.cpp
   json_reader.cpp
   json_params.cpp

@@ -1,5 +1,7 @@
 #pragma once
 // HandTrack: the hand of one demonstration, one sample per camera frame, in the robot base frame.
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -7,22 +9,38 @@
 
 namespace mimic {
 
+// Why a frame holds no observed hand (docs/hand-3d.md): the landmarker found none; too few
+// landmarks had depths that agree; the wrist would have moved faster than a hand can; the fitted
+// hand's size disagrees with the rest of the demonstration.
+enum class GapReason { none, no_hand, no_depth, too_fast, not_hand_shaped };
+const char* to_string(GapReason r);
+GapReason parse_gap_reason(const std::string& s, const std::string& field);
+
+using HandJoints = std::array<Vec3, 21>;  // MediaPipe's 21 landmarks, metres
+
 struct HandSample {
   double t = 0;              // seconds since the first frame
-  Vec3 wrist = Vec3::Zero();  // metres, base frame
+  Vec3 wrist = Vec3::Zero();  // metres, base frame: the skin over the wrist the camera sees
   Quat hand = Quat::Identity();
   Quat gripper = Quat::Identity();  // gripper_from_hand(hand)
   EulerYpr euler;                   // of the hand (the paper's Fig. 3 a-c), unwrapped over time
-  double thumb_index = 0;           // |thumb tip - index tip|, metres
-  bool grasp = false;               // thumb_index below the grasp threshold
-  bool valid = false;               // false: no hand or no depth in this frame (a gap)
+  double thumb_index = 0;           // |thumb tip - index tip|, metres, by the track's grasp_measure
+  bool grasp = false;               // the grasp schedule's flag (threshold, hysteresis, dwell)
+  bool valid = false;               // false: no hand observed in this frame (a gap)
   bool interpolated = false;        // true: filled in across a short gap
+  GapReason gap = GapReason::none;  // on gaps and interpolated samples: why nothing was observed
+  std::optional<HandJoints> landmarks;  // joint centres, base frame (tracks from before v2: none)
+  int landmarks_agreed = 0;         // landmarks whose depth agreed with the fitted hand
+  double hand_scale = 1;            // image size at the fitted depth / MediaPipe's metric size
 };
 
 struct HandTrack {
   std::vector<HandSample> samples;
   std::string orientation_feature = "paper";  // "paper" or "palm": how `hand` was computed
-  double grasp_threshold = 0.10;
+  std::string grasp_measure = "depth";        // "shape" or "depth": how thumb_index was measured
+  double grasp_threshold = 0.10;              // closes below (resolved when chosen automatically)
+  double grasp_release_threshold = 0.10;      // reopens above
+  bool grasp_threshold_auto = false;          // the thresholds came from this demonstration
   int filter_window = 1;  // mean-filter window already applied (1: raw features)
 };
 

@@ -4,16 +4,18 @@
 namespace mimic {
 using namespace json_detail;
 
-inline constexpr int kHandTrackSchemaVersion = 1;
+// 2: the 21 3D landmarks, landmarks_agreed, hand_scale and gap reasons per sample; the grasp
+// measure and both thresholds per track. Version 1 documents still read.
+inline constexpr int kHandTrackSchemaVersion = 2;
 
 Json to_json(const HandTrack& track) {
   Json samples = Json::array();
   for (const HandSample& s : track.samples) {
     if (!s.valid && !s.interpolated) {  // a gap: nothing was observed
-      samples.push_back({{"t", s.t}, {"valid", false}, {"interpolated", false}});
+      samples.push_back({{"t", s.t}, {"valid", false}, {"interpolated", false}, {"gap", to_string(s.gap)}});
       continue;
     }
-    samples.push_back({
+    Json js = {
         {"t", s.t},
         {"wrist", vec3_json(s.wrist)},
         {"hand", quat_json(s.hand)},
@@ -23,12 +25,24 @@ Json to_json(const HandTrack& track) {
         {"grasp", s.grasp},
         {"valid", s.valid},
         {"interpolated", s.interpolated},
-    });
+    };
+    if (s.interpolated) js["gap"] = to_string(s.gap);
+    if (s.landmarks) {
+      Json points = Json::array();
+      for (const Vec3& p : *s.landmarks) points.push_back(vec3_json(p));
+      js["landmarks"] = std::move(points);
+      js["landmarks_agreed"] = s.landmarks_agreed;
+      js["hand_scale"] = s.hand_scale;
+    }
+    samples.push_back(std::move(js));
   }
   return {{"kind", "hand_track"},
           {"schema_version", kHandTrackSchemaVersion},
           {"orientation_feature", track.orientation_feature},
-          {"grasp_threshold", track.grasp_threshold},
+          {"grasp_measure", track.grasp_measure},
+          {"grasp_threshold", track.grasp_threshold_auto ? Json("auto") : Json(track.grasp_threshold)},
+          {"grasp_close_below", track.grasp_threshold},
+          {"grasp_open_above", track.grasp_release_threshold},
           {"filter_window", track.filter_window},
           {"samples", samples}};
 }
@@ -38,7 +52,19 @@ HandTrack hand_track_from_json(const Json& j) {
   HandTrack track;
   track.orientation_feature = string(member(j, "orientation_feature", ""), "orientation_feature");
   parse_orientation_feature(track.orientation_feature);
-  track.grasp_threshold = number(member(j, "grasp_threshold", ""), "grasp_threshold");
+  if (const auto it = j.find("grasp_measure"); it != j.end()) {
+    track.grasp_measure = string(*it, "grasp_measure");
+    parse_grasp_measure(track.grasp_measure);
+  }
+  const Json& threshold = member(j, "grasp_threshold", "");
+  track.grasp_threshold_auto = threshold.is_string() && threshold.get<std::string>() == "auto";
+  if (track.grasp_threshold_auto) {
+    track.grasp_threshold = number(member(j, "grasp_close_below", ""), "grasp_close_below");
+  } else {
+    track.grasp_threshold = number(threshold, "grasp_threshold");
+  }
+  track.grasp_release_threshold = track.grasp_threshold;
+  if (const auto it = j.find("grasp_open_above"); it != j.end()) track.grasp_release_threshold = number(*it, "grasp_open_above");
   track.filter_window = integer(member(j, "filter_window", ""), "filter_window");
   if (track.filter_window < 1) throw InputError("filter_window", "must be at least 1");
   const Json& samples = array(member(j, "samples", ""), "samples");
@@ -51,6 +77,7 @@ HandTrack hand_track_from_json(const Json& j) {
     s.valid = boolean(member(js, "valid", p), join(p, "valid"));
     if (auto it = js.find("interpolated"); it != js.end())
       s.interpolated = boolean(*it, join(p, "interpolated"));
+    if (auto it = js.find("gap"); it != js.end()) s.gap = parse_gap_reason(string(*it, join(p, "gap")), join(p, "gap"));
     if (s.valid || s.interpolated) {
       s.wrist = vec3(member(js, "wrist", p), join(p, "wrist"));
       s.hand = quat_wxyz(member(js, "hand", p), join(p, "hand"));
@@ -62,6 +89,15 @@ HandTrack hand_track_from_json(const Json& j) {
                  number(member(e, "roll", ep), join(ep, "roll"))};
       s.thumb_index = number(member(js, "thumb_index", p), join(p, "thumb_index"));
       s.grasp = boolean(member(js, "grasp", p), join(p, "grasp"));
+      if (auto it = js.find("landmarks"); it != js.end()) {
+        const std::string lp = join(p, "landmarks");
+        const Json& points = array(*it, lp);
+        if (points.size() != 21) throw InputError(lp, "must hold 21 points");
+        s.landmarks.emplace();
+        for (std::size_t k = 0; k < 21; ++k) (*s.landmarks)[k] = vec3(points[k], index(lp, k));
+        s.landmarks_agreed = integer(member(js, "landmarks_agreed", p), join(p, "landmarks_agreed"));
+        s.hand_scale = number(member(js, "hand_scale", p), join(p, "hand_scale"));
+      }
     }
     if (!track.samples.empty() && s.t <= track.samples.back().t)
       throw InputError(join(p, "t"), "time must increase from sample to sample");

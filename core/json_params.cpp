@@ -17,7 +17,10 @@ Json to_json(const LearnParams& p) {
       {"ridge_lambda", p.ridge_lambda},
       {"integrator", to_string(p.integrator)},
       {"filter_window", p.filter_window},
-      {"grasp_threshold", p.grasp_threshold},
+      {"grasp_threshold", p.grasp_threshold ? Json(*p.grasp_threshold) : Json("auto")},
+      {"grasp_measure", to_string(p.grasp_measure)},
+      {"grasp_dwell", p.grasp_dwell},
+      {"max_hand_speed", p.max_hand_speed},
       {"orientation", to_string(p.orientation)},
       {"orientation_feature", to_string(p.orientation_feature)},
       {"max_gap", p.max_gap},
@@ -40,7 +43,14 @@ LearnParams learn_params_from_json(const Json& j, const LearnParams& base, const
     else if (key == "ridge_lambda") p.ridge_lambda = number(value, f);
     else if (key == "integrator") p.integrator = parse_integrator(string(value, f), f);
     else if (key == "filter_window") p.filter_window = integer(value, f);
-    else if (key == "grasp_threshold") p.grasp_threshold = number(value, f);
+    else if (key == "grasp_threshold") {
+      if (value.is_string() && value.get<std::string>() != "auto")
+        throw InputError(f, "must be a number of metres or \"auto\", got '" + value.get<std::string>() + "'");
+      p.grasp_threshold = value.is_string() ? std::nullopt : std::optional(number(value, f));
+    }
+    else if (key == "grasp_measure") p.grasp_measure = parse_grasp_measure(string(value, f), f);
+    else if (key == "grasp_dwell") p.grasp_dwell = number(value, f);
+    else if (key == "max_hand_speed") p.max_hand_speed = number(value, f);
     else if (key == "grasp_release_threshold")
       p.grasp_release_threshold = value.is_null() ? std::nullopt : std::optional(number(value, f));
     else if (key == "orientation") p.orientation = parse_orientation_mode(string(value, f), f);

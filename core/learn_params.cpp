@@ -36,10 +36,10 @@ E parse_enum(const std::string& s, const std::string& field, const std::array<E,
 }  // namespace
 
 bool is_learn_param(const std::string& key) {
-  static const std::array<const char*, 14> names = {
+  static const std::array<const char*, 17> names = {
       "bases", "stiffness", "damping", "alpha_s", "formulation", "regression", "ridge_lambda",
-      "integrator", "filter_window", "grasp_threshold", "grasp_release_threshold", "orientation",
-      "orientation_feature", "max_gap"};
+      "integrator", "filter_window", "grasp_threshold", "grasp_release_threshold", "grasp_measure",
+      "grasp_dwell", "max_hand_speed", "orientation", "orientation_feature", "max_gap"};
   for (const char* n : names)
     if (key == n) return true;
   return false;
@@ -56,12 +56,16 @@ void LearnParams::validate() const {
   require_range("alpha_s", alpha_s, 0, 50, true);
   require_range("ridge_lambda", ridge_lambda, 0, 1e6);
   require_range("filter_window", filter_window, 1, 301);
-  require_range("grasp_threshold", grasp_threshold, 0.001, 1.0);
+  if (grasp_threshold) require_range("grasp_threshold", *grasp_threshold, 0.001, 1.0);
   if (grasp_release_threshold) {
+    if (!grasp_threshold)
+      throw InputError("grasp_release_threshold", "needs a fixed grasp_threshold (auto sets its own hysteresis)");
     require_range("grasp_release_threshold", *grasp_release_threshold, 0.001, 1.0);
-    if (*grasp_release_threshold < grasp_threshold)
+    if (*grasp_release_threshold < *grasp_threshold)
       throw InputError("grasp_release_threshold", "must not be below grasp_threshold");
   }
+  require_range("grasp_dwell", grasp_dwell, 0, 10);
+  require_range("max_hand_speed", max_hand_speed, 0, 100, true);
   require_range("max_gap", max_gap, 0, 60);
 }
 
@@ -72,6 +76,8 @@ const char* to_string(OrientationMode v) { return v == OrientationMode::replay ?
 const char* to_string(OrientationFeature v) {
   return v == OrientationFeature::paper ? "paper" : "palm";
 }
+
+const char* to_string(GraspMeasure v) { return v == GraspMeasure::shape ? "shape" : "depth"; }
 
 Formulation parse_formulation(const std::string& s, const std::string& field) {
   return parse_enum(s, field, std::array{Formulation::modified, Formulation::original});
@@ -87,6 +93,9 @@ OrientationMode parse_orientation_mode(const std::string& s, const std::string& 
 }
 OrientationFeature parse_orientation_feature(const std::string& s, const std::string& field) {
   return parse_enum(s, field, std::array{OrientationFeature::paper, OrientationFeature::palm});
+}
+GraspMeasure parse_grasp_measure(const std::string& s, const std::string& field) {
+  return parse_enum(s, field, std::array{GraspMeasure::shape, GraspMeasure::depth});
 }
 
 }  // namespace mimic

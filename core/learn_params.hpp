@@ -19,6 +19,9 @@ enum class OrientationMode { replay, dmp };
 // paper: yaw/pitch/roll from thumb tip, index tip and wrist (paper eq. 7, with atan2);
 // palm: the frame of the palm plane through wrist, index MCP and pinky MCP.
 enum class OrientationFeature { paper, palm };
+// shape: thumb tip to index tip in MediaPipe's metric hand shape (depth-independent);
+// depth: between the two tips lifted by the depth image at their pixels (the paper's).
+enum class GraspMeasure { shape, depth };
 
 struct LearnParams {
   int bases = 30;
@@ -30,8 +33,13 @@ struct LearnParams {
   double ridge_lambda = 1e-9;
   Integrator integrator = Integrator::rk4;
   int filter_window = 10;          // the paper's k
-  double grasp_threshold = 0.10;   // metres; closed when thumb-index distance is below
-  std::optional<double> grasp_release_threshold;  // hysteresis: reopen only above this
+  // Metres; closed when the thumb-index distance is below. Unset ("auto"): the split between
+  // this demonstration's open and closed distances, with hysteresis (docs/grasp.md).
+  std::optional<double> grasp_threshold;
+  std::optional<double> grasp_release_threshold;  // with a fixed threshold: reopen only above this
+  GraspMeasure grasp_measure = GraspMeasure::shape;
+  double grasp_dwell = 0.3;        // seconds: a close or release held for less is ignored
+  double max_hand_speed = 3.0;     // m/s: a frame whose wrist would move faster is a gap
   OrientationMode orientation = OrientationMode::replay;
   OrientationFeature orientation_feature = OrientationFeature::paper;
   double max_gap = 0.5;            // seconds: longest gap in a track that is interpolated
@@ -49,6 +57,7 @@ const char* to_string(Regression v);
 const char* to_string(Integrator v);
 const char* to_string(OrientationMode v);
 const char* to_string(OrientationFeature v);
+const char* to_string(GraspMeasure v);
 // Each parse_* throws InputError(field, "must be one of ...") on an unknown name.
 Formulation parse_formulation(const std::string& s, const std::string& field = "formulation");
 Regression parse_regression(const std::string& s, const std::string& field = "regression");
@@ -56,5 +65,6 @@ Integrator parse_integrator(const std::string& s, const std::string& field = "in
 OrientationMode parse_orientation_mode(const std::string& s, const std::string& field = "orientation");
 OrientationFeature parse_orientation_feature(const std::string& s,
                                              const std::string& field = "orientation_feature");
+GraspMeasure parse_grasp_measure(const std::string& s, const std::string& field = "grasp_measure");
 
 }  // namespace mimic

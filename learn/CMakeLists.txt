@@ -3,6 +3,9 @@ add_library(mimic_learn
   camera.cpp
   depth_lookup.cpp
   hand_features.cpp
+  hand_fit.cpp
+  grasp_schedule.cpp
+  track_plausibility.cpp
   gap_filling.cpp
   mean_filter.cpp
   finite_difference.cpp

@@ -61,6 +61,20 @@ Vec3 CameraModel::to_base(double xp, double yp, double depth) const {
   return camera_to_base * p;
 }
 
+Vec3 CameraModel::optical(double xp, double yp, double depth) const {
+  if (const auto* fov = std::get_if<FovCamera>(&intrinsics)) {
+    const Vec3 table = fov->deproject(xp, yp, depth);
+    return {table.x(), table.y(), depth};
+  }
+  return std::get<PinholeCamera>(intrinsics).deproject(xp, yp, depth);
+}
+
+Vec3 CameraModel::base_from_optical(const Vec3& p) const {
+  if (const auto* fov = std::get_if<FovCamera>(&intrinsics))
+    return camera_to_base * Vec3(p.x(), p.y(), fov->mount_height - p.z());
+  return camera_to_base * p;
+}
+
 int CameraModel::width() const {
   return std::visit([](const auto& cam) { return cam.width; }, intrinsics);
 }

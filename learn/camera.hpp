@@ -50,6 +50,11 @@ struct CameraModel {
 
   // Pixel (x right, y down, in pixels; pixel centres at i + 0.5) with depth in metres.
   Vec3 to_base(double xp, double yp, double depth) const;
+  // The same point in the camera's optical frame (x right, y down, z forward along the optical
+  // axis, z = depth), where MediaPipe's world landmarks are expressed; base_from_optical takes it
+  // on to the base frame (for the FOV model through its table frame, z = H - depth).
+  Vec3 optical(double xp, double yp, double depth) const;
+  Vec3 base_from_optical(const Vec3& p) const;
   int width() const;
   int height() const;
 };

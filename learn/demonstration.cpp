@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "learn/hand_features.hpp"
+#include "learn/grasp_schedule.hpp"
 #include "learn/mean_filter.hpp"
 
 namespace mimic {
@@ -16,16 +16,12 @@ Demonstration demonstration_from_track(HandTrack track, const LearnParams& param
                                                 to_string(params.orientation_feature));
   const GapReport report = fill_gaps(track, params.max_gap);
   if (gaps) *gaps = report;
-  // The grasp flag is thresholded before smoothing: averaging the distance across a pinch would
-  // move the transition by about a seventh of the window.
-  GraspDetector grasp(params.grasp_threshold, params.grasp_release_threshold);
+  // The grasp schedule runs before smoothing: averaging the distance across a pinch would move
+  // the transition by about a seventh of the window. Its dwell time keeps a frame the
+  // landmarker gets wrong (a pinch seen open) from opening the gripper mid-carry.
+  apply_grasp_schedule(track, GraspOptions::from(params));
   Demonstration demo;
-  for (const HandSample& s : track.samples) demo.grip.push_back(grasp.update(s.thumb_index) ? 1.0 : 0.0);
-  // One frame the landmarker gets wrong (a pinch seen open for a frame) must not open the
-  // gripper mid-carry: a flag that differs from both neighbours takes theirs. Real transitions
-  // (two frames or more on each side) stay where they are.
-  for (std::size_t i = 1; i + 1 < demo.grip.size(); ++i)
-    if (demo.grip[i - 1] == demo.grip[i + 1] && demo.grip[i] != demo.grip[i - 1]) demo.grip[i] = demo.grip[i - 1];
+  for (const HandSample& s : track.samples) demo.grip.push_back(s.grasp ? 1.0 : 0.0);
   if (track.filter_window <= 1 && params.filter_window > 1)
     track = smooth_track(track, params.filter_window);
   for (const HandSample& s : track.samples) {

@@ -1,10 +1,13 @@
 #pragma once
-// Extraction: an RGB-D recording -> a HandTrack in the robot base frame, with a quality report.
-//   landmarks (MediaPipe Hands, tracking mode; or given in the recording)
-//   -> robust depth at each landmark pixel -> 3D points (camera model, camera-to-base)
-//   -> features (wrist, orientation, thumb-index distance, grasp with hysteresis)
-//   -> gaps filled or trimmed -> mean filter.
+// Extraction: an RGB-D recording -> a HandTrack in the robot base frame, with a quality report
+// (docs/hand-3d.md, docs/grasp.md).
+//   per frame: landmarks (MediaPipe Hands, tracking mode; or given in the recording), the hand
+//     nearest the previous one -> the 3D hand fit to the depth of all 21 landmarks (hand_fit)
+//     -> wrist, orientation, thumb-index distance
+//   over the track: implausible frames (too fast, not hand-shaped) become gaps -> the grasp
+//     schedule (auto threshold, hysteresis, dwell) -> gaps filled or trimmed -> mean filter.
 #include <functional>
+#include <memory>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -12,7 +15,8 @@
 #include "core/error.hpp"
 #include "core/hand_track.hpp"
 #include "core/learn_params.hpp"
-#include "learn/depth_lookup.hpp"
+#include "learn/grasp_schedule.hpp"
+#include "learn/hand_fit.hpp"
 #include "learn/hands/hand_landmarker.hpp"
 #include "learn/recording/recording.hpp"
 
@@ -20,30 +24,39 @@ namespace mimic {
 
 struct ExtractionOptions {
   OrientationFeature orientation_feature = OrientationFeature::paper;
-  double grasp_threshold = 0.10;
-  std::optional<double> grasp_release_threshold;
+  GraspMeasure grasp_measure = GraspMeasure::shape;
+  GraspOptions grasp;
   int filter_window = 10;  // the paper's k; 1 keeps the raw features
   double max_gap = 0.5;    // seconds
-  DepthLookupOptions depth;                // at the wrist and the palm
-  double fingertip_percentile = 0.25;      // fingertips sit on depth edges: prefer the nearer cluster
+  double max_hand_speed = 3.0;  // m/s
+  HandFitOptions fit;
+  // The depth measure of the grasp: fingertips sit on depth edges, so a low percentile prefers
+  // the nearer (hand) cluster.
+  DepthLookupOptions fingertip_depth{5, 13, 0.25, 0.25};
   std::optional<recording::HandChoice> hand;  // overrides the recording's choice
-  // Features from joint centres (each landmark's depth moved behind the visible skin), the
-  // wrist position from the visible surface. Off: every point on the skin.
-  bool joint_depth_offsets = true;
   static ExtractionOptions from(const LearnParams& p);
 };
 
 struct QualityReport {
   std::string layout;
   std::size_t frames_total = 0;
-  std::size_t frames_with_hand = 0;
-  std::size_t frames_with_wrist_depth = 0;
-  std::size_t frames_with_thumb_depth = 0;
-  std::size_t frames_with_index_depth = 0;
+  std::size_t frames_with_hand = 0;   // the landmarker found the hand
+  std::size_t frames_with_depth = 0;  // and enough landmarks had depths that agree
+  std::size_t frames_kept = 0;        // and the frame was plausible
+  std::size_t rejected_too_fast = 0;
+  std::size_t rejected_not_hand_shaped = 0;
+  double landmarks_agreed_mean = 0;   // over frames with depth, of 21
+  int landmarks_agreed_min = 0;
   std::size_t palm_detector_runs = 0;
   double longest_gap = 0;           // seconds
-  double jitter_raw_mm = 0;         // RMS second difference of the wrist, before filtering
-  double jitter_filtered_mm = 0;    // and after
+  // RMS second difference of the wrist over the same triples of consecutive kept frames, before
+  // and after the mean filter (equal with filter_window 1).
+  double jitter_raw_mm = 0;
+  double jitter_filtered_mm = 0;
+  std::string grasp_measure;
+  double grasp_close_below = 0, grasp_open_above = 0;
+  bool grasp_threshold_auto = false;
+  std::size_t grasp_closes = 0;     // open -> closed transitions in the schedule
   double duration = 0;              // seconds, of the track
   nlohmann::json to_json() const;
 };
@@ -63,6 +76,12 @@ struct ExtractionResult {
   HandTrack track;
   QualityReport report;
 };
+
+// The landmarker a recording needs (null when it gives its landmarks). It tracks two hands, so
+// that a second (often spurious) hand is told apart from the followed one by where it is.
+std::unique_ptr<hands::HandLandmarker> make_landmarker(const recording::FrameSource& source,
+                                                       std::shared_ptr<const hands::HandModels> models,
+                                                       int threads = 1);
 
 // `landmarker` may be null when the recording gives its landmarks. `progress(done, total)` is
 // called after each frame.

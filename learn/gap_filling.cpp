@@ -28,6 +28,11 @@ void interpolate(const HandSample& a, const HandSample& b, HandSample& s) {
   s.euler = {lerp_angle(a.euler.yaw, b.euler.yaw), lerp_angle(a.euler.pitch, b.euler.pitch),
              lerp_angle(a.euler.roll, b.euler.roll)};
   s.thumb_index = (1 - w) * a.thumb_index + w * b.thumb_index;
+  if (a.landmarks && b.landmarks) {
+    s.landmarks.emplace();
+    for (std::size_t i = 0; i < s.landmarks->size(); ++i) (*s.landmarks)[i] = (1 - w) * (*a.landmarks)[i] + w * (*b.landmarks)[i];
+  }
+  s.hand_scale = (1 - w) * a.hand_scale + w * b.hand_scale;
   s.grasp = a.grasp;
   s.interpolated = true;
 }

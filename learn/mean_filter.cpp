@@ -52,6 +52,13 @@ HandTrack smooth_track(const HandTrack& track, int k) {
         [a](HandSample& s, double v) { s.wrist[a] = v; });
   run([](const HandSample& s) { return s.thumb_index; },
       [](HandSample& s, double v) { s.thumb_index = v; });
+  const bool all_landmarks = std::all_of(track.samples.begin(), track.samples.end(),
+                                         [](const HandSample& s) { return s.landmarks.has_value(); });
+  if (all_landmarks)
+    for (std::size_t j = 0; j < 21; ++j)
+      for (int a = 0; a < 3; ++a)
+        run([j, a](const HandSample& s) { return (*s.landmarks)[j][a]; },
+            [j, a](HandSample& s, double v) { (*s.landmarks)[j][a] = v; });
   if (track.orientation_feature == "paper") {
     auto filter_angle = [&](double EulerYpr::*angle) {
       for (std::size_t i = 0; i < n; ++i) in[i] = track.samples[i].euler.*angle;

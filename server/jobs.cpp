@@ -67,17 +67,11 @@ namespace {
 // An RGB-D recording (archive of frames or RealSense .bag) -> a raw hand track (the mean filter is applied per skill version,
 // with that version's filter_window), progress written as frames are done.
 ExtractionResult extract_archive_recording(const std::string& path, std::int64_t demo_id, storage::SkillStore& store,
-                                           DataDir& data, HandModelsProvider& models, OrientationFeature feature) {
+                                           DataDir& data, HandModelsProvider& models, const LearnParams& params) {
   const auto source = recording::open_recording(path, data.scratch_dir());
-  std::unique_ptr<hands::HandLandmarker> landmarker;
-  if (source->info().landmarks.empty()) {
-    hands::HandLandmarkerOptions o;
-    o.max_hands = source->info().hand == recording::HandChoice::largest ? 1 : 2;
-    landmarker = std::make_unique<hands::HandLandmarker>(models.get(), o);
-  }
-  ExtractionOptions options;
+  const auto landmarker = source->info().landmarks.empty() ? make_landmarker(*source, models.get()) : nullptr;
+  ExtractionOptions options = ExtractionOptions::from(params);
   options.filter_window = 1;
-  options.orientation_feature = feature;
   auto last = std::chrono::steady_clock::now();
   return extract_hand_track(*source, landmarker.get(), options, [&](std::size_t done, std::size_t total) {
     const auto now = std::chrono::steady_clock::now();
@@ -133,10 +127,11 @@ void run_extract(const storage::JobRow& job, storage::SkillStore& store, DataDir
       }
     } else if (demo.format == "archive" || demo.format == "bag") {
       try {
-        // The track's orientation is computed once, with the feature the upload asked to learn with
-        // (a version asking for the other one later is refused with a clear error).
-        const OrientationFeature feature = learn_params_from_json(Json::parse(job.params.value_or("{}"))).orientation_feature;
-        const auto result = extract_archive_recording(path, demo.id, store, data, models, feature);
+        // The track is extracted once, with the parameters the upload asked to learn with (its
+        // orientation feature, grasp measure, hand speed); a version asking for another feature
+        // later is refused with a clear error, other grasp thresholds re-run the schedule.
+        const LearnParams params = learn_params_from_json(Json::parse(job.params.value_or("{}")));
+        const auto result = extract_archive_recording(path, demo.id, store, data, models, params);
         kind = "hand_track";
         content = to_json(result.track).dump();
         report = result.report.to_json();

@@ -81,8 +81,23 @@ void add_learn(CLI::App& app) {
   number("--ridge-lambda", "ridge_lambda", "Ridge regularization (default 1e-9)");
   text("--integrator", "integrator", "rk4 (default) or euler");
   integer("--filter-window", "filter_window", "Mean filter window k (default 10; 1 = off)");
-  number("--grasp-threshold", "grasp_threshold", "Thumb-index distance that closes the grasp, m");
-  number("--grasp-release", "grasp_release_threshold", "Distance that reopens it (hysteresis), m");
+  cmd->add_option_function<std::string>(
+      "--grasp-threshold",
+      [o](const std::string& v) {
+        if (v == "auto") return void(o->text["grasp_threshold"] = v);
+        std::size_t used = 0;
+        double d = 0;
+        try {
+          d = std::stod(v, &used);
+        } catch (const std::exception&) {
+        }
+        if (used == 0 || used != v.size())
+          throw InputError("--grasp-threshold", "must be a number of metres or auto, got '" + v + "'");
+        o->numbers["grasp_threshold"] = d;
+      },
+      "Thumb-index distance that closes the grasp, m, or auto (default: from the demonstration)");
+  number("--grasp-release", "grasp_release_threshold", "With a fixed threshold: the distance that reopens it, m");
+  number("--grasp-dwell", "grasp_dwell", "A close or release held shorter is ignored, s (default 0.3)");
   text("--orientation", "orientation", "replay (default, the paper) or dmp (quaternion DMP)");
   text("--orientation-feature", "orientation_feature", "paper (default) or palm");
   number("--max-gap", "max_gap", "Longest gap in a hand track to interpolate, s (default 0.5)");

@@ -2,6 +2,7 @@
 // Extracts the hand track of an RGB-D recording without a server: MediaPipe Hands in tracking
 // mode, depth, features, gaps, mean filter. Prints the quality report; a recording without a
 // usable hand exits non-zero (with the report, under --report).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "client/files.hpp"
 #include "core/error.hpp"
 #include "core/json_codec.hpp"
+#include "core/learn_params.hpp"
 #include "learn/extraction.hpp"
 #include "learn/recording/open_recording.hpp"
 
@@ -17,42 +19,65 @@ namespace mimic::cli {
 namespace {
 
 struct TrackOptions {
-  std::string recording, output, models_dir, hand, orientation_feature = "paper";
+  std::string recording, output, models_dir, hand, orientation_feature = "paper", grasp_threshold = "auto",
+      grasp_measure = "shape";
   bool report = false;
   int model_complexity = 1, threads = 1, filter_window = 10;
-  double grasp_threshold = 0.10, max_gap = 0.5;
+  double max_gap = 0.5, grasp_dwell = 0.3, max_hand_speed = 3.0;
 };
 
 void print_summary(const QualityReport& r) {
   std::fprintf(stderr,
-               "%s: %zu frames, hand in %zu, wrist depth in %zu; longest gap %.3f s; jitter %.2f -> %.2f mm; %.2f s\n",
-               r.layout.c_str(), r.frames_total, r.frames_with_hand, r.frames_with_wrist_depth, r.longest_gap,
-               r.jitter_raw_mm, r.jitter_filtered_mm, r.duration);
+               "%s: %zu frames, hand in %zu, depth in %zu, kept %zu (too fast %zu, not hand-shaped %zu); "
+               "landmarks agreed %.1f of 21; longest gap %.3f s; jitter %.2f -> %.2f mm; grasp %s below %.3f m, "
+               "%zu close(s); %.2f s\n",
+               r.layout.c_str(), r.frames_total, r.frames_with_hand, r.frames_with_depth, r.frames_kept,
+               r.rejected_too_fast, r.rejected_not_hand_shaped, r.landmarks_agreed_mean, r.longest_gap,
+               r.jitter_raw_mm, r.jitter_filtered_mm, r.grasp_threshold_auto ? "auto" : "fixed", r.grasp_close_below,
+               r.grasp_closes, r.duration);
+}
+
+// The track's options through the learning parameters' own parser and bounds (the same names
+// and checks as `mimic learn` and the server), reported with the flag's name.
+LearnParams track_params(const TrackOptions& o) {
+  Json j = {{"orientation_feature", o.orientation_feature}, {"filter_window", o.filter_window},
+            {"grasp_measure", o.grasp_measure}, {"grasp_dwell", o.grasp_dwell},
+            {"max_hand_speed", o.max_hand_speed}, {"max_gap", o.max_gap}};
+  if (o.grasp_threshold == "auto") {
+    j["grasp_threshold"] = "auto";
+  } else {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(o.grasp_threshold, &used);
+    } catch (const std::exception&) {
+    }
+    if (used == 0 || used != o.grasp_threshold.size())
+      throw InputError("--grasp-threshold", "must be a number of metres or auto, got '" + o.grasp_threshold + "'");
+    j["grasp_threshold"] = v;
+  }
+  try {
+    return learn_params_from_json(j);
+  } catch (const InputError& e) {
+    std::string flag = "--" + e.field();
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    throw InputError(flag, e.reason());
+  }
 }
 
 void run(const TrackOptions& o) {
-  if (o.filter_window < 1) throw InputError("--filter-window", "must be at least 1");
-  if (!(o.grasp_threshold > 0)) throw InputError("--grasp-threshold", "must be positive");
-  if (!(o.max_gap >= 0)) throw InputError("--max-gap", "must not be negative");
   if (o.threads < 1) throw InputError("--threads", "must be at least 1");
-  ExtractionOptions options;
-  options.orientation_feature = parse_orientation_feature(o.orientation_feature, "--orientation-feature");
-  options.filter_window = o.filter_window;
-  options.grasp_threshold = o.grasp_threshold;
-  options.max_gap = o.max_gap;
+  ExtractionOptions options = ExtractionOptions::from(track_params(o));
   if (!o.hand.empty()) options.hand = recording::parse_hand_choice(o.hand, "--hand");
 
   const auto source = recording::open_recording(o.recording, std::filesystem::temp_directory_path().string());
-  std::unique_ptr<hands::HandLandmarker> landmarker;
-  if (source->info().landmarks.empty()) {
-    hands::HandLandmarkerOptions lo;
-    lo.threads = o.threads;
-    // Following one hand ("largest": the one in view) needs one tracked hand, so the palm
-    // detector runs only when it is lost; choosing left or right needs both seen.
-    lo.max_hands = options.hand.value_or(source->info().hand) == recording::HandChoice::largest ? 1 : 2;
-    landmarker = std::make_unique<hands::HandLandmarker>(
-        hands::HandModels::load(o.models_dir, o.model_complexity == 0 ? hands::ModelComplexity::Lite : hands::ModelComplexity::Full), lo);
-  }
+  const auto landmarker =
+      source->info().landmarks.empty()
+          ? make_landmarker(*source,
+                            hands::HandModels::load(o.models_dir, o.model_complexity == 0 ? hands::ModelComplexity::Lite
+                                                                                          : hands::ModelComplexity::Full),
+                            o.threads)
+          : nullptr;
   try {
     const auto result = extract_hand_track(*source, landmarker.get(), options);
     print_summary(result.report);
@@ -77,7 +102,11 @@ void add_track(CLI::App& app) {
   cmd->add_flag("--report", o->report, "Print the quality report as JSON on stdout");
   cmd->add_option("--hand", o->hand, "Hand to follow: largest, left or right (default: the recording's, else largest)");
   cmd->add_option("--filter-window", o->filter_window, "Mean filter window k (1: raw)")->capture_default_str();
-  cmd->add_option("--grasp-threshold", o->grasp_threshold, "Thumb-index distance (m) below which the hand grasps")->capture_default_str();
+  cmd->add_option("--grasp-threshold", o->grasp_threshold,
+                  "Thumb-index distance (m) below which the hand grasps, or auto (from this demonstration)")->capture_default_str();
+  cmd->add_option("--grasp-measure", o->grasp_measure, "shape (MediaPipe's metric hand) or depth (the paper's)")->capture_default_str();
+  cmd->add_option("--grasp-dwell", o->grasp_dwell, "A close or release held shorter (s) is ignored")->capture_default_str();
+  cmd->add_option("--max-hand-speed", o->max_hand_speed, "A frame whose wrist moves faster (m/s) is a gap")->capture_default_str();
   cmd->add_option("--max-gap", o->max_gap, "Longest gap (s) filled by interpolation")->capture_default_str();
   cmd->add_option("--orientation-feature", o->orientation_feature, "paper or palm")->capture_default_str();
   cmd->add_option("--models-dir", o->models_dir, "MediaPipe Hands models (MIMIC_MODELS_DIR)")->capture_default_str();

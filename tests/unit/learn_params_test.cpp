@@ -5,10 +5,13 @@
 
 using namespace mimic;
 
-TEST(LearnParams, DefaultsFollowThePaper) {
+TEST(LearnParams, DefaultsFollowThePaperOrSayWhyNot) {
   const LearnParams p;
   EXPECT_EQ(p.filter_window, 10);
-  EXPECT_DOUBLE_EQ(p.grasp_threshold, 0.10);
+  EXPECT_FALSE(p.grasp_threshold.has_value());  // auto: real open hands read under the paper's 0.10 m
+  EXPECT_EQ(p.grasp_measure, GraspMeasure::shape);
+  EXPECT_DOUBLE_EQ(p.grasp_dwell, 0.3);
+  EXPECT_DOUBLE_EQ(p.max_hand_speed, 3.0);
   EXPECT_EQ(p.formulation, Formulation::modified);
   EXPECT_EQ(p.orientation, OrientationMode::replay);
   EXPECT_DOUBLE_EQ(p.damping_or_default(), 25.0);  // critically damped: 2 sqrt(156.25)
@@ -34,8 +37,11 @@ TEST(LearnParams, BoundsNameTheField) {
   EXPECT_EQ(field_of([](LearnParams& p) { p.alpha_s = 0; }), "alpha_s");
   EXPECT_EQ(field_of([](LearnParams& p) { p.filter_window = 0; }), "filter_window");
   EXPECT_EQ(field_of([](LearnParams& p) { p.grasp_threshold = 5; }), "grasp_threshold");
-  EXPECT_EQ(field_of([](LearnParams& p) { p.grasp_release_threshold = 0.05; }),
+  EXPECT_EQ(field_of([](LearnParams& p) { p.grasp_threshold = 0.1, p.grasp_release_threshold = 0.05; }),
             "grasp_release_threshold");
+  EXPECT_EQ(field_of([](LearnParams& p) { p.grasp_release_threshold = 0.12; }), "grasp_release_threshold");
+  EXPECT_EQ(field_of([](LearnParams& p) { p.grasp_dwell = -0.1; }), "grasp_dwell");
+  EXPECT_EQ(field_of([](LearnParams& p) { p.max_hand_speed = 0; }), "max_hand_speed");
   EXPECT_EQ(field_of([](LearnParams& p) { p.max_gap = -1; }), "max_gap");
 }
 
@@ -59,6 +65,10 @@ TEST(LearnParams, JsonOverridesValidatesAndRejectsUnknownKeys) {
   EXPECT_EQ(field_of(Json{{"formulation", "pastor"}}), "params.formulation");
   EXPECT_EQ(field_of(Json{{"bogus", 1}}), "params.bogus");
   EXPECT_EQ(field_of(Json{{"stiffness", "high"}}), "params.stiffness");
+  EXPECT_EQ(field_of(Json{{"grasp_threshold", "half"}}), "params.grasp_threshold");
+  EXPECT_EQ(field_of(Json{{"grasp_measure", "tips"}}), "params.grasp_measure");
+  EXPECT_FALSE(learn_params_from_json(Json{{"grasp_threshold", "auto"}}).grasp_threshold);
+  EXPECT_DOUBLE_EQ(*learn_params_from_json(Json{{"grasp_threshold", 0.07}}).grasp_threshold, 0.07);
 }
 
 TEST(LearnParams, JsonRoundTrip) {
@@ -66,8 +76,12 @@ TEST(LearnParams, JsonRoundTrip) {
   p.bases = 17;
   p.regression = Regression::lwr;
   p.integrator = Integrator::euler;
+  p.grasp_threshold = 0.08;
   p.grasp_release_threshold = 0.12;
+  p.grasp_measure = GraspMeasure::depth;
+  p.grasp_dwell = 0.5;
   p.orientation_feature = OrientationFeature::palm;
   const LearnParams back = learn_params_from_json(to_json(p));
   EXPECT_EQ(to_json(back), to_json(p));
+  EXPECT_EQ(to_json(learn_params_from_json(to_json(LearnParams{}))), to_json(LearnParams{}));
 }
