@@ -62,6 +62,7 @@ add_library(mimic_extract
   recording/frame_folder.cpp
   recording/open_recording.cpp
   recording/depth_align.cpp
+  recording/frame_pairing.cpp
   recording/realsense_bag.cpp
   recording/bag_structure.cpp
   extraction.cpp)

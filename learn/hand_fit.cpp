@@ -16,25 +16,32 @@ using Votes = std::array<std::optional<double>, kLandmarks>;
 using Members = std::array<bool, kLandmarks>;
 
 struct Group {
-  double depth = 0;  // mean vote
+  double depth = 0;  // median vote
   Members member{};
   int count = 0;
 };
 
-// Members within tol of `centre` among the votes still free, centred twice on their own mean.
+// The median of n values (the mean of the middle two for even n); sorts them. Allocation-free.
+double median(std::array<double, kLandmarks>& v, int n) {
+  std::sort(v.begin(), v.begin() + n);
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Members within tol of `centre` among the votes still free, centred twice on their own median
+// (a member at the group's edge moves a mean; the median holds).
 Group gather(const Votes& votes, const Members& taken, double centre, double tol) {
   Group g;
   g.depth = centre;
   for (int pass = 0; pass < 2; ++pass) {
-    double sum = 0;
+    std::array<double, kLandmarks> member_votes;
     int n = 0;
     for (int j = 0; j < kLandmarks; ++j) {
       g.member[j] = votes[j] && !taken[j] && std::abs(*votes[j] - g.depth) <= tol;
-      if (g.member[j]) sum += *votes[j], ++n;
+      if (g.member[j]) member_votes[n++] = *votes[j];
     }
     g.count = n;
     if (n == 0) return g;
-    g.depth = sum / n;
+    g.depth = median(member_votes, n);
   }
   return g;
 }
@@ -70,10 +77,11 @@ std::optional<HandFit> place(const std::array<Vec3, kLandmarks>& w, const std::a
   Eigen::Vector2d xy = Eigen::Vector2d::Zero();
   for (int pass = 0; pass < 2; ++pass) {
     if (pass > 0) {
-      double sum = 0;
+      std::array<double, kLandmarks> member_votes;
+      int n = 0;
       for (int i = 0; i < kLandmarks; ++i)
-        if (g.member[i]) sum += *skin[i] + below_skin(i) - s * w[i].z();
-      depth = sum / g.count;
+        if (g.member[i]) member_votes[n++] = *skin[i] + below_skin(i) - s * w[i].z();
+      depth = median(member_votes, n);
     }
     Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
     Eigen::Vector3d atb = Eigen::Vector3d::Zero();

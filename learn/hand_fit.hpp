@@ -4,9 +4,9 @@
 // (docs/hand-3d.md).
 //   1. The depth at each landmark's pixel (the skin) votes for the depth of the hand's origin:
 //      d_i + below_skin(i) - s W_i.z.
-//   2. Votes within `agree_tolerance` of each other form groups: the hand, and often the wall
-//      behind it (a pixel just off a small hand, or depth registered a few pixels off colour) or
-//      the held object.
+//   2. Votes within `agree_tolerance` of each other form groups (their median the group's depth):
+//      the hand, and often the wall behind it (a pixel just off a small hand, or depth registered
+//      a few pixels off colour) or the held object.
 //   3. For each group, the position (x, y) and a scale s are fit by least squares so that
 //      T + s W_i lies on the ray through each landmark's pixel. The largest group whose scale is
 //      within scale_tolerance of the hand's expected scale wins (a person's hand keeps its size:

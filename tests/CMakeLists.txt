@@ -96,6 +96,12 @@ add_test(NAME recording.realsense_bag
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recording/bag_test.py $<TARGET_FILE:mimic>
     $<TARGET_FILE:make_test_recording> ${MIMIC_TESTDATA_DIR}/hands)
 set_tests_properties(recording.realsense_bag PROPERTIES TIMEOUT 600)
+# Real recordings (testdata/real): the 3D hand, its plausibility and the grasp held to facts of
+# the scene, and a skill learned by mimicd from one of them.
+add_test(NAME recording.real_demonstrations
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/real/real_recordings_test.py $<TARGET_FILE:mimic>
+    $<TARGET_FILE:mimicd> ${MIMIC_TESTDATA_DIR}/real)
+set_tests_properties(recording.real_demonstrations PROPERTIES TIMEOUT 900)
 
 # The simulator: the arm model against the DH table, finite differences and Bullet's dynamics.
 mimic_test(test_sim unit/sim_model_test.cpp unit/sim_control_test.cpp)

@@ -2,7 +2,8 @@
 //   Open3D: color/NNNNNN.jpg|png, depth/NNNNNN.png (16-bit, aligned to color), intrinsic.json or
 //           camera_intrinsic.json (width, height, intrinsic_matrix column-major, depth_scale, fps)
 //   TUM:    rgb.txt, depth.txt ("timestamp filename" lines, # comments), rgb/, depth/;
-//           depth / 5000 = metres; frames paired by nearest timestamp within 20 ms
+//           depth / 5000 = metres; frames paired by nearest timestamp within half a frame period
+//           (learn/recording/frame_pairing.hpp)
 // and an optional mimic.json beside either (recording_config.hpp).
 #include <algorithm>
 #include <cmath>
@@ -16,6 +17,7 @@
 
 #include "core/error.hpp"
 #include "learn/recording/recording.hpp"
+#include "learn/recording/frame_pairing.hpp"
 #include "learn/recording/recording_config.hpp"
 
 namespace mimic::recording {
@@ -216,13 +218,17 @@ std::vector<FramePaths> tum_frames(const fs::path& root, RecordingInfo& info, co
     c.fx = c.fy = 525, c.cx = 319.5, c.cy = 239.5, c.width = 640, c.height = 480;
     info.camera.intrinsics = c;
   }
+  std::vector<double> color_t, depth_t;
+  for (const auto& f : rgb) color_t.push_back(f.first);
+  for (const auto& f : depth) depth_t.push_back(f.first);
+  const std::optional<double> declared = config.fps ? std::optional(1.0 / *config.fps) : std::nullopt;
+  const double tolerance = pairing_tolerance(declared ? declared : median_period(color_t),
+                                             declared ? declared : median_period(depth_t));
+  const Pairing pairing = pair_frames(color_t, depth_t, tolerance);
   std::vector<FramePaths> frames;
-  std::size_t j = 0;
-  for (const auto& [t, color] : rgb) {
-    while (j + 1 < depth.size() && std::abs(depth[j + 1].first - t) <= std::abs(depth[j].first - t)) ++j;
-    if (std::abs(depth[j].first - t) <= 0.020) frames.push_back({t, color, depth[j].second});
-  }
-  if (frames.empty()) refuse("no color frame has a depth frame within 20 ms");
+  for (std::size_t i = 0; i < rgb.size(); ++i)
+    if (const auto j = pairing.depth_of[i]) frames.push_back({rgb[i].first, rgb[i].second, depth[*j].second});
+  if (frames.empty()) refuse(no_pairs_message(rgb.size(), depth.size(), tolerance, pairing.nearest_gap));
   return frames;
 }
 

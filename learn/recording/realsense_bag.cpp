@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "learn/recording/depth_align.hpp"
+#include "learn/recording/frame_pairing.hpp"
 
 namespace mimic::recording {
 namespace {
@@ -92,8 +93,17 @@ PinholeCamera read_camera_info(const std::vector<std::uint8_t>& d) {
   return cam;
 }
 
+// realsense_msgs/StreamInfo: uint32 fps, string encoding, bool is_recommended.
+std::optional<double> read_stream_fps(const std::vector<std::uint8_t>& d) {
+  Cursor c(d, "stream info");
+  const auto fps = c.get<std::uint32_t>();
+  return fps > 0 ? std::optional<double>(fps) : std::nullopt;
+}
+
 struct ImageMsg {
-  double stamp = 0;
+  double stamp = 0;     // the clock frames pair and are timed by: header stamp or bag time
+  double header = 0;    // header.stamp, the sensor's clock
+  double bag_time = 0;  // when the recorder wrote it, one clock for every stream
   int width = 0, height = 0;
   std::string encoding;
   std::uint32_t step = 0;
@@ -105,7 +115,9 @@ ImageMsg read_image(const rosbag::MessageInstance& m) {
   ImageMsg im;
   im.raw = raw_bytes(m);
   Cursor c(im.raw, "image");
-  im.stamp = read_header(c).stamp;
+  im.header = read_header(c).stamp;
+  im.bag_time = m.getTime().toSec();
+  im.stamp = im.header;
   im.height = static_cast<int>(c.get<std::uint32_t>());
   im.width = static_cast<int>(c.get<std::uint32_t>());
   im.encoding = c.string();
@@ -166,9 +178,14 @@ class BagSource final : public FrameSource {
       bag_.open(path, rosbag::bagmode::Read);
       read_static();
       view_ = std::make_unique<rosbag::View>(bag_, rosbag::TopicQuery({color_topic_, depth_topic_}));
-      it_ = view_->begin();
       info_.frames = 0;
-      for (auto it = view_->begin(); it != view_->end(); ++it) info_.frames += it->getTopic() == color_topic_;
+      for (auto it = view_->begin(); it != view_->end(); ++it) {
+        const bool color = it->getTopic() == color_topic_;
+        info_.frames += color;
+        depth_frames_ += !color;
+      }
+      choose_clock();
+      it_ = view_->begin();
     } catch (const rosbag::BagException& e) {
       refuse(std::string("corrupt or truncated .bag: ") + e.what());
     }
@@ -196,12 +213,15 @@ class BagSource final : public FrameSource {
     const std::string depth_base = depth_topic_.substr(0, depth_topic_.size() - std::string("/image/data").size());
     for (const auto& m : rosbag::View(bag_)) {
       const std::string& t = m.getTopic();
-      if (t == color_base + "/info/camera_info") color_cam = read_camera_info(raw_bytes(m));
+      if (t == color_base + "/info") color_fps_ = read_stream_fps(raw_bytes(m));
+      else if (t == depth_base + "/info") depth_fps_ = read_stream_fps(raw_bytes(m));
+      else if (t == color_base + "/info/camera_info") color_cam = read_camera_info(raw_bytes(m));
       else if (t == depth_base + "/info/camera_info") depth_cam = read_camera_info(raw_bytes(m));
       else if (ends_with(t, "/option/Depth_Units/value") || ends_with(t, "/option/Depth Units/value")) {
         const auto d = raw_bytes(m);
         Cursor c(d, "depth units");
         units_ = c.get<float>();
+        units_from_option_ = true;
       } else if (t == color_base + "/tf/0") {
         const auto d = raw_bytes(m);
         Cursor c(d, "transform");
@@ -222,12 +242,39 @@ class BagSource final : public FrameSource {
     info_.metres_per_unit = units_;
   }
 
-  // Pairs each colour frame with the nearest depth frame (within 20 ms) as the view streams by.
+  // Which clock pairs the streams, from the first frames of each: the header stamps (the
+  // sensors' clocks) when they pair, else the bag's time (the recorder's one clock: a D435's
+  // colour and depth stamps can come from two clocks 100 ms apart). The tolerance is half the
+  // slower stream's period: its declared fps, else the stamps' median spacing.
+  void choose_clock() {
+    constexpr std::size_t kProbe = 30;
+    std::vector<double> color_header, depth_header, color_bag, depth_bag;
+    for (auto it = view_->begin(); it != view_->end(); ++it) {
+      const bool color = it->getTopic() == color_topic_;
+      if ((color ? color_header : depth_header).size() >= kProbe) {
+        if (color_header.size() >= kProbe && depth_header.size() >= kProbe) break;
+        continue;
+      }
+      const ImageMsg im = read_image(*it);
+      (color ? color_header : depth_header).push_back(im.header);
+      (color ? color_bag : depth_bag).push_back(im.bag_time);
+    }
+    auto period = [](std::optional<double> fps, const std::vector<double>& stamps) {
+      return fps ? std::optional(1.0 / *fps) : median_period(stamps);
+    };
+    tolerance_ = pairing_tolerance(period(color_fps_, color_header), period(depth_fps_, depth_header));
+    const Pairing by_header = pair_frames(color_header, depth_header, tolerance_);
+    const Pairing by_bag = pair_frames(color_bag, depth_bag, tolerance_);
+    use_bag_time_ = by_bag.paired > by_header.paired;
+  }
+
+  // Pairs each colour frame with the nearest depth frame (within the tolerance) as the view streams by.
   bool next_pair(RgbdFrame& frame) {
     while (it_ != view_->end()) {
       const auto& m = *it_;
       const bool is_color = m.getTopic() == color_topic_;
       ImageMsg im = read_image(m);
+      if (use_bag_time_) im.stamp = im.bag_time;
       ++it_;
       if (is_color) {
         if (pending_color_ && emit(frame, *pending_color_, std::nullopt)) {
@@ -256,13 +303,19 @@ class BagSource final : public FrameSource {
       pending_color_.reset();
       if (emit(frame, color, std::nullopt)) return true;
     }
+    if (emitted_ == 0)
+      refuse(no_pairs_message(info_.frames, depth_frames_, tolerance_, nearest_gap_) +
+             (use_bag_time_ ? ", by the bag's time" : ", by header stamps"));
     return false;
   }
 
-  // Builds the frame; false when no depth frame lies within 20 ms (the colour frame is skipped).
+  // Builds the frame; false when no depth frame lies within the tolerance (the colour frame is skipped).
   bool emit(RgbdFrame& frame, const ImageMsg& color, const std::optional<ImageMsg>& depth_msg) {
     const ImageMsg* depth = depth_msg ? &*depth_msg : (last_depth_ ? &*last_depth_ : nullptr);
-    if (!depth || std::abs(depth->stamp - color.stamp) > 0.020) return false;
+    if (!depth) return false;
+    const double gap = std::abs(depth->stamp - color.stamp);
+    if (nearest_gap_ < 0 || gap < nearest_gap_) nearest_gap_ = gap;
+    if (gap > tolerance_) return false;
     if (first_stamp_ < 0) first_stamp_ = color.stamp;
     if (color.stamp <= last_stamp_) refuse("frame timestamps must increase (colour frame at " + std::to_string(color.stamp) + " s)");
     last_stamp_ = color.stamp;
@@ -290,7 +343,12 @@ class BagSource final : public FrameSource {
   PinholeCamera color_camera_, depth_camera_;
   Eigen::Isometry3d depth_to_color_ = Eigen::Isometry3d::Identity();
   double units_ = 0.001;  // RealSense's default when the bag says nothing
-  bool units_from_option_ = false;
+  bool units_from_option_ = false;  // a Depth Units option overrides the per-frame units
+  std::optional<double> color_fps_, depth_fps_;  // from the streams' StreamInfo
+  std::size_t depth_frames_ = 0;
+  double tolerance_ = 0.020;
+  bool use_bag_time_ = false;
+  double nearest_gap_ = -1;
   std::optional<ImageMsg> pending_color_, last_depth_;
   double first_stamp_ = -1, last_stamp_ = -1;
   std::size_t emitted_ = 0;

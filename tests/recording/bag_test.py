@@ -25,6 +25,16 @@ def track(path):
     return subprocess.run([mimic, "track", path, "--filter-window", "1"], capture_output=True, text=True, timeout=300)
 
 
+def same_wrists(name, samples, reference):
+    """The bag's frames are the folder's: each wrist within 10 mm, the median within 3 mm (the bag's
+    depth is half resolution, registered from a viewpoint 1.5 cm away, so the depths at the
+    silhouette's landmarks differ a little; a wrong frame, pairing or depth unit is centimetres off)."""
+    kept = [(a, b) for a, b in zip(samples, reference) if a["valid"] and b["valid"]]
+    d = sorted(max(abs(a["wrist"][k] - b["wrist"][k]) for k in range(3)) for a, b in kept)
+    ok = len(kept) >= 0.9 * len(reference) and d and d[-1] < 0.010 and d[len(d) // 2] < 0.003
+    check(ok, f"{name}: the same wrist as the Open3D folder ({len(kept)} frames, median {d[len(d) // 2] * 1000:.2f} mm, worst {d[-1] * 1000:.2f} mm)")
+
+
 def bag(out, *args):
     subprocess.run(["/usr/bin/python3", writer, raw, out, *args], check=True)
     return out
@@ -45,8 +55,23 @@ with tempfile.TemporaryDirectory() as work:
             continue
         samples = json.loads(r.stdout)["samples"]
         check(len(samples) == len(reference), f"{name}: every colour frame paired with depth")
-        worst = max(abs(a["wrist"][k] - b["wrist"][k]) for a, b in zip(samples, reference) for k in range(3))
-        check(worst < 0.003, f"{name}: the same wrist as the Open3D folder within 3 mm (worst {worst * 1000:.2f} mm)")
+        same_wrists(name, samples, reference)
+
+    # As cameras write them: a D435 at 6 fps with colour and depth stamped by two sensor clocks
+    # (102 ms apart; the bag's time 54 ms), its StreamInfo giving the rate; the Depth Units
+    # option honoured over the units appended to each frame.
+    for name, args in {"6 fps, two clocks": ["--fps", "6", "--stream-info", "--two-clocks"],
+                       "6 fps, two clocks, no stream info": ["--fps", "6", "--two-clocks"],
+                       "depth units option": ["--units-option", "0.0001"]}.items():
+        r = track(bag(os.path.join(work, name.replace(" ", "_").replace(",", "") + ".bag"), *args))
+        check(r.returncode == 0, f"{name}: extraction succeeds {r.stderr.strip()}")
+        if r.returncode:
+            continue
+        samples = json.loads(r.stdout)["samples"]
+        check(len(samples) == len(reference), f"{name}: every colour frame paired with depth ({len(samples)} of {len(reference)})")
+        same_wrists(name, samples, reference)
+        if name.startswith("6 fps"):
+            check(abs(samples[1]["t"] - 1 / 6) < 1e-6, f"{name}: frames timed at 6 fps (t1 = {samples[1]['t']:.4f} s)")
 
     def expect_error(path, fragment, what):
         r = track(path)
@@ -71,6 +96,12 @@ with tempfile.TemporaryDirectory() as work:
     expect_error(bag(os.path.join(work, "yuv.bag"), "--encoding", "yuv422"), "yuv422", "unknown colour encoding")
     expect_error(bag(os.path.join(work, "nodepth.bag"), "--no-depth"), "no depth stream", "no depth")
     expect_error(bag(os.path.join(work, "back.bag"), "--backwards-time"), "timestamps must increase", "time going back")
+    # Depth recorded 10 s after colour in every clock: nothing pairs, and the error says what
+    # was found (frames per stream, the nearest pair's gap).
+    late = bag(os.path.join(work, "late.bag"), "--fps", "6", "--stream-info", "--depth-late", "10")
+    expect_error(late, "no colour frame has a depth frame within 83 ms (", "nothing pairs")
+    r = track(late)
+    check(" colour, " in r.stderr and " depth frames; the nearest pair is " in r.stderr and " ms apart" in r.stderr, f"nothing pairs: counts and gap named: {r.stderr.strip()}")
 
 print("bag:", "ok" if not failures else f"{len(failures)} failures")
 sys.exit(1 if failures else 0)

@@ -44,7 +44,7 @@ for doc_name, schema_name in cases.items():
     if schema_name == "learn_params":
         bad = [dict(doc, bases=1), dict(doc, formulation="pastor"), dict(doc, bogus=1)]
     else:
-        bad = [dict(doc, kind="other"), dict(doc, schema_version=2), dict(doc, extra=1)]
+        bad = [dict(doc, kind="other"), dict(doc, schema_version=doc["schema_version"] + 1), dict(doc, extra=1)]
     if schema_name == "skill":
         short = copy.deepcopy(doc)
         short["position"]["goal"] = [1, 2]
@@ -54,6 +54,13 @@ for doc_name, schema_name in cases.items():
         first_valid = next(s for s in missing["samples"] if s["valid"])
         del first_valid["wrist"]
         bad.append(missing)
+        short_hand = copy.deepcopy(doc)
+        with_landmarks = next(s for s in short_hand["samples"] if "landmarks" in s)
+        with_landmarks["landmarks"] = with_landmarks["landmarks"][:20]
+        bad.append(short_hand)
+        bad_reason = copy.deepcopy(doc)
+        next(s for s in bad_reason["samples"] if not s["valid"])["gap"] = "lost"
+        bad.append(bad_reason)
     for i, b in enumerate(bad):
         if validator(schema_name).is_valid(b):
             print(f"FAIL {doc_name}: mutation {i} was accepted by the schema")

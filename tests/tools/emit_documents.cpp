@@ -41,8 +41,20 @@ int main(int argc, char** argv) {
     s.euler = euler_from_quat(s.hand);
     s.thumb_index = 0.05;
     s.grasp = true;
+    if (!s.valid && !s.interpolated) s.gap = GapReason::too_fast;
+    if (s.interpolated) s.gap = GapReason::no_depth;
+    if (s.valid) {
+      s.landmarks.emplace();
+      for (int k = 0; k < 21; ++k) (*s.landmarks)[k] = s.wrist + Vec3(0.004 * k, 0.002 * k, -0.001 * k);
+      s.landmarks_agreed = 15;
+      s.hand_scale = 0.97;
+    }
     track.samples.push_back(s);
   }
+  track.grasp_measure = "shape";
+  track.grasp_threshold_auto = true;
+  track.grasp_threshold = 0.054;
+  track.grasp_release_threshold = 0.059;
   write("hand_track.json", to_json(track));
   write("demonstration.json", to_json(fixtures::smooth_demo()));
   HandsResult hands;

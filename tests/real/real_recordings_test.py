@@ -1,0 +1,117 @@
+#!/usr/bin/python3
+"""Real RGB-D demonstrations (testdata/real/hrt1-pick-place: a robot's head camera, 640x480 at
+10 Hz, a person picks a plush toy and drops it into a bin), held to facts of the scene rather
+than to any algorithm's output (issue: real demonstrations; docs/hand-3d.md):
+- the hand is kept in >= 90 % of frames;
+- between consecutive kept frames the wrist moves under 2 m/s, unfiltered and filtered;
+- every kept frame's 3D hand is a hand: thumb-index <= 0.20 m, wrist -> index MCP and wrist ->
+  pinky MCP within 0.05-0.13 m;
+- the grasp with default settings: task_1 open in frames 0-7 and closed in 14-39 with one
+  transition; task_2 closed from frame 24 to the end;
+- with --filter-window 1 the quality report's filtered jitter equals the raw one;
+- a skill learned by mimicd from task_1 (a zip with mimic.json, no parameters) gives, for a new
+  start and goal, a trajectory whose gripper is open at the start and closed at the end.
+usage: real_recordings_test.py MIMIC MIMICD REAL_DIR"""
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import zipfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "api"))
+from mimicd_harness import Server  # noqa: E402
+
+mimic, mimicd, real = sys.argv[1:4]
+root = os.path.join(real, "hrt1-pick-place")
+failures = []
+
+
+def check(cond, what):
+    print(("ok  " if cond else "FAIL") + " " + what)
+    if not cond:
+        failures.append(what)
+
+
+def track(recording, out, *args):
+    r = subprocess.run([mimic, "track", recording, "-o", out, "--report", *args], capture_output=True, text=True, timeout=600)
+    check(r.returncode == 0, f"{os.path.basename(recording)} {' '.join(args)}: extraction succeeds {r.stderr.strip()}")
+    return (json.loads(r.stdout), json.load(open(out))) if r.returncode == 0 else (None, None)
+
+
+def max_speed(samples):
+    kept = [s for s in samples if s["valid"]]
+    return max(math.dist(a["wrist"], b["wrist"]) / (b["t"] - a["t"]) for a, b in zip(kept, kept[1:]))
+
+
+def flags(samples):
+    return "".join("1" if s.get("grasp") else "0" for s in samples)
+
+
+with tempfile.TemporaryDirectory() as work:
+    for task in ("task_1", "task_2"):
+        recording = os.path.join(root, task)
+        report, raw = track(recording, os.path.join(work, task + ".raw.json"), "--filter-window", "1")
+        _, filtered = track(recording, os.path.join(work, task + ".json"))
+        if raw is None or filtered is None:
+            continue
+        total = report["frames_total"]
+        check(report["frames_kept"] >= 0.9 * total, f"{task}: hand kept in {report['frames_kept']} of {total} frames (>= 90 %)")
+        check(report["jitter_mm"]["filtered"] == report["jitter_mm"]["raw"],
+              f"{task}: --filter-window 1 reports the same jitter raw and filtered ({report['jitter_mm']})")
+        for name, t in (("unfiltered", raw), ("filtered", filtered)):
+            v = max_speed(t["samples"])
+            check(v < 2.0, f"{task} {name}: the wrist moves under 2 m/s between kept frames (max {v:.2f} m/s)")
+        worst = {"thumb_index": 0.0, "index_mcp": [1.0, 0.0], "pinky_mcp": [1.0, 0.0]}
+        shaped = True
+        for s in raw["samples"]:
+            if not s["valid"]:
+                continue
+            p = s["landmarks"]
+            ti, i5, p17 = math.dist(p[4], p[8]), math.dist(p[0], p[5]), math.dist(p[0], p[17])
+            worst["thumb_index"] = max(worst["thumb_index"], ti, s["thumb_index"])
+            for key, d in (("index_mcp", i5), ("pinky_mcp", p17)):
+                worst[key] = [min(worst[key][0], d), max(worst[key][1], d)]
+            shaped &= ti <= 0.20 and s["thumb_index"] <= 0.20 and 0.05 <= i5 <= 0.13 and 0.05 <= p17 <= 0.13
+        check(shaped, f"{task}: every kept frame's 3D hand is hand-shaped ({json.dumps(worst)})")
+        g = flags(raw["samples"])
+        print(f"     {task} grasp: {g} (closes below {raw['grasp_close_below']:.3f} m, reopens above {raw['grasp_open_above']:.3f} m)")
+        if task == "task_1":
+            transitions = sum(a != b for a, b in zip(g, g[1:]))
+            check(g[:8] == "0" * 8 and set(g[14:]) == {"1"} and transitions == 1,
+                  f"{task}: open in frames 0-7, closed in 14-39, one transition")
+        else:
+            check(set(g[24:]) == {"1"}, f"{task}: closed from frame 24 to the end")
+        check(flags(filtered["samples"]) == g, f"{task}: the filter leaves the grasp schedule as it is")
+
+    # The server learns a skill from task_1 uploaded as a zip with its mimic.json, no parameters.
+    archive = os.path.join(work, "task_1.zip")
+    with zipfile.ZipFile(archive, "w") as z:
+        for folder, _, files in os.walk(os.path.join(root, "task_1")):
+            for f in files:
+                path = os.path.join(folder, f)
+                z.write(path, os.path.relpath(path, os.path.join(root, "task_1")))
+    server = Server(mimicd).start()
+    try:
+        server.request("POST", "/v1/libraries", {"name": "real"})
+        r = server.request("POST", "/v1/demos?name=toy&learn=real/pick-toy", open(archive, "rb").read(), content_type="application/zip")
+        check(r.status == 202, f"upload of task_1.zip accepted: {r.status} {r.body[:200]}")
+        if r.status == 202:
+            job = server.wait_job(r.json()["job"]["id"], timeout=300)
+            check(job["state"] == "done", f"extraction job done: {job}")
+            demo = server.request("GET", f"/v1/demos/{r.json()['demo']['id']}").json()
+            learn = server.wait_job(job["next_job"], timeout=300)
+            check(learn["state"] == "done", f"learn job done: {learn}")
+            t = server.request("GET", "/v1/libraries/real/skills/pick-toy/trajectory?start=0.45,-0.15,0.95&goal=0.40,0.20,1.05")
+            check(t.status == 200, f"trajectory served: {t.status} {t.body[:200]}")
+            if t.status == 200:
+                grip = t.json()["gripper"]
+                check(grip[0] == 0 and grip[-1] == 1, f"the gripper is open at the start and closed at the end ({grip[0]} -> {grip[-1]})")
+                print(f"     demo report: {json.dumps(demo.get('report'))}")
+    finally:
+        server.stop()
+        server.close_log()
+
+print("real recordings:", "ok" if not failures else f"{len(failures)} failures")
+sys.exit(1 if failures else 0)
