@@ -10,11 +10,12 @@ namespace mimic {
 namespace {
 
 struct Split {
-  double threshold = 0, low_mean = 0, high_mean = 0;
+  double low_mean = 0, high_mean = 0;
   bool two_classes = false;
 };
 
-// Otsu's split of the values into a low and a high class (maximum between-class variance).
+// Otsu's split of the values into a low (closed) and a high (open) class: maximum between-class
+// variance.
 Split otsu(std::vector<double> v) {
   Split out;
   if (v.empty()) return out;
@@ -31,7 +32,6 @@ Split otsu(std::vector<double> v) {
     const double between = w0 * w1 * (m1 - m0) * (m1 - m0);
     if (between > best) best = between, out.low_mean = m0, out.high_mean = m1, out.two_classes = true;
   }
-  out.threshold = out.two_classes ? 0.5 * (out.low_mean + out.high_mean) : v[n / 2];
   return out;
 }
 
@@ -78,13 +78,14 @@ GraspSchedule grasp_schedule(std::span<const double> t, std::span<const double> 
       if (observed[i] && std::isfinite(distance[i])) seen.push_back(distance[i]);
     const Split s = otsu(seen);
     if (s.two_classes && s.high_mean - s.low_mean >= kAutoMinSeparation) {
-      // The grasp closes as the distance crosses the split and reopens only a fifth of the gap
-      // between the classes above it (at most 1 cm): the form of the fixed thresholds
-      // (grasp_threshold, grasp_release_threshold above it), so a closing hand closes the gripper
-      // where it crosses the middle and a closed hand's noise does not reopen it.
-      const double split = std::clamp(s.threshold, kAutoThresholdMin, kAutoThresholdMax);
+      // The grasp closes once the hand has closed a third of the way from its open level toward its
+      // closed level (kAutoCloseFraction: a hand starts to close when it reaches the object) and
+      // reopens only a fifth of the gap between the levels above that (at most 1 cm): the form of
+      // the fixed thresholds (grasp_threshold, grasp_release_threshold above it).
+      const double gap = s.high_mean - s.low_mean;
+      const double split = std::clamp(s.high_mean - kAutoCloseFraction * gap, kAutoThresholdMin, kAutoThresholdMax);
       out.close_below = split;
-      out.open_above = split + std::min(0.2 * (s.high_mean - s.low_mean), 0.01);
+      out.open_above = split + std::min(0.2 * gap, 0.01);
     } else {
       // One grip throughout: closed or open as a whole.
       const bool closed = !seen.empty() && median(seen) < kAutoConstantSplit;

@@ -1,7 +1,7 @@
 #pragma once
 // The grasp signal of a demonstration (docs/grasp.md): the thumb-index distance over time ->
 // closed/open. A fixed threshold (the paper's 0.10 m, optional hysteresis), or by default one that
-// adapts to the demonstration: the split between its open and closed distances (two classes of
+// adapts to the demonstration: a split between its open and closed distances (two classes of
 // the observed distances, Otsu's criterion), bounded, with hysteresis above it. Then a close or
 // release held for less than `dwell` seconds is ignored (a blurred frame, a finger hidden by the
 // object); a state at either end of the recording is kept, since the recording cuts it short.
@@ -28,6 +28,10 @@ inline constexpr double kAutoThresholdMin = 0.015, kAutoThresholdMax = 0.12;
 inline constexpr double kAutoMinSeparation = 0.025;
 // A demonstration with one grip throughout is closed when its median distance is below this.
 inline constexpr double kAutoConstantSplit = 0.05;
+// The grasp closes once the distance has fallen this fraction of the way from the open class's
+// mean toward the closed one's (docs/grasp.md: 0.5 closes synthesized pinches 2 frames late;
+// 0.2-0.4 meet both the real and the synthesized recordings' transitions).
+inline constexpr double kAutoCloseFraction = 0.35;
 
 struct GraspSchedule {
   std::vector<bool> closed;

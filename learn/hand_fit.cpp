@@ -72,7 +72,7 @@ std::vector<Group> groups_of(const Votes& votes, double tol, int min_count) {
 // (recomputed with the fitted scale), (x, y, s) by least squares on the rays:
 // ray_i.xy (depth + s W_i.z) = (x, y) + s W_i.xy, linear in all three.
 std::optional<HandFit> place(const std::array<Vec3, kLandmarks>& w, const std::array<Vec3, kLandmarks>& ray,
-                             const SkinDepths& skin, const Group& g) {
+                             const SkinDepths& skin, const Group& g, double on_hand_tolerance) {
   double s = 1, depth = g.depth;
   Eigen::Vector2d xy = Eigen::Vector2d::Zero();
   for (int pass = 0; pass < 2; ++pass) {
@@ -99,7 +99,15 @@ std::optional<HandFit> place(const std::array<Vec3, kLandmarks>& w, const std::a
     s = sol[2];
   }
   HandFit fit;
-  for (int i = 0; i < kLandmarks; ++i) fit.joints[i] = Vec3(xy.x(), xy.y(), depth) + s * w[i];
+  // Where a landmark's own depth lies on the placed hand (within on_hand_tolerance of where the
+  // shape puts that joint), the joint sits at that measured depth on its own ray: a depth camera
+  // sees the skin to millimetres, while MediaPipe's 3D shape can be centimetres off in a curled
+  // finger. Elsewhere (the wall behind, no depth) it sits where the placed shape puts it.
+  for (int i = 0; i < kLandmarks; ++i) {
+    const Vec3 shaped = Vec3(xy.x(), xy.y(), depth) + s * w[i];
+    const bool on_hand = skin[i] && std::abs(*skin[i] + below_skin(i) - shaped.z()) <= on_hand_tolerance;
+    fit.joints[i] = on_hand ? Vec3(ray[i] * (*skin[i] + below_skin(i))) : shaped;
+  }
   fit.scale = s;
   fit.agreed = g.count;
   fit.visible_wrist = ray[0] * (fit.joints[0].z() - below_skin(0));
@@ -151,7 +159,7 @@ std::optional<HandFit> fit_hand(const HandObservation& hand, const SkinDepths& s
   std::optional<HandFit> best;
   double best_cost = 0;
   for (const Group& g : groups) {
-    auto fit = place(*hand.world, ray, skin, g);
+    auto fit = place(*hand.world, ray, skin, g, o.on_hand_tolerance);
     if (!fit) continue;
     if (!expected_scale) return fit;  // the largest group
     const double cost = std::abs(std::log(fit->scale / *expected_scale));

@@ -12,6 +12,8 @@
 //      within scale_tolerance of the hand's expected scale wins (a person's hand keeps its size:
 //      a group on the wall 60 cm behind makes the hand 40 % too large); with no expectation yet,
 //      the largest group.
+//   4. Each joint keeps its own measured depth where that lies on the placed hand; elsewhere the
+//      shape's.
 // Without world landmarks (2D landmarks given by a recording) each agreeing landmark keeps its
 // own depth and the others take the hand's, moved by MediaPipe's relative z when there is one.
 #include <array>
@@ -36,6 +38,9 @@ struct HandFitOptions {
   double agree_tolerance = 0.025;  // metres between two votes that agree
   int min_agreeing = 3;            // landmarks; fewer: the frame has no usable depth
   double scale_tolerance = 0.2;    // of the expected scale, for a group to count as the hand
+  // A landmark whose depth lies this close to where the placed shape puts its joint keeps its own
+  // depth (MediaPipe's shape of a curled finger can be 5 cm off; the wall behind is further).
+  double on_hand_tolerance = 0.10;
 };
 
 // The skin depth (metres) the image gives at each landmark's pixel; nullopt where it has none.

@@ -57,7 +57,7 @@ LearnParams track_params(const TrackOptions& o) {
     j["grasp_threshold"] = v;
   }
   try {
-    return learn_params_from_json(j);
+    return learn_params_from_json(j, {}, "");
   } catch (const InputError& e) {
     std::string flag = "--" + e.field();
     std::replace(flag.begin(), flag.end(), '_', '-');

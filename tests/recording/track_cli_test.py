@@ -64,7 +64,13 @@ with tempfile.TemporaryDirectory() as work:
     check(r.returncode == 0, f"report run: {r.stderr}")
     report = json.loads(r.stdout)
     check(report["frames_total"] == 12 and report["frames_with_hand"] == 12, f"report counts: {report}")
-    check(report["frames_with_depth"]["wrist"] == 12, "wrist depth in every frame despite 5 % holes")
+    check(report["frames_with_depth"] == 12 and report["frames_kept"] == 12, "a hand with depth kept in every frame despite 5 % holes")
+    check(report["landmarks_agreed"]["min"] >= 10, f"most landmarks' depths agree on a hand over a plane: {report['landmarks_agreed']}")
+    check(report["grasp"]["threshold"] == "auto" and report["grasp"]["measure"] == "shape", f"grasp defaults: {report['grasp']}")
+    track_doc = json.load(open(out))
+    first = track_doc["samples"][0]
+    check(track_doc["schema_version"] == 2 and len(first["landmarks"]) == 21 and all(len(p) == 3 for p in first["landmarks"]),
+          "the track carries the 21 3D landmarks")
     check(report["jitter_mm"]["filtered"] < report["jitter_mm"]["raw"], "the filter reduces jitter")
     check(json.load(open(out))["filter_window"] == 10, "track written with the filter window")
 
@@ -82,9 +88,12 @@ with tempfile.TemporaryDirectory() as work:
     check(r.stdout and json.loads(r.stdout)["frames_with_hand"] == 0, "no hand: the report is printed")
 
     # Landmarks given in mimic.json: no network runs, and they are what is tracked. A made-up
-    # hand over the gray no-hand frames, moving 3 px per frame.
+    # hand (a hand's proportions at 0.8 m: knuckles 60 px above the wrist, fingers up, the thumb
+    # out to the side) over the gray no-hand frames, moving 3 px per frame.
     given = make(os.path.join(work, "given"), "--no-hand")
-    base = [(300 + 12 * (i % 5), 200 + 10 * (i // 5)) for i in range(21)]
+    base = [(300, 260), (288, 252), (276, 240), (266, 228), (258, 218)]
+    for k, (x, y) in enumerate([(282, 200), (300, 196), (318, 199), (336, 205)]):
+        base += [(x, y - 14 * j) for j in range(4)]
     frames = [[[x + 3 * f, y] for x, y in base] for f in range(12)]
     frames[5] = None  # no hand in this frame
     with open(os.path.join(given, "mimic.json"), "w") as out:
@@ -101,6 +110,17 @@ with tempfile.TemporaryDirectory() as work:
     with open(os.path.join(given, "mimic.json"), "w") as out:
         json.dump({"landmarks": frames[:3]}, out)
     expect_error(given, "mimic.json.landmarks", "landmarks for the wrong number of frames")
+
+    # Grasp options: a fixed threshold reported as such; bad values name their flag.
+    r = track(folder, "--grasp-threshold", "0.5", "--report", "-o", os.path.join(work, "fixed.json"))
+    check(r.returncode == 0 and json.loads(r.stdout)["grasp"]["threshold"] == 0.5 and
+          all(s["grasp"] for s in json.load(open(os.path.join(work, "fixed.json")))["samples"]),
+          "--grasp-threshold 0.5: a fixed threshold, every frame closed")
+    expect_error(folder, "--grasp-threshold", "a threshold that is not a number", "--grasp-threshold", "wide")
+    expect_error(folder, "--grasp-threshold", "a threshold out of range", "--grasp-threshold", "5")
+    expect_error(folder, "--grasp-measure", "an unknown grasp measure", "--grasp-measure", "tips")
+    expect_error(folder, "--max-hand-speed", "a hand speed of zero", "--max-hand-speed", "0")
+    expect_error(folder, "--grasp-dwell", "a negative dwell", "--grasp-dwell", "-1")
 
     # Bad input.
     expect_error(make(os.path.join(work, "d8"), "--depth-8bit"), "not a 16-bit", "8-bit depth")
