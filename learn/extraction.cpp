@@ -125,6 +125,7 @@ std::unique_ptr<hands::HandLandmarker> make_landmarker(const recording::FrameSou
   hands::HandLandmarkerOptions lo;
   lo.threads = threads;
   lo.max_hands = 2;
+  lo.search_every = kSecondHandSearchEvery;
   return std::make_unique<hands::HandLandmarker>(std::move(models), lo);
 }
 

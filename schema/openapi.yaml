@@ -335,7 +335,14 @@ paths:
           description: The track.
           content:
             application/json: {schema: {oneOf: [{$ref: "demonstration.schema.json"}, {$ref: "hand_track.schema.json"}]}}
-            text/csv: {schema: {type: string}}
+            text/csv:
+              schema:
+                type: string
+                description: >-
+                  A hand track: one row per frame with columns t, valid, interpolated, gap, x, y, z,
+                  qw, qx, qy, qz, yaw, pitch, roll, thumb_index, grasp, landmarks_agreed, hand_scale,
+                  then l0_x, l0_y, l0_z ... l20_z (the 21 3D landmarks, empty on gaps). A demonstration:
+                  t, x, y, z, qw, qx, qy, qz, grip.
         "400": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}

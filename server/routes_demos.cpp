@@ -158,13 +158,25 @@ void add_demo_routes(Router& router, App& app) {
     const Json content = Json::parse(*d.content);
     if (*d.content_kind == "demonstration")
       return Response{http::status::ok, "text/csv", demonstration_to_csv(demonstration_from_json(content)), {}};
-    std::string csv = "t,valid,interpolated,x,y,z,qw,qx,qy,qz,yaw,pitch,roll,thumb_index,grasp\n";
+    std::string csv = "t,valid,interpolated,gap,x,y,z,qw,qx,qy,qz,yaw,pitch,roll,thumb_index,grasp,landmarks_agreed,hand_scale";
+    for (int k = 0; k < 21; ++k)
+      for (const char* axis : {"x", "y", "z"}) csv += ",l" + std::to_string(k) + "_" + axis;
+    csv += "\n";
     for (const HandSample& s : hand_track_from_json(content).samples) {
       char buf[512];
-      std::snprintf(buf, sizeof buf, "%.17g,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n",
-                    s.t, s.valid, s.interpolated, s.wrist.x(), s.wrist.y(), s.wrist.z(), s.hand.w(), s.hand.x(),
-                    s.hand.y(), s.hand.z(), s.euler.yaw, s.euler.pitch, s.euler.roll, s.thumb_index, s.grasp);
+      std::snprintf(buf, sizeof buf, "%.17g,%d,%d,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g",
+                    s.t, s.valid, s.interpolated, to_string(s.gap), s.wrist.x(), s.wrist.y(), s.wrist.z(), s.hand.w(),
+                    s.hand.x(), s.hand.y(), s.hand.z(), s.euler.yaw, s.euler.pitch, s.euler.roll, s.thumb_index, s.grasp,
+                    s.landmarks_agreed, s.hand_scale);
       csv += buf;
+      // The 21 3D landmarks (empty cells on gaps and in tracks from before version 2).
+      for (int k = 0; k < 21; ++k)
+        for (int a = 0; a < 3; ++a) {
+          if (s.landmarks) std::snprintf(buf, sizeof buf, ",%.17g", (*s.landmarks)[k][a]);
+          else std::snprintf(buf, sizeof buf, ",");
+          csv += buf;
+        }
+      csv += "\n";
     }
     return Response{http::status::ok, "text/csv", csv, {}};
   });

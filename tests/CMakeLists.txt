@@ -18,7 +18,7 @@ endfunction()
 mimic_test(test_core unit/rotation_test.cpp unit/learn_params_test.cpp unit/json_codec_test.cpp)
 mimic_test(test_features unit/camera_test.cpp unit/depth_lookup_test.cpp unit/hand_features_test.cpp
   unit/mean_filter_test.cpp unit/gap_filling_test.cpp unit/finite_difference_test.cpp
-  unit/demonstration_test.cpp unit/trajectory_csv_test.cpp)
+  unit/demonstration_test.cpp unit/trajectory_csv_test.cpp unit/grasp_schedule_test.cpp unit/hand_fit_test.cpp)
 mimic_test(test_dmp unit/dmp_test.cpp)
 mimic_test(test_rollout_allocation unit/rollout_allocation_test.cpp)
 mimic_test(test_tflite unit/tflite_ops_test.cpp unit/tflite_models_test.cpp)
@@ -43,7 +43,7 @@ target_include_directories(make_test_recording SYSTEM PRIVATE ${OpenCV_INCLUDE_D
 add_executable(write_derived_images tools/write_derived_images.cpp)
 target_link_libraries(write_derived_images PRIVATE mimic_testimages ${OpenCV_LIBS})
 target_include_directories(write_derived_images SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-mimic_test(test_recording unit/archive_extract_test.cpp unit/depth_align_test.cpp)
+mimic_test(test_recording unit/archive_extract_test.cpp unit/depth_align_test.cpp unit/frame_pairing_test.cpp)
 find_package(LibArchive REQUIRED)
 target_link_libraries(test_recording PRIVATE mimic_extract LibArchive::LibArchive)
 mimic_test(test_storage unit/storage_test.cpp)

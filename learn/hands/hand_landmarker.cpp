@@ -70,9 +70,11 @@ HandsResult HandLandmarker::track(const RgbView& frame) {
   HandsResult r;
   r.width = frame.width, r.height = frame.height;
   std::vector<NormalizedRect> rois;
-  if (static_cast<int>(tracked_.size()) < options_.max_hands) {
+  if (static_cast<int>(tracked_.size()) < options_.max_hands &&
+      (tracked_.empty() || ++frames_since_search_ >= options_.search_every)) {
     rois = detect_palms(frame);
     r.palm_detector_ran = true;
+    frames_since_search_ = 0;
   }
   // Palm rects first, then last frame's landmark rects: on overlap the tracked hand wins.
   rois.insert(rois.end(), tracked_.begin(), tracked_.end());

@@ -23,6 +23,9 @@ struct HandLandmarkerOptions {
   double min_detection_confidence = 0.5;  // palm score threshold
   double min_presence_confidence = 0.5;   // minTrackingConfidence: the hand-presence threshold
   int threads = 1;                        // per model session
+  // While some but fewer than max_hands hands are tracked, the palm detector looks for the others
+  // on every Nth frame (1: every frame, as MediaPipe does). With none tracked it runs every frame.
+  int search_every = 1;
 };
 
 class HandLandmarker {
@@ -31,7 +34,7 @@ class HandLandmarker {
 
   HandsResult detect(const RgbView& image);
   HandsResult track(const RgbView& frame);
-  void reset_tracking() { tracked_.clear(); }
+  void reset_tracking() { tracked_.clear(), frames_since_search_ = 0; }
   const HandLandmarkerOptions& options() const { return options_; }
 
  private:
@@ -44,6 +47,7 @@ class HandLandmarker {
   tflite::Session palm_;
   tflite::Session landmark_;
   std::vector<NormalizedRect> tracked_;  // ROIs for the next frame (tracking mode)
+  int frames_since_search_ = 0;
 };
 
 // Reads one hand from the landmark model's raw outputs (TensorsToLandmarks, landmark

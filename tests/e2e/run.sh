@@ -164,8 +164,8 @@ for name in open3d tum bag csv; do
     check "csv: quality report of a trajectory demo" \
       test "$(json "$work/demo-csv.json" 'd["report"]["source"] == "trajectory_csv" and d["report"]["frames_total"] >= 60')" = True
   else
-    check "$name: the hand in every frame, depth at the wrist in >= 95 % ($(json "$work/demo-$name.json" 'd["report"]'))" \
-      test "$(json "$work/demo-$name.json" '(lambda r: r["frames_with_hand"] == r["frames_total"] >= 60 and r["frames_with_depth"]["wrist"] >= 0.95 * r["frames_total"])(d["report"])')" = True
+    check "$name: the hand in every frame, kept with depth in >= 95 % ($(json "$work/demo-$name.json" 'd["report"]'))" \
+      test "$(json "$work/demo-$name.json" '(lambda r: r["frames_with_hand"] == r["frames_total"] >= 60 and r["frames_kept"] >= 0.95 * r["frames_total"])(d["report"])')" = True
   fi
 done
 code=$(http POST "$S/v1/libraries/paper/skills/sponge-to-box/versions" "$work/v2.json" -H 'Content-Type: application/json' \

@@ -100,7 +100,15 @@ with tempfile.TemporaryDirectory() as work:
         if r.status == 202:
             job = server.wait_job(r.json()["job"]["id"], timeout=300)
             check(job["state"] == "done", f"extraction job done: {job}")
-            demo = server.request("GET", f"/v1/demos/{r.json()['demo']['id']}").json()
+            demo_id = r.json()['demo']['id']
+            demo = server.request("GET", f"/v1/demos/{demo_id}").json()
+            csv = server.request("GET", f"/v1/demos/{demo_id}/track?format=csv").body.decode().splitlines()
+            header = csv[0].split(",")
+            rows = [dict(zip(header, line.split(","))) for line in csv[1:]]
+            kept = [row for row in rows if row["valid"] == "1"]
+            check("l20_z" in header and len(rows) == 40 and all(row["l20_z"] and row["l0_x"] for row in kept)
+                  and all(row["gap"] in ("no_hand", "no_depth", "too_fast", "not_hand_shaped") for row in rows if row["valid"] == "0"),
+                  f"the track's CSV has the 21 3D landmarks per kept frame and a gap reason per gap ({len(header)} columns)")
             learn = server.wait_job(job["next_job"], timeout=300)
             check(learn["state"] == "done", f"learn job done: {learn}")
             t = server.request("GET", "/v1/libraries/real/skills/pick-toy/trajectory?start=0.45,-0.15,0.95&goal=0.40,0.20,1.05")

@@ -82,6 +82,57 @@ TEST(JsonCodec, HandTrackRoundTripAndMonotonicTime) {
   EXPECT_EQ(error_field([&] { hand_track_from_json(bad); }), "samples[3].t");
 }
 
+TEST(JsonCodec, HandTrackVersion2CarriesLandmarksGapReasonsAndTheGraspSchedule) {
+  HandTrack t;
+  t.grasp_measure = "shape";
+  t.grasp_threshold_auto = true;
+  t.grasp_threshold = 0.054, t.grasp_release_threshold = 0.059;
+  for (int i = 0; i < 3; ++i) {
+    HandSample s;
+    s.t = 0.1 * i;
+    s.valid = i != 1;
+    s.interpolated = i == 1;
+    s.gap = i == 1 ? GapReason::too_fast : GapReason::none;
+    s.landmarks.emplace();
+    for (int k = 0; k < 21; ++k) (*s.landmarks)[k] = Vec3(0.01 * k, 0.02 * i, 1.0);
+    s.landmarks_agreed = 14;
+    s.hand_scale = 0.95;
+    t.samples.push_back(s);
+  }
+  HandSample gap;
+  gap.t = 0.3;
+  gap.gap = GapReason::no_depth;
+  t.samples.push_back(gap);
+  const Json j = to_json(t);
+  EXPECT_EQ(j["schema_version"], 2);
+  EXPECT_EQ(j["grasp_threshold"], "auto");
+  EXPECT_EQ(j["samples"][1]["gap"], "too_fast");
+  EXPECT_EQ(j["samples"][3]["gap"], "no_depth");
+  const HandTrack back = hand_track_from_json(j);
+  EXPECT_EQ(to_json(back).dump(), j.dump());
+  EXPECT_DOUBLE_EQ(back.grasp_release_threshold, 0.059);
+  EXPECT_DOUBLE_EQ((*back.samples[2].landmarks)[20].x(), 0.2);
+  Json short_hand = j;
+  short_hand["samples"][0]["landmarks"].erase(0);
+  EXPECT_EQ(error_field([&] { hand_track_from_json(short_hand); }), "samples[0].landmarks");
+  Json bad_reason = j;
+  bad_reason["samples"][3]["gap"] = "lost";
+  EXPECT_EQ(error_field([&] { hand_track_from_json(bad_reason); }), "samples[3].gap");
+}
+
+TEST(JsonCodec, HandTrackVersion1StillReads) {
+  const Json v1 = Json::parse(R"({"kind": "hand_track", "schema_version": 1, "orientation_feature": "palm",
+    "grasp_threshold": 0.1, "filter_window": 1, "samples": [{"t": 0, "valid": false, "interpolated": false},
+    {"t": 0.1, "valid": true, "interpolated": false, "wrist": [1, 2, 3], "hand": [1, 0, 0, 0],
+     "gripper": [1, 0, 0, 0], "euler": {"yaw": 0, "pitch": 0, "roll": 0}, "thumb_index": 0.05, "grasp": true}]})");
+  const HandTrack t = hand_track_from_json(v1);
+  EXPECT_EQ(t.grasp_measure, "depth");  // version 1 tracks measured the grasp by depth
+  EXPECT_FALSE(t.grasp_threshold_auto);
+  EXPECT_DOUBLE_EQ(t.grasp_threshold, 0.1);
+  EXPECT_FALSE(t.samples[1].landmarks);
+  EXPECT_TRUE(t.samples[1].grasp);
+}
+
 TEST(JsonCodec, TrajectoryRoundTripAndCsv) {
   const Skill s = learn_skill(fixtures::smooth_demo(), {});
   const Trajectory traj = rollout(SkillModel(s), {});
