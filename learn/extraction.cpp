@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "learn/gap_filling.hpp"
 #include "learn/hand_features.hpp"

@@ -139,7 +139,7 @@ std::optional<HandFit> fit_hand(const HandObservation& hand, const SkinDepths& s
   for (int i = 0; i < kLandmarks; ++i) ray[i] = camera.optical(hand.px[i].x(), hand.px[i].y(), 1.0);
   Votes votes;
   for (int i = 0; i < kLandmarks; ++i) {
-    const double shape_z = hand.world ? (*hand.world)[i].z() : hand.relative_z[i];
+    const double shape_z = hand.world ? (*hand.world)[i].z() : 0.0;
     if (skin[i]) votes[i] = *skin[i] + below_skin(i) - shape_z;
   }
   const std::vector<Group> groups = groups_of(votes, o.agree_tolerance, o.min_agreeing);
@@ -149,7 +149,7 @@ std::optional<HandFit> fit_hand(const HandObservation& hand, const SkinDepths& s
     const Group& g = groups.front();
     HandFit fit;
     for (int i = 0; i < kLandmarks; ++i)
-      fit.joints[i] = ray[i] * (g.member[i] ? *skin[i] + below_skin(i) : g.depth + hand.relative_z[i]);
+      fit.joints[i] = ray[i] * (g.member[i] ? *skin[i] + below_skin(i) : g.depth);
     fit.agreed = g.count;
     fit.visible_wrist = ray[0] * (fit.joints[0].z() - below_skin(0));
     return fit;

@@ -14,8 +14,8 @@
 //      the largest group.
 //   4. Each joint keeps its own measured depth where that lies on the placed hand; elsewhere the
 //      shape's.
-// Without world landmarks (2D landmarks given by a recording) each agreeing landmark keeps its
-// own depth and the others take the hand's, moved by MediaPipe's relative z when there is one.
+// Without world landmarks (2D landmarks given by a recording) the largest group wins, each
+// agreeing landmark keeps its own depth and the others take the group's.
 #include <array>
 #include <optional>
 
@@ -29,7 +29,6 @@ namespace mimic {
 struct HandObservation {
   std::array<Eigen::Vector2d, 21> px;         // pixels, x right, y down
   std::optional<std::array<Vec3, 21>> world;  // metres, camera axes, hand-centred
-  std::array<double, 21> relative_z{};        // metres from the wrist, toward the scene; 0 if unknown
 };
 
 struct HandFitOptions {

@@ -16,7 +16,7 @@ namespace {
 
 const std::set<std::string> kIntegerParams = {"bases", "filter_window"};
 const std::set<std::string> kTextParams = {"formulation", "regression", "integrator", "orientation",
-                                           "orientation_feature"};
+                                           "orientation_feature", "grasp_measure"};
 
 // Learning parameters given as query parameters (?bases=20&formulation=original).
 Json params_from_query(const Request& r, const std::set<std::string>& reserved) {
@@ -24,7 +24,7 @@ Json params_from_query(const Request& r, const std::set<std::string>& reserved) 
   QueryReader q(r);
   for (const auto& [key, value] : r.query) {
     if (reserved.count(key)) continue;
-    if (kTextParams.count(key))
+    if (kTextParams.count(key) || (key == "grasp_threshold" && value == "auto"))
       j[key] = value;
     else if (kIntegerParams.count(key))
       j[key] = *q.integer(key, -1000000, 1000000);

@@ -92,6 +92,29 @@ class Recordings(unittest.TestCase):
         self.assertEqual(other["state"], "failed", other)
         self.assertEqual(other["error"]["field"], "orientation_feature")
 
+    def test_grasp_parameters_by_query_reach_the_extraction(self):
+        self.call("POST", "/v1/libraries", {"name": "grip"}, 201)
+        body = read(archives.make_zip(self.recording("good"), os.path.join(self.work, "grip.zip")))
+        r = self.call("POST", "/v1/demos?learn=grip/depth&grasp_threshold=auto&grasp_measure=depth&grasp_dwell=0.5"
+                      "&max_hand_speed=2", body, 202, content_type="application/zip")
+        extract = self.server.wait_job(r.json()["job"]["id"], timeout=120)
+        self.assertEqual(extract["state"], "done", extract)
+        self.assertEqual((extract["params"]["grasp_threshold"], extract["params"]["grasp_measure"],
+                          extract["params"]["grasp_dwell"], extract["params"]["max_hand_speed"]), ("auto", "depth", 0.5, 2))
+        track = self.call("GET", f"/v1/demos/{r.json()['demo']['id']}/track", status=200).json()
+        self.assertEqual((track["grasp_measure"], track["grasp_threshold"]), ("depth", "auto"))
+        r = self.call("POST", "/v1/demos?learn=grip/fixed&grasp_threshold=0.07", body, 202, content_type="application/zip")
+        extract = self.server.wait_job(r.json()["job"]["id"], timeout=120)
+        track = self.call("GET", f"/v1/demos/{r.json()['demo']['id']}/track", status=200).json()
+        self.assertEqual((track["grasp_measure"], track["grasp_threshold"]), ("shape", 0.07))
+        # Not a number: 400 naming the query parameter; a value the parameters refuse: 422.
+        for query, status, field in (("grasp_threshold=wide", 400, "grasp_threshold"),
+                                     ("grasp_measure=tips", 422, "params.grasp_measure"),
+                                     ("grasp_threshold=auto&grasp_release_threshold=0.1", 422, "params.grasp_release_threshold"),
+                                     ("max_hand_speed=0", 422, "params.max_hand_speed")):
+            bad = self.call("POST", f"/v1/demos?learn=grip/bad&{query}", body, status, content_type="application/zip")
+            self.assertEqual(bad.json()["error"]["field"], field, bad.json())
+
     def test_tar_gz_by_content_type_and_format_parameter(self):
         folder = self.recording("good")
         gz = read(archives.make_tar(folder, os.path.join(self.work, "good.tar.gz"), "w:gz"))

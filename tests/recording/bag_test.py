@@ -47,20 +47,13 @@ with tempfile.TemporaryDirectory() as work:
     subprocess.run([maker, hands, folder], check=True)
     r = track(folder)
     reference = json.loads(r.stdout)["samples"]
-    for name, args in {"none": [], "lz4": ["--compression", "lz4"], "bz2": ["--compression", "bz2"],
-                       "bgr8": ["--encoding", "bgr8"], "old units topic": ["--old-units-topic"]}.items():
-        r = track(bag(os.path.join(work, name.replace(" ", "_") + ".bag"), *args))
-        check(r.returncode == 0, f"{name}: extraction succeeds {r.stderr.strip()}")
-        if r.returncode:
-            continue
-        samples = json.loads(r.stdout)["samples"]
-        check(len(samples) == len(reference), f"{name}: every colour frame paired with depth")
-        same_wrists(name, samples, reference)
-
-    # As cameras write them: a D435 at 6 fps with colour and depth stamped by two sensor clocks
-    # (102 ms apart; the bag's time 54 ms), its StreamInfo giving the rate; the Depth Units
+    # Every compression and encoding, both spellings of the units topic; and bags as cameras
+    # write them: a D435 at 6 fps with colour and depth stamped by two sensor clocks (102 ms
+    # apart; the bag's time 54 ms), with and without StreamInfo giving the rate; the Depth Units
     # option honoured over the units appended to each frame.
-    for name, args in {"6 fps, two clocks": ["--fps", "6", "--stream-info", "--two-clocks"],
+    for name, args in {"none": [], "lz4": ["--compression", "lz4"], "bz2": ["--compression", "bz2"],
+                       "bgr8": ["--encoding", "bgr8"], "old units topic": ["--old-units-topic"],
+                       "6 fps, two clocks": ["--fps", "6", "--stream-info", "--two-clocks"],
                        "6 fps, two clocks, no stream info": ["--fps", "6", "--two-clocks"],
                        "depth units option": ["--units-option", "0.0001"]}.items():
         r = track(bag(os.path.join(work, name.replace(" ", "_").replace(",", "") + ".bag"), *args))

@@ -53,6 +53,20 @@ Scene render(const Vec3& centre, double scale, double wall, const std::vector<in
   return s;
 }
 
+// n samples 0.1 s apart, each valid and then shaped by `each(i, sample)`.
+template <class F>
+HandTrack track_of(int n, F each) {
+  HandTrack track;
+  for (int i = 0; i < n; ++i) {
+    HandSample s;
+    s.t = 0.1 * i;
+    s.valid = true;
+    each(i, s);
+    track.samples.push_back(s);
+  }
+  return track;
+}
+
 DepthImageView view(const Scene& s) { return {s.depth.data(), 640, 480, 640, 0.001}; }
 
 CameraModel model() {
@@ -116,15 +130,10 @@ TEST(HandFit, TwoDimensionalLandmarksKeepTheirOwnDepth) {
 }
 
 TEST(TrackPlausibility, AJumpOntoTheWallIsAGapBeforeFiltering) {
-  HandTrack track;
-  for (int i = 0; i < 20; ++i) {
-    HandSample s;
-    s.t = 0.1 * i;
-    s.valid = true;
+  HandTrack track = track_of(20, [](int i, HandSample& s) {
     s.wrist = {1.4 + 0.01 * i, 0, 1.0};
     if (i == 7 || i == 12) s.wrist.x() += 0.7;  // 7 m/s
-    track.samples.push_back(s);
-  }
+  });
   const PlausibilityReport r = reject_implausible(track, {});
   EXPECT_EQ(r.too_fast, 2u);
   EXPECT_FALSE(track.samples[7].valid);
@@ -134,28 +143,14 @@ TEST(TrackPlausibility, AJumpOntoTheWallIsAGapBeforeFiltering) {
 }
 
 TEST(TrackPlausibility, AWrongFirstFrameDoesNotCondemnTheRest) {
-  HandTrack track;
-  for (int i = 0; i < 10; ++i) {
-    HandSample s;
-    s.t = 0.1 * i;
-    s.valid = true;
-    s.wrist = {i == 0 ? 2.1 : 1.4, 0, 1.0};
-    track.samples.push_back(s);
-  }
+  HandTrack track = track_of(10, [](int i, HandSample& s) { s.wrist = {i == 0 ? 2.1 : 1.4, 0, 1.0}; });
   EXPECT_EQ(reject_implausible(track, {}).too_fast, 1u);
   EXPECT_EQ(track.samples[0].gap, GapReason::too_fast);
   for (int i = 1; i < 10; ++i) EXPECT_TRUE(track.samples[i].valid);
 }
 
 TEST(TrackPlausibility, AHandOfTheWrongSizeIsNotHandShaped) {
-  HandTrack track;
-  for (int i = 0; i < 10; ++i) {
-    HandSample s;
-    s.t = 0.1 * i;
-    s.valid = true;
-    s.hand_scale = i == 4 ? 1.5 : 1.0;
-    track.samples.push_back(s);
-  }
+  HandTrack track = track_of(10, [](int i, HandSample& s) { s.hand_scale = i == 4 ? 1.5 : 1.0; });
   EXPECT_EQ(reject_implausible(track, {}).not_hand_shaped, 1u);
   EXPECT_EQ(track.samples[4].gap, GapReason::not_hand_shaped);
   HandJoints wide;
