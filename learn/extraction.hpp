@@ -4,8 +4,8 @@
 //   per frame: landmarks (MediaPipe Hands, tracking mode; or given in the recording), the hand
 //     nearest the previous one -> the 3D hand fit to the depth of all 21 landmarks (hand_fit)
 //     -> wrist, orientation, thumb-index distance
-//   over the track: implausible frames (too fast, not hand-shaped) become gaps -> the grasp
-//     schedule (auto threshold, hysteresis, dwell) -> gaps filled or trimmed -> mean filter.
+//   over the track: implausible frames (too fast, not hand-shaped) become gaps -> gaps filled or
+//     trimmed -> the grasp schedule (auto threshold, hysteresis, dwell) -> mean filter.
 #include <functional>
 #include <memory>
 #include <optional>

@@ -55,7 +55,8 @@ void drop_short_runs(std::span<const double> t, std::vector<bool>& closed, doubl
       while (end < n && closed[end] == closed[begin]) ++end;
       if (begin > 0 && end < n) {
         const double length = t[end] - t[begin];  // how long the state held
-        if (length < best_length) best_length = length, best_begin = begin, best_end = end;
+        // Held exactly `dwell` (3 frames at 10 Hz, however their stamps round) is kept.
+        if (length < best_length - 1e-6) best_length = length, best_begin = begin, best_end = end;
       }
       begin = end;
     }
@@ -78,7 +79,7 @@ GraspSchedule grasp_schedule(std::span<const double> t, std::span<const double> 
       if (observed[i] && std::isfinite(distance[i])) seen.push_back(distance[i]);
     const Split s = otsu(seen);
     if (s.two_classes && s.high_mean - s.low_mean >= kAutoMinSeparation) {
-      // The grasp closes once the hand has closed a third of the way from its open level toward its
+      // The grasp closes once the hand has closed 35 % of the way from its open level toward its
       // closed level (kAutoCloseFraction: a hand starts to close when it reaches the object) and
       // reopens only a fifth of the gap between the levels above that (at most 1 cm): the form of
       // the fixed thresholds (grasp_threshold, grasp_release_threshold above it).

@@ -54,9 +54,9 @@ PlausibilityReport reject_implausible(HandTrack& track, const PlausibilityOption
     for (std::size_t a = b; a-- > 0;) {
       const HandSample& sa = v[idx[a]];
       const double dt = sb.t - sa.t;
-      // Frames further apart than max_gap are joined only by the nearest pair (the gap check
-      // decides whether that is too long); a wrist that moves slowly across a long gap is fine.
-      if (dt > o.max_gap && a + 1 < b) break;
+      // Far enough back to step over a burst of wrong frames longer than max_gap (the gap check
+      // then reports the hand lost) without searching the whole track from every frame.
+      if (dt > kLookback * std::max(o.max_gap, 0.5) && a + 1 < b) break;
       if ((sb.wrist - sa.wrist).norm() > o.max_speed * dt) continue;
       if (length[a] + 1 > length[b]) length[b] = length[a] + 1, prev[b] = static_cast<long>(a);
     }

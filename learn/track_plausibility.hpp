@@ -24,7 +24,10 @@ struct PlausibilityReport {
 
 // The speed check keeps the largest set of frames in which every kept frame is reachable from
 // the previous kept one at max_speed (a longest chain, so one wrong frame at the start does not
-// condemn the right ones after it); ties keep the earlier frames.
+// condemn the right ones after it; ties: the nearest predecessor, the earliest end). A frame
+// looks back kLookback x max(max_gap, 0.5 s): a burst of wrong frames longer than that splits the
+// track, and only its longest part is kept.
+inline constexpr double kLookback = 4;
 PlausibilityReport reject_implausible(HandTrack& track, const PlausibilityOptions& options);
 
 // Distances a real hand's joints keep (metres): wrist to index or pinky knuckle, thumb to index tip.

@@ -30,8 +30,8 @@ def same_wrists(name, samples, reference):
     depth is half resolution, registered from a viewpoint 1.5 cm away, so the depths at the
     silhouette's landmarks differ a little; a wrong frame, pairing or depth unit is centimetres off)."""
     kept = [(a, b) for a, b in zip(samples, reference) if a["valid"] and b["valid"]]
-    d = sorted(max(abs(a["wrist"][k] - b["wrist"][k]) for k in range(3)) for a, b in kept)
-    ok = len(kept) >= 0.9 * len(reference) and d and d[-1] < 0.010 and d[len(d) // 2] < 0.003
+    d = sorted(max(abs(a["wrist"][k] - b["wrist"][k]) for k in range(3)) for a, b in kept) or [1.0]
+    ok = len(kept) >= 0.9 * len(reference) and d[-1] < 0.010 and d[len(d) // 2] < 0.003
     check(ok, f"{name}: the same wrist as the Open3D folder ({len(kept)} frames, median {d[len(d) // 2] * 1000:.2f} mm, worst {d[-1] * 1000:.2f} mm)")
 
 

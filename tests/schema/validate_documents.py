@@ -58,6 +58,12 @@ for doc_name, schema_name in cases.items():
         with_landmarks = next(s for s in short_hand["samples"] if "landmarks" in s)
         with_landmarks["landmarks"] = with_landmarks["landmarks"][:20]
         bad.append(short_hand)
+        no_agreement = copy.deepcopy(doc)
+        del next(s for s in no_agreement["samples"] if "landmarks" in s)["landmarks_agreed"]
+        bad.append(no_agreement)
+        auto_without_levels = copy.deepcopy(doc)
+        del auto_without_levels["grasp_close_below"]
+        bad.append(auto_without_levels)
         bad_reason = copy.deepcopy(doc)
         next(s for s in bad_reason["samples"] if not s["valid"])["gap"] = "lost"
         bad.append(bad_reason)

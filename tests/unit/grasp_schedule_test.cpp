@@ -32,6 +32,13 @@ std::string flags(const GraspSchedule& g) {
   return out;
 }
 
+// "1" x n, "0" x m, ...: a flag pattern built run by run.
+std::string pattern(std::initializer_list<std::pair<int, char>> runs) {
+  std::string out;
+  for (auto [n, c] : runs) out.append(static_cast<std::size_t>(n), c);
+  return out;
+}
+
 std::vector<double> steps(std::initializer_list<std::pair<int, double>> runs) {
   std::vector<double> d;
   for (auto [n, v] : runs) d.insert(d.end(), static_cast<std::size_t>(n), v);
@@ -54,12 +61,12 @@ TEST(GraspSchedule, AutoSplitsARealHandsLevelsThatThePapersThresholdCannot) {
   const Signal s = signal(steps({{8, 0.075}, {20, 0.040}, {8, 0.075}}));
   const GraspSchedule g = grasp_schedule(s.t, s.d, s.seen(), {});
   EXPECT_TRUE(g.automatic);
-  // A third of the way down from the open level, the release a fifth of the gap above it.
+  // 35 % of the way down from the open level, the release a fifth of the gap above it.
   EXPECT_NEAR(g.close_below, 0.075 - kAutoCloseFraction * 0.035, 1e-12);
   EXPECT_NEAR(g.open_above, g.close_below + 0.2 * 0.035, 1e-12);
-  EXPECT_EQ(flags(g), std::string(8, '0') + std::string(20, '1') + std::string(8, '0'));
+  EXPECT_EQ(flags(g), pattern({{8, '0'}, {20, '1'}, {8, '0'}}));
   const GraspSchedule paper = grasp_schedule(s.t, s.d, s.seen(), {0.10, std::nullopt, 0.3});
-  EXPECT_EQ(flags(paper), std::string(36, '1'));
+  EXPECT_EQ(flags(paper), pattern({{36, '1'}}));
 }
 
 TEST(GraspSchedule, HysteresisKeepsANoisyClosedHandClosed) {
@@ -67,10 +74,17 @@ TEST(GraspSchedule, HysteresisKeepsANoisyClosedHandClosed) {
   std::normal_distribution<double> noise(0, 0.004);
   std::vector<double> d = steps({{10, 0.08}, {30, 0.03}});
   for (std::size_t i = 10; i < d.size(); ++i) d[i] += noise(rng);
-  d[20] = 0.055;  // one frame seen half open: inside the band above the close threshold
+  const Signal probe = signal(d);
+  const GraspSchedule levels = grasp_schedule(probe.t, probe.d, probe.seen(), {std::nullopt, std::nullopt, 0.0});
+  ASSERT_GT(levels.open_above, levels.close_below + 0.005);
+  // One frame seen half open: inside the band between the close and the reopen thresholds.
+  d[20] = 0.5 * (levels.close_below + levels.open_above);
   const Signal s = signal(d);
   const GraspSchedule g = grasp_schedule(s.t, s.d, s.seen(), {std::nullopt, std::nullopt, 0.0});
-  EXPECT_EQ(flags(g), std::string(10, '0') + std::string(30, '1'));
+  EXPECT_EQ(flags(g), pattern({{10, '0'}, {30, '1'}}));
+  // Without the band (a fixed threshold, no release above it) that frame opens the gripper.
+  const GraspSchedule bare = grasp_schedule(s.t, s.d, s.seen(), {g.close_below, std::nullopt, 0.0});
+  EXPECT_EQ(flags(bare), pattern({{10, '0'}, {10, '1'}, {1, '0'}, {19, '1'}}));
 }
 
 TEST(GraspSchedule, ACloseOrReleaseShorterThanTheDwellIsIgnored) {
@@ -79,10 +93,25 @@ TEST(GraspSchedule, ACloseOrReleaseShorterThanTheDwellIsIgnored) {
   const std::vector<double> d = steps({{1, 0.02}, {9, 0.12}, {2, 0.02}, {9, 0.12}, {15, 0.02}, {2, 0.12}, {10, 0.02}, {1, 0.12}});
   const Signal s = signal(d);
   const GraspSchedule g = grasp_schedule(s.t, s.d, s.seen(), {0.10, std::nullopt, 0.3});
-  EXPECT_EQ(flags(g), "1" + std::string(20, '0') + std::string(27, '1') + "0");
+  EXPECT_EQ(flags(g), pattern({{1, '1'}, {20, '0'}, {27, '1'}, {1, '0'}}));
   const GraspSchedule quick = grasp_schedule(s.t, s.d, s.seen(), {0.10, std::nullopt, 0.1});
-  EXPECT_EQ(flags(quick), "1" + std::string(9, '0') + "11" + std::string(9, '0') + std::string(15, '1') + "00" +
-                              std::string(10, '1') + "0");
+  EXPECT_EQ(flags(quick), pattern({{1, '1'}, {9, '0'}, {2, '1'}, {9, '0'}, {15, '1'}, {2, '0'}, {10, '1'}, {1, '0'}}));
+}
+
+TEST(GraspSchedule, AStateHeldExactlyTheDwellIsKept) {
+  // 3 frames at 10 Hz and 9 at 30 Hz are 0.3 s however the sums of 0.1 round, at every offset.
+  for (const double fps : {10.0, 30.0}) {
+    const int held = static_cast<int>(fps * 0.3 + 0.5);
+    for (int offset = 1; offset < 40; ++offset) {
+      std::vector<double> d(static_cast<std::size_t>(offset), 0.12);
+      d.insert(d.end(), static_cast<std::size_t>(held), 0.02);
+      d.insert(d.end(), 10, 0.12);
+      Signal s = signal(d);
+      for (std::size_t i = 0; i < d.size(); ++i) s.t[i] = static_cast<double>(i) / fps;
+      const GraspSchedule g = grasp_schedule(s.t, s.d, s.seen(), {0.10, std::nullopt, 0.3});
+      EXPECT_TRUE(g.closed[static_cast<std::size_t>(offset)]) << fps << " fps, offset " << offset;
+    }
+  }
 }
 
 TEST(GraspSchedule, OneGripThroughoutHasNoTransition) {
