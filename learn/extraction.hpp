@@ -80,7 +80,7 @@ struct ExtractionResult {
 // The landmarker a recording needs (null when it gives its landmarks). It tracks two hands, so
 // that a second (often spurious) hand is told apart from the followed one by where it is; while
 // one is tracked it looks for a second on every kSecondHandSearchEvery-th frame only (the palm
-// detector costs more than the landmark model; at every frame extraction runs 4x slower).
+// detector costs twice a landmark inference: at every frame extraction would run ~3x slower).
 inline constexpr int kSecondHandSearchEvery = 10;
 std::unique_ptr<hands::HandLandmarker> make_landmarker(const recording::FrameSource& source,
                                                        std::shared_ptr<const hands::HandModels> models,
