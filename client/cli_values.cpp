@@ -43,4 +43,9 @@ Quat parse_quaternion(const std::string& text, const std::string& option) {
   return q.normalized();
 }
 
+std::optional<double> parse_grasp_threshold(const std::string& text, const std::string& option) {
+  if (text == "auto") return std::nullopt;
+  return parse_numbers(text, 1, option, "a number of metres or auto")[0];
+}
+
 }  // namespace mimic::cli

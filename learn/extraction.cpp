@@ -40,6 +40,7 @@ struct FrameRecord {
   std::optional<HandObservation> hand;
   SkinDepths skin;
   std::optional<double> thumb_tip_depth, index_tip_depth;  // for the depth measure of the grasp
+  std::optional<double> largest_group_scale;  // of the first pass's fit, with world landmarks
 };
 
 // The sample of one frame's fitted hand, in the base frame, before the track-level checks.
@@ -177,8 +178,10 @@ ExtractionResult extract_hand_track(recording::FrameSource& source, hands::HandL
       if (!rec.hand) rec.hand = obs, rec.skin = skin;  // the largest, when none has depth
       if (!fit) continue;
       const double d = previous ? (fit->visible_wrist - *previous).norm() : 0;
-      if (!best_distance || d < *best_distance)
+      if (!best_distance || d < *best_distance) {
         rec.hand = obs, rec.skin = skin, best_distance = d, last_wrist = fit->visible_wrist;
+        rec.largest_group_scale = obs.world ? std::optional(fit->scale) : std::nullopt;
+      }
       if (!previous) break;  // nothing to follow yet: the largest hand with depth
     }
     if (rec.hand) {
@@ -195,8 +198,7 @@ ExtractionResult extract_hand_track(recording::FrameSource& source, hands::HandL
   const CameraModel& camera = source.info().camera;
   std::vector<double> scales;
   for (const FrameRecord& r : frames)
-    if (r.hand && r.hand->world)
-      if (const auto fit = fit_hand(*r.hand, r.skin, camera, o.fit)) scales.push_back(fit->scale);
+    if (r.largest_group_scale) scales.push_back(*r.largest_group_scale);
   std::optional<double> expected_scale;
   if (!scales.empty()) {
     std::nth_element(scales.begin(), scales.begin() + static_cast<long>(scales.size() / 2), scales.end());

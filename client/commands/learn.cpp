@@ -3,6 +3,7 @@
 #include <iostream>
 #include <map>
 
+#include "client/cli_values.hpp"
 #include "client/commands/commands.hpp"
 #include "client/files.hpp"
 #include "core/error.hpp"
@@ -84,16 +85,8 @@ void add_learn(CLI::App& app) {
   cmd->add_option_function<std::string>(
       "--grasp-threshold",
       [o](const std::string& v) {
-        if (v == "auto") return void(o->text["grasp_threshold"] = v);
-        std::size_t used = 0;
-        double d = 0;
-        try {
-          d = std::stod(v, &used);
-        } catch (const std::exception&) {
-        }
-        if (used == 0 || used != v.size())
-          throw InputError("--grasp-threshold", "must be a number of metres or auto, got '" + v + "'");
-        o->numbers["grasp_threshold"] = d;
+        if (const auto d = parse_grasp_threshold(v, "--grasp-threshold")) o->numbers["grasp_threshold"] = *d;
+        else o->text["grasp_threshold"] = v;
       },
       "Thumb-index distance that closes the grasp, m, or auto (default: from the demonstration)");
   number("--grasp-release", "grasp_release_threshold", "With a fixed threshold: the distance that reopens it, m");

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "client/cli_values.hpp"
 #include "client/commands/commands.hpp"
 #include "client/files.hpp"
 #include "core/error.hpp"
@@ -43,19 +44,8 @@ LearnParams track_params(const TrackOptions& o) {
   Json j = {{"orientation_feature", o.orientation_feature}, {"filter_window", o.filter_window},
             {"grasp_measure", o.grasp_measure}, {"grasp_dwell", o.grasp_dwell},
             {"max_hand_speed", o.max_hand_speed}, {"max_gap", o.max_gap}};
-  if (o.grasp_threshold == "auto") {
-    j["grasp_threshold"] = "auto";
-  } else {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(o.grasp_threshold, &used);
-    } catch (const std::exception&) {
-    }
-    if (used == 0 || used != o.grasp_threshold.size())
-      throw InputError("--grasp-threshold", "must be a number of metres or auto, got '" + o.grasp_threshold + "'");
-    j["grasp_threshold"] = v;
-  }
+  const auto threshold = parse_grasp_threshold(o.grasp_threshold, "--grasp-threshold");
+  j["grasp_threshold"] = threshold ? Json(*threshold) : Json("auto");
   try {
     return learn_params_from_json(j, {}, "");
   } catch (const InputError& e) {
