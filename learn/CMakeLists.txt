@@ -31,6 +31,7 @@ add_library(mimic_tflite
   tflite/session.cpp
   tflite/memory_plan.cpp
   tflite/thread_pool.cpp
+  tflite/gemm.cpp
   tflite/kernels_conv.cpp
   tflite/kernels_basic.cpp)
 target_include_directories(mimic_tflite PUBLIC ${MIMIC_ROOT})
@@ -65,6 +66,7 @@ add_library(mimic_extract
   recording/recording_config.cpp
   recording/frame_folder.cpp
   recording/open_recording.cpp
+  recording/read_ahead.cpp
   recording/depth_align.cpp
   recording/frame_pairing.cpp
   recording/realsense_bag.cpp

@@ -6,6 +6,7 @@
 #include "learn/gap_filling.hpp"
 #include "learn/hand_features.hpp"
 #include "learn/mean_filter.hpp"
+#include "learn/recording/read_ahead.hpp"
 #include "learn/track_plausibility.hpp"
 
 namespace mimic {
@@ -129,9 +130,10 @@ std::unique_ptr<hands::HandLandmarker> make_landmarker(const recording::FrameSou
   return std::make_unique<hands::HandLandmarker>(std::move(models), lo);
 }
 
-ExtractionResult extract_hand_track(recording::FrameSource& source, hands::HandLandmarker* landmarker,
+ExtractionResult extract_hand_track(recording::FrameSource& input, hands::HandLandmarker* landmarker,
                                     const ExtractionOptions& o,
                                     const std::function<void(std::size_t, std::size_t)>& progress) {
+  recording::ReadAhead source(input);  // the next frames decode while the models run on this one
   QualityReport report;
   report.layout = source.info().layout;
   const bool given = !source.info().landmarks.empty();

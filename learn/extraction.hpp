@@ -88,7 +88,7 @@ std::unique_ptr<hands::HandLandmarker> make_landmarker(const recording::FrameSou
                                                        int threads = 1);
 
 // `landmarker` may be null when the recording gives its landmarks. `progress(done, total)` is
-// called after each frame.
+// called after each frame. Frames are decoded one or two ahead on a thread of their own.
 ExtractionResult extract_hand_track(recording::FrameSource& source, hands::HandLandmarker* landmarker,
                                     const ExtractionOptions& options,
                                     const std::function<void(std::size_t, std::size_t)>& progress = {});

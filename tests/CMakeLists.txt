@@ -22,7 +22,7 @@ mimic_test(test_features unit/camera_test.cpp unit/depth_lookup_test.cpp unit/ha
   unit/track_plot_test.cpp)
 mimic_test(test_dmp unit/dmp_test.cpp unit/spatial_scaling_test.cpp support/generalization.cpp)
 mimic_test(test_rollout_allocation unit/rollout_allocation_test.cpp)
-mimic_test(test_tflite unit/tflite_ops_test.cpp unit/tflite_models_test.cpp)
+mimic_test(test_tflite unit/tflite_ops_test.cpp unit/tflite_gemm_test.cpp unit/tflite_models_test.cpp)
 target_link_libraries(test_tflite PRIVATE mimic_tflite)
 add_library(mimic_testimages support/derived_images.cpp)
 target_link_libraries(mimic_testimages PUBLIC mimic_imageio)
@@ -44,7 +44,8 @@ target_include_directories(make_test_recording SYSTEM PRIVATE ${OpenCV_INCLUDE_D
 add_executable(write_derived_images tools/write_derived_images.cpp)
 target_link_libraries(write_derived_images PRIVATE mimic_testimages ${OpenCV_LIBS})
 target_include_directories(write_derived_images SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-mimic_test(test_recording unit/archive_extract_test.cpp unit/depth_align_test.cpp unit/frame_pairing_test.cpp)
+mimic_test(test_recording unit/archive_extract_test.cpp unit/depth_align_test.cpp unit/frame_pairing_test.cpp
+  unit/read_ahead_test.cpp)
 find_package(LibArchive REQUIRED)
 target_link_libraries(test_recording PRIVATE mimic_extract LibArchive::LibArchive)
 mimic_test(test_storage unit/storage_test.cpp)

@@ -36,32 +36,15 @@ class ParallelFor {
   virtual void run(int n, void (*body)(void* ctx, int begin, int end, int worker), void* ctx) = 0;
 };
 
-// The GEMM's packing buffers for one thread, grown on first use: after a warm-up inference,
-// convolutions allocate nothing (Eigen's products would allocate them on every call).
-class GemmScratch {
- public:
-  float* lhs(std::size_t n) { return aligned(lhs_, n); }
-  float* rhs(std::size_t n) { return aligned(rhs_, n); }
-
- private:
-  static float* aligned(std::vector<float>& v, std::size_t n) {  // 64-byte aligned (AVX-512 stores)
-    if (v.size() < n + 16) v.resize(n + 16);
-    const auto p = reinterpret_cast<std::uintptr_t>(v.data());
-    return reinterpret_cast<float*>((p + 63) & ~std::uintptr_t{63});
-  }
-  std::vector<float> lhs_, rhs_;
-};
-
 void apply_activation(Activation act, float* data, std::size_t n);
 
-// CONV_2D. `weights_ko` is the filter prepared as a (kh*kw*cin) x cout row-major matrix
-// (prepare_conv_weights); `scratch` holds out.h*out.w*kh*kw*cin floats unless the conv is 1x1
-// with stride 1 and no padding (conv_scratch_size).
+// CONV_2D. `weights` is the filter prepared for the GEMM (prepare_conv_weights: the
+// (kh*kw*cin) x cout matrix in gemm.hpp's panels); `scratch` holds out.h*out.w*kh*kw*cin floats
+// unless the conv is 1x1 with stride 1 and no padding (conv_scratch_size).
 std::vector<float> prepare_conv_weights(const float* ohwi, int cout, int kh, int kw, int cin);
 std::size_t conv_scratch_size(Hwc in, Hwc out, int kh, int kw, int stride_h, int stride_w);
-// `gemm` holds one GemmScratch per worker of `parallel` (one without it).
-void conv2d(const float* in, Hwc in_shape, const float* weights_ko, const float* bias, int kh, int kw, int stride_h,
-            int stride_w, Pad2D pad, Activation act, float* out, Hwc out_shape, float* scratch, GemmScratch* gemm,
+void conv2d(const float* in, Hwc in_shape, const float* weights, const float* bias, int kh, int kw, int stride_h,
+            int stride_w, Pad2D pad, Activation act, float* out, Hwc out_shape, float* scratch,
             ParallelFor* parallel = nullptr);
 
 // DEPTHWISE_CONV_2D with depth multiplier 1; weights in TFLite's [1, kh, kw, c] layout.

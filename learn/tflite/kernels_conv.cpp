@@ -1,17 +1,18 @@
-// Convolutions: CONV_2D as one GEMM per call (Eigen; im2col only for k > 1 or stride > 1),
+// Convolutions: CONV_2D as one GEMM per call (gemm.hpp; im2col only for k > 1 or stride > 1),
 // DEPTHWISE_CONV_2D as a direct loop over channel vectors (NHWC keeps channels contiguous).
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstring>
 
+#include "learn/tflite/gemm.hpp"
 #include "learn/tflite/kernels.hpp"
+#include "learn/tflite/vec8.hpp"
 
 namespace mimic::tflite {
 namespace {
 
 using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using ConstRowMap = Eigen::Map<const RowMatrix>;
-using RowMap = Eigen::Map<RowMatrix>;
 
 bool is_pointwise(int kh, int kw, int stride_h, int stride_w) { return kh == 1 && kw == 1 && stride_h == 1 && stride_w == 1; }
 
@@ -37,30 +38,7 @@ void im2col_rows(const float* in, Hwc in_shape, int kh, int kw, int stride_h, in
   }
 }
 
-// Eigen's blocking parameters with packing buffers we own. Eigen's products would allocate
-// these on every call; its GEMM driver takes them from a level3_blocking when they are set
-// (Eigen 3.4, products/GeneralMatrixMatrix.h).
-class OwnedBlocking : public Eigen::internal::level3_blocking<float, float> {
- public:
-  OwnedBlocking(Eigen::Index rows, Eigen::Index cols, Eigen::Index depth, GemmScratch& scratch) {
-    m_mc = rows, m_nc = cols, m_kc = depth;
-    Eigen::internal::computeProductBlockingSizes<float, float, 1, Eigen::Index>(m_kc, m_mc, m_nc, 1);
-    m_blockA = scratch.lhs(static_cast<std::size_t>(m_kc * m_mc));
-    m_blockB = scratch.rhs(static_cast<std::size_t>(m_kc * m_nc));
-  }
-};
-
-// y (rows x n, row-major) += a (rows x k, row-major) * b (k x n, row-major), computed as the
-// column-major y^T += b^T a^T that Eigen's kernel runs for row-major products anyway.
-void gemm_accumulate(const float* a, int rows, int k, const float* b, int n, float* y, GemmScratch& scratch) {
-  OwnedBlocking blocking(n, rows, k, scratch);
-  Eigen::internal::general_matrix_matrix_product<Eigen::Index, float, Eigen::ColMajor, false, float, Eigen::ColMajor,
-                                                 false, Eigen::ColMajor, 1>::run(n, rows, k, b, n, a, k, y, 1, n, 1.0f,
-                                                                                 blocking, nullptr);
-}
-
-// One windowed op's operands, handed to the row workers (the depthwise conv leaves the GEMM
-// buffers null).
+// One windowed op's operands, handed to the row workers.
 struct ConvJob {
   const float* in;
   Hwc in_shape;
@@ -72,46 +50,14 @@ struct ConvJob {
   float* out;
   Hwc out_shape;
   float* scratch = nullptr;
-  GemmScratch* gemm = nullptr;
 };
 
-void conv_rows(void* ctx, int begin, int end, int worker) {
+void im2col_body(void* ctx, int begin, int end, int /*worker*/) {
   const auto& j = *static_cast<const ConvJob*>(ctx);
-  const int k = j.kh * j.kw * j.in_shape.c;
-  const int rows = end - begin;
-  if (rows <= 0) return;
-  const float* lhs = j.in + static_cast<std::size_t>(begin) * j.in_shape.c;
-  if (!is_pointwise(j.kh, j.kw, j.stride_h, j.stride_w)) {
-    im2col_rows(j.in, j.in_shape, j.kh, j.kw, j.stride_h, j.stride_w, j.pad, j.out_shape, begin, end, j.scratch);
-    lhs = j.scratch + static_cast<std::size_t>(begin) * k;
-  }
-  RowMap y(j.out + static_cast<std::size_t>(begin) * j.out_shape.c, rows, j.out_shape.c);
-  // Start from the bias and accumulate: `y = A * B` would zero y first, then add the bias in a
-  // second pass over memory.
-  if (j.bias) y.rowwise() = Eigen::Map<const Eigen::RowVectorXf>(j.bias, j.out_shape.c);
-  else y.setZero();
-  gemm_accumulate(lhs, rows, k, j.weights, j.out_shape.c, y.data(), j.gemm[worker]);
-  apply_activation(j.act, y.data(), static_cast<std::size_t>(rows) * j.out_shape.c);
+  im2col_rows(j.in, j.in_shape, j.kh, j.kw, j.stride_h, j.stride_w, j.pad, j.out_shape, begin, end, j.scratch);
 }
 
-// Eight channels in one vector register (GCC/Clang vector extension: AVX with -march=native,
-// SSE pairs otherwise). Loads and stores go through memcpy: NHWC rows need not be aligned.
-using Vec8 = float __attribute__((vector_size(32)));
-inline Vec8 load8(const float* p) {
-  Vec8 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-inline void store8(float* p, Vec8 v) { std::memcpy(p, &v, sizeof v); }
-inline Vec8 activate8(Activation act, Vec8 v) {
-  const Vec8 zero = {}, six = zero + 6.0f, one = zero + 1.0f;
-  switch (act) {
-    case Activation::Relu: return v > zero ? v : zero;
-    case Activation::Relu6: v = v > zero ? v : zero; return v < six ? v : six;
-    case Activation::ReluN1To1: v = v > -one ? v : -one; return v < one ? v : one;
-    default: return v;
-  }
-}
+void gemm_body(void* ctx, int begin, int end, int /*worker*/) { gemm_tiles(*static_cast<const GemmJob*>(ctx), begin, end); }
 
 // One output pixel, any position (borders clip the window).
 void depthwise_pixel(const ConvJob& j, int oy, int ox) {
@@ -224,7 +170,7 @@ std::vector<float> prepare_conv_weights(const float* ohwi, int cout, int kh, int
   std::vector<float> ko(k * cout);
   for (int o = 0; o < cout; ++o)
     for (std::size_t i = 0; i < k; ++i) ko[i * cout + o] = ohwi[o * k + i];
-  return ko;
+  return pack_panels(ko.data(), static_cast<int>(k), cout);
 }
 
 std::size_t conv_scratch_size(Hwc in, Hwc out, int kh, int kw, int stride_h, int stride_w) {
@@ -232,15 +178,22 @@ std::size_t conv_scratch_size(Hwc in, Hwc out, int kh, int kw, int stride_h, int
   return static_cast<std::size_t>(out.h) * out.w * kh * kw * in.c;
 }
 
-void conv2d(const float* in, Hwc in_shape, const float* weights_ko, const float* bias, int kh, int kw, int stride_h,
-            int stride_w, Pad2D pad, Activation act, float* out, Hwc out_shape, float* scratch, GemmScratch* gemm,
-            ParallelFor* parallel) {
-  ConvJob job{in, in_shape, weights_ko, bias, kh, kw, stride_h, stride_w, pad, act, out, out_shape, scratch, gemm};
-  const int rows = out_shape.h * out_shape.w;
+void conv2d(const float* in, Hwc in_shape, const float* weights, const float* bias, int kh, int kw, int stride_h,
+            int stride_w, Pad2D pad, Activation act, float* out, Hwc out_shape, float* scratch, ParallelFor* parallel) {
+  const int rows = out_shape.h * out_shape.w, k = kh * kw * in_shape.c;
   // Below ~2 M multiply-adds, waking a worker costs more than it saves.
-  const double macs = static_cast<double>(rows) * kh * kw * in_shape.c * out_shape.c;
-  if (parallel && parallel->workers() > 1 && macs >= 2e6) parallel->run(rows, conv_rows, &job);
-  else conv_rows(&job, 0, rows, 0);
+  const bool threaded = parallel && parallel->workers() > 1 && static_cast<double>(rows) * k * out_shape.c >= 2e6;
+  const float* a = in;
+  if (!is_pointwise(kh, kw, stride_h, stride_w)) {
+    ConvJob job{in, in_shape, nullptr, nullptr, kh, kw, stride_h, stride_w, pad, act, out, out_shape, scratch};
+    if (threaded) parallel->run(rows, im2col_body, &job);
+    else im2col_body(&job, 0, rows, 0);
+    a = scratch;
+  }
+  GemmJob gemm{a, k, rows, k, weights, out_shape.c, bias, act, out, out_shape.c};
+  const int tiles = gemm_tile_count(gemm);
+  if (threaded) parallel->run(tiles, gemm_body, &gemm);
+  else gemm_tiles(gemm, 0, tiles);
 }
 
 void depthwise_conv2d(const float* in, Hwc in_shape, const float* weights_hwc, const float* bias, int kh, int kw,

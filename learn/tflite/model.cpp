@@ -7,6 +7,7 @@
 #include <functional>
 #include <numeric>
 
+#include "learn/tflite/gemm.hpp"
 #include "learn/tflite/half.hpp"
 #include "learn/tflite/memory_plan.hpp"
 
@@ -217,7 +218,8 @@ class ModelBuilder {
           const auto ohwi = filter_pending ? values_of(filter_t)
                                            : std::vector<float>(m_.constants_.begin() + static_cast<std::ptrdiff_t>(slot(weights).offset),
                                                                 m_.constants_.begin() + static_cast<std::ptrdiff_t>(slot(weights).offset + slot(weights).elements));
-          weights = add_constant({st.kh * st.kw * in.c, cout}, prepare_conv_weights(ohwi.data(), cout, st.kh, st.kw, in.c));
+          weights = add_constant({(cout + kPanel - 1) / kPanel, st.kh * st.kw * in.c, kPanel},
+                                 prepare_conv_weights(ohwi.data(), cout, st.kh, st.kw, in.c));
           m_.scratch_floats_ = std::max(m_.scratch_floats_, conv_scratch_size(in, hwc(out_shape), st.kh, st.kw, st.stride_h, st.stride_w));
         }
         st.in = {x, weights, bias};

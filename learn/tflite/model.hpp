@@ -90,7 +90,6 @@ class Session {
   std::shared_ptr<const Model> model_;
   std::vector<float> arena_;
   std::vector<float> scratch_;
-  std::vector<GemmScratch> gemm_;  // one per thread
   std::unique_ptr<ParallelFor> parallel_;
 };
 

@@ -10,7 +10,6 @@ namespace mimic::tflite {
 Session::Session(std::shared_ptr<const Model> model, int threads)
     : model_(std::move(model)), arena_(model_->arena_floats_), scratch_(model_->scratch_floats_) {
   if (threads > 1) parallel_ = std::make_unique<ThreadPool>(threads);
-  gemm_.resize(static_cast<std::size_t>(std::max(threads, 1)));
 }
 Session::~Session() = default;
 Session::Session(Session&&) noexcept = default;
@@ -48,7 +47,7 @@ void Session::run() {
     switch (st.code) {
       case OpCode::Conv2D:
         conv2d(x, hwc(st.in[0]), read(st.in[1]), read(st.in[2]), st.kh, st.kw, st.stride_h, st.stride_w, st.pad, st.act,
-               out, hwc(st.out), scratch_.data(), gemm_.data(), parallel_.get());
+               out, hwc(st.out), scratch_.data(), parallel_.get());
         break;
       case OpCode::DepthwiseConv2D:
         depthwise_conv2d(x, hwc(st.in[0]), read(st.in[1]), read(st.in[2]), st.kh, st.kw, st.stride_h, st.stride_w,

@@ -41,17 +41,15 @@ TEST(TfliteConv, ThreeByThreeStrideTwoSameWithBiasAndRelu6) {
   Hwc is{4, 4, 1}, os{2, 2, 1};
   std::vector<float> out(4), scratch(conv_scratch_size(is, os, 3, 3, 2, 2));
   const auto wy = window_1d(Padding::Same, 4, 3, 2);
-  GemmScratch gemm[2];
   conv2d(in.data(), is, w.data(), &bias, 3, 3, 2, 2, {wy.before, wy.before, wy.after, wy.after}, Activation::Relu6,
-         out.data(), os, scratch.data(), gemm);
+         out.data(), os, scratch.data());
   // Windows: rows 0-2 x cols 0-2 = 54; rows 0-2 x cols 2-3 = 3+4+7+8+11+12 = 45;
   // rows 2-3 x cols 0-2 = 9+10+11+13+14+15 = 72; rows 2-3 x cols 2-3 = 11+12+15+16 = 54.
   EXPECT_FLOAT_EQ(out[0], 0.0f);  // 54 - 60 -> relu6 0
   EXPECT_FLOAT_EQ(out[1], 0.0f);
   EXPECT_FLOAT_EQ(out[2], 6.0f);  // 72 - 60 = 12 -> 6
   EXPECT_FLOAT_EQ(out[3], 0.0f);
-  conv2d(in.data(), is, w.data(), nullptr, 3, 3, 2, 2, {0, 0, 1, 1}, Activation::None, out.data(), os, scratch.data(),
-         gemm);
+  conv2d(in.data(), is, w.data(), nullptr, 3, 3, 2, 2, {0, 0, 1, 1}, Activation::None, out.data(), os, scratch.data());
   EXPECT_FLOAT_EQ(out[0], 54.0f);
   EXPECT_FLOAT_EQ(out[1], 45.0f);
   EXPECT_FLOAT_EQ(out[2], 72.0f);
@@ -65,9 +63,8 @@ TEST(TfliteConv, PointwiseMixesChannelsInOhwiOrder) {
   const auto w = prepare_conv_weights(ohwi.data(), 3, 1, 1, 2);
   const std::vector<float> bias = {0.5f, 0, -1};
   std::vector<float> out(6);
-  GemmScratch gemm[1];
   conv2d(in.data(), {1, 2, 2}, w.data(), bias.data(), 1, 1, 1, 1, {}, Activation::None, out.data(), {1, 2, 3},
-         nullptr, gemm);
+         nullptr);
   EXPECT_EQ(out, (std::vector<float>{1.5f, 2, 2, 3.5f, 4, 6}));
 }
 
@@ -80,12 +77,10 @@ TEST(TfliteConv, ThreadedConvMatchesSingleThreaded) {
   for (std::size_t i = 0; i < bias.size(); ++i) bias[i] = 0.1f * static_cast<float>(i);
   const auto w = prepare_conv_weights(ohwi.data(), 32, 3, 3, 8);
   std::vector<float> a(os.size()), b(os.size()), scratch(conv_scratch_size(is, os, 3, 3, 2, 2));
-  GemmScratch gemm[2];
-  conv2d(in.data(), is, w.data(), bias.data(), 3, 3, 2, 2, {0, 0, 1, 1}, Activation::Relu, a.data(), os, scratch.data(),
-         gemm);
+  conv2d(in.data(), is, w.data(), bias.data(), 3, 3, 2, 2, {0, 0, 1, 1}, Activation::Relu, a.data(), os, scratch.data());
   ThreadPool pool(2);
   conv2d(in.data(), is, w.data(), bias.data(), 3, 3, 2, 2, {0, 0, 1, 1}, Activation::Relu, b.data(), os, scratch.data(),
-         gemm, &pool);
+         &pool);
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-5f * (1 + std::abs(a[i])));
   const Hwc ds{64, 64, 32};
   std::vector<float> din(ds.size()), dw(9 * 32, 0.25f), c(ds.size()), d(ds.size());
