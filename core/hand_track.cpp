@@ -1,5 +1,6 @@
 #include "core/hand_track.hpp"
 
+#include <algorithm>
 #include <array>
 
 #include "core/error.hpp"
@@ -25,6 +26,14 @@ GapReason parse_gap_reason(const std::string& s, const std::string& field) {
   for (GapReason r : kGapReasons)
     if (s == to_string(r)) return r;
   throw InputError(field, "must be one of none, no_hand, no_depth, too_fast, not_hand_shaped, got '" + s + "'");
+}
+
+double frame_period(const HandTrack& track) {
+  std::vector<double> steps;
+  for (std::size_t i = 1; i < track.samples.size(); ++i) steps.push_back(track.samples[i].t - track.samples[i - 1].t);
+  if (steps.empty()) return 0;
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+  return steps[steps.size() / 2];
 }
 
 }  // namespace mimic

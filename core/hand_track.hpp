@@ -44,4 +44,7 @@ struct HandTrack {
   int filter_window = 1;  // mean-filter window already applied (1: raw features)
 };
 
+// The camera's frame period: the median spacing of the samples' times (0 with fewer than two).
+double frame_period(const HandTrack& track);
+
 }  // namespace mimic

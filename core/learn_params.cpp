@@ -1,5 +1,6 @@
 #include "core/learn_params.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iomanip>
@@ -34,6 +35,15 @@ E parse_enum(const std::string& s, const std::string& field, const std::array<E,
 }
 
 }  // namespace
+
+int default_track_filter_window(double frame_period) {
+  if (!(frame_period > 0)) return 1;
+  return static_cast<int>(std::clamp(std::round(LearnParams::kTrackFilterSeconds / frame_period), 1.0, 301.0));
+}
+
+int LearnParams::track_filter_window(double frame_period) const {
+  return filter_window.value_or(default_track_filter_window(frame_period));
+}
 
 bool is_learn_param(const std::string& key) {
   static const std::array<const char*, 17> names = {

@@ -40,8 +40,9 @@ struct LearnParams {
   Regression regression = Regression::position;
   double ridge_lambda = 1e-9;
   Integrator integrator = Integrator::rk4;
-  // The mean filter's window (1: off). Unset: the paper's k = 10 for hand tracks (camera noise),
-  // none for trajectories (CSV, JSON), which are learned as given.
+  // The mean filter's window in samples (1: off). Unset: for hand tracks (camera noise) the
+  // paper's k = 10 frames at its 30 fps, that is a third of a second in the track's own frames
+  // (3 at 10 Hz, 20 at 60 Hz); none for trajectories (CSV, JSON), which are learned as given.
   std::optional<int> filter_window;
   // Metres; closed when the thumb-index distance is below. Unset ("auto"): the split between
   // this demonstration's open and closed distances, with hysteresis (docs/grasp.md).
@@ -55,15 +56,20 @@ struct LearnParams {
   std::optional<OrientationFeature> orientation_feature;
   double max_gap = 0.5;            // seconds: longest gap in a track that is interpolated
 
-  static constexpr int kTrackFilterWindow = 10;  // the paper's k
+  static constexpr double kTrackFilterSeconds = 1.0 / 3;  // the paper's k = 10 at 30 fps
   static constexpr OrientationFeature kDefaultOrientationFeature = OrientationFeature::palm;
 
   double damping_or_default() const;
-  int track_filter_window() const { return filter_window.value_or(kTrackFilterWindow); }
+  // `frame_period`: the track's, in seconds (frame_period(track)).
+  int track_filter_window(double frame_period) const;
   int trajectory_filter_window() const { return filter_window.value_or(1); }
   // Throws InputError naming the first field out of bounds.
   void validate() const;
 };
+
+// The mean filter's window for a hand track left unset: kTrackFilterSeconds in frames of
+// `frame_period` seconds, at least 1 (1 also when the period is unknown).
+int default_track_filter_window(double frame_period);
 
 // True for the name of a LearnParams field as it appears in JSON ("bases", "alpha_s", ...).
 bool is_learn_param(const std::string& key);

@@ -24,8 +24,8 @@ Demonstration demonstration_from_track(HandTrack track, const LearnParams& param
   apply_grasp_schedule(track, GraspOptions::from(params));
   Demonstration demo;
   for (const HandSample& s : track.samples) demo.grip.push_back(s.grasp ? 1.0 : 0.0);
-  if (track.filter_window <= 1 && params.track_filter_window() > 1)
-    track = smooth_track(track, params.track_filter_window());
+  if (const int k = params.track_filter_window(frame_period(track)); track.filter_window <= 1 && k > 1)
+    track = smooth_track(track, k);
   for (const HandSample& s : track.samples) {
     demo.t.push_back(s.t);
     demo.position.push_back(s.wrist);

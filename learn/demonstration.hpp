@@ -8,8 +8,8 @@
 
 namespace mimic {
 
-// A track that is still raw (filter_window 1) is smoothed with params.track_filter_window(); a
-// track that extraction already smoothed is not filtered twice. An orientation_feature set in the
+// A track that is still raw (filter_window 1) is smoothed with params.track_filter_window() at
+// its frame period; a track that extraction already smoothed is not filtered twice. An orientation_feature set in the
 // params must be the track's. The grasp flag is recomputed from the
 // thumb-index distance with the params' grasp schedule (threshold or auto, dwell).
 Demonstration demonstration_from_track(HandTrack track, const LearnParams& params,

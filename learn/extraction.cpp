@@ -94,7 +94,7 @@ ExtractionOptions ExtractionOptions::from(const LearnParams& p) {
   o.orientation_feature = p.orientation_feature.value_or(LearnParams::kDefaultOrientationFeature);
   o.grasp_measure = p.grasp_measure;
   o.grasp = GraspOptions::from(p);
-  o.filter_window = p.track_filter_window();
+  o.filter_window = p.filter_window;
   o.max_gap = p.max_gap;
   o.max_hand_speed = p.max_hand_speed;
   return o;
@@ -248,7 +248,8 @@ ExtractionResult extract_hand_track(recording::FrameSource& input, hands::HandLa
   for (std::size_t i = 1; i < grasp.closed.size(); ++i) report.grasp_closes += grasp.closed[i] && !grasp.closed[i - 1];
   unwrap_track_angles(track);
   const HandTrack raw = track;
-  if (o.filter_window > 1) track = smooth_track(track, o.filter_window);
+  if (const int k = o.filter_window.value_or(default_track_filter_window(frame_period(track))); k > 1)
+    track = smooth_track(track, k);
   report.jitter_raw_mm = jitter_mm(raw, raw);
   report.jitter_filtered_mm = jitter_mm(track, raw);
   report.duration = track.samples.back().t - track.samples.front().t;

@@ -26,7 +26,9 @@ struct ExtractionOptions {
   OrientationFeature orientation_feature = LearnParams::kDefaultOrientationFeature;
   GraspMeasure grasp_measure = GraspMeasure::shape;
   GraspOptions grasp;
-  int filter_window = 10;  // the paper's k; 1 keeps the raw features
+  // The mean filter's window in frames; 1 keeps the raw features; unset: a third of a second in
+  // the recording's frames (the paper's k = 10 at 30 fps; LearnParams::filter_window).
+  std::optional<int> filter_window;
   double max_gap = 0.5;    // seconds
   double max_hand_speed = 3.0;  // m/s
   HandFitOptions fit;

@@ -41,8 +41,9 @@ Skill learn_from_track(const HandTrack& track, const LearnParams& params) {
                                           std::to_string(*params.filter_window) + ", or leave filter_window unset");
   LearnParams used = params;
   used.orientation_feature = parse_orientation_feature(track.orientation_feature);
-  const bool smoothed = track.filter_window <= 1 && params.track_filter_window() > 1;
-  used.filter_window = smoothed ? params.track_filter_window() : track.filter_window;
+  const int k = params.track_filter_window(frame_period(track));
+  const bool smoothed = track.filter_window <= 1 && k > 1;
+  used.filter_window = smoothed ? k : track.filter_window;
   const Demonstration fitted = demonstration_from_track(track, params);
   if (!smoothed) return learn_measured(fitted, fitted, used, false);
   LearnParams raw = params;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "client/cli_values.hpp"
 #include "client/commands/commands.hpp"
@@ -24,7 +25,8 @@ struct TrackOptions {
   std::string recording, output, plot, models_dir, hand, orientation_feature = "palm", grasp_threshold = "auto",
       grasp_measure = "shape";
   bool report = false;
-  int model_complexity = 1, threads = 1, filter_window = LearnParams::kTrackFilterWindow;
+  int model_complexity = 1, threads = 1;
+  std::optional<int> filter_window;  // unset: a third of a second in the recording's frames
   double max_gap = 0.5, grasp_dwell = 0.3, max_hand_speed = 3.0;
 };
 
@@ -42,11 +44,11 @@ void print_summary(const QualityReport& r) {
 // The track's options through the learning parameters' own parser and bounds (the same names
 // and checks as `mimic learn` and the server), reported with the flag's name.
 LearnParams track_params(const TrackOptions& o) {
-  Json j = {{"orientation_feature", o.orientation_feature}, {"filter_window", o.filter_window},
-            {"grasp_measure", o.grasp_measure}, {"grasp_dwell", o.grasp_dwell},
+  Json j = {{"orientation_feature", o.orientation_feature}, {"grasp_measure", o.grasp_measure}, {"grasp_dwell", o.grasp_dwell},
             {"max_hand_speed", o.max_hand_speed}, {"max_gap", o.max_gap}};
   const auto threshold = parse_grasp_threshold(o.grasp_threshold, "--grasp-threshold");
   j["grasp_threshold"] = threshold ? Json(*threshold) : Json("auto");
+  if (o.filter_window) j["filter_window"] = *o.filter_window;
   try {
     return learn_params_from_json(j, {}, "");
   } catch (const InputError& e) {
@@ -95,7 +97,8 @@ void add_track(CLI::App& app) {
   cmd->add_flag("--report", o->report, "Print the quality report as JSON on stdout");
   cmd->add_option("--plot", o->plot, "Write an SVG: yaw, pitch, roll raw vs filtered, thumb-index distance, grasp");
   cmd->add_option("--hand", o->hand, "Hand to follow: largest, left or right (default: the recording's, else largest)");
-  cmd->add_option("--filter-window", o->filter_window, "Mean filter window k (1: raw)")->capture_default_str();
+  cmd->add_option("--filter-window", o->filter_window,
+                  "Mean filter window k in frames (1: raw; default: a third of a second, the paper's 10 at 30 fps)");
   cmd->add_option("--grasp-threshold", o->grasp_threshold,
                   "Thumb-index distance (m) below which the hand grasps, or auto (from this demonstration)")->capture_default_str();
   cmd->add_option("--grasp-measure", o->grasp_measure, "shape (MediaPipe's metric hand) or depth (the paper's)")->capture_default_str();

@@ -38,17 +38,14 @@ double smallest_exponent(const Eigen::VectorXd& c, const Eigen::VectorXd& h, dou
 }
 }  // namespace
 
+// On Eigen arrays: its exp runs four lanes at a time (AVX2), and the fit calls this for every
+// row and RK4 midpoint (most of a fit's time).
 void Basis::shape(double s, double* out) const {
-  const double x0 = smallest_exponent(centres_, widths_, s);
-  double sum = 0;
-  for (int i = 0; i < size(); ++i) {
-    const double d = s - centres_[i];
-    const double x = widths_[i] * d * d - x0;
-    out[i] = x < kNegligible ? std::exp(-x) : 0.0;
-    sum += out[i];
-  }
-  const double scale = s / sum;  // sum >= 1: the nearest centre contributes exp(0)
-  for (int i = 0; i < size(); ++i) out[i] *= scale;
+  Eigen::Map<Eigen::ArrayXd> x(out, size());
+  x = widths_.array() * (s - centres_.array()).square();
+  x -= x.minCoeff();
+  x = (x < kNegligible).select((-x).exp(), 0.0);
+  x *= s / x.sum();  // the sum is >= 1: the nearest centre contributes exp(0)
 }
 
 std::pair<int, int> Basis::shape_and_derivative(double s, double* g, double* dg) const {

@@ -46,6 +46,15 @@ Design make_design(const Basis& basis, const std::vector<double>& u, bool raw_ac
   return d;
 }
 
+// gram^-1 rhs for the regressions' symmetric, positive semi-definite normal equations (lower
+// triangle filled): Cholesky, which needs no pivoting once the ridge makes gram definite, and
+// LDLT only when it does not (ridge_lambda 0 on a rank-deficient design).
+MatrixXd solve_normal_equations(const MatrixXd& gram, const MatrixXd& rhs) {
+  const Eigen::LLT<MatrixXd, Eigen::Lower> llt(gram);
+  if (llt.info() == Eigen::Success) return llt.solve(rhs);
+  return gram.selfadjointView<Eigen::Lower>().ldlt().solve(rhs);
+}
+
 // Weights W (B x channels) so that shape * W * diag(scale) ~ targets (N x channels).
 // Ridge: one factorization of (shape^T shape + lambda I) serves every channel; the penalty is on
 // the forcing in the target's units (scale * w), so the original form's per-axis (g - x0) does
@@ -69,7 +78,7 @@ MatrixXd regress(const Design& d, const VectorXd& scale, const MatrixXd& targets
   MatrixXd gram = MatrixXd::Zero(b, b);
   gram.selfadjointView<Eigen::Lower>().rankUpdate(d.shape.transpose());
   gram.diagonal().array() += p.ridge_lambda;
-  w = gram.selfadjointView<Eigen::Lower>().ldlt().solve(d.shape.transpose() * targets);
+  w = solve_normal_equations(gram, d.shape.transpose() * targets);
   for (Eigen::Index c = 0; c < channels; ++c) w.col(c) /= scale[c];
   return w;
 }
@@ -94,12 +103,15 @@ PositionResponse position_response(const Basis& basis, const Design& d, const st
   const bool modified = p.formulation == Formulation::modified;
   const double basis_gain = modified ? K : 1.0;
   PositionResponse out{MatrixXd::Zero(rows, b), MatrixXd(rows, 3)};
-  Eigen::RowVectorXd x = Eigen::RowVectorXd::Zero(b), v = Eigen::RowVectorXd::Zero(b), mid(b);
+  // Every vector the loop needs, allocated once (this loop is most of a fit's time).
+  Eigen::RowVectorXd x = Eigen::RowVectorXd::Zero(b), v = Eigen::RowVectorXd::Zero(b), x_next(b), mid(b), start(b), end(b);
   Eigen::RowVector3d xf = skill.start.transpose(), vf = Eigen::RowVector3d::Zero();
   const Eigen::RowVector3d g = skill.goal.transpose(), span = (skill.goal - skill.start).transpose();
-  auto free_drive = [&](double s) -> Eigen::RowVector3d { return K * g - (modified ? s * K : 0.0) * span; };
+  // The weightless drive; only the modified form's depends on the phase.
+  auto free_drive = [&](double u_at) -> Eigen::RowVector3d {
+    return modified ? Eigen::RowVector3d(K * g - basis.phase(u_at) * K * span) : Eigen::RowVector3d(K * g);
+  };
   out.free.row(0) = xf;
-  Eigen::RowVectorXd start(b), end(b);
   for (Eigen::Index r = 0; r + 1 < rows; ++r) {
     const auto k = static_cast<std::size_t>(r);
     const double du_row = u[k + 1] - u[k];
@@ -112,16 +124,17 @@ PositionResponse position_response(const Basis& basis, const Design& d, const st
       basis.shape(basis.phase(ua + 0.5 * du), mid.data());
       if (j + 1 == steps) end = d.shape.row(r + 1);
       else basis.shape(basis.phase(ub), end.data());
-      const Eigen::RowVectorXd c0 = basis_gain * start, cm = basis_gain * mid, c1 = basis_gain * end;
-      const Eigen::RowVectorXd x_next = m.p_xx * x + m.p_xv * v + m.g0_x * c0 + m.gm_x * cm + m.g1_x * c1;
-      v = m.p_vx * x + m.p_vv * v + m.g0_v * c0 + m.gm_v * cm + m.g1_v * c1;
-      x = x_next;
-      const Eigen::RowVector3d f0 = free_drive(basis.phase(ua)), fm = free_drive(basis.phase(ua + 0.5 * du)),
-                               f1 = free_drive(basis.phase(ub));
+      // The basis drive is basis_gain * shape: the gain goes into the step's coefficients.
+      x_next.noalias() = m.p_xx * x + m.p_xv * v + (basis_gain * m.g0_x) * start + (basis_gain * m.gm_x) * mid +
+                         (basis_gain * m.g1_x) * end;
+      v = m.p_vx * x + m.p_vv * v + (basis_gain * m.g0_v) * start + (basis_gain * m.gm_v) * mid +
+          (basis_gain * m.g1_v) * end;
+      x.swap(x_next);
+      const Eigen::RowVector3d f0 = free_drive(ua), fm = free_drive(ua + 0.5 * du), f1 = free_drive(ub);
       const Eigen::RowVector3d xf_next = m.p_xx * xf + m.p_xv * vf + m.g0_x * f0 + m.gm_x * fm + m.g1_x * f1;
       vf = m.p_vx * xf + m.p_vv * vf + m.g0_v * f0 + m.gm_v * fm + m.g1_v * f1;
       xf = xf_next;
-      start = end;
+      start.swap(end);
     }
     out.basis.row(r + 1) = x;
     out.free.row(r + 1) = xf;
@@ -139,7 +152,7 @@ MatrixXd regress_positions(const PositionResponse& r, const MatrixXd& positions,
   gram.selfadjointView<Eigen::Lower>().rankUpdate(r.basis.transpose());
   const double level = gram.diagonal().mean();
   gram.diagonal().array() += p.ridge_lambda * level;
-  MatrixXd w = gram.selfadjointView<Eigen::Lower>().ldlt().solve(r.basis.transpose() * (positions - r.free));
+  MatrixXd w = solve_normal_equations(gram, r.basis.transpose() * (positions - r.free));
   for (Eigen::Index c = 0; c < 3; ++c) w.col(c) /= scale[c];
   return w;
 }
@@ -204,7 +217,7 @@ Skill fit_skill(const Demonstration& demo, const LearnParams& params) {
   skill.start = demo.position.front();
   skill.goal = demo.position.back();
   for (const Vec3& p : demo.position) skill.extent = std::max(skill.extent, (p - skill.start).norm());
-  MatrixXd targets(rows, 3);
+  MatrixXd targets(in_position ? 0 : rows, 3);
   VectorXd scale = VectorXd::Ones(3);
   const bool modified = params.formulation == Formulation::modified;
   for (int a = 0; a < 3; ++a) {
@@ -220,6 +233,7 @@ Skill fit_skill(const Demonstration& demo, const LearnParams& params) {
       }
       scale[a] = g - x0;
     }
+    if (in_position) continue;  // fitted through the rollout's response, not forcing targets
     for (std::size_t i = 0; i < n; ++i) {
       auto x = [&](std::size_t j) { return demo.position[j][a]; };
       const double xi = x(i), v = diff.at(i, 1, x), acc = diff.at(i, 2, x);
@@ -248,10 +262,6 @@ Skill fit_skill(const Demonstration& demo, const LearnParams& params) {
     }
   }
 
-  MatrixXd all_targets(rows, 6);
-  all_targets << targets, rot_targets;
-  VectorXd all_scale(6);
-  all_scale << scale, VectorXd::Ones(3);
   if (in_position) {
     // Position by its rollout; orientation (a quaternion DMP is not linear) by its forcing.
     MatrixXd positions(rows, 3);
@@ -263,6 +273,10 @@ Skill fit_skill(const Demonstration& demo, const LearnParams& params) {
     ridge.regression = Regression::ridge;
     skill.orientation_weights = regress(design, VectorXd::Ones(3), rot_targets, ridge).transpose();
   } else {
+    MatrixXd all_targets(rows, 6);
+    all_targets << targets, rot_targets;
+    VectorXd all_scale(6);
+    all_scale << scale, VectorXd::Ones(3);
     const MatrixXd weights = regress(design, all_scale, all_targets, params);
     skill.position_weights = weights.leftCols(3).transpose();
     skill.orientation_weights = weights.rightCols(3).transpose();

@@ -10,7 +10,9 @@ than to any algorithm's output (issue: real demonstrations; docs/hand-3d.md):
   transition; task_2 closed from frame 24 to the end;
 - with --filter-window 1 the quality report's filtered jitter equals the raw one;
 - a skill learned by mimicd from task_1 (a zip with mimic.json, no parameters) gives, for a new
-  start and goal, a trajectory whose gripper is open at the start and closed at the end.
+  start and goal, a trajectory whose gripper is open at the start and closed at the end, that
+  arrives on time, learned over the default filter's third of a second (3 frames at 10 Hz) and
+  within 10 mm RMS of the raw track.
 usage: real_recordings_test.py MIMIC MIMICD REAL_DIR"""
 import json
 import math
@@ -125,9 +127,12 @@ with tempfile.TemporaryDirectory() as work:
                       f"the real demo's skill arrives on time: {doc['t'][-1]:.2f} s for tau {tau:.2f} s, {doc['goal_distance'] * 1e3:.2f} mm left")
                 q = version["skill_document"]["quality"]
                 # The DMP follows what it was fit to within 2 mm; against the raw track it is as far
-                # as the mean filter moved it (k = 10 frames is a whole second at this camera's 10 Hz).
-                check(q["filtered_reproduction_rmse"] <= 2e-3 and q["filtered_reproduction_rmse"] < q["reproduction_rmse"],
-                      f"reproduction of the real demo as given {q['reproduction_rmse'] * 1e3:.2f} mm, of the filtered one "
+                # as the mean filter moved it. The default window is the paper's third of a second,
+                # 3 frames at this camera's 10 Hz (10 frames, a whole second, moved it 26 mm).
+                window = version["skill_document"]["params"].get("filter_window")
+                check(window == 3, f"the default filter spans a third of a second: {window} frames at 10 Hz")
+                check(q["filtered_reproduction_rmse"] <= 2e-3 and q["filtered_reproduction_rmse"] < q["reproduction_rmse"] <= 10e-3,
+                      f"reproduction of the real demo as given {q['reproduction_rmse'] * 1e3:.2f} mm (<= 10), of the filtered one "
                       f"{q['filtered_reproduction_rmse'] * 1e3:.2f} mm")
                 print(f"     demo report: {json.dumps(demo.get('report'))}")
     finally:

@@ -7,8 +7,8 @@ using namespace mimic;
 
 TEST(LearnParams, DefaultsFollowThePaperOrSayWhyNot) {
   const LearnParams p;
-  EXPECT_FALSE(p.filter_window.has_value());  // 10 for a raw hand track, off for a trajectory
-  EXPECT_EQ(p.track_filter_window(), 10);
+  EXPECT_FALSE(p.filter_window.has_value());  // a third of a second for a raw hand track, off for a trajectory
+  EXPECT_EQ(p.track_filter_window(1.0 / 30), 10);  // the paper's k at its 30 fps
   EXPECT_EQ(p.trajectory_filter_window(), 1);
   EXPECT_FALSE(p.orientation_feature.has_value());  // palm when extracting, the track's when learning
   EXPECT_EQ(p.regression, Regression::position);
@@ -20,6 +20,26 @@ TEST(LearnParams, DefaultsFollowThePaperOrSayWhyNot) {
   EXPECT_EQ(p.orientation, OrientationMode::replay);
   EXPECT_DOUBLE_EQ(p.damping_or_default(), 25.0);  // critically damped: 2 sqrt(156.25)
   EXPECT_NO_THROW(p.validate());
+}
+
+TEST(LearnParams, TrackFilterWindowIsAThirdOfASecondInTheTracksFrames) {
+  const LearnParams p;
+  EXPECT_EQ(p.track_filter_window(0.1), 3);     // a 10 Hz robot head camera
+  EXPECT_EQ(p.track_filter_window(1.0 / 6), 2);  // a D435 at 6 fps
+  EXPECT_EQ(p.track_filter_window(1.0 / 60), 20);
+  EXPECT_EQ(p.track_filter_window(1.0), 1);  // 1 fps: nothing to average
+  EXPECT_EQ(p.track_filter_window(0), 1);    // a single sample: no period
+  EXPECT_EQ(p.track_filter_window(1e-6), 301);  // capped where validate() caps an explicit window
+  LearnParams q;
+  q.filter_window = 7;
+  EXPECT_EQ(q.track_filter_window(0.1), 7);  // an explicit window is frames, whatever the rate
+  HandTrack track;
+  for (double t : {0.0, 0.1, 0.2, 0.35, 0.45, 0.55}) {
+    track.samples.emplace_back();
+    track.samples.back().t = t;
+  }
+  EXPECT_NEAR(frame_period(track), 0.1, 1e-12);  // the median spacing: one late frame does not count
+  EXPECT_EQ(frame_period(HandTrack{}), 0);
 }
 
 TEST(LearnParams, BoundsNameTheField) {
