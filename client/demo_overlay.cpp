@@ -20,7 +20,7 @@ void scale_time(sim::DemoOverlay& d, double duration, const std::string& path) {
 
 sim::DemoOverlay load_demo_overlay(const std::string& path, double trajectory_duration) {
   sim::DemoOverlay d;
-  if (ends_with(path, ".csv")) {
+  if (path.ends_with(".csv")) {
     const Demonstration demo = parse_trajectory_csv(read_file(path));
     d.t = demo.t;
     d.position = demo.position;

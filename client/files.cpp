@@ -48,8 +48,4 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   }
 }
 
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 }  // namespace mimic::cli

@@ -11,6 +11,5 @@ std::string read_file(const std::string& path);
 // the path the user gave).
 nlohmann::json read_json_file(const std::string& path, const std::string& field);
 void write_file_atomically(const std::string& path, const std::string& content);
-bool ends_with(const std::string& s, const std::string& suffix);
 
 }  // namespace mimic::cli

@@ -55,16 +55,7 @@ std::string format_of(const Request& r) {
   return type;
 }
 
-std::int64_t demo_id(const Request& r) {
-  try {
-    std::size_t used = 0;
-    const std::string& s = r.param("id");
-    const long long v = std::stoll(s, &used);
-    if (used == s.size() && v > 0) return v;
-  } catch (const std::exception&) {
-  }
-  throw ApiError(http::status::not_found, "not_found", "no demo '" + r.param("id") + "'");
-}
+std::int64_t demo_id(const Request& r) { return path_id(r, "id", "demo"); }
 
 Response upload(App& app, Request& r) {
   if (!r.upload_path) throw ApiError(http::status::bad_request, "bad_request", "the recording is the request body");
@@ -181,15 +172,7 @@ void add_demo_routes(Router& router, App& app) {
     return Response{http::status::ok, "text/csv", csv, {}};
   });
   router.add(http::verb::get, "/v1/jobs/{id}", [&app](Request& r) {
-    std::int64_t id = 0;
-    try {
-      std::size_t used = 0;
-      id = std::stoll(r.param("id"), &used);
-      if (used != r.param("id").size()) id = 0;
-    } catch (const std::exception&) {
-    }
-    if (id <= 0) throw ApiError(http::status::not_found, "not_found", "no job '" + r.param("id") + "'");
-    return json_response(http::status::ok, job_view(app.store().job(id)));
+    return json_response(http::status::ok, job_view(app.store().job(path_id(r, "id", "job"))));
   });
 }
 

@@ -19,18 +19,7 @@ std::string skill_of(const Request& r) {
   require_name(r.param("skill"), "skill");
   return r.param("skill");
 }
-std::int64_t version_of(const Request& r) {
-  const std::string& s = r.param("n");
-  std::int64_t v = 0;
-  try {
-    std::size_t used = 0;
-    v = std::stoll(s, &used);
-    if (used != s.size()) v = 0;
-  } catch (const std::exception&) {
-  }
-  if (v <= 0) throw ApiError(http::status::not_found, "not_found", "no version '" + s + "'");
-  return v;
-}
+std::int64_t version_of(const Request& r) { return path_id(r, "n", "version"); }
 
 std::string text_field(const Json& body, const std::string& key, const std::string& fallback, std::size_t max) {
   if (!body.contains(key)) return fallback;

@@ -13,7 +13,7 @@
 namespace mimic::server {
 namespace {
 
-constexpr double kWorkspace = 10.0;  // metres: any start or goal farther than this is an error
+constexpr double kWorkspace = RolloutRequest::kMaxCoordinate;  // the rollout's own bound, as a 400 here
 
 struct Resolved {
   std::int64_t version = 0;
@@ -85,7 +85,7 @@ RolloutRequest request_from_json(const Json& j, const std::string& path) {
   if (!req.start) throw InputError(join(path, "start"), "is required");
   if (!req.goal) throw InputError(join(path, "goal"), "is required");
   for (const auto* p : {&*req.start, &*req.goal})
-    if (p->cwiseAbs().maxCoeff() > kWorkspace) throw InputError(path, "start and goal must be within 10 m");
+    if (p->cwiseAbs().maxCoeff() > kWorkspace) throw InputError(path, "start and goal coordinates must be within " + std::to_string(static_cast<int>(kWorkspace)) + " m");
   return req;
 }
 

@@ -30,7 +30,7 @@ struct Options {
 Trajectory fetch(const Options& o, const ServerOptions& server) {
   if (!o.trajectory_file.empty()) {
     if (!o.ref.empty()) throw InputError("--trajectory", "give a skill or a trajectory file, not both");
-    if (ends_with(o.trajectory_file, ".csv")) return trajectory_from_csv(read_file(o.trajectory_file));
+    if (o.trajectory_file.ends_with(".csv")) return trajectory_from_csv(read_file(o.trajectory_file));
     return trajectory_from_json(read_json_file(o.trajectory_file, "--trajectory"));
   }
   if (o.ref.empty()) throw InputError("skill", "give LIB/SKILL with --start and --goal, or --trajectory FILE");

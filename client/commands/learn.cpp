@@ -29,7 +29,7 @@ struct LearnOptions {
 
 Skill learn_from_file(const std::string& path, const LearnParams& params) {
   const std::string content = read_file(path);
-  if (ends_with(path, ".json")) {
+  if (path.ends_with(".json")) {
     Json j;
     try {
       j = Json::parse(content);

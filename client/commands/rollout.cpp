@@ -53,7 +53,7 @@ void run(const RolloutOptions& o) {
     throw InputError(option, e.reason());
   }
   std::string format = o.format;
-  if (format.empty()) format = ends_with(o.output, ".json") ? "json" : "csv";
+  if (format.empty()) format = o.output.ends_with(".json") ? "json" : "csv";
   const std::string text = format == "json" ? to_json(traj).dump() + "\n" : trajectory_to_csv(traj);
   if (o.output.empty() || o.output == "-")
     std::cout << text;

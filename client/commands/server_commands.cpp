@@ -35,7 +35,7 @@ namespace {
 using Json = nlohmann::json;
 
 std::string content_type_of(const std::string& path, const std::string& format) {
-  const std::string f = !format.empty() ? format : ends_with(path, ".json") ? "json" : "csv";
+  const std::string f = !format.empty() ? format : path.ends_with(".json") ? "json" : "csv";
   return f == "json" ? "application/json" : f == "csv" ? "text/csv" : "application/octet-stream";
 }
 
@@ -212,7 +212,7 @@ void add_trajectory(CLI::App& app) {
   cmd->callback([o, server] {
     HttpClient c = server->client();
     const SkillRef r = parse_skill_ref(o->ref, true);
-    std::string format = o->format.empty() ? (ends_with(o->output, ".csv") ? "csv" : "json") : o->format;
+    std::string format = o->format.empty() ? (o->output.ends_with(".csv") ? "csv" : "json") : o->format;
     std::string target = r.trajectory_query(o->start, o->goal, format);
     if (!o->start_orientation.empty()) target += "&start_orientation=" + url_encode(o->start_orientation);
     if (!o->goal_orientation.empty()) target += "&goal_orientation=" + url_encode(o->goal_orientation);

@@ -18,8 +18,9 @@ Vec3 quat_log_unit(const Quat& q) {
 }
 
 void check_point(const std::optional<Vec3>& p, const char* field) {
-  if (p && (!p->allFinite() || p->cwiseAbs().maxCoeff() > 100))
-    throw InputError(field, "must be three finite coordinates within 100 m");
+  if (p && (!p->allFinite() || p->cwiseAbs().maxCoeff() > RolloutRequest::kMaxCoordinate))
+    throw InputError(field, "must be three finite coordinates within " +
+                                std::to_string(static_cast<int>(RolloutRequest::kMaxCoordinate)) + " m");
 }
 
 }  // namespace

@@ -21,6 +21,8 @@
 namespace mimic {
 
 struct RolloutRequest {
+  // Metres: a start or goal coordinate beyond this is refused (a typo in units, not a workspace).
+  static constexpr double kMaxCoordinate = 10.0;
   std::optional<Vec3> start;  // default: the demo's start
   std::optional<Vec3> goal;   // default: the demo's goal
   std::optional<Quat> start_orientation;  // replay: rotates the demo profile to start here

@@ -166,10 +166,6 @@ DepthImage decode_depth(const ImageMsg& im) {
   return d;
 }
 
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 class BagSource final : public FrameSource {
  public:
   BagSource(const std::string& path, const BagLimits& limits) {
@@ -204,8 +200,8 @@ class BagSource final : public FrameSource {
     std::optional<PinholeCamera> color_cam, depth_cam;
     for (const auto* c : rosbag::View(bag_).getConnections()) {
       const std::string& t = c->topic;
-      if (ends_with(t, "/Color_0/image/data")) color_topic_ = t;
-      if (ends_with(t, "/Depth_0/image/data")) depth_topic_ = t;
+      if (t.ends_with("/Color_0/image/data")) color_topic_ = t;
+      if (t.ends_with("/Depth_0/image/data")) depth_topic_ = t;
     }
     if (color_topic_.empty()) refuse("the .bag has no colour stream (Color_0/image/data)");
     if (depth_topic_.empty()) refuse("the .bag has no depth stream (Depth_0/image/data)");
@@ -217,7 +213,7 @@ class BagSource final : public FrameSource {
       else if (t == depth_base + "/info") depth_fps_ = read_stream_fps(raw_bytes(m));
       else if (t == color_base + "/info/camera_info") color_cam = read_camera_info(raw_bytes(m));
       else if (t == depth_base + "/info/camera_info") depth_cam = read_camera_info(raw_bytes(m));
-      else if (ends_with(t, "/option/Depth_Units/value") || ends_with(t, "/option/Depth Units/value")) {
+      else if (t.ends_with("/option/Depth_Units/value") || t.ends_with("/option/Depth Units/value")) {
         const auto d = raw_bytes(m);
         Cursor c(d, "depth units");
         units_ = c.get<float>();

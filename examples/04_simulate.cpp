@@ -1,0 +1,49 @@
+// 04: execute a rolled-out skill on the simulated Franka Emika Panda.
+//
+//   04_simulate examples/pick-and-place.csv
+//
+// The trajectory from a rollout is what a robot executes. sim::execute() moves the arm to its
+// start (inverse kinematics), follows it at 1 kHz under Cartesian impedance control in Bullet,
+// drives the gripper from the trajectory's gripper channel, and reports tracking and the task.
+#include <cstdio>
+#include <fstream>
+
+#include "learn/dmp/rollout.hpp"
+#include "learn/learn_from.hpp"
+#include "learn/recording/trajectory_csv.hpp"
+#include "sim/execution.hpp"
+#include "sim/scene.hpp"
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s DEMO.csv\n", argv[0]);
+    return 2;
+  }
+  std::ifstream in(argv[1]);
+  if (!in) {  // the reader would see an empty demo and say only that
+    std::fprintf(stderr, "cannot read %s\n", argv[1]);
+    return 1;
+  }
+  const mimic::Skill skill = mimic::learn_from_trajectory(mimic::read_trajectory_csv(in), mimic::LearnParams{});
+  const mimic::SkillModel model(skill);
+
+  // Place it 5 cm further to the robot's right than the demonstration did.
+  mimic::RolloutRequest request;
+  request.goal = skill.goal + mimic::Vec3(0.0, -0.05, 0.0);
+  const mimic::Trajectory traj = mimic::rollout(model, request);
+
+  // The paper's task, built around the trajectory: a sponge where the gripper closes, a cup
+  // under the carry, a sloped box where it opens. Success: the sponge ends inside the box.
+  const mimic::sim::Scene scene = mimic::sim::paper_scene(traj);
+  const mimic::sim::ExecutionReport r = mimic::sim::execute(traj, scene, mimic::sim::ExecutionOptions{});
+
+  std::printf("followed %.2f s of trajectory (%.2f s simulated in %.2f s)\n", r.duration, r.simulated_time,
+              r.wall_time);
+  std::printf("tracking: position rms %.2f mm, max %.2f mm; orientation rms %.2f deg\n", r.position_rms * 1e3,
+              r.position_max * 1e3, r.orientation_rms * 57.29577951308232);
+  std::printf("final position error %.2f mm; closest to an obstacle %.1f mm\n", r.final_position_error * 1e3,
+              r.min_obstacle_distance * 1e3);
+  std::printf("task: %s (sponge at %.3f, %.3f, %.3f)\n", r.success ? "success" : "FAILED", r.payload_final.x(),
+              r.payload_final.y(), r.payload_final.z());
+  return r.success ? 0 : 1;
+}
