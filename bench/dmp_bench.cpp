@@ -59,7 +59,7 @@ BENCHMARK(BM_Rollout2000_PositionAndQuaternionDmp)->Unit(benchmark::kMicrosecond
 BENCHMARK(BM_Rollout2000_PositionAndReplay)->Unit(benchmark::kMicrosecond);
 
 // Accuracy figures as counters (one iteration each; the time is irrelevant), per formulation:
-// the README's comparison table (docs/dmp.md says what each measure is).
+// docs/dmp.md's comparison table (docs/dmp.md says what each measure is).
 void BM_Accuracy(benchmark::State& state) {
   const auto form = static_cast<Formulation>(state.range(0));
   const Demonstration demo = fixtures::smooth_demo();

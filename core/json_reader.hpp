@@ -1,5 +1,6 @@
 #pragma once
-// Typed access to JSON fields that reports the field's path on error (internal to the codecs).
+// Typed access to JSON fields that reports the field's path on error: the codecs' readers, also
+// used wherever another layer reads a JSON document a user gave (params, scenes, requests).
 #include <array>
 #include <nlohmann/json.hpp>
 #include <string>

@@ -73,7 +73,7 @@ add_library(mimic_extract
   recording/bag_structure.cpp
   extraction.cpp)
 # rosbag_storage from Debian, found by hand: its CMake config needs catkin's python and omits
-# libraries, and its pkg-config file needs a missing pluginlib.pc (recording-formats.md).
+# libraries, and its pkg-config file needs a missing pluginlib.pc (docs/libraries.md).
 find_path(ROSBAG_INCLUDE_DIR rosbag/bag.h REQUIRED)
 foreach(lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
   find_library(ROS_${lib} ${lib} REQUIRED)

@@ -1,5 +1,5 @@
 #pragma once
-// Robust depth at a keypoint (recording-formats.md section 4): zero means "no data" and is never
+// Robust depth at a keypoint (docs/hand-3d.md, "Votes"): zero means "no data" and is never
 // averaged in. Take a percentile (the median by default) of the valid depths in a square window
 // around the pixel; if too few are valid, grow the window; if none suffices, the depth is unknown.
 #include <cstddef>

@@ -18,7 +18,7 @@ struct ServerConfig {
   bool token_for_reads = false;          // MIMIC_TOKEN_FOR_READS: reads need it too
   std::size_t max_trajectory_samples = 100000;  // MIMIC_MAX_SAMPLES: per trajectory
   std::size_t max_batch = 100;           // start/goal pairs per POST .../trajectories
-  // Limits that keep one client from starving the others (README, "Reliability").
+  // Limits that keep one client from starving the others (docs/reliability.md).
   int request_timeout_s = 30;            // MIMIC_REQUEST_TIMEOUT: a request's header (and each body chunk) must arrive within this
   std::uint64_t min_upload_rate = 16 << 10;  // MIMIC_MIN_UPLOAD_RATE, bytes/s: slower uploads are cut off after the timeout
   int max_connections = 512;             // MIMIC_MAX_CONNECTIONS: more are answered 503 and closed

@@ -34,7 +34,7 @@ bool match(const std::vector<std::string>& pattern, const std::vector<std::strin
 
 }  // namespace
 
-void Router::add(http::verb method, const std::string& pattern, Handler handler, std::string) {
+void Router::add(http::verb method, const std::string& pattern, Handler handler) {
   routes_.push_back({method, pattern, split_path(pattern), std::move(handler)});
 }
 

@@ -14,7 +14,7 @@ using Handler = std::function<Response(Request&)>;
 
 class Router {
  public:
-  void add(http::verb method, const std::string& pattern, Handler handler, std::string name = "");
+  void add(http::verb method, const std::string& pattern, Handler handler);
   // Finds the route, fills request.params, runs the handler. Throws ApiError (404, 405).
   // `route_name` receives the matched pattern (for metrics), or "unmatched".
   Response dispatch(Request& request, std::string& route_name) const;

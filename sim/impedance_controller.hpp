@@ -1,6 +1,6 @@
 #pragma once
 // Cartesian impedance control at 1 kHz, the law of Franka's example controllers with the
-// trajectory terms a tracking task needs (panda.md section 3):
+// trajectory terms a tracking task needs (docs/simulator.md, "Controller"):
 //   tau = J^T (-K e - D (xd - xd_des) + Lambda xdd_des) + N^T tau_posture + C qd + G
 // e: position error and quaternion orientation error (e_o = -R vec(Q^-1 Q_des)); Lambda the
 // operational-space inertia (J M^-1 J^T)^-1; N^T = I - J^T Lambda J M^-1 the dynamically

@@ -3,7 +3,7 @@
 // RobotDescription (link frames at each CoM along the inertia's principal axes, as Bullet needs),
 // joint limits, the fingers coupled by a gear constraint and driven by a force-limited motor, and
 // the scene's rigid objects. Bullet's defaults that distort torque control are turned off (link
-// damping, sleeping); see ../shared/docs/panda.md section 4 for the pitfalls this avoids.
+// damping, sleeping); docs/simulator.md ("Bullet settings") says which pitfalls each avoids.
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>

@@ -28,11 +28,11 @@ struct Scene {
 // middle, its long side along the TCP's x (the hand's fingers) when the gripper closes; a cup
 // (8 cm across, 12 cm high) midway under the carry; a box (inside 12 x 20 cm, walls 17 cm)
 // under the point where the gripper opens, its floor sloped 50 deg and falling away from the
-// robot, so the robot never reaches back toward its base (panda.md section 6). Throws when the
+// robot, so the robot never reaches back toward its base (docs/simulator.md, "The paper scene"). Throws when the
 // trajectory never closes and then opens the gripper.
 Scene paper_scene(const Trajectory& trajectory);
 
-Scene scene_from_json(const nlohmann::json& j);  // throws std::invalid_argument naming the field
+Scene scene_from_json(const nlohmann::json& j);  // throws InputError naming the field
 nlohmann::json scene_to_json(const Scene& s);
 
 }  // namespace mimic::sim

@@ -16,7 +16,7 @@ Status parse_status(const std::string& s);
 struct RecordingRow {
   std::string sha256;
   std::int64_t size = 0;
-  std::string format;  // csv, demonstration, hand_track, ...
+  std::string format;  // as uploaded: csv, json, archive or bag
   std::string created_at;
 };
 

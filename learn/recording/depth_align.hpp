@@ -1,5 +1,5 @@
 #pragma once
-// Depth aligned to colour, as librealsense does it (recording-formats.md section 3): each depth
+// Depth aligned to colour, as librealsense does it (docs/recordings.md): each depth
 // pixel's footprint (u +- 0.5, v +- 0.5) is deprojected with the depth intrinsics, moved into
 // the colour camera (p_color = R p_depth + t) and projected with the colour intrinsics; where
 // footprints overlap the nearer depth wins, and colour pixels nothing maps to stay 0 (no data).

@@ -1,4 +1,4 @@
-// Folder-of-frames recordings (recording-formats.md section 2), read frame by frame:
+// Folder-of-frames recordings (docs/recordings.md), read frame by frame:
 //   Open3D: color/NNNNNN.jpg|png, depth/NNNNNN.png (16-bit, aligned to color), intrinsic.json or
 //           camera_intrinsic.json (width, height, intrinsic_matrix column-major, depth_scale, fps)
 //   TUM:    rgb.txt, depth.txt ("timestamp filename" lines, # comments), rgb/, depth/;

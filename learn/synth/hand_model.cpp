@@ -16,7 +16,7 @@ struct FingerSpec {
   double length[3];     // cm
   double radius[4];     // cm
 };
-// synthetic-hands.md, "Hand model that worked".
+// docs/recordings.md, "Synthesized recordings".
 const FingerSpec kFingers[4] = {
     {{8.6, 2.45, 0}, 7, {3.9, 2.3, 2.0}, {1.00, 0.88, 0.78, 0.70}},
     {{9.0, 0.45, 0}, 0, {4.4, 2.7, 2.1}, {1.02, 0.90, 0.80, 0.72}},

@@ -1,5 +1,5 @@
 #pragma once
-// An articulated right hand of realistic proportions (synthetic-hands.md): the skeleton that
+// An articulated right hand of realistic proportions (docs/recordings.md, "Synthesized recordings"): the skeleton that
 // gives MediaPipe's 21 landmarks as ground truth, and the round cones, palm slab and forearm
 // the renderer draws. Local frame: X distal, Y radial (thumb side), Z dorsal, wrist at the
 // origin; centimetres inside, metres outside.

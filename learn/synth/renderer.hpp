@@ -2,7 +2,7 @@
 // Renders a hand over a table as an RGB-D frame: sphere tracing of the hand's signed distance
 // field (round cones blended into a rounded palm slab and a forearm), Lambert + ambient shading
 // of a skin albedo, a grey table with a soft texture; the depth image is the exact z of the first
-// hit (synthetic-hands.md). Square pixels: a pinhole camera.
+// hit (docs/recordings.md, "Synthesized recordings"). Square pixels: a pinhole camera.
 #include "learn/camera.hpp"
 #include "learn/hands/image_file.hpp"
 #include "learn/recording/recording.hpp"

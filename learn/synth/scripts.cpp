@@ -47,7 +47,7 @@ std::vector<Keyframe> paper_keyframes() {
       {2.5, {0.41, -0.15, 0.24}, 20, 0, 0, 1},     // lift
       {3.7, {0.43, 0.02, 0.27}, 0, 0, 0, 1},       // over the cup
       // Into the box sloped at 50 deg: the hand pitches 30 deg. MediaPipe loses pinches pitched
-      // 45-60 deg down (synthetic-hands.md); measured on the first version of this script, at
+      // 45-60 deg down (docs/recordings.md, "Synthesized recordings"); measured on the first version of this script, at
       // 40 deg the grasp flag and at 50 deg also the wrist (2.02 cm max) left the accuracy targets.
       {4.9, {0.44, 0.23, 0.17}, 0, 30, 0, 1},
       {5.5, {0.44, 0.23, 0.17}, 0, 30, 0, 1},      // hold

@@ -13,6 +13,11 @@ namespace mimic::tflite {
 struct Hwc {  // one image of a batch-1 NHWC tensor
   int h = 1, w = 1, c = 1;
   std::size_t size() const { return static_cast<std::size_t>(h) * w * c; }
+  // A 4-D NHWC shape's image; any other shape as one pixel of `elements` channels.
+  static Hwc of(const std::vector<int>& shape, std::size_t elements) {
+    if (shape.size() == 4) return {shape[1], shape[2], shape[3]};
+    return {1, 1, static_cast<int>(elements)};
+  }
 };
 
 struct Pad2D {

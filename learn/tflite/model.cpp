@@ -150,10 +150,7 @@ class ModelBuilder {
   }
   const Model::Slot& slot(int s) const { return m_.slots_[s]; }
 
-  Hwc hwc(const std::vector<int>& shape) const {
-    if (shape.size() == 4) return {shape[1], shape[2], shape[3]};
-    return {1, 1, static_cast<int>(count(shape))};
-  }
+  Hwc hwc(const std::vector<int>& shape) const { return Hwc::of(shape, count(shape)); }
 
   void require_nhwc(const Model::Slot& s, const std::string& where, const std::string& what) const {
     if (s.shape.size() != 4 || s.shape[0] != 1) fail(where, what + " must be a batch-1 NHWC tensor");

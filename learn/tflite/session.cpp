@@ -35,11 +35,7 @@ float* Session::write(int slot) { return arena_.data() + model_->slots_[slot].of
 
 void Session::run() {
   const auto& slots = model_->slots_;
-  const auto hwc = [&](int slot) {
-    const auto& shape = slots[slot].shape;
-    if (shape.size() == 4) return Hwc{shape[1], shape[2], shape[3]};
-    return Hwc{1, 1, static_cast<int>(slots[slot].elements)};
-  };
+  const auto hwc = [&](int slot) { return Hwc::of(slots[slot].shape, slots[slot].elements); };
   for (const auto& st : model_->steps_) {
     float* out = write(st.out);
     const auto n = slots[st.out].elements;

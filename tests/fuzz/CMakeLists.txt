@@ -2,7 +2,7 @@
 # With clang and MIMIC_FUZZ=ON (the asan-ubsan preset) they link libFuzzer and CTest runs each
 # for a few seconds from its seed corpus (fuzz.<name>); with any other compiler they link
 # replay_main.cpp and CTest replays the corpus once (fuzz.<name>.seeds), a regression test.
-# Long runs: scripts/fuzz (README, "Reliability").
+# Long runs: scripts/fuzz (docs/reliability.md).
 set(MIMIC_FUZZ_SECONDS 7 CACHE STRING "Seconds each harness fuzzes in the test command")
 set(MIMIC_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)            # seeds (make_seeds.py writes them)
 set(MIMIC_FUZZ_REGRESSIONS ${CMAKE_CURRENT_SOURCE_DIR}/regressions)  # inputs that once failed, kept

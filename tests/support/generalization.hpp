@@ -1,6 +1,6 @@
 #pragma once
 // The measures of how a skill generalizes (issue "Defaults that work"), shared by tests/unit and
-// bench/ so a figure in the README and a test's bound are the same number. All metres.
+// bench/ so a figure in docs/ and a test's bound are the same number. All metres.
 #include "core/demonstration.hpp"
 #include "learn/dmp/skill_model.hpp"
 

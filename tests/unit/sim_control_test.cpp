@@ -126,7 +126,7 @@ TEST(Control, ImpedanceHoldsAPoseWithin1mmOver2s) {
   EXPECT_LT(r.orientation_max, 1e-3);
 }
 
-// panda.md section 3: the same 0.449 m move in 2 s at K = 200 / 10 lags 74 mm under the
+// docs/simulator.md ("Controller"): the same 0.449 m move in 2 s at K = 200 / 10 lags 74 mm under the
 // paper's law (damping on the absolute velocity) and 17 mm with feed-forward tracking.
 TEST(Control, TrackingLawFollowsAFastMoveFarBetterThanThePapersLaw) {
   const Trajectory move = min_jerk_move({0.50, -0.25, 0.31}, {0.50, 0.19, 0.40}, 2.0);

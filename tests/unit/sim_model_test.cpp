@@ -16,7 +16,7 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-// Craig's modified DH: T = Rx(alpha) Tx(a) Rz(q) Tz(d) (panda.md section 1).
+// Craig's modified DH: T = Rx(alpha) Tx(a) Rz(q) Tz(d) (docs/simulator.md, "One description").
 Eigen::Isometry3d dh(double a, double d, double alpha, double q) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.rotate(Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitX()));
