@@ -6,9 +6,11 @@ import os
 import re
 import signal
 import socket
+import shutil
 import subprocess
 import tempfile
 import time
+import unittest
 
 import jsonschema
 
@@ -169,3 +171,44 @@ class Contract:
     def operations(self):
         return {(m.upper(), t) for t, item in self.spec["paths"].items() for m in item
                 if m in ("get", "post", "put", "patch", "delete")}
+
+
+class ServerTestCase(unittest.TestCase):
+    """One mimicd per test class (started with `server_args`), every reply held to the served
+    OpenAPI document. Subclasses set MIMICD (the binary) and may extend setUpClass."""
+    MIMICD = None
+    server_args = ()
+    server = None
+    contract = None
+
+    @classmethod
+    def setUpClass(cls):
+        cls.server = Server(cls.MIMICD, args=list(cls.server_args)).start()
+        cls.contract = Contract(cls.server.request("GET", "/v1/openapi.json").json())
+
+    @classmethod
+    def tearDownClass(cls):
+        assert cls.server.stop() == 0, cls.server.output()
+        shutil.rmtree(cls.server.data_dir, ignore_errors=True)
+
+    def call(self, method, path, body=None, status=None, server=None, **kw):
+        """The reply, checked against the contract (and `status` when given); an error reply
+        must carry a message."""
+        r = (server or self.server).request(method, path, body, **kw)
+        self.assertIsNone(self.contract.check(r), repr(r))
+        if status is not None:
+            self.assertEqual(r.status, status, repr(r))
+        if r.status >= 400 and r.headers.get("content-type", "").startswith("application/json"):
+            self.assertTrue(r.json()["error"]["message"], repr(r))
+        return r
+
+    def error(self, r, status, field=None, code=None):
+        """The error object of reply `r`, which must have `status` (and `field`, `code`)."""
+        self.assertEqual(r.status, status, repr(r))
+        err = r.json()["error"]
+        self.assertTrue(err["message"])
+        if field is not None:
+            self.assertEqual(err["field"], field, repr(r))
+        if code is not None:
+            self.assertEqual(err["code"], code, repr(r))
+        return err

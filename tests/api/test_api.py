@@ -9,11 +9,10 @@ import shutil
 import socket
 import sqlite3
 import sys
-import tempfile
 import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mimicd_harness import Contract, Server  # noqa: E402
+from mimicd_harness import Server, ServerTestCase  # noqa: E402
 
 MIMICD, EXAMPLE = sys.argv[1], sys.argv[2]
 CSV = open(EXAMPLE, "rb").read()
@@ -25,30 +24,20 @@ def q(p):
     return ",".join(repr(v) for v in p)
 
 
-class Api(unittest.TestCase):
-    server = None
-    contract = None
+class Api(ServerTestCase):
+    MIMICD = MIMICD
+    tests_run = 0
 
-    @classmethod
-    def setUpClass(cls):
-        cls.server = Server(MIMICD).start()
-        cls.contract = Contract(cls.server.request("GET", "/v1/openapi.json").json())
+    def setUp(self):
+        type(self).tests_run += 1
 
     @classmethod
     def tearDownClass(cls):
-        assert cls.server.stop() == 0, cls.server.output()
-        shutil.rmtree(cls.server.data_dir, ignore_errors=True)
-
-    def call(self, method, path, body=None, status=None, server=None, **kw):
-        r = (server or self.server).request(method, path, body, **kw)
-        problem = self.contract.check(r)
-        self.assertIsNone(problem, repr(r))
-        if status is not None:
-            self.assertEqual(r.status, status, repr(r))
-        if r.status >= 400 and r.headers.get("content-type", "").startswith("application/json"):
-            err = r.json()["error"]
-            self.assertTrue(err["message"])
-        return r
+        # After every test of the class, whatever order they ran in (not when only some ran).
+        missing = cls.contract.operations() - cls.contract.seen
+        everything = cls.tests_run == len(unittest.TestLoader().getTestCaseNames(cls))
+        super().tearDownClass()
+        assert not (everything and missing), f"operations in the OpenAPI document that no test called: {sorted(missing)}"
 
     def learned_skill(self, lib="paper", skill="sponge-to-box"):
         """Creates the library if needed, uploads the example with learn=, waits, returns (demo, version)."""
@@ -321,10 +310,6 @@ class Api(unittest.TestCase):
                "orientation": [[1, 0, 0, 0]] * 40, "grip": [0] * 40}
         up = self.call("POST", "/v1/demos", json.dumps(doc).encode(), 202, content_type="application/json").json()
         self.assertEqual(self.server.wait_job(up["job"]["id"])["state"], "done")
-
-    def test_zz_every_operation_is_exercised(self):
-        missing = self.contract.operations() - self.contract.seen
-        self.assertEqual(missing, set(), "operations in the OpenAPI document that no test called")
 
 
 class Lifecycle(unittest.TestCase):

@@ -15,7 +15,7 @@ import unittest
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "recording"))
 import archives  # noqa: E402
-from mimicd_harness import Contract, Server  # noqa: E402
+from mimicd_harness import ServerTestCase  # noqa: E402
 
 MIMICD, MAKER, HANDS = sys.argv[1:4]
 
@@ -25,25 +25,18 @@ def read(path):
         return f.read()
 
 
-class Recordings(unittest.TestCase):
+class Recordings(ServerTestCase):
+    MIMICD = MIMICD
+
     @classmethod
     def setUpClass(cls):
         cls.work = tempfile.mkdtemp(prefix="mimic-rec-")
-        cls.server = Server(MIMICD).start()
-        cls.contract = Contract(cls.server.request("GET", "/v1/openapi.json").json())
+        super().setUpClass()
 
     @classmethod
     def tearDownClass(cls):
-        assert cls.server.stop() == 0, cls.server.output()
-        shutil.rmtree(cls.server.data_dir, ignore_errors=True)
+        super().tearDownClass()
         shutil.rmtree(cls.work, ignore_errors=True)
-
-    def call(self, method, path, body=None, status=None, **kw):
-        r = self.server.request(method, path, body, **kw)
-        self.assertIsNone(self.contract.check(r), repr(r))
-        if status is not None:
-            self.assertEqual(r.status, status, repr(r))
-        return r
 
     def recording(self, name, *args):
         folder = os.path.join(self.work, name)

@@ -6,14 +6,13 @@ queue, path traversal, NaN/inf/huge numbers, wrong content types, bad tokens.
 Usage: test_limits.py MIMICD_BINARY EXAMPLE_CSV"""
 import os
 import re
-import shutil
 import socket
 import sys
 import time
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "api"))
-from mimicd_harness import Contract, Server, read_reply  # noqa: E402
+from mimicd_harness import ServerTestCase, read_reply  # noqa: E402
 
 MIMICD, EXAMPLE = sys.argv[1], sys.argv[2]
 CSV = open(EXAMPLE, "rb").read()
@@ -23,12 +22,14 @@ TRAJ = "/v1/libraries/lab/skills/pick/trajectory"
 GOOD_QUERY = "start=0.4,-0.2,0.2&goal=0.5,0.1,0.3"
 
 
-class Limits(unittest.TestCase):
+class Limits(ServerTestCase):
+    MIMICD = MIMICD
+    server_args = ("--token", TOKEN, "--request-timeout", "2", "--max-connections", "24", "--max-uploads", "2",
+                   "--max-queued-jobs", "3")
+
     @classmethod
     def setUpClass(cls):
-        cls.server = Server(MIMICD, args=["--token", TOKEN, "--request-timeout", "2", "--max-connections", "24",
-                                          "--max-uploads", "2", "--max-queued-jobs", "3"]).start()
-        cls.contract = Contract(cls.server.request("GET", "/v1/openapi.json").json())
+        super().setUpClass()
         s = cls.server
         assert s.request("POST", "/v1/libraries", {"name": "lab"}, headers=AUTH).status == 201
         r = s.request("POST", "/v1/demos?format=csv&learn=lab/pick", CSV, headers=AUTH, content_type="text/csv")
@@ -36,28 +37,6 @@ class Limits(unittest.TestCase):
         extract = s.wait_job(r.json()["job"]["id"])
         assert s.wait_job(extract["next_job"])["state"] == "done"
         cls.demo = r.json()["demo"]["id"]
-
-    @classmethod
-    def tearDownClass(cls):
-        assert cls.server.stop() == 0, cls.server.output()
-        shutil.rmtree(cls.server.data_dir, ignore_errors=True)
-
-    def call(self, method, path, body=None, status=None, **kw):
-        r = self.server.request(method, path, body, **kw)
-        self.assertIsNone(self.contract.check(r), repr(r))
-        if status is not None:
-            self.assertEqual(r.status, status, repr(r))
-        return r
-
-    def error(self, r, status, field=None, code=None):
-        self.assertEqual(r.status, status, repr(r))
-        err = r.json()["error"]
-        self.assertTrue(err["message"])
-        if field is not None:
-            self.assertEqual(err["field"], field, repr(r))
-        if code is not None:
-            self.assertEqual(err["code"], code, repr(r))
-        return err
 
     def connect(self):
         return socket.create_connection(("127.0.0.1", self.server.port), timeout=10)
