@@ -1,0 +1,65 @@
+// Routing below the socket: patterns with {parameters}, 404 for unknown paths, 405 with Allow for
+// a known path under another method, and the matched pattern reported for metrics.
+#include <gtest/gtest.h>
+
+#include "server/router.hpp"
+
+namespace mimic::server {
+namespace {
+
+Response echo(Request& r) {
+  std::string body;
+  for (const auto& [k, v] : r.params) body += k + "=" + v + ";";
+  return {http::status::ok, "text/plain", body, {}};
+}
+
+Request request(http::verb method, const std::string& path) {
+  Request r;
+  r.method = method;
+  r.path = path;
+  return r;
+}
+
+class ServerRouter : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    router.add(http::verb::get, "/v1/libraries", echo);
+    router.add(http::verb::get, "/v1/libraries/{lib}/skills/{skill}/versions/{n}", echo);
+    router.add(http::verb::put, "/v1/libraries/{lib}/skills/{skill}/aliases/{alias}", echo);
+    router.add(http::verb::delete_, "/v1/libraries/{lib}/skills/{skill}/aliases/{alias}", echo);
+  }
+  Router router;
+  std::string route;
+};
+
+TEST_F(ServerRouter, FillsThePatternsParameters) {
+  Request r = request(http::verb::get, "/v1/libraries/lab/skills/pick/versions/3");
+  EXPECT_EQ(router.dispatch(r, route).body, "lib=lab;n=3;skill=pick;");
+  EXPECT_EQ(route, "/v1/libraries/{lib}/skills/{skill}/versions/{n}");
+}
+
+TEST_F(ServerRouter, UnknownPathsAndEmptySegmentsAreNotFound) {
+  for (const char* path : {"/v1/nothing", "/v1/libraries/lab", "/v1/libraries//skills/pick/versions/3",
+                           "/v1/libraries/lab/skills/pick/versions/3/extra", "/v1/libraries/"}) {
+    Request r = request(http::verb::get, path);
+    try {
+      router.dispatch(r, route);
+      ADD_FAILURE() << path << " was routed";
+    } catch (const ApiError& e) {
+      EXPECT_EQ(e.status(), http::status::not_found) << path;
+      EXPECT_EQ(route, "unmatched");
+    }
+  }
+}
+
+TEST_F(ServerRouter, AnotherMethodIsNotAllowedAndSaysWhichAre) {
+  Request r = request(http::verb::post, "/v1/libraries/lab/skills/pick/aliases/stable");
+  const Response res = router.dispatch(r, route);
+  EXPECT_EQ(res.status, http::status::method_not_allowed);
+  EXPECT_EQ(res.headers.at("Allow"), "PUT, DELETE");
+  EXPECT_NE(res.body.find("method_not_allowed"), std::string::npos);
+  EXPECT_EQ(route, "/v1/libraries/{lib}/skills/{skill}/aliases/{alias}");
+}
+
+}  // namespace
+}  // namespace mimic::server
