@@ -10,12 +10,6 @@
 
 namespace mimic::hands {
 
-struct RgbImage {
-  std::vector<std::uint8_t> pixels;  // width * height * 3, RGB
-  int width = 0, height = 0;
-  RgbView view() const { return {pixels.data(), width, height, static_cast<std::size_t>(width) * 3}; }
-};
-
 // Throws InputError("image", ...) naming the path when it cannot be read or decoded.
 RgbImage read_image(const std::string& path);
 // Writes `image` as PNG with each hand's 21 landmarks and the hand skeleton drawn.

@@ -12,7 +12,7 @@
 
 #include "learn/camera.hpp"
 #include "learn/depth_lookup.hpp"
-#include "learn/hands/image_file.hpp"
+#include "learn/hands/image.hpp"
 
 namespace mimic::recording {
 

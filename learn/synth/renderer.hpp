@@ -4,7 +4,7 @@
 // of a skin albedo, a grey table with a soft texture; the depth image is the exact z of the first
 // hit (docs/recordings.md, "Synthesized recordings"). Square pixels: a pinhole camera.
 #include "learn/camera.hpp"
-#include "learn/hands/image_file.hpp"
+#include "learn/hands/image.hpp"
 #include "learn/recording/recording.hpp"
 #include "learn/synth/hand_model.hpp"
 
