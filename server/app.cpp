@@ -1,5 +1,7 @@
 #include "server/app.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 
@@ -82,11 +84,17 @@ std::optional<Response> App::check_auth(const Request& r) const {
   const bool open = r.path == "/healthz" || r.path == "/readyz";
   if (open || (!write && !config_.token_for_reads)) return std::nullopt;
   const std::string given = r.header(http::field::authorization);
-  const std::string expected = "Bearer " + config_.token;
+  // "Bearer TOKEN": the scheme is case-insensitive (RFC 9110, 11.1), the token is not.
+  const std::size_t space = given.find(' ');
+  std::string scheme = given.substr(0, space);
+  std::transform(scheme.begin(), scheme.end(), scheme.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::size_t start = space == std::string::npos ? std::string::npos : given.find_first_not_of(' ', space);
+  const std::string token = start == std::string::npos ? "" : given.substr(start);
+  const std::string& expected = config_.token;
   // Constant-time comparison: the time taken does not tell how much of a guess was right.
-  unsigned diff = given.size() == expected.size() ? 0u : 1u;
-  for (std::size_t i = 0; i < given.size() && i < expected.size(); ++i)
-    diff |= static_cast<unsigned>(given[i] ^ expected[i]);
+  unsigned diff = scheme == "bearer" && token.size() == expected.size() ? 0u : 1u;
+  for (std::size_t i = 0; i < token.size() && i < expected.size(); ++i)
+    diff |= static_cast<unsigned>(token[i] ^ expected[i]);
   if (diff == 0) return std::nullopt;
   Response res = error_response(http::status::unauthorized, "unauthorized",
                                 given.empty() ? "this request needs Authorization: Bearer <token>"

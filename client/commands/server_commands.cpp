@@ -1,4 +1,5 @@
 // Commands that talk to mimicd: upload, demos, skills, versions, alias, trajectory, export, import.
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -33,6 +34,12 @@ SkillRef parse_skill_ref(const std::string& text, bool allow_selector) {
 namespace {
 
 using Json = nlohmann::json;
+
+// The shortest text that reads back as `v` (std::to_string's six decimals sent 1e-7 as 0).
+std::string query_number(double v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
 
 std::string content_type_of(const std::string& path, const std::string& format) {
   const std::string f = !format.empty() ? format : path.ends_with(".json") ? "json" : "csv";
@@ -216,8 +223,8 @@ void add_trajectory(CLI::App& app) {
     std::string target = r.trajectory_query(o->start, o->goal, format);
     if (!o->start_orientation.empty()) target += "&start_orientation=" + url_encode(o->start_orientation);
     if (!o->goal_orientation.empty()) target += "&goal_orientation=" + url_encode(o->goal_orientation);
-    if (o->duration) target += "&duration=" + std::to_string(*o->duration);
-    if (o->dt) target += "&dt=" + std::to_string(*o->dt);
+    if (o->duration) target += "&duration=" + query_number(*o->duration);
+    if (o->dt) target += "&dt=" + query_number(*o->dt);
     const HttpReply reply = HttpClient::expect_ok(c.request("GET", target));
     if (o->output.empty() || o->output == "-")
       std::cout << reply.body;

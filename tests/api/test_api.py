@@ -398,6 +398,10 @@ class Lifecycle(unittest.TestCase):
             self.assertEqual(s.request("POST", "/v1/libraries", {"name": "x"}, headers={"Authorization": "Bearer wrong"}).status, 401)
             self.assertEqual(s.request("POST", "/v1/demos?format=csv", CSV).status, 401)
             self.assertEqual(s.request("POST", "/v1/libraries", {"name": "x"}, headers={"Authorization": "Bearer s3cret"}).status, 201)
+            # The scheme is case-insensitive; the token is not, and nothing but the token counts.
+            self.assertEqual(s.request("POST", "/v1/libraries", {"name": "y"}, headers={"Authorization": "bearer s3cret"}).status, 201)
+            for bad in ("bearer S3CRET", "Basic s3cret", "Bearer s3cret2", "Bearer", "s3cret", "Bearers3cret"):
+                self.assertEqual(s.request("POST", "/v1/libraries", {"name": "z"}, headers={"Authorization": bad}).status, 401, bad)
             self.assertEqual(s.request("GET", "/v1/libraries").status, 200)  # reads stay open
         finally:
             s.stop()

@@ -63,6 +63,14 @@ curl -sf -XPOST "$URL_a/v1/libraries" -H 'Content-Type: application/json' -d '{"
   && head -1 "$work/t.csv" | grep -q '^t,x,y,z' && pass || fail "trajectory @alias csv"
 "$mimic" trajectory paper/sponge-to-box:2 --start 0.37,-0.34,0.22 --goal 0.51,0.11,0.31 "${S[@]}" \
   | /usr/bin/python3 -c "import json,sys; d=json.load(sys.stdin); sys.exit(0 if d['kind']=='trajectory' else 1)" && pass || fail "trajectory :N json"
+# --dt and --duration reach the server as given (six fixed decimals once sent 0.0012345 as
+# 0.001234, and a duration of 0.5000001 as 0.500000, shorter than the same dt: a 400).
+"$mimic" trajectory paper/sponge-to-box:2 --start 0.37,-0.34,0.22 --goal 0.51,0.11,0.31 --dt 0.0012345 "${S[@]}" \
+  | /usr/bin/python3 -c "import json,sys; d=json.load(sys.stdin); sys.exit(0 if d['t'][1] == 0.0012345 else 1)" \
+  && pass || fail "trajectory --dt sent exactly"
+"$mimic" trajectory paper/sponge-to-box:2 --start 0.37,-0.34,0.22 --goal 0.51,0.11,0.31 --dt 0.5000001 --duration 0.5000001 "${S[@]}" \
+  | /usr/bin/python3 -c "import json,sys; d=json.load(sys.stdin); sys.exit(0 if d['t'][1] == 0.5000001 else 1)" \
+  && pass || fail "trajectory --duration sent exactly"
 "$mimic" export paper -o "$work/paper.json" "${S[@]}" && "$mimic" import "$work/paper.json" --server "$URL_b" | grep -q "imported library paper" && pass || fail "export/import"
 for who in a b; do
   url_var="URL_$who"

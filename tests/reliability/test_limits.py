@@ -252,12 +252,15 @@ class Limits(ServerTestCase):
         self.error(r, 400, field="format")
 
     def test_bad_tokens(self):
-        for value in [None, "", "Bearer", "Bearer ", "Bearer wrong", "bearer " + TOKEN, "Basic " + TOKEN,
-                      "Bearer " + TOKEN + "x", "Bearer " + TOKEN[:-1], "Bearer  " + TOKEN, TOKEN]:
+        for value in [None, "", "Bearer", "Bearer ", "Bearer wrong", "Basic " + TOKEN, "Bearer " + TOKEN.upper(),
+                      "Bearer " + TOKEN + "x", "Bearer " + TOKEN[:-1], TOKEN, "Bearer" + TOKEN]:
             headers = {} if value is None else {"Authorization": value}
             r = self.call("POST", "/v1/libraries", {"name": "tok"}, headers=headers)
             self.error(r, 401, field="Authorization", code="unauthorized")
             self.assertEqual(r.headers.get("www-authenticate"), "Bearer")
+        # The scheme is case-insensitive and may be followed by several spaces (RFC 9110, 11.4).
+        for i, value in enumerate(["bearer " + TOKEN, "BEARER " + TOKEN, "Bearer  " + TOKEN]):
+            self.call("POST", "/v1/libraries", {"name": f"tok{i}"}, 201, headers={"Authorization": value})
         r = self.call("POST", "/v1/demos?format=csv", CSV, headers={"Authorization": "Bearer nope"}, content_type="text/csv")
         self.error(r, 401, field="Authorization")
         self.call("GET", "/v1/libraries/tok", status=404)  # nothing was created
