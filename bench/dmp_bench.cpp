@@ -2,7 +2,8 @@
 // Targets (issues "Foundation", "Defaults that work"): fit <= 0.1 ms; rollout of 2000 steps at
 // 1 kHz with position + quaternion DMP <= 0.2 ms on one core; with the default (scaled) form,
 // reproduction RMSE <= 0.2 mm, goal error at tau for a shifted start and goal <= 0.5 mm and a
-// default rollout <= 1.1 tau; quaternion goal error <= 0.01 deg for a goal 20 deg beyond.
+// default rollout <= 1.1 tau; quaternion goal error <= 0.01 deg for a goal 20 deg beyond; the
+// orientation modes (replay, quaternion DMP, Euler-angle DMP) compared.
 // Run: build/release/bench/bench_dmp --benchmark_min_time=1
 #include <benchmark/benchmark.h>
 
@@ -55,6 +56,8 @@ void rollout_2000_steps(benchmark::State& state, OrientationMode mode) {
 }
 void BM_Rollout2000_PositionAndQuaternionDmp(benchmark::State& s) { rollout_2000_steps(s, OrientationMode::dmp); }
 void BM_Rollout2000_PositionAndReplay(benchmark::State& s) { rollout_2000_steps(s, OrientationMode::replay); }
+void BM_Rollout2000_PositionAndEulerDmp(benchmark::State& s) { rollout_2000_steps(s, OrientationMode::euler); }
+BENCHMARK(BM_Rollout2000_PositionAndEulerDmp)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Rollout2000_PositionAndQuaternionDmp)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Rollout2000_PositionAndReplay)->Unit(benchmark::kMicrosecond);
 
@@ -103,6 +106,51 @@ BENCHMARK(BM_Accuracy)
     ->Arg(static_cast<int>(Formulation::original))
     ->Arg(static_cast<int>(Formulation::modified))
     ->Arg(static_cast<int>(Formulation::scaled))
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+// The orientation modes compared (docs/dmp.md#orientation), as counters: on a hand that turns
+// 50 deg in yaw with its pitch 10 -> 30 deg (case 0), one whose pitch passes 90 deg
+// (60 -> 120, case 1), and a hand that tips over, passing 2 deg (case 2) and 0.5 deg (case 3)
+// from pointing straight down (fixtures::hand_tip_over_demo). reproduction_deg: RMS against the demo; goal_<axis>_deg: the error at tau
+// for a goal 20 deg beyond the demo's about the world axis; path_<axis>: the angle the rollout
+// turns through, over the demo's (1 when it keeps the demo's amount of turning).
+double turned(const Trajectory& t) {
+  double sum = 0;
+  for (std::size_t i = 1; i < t.size(); ++i) sum += angular_distance(t.samples[i - 1].orientation, t.samples[i].orientation);
+  return sum;
+}
+
+void BM_OrientationModes(benchmark::State& state) {
+  const auto mode = static_cast<OrientationMode>(state.range(0));
+  const Demonstration demo = state.range(1) == 0   ? fixtures::hand_turn_demo(10, 30)
+                             : state.range(1) == 1 ? fixtures::hand_turn_demo(60, 120)
+                                                   : fixtures::hand_tip_over_demo(state.range(1) == 2 ? 2 : 0.5);
+  Skill skill;
+  for (auto _ : state) skill = learn_skill(demo, params(Formulation::scaled, mode));
+  const SkillModel model(skill);
+  const char* cases[] = {" pitch 10..30", " pitch 60..120", " tips over 2 deg from vertical",
+                         " tips over 0.5 deg from vertical"};
+  state.SetLabel(std::string(to_string(mode)) + cases[state.range(1)]);
+  RolloutRequest r;
+  r.dt = 1e-3;
+  r.continue_past_tau = false;
+  const double demo_turn = turned(rollout(SkillModel(learn_skill(demo, params(Formulation::scaled, OrientationMode::replay))), r));
+  state.counters["reproduction_deg"] = skill.quality.orientation_rmse_deg;
+  if (mode == OrientationMode::replay) return;  // replay takes no goal orientation
+  for (const auto& [name, axis] : {std::pair{"x", Vec3(1, 0, 0)}, std::pair{"z", Vec3(0, 0, 1)}}) {
+    RolloutRequest goal = r;
+    goal.goal_orientation = quat_exp(0.5 * 20 * std::numbers::pi / 180 * axis) * skill.goal_orientation;
+    const Trajectory t = rollout(model, goal);
+    state.counters[std::string("goal_") + name + "_deg"] =
+        angular_distance(t.samples.back().orientation, *goal.goal_orientation) * 180 / std::numbers::pi;
+    state.counters[std::string("path_") + name] = turned(t) / demo_turn;
+  }
+}
+BENCHMARK(BM_OrientationModes)
+    ->ArgsProduct({{static_cast<int>(OrientationMode::replay), static_cast<int>(OrientationMode::dmp),
+                    static_cast<int>(OrientationMode::euler)},
+                   {0, 1, 2, 3}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

@@ -34,6 +34,11 @@ Json to_json(const Skill& s) {
   Json profile = Json::array();
   for (std::size_t i = 0; i < s.profile.size(); ++i)
     profile.push_back({{"u", s.profile_u[i]}, {"q", quat_json(s.profile[i])}});
+  Json orientation = {{"start", quat_json(s.start_orientation)},
+                      {"goal", quat_json(s.goal_orientation)},
+                      {"weights", weights_json(s.orientation_weights)},
+                      {"profile", profile}};
+  if (s.params.orientation == OrientationMode::euler) orientation["euler_weights"] = weights_json(s.euler_weights);
   Json events = Json::array();
   for (const GripEvent& e : s.grip_events) events.push_back({{"u", e.u}, {"value", e.value}});
   return {
@@ -44,10 +49,7 @@ Json to_json(const Skill& s) {
       {"demo_samples", s.demo_samples},
       {"position", {{"start", vec3_json(s.start)}, {"goal", vec3_json(s.goal)}, {"extent", s.extent},
                     {"weights", weights_json(s.position_weights)}}},
-      {"orientation", {{"start", quat_json(s.start_orientation)},
-                       {"goal", quat_json(s.goal_orientation)},
-                       {"weights", weights_json(s.orientation_weights)},
-                       {"profile", profile}}},
+      {"orientation", orientation},
       {"gripper", {{"initial", s.grip_initial}, {"events", events}}},
       {"quality", to_json(s.quality)},
   };
@@ -86,6 +88,9 @@ Skill skill_from_json(const Json& j) {
   s.goal_orientation = quat_wxyz(member(ori, "goal", "orientation"), "orientation.goal");
   s.orientation_weights = weights_from(member(ori, "weights", "orientation"),
                                        "orientation.weights", s.params.bases);
+  if (s.params.orientation == OrientationMode::euler)
+    s.euler_weights = weights_from(member(ori, "euler_weights", "orientation"), "orientation.euler_weights",
+                                   s.params.bases);
   const Json& prof = array(member(ori, "profile", "orientation"), "orientation.profile");
   if (prof.size() < 2) throw InputError("orientation.profile", "needs at least 2 samples");
   double last_u = -1;

@@ -86,7 +86,9 @@ const char* to_string(Regression v) {
   return v == Regression::position ? "position" : v == Regression::ridge ? "ridge" : "lwr";
 }
 const char* to_string(Integrator v) { return v == Integrator::rk4 ? "rk4" : "euler"; }
-const char* to_string(OrientationMode v) { return v == OrientationMode::replay ? "replay" : "dmp"; }
+const char* to_string(OrientationMode v) {
+  return v == OrientationMode::replay ? "replay" : v == OrientationMode::dmp ? "dmp" : "euler";
+}
 const char* to_string(OrientationFeature v) {
   return v == OrientationFeature::paper ? "paper" : "palm";
 }
@@ -103,7 +105,7 @@ Integrator parse_integrator(const std::string& s, const std::string& field) {
   return parse_enum(s, field, std::array{Integrator::rk4, Integrator::euler});
 }
 OrientationMode parse_orientation_mode(const std::string& s, const std::string& field) {
-  return parse_enum(s, field, std::array{OrientationMode::replay, OrientationMode::dmp});
+  return parse_enum(s, field, std::array{OrientationMode::replay, OrientationMode::dmp, OrientationMode::euler});
 }
 OrientationFeature parse_orientation_feature(const std::string& s, const std::string& field) {
   return parse_enum(s, field, std::array{OrientationFeature::paper, OrientationFeature::palm});

@@ -20,9 +20,10 @@ enum class Formulation { original, modified, scaled };
 // derivatives; lwr: the paper's locally weighted regression of the same targets.
 enum class Regression { position, ridge, lwr };
 enum class Integrator { rk4, euler };
-// replay: the demo's orientation profile indexed by phase (the paper); dmp: a quaternion DMP
-// (Ude 2014) that reaches a requested goal orientation.
-enum class OrientationMode { replay, dmp };
+// replay: the demo's orientation profile indexed by phase (the paper's experiment); dmp: a
+// quaternion DMP (Ude 2014) that reaches a requested goal orientation; euler: the paper's
+// conclusion, its modified DMP on the hand's yaw, pitch and roll (learn/dmp/euler_angles.hpp).
+enum class OrientationMode { replay, dmp, euler };
 // paper: yaw/pitch/roll from thumb tip, index tip and wrist (paper eq. 6, with atan2): degenerate
 // in a pinch, where thumb and index tips meet (docs/hand-3d.md);
 // palm (default): the frame of the palm plane through wrist, index MCP and pinky MCP.

@@ -26,7 +26,7 @@ struct SkillQuality {
   // When learning smoothed the demo first: the position error against the smoothed demo the DMP
   // was fit to.
   std::optional<double> filtered_rmse, filtered_max;
-  double orientation_rmse_deg = 0;  // quaternion DMP vs the demo as given (0 in replay mode)
+  double orientation_rmse_deg = 0;  // orientation DMP vs the demo as given (0 in replay mode)
 };
 
 struct Skill {
@@ -40,12 +40,15 @@ struct Skill {
   double extent = 0;  // metres: the farthest the demo gets from its start (scaled form)
   Eigen::Matrix<double, 3, Eigen::Dynamic> position_weights;
 
-  // Orientation: the demo's profile (replay mode) and a quaternion DMP (dmp mode); both learned.
+  // Orientation: the demo's profile (replay mode) and a quaternion DMP (dmp mode), both learned
+  // always; with orientation=euler also the modified DMP on the hand's Euler angles, whose start
+  // and goal angles follow from the profile (learn/dmp/euler_angles.hpp).
   std::vector<double> profile_u;  // phase time of each profile sample, increasing, 0 .. 1
   std::vector<Quat> profile;      // end-effector orientation, hemisphere-continuous
   Quat start_orientation = Quat::Identity();
   Quat goal_orientation = Quat::Identity();
   Eigen::Matrix<double, 3, Eigen::Dynamic> orientation_weights;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> euler_weights;  // rows yaw, pitch, roll; euler mode only
 
   // Gripper schedule by phase: the state at u = 0, then each change.
   double grip_initial = 0;

@@ -16,6 +16,7 @@ add_library(mimic_learn
   dmp/skill_model.cpp
   dmp/step_map.cpp
   dmp/spatial_scaling.cpp
+  dmp/euler_angles.cpp
   dmp/rollout.cpp
   dmp/learn_skill.cpp
   recording/trajectory_csv.cpp

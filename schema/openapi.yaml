@@ -538,7 +538,7 @@ paths:
         - {name: version, in: query, schema: {type: integer, minimum: 1}}
         - {name: alias, in: query, schema: {$ref: "#/components/schemas/Name"}}
         - {name: start_orientation, in: query, schema: {type: string}, description: "w,x,y,z"}
-        - {name: goal_orientation, in: query, schema: {type: string}, description: "w,x,y,z (skills learned with orientation=dmp)"}
+        - {name: goal_orientation, in: query, schema: {type: string}, description: "w,x,y,z (skills learned with orientation=dmp or euler)"}
         - {name: duration, in: query, schema: {type: number, minimum: 0.01, maximum: 3600}, description: "tau; default the demo's"}
         - {name: dt, in: query, schema: {type: number, minimum: 0.0001, maximum: 10, default: 0.01}}
         - {name: goal_tolerance, in: query, description: "Metres: at tau the rollout stops if this close to the goal, else it settles (max_overtime). The distance left is in goal_distance (JSON) and the X-Mimic-Goal-Distance header.", schema: {type: number, minimum: 0.000001, maximum: 1, default: 0.001}}

@@ -73,7 +73,7 @@ void add_rollout(CLI::App& app) {
   cmd->add_option("--start", o->start, "Start position x,y,z (m)")->required();
   cmd->add_option("--goal", o->goal, "Goal position x,y,z (m); default the demo's goal");
   cmd->add_option("--start-orientation", o->start_orientation, "Start orientation w,x,y,z");
-  cmd->add_option("--goal-orientation", o->goal_orientation, "Goal orientation w,x,y,z (orientation=dmp)");
+  cmd->add_option("--goal-orientation", o->goal_orientation, "Goal orientation w,x,y,z (orientation=dmp or euler)");
   cmd->add_option("--duration", o->duration, "Duration tau in seconds; default the demo's");
   cmd->add_option("--dt", o->dt, "Output sample spacing in seconds (default 0.01)");
   cmd->add_option("--goal-tolerance", o->goal_tolerance, "Stop at tau when this close, else settle, m (default 0.001)");

@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/rotation.hpp"
 #include "learn/dmp/basis.hpp"
+#include "learn/dmp/euler_angles.hpp"
 #include "learn/dmp/step_map.hpp"
 #include "learn/finite_difference.hpp"
 
@@ -96,17 +97,25 @@ struct PositionResponse {
   MatrixXd free;   // rows x 3
 };
 
+// A linear DMP's terms for position_response: stiffness, damping, start and goal, and whether
+// it is the modified form (the position in that formulation, or the Euler angles).
+struct LinearDmp {
+  double K, D;
+  Vec3 start, goal;
+  bool modified;
+};
+
 PositionResponse position_response(const Basis& basis, const Design& d, const std::vector<double>& u, double tau,
-                                   const Skill& skill, const LearnParams& p) {
+                                   const LinearDmp& dmp) {
   const Eigen::Index rows = d.shape.rows(), b = d.shape.cols();
-  const double K = p.stiffness, D = *skill.params.damping;
-  const bool modified = p.formulation == Formulation::modified;
+  const double K = dmp.K, D = dmp.D;
+  const bool modified = dmp.modified;
   const double basis_gain = modified ? K : 1.0;
   PositionResponse out{MatrixXd::Zero(rows, b), MatrixXd(rows, 3)};
   // Every vector the loop needs, allocated once (this loop is most of a fit's time).
   Eigen::RowVectorXd x = Eigen::RowVectorXd::Zero(b), v = Eigen::RowVectorXd::Zero(b), x_next(b), mid(b), start(b), end(b);
-  Eigen::RowVector3d xf = skill.start.transpose(), vf = Eigen::RowVector3d::Zero();
-  const Eigen::RowVector3d g = skill.goal.transpose(), span = (skill.goal - skill.start).transpose();
+  Eigen::RowVector3d xf = dmp.start.transpose(), vf = Eigen::RowVector3d::Zero();
+  const Eigen::RowVector3d g = dmp.goal.transpose(), span = (dmp.goal - dmp.start).transpose();
   // The weightless drive; only the modified form's depends on the phase.
   auto free_drive = [&](double u_at) -> Eigen::RowVector3d {
     return modified ? Eigen::RowVector3d(K * g - basis.phase(u_at) * K * span) : Eigen::RowVector3d(K * g);
@@ -155,6 +164,42 @@ MatrixXd regress_positions(const PositionResponse& r, const MatrixXd& positions,
   MatrixXd w = solve_normal_equations(gram, r.basis.transpose() * (positions - r.free));
   for (Eigen::Index c = 0; c < 3; ++c) w.col(c) /= scale[c];
   return w;
+}
+
+// The forcing target of one axis at one sample from its value x, velocity v and acceleration a.
+double forcing_target(bool modified, double K, double D, double tau, double x, double v, double a, double x0,
+                      double g, double s) {
+  return modified ? (tau * tau * a + D * tau * v) / K - (g - x) + (g - x0) * s
+                  : tau * tau * a - K * (g - x) + D * tau * v;
+}
+
+// Samples (rows x 3): the demo's n values, then the goal held for the rest rows.
+MatrixXd samples_then_rest(const std::vector<Vec3>& values, Eigen::Index rows) {
+  MatrixXd out(rows, 3);
+  const auto n = static_cast<Eigen::Index>(values.size());
+  for (Eigen::Index i = 0; i < n; ++i) out.row(i) = values[static_cast<std::size_t>(i)].transpose();
+  for (Eigen::Index r = n; r < rows; ++r) out.row(r) = values.back().transpose();
+  return out;
+}
+
+// Forcing targets (rows x 3) of a linear DMP through `values` (the demo's n samples, at rest at
+// the goal after them).
+MatrixXd forcing_targets(const std::vector<Vec3>& values, const Differentiator& diff, const Design& design,
+                         Eigen::Index rows, double tau, const LinearDmp& dmp) {
+  MatrixXd targets(rows, 3);
+  const std::size_t n = values.size();
+  for (int a = 0; a < 3; ++a) {
+    const double x0 = dmp.start[a], g = dmp.goal[a];
+    auto x = [&](std::size_t j) { return values[j][a]; };
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto r = static_cast<Eigen::Index>(i);
+      targets(r, a) = forcing_target(dmp.modified, dmp.K, dmp.D, tau, x(i), diff.at(i, 1, x), diff.at(i, 2, x), x0,
+                                     g, design.s[r]);
+    }
+    for (Eigen::Index r = static_cast<Eigen::Index>(n); r < rows; ++r)  // at rest at the goal
+      targets(r, a) = forcing_target(dmp.modified, dmp.K, dmp.D, tau, g, 0, 0, x0, g, design.s[r]);
+  }
+  return targets;
 }
 
 }  // namespace
@@ -217,33 +262,26 @@ Skill fit_skill(const Demonstration& demo, const LearnParams& params) {
   skill.start = demo.position.front();
   skill.goal = demo.position.back();
   for (const Vec3& p : demo.position) skill.extent = std::max(skill.extent, (p - skill.start).norm());
-  MatrixXd targets(in_position ? 0 : rows, 3);
   VectorXd scale = VectorXd::Ones(3);
-  const bool modified = params.formulation == Formulation::modified;
-  for (int a = 0; a < 3; ++a) {
-    const double x0 = skill.start[a], g = skill.goal[a];
-    if (params.formulation == Formulation::original) {
-      if (std::abs(g - x0) < 1e-4) {
+  const LinearDmp position{K, D, skill.start, skill.goal, params.formulation == Formulation::modified};
+  if (params.formulation == Formulation::original) {
+    for (int a = 0; a < 3; ++a) {
+      const double span = skill.goal[a] - skill.start[a];
+      if (std::abs(span) < 1e-4) {
         const char* axis = a == 0 ? "x" : a == 1 ? "y" : "z";
         throw InputError("formulation",
                          std::string("the original form scales each axis by goal - start, and the "
                                      "demo's ") +
-                             axis + " axis ends " + num(std::abs(g - x0) * 1000) +
+                             axis + " axis ends " + num(std::abs(span) * 1000) +
                              " mm from where it starts: use formulation=scaled (the default) or modified");
       }
-      scale[a] = g - x0;
+      scale[a] = span;
     }
-    if (in_position) continue;  // fitted through the rollout's response, not forcing targets
-    for (std::size_t i = 0; i < n; ++i) {
-      auto x = [&](std::size_t j) { return demo.position[j][a]; };
-      const double xi = x(i), v = diff.at(i, 1, x), acc = diff.at(i, 2, x);
-      const auto r = static_cast<Eigen::Index>(i);
-      targets(r, a) = modified ? (tau * tau * acc + D * tau * v) / K - (g - xi) + (g - x0) * design.s[r]
-                               : tau * tau * acc - K * (g - xi) + D * tau * v;
-    }
-    for (Eigen::Index r = static_cast<Eigen::Index>(n); r < rows; ++r)  // at rest at the goal
-      targets(r, a) = modified ? (g - x0) * design.s[r] : 0.0;
   }
+  // Euler angles (orientation=euler): the paper's modified DMP on the hand's yaw, pitch, roll.
+  const bool euler = params.orientation == OrientationMode::euler;
+  const std::vector<Vec3> angles = euler ? hand_euler_path(demo.orientation) : std::vector<Vec3>{};
+  const LinearDmp euler_dmp{K, D, euler ? angles.front() : Vec3::Zero(), euler ? angles.back() : Vec3::Zero(), true};
 
   // Orientation: the profile to replay and a quaternion DMP.
   std::vector<Quat> q = demo.orientation;
@@ -263,23 +301,30 @@ Skill fit_skill(const Demonstration& demo, const LearnParams& params) {
   }
 
   if (in_position) {
-    // Position by its rollout; orientation (a quaternion DMP is not linear) by its forcing.
-    MatrixXd positions(rows, 3);
-    for (std::size_t i = 0; i < n; ++i) positions.row(static_cast<Eigen::Index>(i)) = demo.position[i].transpose();
-    for (Eigen::Index r = static_cast<Eigen::Index>(n); r < rows; ++r) positions.row(r) = skill.goal.transpose();
-    const PositionResponse response = position_response(basis, design, u_fit, tau, skill, params);
+    // Position (and Euler angles) by the rollout; the quaternion DMP (not linear) by its forcing.
+    const MatrixXd positions = samples_then_rest(demo.position, rows);
+    const PositionResponse response = position_response(basis, design, u_fit, tau, position);
     skill.position_weights = regress_positions(response, positions, scale, params).transpose();
+    if (euler) {
+      const PositionResponse angle_response = position_response(basis, design, u_fit, tau, euler_dmp);
+      skill.euler_weights =
+          regress_positions(angle_response, samples_then_rest(angles, rows), VectorXd::Ones(3), params).transpose();
+    }
     LearnParams ridge = params;
     ridge.regression = Regression::ridge;
     skill.orientation_weights = regress(design, VectorXd::Ones(3), rot_targets, ridge).transpose();
   } else {
-    MatrixXd all_targets(rows, 6);
-    all_targets << targets, rot_targets;
-    VectorXd all_scale(6);
-    all_scale << scale, VectorXd::Ones(3);
+    const Eigen::Index channels = euler ? 9 : 6;
+    MatrixXd all_targets(rows, channels);
+    VectorXd all_scale = VectorXd::Ones(channels);
+    all_targets.leftCols(3) = forcing_targets(demo.position, diff, design, rows, tau, position);
+    all_targets.middleCols(3, 3) = rot_targets;
+    if (euler) all_targets.rightCols(3) = forcing_targets(angles, diff, design, rows, tau, euler_dmp);
+    all_scale.head(3) = scale;
     const MatrixXd weights = regress(design, all_scale, all_targets, params);
     skill.position_weights = weights.leftCols(3).transpose();
-    skill.orientation_weights = weights.rightCols(3).transpose();
+    skill.orientation_weights = weights.middleCols(3, 3).transpose();
+    if (euler) skill.euler_weights = weights.rightCols(3).transpose();
   }
 
   // Gripper schedule: a change between two samples happens halfway between them.

@@ -28,7 +28,7 @@ SkillQuality measure_reproduction(const Skill& skill, const Demonstration& demo)
     const double e = (p - demo.position[i]).norm();
     sum += e * e;
     q.reproduction_max = std::max(q.reproduction_max, e);
-    if (skill.params.orientation == OrientationMode::dmp) {
+    if (skill.params.orientation != OrientationMode::replay) {
       const Quat r = slerp(traj.samples[k].orientation, traj.samples[k + 1].orientation, f);
       const double a = angular_distance(r, demo.orientation[i]) * 180 / std::numbers::pi;
       sum_rot += a * a;

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/rotation.hpp"
+#include "learn/dmp/euler_angles.hpp"
 
 namespace mimic {
 namespace {
@@ -33,10 +34,10 @@ void Rollout::reset(const RolloutRequest& r) {
     throw InputError("start_orientation", "must be a finite quaternion");
   if (r.goal_orientation && !r.goal_orientation->coeffs().allFinite())
     throw InputError("goal_orientation", "must be a finite quaternion");
-  if (r.goal_orientation && sk.params.orientation != OrientationMode::dmp)
+  if (r.goal_orientation && sk.params.orientation == OrientationMode::replay)
     throw InputError("goal_orientation",
                      "this skill replays the demo's orientation (orientation=replay); learn it "
-                     "with orientation=dmp to ask for a goal orientation");
+                     "with orientation=dmp or euler to ask for a goal orientation");
   const double tau = r.duration.value_or(sk.tau);
   if (!std::isfinite(tau) || tau < 0.01 || tau > 3600)
     throw InputError("duration", "must be between 0.01 and 3600 seconds");
@@ -69,7 +70,8 @@ void Rollout::reset(const RolloutRequest& r) {
   }
   rk4_ = sk.params.integrator == Integrator::rk4;
   dmp_orientation_ = sk.params.orientation == OrientationMode::dmp;
-  channels_ = dmp_orientation_ ? kForcingChannels : 3;
+  euler_orientation_ = sk.params.orientation == OrientationMode::euler;
+  channels_ = sk.params.orientation == OrientationMode::replay ? 3 : kForcingChannels;
   tau_ = tau;
   K_ = model_->stiffness();
   D_ = model_->damping();
@@ -92,6 +94,15 @@ void Rollout::reset(const RolloutRequest& r) {
   offset_ = q_start * sk.profile.front().conjugate();
   q_goal_ = r.goal_orientation ? r.goal_orientation->normalized() : Quat(offset_ * sk.goal_orientation);
   if (!dmp_orientation_) offset_.normalize();
+  if (euler_orientation_) {
+    // The requested (or offset) orientations as the angles nearest the demo's own, so the
+    // rollout turns the short way; the demo's exact angles when none is asked for.
+    const bool asked = r.start_orientation || r.goal_orientation;
+    euler_start_ = r.start_orientation ? hand_euler_near(q_start, model_->euler_start()) : model_->euler_start();
+    euler_goal_ = asked ? hand_euler_near(q_goal_, model_->euler_goal() + (euler_start_ - model_->euler_start()))
+                        : model_->euler_goal();
+    euler_scale_ = K_ * (euler_goal_ - euler_start_);
+  }
 
   t_ = 0;
   s_ = 1;
@@ -99,12 +110,15 @@ void Rollout::reset(const RolloutRequest& r) {
   v_.setZero();
   eta_.setZero();
   q_ = q_start;
+  e_ = euler_start_;
+  ev_.setZero();
   model_->forcing(0, f_now_);
   accel_ = dmp_orientation_ ? Vec3((K_ * 2 * quat_log_unit(q_goal_ * q_.conjugate()) +
                                     Vec3(f_now_[3], f_now_[4], f_now_[5])) / tau_)
                             : Vec3::Zero();
   map_ = step_map(K_, D_, tau_, h_, rk4_);
   c_now_ = drive(0, s_, f_now_);
+  ce_now_ = euler_orientation_ ? euler_drive(s_, f_now_) : Vec3::Zero();
   emitted_ = 0;
   done_ = false;
 }
@@ -119,6 +133,11 @@ void Rollout::reset(const RolloutRequest& r) {
   return K_ * goal_ + transform_ * force + blend_drive(u, K_, D_) * residual_;
 }
 
+// The paper's modified DMP on the Euler angles: K g + K f - s K (g - e0).
+[[gnu::always_inline]] inline Vec3 Rollout::euler_drive(double s, const Forcing& f) const {
+  return K_ * euler_goal_ + K_ * Vec3(f[3], f[4], f[5]) - s * euler_scale_;
+}
+
 void Rollout::substep() {
   const double u = t_ * inv_tau_;
   const double s_mid = s_ * decay_half_, s_end = s_ * decay_h_;
@@ -126,16 +145,24 @@ void Rollout::substep() {
   const Vec3 c0 = c_now_;
   model_->forcing(u + h_over_tau_, f_end, channels_);
   const Vec3 c1 = drive(u + h_over_tau_, s_end, f_end);
-  Vec3 cm = Vec3::Zero();
+  Vec3 cm = Vec3::Zero(), cem = Vec3::Zero();
   if (rk4_) {
     Forcing f_mid;
-    model_->forcing(u + 0.5 * h_over_tau_, f_mid, 3);  // the orientation step uses f at t only
+    // The quaternion step uses f at t only; the Euler angles integrate as the position does.
+    model_->forcing(u + 0.5 * h_over_tau_, f_mid, euler_orientation_ ? kForcingChannels : 3);
     cm = drive(u + 0.5 * h_over_tau_, s_mid, f_mid);
+    if (euler_orientation_) cem = euler_drive(s_mid, f_mid);
   }
   const Vec3 x = x_;
   const StepMap& m = map_;
   x_ = m.p_xx * x + m.p_xv * v_ + m.g0_x * c0 + m.gm_x * cm + m.g1_x * c1;
   v_ = m.p_vx * x + m.p_vv * v_ + m.g0_v * c0 + m.gm_v * cm + m.g1_v * c1;
+  if (euler_orientation_) {
+    const Vec3 ce0 = ce_now_, ce1 = euler_drive(s_end, f_end), e = e_;
+    e_ = m.p_xx * e + m.p_xv * ev_ + m.g0_x * ce0 + m.gm_x * cem + m.g1_x * ce1;
+    ev_ = m.p_vx * e + m.p_vv * ev_ + m.g0_v * ce0 + m.gm_v * cem + m.g1_v * ce1;
+    ce_now_ = ce1;
+  }
   if (dmp_orientation_) {
     // tau eta' = K 2 log(g q*) - D eta + f_o,  q' = (1/2) (eta / tau) q: velocity Verlet on the
     // rotation group (second order, one log and one exp per step), the damping taken
@@ -163,6 +190,9 @@ void Rollout::emit() {
   if (dmp_orientation_) {
     out_.orientation = q_;
     out_.angular_velocity = eta_ * inv_tau_;
+  } else if (euler_orientation_) {
+    out_.orientation = gripper_from_hand_euler(e_);
+    out_.angular_velocity = angular_velocity_from_euler_rates(e_, ev_ * inv_tau_);
   } else {
     Quat q;
     Vec3 w_u;

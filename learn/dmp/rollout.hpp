@@ -6,7 +6,8 @@
 // allocates nothing (a test counts allocations). Integration runs in sub-steps of at most
 // max_substep whatever the output spacing dt: RK4 (default) or explicit Euler for the position;
 // velocity Verlet on the rotation group (exp map, second order) for the quaternion DMP, which
-// keeps the quaternion unit-length by construction.
+// keeps the quaternion unit-length by construction; the Euler-angle DMP (orientation=euler) as
+// the position.
 // Time semantics: tau is the duration (the demo's by default); output samples are at t = k dt.
 // After tau the rollout continues, while the position is farther than goal_tolerance from the
 // goal, for at most max_overtime * tau (continue_past_tau = false stops at tau); the trajectory
@@ -26,7 +27,7 @@ struct RolloutRequest {
   std::optional<Vec3> start;  // default: the demo's start
   std::optional<Vec3> goal;   // default: the demo's goal
   std::optional<Quat> start_orientation;  // replay: rotates the demo profile to start here
-  std::optional<Quat> goal_orientation;   // only with orientation=dmp
+  std::optional<Quat> goal_orientation;   // only with orientation=dmp or euler
   std::optional<double> duration;         // tau in seconds; default: the demo's duration
   double dt = 0.01;
   // At tau the rollout stops if within goal_tolerance of the goal; otherwise it settles for at
@@ -55,13 +56,14 @@ class Rollout {
  private:
   // tau v' = K (g - x) - D v + c(t): c(t), the part that does not depend on the state.
   Vec3 drive(double u, double s, const Forcing& f) const;
+  Vec3 euler_drive(double s, const Forcing& f) const;
   void substep();
   void emit();
 
   const SkillModel* model_;
   RolloutRequest request_;
   Formulation form_ = Formulation::scaled;
-  bool rk4_ = true, dmp_orientation_ = false, done_ = true;
+  bool rk4_ = true, dmp_orientation_ = false, euler_orientation_ = false, done_ = true;
   double tau_ = 1, h_ = 1e-3, K_ = 0, D_ = 0, decay_h_ = 1, decay_half_ = 1;
   double inv_tau_ = 1, h_over_tau_ = 1e-3, verlet_damping_ = 1;  // divisions hoisted out of the step
   int substeps_ = 1;
@@ -72,13 +74,16 @@ class Rollout {
   Vec3 residual_ = Vec3::Zero();
   StepMap map_;  // one sub-step of the chosen integrator on the linear part
   Quat offset_ = Quat::Identity(), q_goal_ = Quat::Identity();
+  Vec3 euler_start_ = Vec3::Zero(), euler_goal_ = Vec3::Zero(), euler_scale_ = Vec3::Zero();
   // State.
   double t_ = 0, s_ = 1;
   Vec3 x_, v_, eta_;
   Vec3 accel_ = Vec3::Zero();  // d(eta)/dt at the current state (orientation DMP)
   Quat q_ = Quat::Identity();
+  Vec3 e_ = Vec3::Zero(), ev_ = Vec3::Zero();  // Euler angles and tau times their rates
   Forcing f_now_{};
   Vec3 c_now_ = Vec3::Zero();  // drive(s_, f_now_), shared by the next step and the output
+  Vec3 ce_now_ = Vec3::Zero();  // euler_drive(s_, f_now_)
   TrajectorySample out_;
 };
 

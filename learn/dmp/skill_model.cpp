@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/rotation.hpp"
+#include "learn/dmp/euler_angles.hpp"
 #include "learn/finite_difference.hpp"
 
 namespace mimic {
@@ -13,6 +14,8 @@ namespace {
 void check_consistent(const Skill& s) {
   if (s.position_weights.cols() != s.params.bases || s.orientation_weights.cols() != s.params.bases)
     throw InputError("position.weights", "must have one column per basis function");
+  if (s.params.orientation == OrientationMode::euler && s.euler_weights.cols() != s.params.bases)
+    throw InputError("orientation.euler_weights", "must have one column per basis function with orientation euler");
   if (s.profile.size() != s.profile_u.size() || s.profile.size() < 2)
     throw InputError("orientation.profile", "needs at least 2 samples");
   if (!(s.tau > 0)) throw InputError("tau", "must be positive");
@@ -35,7 +38,7 @@ SkillModel::SkillModel(Skill skill)
     const double ds_du = -basis_.alpha_s() * s;
     auto& node = table_[static_cast<std::size_t>(k)];
     for (int c = 0; c < kForcingChannels; ++c) {
-      const auto& w = c < 3 ? skill_.position_weights : skill_.orientation_weights;
+      const auto& w = weights(c);
       double v = 0, dv = 0;
       for (int i = first; i < last; ++i) {
         v += w(c % 3, i) * g[static_cast<std::size_t>(i)];
@@ -65,6 +68,11 @@ SkillModel::SkillModel(Skill skill)
   } else {
     profile_w_[0] = profile_w_[1] = rotation_between(profile_q_[0], profile_q_[1]) / (u[1] - u[0]);
   }
+  if (skill_.params.orientation == OrientationMode::euler) {
+    const std::vector<Vec3> angles = hand_euler_path(skill_.profile);
+    euler_start_ = angles.front();
+    euler_goal_ = angles.back();
+  }
   cell_segment_.resize(kProfileCells);
   std::size_t seg = 0;
   for (int c = 0; c < kProfileCells; ++c) {
@@ -74,11 +82,16 @@ SkillModel::SkillModel(Skill skill)
   }
 }
 
+const Eigen::Matrix<double, 3, Eigen::Dynamic>& SkillModel::weights(int channel) const {
+  if (channel < 3) return skill_.position_weights;
+  return skill_.params.orientation == OrientationMode::euler ? skill_.euler_weights : skill_.orientation_weights;
+}
+
 void SkillModel::forcing_exact(double u, Forcing& out) const {
   std::vector<double> g(static_cast<std::size_t>(basis_.size()));
   basis_.shape(basis_.phase(u), g.data());
   for (int c = 0; c < kForcingChannels; ++c) {
-    const auto& w = c < 3 ? skill_.position_weights : skill_.orientation_weights;
+    const auto& w = weights(c);
     double v = 0;
     for (int i = 0; i < basis_.size(); ++i) v += w(c % 3, i) * g[static_cast<std::size_t>(i)];
     out[static_cast<std::size_t>(c)] = v;

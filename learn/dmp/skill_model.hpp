@@ -15,7 +15,8 @@
 
 namespace mimic {
 
-inline constexpr int kForcingChannels = 6;  // position x y z, rotation x y z
+// Position x y z, then rotation x y z (quaternion DMP) or yaw pitch roll (orientation=euler).
+inline constexpr int kForcingChannels = 6;
 using Forcing = std::array<double, kForcingChannels>;
 
 class SkillModel {
@@ -43,7 +44,14 @@ class SkillModel {
   // The gripper schedule at phase time u.
   double gripper(double u) const;
 
+  // orientation=euler: the demo's first and last hand angles (yaw, pitch, roll), continuous along
+  // its profile (learn/dmp/euler_angles.hpp); zero otherwise.
+  const Vec3& euler_start() const { return euler_start_; }
+  const Vec3& euler_goal() const { return euler_goal_; }
+
  private:
+  const Eigen::Matrix<double, 3, Eigen::Dynamic>& weights(int channel) const;
+
   Skill skill_;
   Basis basis_;
   double damping_;
@@ -58,6 +66,7 @@ class SkillModel {
   std::vector<double> profile_inv_du_;  // 1 / (u[k+1] - u[k]): no division per lookup
   double profile_cell_scale_ = 1;       // kProfileCells / (u.back() - u.front())
   std::vector<std::uint32_t> cell_segment_;
+  Vec3 euler_start_ = Vec3::Zero(), euler_goal_ = Vec3::Zero();
 };
 
 // Inline: called twice per rollout sub-step.

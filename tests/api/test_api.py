@@ -4,6 +4,7 @@ response held to the OpenAPI document; restart with pending and interrupted jobs
 lock; a newer database refused; auth; upload limits; export -> import -> identical trajectories.
 Usage: test_api.py MIMICD_BINARY EXAMPLE_CSV"""
 import json
+import math
 import os
 import shutil
 import socket
@@ -230,6 +231,25 @@ class Api(ServerTestCase):
         self.call("GET", f"/v1/demos/{demo}", status=200)
         self.call("DELETE", "/v1/libraries/paper/skills/sponge-to-box/aliases/stable", status=204)
         self.call("DELETE", "/v1/libraries/paper/skills/sponge-to-box/aliases/stable", status=404)
+
+    def test_euler_orientation_version_reaches_a_goal_orientation(self):
+        demo, _ = self.learned_skill("euler", "skill")
+        r = self.call("POST", "/v1/libraries/euler/skills/skill/versions",
+                      {"demo": demo, "params": {"orientation": "euler"}}, 202)
+        version = self.server.wait_job(r.json()["job"]["id"])["result_version"]
+        doc = self.call("GET", f"/v1/libraries/euler/skills/skill/versions/{version}?include_skill=true", status=200).json()
+        self.assertEqual(doc["params"]["orientation"], "euler")
+        self.assertEqual(len(doc["skill_document"]["orientation"]["euler_weights"]), 3)
+        # A goal orientation 109 deg from the demo's: the paper's modified form arrives late, 2.6 deg
+        # short (docs/dmp.md#orientation-orientation), where the demo's own goal would leave all 109.
+        goal = (0.5, 0.5, 0.5, 0.5)
+        base = f"/v1/libraries/euler/skills/skill/trajectory?start={q(PAIRS[0][0])}&goal={q(PAIRS[0][1])}&version={version}"
+
+        def degrees_left(t):
+            dot = abs(sum(a * b for a, b in zip(t["orientation"][-1], goal)))
+            return 2 * math.degrees(math.acos(min(1.0, dot)))
+        self.assertGreater(degrees_left(self.call("GET", base, status=200).json()), 100)
+        self.assertLess(degrees_left(self.call("GET", base + f"&goal_orientation={q(goal)}", status=200).json()), 3.5)
 
     def test_export_import_gives_identical_trajectories(self):
         demo, _ = self.learned_skill("exp", "skill")

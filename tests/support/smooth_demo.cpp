@@ -31,4 +31,28 @@ Demonstration smooth_demo(double duration, double rate) {
   return d;
 }
 
+Demonstration hand_turn_demo(double pitch_from_deg, double pitch_to_deg, double pitch_bump_deg) {
+  Demonstration d = smooth_demo();
+  const double deg = std::numbers::pi / 180;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const double s = d.t[i] / d.t.back();
+    const double mj = s * s * s * (10 - 15 * s + 6 * s * s), bump = std::pow(std::sin(std::numbers::pi * s), 2);
+    const double pitch = pitch_from_deg + (pitch_to_deg - pitch_from_deg) * mj + pitch_bump_deg * bump;
+    d.orientation[i] = gripper_from_hand(quat_from_euler({(40 - 50 * mj) * deg, pitch * deg, 15 * deg * bump}));
+  }
+  return d;
+}
+
+Demonstration hand_tip_over_demo(double miss_deg) {
+  Demonstration d = smooth_demo();
+  const double deg = std::numbers::pi / 180;
+  const Quat start = quat_from_euler({std::numbers::pi, 45 * deg, 0});
+  const Vec3 axis = Vec3(0, std::cos(miss_deg * deg), std::sin(miss_deg * deg));
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const double s = d.t[i] / d.t.back(), mj = s * s * s * (10 - 15 * s + 6 * s * s);
+    d.orientation[i] = gripper_from_hand(Quat(Eigen::AngleAxisd(-90 * deg * mj, axis)) * start);
+  }
+  return d;
+}
+
 }  // namespace mimic::fixtures

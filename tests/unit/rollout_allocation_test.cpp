@@ -25,7 +25,7 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 using namespace mimic;
 
 TEST(RolloutAllocation, SteppingAllocatesNothing) {
-  for (OrientationMode mode : {OrientationMode::replay, OrientationMode::dmp}) {
+  for (OrientationMode mode : {OrientationMode::replay, OrientationMode::dmp, OrientationMode::euler}) {
     LearnParams p;
     p.orientation = mode;
     const SkillModel model(learn_skill(fixtures::smooth_demo(), p));
