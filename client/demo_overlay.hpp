@@ -4,10 +4,10 @@
 // scaled from first to last sample onto the trajectory's duration.
 #include <string>
 
-#include "sim/execution_output.hpp"
+#include "core/pose_plot.hpp"
 
 namespace mimic::cli {
 
-sim::DemoOverlay load_demo_overlay(const std::string& path, double trajectory_duration);
+DemoOverlay load_demo_overlay(const std::string& path, double trajectory_duration);
 
 }  // namespace mimic::cli

@@ -12,7 +12,8 @@ add_library(mimic_core
   json_demonstration.cpp
   csv.cpp
   trajectory_writer.cpp
-  svg_plot.cpp)
+  svg_plot.cpp
+  pose_plot.cpp)
 target_include_directories(mimic_core PUBLIC ${MIMIC_ROOT})
 target_link_libraries(mimic_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 mimic_warnings(mimic_core)

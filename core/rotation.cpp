@@ -32,6 +32,7 @@ Quat quat_y(double a) { return Quat(std::cos(a / 2), 0, std::sin(a / 2), 0); }
 Quat quat_z(double a) { return Quat(std::cos(a / 2), 0, 0, std::sin(a / 2)); }
 
 Quat gripper_from_hand(const Quat& hand) { return hand * quat_y(std::numbers::pi / 2); }
+Quat hand_from_gripper(const Quat& gripper) { return gripper * quat_y(-std::numbers::pi / 2); }
 
 Vec3 quat_log(const Quat& qin) {
   Quat q = qin.normalized();

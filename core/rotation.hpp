@@ -29,6 +29,9 @@ Quat quat_z(double angle);
 // The paper's gripper rotation q_d = q_h * q_y(pi/2): the gripper's approach axis points down
 // when the hand lies flat (right multiplication: about the hand's own Y axis).
 Quat gripper_from_hand(const Quat& hand);
+// Its inverse, q_d q_y(-pi/2): the frame whose Euler angles the paper's figures show (the
+// gripper frame's own sit at gimbal lock when the hand is flat).
+Quat hand_from_gripper(const Quat& gripper);
 
 // Logarithmic map of a unit quaternion: the rotation vector divided by two (|v| = angle / 2),
 // taking the short way (w >= 0). quat_exp is its inverse.

@@ -14,6 +14,9 @@ namespace mimic {
 // thumb-index distance with the params' grasp schedule (threshold or auto, dwell).
 Demonstration demonstration_from_track(HandTrack track, const LearnParams& params,
                                        GapReport* gaps = nullptr);
+// The same track as a HandTrack (gaps filled, grasp re-thresholded, smoothed), for plots beside
+// what was learned from it.
+HandTrack track_as_learned(HandTrack track, const LearnParams& params, GapReport* gaps = nullptr);
 
 // Mean filter on positions and, in the tangent space of each sample, orientations; grip as is.
 Demonstration smooth_demonstration(const Demonstration& demo, int k);

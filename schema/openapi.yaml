@@ -329,9 +329,10 @@ paths:
   /v1/demos/{id}/track:
     parameters: [{$ref: "#/components/parameters/demo_id"}]
     get:
-      summary: The extracted track (a demonstration or a hand track), as JSON or CSV
+      summary: The extracted track (a demonstration or a hand track), as JSON, CSV or the paper's Fig. 4 (SVG)
       parameters:
-        - {name: format, in: query, schema: {enum: [json, csv]}}
+        - {name: format, in: query, schema: {enum: [json, csv, svg]}, description: "Or the Accept header. svg: a hand track's yaw, pitch and roll raw against mean-filtered, its thumb-index distance with the grasp thresholds, and the grasp flag (the paper's Fig. 4; 400 for a trajectory demo)."}
+        - {name: filter_window, in: query, schema: {type: integer, minimum: 1, maximum: 301}, description: "With format=svg: the mean filter's window in frames; default a third of a second of the track's frames, as learning uses."}
       responses:
         "200":
           description: The track.
@@ -345,9 +346,11 @@ paths:
                   qw, qx, qy, qz, yaw, pitch, roll, thumb_index, grasp, landmarks_agreed, hand_scale,
                   then l0_x, l0_y, l0_z ... l20_z (the 21 3D landmarks, empty on gaps). A demonstration:
                   t, x, y, z, qw, qx, qy, qz, grip.
+            image/svg+xml: {schema: {type: string}}
         "400": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
   /v1/jobs/{id}:
     parameters: [{name: id, in: path, required: true, schema: {type: integer, minimum: 1}}]
     get:
@@ -544,7 +547,7 @@ paths:
         - {name: goal_tolerance, in: query, description: "Metres: at tau the rollout stops if this close to the goal, else it settles (max_overtime). The distance left is in goal_distance (JSON) and the X-Mimic-Goal-Distance header.", schema: {type: number, minimum: 0.000001, maximum: 1, default: 0.001}}
         - {name: continue_past_tau, in: query, schema: {type: boolean, default: true}}
         - {name: max_overtime, in: query, description: "Settling past tau, in units of tau.", schema: {type: number, minimum: 0, maximum: 2, default: 0.1}}
-        - {name: format, in: query, schema: {enum: [json, csv, msgpack]}, description: "Or the Accept header."}
+        - {name: format, in: query, schema: {enum: [json, csv, msgpack, svg]}, description: "Or the Accept header. svg: the paper's Fig. 5, X, Y, Z, yaw, pitch, roll and gripper over time beside the demonstration the version learned from, and its thumb-index distance."}
         - name: precision
           in: query
           schema: {oneOf: [{const: full}, {type: integer, minimum: 0, maximum: 15}], default: 9}
@@ -560,6 +563,7 @@ paths:
             application/json: {schema: {$ref: "trajectory.schema.json"}}
             text/csv: {schema: {type: string}}
             application/msgpack: {schema: {type: string, contentEncoding: binary}}
+            image/svg+xml: {schema: {type: string}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}

@@ -4,8 +4,11 @@
 #include <set>
 
 #include "core/json_codec.hpp"
+#include "learn/gap_filling.hpp"
+#include "learn/mean_filter.hpp"
 #include "learn/recording/archive_extract.hpp"
 #include "learn/recording/realsense_bag.hpp"
+#include "learn/track_plot.hpp"
 #include "server/app.hpp"
 #include "server/jobs.hpp"
 #include "server/query.hpp"
@@ -109,6 +112,23 @@ Response upload(App& app, Request& r) {
   return res;
 }
 
+// The paper's Fig. 4 for a demo's hand track: yaw, pitch, roll raw against mean-filtered (with
+// `filter_window`, else a third of a second as learning would), the thumb-index distance with its
+// thresholds and the grasp flag. The stored track is the raw one: each version filters it.
+std::string track_figure(const storage::DemoRow& d, const Json& content, const QueryReader& q) {
+  if (*d.content_kind != "hand_track")
+    throw ApiError(http::status::bad_request, "invalid_parameter",
+                   "format=svg draws a hand track (the paper's Fig. 4); demo " + std::to_string(d.id) +
+                       " is a trajectory: ask for json or csv",
+                   "format");
+  const HandTrack raw = hand_track_from_json(content);
+  HandTrack filled = raw;
+  fill_gaps(filled, LearnParams{}.max_gap);
+  const auto window = q.integer("filter_window", 1, 301);
+  const int k = window ? static_cast<int>(*window) : default_track_filter_window(frame_period(raw));
+  return track_plot_svg(raw, smooth_track(filled, k), "demo " + std::to_string(d.id) + ": " + d.name);
+}
+
 }  // namespace
 
 void add_demo_routes(Router& router, App& app) {
@@ -141,12 +161,16 @@ void add_demo_routes(Router& router, App& app) {
     if (d.status != storage::Status::done || !d.content)
       throw ApiError(http::status::conflict, "not_ready",
                      "demo " + std::to_string(d.id) + " is " + storage::to_string(d.status) + "; its track exists once it is done");
-    const std::string format = QueryReader(r).text("format").value_or(
-        r.header(http::field::accept).find("text/csv") != std::string::npos ? "csv" : "json");
+    QueryReader q(r);
+    const std::string accept = r.header(http::field::accept);
+    const std::string format = q.text("format").value_or(accept.find("text/csv") != std::string::npos ? "csv"
+                                                         : accept.find("image/svg+xml") != std::string::npos ? "svg"
+                                                                                                              : "json");
     if (format == "json") return Response{http::status::ok, "application/json", *d.content + "\n", {}};
-    if (format != "csv")
-      throw ApiError(http::status::bad_request, "invalid_parameter", "format must be json or csv", "format");
+    if (format != "csv" && format != "svg")
+      throw ApiError(http::status::bad_request, "invalid_parameter", "format must be json, csv or svg", "format");
     const Json content = Json::parse(*d.content);
+    if (format == "svg") return Response{http::status::ok, "image/svg+xml", track_figure(d, content, q), {}};
     if (*d.content_kind == "demonstration")
       return Response{http::status::ok, "text/csv", demonstration_to_csv(demonstration_from_json(content)), {}};
     std::string csv = "t,valid,interpolated,gap,x,y,z,qw,qx,qy,qz,yaw,pitch,roll,thumb_index,grasp,landmarks_agreed,hand_scale";

@@ -5,8 +5,10 @@
 #include "core/error.hpp"
 #include "core/json_codec.hpp"
 #include "core/json_reader.hpp"
+#include "core/pose_plot.hpp"
 #include "core/trajectory_writer.hpp"
 #include "learn/dmp/rollout.hpp"
+#include "learn/demonstration.hpp"
 #include "server/app.hpp"
 #include "server/query.hpp"
 
@@ -105,15 +107,41 @@ NumberFormat precision_of(const QueryReader& q) {
 
 std::string format_of(const Request& r) {
   if (auto f = QueryReader(r).text("format")) {
-    if (*f != "json" && *f != "csv" && *f != "msgpack")
-      throw ApiError(http::status::bad_request, "invalid_parameter", "format must be json, csv or msgpack", "format");
+    if (*f != "json" && *f != "csv" && *f != "msgpack" && *f != "svg")
+      throw ApiError(http::status::bad_request, "invalid_parameter", "format must be json, csv, msgpack or svg", "format");
     return *f;
   }
   const std::string accept = r.header(http::field::accept);
   if (accept.find("text/csv") != std::string::npos) return "csv";
+  if (accept.find("image/svg+xml") != std::string::npos) return "svg";
   if (accept.find("application/msgpack") != std::string::npos || accept.find("application/x-msgpack") != std::string::npos)
     return "msgpack";
   return "json";
+}
+
+// The paper's Fig. 5 for a generated trajectory: X, Y, Z, yaw, pitch, roll and gripper beside the
+// demonstration the version learned from (as it learned it: a hand track mean-filtered with the
+// version's window, with its thumb-index distance), on the trajectory's time axis by phase.
+// Without a demo (an imported version) the trajectory alone.
+std::string trajectory_figure(App& app, const Request& r, const Resolved& skill, const RolloutRequest& req,
+                              const Trajectory& traj) {
+  const storage::VersionRow row = app.store().version(r.param("lib"), r.param("skill"), skill.version);
+  std::optional<DemoOverlay> demo;
+  if (row.demo_id) {
+    const storage::DemoRow d = app.store().demo(*row.demo_id);
+    if (d.content && d.content_kind) {
+      const Json content = Json::parse(*d.content);
+      if (*d.content_kind == "hand_track") {
+        demo = demo_overlay(track_as_learned(hand_track_from_json(content), skill.model->skill().params));
+      } else {
+        demo = demo_overlay(demonstration_from_json(content));
+      }
+      fit_to_duration(*demo, req.duration.value_or(skill.model->skill().tau), "demo");
+    }
+  }
+  const std::string title = r.param("lib") + "/" + r.param("skill") + " version " + std::to_string(skill.version);
+  return pose_plot_svg(title, {pose_series(traj, "generated", "#1f5fbf", false)}, "gripper [1 closed]",
+                       demo ? &*demo : nullptr);
 }
 
 }  // namespace
@@ -141,6 +169,9 @@ void add_trajectory_routes(Router& router, App& app) {
       res.content_type = "application/msgpack";
       const auto bytes = Json::to_msgpack(to_json(traj));
       res.body.assign(bytes.begin(), bytes.end());
+    } else if (format == "svg") {
+      res.content_type = "image/svg+xml";
+      res.body = trajectory_figure(app, r, skill, req, traj);
     } else {
       write_trajectory_json(traj, res.body, precision);
     }

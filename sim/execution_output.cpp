@@ -8,7 +8,6 @@
 
 #include "core/append_printf.hpp"
 #include "core/rotation.hpp"
-#include "core/svg_plot.hpp"
 
 namespace mimic::sim {
 
@@ -16,9 +15,8 @@ namespace {
 
 constexpr double to_deg = 180 / std::numbers::pi;
 
-// The hand's yaw, pitch and roll (the paper's Fig. 5 and eq. 6): the gripper frame is
-// q_hand q_y(pi/2), whose own Euler angles sit at gimbal lock (its x axis points down).
-EulerYpr angles(const Eigen::Quaterniond& gripper) { return euler_from_quat(gripper * quat_y(-std::numbers::pi / 2)); }
+// The hand's yaw, pitch and roll (the paper's Fig. 5 and eq. 6).
+EulerYpr angles(const Eigen::Quaterniond& gripper) { return euler_from_quat(hand_from_gripper(gripper)); }
 
 }  // namespace
 
@@ -66,54 +64,18 @@ nlohmann::json execution_report_json(const ExecutionReport& r) {
 }
 
 std::string execution_plot_svg(const std::vector<ExecutionSample>& log, const std::string& title, const DemoOverlay* demo) {
-  using Get = double (*)(const ExecutionSample&);
-  using DemoGet = double (*)(const DemoOverlay&, std::size_t);
-  struct Channel {
-    const char* label;
-    Get desired, actual;
-    DemoGet demo;
-  };
-  const Channel channels[] = {
-      {"X [m]", [](const ExecutionSample& s) { return s.desired_position.x(); }, [](const ExecutionSample& s) { return s.position.x(); },
-       [](const DemoOverlay& d, std::size_t i) { return d.position[i].x(); }},
-      {"Y [m]", [](const ExecutionSample& s) { return s.desired_position.y(); }, [](const ExecutionSample& s) { return s.position.y(); },
-       [](const DemoOverlay& d, std::size_t i) { return d.position[i].y(); }},
-      {"Z [m]", [](const ExecutionSample& s) { return s.desired_position.z(); }, [](const ExecutionSample& s) { return s.position.z(); },
-       [](const DemoOverlay& d, std::size_t i) { return d.position[i].z(); }},
-      {"yaw [deg]", [](const ExecutionSample& s) { return angles(s.desired_orientation).yaw * to_deg; },
-       [](const ExecutionSample& s) { return angles(s.orientation).yaw * to_deg; },
-       [](const DemoOverlay& d, std::size_t i) { return angles(d.orientation[i]).yaw * to_deg; }},
-      {"pitch [deg]", [](const ExecutionSample& s) { return angles(s.desired_orientation).pitch * to_deg; },
-       [](const ExecutionSample& s) { return angles(s.orientation).pitch * to_deg; },
-       [](const DemoOverlay& d, std::size_t i) { return angles(d.orientation[i]).pitch * to_deg; }},
-      {"roll [deg]", [](const ExecutionSample& s) { return angles(s.desired_orientation).roll * to_deg; },
-       [](const ExecutionSample& s) { return angles(s.orientation).roll * to_deg; },
-       [](const DemoOverlay& d, std::size_t i) { return angles(d.orientation[i]).roll * to_deg; }},
-      {"gripper: 1 closed; 1 - width / 8 cm", [](const ExecutionSample& s) { return s.desired_gripper; },
-       [](const ExecutionSample& s) { return 1 - s.finger_width / 0.08; }, [](const DemoOverlay& d, std::size_t i) { return d.grip[i]; }},
-  };
-  const std::vector<double> demo_t = demo ? demo->t : std::vector<double>{};
-  std::vector<PlotPanel> panels;
-  for (const Channel& c : channels) {
-    PlotSeries desired{"desired", "#1f5fbf", true, {}, {}}, actual{"actual", "#c0392b", false, {}, {}};
-    for (const ExecutionSample& s : log) {
-      desired.t.push_back(s.t);
-      desired.value.push_back(c.desired(s));
-      actual.t.push_back(s.t);
-      actual.value.push_back(c.actual(s));
-    }
-    PlotPanel panel{c.label, {std::move(desired), std::move(actual)}, std::nullopt};
-    if (!demo_t.empty()) {
-      PlotSeries shown{"demonstration", "#27ae60", false, demo_t, {}};
-      for (std::size_t i = 0; i < demo_t.size(); ++i) shown.value.push_back(c.demo(*demo, i));
-      panel.series.push_back(std::move(shown));
-    }
-    panels.push_back(std::move(panel));
+  PoseSeries desired{"desired", "#1f5fbf", true, {}, {}, {}, {}}, actual{"actual", "#c0392b", false, {}, {}, {}, {}};
+  for (const ExecutionSample& s : log) {
+    desired.t.push_back(s.t);
+    desired.position.push_back(s.desired_position);
+    desired.orientation.push_back(s.desired_orientation);
+    desired.gripper.push_back(s.desired_gripper);
+    actual.t.push_back(s.t);
+    actual.position.push_back(s.position);
+    actual.orientation.push_back(s.orientation);
+    actual.gripper.push_back(1 - s.finger_width / 0.08);
   }
-  if (!demo_t.empty() && demo->thumb_index.size() == demo_t.size())
-    panels.push_back({"thumb-index distance [m] (demonstration)", {PlotSeries{"demonstration", "#27ae60", false, demo_t, demo->thumb_index}},
-                      std::nullopt});
-  return svg_plot(title, panels);
+  return pose_plot_svg(title, {std::move(desired), std::move(actual)}, "gripper: 1 closed; 1 - width / 8 cm", demo);
 }
 
 }  // namespace mimic::sim

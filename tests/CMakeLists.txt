@@ -19,7 +19,7 @@ mimic_test(test_core unit/rotation_test.cpp unit/learn_params_test.cpp unit/json
 mimic_test(test_features unit/camera_test.cpp unit/depth_lookup_test.cpp unit/hand_features_test.cpp
   unit/mean_filter_test.cpp unit/gap_filling_test.cpp unit/finite_difference_test.cpp
   unit/demonstration_test.cpp unit/trajectory_csv_test.cpp unit/grasp_schedule_test.cpp unit/hand_fit_test.cpp
-  unit/track_plot_test.cpp)
+  unit/track_plot_test.cpp unit/pose_plot_test.cpp)
 mimic_test(test_dmp unit/dmp_test.cpp unit/euler_dmp_test.cpp unit/spatial_scaling_test.cpp support/generalization.cpp)
 mimic_test(test_rollout_allocation unit/rollout_allocation_test.cpp)
 mimic_test(test_tflite unit/tflite_ops_test.cpp unit/tflite_gemm_test.cpp unit/tflite_models_test.cpp)

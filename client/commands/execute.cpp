@@ -90,7 +90,7 @@ void add_execute(CLI::App& app) {
     o->run.control.law = o->law == "paper" ? sim::ImpedanceLaw::paper : sim::ImpedanceLaw::tracking;
     const Trajectory trajectory = fetch(*o, *server);
     if (!o->demo_file.empty() && o->plot_file.empty()) throw InputError("--demo", "is drawn in the plot: give --plot too");
-    std::optional<sim::DemoOverlay> demo;  // read before the run, so a bad file costs nothing
+    std::optional<DemoOverlay> demo;  // read before the run, so a bad file costs nothing
     if (!o->demo_file.empty()) demo = load_demo_overlay(o->demo_file, trajectory.samples.back().t);
     const std::optional<sim::Scene> scene = load_scene(*o, trajectory);
     if (!o->write_scene.empty() && scene) write_file_atomically(o->write_scene, sim::scene_to_json(*scene).dump(1) + "\n");

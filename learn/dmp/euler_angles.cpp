@@ -16,7 +16,7 @@ constexpr double kPi = std::numbers::pi;
 bool at_gimbal_lock(double pitch) { return std::cos(pitch) < 1e-6; }
 
 Vec3 hand_euler(const Quat& gripper) {
-  const Quat h = (gripper * quat_y(-kPi / 2)).normalized();
+  const Quat h = hand_from_gripper(gripper).normalized();
   const EulerYpr e = euler_from_quat(h);
   if (at_gimbal_lock(e.pitch)) {
     const double r01 = 2 * (h.x() * h.y() - h.w() * h.z()), r11 = 1 - 2 * (h.x() * h.x() + h.z() * h.z());

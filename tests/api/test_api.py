@@ -108,6 +108,8 @@ class Api(ServerTestCase):
         csv = self.call("GET", f"/v1/demos/{demo}/track?format=csv", status=200).body.decode()
         self.assertTrue(csv.startswith("t,x,y,z,qw,qx,qy,qz,grip\n"))
         self.call("GET", f"/v1/demos/{demo}/track?format=xml", status=400)
+        # Fig. 4 is a hand track's; this demo is a trajectory (CSV).
+        self.assertEqual(self.call("GET", f"/v1/demos/{demo}/track?format=svg", status=400).json()["error"]["field"], "format")
 
         # Identical demo + params: the existing version, at once.
         same = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/versions", {"demo": demo}, 200).json()

@@ -67,6 +67,27 @@ class Recordings(ServerTestCase):
         self.assertEqual(t["kind"], "trajectory")
         self.assertGreater(len(t["t"]), 10)
 
+        # The paper's figures, for a web face: Fig. 4 of the track (raw against filtered, by
+        # default a third of a second of its 30 fps: k = 10), and Fig. 5 of a trajectory beside
+        # the demonstration it learned from, with the demonstration's thumb-index distance.
+        fig4 = self.call("GET", f"/v1/demos/{demo_id}/track?format=svg", status=200)
+        self.assertEqual(fig4.headers["content-type"], "image/svg+xml")
+        svg = fig4.body.decode()
+        for label in ("yaw [deg]", "pitch [deg]", "roll [deg]", "mean filter, k = 10", "thumb-index distance", "time [s]"):
+            self.assertIn(label, svg)
+        by_accept = self.call("GET", f"/v1/demos/{demo_id}/track?filter_window=5", headers={"Accept": "image/svg+xml"}, status=200)
+        self.assertIn("mean filter, k = 5", by_accept.body.decode())
+        err = self.call("GET", f"/v1/demos/{demo_id}/track?format=svg&filter_window=0", status=400).json()["error"]
+        self.assertEqual(err["field"], "filter_window")
+        fig5 = self.call("GET", "/v1/libraries/rec/skills/slide/trajectory?start=0.1,0.1,0.8&goal=0.2,0.1,0.8&format=svg", status=200)
+        self.assertEqual(fig5.headers["content-type"], "image/svg+xml")
+        svg = fig5.body.decode()
+        for label in ("X [m]", "yaw [deg]", "gripper [1 closed]", "generated", "demonstration",
+                      "thumb-index distance [m] (demonstration)", "time [s]", "rec/slide version 1"):
+            self.assertIn(label, svg)
+        # Seven panels of the generated trajectory and the demonstration, and the distance.
+        self.assertEqual(svg.count("<polyline"), 7 * 2 + 1)
+
     def test_extraction_uses_the_orientation_feature_it_is_asked_to_learn_with(self):
         self.call("POST", "/v1/libraries", {"name": "feat"}, 201)
         body = read(archives.make_tar(self.recording("good"), os.path.join(self.work, "feat.tar"), "w"))
