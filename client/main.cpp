@@ -4,9 +4,11 @@
 #include <exception>
 
 #include "client/commands/commands.hpp"
+#include "core/build_info.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"mimic: learn robot skills from hand demonstrations"};
+  app.set_version_flag("--version", "mimic " + mimic::build_info().version);
   app.require_subcommand(1);
   mimic::cli::add_learn(app);
   mimic::cli::add_rollout(app);
@@ -20,6 +22,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "mimic: %s (see mimic --help)\n", e.what());

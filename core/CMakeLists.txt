@@ -13,7 +13,11 @@ add_library(mimic_core
   csv.cpp
   trajectory_writer.cpp
   svg_plot.cpp
-  pose_plot.cpp)
+  pose_plot.cpp
+  build_info.cpp)
 target_include_directories(mimic_core PUBLIC ${MIMIC_ROOT})
 target_link_libraries(mimic_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+# The version and build type, for build_info.cpp alone (a new version recompiles one file).
+set_source_files_properties(build_info.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MIMIC_VERSION=\"${PROJECT_VERSION}\";MIMIC_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
 mimic_warnings(mimic_core)

@@ -250,6 +250,24 @@ paths:
         "200":
           description: Text exposition format.
           content: {text/plain: {schema: {type: string}}}
+  /v1/version:
+    get:
+      summary: The running build (as mimicd --version and the mimic_build_info metric)
+      responses:
+        "200":
+          description: The build.
+          content:
+            application/json:
+              schema:
+                type: object
+                additionalProperties: false
+                required: [name, version, build_type, compiler, skill_schema_version]
+                properties:
+                  name: {const: mimicd}
+                  version: {type: string, description: "The release, e.g. 0.1.0."}
+                  build_type: {type: string, description: "CMake's build type (Release, Debug, ...)."}
+                  compiler: {type: string}
+                  skill_schema_version: {type: integer, description: "The schema_version of the skill documents it writes and reads."}
   /v1/openapi.json:
     get:
       summary: This document, with the JSON Schemas bundled

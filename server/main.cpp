@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "core/build_info.hpp"
 #include "server/app.hpp"
 #include "server/http_server.hpp"
 #include "storage/sqlite_store.hpp"
@@ -37,6 +38,7 @@ void from_env(const char* name, T& value) {
 int main(int argc, char** argv) {
   ServerConfig config;
   CLI::App cli{"mimicd: the Mimic skill server"};
+  cli.set_version_flag("--version", "mimicd " + mimic::build_info().version);
   try {
     from_env("MIMIC_ADDRESS", config.address);
     from_env("MIMIC_PORT", config.port);
@@ -78,6 +80,8 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return cli.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "mimicd: %s (see mimicd --help)\n", e.what());

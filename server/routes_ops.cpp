@@ -1,4 +1,5 @@
-// Operations: liveness, readiness, metrics and the API description.
+// Operations: liveness, readiness, metrics, the build and the API description.
+#include "core/build_info.hpp"
 #include "server/app.hpp"
 #include "server/openapi_json.hpp"
 
@@ -20,7 +21,18 @@ void add_ops_routes(Router& router, App& app) {
     extra += "mimic_jobs_active " + std::to_string(app.jobs().active()) + "\n";
     extra += "# HELP mimic_database_bytes Size of the SQLite database.\n# TYPE mimic_database_bytes gauge\n";
     extra += "mimic_database_bytes " + std::to_string(app.store().database_bytes()) + "\n";
+    const BuildInfo& build = build_info();
+    extra += "# HELP mimic_build_info The running build (always 1).\n# TYPE mimic_build_info gauge\n";
+    extra += "mimic_build_info{version=\"" + build.version + "\",build_type=\"" + build.build_type + "\"} 1\n";
     return Response{http::status::ok, "text/plain; version=0.0.4", app.metrics().render(extra), {}};
+  });
+  router.add(http::verb::get, "/v1/version", [](Request&) {
+    const BuildInfo& b = build_info();
+    return json_response(http::status::ok, {{"name", "mimicd"},
+                                            {"version", b.version},
+                                            {"build_type", b.build_type},
+                                            {"compiler", b.compiler},
+                                            {"skill_schema_version", b.skill_schema_version}});
   });
   router.add(http::verb::get, "/v1/openapi.json",
              [](Request&) { return Response{http::status::ok, "application/json", std::string(openapi_json()), {}}; });

@@ -1,4 +1,4 @@
-// Commands that talk to mimicd: upload, demos, skills, versions, alias, trajectory, export, import.
+// Commands that talk to mimicd: version, upload, demos, skills, versions, alias, trajectory, export, import.
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -9,6 +9,7 @@
 #include "client/commands/commands.hpp"
 #include "client/commands/server_options.hpp"
 #include "client/files.hpp"
+#include "core/build_info.hpp"
 
 namespace mimic::cli {
 
@@ -261,7 +262,21 @@ void add_export_import(CLI::App& app) {
 
 }  // namespace
 
+void add_version(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("version", "Print this client's version and the server's");
+  auto server = add_server_options(cmd);
+  cmd->callback([server] {
+    std::printf("mimic %s\n", build_info().version.c_str());
+    std::fflush(stdout);
+    HttpClient c = server->client();
+    const Json v = HttpClient::expect_ok(c.request("GET", "/v1/version")).json();
+    std::printf("%s %s at %s (%s, %s)\n", v["name"].get<std::string>().c_str(), v["version"].get<std::string>().c_str(),
+                server->url.c_str(), v["build_type"].get<std::string>().c_str(), v["compiler"].get<std::string>().c_str());
+  });
+}
+
 void add_server_commands(CLI::App& app) {
+  add_version(app);
   add_upload(app);
   add_listing(app);
   add_alias(app);

@@ -9,6 +9,7 @@ import os
 import shutil
 import socket
 import sqlite3
+import subprocess
 import sys
 import unittest
 
@@ -61,6 +62,12 @@ class Api(ServerTestCase):
         self.assertIn("mimic_http_request_duration_seconds_bucket{", metrics)
         self.assertIn('mimic_jobs{state="queued"}', metrics)
         self.assertIn("mimic_database_bytes ", metrics)
+        # The build, the same in GET /v1/version, mimicd --version and the build_info metric.
+        version = self.call("GET", "/v1/version", status=200).json()
+        printed = subprocess.run([MIMICD, "--version"], capture_output=True, text=True, check=True).stdout.split()
+        self.assertEqual(printed, ["mimicd", version["version"]])
+        self.assertIn(f'mimic_build_info{{version="{version["version"]}",build_type="{version["build_type"]}"}} 1', metrics)
+        self.assertEqual(version["skill_schema_version"], 1)
         spec = self.call("GET", "/v1/openapi.json", status=200).json()
         self.assertEqual(spec["openapi"], "3.1.0")
         self.assertIn("trajectory", spec["components"]["schemas"])

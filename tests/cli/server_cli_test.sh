@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The mimic commands that talk to mimicd, against real servers on 127.0.0.1 (started and stopped
-# here by process id, bounded waits): upload --wait, demos, skills, versions, alias, trajectory,
+# here by process id, bounded waits): --version and version, upload --wait, demos, skills, versions, alias, trajectory,
 # export, import; server errors shown as one line with a non-zero exit.
 # Usage: server_cli_test.sh MIMIC MIMICD EXAMPLE_CSV
 set -uo pipefail
@@ -49,6 +49,12 @@ expect_error() {
 start_server a
 start_server b
 S=(--server "$URL_a")
+
+# Versions: both binaries, and the server's through mimic version (the same release).
+release=$("$mimicd" --version | awk '{print $2}')
+[[ $("$mimic" --version) == "mimic $release" && -n $release ]] && pass || fail "mimic --version: $("$mimic" --version)"
+"$mimic" version "${S[@]}" >"$work/version" 2>&1 && grep -qx "mimic $release" "$work/version" \
+  && grep -q "^mimicd $release at $URL_a (" "$work/version" && pass || fail "mimic version: $(cat "$work/version")"
 curl -sf -XPOST "$URL_a/v1/libraries" -H 'Content-Type: application/json' -d '{"name":"paper"}' >/dev/null || fail "create library"
 
 "$mimic" upload "$example" --learn paper/sponge-to-box --wait "${S[@]}" >"$work/up1" 2>/dev/null && grep -q "learned paper/sponge-to-box v1" "$work/up1" && pass || fail "upload --wait v1: $(cat "$work/up1")"
@@ -79,6 +85,7 @@ done
 cmp -s "$work/t-a.json" "$work/t-b.json" && pass || fail "imported library gives different trajectories"
 
 expect_error "unreachable" "cannot reach mimicd at http://127.0.0.1:1" demos --server http://127.0.0.1:1
+expect_error "version, server unreachable" "cannot reach mimicd at http://127.0.0.1:1" version --server http://127.0.0.1:1
 expect_error "missing skill" "HTTP 404 not_found: skill 'paper/nope' does not exist" trajectory paper/nope --start 0,0,0 --goal 1,1,1 "${S[@]}"
 expect_error "missing version" "has no version 9" trajectory paper/sponge-to-box:9 --start 0,0,0 --goal 1,1,1 "${S[@]}"
 expect_error "bad start" "(field start)" trajectory paper/sponge-to-box --start 0,0 --goal 1,1,1 "${S[@]}"
