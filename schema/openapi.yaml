@@ -11,6 +11,9 @@ info:
     Schemas beside this file; the served /v1/openapi.json has them bundled under components.
     Any request may also get 503 too_many_connections (the server's connection cap), 431 (a
     header over 16 KiB), 413 (a body over the limit) or 408 (a request too slow to arrive).
+    Every GET route also answers HEAD: the same status and headers, no body. A version and a
+    trajectory carry an ETag; If-None-Match with it gives 304 (for a trajectory, before any
+    rollout), and Cache-Control says immutable when the URL names a version number.
 servers:
   - url: http://127.0.0.1:8080
 components:
@@ -21,7 +24,15 @@ components:
     skill: {name: skill, in: path, required: true, schema: {$ref: "#/components/schemas/Name"}}
     alias: {name: alias, in: path, required: true, schema: {$ref: "#/components/schemas/Name"}}
     demo_id: {name: id, in: path, required: true, schema: {type: integer, minimum: 1}}
+  headers:
+    ETag: {description: "A strong entity tag of the reply's bytes (they depend only on the skill's digest and the query).", schema: {type: string}}
+    CacheControl: {description: "public, max-age=31536000, immutable when the URL pins a version number; else no-cache (revalidate with the ETag).", schema: {type: string}}
   responses:
+    NotModified:
+      description: If-None-Match names the current ETag; no body.
+      headers:
+        ETag: {$ref: "#/components/headers/ETag"}
+        Cache-Control: {$ref: "#/components/headers/CacheControl"}
     Error:
       description: An error, with the field at fault when there is one.
       content:
@@ -524,7 +535,13 @@ paths:
       parameters:
         - {name: include_skill, in: query, schema: {type: boolean}}
       responses:
-        "200": {description: The version., content: {application/json: {schema: {$ref: "#/components/schemas/Version"}}}}
+        "200":
+          description: The version.
+          headers:
+            ETag: {$ref: "#/components/headers/ETag"}
+            Cache-Control: {$ref: "#/components/headers/CacheControl"}
+          content: {application/json: {schema: {$ref: "#/components/schemas/Version"}}}
+        "304": {$ref: "#/components/responses/NotModified"}
         "400": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}/aliases/{alias}:
@@ -577,11 +594,14 @@ paths:
             X-Mimic-Skill-Version: {schema: {type: integer}}
             X-Mimic-Skill-Digest: {schema: {type: string}}
             X-Mimic-Goal-Distance: {description: "Metres from the last position to the goal.", schema: {type: string}}
+            ETag: {$ref: "#/components/headers/ETag"}
+            Cache-Control: {$ref: "#/components/headers/CacheControl"}
           content:
             application/json: {schema: {$ref: "trajectory.schema.json"}}
             text/csv: {schema: {type: string}}
             application/msgpack: {schema: {type: string, contentEncoding: binary}}
             image/svg+xml: {schema: {type: string}}
+        "304": {$ref: "#/components/responses/NotModified"}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}

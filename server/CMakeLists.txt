@@ -14,6 +14,7 @@ add_custom_command(OUTPUT ${OPENAPI_CPP}
 
 add_library(mimic_server
   app.cpp
+  caching.cpp
   data_dir.cpp
   http_server.cpp
   job_runner.cpp

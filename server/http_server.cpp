@@ -221,12 +221,19 @@ class Session : public std::enable_shared_from_this<Session> {
   void reply(Response r, bool close_after) {
     auto res = std::make_shared<http::response<http::string_body>>(r.status, 11);
     res->set(http::field::server, "mimicd");
-    if (!r.body.empty() || r.status != http::status::no_content) res->set(http::field::content_type, r.content_type);
+    if (!r.content_type.empty() && (!r.body.empty() || r.status != http::status::no_content))
+      res->set(http::field::content_type, r.content_type);
     for (const auto& [k, v] : r.headers) res->set(k, v);
-    res->body() = std::move(r.body);
+    const bool head = req_.method == http::verb::head;
+    const std::size_t length = r.body.size();
+    if (!head) res->body() = std::move(r.body);
     const bool close = close_after || !keep_alive_ || app_.draining();
     res->keep_alive(!close);
     res->prepare_payload();
+    if (r.status == http::status::not_modified)
+      res->erase(http::field::content_length);  // it would have to be the 200's (RFC 9110 8.6)
+    else if (head && r.status != http::status::no_content)
+      res->content_length(length);  // the GET's length, no body (RFC 9110 9.3.2)
     stream_.expires_after(timeout());
     http::async_write(stream_, *res, [self = shared_from_this(), res, close](beast::error_code ec, std::size_t) {
       if (ec || close) return self->close();

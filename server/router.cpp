@@ -40,11 +40,13 @@ void Router::add(http::verb method, const std::string& pattern, Handler handler)
 
 Response Router::dispatch(Request& request, std::string& route_name) const {
   const auto segments = split_path(request.path);
+  // HEAD is GET without the body (RFC 9110 9.3.2): the transport sends the headers only.
+  const http::verb method = request.method == http::verb::head ? http::verb::get : request.method;
   std::string allowed;
   for (const Entry& e : routes_) {
     std::map<std::string, std::string> params;
     if (!match(e.segments, segments, params)) continue;
-    if (e.method != request.method) {
+    if (e.method != method) {
       allowed += (allowed.empty() ? "" : ", ") + std::string(http::to_string(e.method));
       route_name = e.pattern;
       continue;

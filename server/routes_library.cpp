@@ -2,6 +2,7 @@
 #include "core/json_codec.hpp"
 #include "core/json_reader.hpp"
 #include "server/app.hpp"
+#include "server/caching.hpp"
 #include "server/data_dir.hpp"
 #include "server/query.hpp"
 #include "server/views.hpp"
@@ -210,7 +211,13 @@ void add_library_routes(Router& router, App& app) {
   });
   router.add(http::verb::get, "/v1/libraries/{lib}/skills/{skill}/versions/{n}", [&store](Request& r) {
     const bool include = QueryReader(r).boolean("include_skill").value_or(false);
-    return json_response(http::status::ok, version_view(store.version(lib_of(r), skill_of(r), version_of(r)), include));
+    const storage::VersionRow row = store.version(lib_of(r), skill_of(r), version_of(r));
+    // A version never changes: its digest names the document.
+    const std::string etag = entity_tag({row.digest, include ? "with skill" : "view"});
+    if (auto unchanged = not_modified(r, etag, kCacheImmutable)) return *unchanged;
+    Response res = json_response(http::status::ok, version_view(row, include));
+    set_cache_headers(res, etag, kCacheImmutable);
+    return res;
   });
   router.add(http::verb::put, "/v1/libraries/{lib}/skills/{skill}/aliases/{alias}", [&store](Request& r) {
     const std::string lib = lib_of(r), skill = skill_of(r), alias = r.param("alias");

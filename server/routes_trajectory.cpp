@@ -10,6 +10,7 @@
 #include "learn/dmp/rollout.hpp"
 #include "learn/demonstration.hpp"
 #include "server/app.hpp"
+#include "server/caching.hpp"
 #include "server/query.hpp"
 
 namespace mimic::server {
@@ -160,8 +161,13 @@ void add_trajectory_routes(Router& router, App& app) {
         throw ApiError(http::status::bad_request, "invalid_parameter", "unknown query parameter '" + key + "'", key);
     }
     const NumberFormat precision = precision_of(q);
+    // The same digest and query give the same bytes: a matching If-None-Match needs no rollout.
+    const std::string etag = entity_tag({skill.digest, format, canonical_query(r)});
+    const char* cache = q.text("version") ? kCacheImmutable : kCacheRevalidate;
+    if (auto unchanged = not_modified(r, etag, cache)) return *unchanged;
     const Trajectory traj = run(app, *skill.model, req);
     Response res;
+    set_cache_headers(res, etag, cache);
     if (format == "csv") {
       res.content_type = "text/csv";
       write_trajectory_csv(traj, res.body, precision);

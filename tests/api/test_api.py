@@ -241,6 +241,42 @@ class Api(ServerTestCase):
         self.call("DELETE", "/v1/libraries/paper/skills/sponge-to-box/aliases/stable", status=204)
         self.call("DELETE", "/v1/libraries/paper/skills/sponge-to-box/aliases/stable", status=404)
 
+    def test_etags_not_modified_and_head(self):
+        demo, _ = self.learned_skill("cache", "skill")
+        base = f"/v1/libraries/cache/skills/skill/trajectory?start={q(PAIRS[0][0])}&goal={q(PAIRS[0][1])}"
+        pinned = self.call("GET", base + "&version=1", status=200)
+        etag = pinned.headers["etag"]
+        self.assertEqual(pinned.headers["cache-control"], "public, max-age=31536000, immutable")
+        again = self.call("GET", base + "&version=1", status=200)
+        self.assertEqual((again.headers["etag"], again.body), (etag, pinned.body))  # the same bytes
+        for header in (etag, f"W/{etag}", f'"other", {etag}', "*"):
+            r = self.call("GET", base + "&version=1", headers={"If-None-Match": header}, status=304)
+            self.assertEqual((r.body, r.headers["etag"]), (b"", etag))
+            self.assertNotIn("content-length", r.headers)
+        self.call("GET", base + "&version=1", headers={"If-None-Match": '"other"'}, status=200)
+        # Another format or query is another tag; unpinned replies revalidate.
+        self.assertNotEqual(self.call("GET", base + "&version=1&format=csv", status=200).headers["etag"], etag)
+        self.assertNotEqual(self.call("GET", base + "&version=1&dt=0.02", status=200).headers["etag"], etag)
+        latest = self.call("GET", base, status=200)
+        self.assertEqual(latest.headers["cache-control"], "no-cache")
+        # A new latest version changes the unpinned reply, and its tag.
+        r = self.call("POST", "/v1/libraries/cache/skills/skill/versions", {"demo": demo, "params": {"bases": 20}}, 202)
+        self.server.wait_job(r.json()["job"]["id"])
+        self.call("GET", base, headers={"If-None-Match": latest.headers["etag"]}, status=200)
+        # A version's document: immutable, 304 on its tag.
+        v = self.call("GET", "/v1/libraries/cache/skills/skill/versions/1", status=200)
+        self.assertEqual(v.headers["cache-control"], "public, max-age=31536000, immutable")
+        self.call("GET", "/v1/libraries/cache/skills/skill/versions/1", headers={"If-None-Match": v.headers["etag"]}, status=304)
+        with_skill = self.call("GET", "/v1/libraries/cache/skills/skill/versions/1?include_skill=true", status=200)
+        self.assertNotEqual(with_skill.headers["etag"], v.headers["etag"])
+        # HEAD: the GET's status and headers, no body.
+        head = self.server.request("HEAD", base + "&version=1")
+        self.assertEqual((head.status, head.body), (200, b""))
+        self.assertEqual(int(head.headers["content-length"]), len(pinned.body))
+        self.assertEqual(head.headers["etag"], etag)
+        self.assertEqual(self.server.request("HEAD", "/v1/libraries/cache/skills/nope").status, 404)
+        self.assertEqual(self.server.request("HEAD", "/healthz").status, 200)
+
     def test_euler_orientation_version_reaches_a_goal_orientation(self):
         demo, _ = self.learned_skill("euler", "skill")
         r = self.call("POST", "/v1/libraries/euler/skills/skill/versions",

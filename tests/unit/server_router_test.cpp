@@ -32,6 +32,13 @@ class ServerRouter : public ::testing::Test {
   std::string route;
 };
 
+TEST_F(ServerRouter, HeadIsAnsweredByTheGetRoute) {
+  Request r = request(http::verb::head, "/v1/libraries/lab/skills/pick/versions/3");
+  EXPECT_EQ(router.dispatch(r, route).body, "lib=lab;n=3;skill=pick;");  // the transport drops it
+  Request put_only = request(http::verb::head, "/v1/libraries/lab/skills/pick/aliases/stable");
+  EXPECT_EQ(router.dispatch(put_only, route).status, http::status::method_not_allowed);
+}
+
 TEST_F(ServerRouter, FillsThePatternsParameters) {
   Request r = request(http::verb::get, "/v1/libraries/lab/skills/pick/versions/3");
   EXPECT_EQ(router.dispatch(r, route).body, "lib=lab;n=3;skill=pick;");
