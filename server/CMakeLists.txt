@@ -26,6 +26,7 @@ add_library(mimic_server
   routes_library.cpp
   routes_ops.cpp
   routes_trajectory.cpp
+  upload_query.cpp
   views.cpp
   ${OPENAPI_CPP})
 target_link_libraries(mimic_server PUBLIC mimic_learn mimic_extract mimic_storage Boost::headers OpenSSL::Crypto Threads::Threads)

@@ -6,9 +6,41 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "server/upload_query.hpp"
 #include "storage/sqlite.hpp"
 
 namespace mimic::server {
+namespace {
+
+// The reply for the exception being handled (call inside a catch block): each failure type to its
+// status, a 500 (logged) for anything unexpected.
+Response current_failure(const Request& request) {
+  try {
+    throw;
+  } catch (const ApiError& e) {
+    Response res = error_response(e.status(), e.code(), e.what(), e.field());
+    if (e.status() == http::status::too_many_requests) res.headers["Retry-After"] = "5";
+    return res;
+  } catch (const InputError& e) {
+    return error_response(http::status::unprocessable_entity, "invalid_input", e.what(), e.field());
+  } catch (const storage::NotFound& e) {
+    return error_response(http::status::not_found, "not_found", e.what());
+  } catch (const storage::Conflict& e) {
+    return error_response(http::status::conflict, "conflict", e.what());
+  } catch (const storage::SqliteError& e) {
+    if (e.is_full())
+      return error_response(http::status::insufficient_storage, "disk_full", "the data folder is full; nothing was stored");
+    if ((e.code() & 0xff) == SQLITE_BUSY || (e.code() & 0xff) == SQLITE_LOCKED)
+      return error_response(http::status::service_unavailable, "busy", "the database is busy; try again");
+    return error_response(http::status::internal_server_error, "internal", e.what());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mimicd: %s %s: %s\n", std::string(http::to_string(request.method)).c_str(),
+                 request.path.c_str(), e.what());
+    return error_response(http::status::internal_server_error, "internal", e.what());
+  }
+}
+
+}  // namespace
 
 App::App(ServerConfig config, DataDir& data, storage::SkillStore& store, JobRunner& jobs)
     : config_(std::move(config)), data_(data), store_(store), jobs_(jobs) {
@@ -39,7 +71,12 @@ Json json_body(const Request& r) {
   }
 }
 
-std::optional<Response> App::admit_upload(std::uint64_t content_length) {
+std::optional<Response> App::admit_upload(const Request& request, std::uint64_t content_length) {
+  try {
+    parse_upload_query(*this, request);  // the route reads it again; here it costs no upload
+  } catch (...) {
+    return current_failure(request);
+  }
   const std::uint64_t free = data_.free_space();
   if (content_length + config_.min_free_space > free)
     return error_response(http::status::insufficient_storage, "disk_full",
@@ -113,26 +150,8 @@ Response App::handle(Request& request) {
       res = *denied;
     else
       res = router_.dispatch(request, route);
-  } catch (const ApiError& e) {
-    res = error_response(e.status(), e.code(), e.what(), e.field());
-    if (e.status() == http::status::too_many_requests) res.headers["Retry-After"] = "5";
-  } catch (const InputError& e) {
-    res = error_response(http::status::unprocessable_entity, "invalid_input", e.what(), e.field());
-  } catch (const storage::NotFound& e) {
-    res = error_response(http::status::not_found, "not_found", e.what());
-  } catch (const storage::Conflict& e) {
-    res = error_response(http::status::conflict, "conflict", e.what());
-  } catch (const storage::SqliteError& e) {
-    if (e.is_full())
-      res = error_response(http::status::insufficient_storage, "disk_full", "the data folder is full; nothing was stored");
-    else if ((e.code() & 0xff) == SQLITE_BUSY || (e.code() & 0xff) == SQLITE_LOCKED)
-      res = error_response(http::status::service_unavailable, "busy", "the database is busy; try again");
-    else
-      res = error_response(http::status::internal_server_error, "internal", e.what());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mimicd: %s %s: %s\n", std::string(http::to_string(request.method)).c_str(),
-                 request.path.c_str(), e.what());
-    res = error_response(http::status::internal_server_error, "internal", e.what());
+  } catch (...) {
+    res = current_failure(request);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   metrics_.observe(route, std::string(http::to_string(request.method)), static_cast<int>(res.status), seconds);

@@ -32,10 +32,11 @@ class App {
   ModelCache& models() { return models_; }
   Metrics& metrics() { return metrics_; }
   const Router& router() const { return router_; }
-  // Admission control. An upload holds one of config.max_uploads slots from its header to its
-  // reply; a full set, or a job queue of config.max_queued_jobs, is a 429 (Retry-After) before a
-  // byte of body is read, so a flood of uploads cannot starve trajectory reads. Never throws.
-  std::optional<Response> admit_upload(std::uint64_t content_length);
+  // Admission control, before a byte of body is read: the upload's query and header
+  // (server/upload_query.hpp), the free space, then one of config.max_uploads slots held from its
+  // header to its reply; a full set, or a job queue of config.max_queued_jobs, is a 429
+  // (Retry-After), so a flood of uploads cannot starve trajectory reads. Never throws.
+  std::optional<Response> admit_upload(const Request& request, std::uint64_t content_length);
   void end_upload() { --uploads_in_flight_; }
   // 429 when the job queue is full (uploads and learn requests). Throws ApiError.
   void require_job_capacity();

@@ -56,6 +56,7 @@ class Session : public std::enable_shared_from_this<Session> {
     // compares the Content-Length against the optional, and any length exceeds "none".)
     header_->body_limit(std::numeric_limits<std::uint64_t>::max());
     req_ = Request{};
+    method_known_ = false;
     stream_.expires_after(timeout());
     http::async_read_header(stream_, buffer_, *header_,
                             beast::bind_front_handler(&Session::on_header, shared_from_this()));
@@ -73,6 +74,7 @@ class Session : public std::enable_shared_from_this<Session> {
     const auto& h = header_->get();
     keep_alive_ = h.keep_alive();
     req_.method = h.method();
+    method_known_ = true;
     req_.headers = h.base();
     try {
       parse_target(std::string_view(h.target().data(), h.target().size()), req_);
@@ -88,7 +90,7 @@ class Session : public std::enable_shared_from_this<Session> {
       if (!header_->content_length())
         return reply(error_response(http::status::length_required, "length_required",
                                     "an upload needs a Content-Length (chunked uploads are not accepted)", "Content-Length"), true);
-      if (auto refused = app_.admit_upload(*header_->content_length())) return reply(*refused, true);
+      if (auto refused = app_.admit_upload(req_, *header_->content_length())) return reply(*refused, true);
       upload_slot_ = true;
       upload_remaining_ = *header_->content_length();
       upload_length_ = upload_remaining_;
@@ -216,9 +218,15 @@ class Session : public std::enable_shared_from_this<Session> {
     }
   }
 
-  void respond() { reply(app_.handle(req_), false); }
+  void respond() { reply(app_.handle(req_), false, true); }
 
-  void reply(Response r, bool close_after) {
+  // `counted`: App::handle counted it already. Every other reply (refused before routing: the
+  // connection cap, a bad header, an upload's size, rate or disk) is counted here, as route
+  // "unrouted", so the metrics see every reply.
+  void reply(Response r, bool close_after, bool counted = false) {
+    if (!counted)
+      app_.metrics().observe("unrouted", method_known_ ? std::string(http::to_string(req_.method)) : "unknown",
+                             static_cast<int>(r.status), 0.0);
     auto res = std::make_shared<http::response<http::string_body>>(r.status, 11);
     res->set(http::field::server, "mimicd");
     if (!r.content_type.empty() && (!r.body.empty() || r.status != http::status::no_content))
@@ -278,6 +286,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::string upload_path_;
   Request req_;
   bool keep_alive_ = true;
+  bool method_known_ = false;  // the request line has been read
 };
 
 }  // namespace

@@ -1,4 +1,5 @@
-// mimicd: the Mimic server. Flags override environment variables; see --help.
+// mimicd: the Mimic server. Each flag may come from its MIMIC_* environment variable instead,
+// through the same parsing and range checks; a flag given wins. See --help.
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <boost/asio/signal_set.hpp>
@@ -14,68 +15,26 @@
 
 using namespace mimic::server;
 
-namespace {
-
-template <class T>
-void from_env(const char* name, T& value) {
-  const char* v = std::getenv(name);
-  if (!v || !*v) return;
-  if constexpr (std::is_same_v<T, std::string>) {
-    value = v;
-  } else if constexpr (std::is_same_v<T, bool>) {
-    value = std::string(v) == "1" || std::string(v) == "true";
-  } else {
-    try {
-      value = static_cast<T>(std::stoull(v));
-    } catch (const std::exception&) {
-      throw std::runtime_error(std::string(name) + " must be a number, got '" + v + "'");
-    }
-  }
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
   ServerConfig config;
   CLI::App cli{"mimicd: the Mimic skill server"};
   cli.set_version_flag("--version", "mimicd " + mimic::build_info().version);
-  try {
-    from_env("MIMIC_ADDRESS", config.address);
-    from_env("MIMIC_PORT", config.port);
-    from_env("MIMIC_DATA_DIR", config.data_dir);
-    from_env("MIMIC_MODELS_DIR", config.models_dir);
-    from_env("MIMIC_THREADS", config.threads);
-    from_env("MIMIC_JOB_WORKERS", config.job_workers);
-    from_env("MIMIC_UPLOAD_LIMIT", config.upload_limit);
-    from_env("MIMIC_TOKEN", config.token);
-    from_env("MIMIC_TOKEN_FOR_READS", config.token_for_reads);
-    from_env("MIMIC_MAX_SAMPLES", config.max_trajectory_samples);
-    from_env("MIMIC_REQUEST_TIMEOUT", config.request_timeout_s);
-    from_env("MIMIC_MIN_UPLOAD_RATE", config.min_upload_rate);
-    from_env("MIMIC_MAX_CONNECTIONS", config.max_connections);
-    from_env("MIMIC_MAX_UPLOADS", config.max_uploads);
-    from_env("MIMIC_MAX_QUEUED_JOBS", config.max_queued_jobs);
-    from_env("MIMIC_MIN_FREE_SPACE", config.min_free_space);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mimicd: %s\n", e.what());
-    return 2;
-  }
-  cli.add_option("--address", config.address, "Address to listen on (MIMIC_ADDRESS)")->capture_default_str();
-  cli.add_option("--port", config.port, "Port; 0 picks a free one (MIMIC_PORT)")->capture_default_str();
-  cli.add_option("--data-dir", config.data_dir, "Data folder: database and recordings (MIMIC_DATA_DIR)")->capture_default_str();
-  cli.add_option("--models-dir", config.models_dir, "Hand-landmark models (MIMIC_MODELS_DIR)")->capture_default_str();
-  cli.add_option("--threads", config.threads, "HTTP threads (MIMIC_THREADS)")->check(CLI::Range(1, 256))->capture_default_str();
-  cli.add_option("--job-workers", config.job_workers, "Job workers (MIMIC_JOB_WORKERS)")->check(CLI::Range(1, 64))->capture_default_str();
-  cli.add_option("--upload-limit", config.upload_limit, "Largest upload in bytes (MIMIC_UPLOAD_LIMIT)")->capture_default_str();
-  cli.add_option("--token", config.token, "Bearer token required for writes (MIMIC_TOKEN)");
-  cli.add_flag("--token-for-reads", config.token_for_reads, "Reads need the token too (MIMIC_TOKEN_FOR_READS)");
-  cli.add_option("--max-samples", config.max_trajectory_samples, "Most samples in one trajectory (MIMIC_MAX_SAMPLES)")->capture_default_str();
-  cli.add_option("--request-timeout", config.request_timeout_s, "Seconds a request header (and each body chunk) may take (MIMIC_REQUEST_TIMEOUT)")->check(CLI::Range(1, 3600))->capture_default_str();
-  cli.add_option("--min-upload-rate", config.min_upload_rate, "Bytes/s an upload must average after the first timeout period (MIMIC_MIN_UPLOAD_RATE)")->capture_default_str();
-  cli.add_option("--max-connections", config.max_connections, "Open connections; more are answered 503 (MIMIC_MAX_CONNECTIONS)")->check(CLI::Range(1, 1 << 20))->capture_default_str();
-  cli.add_option("--max-uploads", config.max_uploads, "Uploads streaming at once; more are answered 429 (MIMIC_MAX_UPLOADS)")->check(CLI::Range(1, 1024))->capture_default_str();
-  cli.add_option("--max-queued-jobs", config.max_queued_jobs, "Waiting jobs; more uploads or learn requests are answered 429 (MIMIC_MAX_QUEUED_JOBS)")->check(CLI::Range(1, 1 << 20))->capture_default_str();
-  cli.add_option("--min-free-space", config.min_free_space, "Bytes an upload must leave free in the data folder, else 507 (MIMIC_MIN_FREE_SPACE)")->capture_default_str();
+  cli.add_option("--address", config.address, "Address to listen on")->envname("MIMIC_ADDRESS")->capture_default_str();
+  cli.add_option("--port", config.port, "Port; 0 picks a free one")->envname("MIMIC_PORT")->capture_default_str();
+  cli.add_option("--data-dir", config.data_dir, "Data folder: database and recordings")->envname("MIMIC_DATA_DIR")->capture_default_str();
+  cli.add_option("--models-dir", config.models_dir, "Hand-landmark models")->envname("MIMIC_MODELS_DIR")->capture_default_str();
+  cli.add_option("--threads", config.threads, "HTTP threads")->envname("MIMIC_THREADS")->check(CLI::Range(1, 256))->capture_default_str();
+  cli.add_option("--job-workers", config.job_workers, "Job workers")->envname("MIMIC_JOB_WORKERS")->check(CLI::Range(1, 64))->capture_default_str();
+  cli.add_option("--upload-limit", config.upload_limit, "Largest upload in bytes")->envname("MIMIC_UPLOAD_LIMIT")->capture_default_str();
+  cli.add_option("--token", config.token, "Bearer token required for writes")->envname("MIMIC_TOKEN");
+  cli.add_flag("--token-for-reads", config.token_for_reads, "Reads need the token too")->envname("MIMIC_TOKEN_FOR_READS");
+  cli.add_option("--max-samples", config.max_trajectory_samples, "Most samples in one trajectory")->envname("MIMIC_MAX_SAMPLES")->capture_default_str();
+  cli.add_option("--request-timeout", config.request_timeout_s, "Seconds a request header (and each body chunk) may take")->envname("MIMIC_REQUEST_TIMEOUT")->check(CLI::Range(1, 3600))->capture_default_str();
+  cli.add_option("--min-upload-rate", config.min_upload_rate, "Bytes/s an upload must average after the first timeout period")->envname("MIMIC_MIN_UPLOAD_RATE")->capture_default_str();
+  cli.add_option("--max-connections", config.max_connections, "Open connections; more are answered 503")->envname("MIMIC_MAX_CONNECTIONS")->check(CLI::Range(1, 1 << 20))->capture_default_str();
+  cli.add_option("--max-uploads", config.max_uploads, "Uploads streaming at once; more are answered 429")->envname("MIMIC_MAX_UPLOADS")->check(CLI::Range(1, 1024))->capture_default_str();
+  cli.add_option("--max-queued-jobs", config.max_queued_jobs, "Waiting jobs; more uploads or learn requests are answered 429")->envname("MIMIC_MAX_QUEUED_JOBS")->check(CLI::Range(1, 1 << 20))->capture_default_str();
+  cli.add_option("--min-free-space", config.min_free_space, "Bytes an upload must leave free in the data folder, else 507")->envname("MIMIC_MIN_FREE_SPACE")->capture_default_str();
   cli.add_option("--port-file", config.port_file, "Write the bound port to this file once listening");
   try {
     cli.parse(argc, argv);

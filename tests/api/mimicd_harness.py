@@ -16,8 +16,9 @@ import jsonschema
 
 
 class Server:
-    def __init__(self, binary, data_dir=None, args=(), preexec_fn=None):
+    def __init__(self, binary, data_dir=None, args=(), preexec_fn=None, env=None):
         self.binary = binary
+        self.env = dict(os.environ, **(env or {}))  # MIMIC_* settings on top of ours
         self.preexec_fn = preexec_fn  # run in the child before exec (e.g. resource limits)
         self.own_dir = data_dir is None
         self.data_dir = data_dir or tempfile.mkdtemp(prefix="mimicd-test-")
@@ -34,7 +35,7 @@ class Server:
         self.log = open(os.path.join(tempfile.gettempdir(), f"mimicd-{os.getpid()}-{id(self)}.log"), "w+")
         self.proc = subprocess.Popen(
             [self.binary, "--port", "0", "--data-dir", self.data_dir, "--port-file", port_file] + self.args,
-            stdout=self.log, stderr=subprocess.STDOUT, preexec_fn=self.preexec_fn)
+            stdout=self.log, stderr=subprocess.STDOUT, preexec_fn=self.preexec_fn, env=self.env)
         deadline = time.time() + 15
         while time.time() < deadline:
             if os.path.exists(port_file):

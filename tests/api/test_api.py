@@ -11,6 +11,7 @@ import socket
 import sqlite3
 import subprocess
 import sys
+import tempfile
 import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -327,7 +328,7 @@ class Api(ServerTestCase):
         self.call("POST", "/v1/demos?format=csv&bases=10", CSV, 400)  # params without learn=
         self.server.request("POST", "/v1/libraries", {"name": "uplib"})
         err = self.call("POST", "/v1/demos?format=csv&learn=uplib/s&bases=1", CSV, 422).json()["error"]
-        self.assertEqual(err["field"], "params.bases")
+        self.assertEqual(err["field"], "bases")  # as the query names it
         first = self.call("POST", "/v1/demos?format=csv&name=twice", CSV, 202).json()
         again = self.call("POST", "/v1/demos?format=csv&name=twice", CSV, 202).json()
         self.assertEqual(first["recording"]["sha256"], again["recording"]["sha256"])
@@ -450,6 +451,31 @@ class Lifecycle(unittest.TestCase):
         try:
             self.assertEqual(os.listdir(os.path.join(s.data_dir, "uploads")), [])
             self.assertIn("1 partial upload(s) removed", s.output())
+        finally:
+            s.stop()
+            shutil.rmtree(s.data_dir, ignore_errors=True)
+
+    def test_environment_settings_are_checked_as_the_flags_are(self):
+        # A MIMIC_* variable goes through its flag's parser and range check; a flag given wins.
+        for name, value, flag in [("MIMIC_MAX_UPLOADS", "0", "--max-uploads"), ("MIMIC_PORT", "70000", "--port"),
+                                  ("MIMIC_THREADS", "many", "--threads"), ("MIMIC_REQUEST_TIMEOUT", "-1", "--request-timeout")]:
+            data = tempfile.mkdtemp(prefix="mimicd-env-")
+            try:
+                p = subprocess.run([MIMICD, "--data-dir", data], env=dict(os.environ, **{name: value}),
+                                   capture_output=True, text=True, timeout=15)
+            finally:
+                shutil.rmtree(data, ignore_errors=True)
+            self.assertEqual(p.returncode, 2, (name, p.stderr))
+            self.assertEqual(len(p.stderr.strip().splitlines()), 1, p.stderr)
+            self.assertIn(flag, p.stderr)
+        s = Server(MIMICD, env={"MIMIC_UPLOAD_LIMIT": "1000"}).start()
+        try:
+            self.assertEqual(s.request("POST", "/v1/demos?format=csv", CSV).status, 413)
+        finally:
+            s.stop()
+        s = Server(MIMICD, data_dir=s.data_dir, env={"MIMIC_UPLOAD_LIMIT": "1000"}, args=["--upload-limit", "100000000"]).start()
+        try:
+            self.assertEqual(s.request("POST", "/v1/demos?format=csv", CSV).status, 202)
         finally:
             s.stop()
             shutil.rmtree(s.data_dir, ignore_errors=True)

@@ -123,9 +123,9 @@ class Recordings(ServerTestCase):
         self.assertEqual((track["grasp_measure"], track["grasp_threshold"]), ("shape", 0.07))
         # Not a number: 400 naming the query parameter; a value the parameters refuse: 422.
         for query, status, field in (("grasp_threshold=wide", 400, "grasp_threshold"),
-                                     ("grasp_measure=tips", 422, "params.grasp_measure"),
-                                     ("grasp_threshold=auto&grasp_release_threshold=0.1", 422, "params.grasp_release_threshold"),
-                                     ("max_hand_speed=0", 422, "params.max_hand_speed")):
+                                     ("grasp_measure=tips", 422, "grasp_measure"),
+                                     ("grasp_threshold=auto&grasp_release_threshold=0.1", 422, "grasp_release_threshold"),
+                                     ("max_hand_speed=0", 422, "max_hand_speed")):
             bad = self.call("POST", f"/v1/demos?learn=grip/bad&{query}", body, status, content_type="application/zip")
             self.assertEqual(bad.json()["error"]["field"], field, bad.json())
 

@@ -112,6 +112,30 @@ class Limits(ServerTestCase):
             reply = read_reply(sock, 5)
         self.assertTrue(reply.startswith(b"HTTP/1.1 413"), reply[:200])
         self.assertIn(b'"field":"body"', reply)
+        # Replies refused before routing are counted too.
+        metrics = self.server.request("GET", "/metrics").body.decode()
+        self.assertIn('mimic_http_requests_total{route="unrouted",method="unknown",status="431"}', metrics)
+        self.assertIn('mimic_http_requests_total{route="unrouted",method="POST",status="413"}', metrics)
+        self.assert_reads_work()
+
+    def test_upload_query_is_checked_before_the_body(self):
+        # The header promises 50 MB and no byte of it is sent: a mistake in the URL or the
+        # Content-Type is answered at once, and nothing reaches the uploads folder.
+        for query, ctype, status, field in [("format=csv&learn=lab/x&bogus=1", "text/csv", 400, "bogus"),
+                                            ("format=csv&learn=lab/x&bases=-5", "text/csv", 422, "bases"),
+                                            ("format=csv&learn=nolib/x", "text/csv", 404, None),
+                                            ("name=x", "application/octet-stream", 415, "format"),
+                                            ("format=pdf", "text/csv", 415, "format")]:
+            with self.connect() as sock:
+                sock.sendall(f"POST /v1/demos?{query} HTTP/1.1\r\nHost: x\r\nAuthorization: Bearer {TOKEN}\r\n"
+                             f"Content-Type: {ctype}\r\nContent-Length: {50 << 20}\r\n\r\n".encode())
+                start = time.time()
+                reply = read_reply(sock, 5)
+            self.assertLess(time.time() - start, 1.5, query)
+            self.assertTrue(reply.startswith(f"HTTP/1.1 {status}".encode()), (query, reply[:300]))
+            if field:
+                self.assertIn(f'"field":"{field}"'.encode(), reply, query)
+        self.assertEqual(os.listdir(os.path.join(self.server.data_dir, "uploads")), [])
         self.assert_reads_work()
 
     def test_connection_cap(self):
