@@ -93,8 +93,8 @@ const HttpReply& HttpClient::expect_ok(const HttpReply& r) {
   if (r.status >= 200 && r.status < 300) return r;
   std::string line = "HTTP " + std::to_string(r.status);
   try {
-    const auto e = nlohmann::json::parse(r.body).at("error");
-    line += " " + e.at("code").get<std::string>() + ": " + e.at("message").get<std::string>();
+    const auto e = nlohmann::json::parse(r.body);  // an RFC 9457 problem with code and field
+    line += " " + e.at("code").get<std::string>() + ": " + e.at("detail").get<std::string>();
     if (e.contains("field") && e["field"].is_string()) line += " (field " + e["field"].get<std::string>() + ")";
   } catch (const std::exception&) {
     line += ": " + r.body.substr(0, 200);

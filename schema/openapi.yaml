@@ -5,8 +5,9 @@ info:
   description: |
     mimicd turns a demonstration recording into versioned robot skills and serves trajectories
     for new start/goal poses. Quaternions are (w, x, y, z) everywhere; lengths are metres, times
-    seconds. Every error is `{"error": {"code", "message", "field"}}`. When the server has a token,
-    every write (and, with --token-for-reads, every read) needs `Authorization: Bearer <token>`.
+    seconds. Every error is an RFC 9457 problem document (application/problem+json: type, title,
+    status, detail) with the extensions `code` (stable, machine-readable) and `field` (what is at
+    fault). When the server has a token, every write (and, with --token-for-reads, every read) needs `Authorization: Bearer <token>`.
     Skill documents, trajectories, demonstrations and hand tracks are described by the JSON
     Schemas beside this file; the served /v1/openapi.json has them bundled under components.
     Any request may also get 503 too_many_connections (the server's connection cap), 431 (a
@@ -36,31 +37,30 @@ components:
     Error:
       description: An error, with the field at fault when there is one.
       content:
-        application/json: {schema: {$ref: "#/components/schemas/Error"}}
+        application/problem+json: {schema: {$ref: "#/components/schemas/Error"}}
     TooMany:
       description: |
         Too many uploads at once (too_many_uploads) or too many jobs waiting (too_many_jobs);
         Retry-After says when to try again.
       headers: {Retry-After: {schema: {type: integer}}}
       content:
-        application/json: {schema: {$ref: "#/components/schemas/Error"}}
+        application/problem+json: {schema: {$ref: "#/components/schemas/Error"}}
   schemas:
     Name:
       type: string
       pattern: "^[A-Za-z0-9_-][A-Za-z0-9._-]{0,63}$"
     Error:
+      description: An RFC 9457 problem document, with code and field as extensions.
       type: object
       additionalProperties: false
-      required: [error]
+      required: [type, title, status, detail, code, field]
       properties:
-        error:
-          type: object
-          additionalProperties: false
-          required: [code, message, field]
-          properties:
-            code: {type: string, description: "Stable, machine-readable: invalid_parameter, not_found, conflict, unauthorized, too_large, unsupported_format, ..."}
-            message: {type: string}
-            field: {type: [string, "null"], description: "The parameter, header or JSON path at fault."}
+        type: {type: string, description: "urn:mimic:problem:<code>: names the problem (not a page to fetch)."}
+        title: {type: string, description: "The HTTP status' reason phrase."}
+        status: {type: integer}
+        detail: {type: string, description: "What went wrong, for a person."}
+        code: {type: string, description: "Stable, machine-readable: invalid_parameter, not_found, conflict, unauthorized, too_large, unsupported_format, ..."}
+        field: {type: [string, "null"], description: "The parameter, header or JSON path at fault."}
     JobError:
       type: [object, "null"]
       properties:

@@ -1,7 +1,8 @@
 #pragma once
 // The request and response types every route handler sees, and ApiError: a failure with its
-// HTTP status, a stable machine-readable code, a message and the field at fault. It becomes the
-// JSON body {"error": {"code", "message", "field"}}.
+// HTTP status, a stable machine-readable code, a message and the field at fault. It becomes an
+// RFC 9457 problem document (application/problem+json): type, title, status, detail, with code
+// and field as extensions (docs/api.md#errors).
 #include <boost/beast/http.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -56,15 +57,24 @@ inline Response json_response(http::status status, const Json& body) {
   return {status, "application/json", dump_json(body) + "\n", {}};
 }
 
+// A failed job's or demo's error: {code, message, field}.
 inline Json error_json(const std::string& code, const std::string& message, const std::string& field) {
   Json e = {{"code", code}, {"message", message}};
   e["field"] = field.empty() ? Json(nullptr) : Json(field);
   return e;
 }
 
+// An HTTP error reply: the problem's type is urn:mimic:problem:<code> (a name, not a page to
+// fetch), its title the status' reason phrase, its detail the message.
 inline Response error_response(http::status status, const std::string& code, const std::string& message,
                                const std::string& field = "") {
-  return json_response(status, {{"error", error_json(code, message, field)}});
+  Json p = {{"type", "urn:mimic:problem:" + code},
+            {"title", std::string(http::obsolete_reason(status))},
+            {"status", static_cast<int>(status)},
+            {"detail", message},
+            {"code", code}};
+  p["field"] = field.empty() ? Json(nullptr) : Json(field);
+  return {status, "application/problem+json", dump_json(p) + "\n", {}};
 }
 
 }  // namespace mimic::server

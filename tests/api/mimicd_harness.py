@@ -199,15 +199,19 @@ class ServerTestCase(unittest.TestCase):
         self.assertIsNone(self.contract.check(r), repr(r))
         if status is not None:
             self.assertEqual(r.status, status, repr(r))
-        if r.status >= 400 and r.headers.get("content-type", "").startswith("application/json"):
-            self.assertTrue(r.json()["error"]["message"], repr(r))
+        if r.status >= 400 and r.body:
+            # An RFC 9457 problem document, with code and field.
+            self.assertEqual(r.headers.get("content-type"), "application/problem+json", repr(r))
+            p = r.json()
+            self.assertEqual((p["status"], p["type"]), (r.status, "urn:mimic:problem:" + p["code"]), repr(r))
+            self.assertTrue(p["detail"] and p["title"], repr(r))
         return r
 
     def error(self, r, status, field=None, code=None):
-        """The error object of reply `r`, which must have `status` (and `field`, `code`)."""
+        """The problem document of reply `r`, which must have `status` (and `field`, `code`)."""
         self.assertEqual(r.status, status, repr(r))
-        err = r.json()["error"]
-        self.assertTrue(err["message"])
+        err = r.json()
+        self.assertTrue(err["detail"])
         if field is not None:
             self.assertEqual(err["field"], field, repr(r))
         if code is not None:

@@ -83,7 +83,7 @@ class Api(ServerTestCase):
         r = self.call("POST", "/v1/libraries", {"name": "lib-a", "description": "first"}, 201)
         self.assertEqual(r.headers["location"], "/v1/libraries/lib-a")
         self.call("POST", "/v1/libraries", {"name": "lib-a"}, 409)
-        bad = self.call("POST", "/v1/libraries", {"name": "../etc"}, 400).json()["error"]
+        bad = self.call("POST", "/v1/libraries", {"name": "../etc"}, 400).json()
         self.assertEqual(bad["field"], "name")
         self.call("POST", "/v1/libraries", {"name": ""}, 400)
         self.call("POST", "/v1/libraries", {}, 400)
@@ -117,7 +117,7 @@ class Api(ServerTestCase):
         self.assertTrue(csv.startswith("t,x,y,z,qw,qx,qy,qz,grip\n"))
         self.call("GET", f"/v1/demos/{demo}/track?format=xml", status=400)
         # Fig. 4 is a hand track's; this demo is a trajectory (CSV).
-        self.assertEqual(self.call("GET", f"/v1/demos/{demo}/track?format=svg", status=400).json()["error"]["field"], "format")
+        self.assertEqual(self.call("GET", f"/v1/demos/{demo}/track?format=svg", status=400).json()["field"], "format")
 
         # Identical demo + params: the existing version, at once.
         same = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/versions", {"demo": demo}, 200).json()
@@ -129,7 +129,7 @@ class Api(ServerTestCase):
         self.assertEqual(job["result_version"], 2)
         self.call("GET", f"/v1/jobs/{job['id']}", status=200)
         bad = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/versions",
-                        {"demo": demo, "params": {"bases": 1}}, 422).json()["error"]
+                        {"demo": demo, "params": {"bases": 1}}, 422).json()
         self.assertEqual(bad["field"], "params.bases")
         self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/versions", {"demo": 99999}, 404)
         self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/versions", {"params": {}}, 400)
@@ -216,7 +216,7 @@ class Api(ServerTestCase):
             ("start=0.4,0.1,0.2&goal=0.5,0.1,0.3&start_orientation=0,0,0,0", "start_orientation", 400),
             ("start=0.4,0.1,0.2&goal=0.5,0.1,0.3&goal_orientation=1,0,0,0&version=1", "goal_orientation", 422),
         ]:
-            err = self.call("GET", f"/v1/libraries/paper/skills/sponge-to-box/trajectory?{query}", status=status).json()["error"]
+            err = self.call("GET", f"/v1/libraries/paper/skills/sponge-to-box/trajectory?{query}", status=status).json()
             self.assertEqual(err["field"], field, query)
         self.call("GET", "/v1/libraries/paper/skills/sponge-to-box/trajectory?start=0,0,0&goal=1,1,1&version=9", status=404)
         self.call("GET", "/v1/libraries/paper/skills/sponge-to-box/trajectory?start=0,0,0&goal=1,1,1&alias=nope", status=404)
@@ -233,7 +233,7 @@ class Api(ServerTestCase):
         self.assertEqual(out["trajectories"][1], single)
         self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/trajectories", {"requests": []}, 400)
         err = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/trajectories",
-                        {"requests": [{"start": [0, 0, 0]}]}, 422).json()["error"]
+                        {"requests": [{"start": [0, 0, 0]}]}, 422).json()
         self.assertEqual(err["field"], "requests[0].goal")
 
         # Deleting a demo a version depends on is refused, and nothing is lost.
@@ -311,7 +311,7 @@ class Api(ServerTestCase):
             tampered = json.loads(doc.body)
             tampered["library"]["name"] = "exp2"
             tampered["skills"][0]["versions"][0]["skill"]["tau"] = 99.0
-            err = self.call("POST", "/v1/libraries/import", tampered, 422, server=other).json()["error"]
+            err = self.call("POST", "/v1/libraries/import", tampered, 422, server=other).json()
             self.assertIn("digest", err["field"])
             self.call("GET", "/v1/libraries/exp2", status=404, server=other)
         finally:
@@ -327,7 +327,7 @@ class Api(ServerTestCase):
         self.call("POST", "/v1/demos?format=csv&learn=noslash", CSV, 400)
         self.call("POST", "/v1/demos?format=csv&bases=10", CSV, 400)  # params without learn=
         self.server.request("POST", "/v1/libraries", {"name": "uplib"})
-        err = self.call("POST", "/v1/demos?format=csv&learn=uplib/s&bases=1", CSV, 422).json()["error"]
+        err = self.call("POST", "/v1/demos?format=csv&learn=uplib/s&bases=1", CSV, 422).json()
         self.assertEqual(err["field"], "bases")  # as the query names it
         first = self.call("POST", "/v1/demos?format=csv&name=twice", CSV, 202).json()
         again = self.call("POST", "/v1/demos?format=csv&name=twice", CSV, 202).json()
@@ -364,7 +364,7 @@ class Api(ServerTestCase):
         self.call("GET", "/v1/jobs/0", status=404)
         self.call("GET", "/v1/demos?limit=0", status=400)
         # Bytes that are not UTF-8, echoed in an error or given as a name, never break a reply.
-        err = self.call("GET", "/v1/libraries/uplib/skills/s/trajectory?start=%FF%FE,1,2&goal=1,1,1", status=400).json()["error"]
+        err = self.call("GET", "/v1/libraries/uplib/skills/s/trajectory?start=%FF%FE,1,2&goal=1,1,1", status=400).json()
         self.assertEqual(err["field"], "start")
         self.call("POST", "/v1/demos?format=csv&name=%C3%28", CSV, 400)
         junk = self.call("POST", "/v1/demos?format=csv", bytes(range(256)) * 8, 202).json()
@@ -441,7 +441,7 @@ class Lifecycle(unittest.TestCase):
         try:
             r = s.request("POST", "/v1/demos?format=csv", CSV)
             self.assertEqual(r.status, 413)
-            self.assertEqual(r.json()["error"]["code"], "too_large")
+            self.assertEqual(r.json()["code"], "too_large")
             self.assertEqual(os.listdir(os.path.join(s.data_dir, "uploads")), [])
         finally:
             s.stop()
@@ -485,7 +485,7 @@ class Lifecycle(unittest.TestCase):
         try:
             r = s.request("POST", "/v1/libraries", {"name": "x"})
             self.assertEqual(r.status, 401)
-            self.assertEqual(r.json()["error"]["field"], "Authorization")
+            self.assertEqual(r.json()["field"], "Authorization")
             self.assertEqual(s.request("POST", "/v1/libraries", {"name": "x"}, headers={"Authorization": "Bearer wrong"}).status, 401)
             self.assertEqual(s.request("POST", "/v1/demos?format=csv", CSV).status, 401)
             self.assertEqual(s.request("POST", "/v1/libraries", {"name": "x"}, headers={"Authorization": "Bearer s3cret"}).status, 201)

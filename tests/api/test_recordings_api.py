@@ -77,7 +77,7 @@ class Recordings(ServerTestCase):
             self.assertIn(label, svg)
         by_accept = self.call("GET", f"/v1/demos/{demo_id}/track?filter_window=5", headers={"Accept": "image/svg+xml"}, status=200)
         self.assertIn("mean filter, k = 5", by_accept.body.decode())
-        err = self.call("GET", f"/v1/demos/{demo_id}/track?format=svg&filter_window=0", status=400).json()["error"]
+        err = self.call("GET", f"/v1/demos/{demo_id}/track?format=svg&filter_window=0", status=400).json()
         self.assertEqual(err["field"], "filter_window")
         fig5 = self.call("GET", "/v1/libraries/rec/skills/slide/trajectory?start=0.1,0.1,0.8&goal=0.2,0.1,0.8&format=svg", status=200)
         self.assertEqual(fig5.headers["content-type"], "image/svg+xml")
@@ -127,7 +127,7 @@ class Recordings(ServerTestCase):
                                      ("grasp_threshold=auto&grasp_release_threshold=0.1", 422, "grasp_release_threshold"),
                                      ("max_hand_speed=0", 422, "max_hand_speed")):
             bad = self.call("POST", f"/v1/demos?learn=grip/bad&{query}", body, status, content_type="application/zip")
-            self.assertEqual(bad.json()["error"]["field"], field, bad.json())
+            self.assertEqual(bad.json()["field"], field, bad.json())
 
     def test_tar_gz_by_content_type_and_format_parameter(self):
         folder = self.recording("good")
@@ -151,7 +151,7 @@ class Recordings(ServerTestCase):
         demo = self.call("GET", f"/v1/demos/{r.json()['demo']['id']}", status=200).json()
         self.assertEqual((demo["format"], demo["report"]["source"]), ("bag", "realsense_bag"))
         err = self.call("POST", "/v1/demos?format=bag", b"not a bag at all", 415, content_type="application/octet-stream").json()
-        self.assertEqual(err["error"]["field"], "body")
+        self.assertEqual(err["field"], "body")
 
     def test_bad_archives_fail_their_job_and_lose_nothing(self):
         before = self.call("GET", "/v1/demos", status=200).json()
@@ -179,7 +179,7 @@ class Recordings(ServerTestCase):
         self.assertTrue(old <= ids, "earlier demos are all still there")
         # Not an archive at all: refused at once.
         err = self.call("POST", "/v1/demos?format=archive", b"plain text, not frames", 415,
-                        content_type="application/octet-stream").json()["error"]
+                        content_type="application/octet-stream").json()
         self.assertEqual((err["code"], err["field"]), ("unsupported_format", "body"))
 
 

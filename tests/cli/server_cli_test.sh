@@ -90,7 +90,7 @@ expect_error "missing skill" "HTTP 404 not_found: skill 'paper/nope' does not ex
 expect_error "missing version" "has no version 9" trajectory paper/sponge-to-box:9 --start 0,0,0 --goal 1,1,1 "${S[@]}"
 expect_error "bad start" "(field start)" trajectory paper/sponge-to-box --start 0,0 --goal 1,1,1 "${S[@]}"
 expect_error "bad skill ref" "expected LIB/SKILL" versions paper "${S[@]}"
-expect_error "bad param" "(field params.bases)" upload "$example" --learn paper/x --param bases=1 "${S[@]}"
+expect_error "bad param" "(field bases)" upload "$example" --learn paper/x --param bases=1 "${S[@]}"
 expect_error "param syntax" "--param must be KEY=VALUE" upload "$example" --learn paper/x --param bases "${S[@]}"
 expect_error "import conflict" "HTTP 409 conflict" import "$work/paper.json" --server "$URL_b"
 expect_error "not a url" "--server must be an http:// URL" demos --server localhost:8080

@@ -143,7 +143,7 @@ class TmpfsFull(Store, unittest.TestCase):
             if r.status == 201:
                 created.append(f"lib{i}")
             else:
-                self.assertEqual(r.json()["error"]["code"], "disk_full")
+                self.assertEqual(r.json()["code"], "disk_full")
                 full += 1
                 if full >= 3:
                     break

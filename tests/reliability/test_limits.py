@@ -178,7 +178,7 @@ class Limits(ServerTestCase):
             for _ in range(50):
                 self.assert_reads_work()
             self.assertLess(time.time() - t0, 10)
-            self.assertIn("uploads", err["message"])
+            self.assertIn("uploads", err["detail"])
         finally:
             for s in holders:
                 s.close()
@@ -247,18 +247,18 @@ class Limits(ServerTestCase):
         for query, field in cases:
             r = self.call("GET", f"{TRAJ}?{query}")
             self.assertIn(r.status, (400, 422), f"{query}: {r!r}")
-            self.assertEqual(r.json()["error"]["field"], field, f"{query}: {r!r}")
+            self.assertEqual(r.json()["field"], field, f"{query}: {r!r}")
         # JSON bodies: NaN is not JSON; huge and non-integer numbers are named.
         for body, field in [(b'{"demo": NaN}', "body"), (b'{"demo": 1e400}', "body"), (b'{"demo": 1.5}', "demo"),
                             (b'{"demo": 1, "params": {"bases": 1e12}}', "params.bases"),
                             (b'{"demo": 1, "params": {"damping": -Infinity}}', "body")]:
             r = self.call("POST", "/v1/libraries/lab/skills/pick/versions", body, headers=AUTH, content_type="application/json")
             self.assertIn(r.status, (400, 422), f"{body}: {r!r}")
-            self.assertEqual(r.json()["error"]["field"], field, f"{body}: {r!r}")
+            self.assertEqual(r.json()["field"], field, f"{body}: {r!r}")
         r = self.call("POST", "/v1/libraries/lab/skills/pick/trajectories",
                       {"requests": [{"start": [1e308, 0, 0], "goal": [0.5, 0.1, 0.3]}]}, headers=AUTH)
         self.assertIn(r.status, (400, 422), repr(r))
-        self.assertEqual(r.json()["error"]["field"], "requests[0]", repr(r))
+        self.assertEqual(r.json()["field"], "requests[0]", repr(r))
         self.assert_reads_work()
 
     def test_wrong_content_types(self):

@@ -1,5 +1,6 @@
 // Routing below the socket: patterns with {parameters}, 404 for unknown paths, 405 with Allow for
-// a known path under another method, and the matched pattern reported for metrics.
+// a known path under another method, HEAD by the GET route, the matched pattern reported for
+// metrics; error replies as RFC 9457 problem documents.
 #include <gtest/gtest.h>
 
 #include "server/router.hpp"
@@ -66,6 +67,19 @@ TEST_F(ServerRouter, AnotherMethodIsNotAllowedAndSaysWhichAre) {
   EXPECT_EQ(res.headers.at("Allow"), "PUT, DELETE");
   EXPECT_NE(res.body.find("method_not_allowed"), std::string::npos);
   EXPECT_EQ(route, "/v1/libraries/{lib}/skills/{skill}/aliases/{alias}");
+}
+
+TEST(ServerErrors, AreProblemDocumentsWithCodeAndField) {
+  const Response res = error_response(http::status::bad_request, "invalid_parameter", "dt must be positive", "dt");
+  EXPECT_EQ(res.content_type, "application/problem+json");
+  const Json p = Json::parse(res.body);
+  EXPECT_EQ(p["type"], "urn:mimic:problem:invalid_parameter");
+  EXPECT_EQ(p["title"], "Bad Request");
+  EXPECT_EQ(p["status"], 400);
+  EXPECT_EQ(p["detail"], "dt must be positive");
+  EXPECT_EQ(p["code"], "invalid_parameter");
+  EXPECT_EQ(p["field"], "dt");
+  EXPECT_TRUE(Json::parse(error_response(http::status::not_found, "not_found", "no such skill").body)["field"].is_null());
 }
 
 }  // namespace
