@@ -11,7 +11,8 @@ info:
     Skill documents, trajectories, demonstrations and hand tracks are described by the JSON
     Schemas beside this file; the served /v1/openapi.json has them bundled under components.
     Any request may also get 503 too_many_connections (the server's connection cap), 431 (a
-    header over 16 KiB), 413 (a body over the limit) or 408 (a request too slow to arrive).
+    header over 16 KiB), 413 (a body over the limit), 408 (a request too slow to arrive) or 406
+    not_acceptable (Accept excludes every media type the route serves; field Accept).
     Every GET route also answers HEAD: the same status and headers, no body. A version and a
     trajectory carry an ETag; If-None-Match with it gives 304 (for a trajectory, before any
     rollout), and Cache-Control says immutable when the URL names a version number.
@@ -378,6 +379,7 @@ paths:
             image/svg+xml: {schema: {type: string}}
         "400": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
+        "406": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
   /v1/jobs/{id}:
@@ -605,6 +607,7 @@ paths:
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
+        "406": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}/trajectories:
     parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}]

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "server/negotiation.hpp"
 #include "server/upload_query.hpp"
 #include "storage/sqlite.hpp"
 
@@ -153,6 +154,12 @@ Response App::handle(Request& request) {
   } catch (...) {
     res = current_failure(request);
   }
+  // A route with one format (JSON, mostly) answers 406 when Accept excludes it; errors are
+  // problem documents whatever Accept says (RFC 9110 allows that).
+  const int code = static_cast<int>(res.status);
+  if (code >= 200 && code < 300 && res.status != http::status::no_content && !res.content_type.empty() && !acceptable(request.header(http::field::accept), res.content_type))
+    res = error_response(http::status::not_acceptable, "not_acceptable",
+                         "this route serves " + res.content_type + "; Accept allows nothing it serves", "Accept");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   metrics_.observe(route, std::string(http::to_string(request.method)), static_cast<int>(res.status), seconds);
   return res;

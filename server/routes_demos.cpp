@@ -11,6 +11,7 @@
 #include "learn/track_plot.hpp"
 #include "server/app.hpp"
 #include "server/jobs.hpp"
+#include "server/negotiation.hpp"
 #include "server/query.hpp"
 #include "server/upload_query.hpp"
 #include "server/views.hpp"
@@ -97,10 +98,8 @@ void add_demo_routes(Router& router, App& app) {
       throw ApiError(http::status::conflict, "not_ready",
                      "demo " + std::to_string(d.id) + " is " + storage::to_string(d.status) + "; its track exists once it is done");
     QueryReader q(r);
-    const std::string accept = r.header(http::field::accept);
-    const std::string format = q.text("format").value_or(accept.find("text/csv") != std::string::npos ? "csv"
-                                                         : accept.find("image/svg+xml") != std::string::npos ? "svg"
-                                                                                                              : "json");
+    const std::string format = q.text("format").value_or(
+        negotiate_or_406(r, {{"json", "application/json"}, {"csv", "text/csv"}, {"svg", "image/svg+xml"}}));
     if (format == "json") return Response{http::status::ok, "application/json", *d.content + "\n", {}};
     if (format != "csv" && format != "svg")
       throw ApiError(http::status::bad_request, "invalid_parameter", "format must be json, csv or svg", "format");

@@ -11,6 +11,7 @@
 #include "learn/demonstration.hpp"
 #include "server/app.hpp"
 #include "server/caching.hpp"
+#include "server/negotiation.hpp"
 #include "server/query.hpp"
 
 namespace mimic::server {
@@ -112,12 +113,11 @@ std::string format_of(const Request& r) {
       throw ApiError(http::status::bad_request, "invalid_parameter", "format must be json, csv, msgpack or svg", "format");
     return *f;
   }
-  const std::string accept = r.header(http::field::accept);
-  if (accept.find("text/csv") != std::string::npos) return "csv";
-  if (accept.find("image/svg+xml") != std::string::npos) return "svg";
-  if (accept.find("application/msgpack") != std::string::npos || accept.find("application/x-msgpack") != std::string::npos)
-    return "msgpack";
-  return "json";
+  return negotiate_or_406(r, {{"json", "application/json"},
+                              {"csv", "text/csv"},
+                              {"msgpack", "application/msgpack"},
+                              {"msgpack", "application/x-msgpack"},
+                              {"svg", "image/svg+xml"}});
 }
 
 // The paper's Fig. 5 for a generated trajectory: X, Y, Z, yaw, pitch, roll and gripper beside the

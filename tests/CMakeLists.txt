@@ -49,7 +49,8 @@ mimic_test(test_recording unit/archive_extract_test.cpp unit/depth_align_test.cp
 find_package(LibArchive REQUIRED)
 target_link_libraries(test_recording PRIVATE mimic_extract LibArchive::LibArchive)
 mimic_test(test_storage unit/storage_test.cpp)
-mimic_test(test_server unit/server_query_test.cpp unit/server_router_test.cpp unit/server_caching_test.cpp)
+mimic_test(test_server unit/server_query_test.cpp unit/server_router_test.cpp unit/server_caching_test.cpp
+  unit/server_negotiation_test.cpp)
 target_link_libraries(test_server PRIVATE mimic_server)
 target_link_libraries(test_storage PRIVATE mimic_storage)
 

@@ -170,6 +170,17 @@ class Api(ServerTestCase):
         csv = self.call("GET", base + "&format=csv&dt=0.02", status=200)
         self.assertTrue(csv.body.startswith(b"t,x,y,z,vx"))
         self.assertEqual(self.call("GET", base, headers={"Accept": "text/csv"}, status=200).headers["content-type"], "text/csv")
+        # Accept: the preferred format the route serves, else 406 naming Accept.
+        self.assertEqual(self.call("GET", base, headers={"Accept": "application/msgpack"}, status=200).headers["content-type"],
+                         "application/msgpack")
+        self.assertEqual(self.call("GET", base, headers={"Accept": "text/csv;q=0.5, application/json"}, status=200)
+                         .headers["content-type"], "application/json")
+        self.assertEqual(self.call("GET", base, headers={"Accept": "image/png"}, status=406).json()["field"], "Accept")
+        self.assertEqual(self.call("GET", f"/v1/demos/{demo}/track", headers={"Accept": "image/png"}, status=406).json()["field"],
+                         "Accept")
+        only_json = self.server.request("GET", "/v1/libraries", headers={"Accept": "text/csv"})
+        self.assertEqual((only_json.status, only_json.json()["code"]), (406, "not_acceptable"))
+        self.call("GET", "/v1/libraries", headers={"Accept": "application/*"}, status=200)
         mp = self.call("GET", base + "&format=msgpack", status=200)
         self.assertEqual(mp.headers["content-type"], "application/msgpack")
         self.call("GET", base + "&duration=8&dt=0.004&continue_past_tau=false", status=200)
