@@ -199,7 +199,9 @@ components:
         goal: {$ref: "common.schema.json#/$defs/vec3"}
         start_orientation: {$ref: "common.schema.json#/$defs/quaternion"}
         goal_orientation: {$ref: "common.schema.json#/$defs/quaternion"}
+        start_velocity: {$ref: "common.schema.json#/$defs/vec3", description: "m/s at the start (default at rest)."}
         duration: {type: number}
+        tau: {type: number, description: "ROS dmp's name for duration (give one of them)."}
         dt: {type: number}
         goal_tolerance: {type: number}
         continue_past_tau: {type: boolean}
@@ -579,7 +581,9 @@ paths:
         - {name: alias, in: query, schema: {$ref: "#/components/schemas/Name"}}
         - {name: start_orientation, in: query, schema: {type: string}, description: "w,x,y,z"}
         - {name: goal_orientation, in: query, schema: {type: string}, description: "w,x,y,z (skills learned with orientation=dmp or euler)"}
+        - {name: start_velocity, in: query, schema: {type: string}, description: "vx,vy,vz in m/s (at most 10 in all; default at rest): replanning from a moving state, as ROS dmp's x_dot_0."}
         - {name: duration, in: query, schema: {type: number, minimum: 0.01, maximum: 3600}, description: "tau; default the demo's"}
+        - {name: tau, in: query, schema: {type: number, minimum: 0.01, maximum: 3600}, description: "ROS dmp's name for duration (give one of them)."}
         - {name: dt, in: query, schema: {type: number, minimum: 0.0001, maximum: 10, default: 0.01}}
         - {name: goal_tolerance, in: query, description: "Metres: at tau the rollout stops if this close to the goal, else it settles (max_overtime). The distance left is in goal_distance (JSON) and the X-Mimic-Goal-Distance header.", schema: {type: number, minimum: 0.000001, maximum: 1, default: 0.001}}
         - {name: continue_past_tau, in: query, schema: {type: boolean, default: true}}

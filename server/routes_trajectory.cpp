@@ -1,5 +1,6 @@
 // Trajectories for new start/goal poses: GET one, POST a batch.
 #include <charconv>
+#include <limits>
 #include <set>
 
 #include "core/error.hpp"
@@ -59,9 +60,13 @@ RolloutRequest request_from_query(const Request& r) {
   req.goal = q.point("goal", kWorkspace);
   if (!req.start) throw ApiError(http::status::bad_request, "missing_parameter", "start=x,y,z is required", "start");
   if (!req.goal) throw ApiError(http::status::bad_request, "missing_parameter", "goal=x,y,z is required", "goal");
+  req.start_velocity = q.point("start_velocity", std::numeric_limits<double>::max());  // its bound: the rollout's 422
   req.start_orientation = q.quaternion("start_orientation");
   req.goal_orientation = q.quaternion("goal_orientation");
-  req.duration = q.number("duration", 0.01, 3600);
+  // tau: ROS dmp's name for the duration.
+  if (q.has("duration") && q.has("tau"))
+    throw ApiError(http::status::bad_request, "invalid_parameter", "give duration or tau (the same), not both", "tau");
+  req.duration = q.number(q.has("tau") ? "tau" : "duration", 0.01, 3600);
   req.dt = q.number("dt", 1e-4, 10).value_or(0.01);
   req.goal_tolerance = q.number("goal_tolerance", 1e-6, 1).value_or(req.goal_tolerance);
   req.continue_past_tau = q.boolean("continue_past_tau").value_or(true);
@@ -79,7 +84,11 @@ RolloutRequest request_from_json(const Json& j, const std::string& path) {
     else if (key == "goal") req.goal = vec3(value, f);
     else if (key == "start_orientation") req.start_orientation = quat_wxyz(value, f);
     else if (key == "goal_orientation") req.goal_orientation = quat_wxyz(value, f);
-    else if (key == "duration") req.duration = number(value, f);
+    else if (key == "start_velocity") req.start_velocity = vec3(value, f);
+    else if (key == "duration" || key == "tau") {
+      if (req.duration) throw InputError(f, "give duration or tau (the same), not both");
+      req.duration = number(value, f);
+    }
     else if (key == "dt") req.dt = number(value, f);
     else if (key == "goal_tolerance") req.goal_tolerance = number(value, f);
     else if (key == "continue_past_tau") req.continue_past_tau = boolean(value, f);
@@ -154,7 +163,7 @@ void add_trajectory_routes(Router& router, App& app) {
     const std::string format = format_of(r);
     const Resolved skill = resolve(app, r.param("lib"), r.param("skill"), q.integer("version", 1, INT64_MAX), q.text("alias"));
     for (const auto& [key, value] : r.query) {
-      static const std::set<std::string> known = {"start", "goal", "start_orientation", "goal_orientation", "duration", "dt",
+      static const std::set<std::string> known = {"start", "goal", "start_velocity", "start_orientation", "goal_orientation", "duration", "tau", "dt",
                                                   "goal_tolerance", "continue_past_tau", "max_overtime", "format", "version", "alias",
                                                   "precision"};
       if (!known.count(key))

@@ -16,7 +16,7 @@ namespace {
 
 struct RolloutOptions {
   std::string skill, output, format;
-  std::string start, goal, start_orientation, goal_orientation;
+  std::string start, goal, start_velocity, start_orientation, goal_orientation;
   std::optional<double> duration, dt, goal_tolerance, max_overtime;
   bool stop_at_tau = false;
 };
@@ -35,6 +35,7 @@ void run(const RolloutOptions& o) {
   RolloutRequest req;
   req.start = parse_point(o.start, "--start");
   if (!o.goal.empty()) req.goal = parse_point(o.goal, "--goal");
+  if (!o.start_velocity.empty()) req.start_velocity = parse_point(o.start_velocity, "--start-velocity");
   if (!o.start_orientation.empty())
     req.start_orientation = parse_quaternion(o.start_orientation, "--start-orientation");
   if (!o.goal_orientation.empty())
@@ -72,6 +73,7 @@ void add_rollout(CLI::App& app) {
   cmd->add_option("skill", o->skill, "Skill file (JSON) from mimic learn")->required();
   cmd->add_option("--start", o->start, "Start position x,y,z (m)")->required();
   cmd->add_option("--goal", o->goal, "Goal position x,y,z (m); default the demo's goal");
+  cmd->add_option("--start-velocity", o->start_velocity, "Velocity at the start vx,vy,vz (m/s; default at rest): replanning from a moving state");
   cmd->add_option("--start-orientation", o->start_orientation, "Start orientation w,x,y,z");
   cmd->add_option("--goal-orientation", o->goal_orientation, "Goal orientation w,x,y,z (orientation=dmp or euler)");
   cmd->add_option("--duration", o->duration, "Duration tau in seconds; default the demo's");

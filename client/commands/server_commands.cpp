@@ -202,7 +202,7 @@ void add_alias(CLI::App& app) {
 
 void add_trajectory(CLI::App& app) {
   struct Options {
-    std::string ref, start, goal, start_orientation, goal_orientation, output, format;
+    std::string ref, start, goal, start_velocity, start_orientation, goal_orientation, output, format;
     std::optional<double> duration, dt;
   };
   auto o = std::make_shared<Options>();
@@ -211,6 +211,7 @@ void add_trajectory(CLI::App& app) {
   cmd->add_option("skill", o->ref, "LIB/SKILL, LIB/SKILL:N or LIB/SKILL@alias")->required();
   cmd->add_option("--start", o->start, "Start x,y,z")->required();
   cmd->add_option("--goal", o->goal, "Goal x,y,z")->required();
+  cmd->add_option("--start-velocity", o->start_velocity, "vx,vy,vz (m/s; default at rest)");
   cmd->add_option("--start-orientation", o->start_orientation, "w,x,y,z");
   cmd->add_option("--goal-orientation", o->goal_orientation, "w,x,y,z");
   cmd->add_option("--duration", o->duration, "Seconds");
@@ -222,6 +223,7 @@ void add_trajectory(CLI::App& app) {
     const SkillRef r = parse_skill_ref(o->ref, true);
     std::string format = o->format.empty() ? (o->output.ends_with(".csv") ? "csv" : "json") : o->format;
     std::string target = r.trajectory_query(o->start, o->goal, format);
+    if (!o->start_velocity.empty()) target += "&start_velocity=" + url_encode(o->start_velocity);
     if (!o->start_orientation.empty()) target += "&start_orientation=" + url_encode(o->start_orientation);
     if (!o->goal_orientation.empty()) target += "&goal_orientation=" + url_encode(o->goal_orientation);
     if (o->duration) target += "&duration=" + query_number(*o->duration);

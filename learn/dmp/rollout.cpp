@@ -30,6 +30,9 @@ void Rollout::reset(const RolloutRequest& r) {
   const Skill& sk = model_->skill();
   check_point(r.start, "start");
   check_point(r.goal, "goal");
+  if (r.start_velocity && (!r.start_velocity->allFinite() || r.start_velocity->norm() > RolloutRequest::kMaxStartSpeed))
+    throw InputError("start_velocity", "must be three finite components, at most " +
+                                           std::to_string(static_cast<int>(RolloutRequest::kMaxStartSpeed)) + " m/s in all");
   if (r.start_orientation && !r.start_orientation->coeffs().allFinite())
     throw InputError("start_orientation", "must be a finite quaternion");
   if (r.goal_orientation && !r.goal_orientation->coeffs().allFinite())
@@ -107,7 +110,7 @@ void Rollout::reset(const RolloutRequest& r) {
   t_ = 0;
   s_ = 1;
   x_ = start_;
-  v_.setZero();
+  v_ = tau * r.start_velocity.value_or(Vec3::Zero());  // the state is tau x'.
   eta_.setZero();
   q_ = q_start;
   e_ = euler_start_;

@@ -26,6 +26,9 @@ struct RolloutRequest {
   static constexpr double kMaxCoordinate = 10.0;
   std::optional<Vec3> start;  // default: the demo's start
   std::optional<Vec3> goal;   // default: the demo's goal
+  // m/s at t = 0 (default at rest): replanning from a moving state, as ROS dmp's x_dot_0.
+  static constexpr double kMaxStartSpeed = 10.0;
+  std::optional<Vec3> start_velocity;
   std::optional<Quat> start_orientation;  // replay: rotates the demo profile to start here
   std::optional<Quat> goal_orientation;   // only with orientation=dmp or euler
   std::optional<double> duration;         // tau in seconds; default: the demo's duration

@@ -181,6 +181,12 @@ class Api(ServerTestCase):
         only_json = self.server.request("GET", "/v1/libraries", headers={"Accept": "text/csv"})
         self.assertEqual((only_json.status, only_json.json()["code"]), (406, "not_acceptable"))
         self.call("GET", "/v1/libraries", headers={"Accept": "application/*"}, status=200)
+        # ROS dmp's knobs: tau for duration, a start velocity.
+        self.assertEqual(self.call("GET", base + "&tau=5", status=200).body, self.call("GET", base + "&duration=5", status=200).body)
+        self.assertEqual(self.call("GET", base + "&tau=5&duration=5", status=400).json()["field"], "tau")
+        moving = self.call("GET", base + "&start_velocity=0.1,0,-0.05", status=200).json()
+        self.assertEqual(moving["velocity"][0], [0.1, 0, -0.05])
+        self.assertEqual(self.call("GET", base + "&start_velocity=30,0,0", status=422).json()["field"], "start_velocity")
         mp = self.call("GET", base + "&format=msgpack", status=200)
         self.assertEqual(mp.headers["content-type"], "application/msgpack")
         self.call("GET", base + "&duration=8&dt=0.004&continue_past_tau=false", status=200)
@@ -242,6 +248,10 @@ class Api(ServerTestCase):
         self.assertEqual(len(out["trajectories"]), 3)
         single = self.call("GET", f"/v1/libraries/paper/skills/sponge-to-box/trajectory?start={q(PAIRS[1][0])}&goal={q(PAIRS[1][1])}&alias=stable", status=200).json()
         self.assertEqual(out["trajectories"][1], single)
+        knobs = {"alias": "stable", "requests": [{"start": list(PAIRS[0][0]), "goal": list(PAIRS[0][1]), "tau": 5,
+                                                  "start_velocity": [0.1, 0, -0.05]}]}
+        moving = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/trajectories", knobs, 200).json()["trajectories"][0]
+        self.assertEqual((moving["velocity"][0], moving["t"][-1] >= 5), ([0.1, 0, -0.05], True))
         self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/trajectories", {"requests": []}, 400)
         err = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/trajectories",
                         {"requests": [{"start": [0, 0, 0]}]}, 422).json()

@@ -47,6 +47,9 @@ else
 fi
 if "$mimic" rollout "$work/skill.json" --start 0.37,-0.34,0.22 --format json >"$work/t.json" 2>/dev/null \
    && /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d['kind']=='trajectory' and len(d['t'])>10 else 1)" "$work/t.json"; then pass; else fail "rollout json to stdout"; fi
+# Replanning from a moving state: the first sample has the given velocity (columns vx, vy, vz).
+"$mimic" rollout "$work/skill.json" --start 0.37,-0.34,0.22 --start-velocity 0.1,0,-0.05 -o "$work/moving.csv" 2>/dev/null \
+  && [[ $(sed -n 2p "$work/moving.csv" | cut -d, -f5-7) == "0.1,0,-0.05" ]] && pass || fail "rollout --start-velocity: $(sed -n 2p "$work/moving.csv")"
 "$mimic" learn "$example" --bases 12 --formulation original --orientation dmp -o "$work/skill2.json" 2>/dev/null \
   && /usr/bin/python3 -c "import json,sys; p=json.load(open(sys.argv[1]))['params']; sys.exit(0 if p['bases']==12 and p['formulation']=='original' and p['orientation']=='dmp' else 1)" "$work/skill2.json" \
   && pass || fail "learn options are not applied"

@@ -529,3 +529,26 @@ TEST(Dmp, RidgeFitsTheForcingTargetInClosedForm) {
       EXPECT_NEAR(s.position_weights(axis, i), w[i], 1e-6 * std::max(1.0, std::abs(w[i]))) << "axis " << axis << " basis " << i;
   }
 }
+
+TEST(Dmp, StartsWithTheRequestedVelocityAndStillArrives) {
+  // Replanning from a moving state (ROS dmp's x_dot_0): the first sample moves at the given
+  // velocity, and the trajectory still ends at the goal.
+  const Skill s = learn_skill(fixtures::smooth_demo(), LearnParams{});
+  RolloutRequest r = shifted(s);
+  r.start_velocity = Vec3(0.2, -0.1, 0.05);
+  r.continue_past_tau = true;
+  const Trajectory t = rollout(SkillModel(s), r);
+  EXPECT_LT((t.samples.front().velocity - *r.start_velocity).norm(), 1e-12);
+  const Vec3 slope = (t.samples[1].position - t.samples[0].position) / r.dt;
+  EXPECT_LT((slope - *r.start_velocity).norm(), 0.01);
+  EXPECT_LT((t.samples.back().position - *r.goal).norm(), 1e-3);
+  // At rest by default; out of bounds refused naming the field.
+  EXPECT_EQ(rollout(SkillModel(s), shifted(s)).samples.front().velocity, Vec3::Zero());
+  r.start_velocity = Vec3(20, 0, 0);
+  try {
+    rollout(SkillModel(s), r);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "start_velocity");
+  }
+}
