@@ -384,6 +384,27 @@ paths:
         "406": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
+  /v1/jobs:
+    get:
+      summary: List jobs (extract and learn), oldest first, filtered and paged
+      parameters:
+        - {name: state, in: query, schema: {$ref: "#/components/schemas/Status"}}
+        - {name: kind, in: query, schema: {enum: [extract, learn]}}
+        - {name: demo, in: query, schema: {type: integer, minimum: 1}, description: "The jobs of one demo."}
+        - {name: limit, in: query, schema: {type: integer, minimum: 1, maximum: 1000, default: 100}}
+        - {name: after, in: query, schema: {type: integer, minimum: 0}, description: "Return jobs with a larger id (paging)."}
+      responses:
+        "200":
+          description: Jobs by id.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [jobs, next_after]
+                properties:
+                  jobs: {type: array, items: {$ref: "#/components/schemas/Job"}}
+                  next_after: {type: [integer, "null"], description: "The last id of a full page, for after=; null on the last page."}
+        "400": {$ref: "#/components/responses/Error"}
   /v1/jobs/{id}:
     parameters: [{name: id, in: path, required: true, schema: {type: integer, minimum: 1}}]
     get:

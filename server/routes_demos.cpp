@@ -129,6 +129,29 @@ void add_demo_routes(Router& router, App& app) {
     }
     return Response{http::status::ok, "text/csv", csv, {}};
   });
+  router.add(http::verb::get, "/v1/jobs", [&app](Request& r) {
+    QueryReader q(r);
+    storage::SkillStore::JobFilter filter;
+    if (auto state = q.text("state")) {
+      if (*state != "queued" && *state != "running" && *state != "done" && *state != "failed")
+        throw ApiError(http::status::bad_request, "invalid_parameter", "state must be queued, running, done or failed", "state");
+      filter.state = storage::parse_status(*state);
+    }
+    if (auto kind = q.text("kind")) {
+      if (*kind != "extract" && *kind != "learn")
+        throw ApiError(http::status::bad_request, "invalid_parameter", "kind must be extract or learn", "kind");
+      filter.kind = *kind == "extract" ? storage::JobKind::extract : storage::JobKind::learn;
+    }
+    filter.demo_id = q.integer("demo", 1, INT64_MAX);
+    const auto limit = q.integer("limit", 1, 1000).value_or(100);
+    const auto after = q.integer("after", 0, INT64_MAX).value_or(0);
+    const auto rows = app.store().jobs(filter, limit, after);
+    Json items = Json::array();
+    for (const auto& j : rows) items.push_back(job_view(j));
+    Json body = {{"jobs", items}};
+    body["next_after"] = static_cast<std::int64_t>(rows.size()) == limit ? Json(rows.back().id) : Json(nullptr);
+    return json_response(http::status::ok, body);
+  });
   router.add(http::verb::get, "/v1/jobs/{id}", [&app](Request& r) {
     return json_response(http::status::ok, job_view(app.store().job(path_id(r, "id", "job"))));
   });

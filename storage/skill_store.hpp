@@ -45,6 +45,13 @@ class SkillStore {
   // Jobs. claim_job takes the oldest queued job and marks it running (nullopt: none).
   virtual std::optional<JobRow> claim_job() = 0;
   virtual JobRow job(std::int64_t id) = 0;
+  // Jobs with id > after_id matching every filter given, oldest first, at most `limit`.
+  struct JobFilter {
+    std::optional<Status> state;
+    std::optional<JobKind> kind;
+    std::optional<std::int64_t> demo_id;
+  };
+  virtual std::vector<JobRow> jobs(const JobFilter& filter, std::int64_t limit, std::int64_t after_id) = 0;
   virtual JobRow enqueue_learn(std::int64_t demo_id, const LearnTarget& target) = 0;
   virtual void set_progress(std::int64_t demo_id, std::int64_t done, std::int64_t total) = 0;
   // Extraction finished: stores the content and report, marks demo and job done, and enqueues

@@ -215,6 +215,23 @@ JobRow SqliteStore::job(std::int64_t id) {
   return load_job(*db, id);
 }
 
+std::vector<JobRow> SqliteStore::jobs(const JobFilter& filter, std::int64_t limit, std::int64_t after_id) {
+  auto db = connection();
+  // Every filter a bound parameter; NULL matches all.
+  auto st = db->prepare(std::string("SELECT ") + rows::kJobColumns +
+                        " FROM jobs WHERE id > ? AND (?2 IS NULL OR state = ?2) AND (?3 IS NULL OR kind = ?3)"
+                        " AND (?4 IS NULL OR demo_id = ?4) ORDER BY id LIMIT ?5");
+  st.bind(1, after_id);
+  if (filter.state) st.bind(2, to_string(*filter.state));
+  else st.bind_null(2);
+  if (filter.kind) st.bind(3, to_string(*filter.kind));
+  else st.bind_null(3);
+  st.bind(4, filter.demo_id).bind(5, limit);
+  std::vector<JobRow> out;
+  while (st.step()) out.push_back(rows::job(st));
+  return out;
+}
+
 JobRow SqliteStore::enqueue_learn(std::int64_t demo_id, const LearnTarget& target) {
   auto db = connection();
   Transaction tx(*db);

@@ -25,6 +25,7 @@ class SqliteStore final : public SkillStore {
 
   std::optional<JobRow> claim_job() override;
   JobRow job(std::int64_t id) override;
+  std::vector<JobRow> jobs(const JobFilter& filter, std::int64_t limit, std::int64_t after_id) override;
   JobRow enqueue_learn(std::int64_t demo_id, const LearnTarget& target) override;
   void set_progress(std::int64_t demo_id, std::int64_t done, std::int64_t total) override;
   std::optional<JobRow> finish_extraction(std::int64_t job_id, const std::string& content_kind,

@@ -1,4 +1,4 @@
-// Commands that talk to mimicd: version, upload, demos, skills, versions, alias, trajectory, export, import.
+// Commands that talk to mimicd: version, upload, demos, jobs, skills, versions, alias, trajectory, export, import.
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -133,6 +133,39 @@ void add_listing(CLI::App& app) {
         std::printf("%-6lld %-8s %-6s %-8lld %s\n", d["id"].get<long long>(), d["status"].get<std::string>().c_str(),
                     d["format"].get<std::string>().c_str(), d["progress"]["frames_total"].get<long long>(),
                     d["name"].get<std::string>().c_str());
+      if (page["next_after"].is_null()) break;
+      after = page["next_after"];
+    }
+  });
+
+  struct JobOptions {
+    std::string state, kind;
+    long long demo = 0;
+  };
+  auto jo = std::make_shared<JobOptions>();
+  CLI::App* jobs = app.add_subcommand("jobs", "List the jobs on mimicd (extract and learn), oldest first");
+  auto sj = add_server_options(jobs);
+  jobs->add_option("--state", jo->state, "queued, running, done or failed");
+  jobs->add_option("--kind", jo->kind, "extract or learn");
+  jobs->add_option("--demo", jo->demo, "The jobs of one demo");
+  jobs->callback([sj, jo] {
+    HttpClient c = sj->client();
+    std::string filter;
+    if (!jo->state.empty()) filter += "&state=" + url_encode(jo->state);
+    if (!jo->kind.empty()) filter += "&kind=" + url_encode(jo->kind);
+    if (jo->demo > 0) filter += "&demo=" + std::to_string(jo->demo);
+    std::printf("%-6s %-8s %-8s %-6s %s\n", "id", "kind", "state", "demo", "result");
+    long long after = 0;
+    for (;;) {
+      const Json page =
+          HttpClient::expect_ok(c.request("GET", "/v1/jobs?limit=1000&after=" + std::to_string(after) + filter)).json();
+      for (const Json& j : page["jobs"]) {
+        std::string result;
+        if (j["result_version"].is_number()) result = "v" + std::to_string(j["result_version"].get<long long>());
+        if (j["error"].is_object()) result = j["error"].value("code", std::string("error")) + ": " + j["error"].value("message", std::string());
+        std::printf("%-6lld %-8s %-8s %-6lld %s\n", j["id"].get<long long>(), j["kind"].get<std::string>().c_str(),
+                    j["state"].get<std::string>().c_str(), j["demo"].get<long long>(), result.c_str());
+      }
       if (page["next_after"].is_null()) break;
       after = page["next_after"];
     }

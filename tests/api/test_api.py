@@ -128,6 +128,17 @@ class Api(ServerTestCase):
         job = self.server.wait_job(r.json()["job"]["id"])
         self.assertEqual(job["result_version"], 2)
         self.call("GET", f"/v1/jobs/{job['id']}", status=200)
+        # Jobs listed by demo, kind and state, paged.
+        mine = self.call("GET", f"/v1/jobs?demo={demo}", status=200).json()["jobs"]
+        self.assertEqual([j["kind"] for j in mine], ["extract", "learn", "learn"])
+        learns = self.call("GET", f"/v1/jobs?demo={demo}&kind=learn&state=done", status=200).json()["jobs"]
+        self.assertEqual([j["id"] for j in learns], [j["id"] for j in mine[1:]])
+        page = self.call("GET", f"/v1/jobs?demo={demo}&limit=1", status=200).json()
+        self.assertEqual((len(page["jobs"]), page["next_after"]), (1, mine[0]["id"]))
+        rest = self.call("GET", f"/v1/jobs?demo={demo}&after={page['next_after']}", status=200).json()
+        self.assertEqual(([j["id"] for j in rest["jobs"]], rest["next_after"]), ([j["id"] for j in mine[1:]], None))
+        self.assertEqual(self.call("GET", "/v1/jobs?state=sleeping", status=400).json()["field"], "state")
+        self.assertEqual(self.call("GET", "/v1/jobs?kind=train", status=400).json()["field"], "kind")
         bad = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/versions",
                         {"demo": demo, "params": {"bases": 1}}, 422).json()
         self.assertEqual(bad["field"], "params.bases")

@@ -61,6 +61,9 @@ curl -sf -XPOST "$URL_a/v1/libraries" -H 'Content-Type: application/json' -d '{"
 "$mimic" upload "$example" --learn paper/sponge-to-box --param bases=40 --param formulation=original --wait "${S[@]}" >"$work/up2" 2>/dev/null \
   && grep -q "recording already stored" "$work/up2" && grep -q "v2" "$work/up2" && pass || fail "upload v2: $(cat "$work/up2")"
 "$mimic" demos "${S[@]}" | grep -qE '^1 +done +csv +121' && pass || fail "demos"
+"$mimic" jobs --kind learn "${S[@]}" >"$work/jobs" && grep -qE '^[0-9]+ +learn +done +1 +v1$' "$work/jobs" \
+  && grep -qE '^[0-9]+ +learn +done +2 +v2$' "$work/jobs" && [[ $("$mimic" jobs --demo 2 "${S[@]}" | wc -l) == 3 ]] \
+  && pass || fail "jobs: $(cat "$work/jobs")"
 "$mimic" skills "${S[@]}" | grep -q "sponge-to-box.*latest v2, 2 version" && pass || fail "skills"
 "$mimic" versions paper/sponge-to-box "${S[@]}" | grep -qE '^2 +2 .*original' && pass || fail "versions"
 "$mimic" alias paper/sponge-to-box stable 1 "${S[@]}" | grep -q "stable -> v1" && pass || fail "alias"

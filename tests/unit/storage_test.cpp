@@ -94,6 +94,31 @@ TEST(Storage, FailedJobMarksTheDemo) {
   EXPECT_EQ(s.job(job->id).state, Status::failed);
 }
 
+TEST(Storage, JobsAreListedByFilterAndPage) {
+  TempDir dir;
+  SqliteStore s(dir.db());
+  s.create_library("lab", "");
+  const auto a = s.create_demo(recording("a1"), "a", std::nullopt);
+  const auto b = s.create_demo(recording("b1"), "b", LearnTarget{"lab", "pick", "{}"});
+  const auto c = s.create_demo(recording("c1"), "c", std::nullopt);
+  const auto first = s.claim_job();  // a's extraction, then done
+  ASSERT_EQ(first->id, a.job.id);
+  s.finish_extraction(first->id, "demonstration", R"({"kind":"demonstration"})", R"({"frames_total":1})");
+  auto ids = [](const std::vector<JobRow>& rows) {
+    std::vector<std::int64_t> out;
+    for (const JobRow& j : rows) out.push_back(j.id);
+    return out;
+  };
+  EXPECT_EQ(ids(s.jobs({}, 100, 0)), (std::vector<std::int64_t>{a.job.id, b.job.id, c.job.id}));
+  EXPECT_EQ(ids(s.jobs({Status::queued, std::nullopt, std::nullopt}, 100, 0)), (std::vector<std::int64_t>{b.job.id, c.job.id}));
+  EXPECT_EQ(ids(s.jobs({Status::done, JobKind::extract, std::nullopt}, 100, 0)), (std::vector<std::int64_t>{a.job.id}));
+  EXPECT_TRUE(s.jobs({std::nullopt, JobKind::learn, std::nullopt}, 100, 0).empty());  // b's learn job comes later
+  EXPECT_EQ(ids(s.jobs({std::nullopt, std::nullopt, c.demo.id}, 100, 0)), (std::vector<std::int64_t>{c.job.id}));
+  // Pages: two, then the rest after the last id seen.
+  EXPECT_EQ(ids(s.jobs({}, 2, 0)), (std::vector<std::int64_t>{a.job.id, b.job.id}));
+  EXPECT_EQ(ids(s.jobs({}, 2, b.job.id)), (std::vector<std::int64_t>{c.job.id}));
+}
+
 TEST(Storage, VersionsAreNumberedPerSkillAndIdenticalInputReturnsTheExistingOne) {
   TempDir dir;
   SqliteStore s(dir.db());
