@@ -571,6 +571,16 @@ paths:
         "404": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}/aliases/{alias}:
     parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}, {$ref: "#/components/parameters/alias"}]
+    get:
+      summary: The version an alias points at
+      responses:
+        "200":
+          description: The alias.
+          content:
+            application/json:
+              schema: {type: object, required: [alias, version], properties: {alias: {type: string}, version: {type: integer}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
     put:
       summary: Point an alias (e.g. stable) at a version
       requestBody:

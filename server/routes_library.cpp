@@ -228,6 +228,11 @@ void add_library_routes(Router& router, App& app) {
     store.set_alias(lib, skill, alias, body["version"].get<std::int64_t>());
     return json_response(http::status::ok, {{"alias", alias}, {"version", store.resolve_alias(lib, skill, alias)}});
   });
+  router.add(http::verb::get, "/v1/libraries/{lib}/skills/{skill}/aliases/{alias}", [&store](Request& r) {
+    const std::string lib = lib_of(r), skill = skill_of(r), alias = r.param("alias");
+    require_name(alias, "alias");
+    return json_response(http::status::ok, {{"alias", alias}, {"version", store.resolve_alias(lib, skill, alias)}});
+  });
   router.add(http::verb::delete_, "/v1/libraries/{lib}/skills/{skill}/aliases/{alias}", [&store](Request& r) {
     const std::string lib = lib_of(r), skill = skill_of(r);
     require_name(r.param("alias"), "alias");

@@ -220,16 +220,21 @@ void add_alias(CLI::App& app) {
     long long version = 0;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("alias", "Point ALIAS of LIB/SKILL at version N");
+  CLI::App* cmd = app.add_subcommand("alias", "Point ALIAS of LIB/SKILL at version N (without N: show it)");
   auto server = add_server_options(cmd);
   cmd->add_option("skill", o->ref, "LIB/SKILL")->required();
   cmd->add_option("alias", o->alias, "Alias, e.g. stable")->required();
-  cmd->add_option("version", o->version, "Version number")->required()->check(CLI::PositiveNumber);
+  cmd->add_option("version", o->version, "Version number")->check(CLI::PositiveNumber);
   cmd->callback([o, server] {
     HttpClient c = server->client();
     const SkillRef r = parse_skill_ref(o->ref, false);
-    HttpClient::expect_ok(c.request("PUT", r.path() + "/aliases/" + url_encode(o->alias), Json{{"version", o->version}}.dump()));
-    std::printf("%s/%s@%s -> v%lld\n", r.library.c_str(), r.skill.c_str(), o->alias.c_str(), o->version);
+    const std::string path = r.path() + "/aliases/" + url_encode(o->alias);
+    long long version = o->version;
+    if (version > 0)
+      HttpClient::expect_ok(c.request("PUT", path, Json{{"version", version}}.dump()));
+    else
+      version = HttpClient::expect_ok(c.request("GET", path)).json()["version"].get<long long>();
+    std::printf("%s/%s@%s -> v%lld\n", r.library.c_str(), r.skill.c_str(), o->alias.c_str(), version);
   });
 }
 

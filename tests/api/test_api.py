@@ -155,6 +155,9 @@ class Api(ServerTestCase):
         self.call("GET", "/v1/libraries/paper/skills/sponge-to-box/versions/x", status=404)
 
         self.call("PUT", "/v1/libraries/paper/skills/sponge-to-box/aliases/stable", {"version": 1}, 200)
+        self.assertEqual(self.call("GET", "/v1/libraries/paper/skills/sponge-to-box/aliases/stable", status=200).json(),
+                         {"alias": "stable", "version": 1})
+        self.call("GET", "/v1/libraries/paper/skills/sponge-to-box/aliases/nope", status=404)
         self.call("PUT", "/v1/libraries/paper/skills/sponge-to-box/aliases/stable", {"version": 9}, 404)
         self.call("PUT", "/v1/libraries/paper/skills/sponge-to-box/aliases/stable", {"version": "1"}, 400)
         skill = self.call("GET", "/v1/libraries/paper/skills/sponge-to-box", status=200).json()

@@ -67,6 +67,7 @@ curl -sf -XPOST "$URL_a/v1/libraries" -H 'Content-Type: application/json' -d '{"
 "$mimic" skills "${S[@]}" | grep -q "sponge-to-box.*latest v2, 2 version" && pass || fail "skills"
 "$mimic" versions paper/sponge-to-box "${S[@]}" | grep -qE '^2 +2 .*original' && pass || fail "versions"
 "$mimic" alias paper/sponge-to-box stable 1 "${S[@]}" | grep -q "stable -> v1" && pass || fail "alias"
+"$mimic" alias paper/sponge-to-box stable "${S[@]}" | grep -q "stable -> v1" && pass || fail "alias, shown"
 "$mimic" trajectory paper/sponge-to-box:1 --start 0.37,-0.34,0.22 --goal 0.51,0.11,0.31 --start-velocity 0.1,0,-0.05 "${S[@]}" \
   | /usr/bin/python3 -c "import json,sys; sys.exit(0 if json.load(sys.stdin)['velocity'][0]==[0.1,0,-0.05] else 1)" \
   && pass || fail "trajectory --start-velocity"
