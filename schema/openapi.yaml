@@ -11,11 +11,12 @@ info:
     Skill documents, trajectories, demonstrations and hand tracks are described by the JSON
     Schemas beside this file; the served /v1/openapi.json has them bundled under components.
     Any request may also get 503 too_many_connections (the server's connection cap), 431 (a
-    header over 16 KiB), 413 (a body over the limit), 408 (a request too slow to arrive) or 406
-    not_acceptable (Accept excludes every media type the route serves; field Accept).
+    header over 16 KiB), 413 (a body over the limit), 408 (a request too slow to arrive) or, for
+    a GET without format=, 406 not_acceptable (Accept excludes every media type the route serves;
+    field Accept; writes answer in JSON whatever Accept says).
     Every GET route also answers HEAD: the same status and headers, no body. A version and a
     trajectory carry an ETag; If-None-Match with it gives 304 (for a trajectory, before any
-    rollout), and Cache-Control says immutable when the URL names a version number.
+    rollout); Cache-Control is no-cache, and Vary: Accept when Accept chose the format.
 servers:
   - url: http://127.0.0.1:8080
 components:
@@ -27,8 +28,8 @@ components:
     alias: {name: alias, in: path, required: true, schema: {$ref: "#/components/schemas/Name"}}
     demo_id: {name: id, in: path, required: true, schema: {type: integer, minimum: 1}}
   headers:
-    ETag: {description: "A strong entity tag of the reply's bytes (they depend only on the skill's digest and the query).", schema: {type: string}}
-    CacheControl: {description: "public, max-age=31536000, immutable when the URL pins a version number; else no-cache (revalidate with the ETag).", schema: {type: string}}
+    ETag: {description: "A strong entity tag of the reply's bytes (a trajectory's from the build, the skill's digest, the format and the query; a version's from its document).", schema: {type: string}}
+    CacheControl: {description: "no-cache: store and revalidate with the ETag (a library deleted and learned again reuses version numbers, so nothing is immutable).", schema: {type: string}}
   responses:
     NotModified:
       description: If-None-Match names the current ETag; no body.

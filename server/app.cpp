@@ -154,10 +154,13 @@ Response App::handle(Request& request) {
   } catch (...) {
     res = current_failure(request);
   }
-  // A route with one format (JSON, mostly) answers 406 when Accept excludes it; errors are
-  // problem documents whatever Accept says (RFC 9110 allows that).
+  // A read (GET, HEAD) answers 406 when Accept excludes what it serves, unless ?format= chose it.
+  // Writes are answered in JSON whatever Accept says (their work is done by now), and errors are
+  // problem documents (RFC 9110 allows both).
   const int code = static_cast<int>(res.status);
-  if (code >= 200 && code < 300 && res.status != http::status::no_content && !res.content_type.empty() && !acceptable(request.header(http::field::accept), res.content_type))
+  const bool read = request.method == http::verb::get || request.method == http::verb::head;
+  if (read && !request.query.count("format") && code >= 200 && code < 300 && res.status != http::status::no_content &&
+      !res.content_type.empty() && !acceptable(request.header(http::field::accept), res.content_type))
     res = error_response(http::status::not_acceptable, "not_acceptable",
                          "this route serves " + res.content_type + "; Accept allows nothing it serves", "Accept");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

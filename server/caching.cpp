@@ -12,15 +12,15 @@ std::string entity_tag(std::initializer_list<std::string_view> parts) {
     h *= 1099511628211ull;
   };
   for (std::string_view p : parts) {
+    for (std::size_t n = p.size(), i = 0; i < 8; ++i, n >>= 8) mix(static_cast<unsigned char>(n & 0xff));
     for (char c : p) mix(static_cast<unsigned char>(c));
-    mix(0);  // "ab" + "c" differs from "a" + "bc"
   }
   char buf[24];
   std::snprintf(buf, sizeof buf, "\"%016llx\"", static_cast<unsigned long long>(h));
   return buf;
 }
 
-bool none_match(const Request& r, const std::string& etag) {
+bool if_none_match_hits(const Request& r, const std::string& etag) {
   const std::string header = r.header(http::field::if_none_match);
   std::size_t at = 0;
   while (at < header.size()) {
@@ -37,21 +37,23 @@ bool none_match(const Request& r, const std::string& etag) {
   return false;
 }
 
-void set_cache_headers(Response& res, const std::string& etag, const char* cache_control) {
+void set_cache_headers(Response& res, const std::string& etag, bool by_accept) {
   res.headers["ETag"] = etag;
-  res.headers["Cache-Control"] = cache_control;
+  res.headers["Cache-Control"] = kCacheControl;
+  if (by_accept) res.headers["Vary"] = "Accept";
 }
 
-std::optional<Response> not_modified(const Request& r, const std::string& etag, const char* cache_control) {
-  if (!none_match(r, etag)) return std::nullopt;
+std::optional<Response> not_modified(const Request& r, const std::string& etag, bool by_accept) {
+  if (!if_none_match_hits(r, etag)) return std::nullopt;
   Response res{http::status::not_modified, "", "", {}};
-  set_cache_headers(res, etag, cache_control);
+  set_cache_headers(res, etag, by_accept);
   return res;
 }
 
 std::string canonical_query(const Request& r) {
   std::string out;
-  for (const auto& [k, v] : r.query) out += k + '=' + v + '&';  // std::map: in key order
+  for (const auto& [k, v] : r.query)  // std::map: in key order
+    out += std::to_string(k.size()) + ':' + k + std::to_string(v.size()) + ':' + v;
   return out;
 }
 

@@ -98,15 +98,18 @@ void add_demo_routes(Router& router, App& app) {
       throw ApiError(http::status::conflict, "not_ready",
                      "demo " + std::to_string(d.id) + " is " + storage::to_string(d.status) + "; its track exists once it is done");
     QueryReader q(r);
-    const std::string format = q.text("format").value_or(
-        negotiate_or_406(r, {{"json", "application/json"}, {"csv", "text/csv"}, {"svg", "image/svg+xml"}}));
-    if (format == "json") return Response{http::status::ok, "application/json", *d.content + "\n", {}};
+    const std::optional<std::string> asked = q.text("format");
+    const std::string format =
+        asked ? *asked : negotiate_or_406(r, {{"json", "application/json"}, {"csv", "text/csv"}, {"svg", "image/svg+xml"}});
+    // Chosen by Accept: a cache must key on it too.
+    const std::map<std::string, std::string> vary = asked ? std::map<std::string, std::string>{} : std::map<std::string, std::string>{{"Vary", "Accept"}};
+    if (format == "json") return Response{http::status::ok, "application/json", *d.content + "\n", vary};
     if (format != "csv" && format != "svg")
       throw ApiError(http::status::bad_request, "invalid_parameter", "format must be json, csv or svg", "format");
     const Json content = Json::parse(*d.content);
-    if (format == "svg") return Response{http::status::ok, "image/svg+xml", track_figure(d, content, q), {}};
+    if (format == "svg") return Response{http::status::ok, "image/svg+xml", track_figure(d, content, q), vary};
     if (*d.content_kind == "demonstration")
-      return Response{http::status::ok, "text/csv", demonstration_to_csv(demonstration_from_json(content)), {}};
+      return Response{http::status::ok, "text/csv", demonstration_to_csv(demonstration_from_json(content)), vary};
     std::string csv = "t,valid,interpolated,gap,x,y,z,qw,qx,qy,qz,yaw,pitch,roll,thumb_index,grasp,landmarks_agreed,hand_scale";
     for (int k = 0; k < 21; ++k)
       for (const char* axis : {"x", "y", "z"}) csv += ",l" + std::to_string(k) + "_" + axis;
@@ -127,10 +130,13 @@ void add_demo_routes(Router& router, App& app) {
         }
       csv += "\n";
     }
-    return Response{http::status::ok, "text/csv", csv, {}};
+    return Response{http::status::ok, "text/csv", csv, vary};
   });
   router.add(http::verb::get, "/v1/jobs", [&app](Request& r) {
     QueryReader q(r);
+    for (const auto& [key, value] : r.query)  // a misspelt filter must not list every job
+      if (key != "state" && key != "kind" && key != "demo" && key != "limit" && key != "after")
+        throw ApiError(http::status::bad_request, "invalid_parameter", "unknown query parameter '" + key + "'", key);
     storage::SkillStore::JobFilter filter;
     if (auto state = q.text("state")) {
       if (*state != "queued" && *state != "running" && *state != "done" && *state != "failed")

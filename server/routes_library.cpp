@@ -211,12 +211,12 @@ void add_library_routes(Router& router, App& app) {
   });
   router.add(http::verb::get, "/v1/libraries/{lib}/skills/{skill}/versions/{n}", [&store](Request& r) {
     const bool include = QueryReader(r).boolean("include_skill").value_or(false);
-    const storage::VersionRow row = store.version(lib_of(r), skill_of(r), version_of(r));
-    // A version never changes: its digest names the document.
-    const std::string etag = entity_tag({row.digest, include ? "with skill" : "view"});
-    if (auto unchanged = not_modified(r, etag, kCacheImmutable)) return *unchanged;
-    Response res = json_response(http::status::ok, version_view(row, include));
-    set_cache_headers(res, etag, kCacheImmutable);
+    // The tag is the body's own: the view carries more than the skill's digest (number, lineage,
+    // created_at), and a library deleted and learned again reuses version numbers.
+    Response res = json_response(http::status::ok, version_view(store.version(lib_of(r), skill_of(r), version_of(r)), include));
+    const std::string etag = entity_tag({res.body});
+    if (auto unchanged = not_modified(r, etag, false)) return *unchanged;
+    set_cache_headers(res, etag, false);
     return res;
   });
   router.add(http::verb::put, "/v1/libraries/{lib}/skills/{skill}/aliases/{alias}", [&store](Request& r) {

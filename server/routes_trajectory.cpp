@@ -3,6 +3,7 @@
 #include <limits>
 #include <set>
 
+#include "core/build_info.hpp"
 #include "core/error.hpp"
 #include "core/json_codec.hpp"
 #include "core/json_reader.hpp"
@@ -170,13 +171,14 @@ void add_trajectory_routes(Router& router, App& app) {
         throw ApiError(http::status::bad_request, "invalid_parameter", "unknown query parameter '" + key + "'", key);
     }
     const NumberFormat precision = precision_of(q);
-    // The same digest and query give the same bytes: a matching If-None-Match needs no rollout.
-    const std::string etag = entity_tag({skill.digest, format, canonical_query(r)});
-    const char* cache = q.text("version") ? kCacheImmutable : kCacheRevalidate;
-    if (auto unchanged = not_modified(r, etag, cache)) return *unchanged;
+    // The same build, digest, format and query give the same bytes: a matching If-None-Match
+    // needs no rollout.
+    const std::string etag = entity_tag({build_info().version, skill.digest, format, canonical_query(r)});
+    const bool by_accept = !q.has("format");
+    if (auto unchanged = not_modified(r, etag, by_accept)) return *unchanged;
     const Trajectory traj = run(app, *skill.model, req);
     Response res;
-    set_cache_headers(res, etag, cache);
+    set_cache_headers(res, etag, by_accept);
     if (format == "csv") {
       res.content_type = "text/csv";
       write_trajectory_csv(traj, res.body, precision);

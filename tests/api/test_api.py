@@ -139,6 +139,7 @@ class Api(ServerTestCase):
         self.assertEqual(([j["id"] for j in rest["jobs"]], rest["next_after"]), ([j["id"] for j in mine[1:]], None))
         self.assertEqual(self.call("GET", "/v1/jobs?state=sleeping", status=400).json()["field"], "state")
         self.assertEqual(self.call("GET", "/v1/jobs?kind=train", status=400).json()["field"], "kind")
+        self.assertEqual(self.call("GET", "/v1/jobs?status=failed", status=400).json()["field"], "status")
         bad = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/versions",
                         {"demo": demo, "params": {"bases": 1}}, 422).json()
         self.assertEqual(bad["field"], "params.bases")
@@ -195,6 +196,10 @@ class Api(ServerTestCase):
         only_json = self.server.request("GET", "/v1/libraries", headers={"Accept": "text/csv"})
         self.assertEqual((only_json.status, only_json.json()["code"]), (406, "not_acceptable"))
         self.call("GET", "/v1/libraries", headers={"Accept": "application/*"}, status=200)
+        # ?format= wins over Accept; a write is done and answered whatever Accept says.
+        self.call("GET", f"/v1/demos/{demo}/track?format=csv", headers={"Accept": "image/png"}, status=200)
+        self.call("GET", base + "&format=csv", headers={"Accept": "image/png"}, status=200)
+        self.call("POST", "/v1/libraries", {"name": "accept-csv"}, 201, headers={"Accept": "text/csv"})
         # ROS dmp's knobs: tau for duration, a start velocity.
         self.assertEqual(self.call("GET", base + "&tau=5", status=200).body, self.call("GET", base + "&duration=5", status=200).body)
         self.assertEqual(self.call("GET", base + "&tau=5&duration=5", status=400).json()["field"], "tau")
@@ -282,7 +287,8 @@ class Api(ServerTestCase):
         base = f"/v1/libraries/cache/skills/skill/trajectory?start={q(PAIRS[0][0])}&goal={q(PAIRS[0][1])}"
         pinned = self.call("GET", base + "&version=1", status=200)
         etag = pinned.headers["etag"]
-        self.assertEqual(pinned.headers["cache-control"], "public, max-age=31536000, immutable")
+        # Revalidated, never immutable: a library deleted and learned again reuses version numbers.
+        self.assertEqual((pinned.headers["cache-control"], pinned.headers["vary"]), ("no-cache", "Accept"))
         again = self.call("GET", base + "&version=1", status=200)
         self.assertEqual((again.headers["etag"], again.body), (etag, pinned.body))  # the same bytes
         for header in (etag, f"W/{etag}", f'"other", {etag}', "*"):
@@ -290,18 +296,20 @@ class Api(ServerTestCase):
             self.assertEqual((r.body, r.headers["etag"]), (b"", etag))
             self.assertNotIn("content-length", r.headers)
         self.call("GET", base + "&version=1", headers={"If-None-Match": '"other"'}, status=200)
-        # Another format or query is another tag; unpinned replies revalidate.
-        self.assertNotEqual(self.call("GET", base + "&version=1&format=csv", status=200).headers["etag"], etag)
+        # Another format (by Accept, on the same URL) or query is another tag.
+        by_accept = self.call("GET", base + "&version=1", headers={"Accept": "text/csv"}, status=200)
+        self.assertNotEqual(by_accept.headers["etag"], etag)
+        self.call("GET", base + "&version=1", headers={"Accept": "text/csv", "If-None-Match": etag}, status=200)
+        self.assertNotIn("vary", self.call("GET", base + "&version=1&format=csv", status=200).headers)
         self.assertNotEqual(self.call("GET", base + "&version=1&dt=0.02", status=200).headers["etag"], etag)
         latest = self.call("GET", base, status=200)
-        self.assertEqual(latest.headers["cache-control"], "no-cache")
         # A new latest version changes the unpinned reply, and its tag.
         r = self.call("POST", "/v1/libraries/cache/skills/skill/versions", {"demo": demo, "params": {"bases": 20}}, 202)
         self.server.wait_job(r.json()["job"]["id"])
         self.call("GET", base, headers={"If-None-Match": latest.headers["etag"]}, status=200)
-        # A version's document: immutable, 304 on its tag.
+        # A version's document: tagged by its bytes, 304 on its tag.
         v = self.call("GET", "/v1/libraries/cache/skills/skill/versions/1", status=200)
-        self.assertEqual(v.headers["cache-control"], "public, max-age=31536000, immutable")
+        self.assertEqual(v.headers["cache-control"], "no-cache")
         self.call("GET", "/v1/libraries/cache/skills/skill/versions/1", headers={"If-None-Match": v.headers["etag"]}, status=304)
         with_skill = self.call("GET", "/v1/libraries/cache/skills/skill/versions/1?include_skill=true", status=200)
         self.assertNotEqual(with_skill.headers["etag"], v.headers["etag"])
@@ -310,6 +318,7 @@ class Api(ServerTestCase):
         self.assertEqual((head.status, head.body), (200, b""))
         self.assertEqual(int(head.headers["content-length"]), len(pinned.body))
         self.assertEqual(head.headers["etag"], etag)
+        self.assertEqual(self.server.request("HEAD", base + "&version=1", headers={"If-None-Match": etag}).status, 304)
         self.assertEqual(self.server.request("HEAD", "/v1/libraries/cache/skills/nope").status, 404)
         self.assertEqual(self.server.request("HEAD", "/healthz").status, 200)
 
