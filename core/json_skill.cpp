@@ -38,7 +38,11 @@ Json to_json(const Skill& s) {
                       {"goal", quat_json(s.goal_orientation)},
                       {"weights", weights_json(s.orientation_weights)},
                       {"profile", profile}};
-  if (s.params.orientation == OrientationMode::euler) orientation["euler_weights"] = weights_json(s.euler_weights);
+  if (s.params.orientation == OrientationMode::euler) {
+    orientation["euler_weights"] = weights_json(s.euler_weights);
+    orientation["euler_start"] = vec3_json(s.euler_start);
+    orientation["euler_goal"] = vec3_json(s.euler_goal);
+  }
   Json events = Json::array();
   for (const GripEvent& e : s.grip_events) events.push_back({{"u", e.u}, {"value", e.value}});
   return {
@@ -88,9 +92,12 @@ Skill skill_from_json(const Json& j) {
   s.goal_orientation = quat_wxyz(member(ori, "goal", "orientation"), "orientation.goal");
   s.orientation_weights = weights_from(member(ori, "weights", "orientation"),
                                        "orientation.weights", s.params.bases);
-  if (s.params.orientation == OrientationMode::euler)
+  if (s.params.orientation == OrientationMode::euler) {
     s.euler_weights = weights_from(member(ori, "euler_weights", "orientation"), "orientation.euler_weights",
                                    s.params.bases);
+    s.euler_start = vec3(member(ori, "euler_start", "orientation"), "orientation.euler_start");
+    s.euler_goal = vec3(member(ori, "euler_goal", "orientation"), "orientation.euler_goal");
+  }
   const Json& prof = array(member(ori, "profile", "orientation"), "orientation.profile");
   if (prof.size() < 2) throw InputError("orientation.profile", "needs at least 2 samples");
   double last_u = -1;

@@ -41,14 +41,17 @@ struct Skill {
   Eigen::Matrix<double, 3, Eigen::Dynamic> position_weights;
 
   // Orientation: the demo's profile (replay mode) and a quaternion DMP (dmp mode), both learned
-  // always; with orientation=euler also the modified DMP on the hand's Euler angles, whose start
-  // and goal angles follow from the profile (learn/dmp/euler_angles.hpp).
+  // always; with orientation=euler also the modified DMP on the hand's Euler angles
+  // (learn/dmp/euler_angles.hpp), with the angles it starts and ends at. Those are stored, not
+  // derived from the profile: which of the equivalent angle triples a path takes is the
+  // learner's choice, and a stored skill must roll out the same whatever a later build chooses.
   std::vector<double> profile_u;  // phase time of each profile sample, increasing, 0 .. 1
   std::vector<Quat> profile;      // end-effector orientation, hemisphere-continuous
   Quat start_orientation = Quat::Identity();
   Quat goal_orientation = Quat::Identity();
   Eigen::Matrix<double, 3, Eigen::Dynamic> orientation_weights;
   Eigen::Matrix<double, 3, Eigen::Dynamic> euler_weights;  // rows yaw, pitch, roll; euler mode only
+  Vec3 euler_start = Vec3::Zero(), euler_goal = Vec3::Zero();  // radians (yaw, pitch, roll); euler mode only
 
   // Gripper schedule by phase: the state at u = 0, then each change.
   double grip_initial = 0;

@@ -33,9 +33,19 @@ double nearest_turn(double angle, double reference) {
 }  // namespace
 
 std::vector<Vec3> hand_euler_path(std::span<const Quat> gripper) {
-  std::vector<Vec3> path;
-  path.reserve(gripper.size());
-  for (const Quat& q : gripper) path.push_back(path.empty() ? hand_euler(q) : hand_euler_near(q, path.back()));
+  const std::size_t n = gripper.size();
+  std::vector<Vec3> path(n);
+  if (n == 0) return path;
+  // Anchored at the best-conditioned sample (largest cos(pitch)), then followed both ways: a demo
+  // that starts at the lock (a level gripper) takes its first split from the samples after it.
+  std::size_t anchor = 0;
+  double best = -1;
+  for (std::size_t i = 0; i < n; ++i) {
+    path[i] = hand_euler(gripper[i]);
+    if (const double c = std::cos(path[i][1]); c > best) best = c, anchor = i;
+  }
+  for (std::size_t i = anchor + 1; i < n; ++i) path[i] = hand_euler_near(gripper[i], path[i - 1]);
+  for (std::size_t i = anchor; i-- > 0;) path[i] = hand_euler_near(gripper[i], path[i + 1]);
   return path;
 }
 

@@ -12,8 +12,10 @@
 namespace mimic {
 
 // The hand frame's angles along a path of gripper orientations, continuous so that a DMP can
-// interpolate them: each sample's the nearest (hand_euler_near) to the one before, which unwraps
-// yaw and roll and lets the pitch pass +-90 deg on the other Z-Y-X branch instead of jumping.
+// interpolate them: from the best-conditioned sample (pitch farthest from +-90 deg) each sample
+// takes the angles nearest (hand_euler_near) its neighbour's, forwards and backwards. That
+// unwraps yaw and roll, lets the pitch pass +-90 deg on the other Z-Y-X branch instead of
+// jumping, and gives samples at the lock the split of the samples beside them.
 std::vector<Vec3> hand_euler_path(std::span<const Quat> gripper);
 
 // The hand frame's angles of one gripper orientation: of the two Z-Y-X solutions

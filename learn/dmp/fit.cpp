@@ -281,7 +281,11 @@ Skill fit_skill(const Demonstration& demo, const LearnParams& params) {
   // Euler angles (orientation=euler): the paper's modified DMP on the hand's yaw, pitch, roll.
   const bool euler = params.orientation == OrientationMode::euler;
   const std::vector<Vec3> angles = euler ? hand_euler_path(demo.orientation) : std::vector<Vec3>{};
-  const LinearDmp euler_dmp{K, D, euler ? angles.front() : Vec3::Zero(), euler ? angles.back() : Vec3::Zero(), true};
+  if (euler) {
+    skill.euler_start = angles.front();
+    skill.euler_goal = angles.back();
+  }
+  const LinearDmp euler_dmp{K, D, skill.euler_start, skill.euler_goal, true};
 
   // Orientation: the profile to replay and a quaternion DMP.
   std::vector<Quat> q = demo.orientation;

@@ -5,7 +5,6 @@
 
 #include "core/error.hpp"
 #include "core/rotation.hpp"
-#include "learn/dmp/euler_angles.hpp"
 #include "learn/finite_difference.hpp"
 
 namespace mimic {
@@ -67,11 +66,6 @@ SkillModel::SkillModel(Skill skill)
     profile_w_ = angular_velocities(Differentiator(u), profile_q_);
   } else {
     profile_w_[0] = profile_w_[1] = rotation_between(profile_q_[0], profile_q_[1]) / (u[1] - u[0]);
-  }
-  if (skill_.params.orientation == OrientationMode::euler) {
-    const std::vector<Vec3> angles = hand_euler_path(skill_.profile);
-    euler_start_ = angles.front();
-    euler_goal_ = angles.back();
   }
   cell_segment_.resize(kProfileCells);
   std::size_t seg = 0;

@@ -44,10 +44,9 @@ class SkillModel {
   // The gripper schedule at phase time u.
   double gripper(double u) const;
 
-  // orientation=euler: the demo's first and last hand angles (yaw, pitch, roll), continuous along
-  // its profile (learn/dmp/euler_angles.hpp); zero otherwise.
-  const Vec3& euler_start() const { return euler_start_; }
-  const Vec3& euler_goal() const { return euler_goal_; }
+  // orientation=euler: the demo's first and last hand angles (yaw, pitch, roll); zero otherwise.
+  const Vec3& euler_start() const { return skill_.euler_start; }
+  const Vec3& euler_goal() const { return skill_.euler_goal; }
 
  private:
   const Eigen::Matrix<double, 3, Eigen::Dynamic>& weights(int channel) const;
@@ -66,7 +65,6 @@ class SkillModel {
   std::vector<double> profile_inv_du_;  // 1 / (u[k+1] - u[k]): no division per lookup
   double profile_cell_scale_ = 1;       // kProfileCells / (u.back() - u.front())
   std::vector<std::uint32_t> cell_segment_;
-  Vec3 euler_start_ = Vec3::Zero(), euler_goal_ = Vec3::Zero();
 };
 
 // Inline: called twice per rollout sub-step.

@@ -125,13 +125,19 @@ TEST(EulerDmp, ReproducesTheDemosOrientation) {
   EXPECT_NEAR(angular_distance(t.samples.front().orientation, s.start_orientation), 0, 1e-12);
 }
 
-TEST(EulerDmp, StartingAtGimbalLockKeepsTheRotationButBendsThePath) {
-  // The smooth demo's hand starts at pitch -90 deg, where yaw and roll are split arbitrarily:
-  // the first sample is still the demo's rotation, and the rest is followed within a few degrees.
-  const Skill s = learn_skill(fixtures::smooth_demo(), euler_params());
+TEST(EulerDmp, ADemoStartingAtGimbalLockTakesItsSplitFromTheSamplesAfter) {
+  // The smooth demo's hand starts at pitch -90 deg, where only yaw + roll is defined: the path's
+  // first samples take the split of the ones after them, so the angles move smoothly (no jump of
+  // ~120 deg between the first two samples) and the demo is learned as well as away from the lock.
+  const Demonstration demo = fixtures::smooth_demo();
+  const std::vector<Vec3> path = hand_euler_path(demo.orientation);
+  // Near the lock yaw and roll turn fastest (~6 deg per frame here); before, the second sample
+  // jumped ~120 deg.
+  for (std::size_t i = 1; i < path.size(); ++i) EXPECT_LT((path[i] - path[i - 1]).norm(), 10 * kDeg) << i;
+  const Skill s = learn_skill(demo, euler_params());
   const Trajectory t = rollout(SkillModel(s), on_time());
   EXPECT_NEAR(angular_distance(t.samples.front().orientation, s.start_orientation), 0, 1e-9);
-  EXPECT_LT(s.quality.orientation_rmse_deg, 10);
+  EXPECT_LT(s.quality.orientation_rmse_deg, 0.1);
 }
 
 TEST(EulerDmp, NearGimbalLockStaysBoundedButLosesAccuracy) {
@@ -252,14 +258,18 @@ TEST(EulerDmp, JsonKeepsTheEulerWeights) {
   EXPECT_TRUE(back.euler_weights.isApprox(s.euler_weights, 1e-15));
   const Trajectory a = rollout(SkillModel(s), on_time()), b = rollout(SkillModel(back), on_time());
   EXPECT_NEAR(angular_distance(a.samples[777].orientation, b.samples[777].orientation), 0, 1e-12);
+  EXPECT_EQ(back.euler_start, s.euler_start);
+  EXPECT_EQ(back.euler_goal, s.euler_goal);
   // Without them an euler skill is refused, naming the field; other modes do not write them.
-  Json bad = j;
-  bad["orientation"].erase("euler_weights");
-  try {
-    skill_from_json(bad);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "orientation.euler_weights");
+  for (const char* field : {"euler_weights", "euler_start", "euler_goal"}) {
+    Json bad = j;
+    bad["orientation"].erase(field);
+    try {
+      skill_from_json(bad);
+      FAIL() << field;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), std::string("orientation.") + field);
+    }
   }
   EXPECT_FALSE(to_json(learn_skill(fixtures::smooth_demo(), LearnParams{}))["orientation"].contains("euler_weights"));
 }
