@@ -1,5 +1,7 @@
 #include "core/pose_plot.hpp"
 
+#include <array>
+#include <cmath>
 #include <limits>
 #include <numbers>
 
@@ -14,13 +16,27 @@ constexpr double kToDeg = 180 / std::numbers::pi;
 constexpr const char* kDemoColor = "#27ae60";
 
 
-// One channel of a pose: position axis 0-2, hand angle 3-5 (degrees), gripper 6.
-double channel(int c, const Vec3& p, const Quat& q, double gripper) {
-  if (c < 3) return p[c];
-  if (c == 6) return gripper;
-  if (!q.coeffs().allFinite()) return std::numeric_limits<double>::quiet_NaN();
-  const EulerYpr e = euler_from_quat(hand_from_gripper(q));  // the paper's Fig. 5 angles
-  return (c == 3 ? e.yaw : c == 4 ? e.pitch : e.roll) * kToDeg;
+// The seven channels of a pose series: X, Y, Z; the hand's yaw, pitch and roll in degrees (the
+// paper's Fig. 5 angles, yaw and roll unwrapped so a turn through 180 deg is no jump of 360);
+// the gripper. Gaps (non-finite samples) stay gaps.
+std::array<std::vector<double>, 7> channels(const std::vector<Vec3>& position, const std::vector<Quat>& orientation,
+                                            const std::vector<double>& gripper) {
+  std::array<std::vector<double>, 7> out;
+  double last[3] = {NAN, NAN, NAN};
+  for (std::size_t i = 0; i < position.size(); ++i) {
+    for (int a = 0; a < 3; ++a) out[static_cast<std::size_t>(a)].push_back(position[i][a]);
+    double angle[3] = {NAN, NAN, NAN};
+    if (orientation[i].coeffs().allFinite()) {
+      const EulerYpr e = euler_from_quat(hand_from_gripper(orientation[i]));
+      angle[0] = e.yaw, angle[1] = e.pitch, angle[2] = e.roll;
+      for (int a : {0, 2})
+        if (std::isfinite(last[a])) angle[a] -= 2 * std::numbers::pi * std::round((angle[a] - last[a]) / (2 * std::numbers::pi));
+      for (int a = 0; a < 3; ++a) last[a] = angle[a];
+    }
+    for (int a = 0; a < 3; ++a) out[static_cast<std::size_t>(3 + a)].push_back(angle[a] * kToDeg);
+    out[6].push_back(gripper[i]);
+  }
+  return out;
 }
 
 }  // namespace
@@ -61,20 +77,17 @@ void fit_to_duration(DemoOverlay& d, double duration, const std::string& field) 
 std::string pose_plot_svg(const std::string& title, const std::vector<PoseSeries>& series, const std::string& gripper_label,
                           const DemoOverlay* demo) {
   const std::string labels[] = {"X [m]", "Y [m]", "Z [m]", "yaw [deg]", "pitch [deg]", "roll [deg]", gripper_label};
+  std::vector<std::array<std::vector<double>, 7>> series_channels;
+  for (const PoseSeries& s : series) series_channels.push_back(channels(s.position, s.orientation, s.gripper));
+  const auto demo_channels = demo ? channels(demo->position, demo->orientation, demo->grip) : std::array<std::vector<double>, 7>{};
   std::vector<PlotPanel> panels;
   for (int c = 0; c < 7; ++c) {
     PlotPanel panel{labels[c], {}, std::nullopt};
-    for (const PoseSeries& s : series) {
-      PlotSeries line{s.name, s.color, s.dashed, s.t, {}};
-      for (std::size_t i = 0; i < s.t.size(); ++i) line.value.push_back(channel(c, s.position[i], s.orientation[i], s.gripper[i]));
-      panel.series.push_back(std::move(line));
-    }
-    if (demo && !demo->t.empty()) {
-      PlotSeries line{"demonstration", kDemoColor, false, demo->t, {}};
-      for (std::size_t i = 0; i < demo->t.size(); ++i)
-        line.value.push_back(channel(c, demo->position[i], demo->orientation[i], demo->grip[i]));
-      panel.series.push_back(std::move(line));
-    }
+    for (std::size_t k = 0; k < series.size(); ++k)
+      panel.series.push_back(PlotSeries{series[k].name, series[k].color, series[k].dashed, series[k].t,
+                                        series_channels[k][static_cast<std::size_t>(c)]});
+    if (demo && !demo->t.empty())
+      panel.series.push_back(PlotSeries{"demonstration", kDemoColor, false, demo->t, demo_channels[static_cast<std::size_t>(c)]});
     panels.push_back(std::move(panel));
   }
   if (demo && !demo->t.empty() && demo->thumb_index.size() == demo->t.size())

@@ -106,6 +106,17 @@ TEST(PosePlot, HandAnglesNotTheGrippersAreDrawn) {
   EXPECT_NEAR(top_of_panel("roll [deg]"), 0.55, 0.01);
 }
 
+TEST(PosePlot, AnglesAreUnwrappedAcrossAHalfTurn) {
+  // Yaw 170 -> 190 deg: drawn as 20 deg of turning, not as a jump from 180 to -180.
+  Trajectory t = line(21);
+  for (std::size_t i = 0; i < t.size(); ++i)
+    t.samples[i].orientation = gripper_from_hand(quat_z((170.0 + static_cast<double>(i)) * std::numbers::pi / 180));
+  const std::string svg = pose_plot_svg("t", {pose_series(t, "a", "#000", false)}, "g");
+  const auto at = svg.find("text-anchor=\"end\">", svg.find("yaw [deg]")) + 18;
+  const double top = std::stod(svg.substr(at, svg.find('<', at) - at));
+  EXPECT_NEAR(top, 191, 1);  // 190 plus 5 % of the 20 deg range
+}
+
 TEST(PosePlot, ADemonstrationNeedsTwoSamplesInTime) {
   DemoOverlay d;
   d.t = {1.0};
