@@ -92,26 +92,26 @@ MatrixXd regress(const Design& d, const VectorXd& scale, const MatrixXd& targets
 // kMaxFitStep tau between the rows (one step per sample at 30 Hz for a 2 s demo; more across a
 // gap in an irregular recording, where one long step would be inexact or unstable).
 constexpr double kMaxFitStep = 0.02;
-struct PositionResponse {
+struct LinearResponse {
   MatrixXd basis;  // rows x B
   MatrixXd free;   // rows x 3
 };
 
-// A linear DMP's terms for position_response: stiffness, damping, start and goal, and whether
-// it is the modified form (the position in that formulation, or the Euler angles).
+// A linear DMP's terms for linear_response: stiffness, damping, start and goal, and whether it is
+// the modified form (the position in that formulation, or the Euler angles).
 struct LinearDmp {
   double K, D;
   Vec3 start, goal;
   bool modified;
 };
 
-PositionResponse position_response(const Basis& basis, const Design& d, const std::vector<double>& u, double tau,
+LinearResponse linear_response(const Basis& basis, const Design& d, const std::vector<double>& u, double tau,
                                    const LinearDmp& dmp) {
   const Eigen::Index rows = d.shape.rows(), b = d.shape.cols();
   const double K = dmp.K, D = dmp.D;
   const bool modified = dmp.modified;
   const double basis_gain = modified ? K : 1.0;
-  PositionResponse out{MatrixXd::Zero(rows, b), MatrixXd(rows, 3)};
+  LinearResponse out{MatrixXd::Zero(rows, b), MatrixXd(rows, 3)};
   // Every vector the loop needs, allocated once (this loop is most of a fit's time).
   Eigen::RowVectorXd x = Eigen::RowVectorXd::Zero(b), v = Eigen::RowVectorXd::Zero(b), x_next(b), mid(b), start(b), end(b);
   Eigen::RowVector3d xf = dmp.start.transpose(), vf = Eigen::RowVector3d::Zero();
@@ -154,7 +154,7 @@ PositionResponse position_response(const Basis& basis, const Design& d, const st
 // Weights (B x 3) whose rollout best matches `positions` (rows x 3) in least squares, with a
 // ridge penalty relative to the design's own scale (the responses are millimetres per unit of
 // forcing, so an absolute lambda would mean nothing).
-MatrixXd regress_positions(const PositionResponse& r, const MatrixXd& positions, const VectorXd& scale,
+MatrixXd regress_to_samples(const LinearResponse& r, const MatrixXd& positions, const VectorXd& scale,
                            const LearnParams& p) {
   const Eigen::Index b = r.basis.cols();
   MatrixXd gram = MatrixXd::Zero(b, b);
@@ -307,12 +307,12 @@ Skill fit_skill(const Demonstration& demo, const LearnParams& params) {
   if (in_position) {
     // Position (and Euler angles) by the rollout; the quaternion DMP (not linear) by its forcing.
     const MatrixXd positions = samples_then_rest(demo.position, rows);
-    const PositionResponse response = position_response(basis, design, u_fit, tau, position);
-    skill.position_weights = regress_positions(response, positions, scale, params).transpose();
+    const LinearResponse response = linear_response(basis, design, u_fit, tau, position);
+    skill.position_weights = regress_to_samples(response, positions, scale, params).transpose();
     if (euler) {
-      const PositionResponse angle_response = position_response(basis, design, u_fit, tau, euler_dmp);
+      const LinearResponse angle_response = linear_response(basis, design, u_fit, tau, euler_dmp);
       skill.euler_weights =
-          regress_positions(angle_response, samples_then_rest(angles, rows), VectorXd::Ones(3), params).transpose();
+          regress_to_samples(angle_response, samples_then_rest(angles, rows), VectorXd::Ones(3), params).transpose();
     }
     LearnParams ridge = params;
     ridge.regression = Regression::ridge;

@@ -113,15 +113,15 @@ void Rollout::reset(const RolloutRequest& r) {
   v_ = tau * r.start_velocity.value_or(Vec3::Zero());  // the state is tau x'.
   eta_.setZero();
   q_ = q_start;
-  e_ = euler_start_;
-  ev_.setZero();
+  euler_ = euler_start_;
+  euler_tau_rate_.setZero();
   model_->forcing(0, f_now_);
   accel_ = dmp_orientation_ ? Vec3((K_ * 2 * quat_log_unit(q_goal_ * q_.conjugate()) +
                                     Vec3(f_now_[3], f_now_[4], f_now_[5])) / tau_)
                             : Vec3::Zero();
   map_ = step_map(K_, D_, tau_, h_, rk4_);
   c_now_ = drive(0, s_, f_now_);
-  ce_now_ = euler_orientation_ ? euler_drive(s_, f_now_) : Vec3::Zero();
+  euler_drive_now_ = euler_orientation_ ? euler_drive(s_, f_now_) : Vec3::Zero();
   emitted_ = 0;
   done_ = false;
 }
@@ -148,23 +148,24 @@ void Rollout::substep() {
   const Vec3 c0 = c_now_;
   model_->forcing(u + h_over_tau_, f_end, channels_);
   const Vec3 c1 = drive(u + h_over_tau_, s_end, f_end);
-  Vec3 cm = Vec3::Zero(), cem = Vec3::Zero();
+  Vec3 cm = Vec3::Zero(), euler_cm = Vec3::Zero();
   if (rk4_) {
     Forcing f_mid;
     // The quaternion step uses f at t only; the Euler angles integrate as the position does.
     model_->forcing(u + 0.5 * h_over_tau_, f_mid, euler_orientation_ ? kForcingChannels : 3);
     cm = drive(u + 0.5 * h_over_tau_, s_mid, f_mid);
-    if (euler_orientation_) cem = euler_drive(s_mid, f_mid);
+    if (euler_orientation_) euler_cm = euler_drive(s_mid, f_mid);
   }
   const Vec3 x = x_;
   const StepMap& m = map_;
   x_ = m.p_xx * x + m.p_xv * v_ + m.g0_x * c0 + m.gm_x * cm + m.g1_x * c1;
   v_ = m.p_vx * x + m.p_vv * v_ + m.g0_v * c0 + m.gm_v * cm + m.g1_v * c1;
   if (euler_orientation_) {
-    const Vec3 ce0 = ce_now_, ce1 = euler_drive(s_end, f_end), e = e_;
-    e_ = m.p_xx * e + m.p_xv * ev_ + m.g0_x * ce0 + m.gm_x * cem + m.g1_x * ce1;
-    ev_ = m.p_vx * e + m.p_vv * ev_ + m.g0_v * ce0 + m.gm_v * cem + m.g1_v * ce1;
-    ce_now_ = ce1;
+    // The same linear step as the position's, on the angles' own drive.
+    const Vec3 euler_c0 = euler_drive_now_, euler_c1 = euler_drive(s_end, f_end), e = euler_;
+    euler_ = m.p_xx * e + m.p_xv * euler_tau_rate_ + m.g0_x * euler_c0 + m.gm_x * euler_cm + m.g1_x * euler_c1;
+    euler_tau_rate_ = m.p_vx * e + m.p_vv * euler_tau_rate_ + m.g0_v * euler_c0 + m.gm_v * euler_cm + m.g1_v * euler_c1;
+    euler_drive_now_ = euler_c1;
   }
   if (dmp_orientation_) {
     // tau eta' = K 2 log(g q*) - D eta + f_o,  q' = (1/2) (eta / tau) q: velocity Verlet on the
@@ -194,8 +195,8 @@ void Rollout::emit() {
     out_.orientation = q_;
     out_.angular_velocity = eta_ * inv_tau_;
   } else if (euler_orientation_) {
-    out_.orientation = gripper_from_hand_euler(e_);
-    out_.angular_velocity = angular_velocity_from_euler_rates(e_, ev_ * inv_tau_);
+    out_.orientation = gripper_from_hand_euler(euler_);
+    out_.angular_velocity = angular_velocity_from_euler_rates(euler_, euler_tau_rate_ * inv_tau_);
   } else {
     Quat q;
     Vec3 w_u;

@@ -29,7 +29,9 @@ struct RolloutRequest {
   // m/s at t = 0 (default at rest): replanning from a moving state, as ROS dmp's x_dot_0.
   static constexpr double kMaxStartSpeed = 10.0;
   std::optional<Vec3> start_velocity;
-  std::optional<Quat> start_orientation;  // replay: rotates the demo profile to start here
+  // replay: the demo's profile turned to start here; dmp, euler: the orientation DMP starts here
+  // (and, with no goal_orientation, its goal turns with it).
+  std::optional<Quat> start_orientation;
   std::optional<Quat> goal_orientation;   // only with orientation=dmp or euler
   std::optional<double> duration;         // tau in seconds; default: the demo's duration
   double dt = 0.01;
@@ -83,10 +85,10 @@ class Rollout {
   Vec3 x_, v_, eta_;
   Vec3 accel_ = Vec3::Zero();  // d(eta)/dt at the current state (orientation DMP)
   Quat q_ = Quat::Identity();
-  Vec3 e_ = Vec3::Zero(), ev_ = Vec3::Zero();  // Euler angles and tau times their rates
+  Vec3 euler_ = Vec3::Zero(), euler_tau_rate_ = Vec3::Zero();  // Euler angles, tau times their rates
   Forcing f_now_{};
   Vec3 c_now_ = Vec3::Zero();  // drive(s_, f_now_), shared by the next step and the output
-  Vec3 ce_now_ = Vec3::Zero();  // euler_drive(s_, f_now_)
+  Vec3 euler_drive_now_ = Vec3::Zero();  // euler_drive(s_, f_now_)
   TrajectorySample out_;
 };
 
