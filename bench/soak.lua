@@ -15,7 +15,7 @@ request = function()
   sent = sent + 1
   if sent % every == 0 then
     local body = "# variant " .. (sent / every) % 20 .. "\n" .. csv
-    return wrk.format("POST", "/v1/demos?format=csv", {["Content-Type"] = "text/csv"}, body)
+    return wrk.format("POST", "/v1/demos?format=csv&reuse=false", {["Content-Type"] = "text/csv"}, body)
   end
   counter = counter % #targets + 1
   return wrk.format("GET", targets[counter])

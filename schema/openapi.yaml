@@ -126,10 +126,11 @@ components:
     DemoCreated:
       type: object
       additionalProperties: false
-      required: [demo, job, recording]
+      required: [demo, job, recording, reused]
       properties:
         demo: {$ref: "#/components/schemas/Demo"}
         job: {$ref: "#/components/schemas/Job"}
+        reused: {type: boolean, description: "The same upload (recording, name, learn target) was made before: its demo and extraction job (200), nothing new queued."}
         recording:
           type: object
           required: [sha256, size, already_stored]
@@ -306,6 +307,7 @@ paths:
         - {name: format, in: query, schema: {enum: [csv, json, archive, bag]}, description: "Overrides the Content-Type."}
         - {name: name, in: query, schema: {type: string, maxLength: 200}}
         - {name: learn, in: query, schema: {type: string, pattern: "^[^/]+/[^/]+$"}}
+        - {name: reuse, in: query, schema: {type: boolean, default: true}, description: "false: a new demo even when the same upload (recording, name, learn target and parameters) made one that has not failed."}
       requestBody:
         required: true
         content:
@@ -315,6 +317,10 @@ paths:
           application/x-tar: {schema: {type: string, format: binary}}
           application/gzip: {schema: {type: string, format: binary}}
       responses:
+        "200":
+          description: The same upload was made before (reused true); its demo and extraction job.
+          headers: {Location: {schema: {type: string}}}
+          content: {application/json: {schema: {$ref: "#/components/schemas/DemoCreated"}}}
         "202":
           description: Stored; extraction queued.
           headers: {Location: {schema: {type: string}}}

@@ -70,13 +70,14 @@ UploadQuery parse_upload_query(App& app, const Request& r) {
     require_name(skill, "learn");
     app.store().library(lib);  // 404 now rather than a failed job later
     // Fields named as the query names them (bases, not params.bases).
-    const LearnParams params = learn_params_from_json(params_from_query(r, {"format", "name", "learn"}), {}, "");
+    const LearnParams params = learn_params_from_json(params_from_query(r, {"format", "name", "learn", "reuse"}), {}, "");
     out.learn = storage::LearnTarget{lib, skill, to_json(params).dump()};
-  } else if (r.query.size() > (q.has("format") ? 1u : 0u) + (q.has("name") ? 1u : 0u)) {
-    params_from_query(r, {"format", "name"});  // rejects unknown parameters
+  } else if (r.query.size() > (q.has("format") ? 1u : 0u) + (q.has("name") ? 1u : 0u) + (q.has("reuse") ? 1u : 0u)) {
+    params_from_query(r, {"format", "name", "reuse"});  // rejects unknown parameters
     throw ApiError(http::status::bad_request, "invalid_parameter", "learning parameters need ?learn=LIBRARY/SKILL", "learn");
   }
   out.name = q.text("name").value_or("demo");
+  out.reuse = q.boolean("reuse").value_or(true);
   if (out.name.size() > 200)
     throw ApiError(http::status::bad_request, "invalid_parameter", "name is longer than 200 characters", "name");
   try {

@@ -16,6 +16,7 @@ struct UploadQuery {
   std::string format;  // csv, json, archive or bag
   std::optional<storage::LearnTarget> learn;
   std::string name = "demo";
+  bool reuse = true;  // the same upload again (recording, name, learn target) is the same demo
 };
 
 // Throws ApiError (400 a malformed or unknown parameter, 404 the library, 415 the format) or

@@ -108,7 +108,9 @@ void add_upload(CLI::App& app) {
     }
     const Json created = HttpClient::expect_ok(c.upload(target, o->file, content_type_of(o->file, o->format))).json();
     const long long demo = created["demo"]["id"], job = created["job"]["id"];
-    std::printf("demo %lld (job %lld)%s\n", demo, job, created["recording"]["already_stored"].get<bool>() ? ", recording already stored" : "");
+    std::printf("demo %lld (job %lld)%s\n", demo, job,
+                created["reused"].get<bool>() ? ": the same upload as before, reused"
+                : created["recording"]["already_stored"].get<bool>() ? ", recording already stored" : "");
     if (!o->wait) return;
     const Json extract = wait_for_job(c, job, o->timeout, true);
     const Json d = HttpClient::expect_ok(c.request("GET", "/v1/demos/" + std::to_string(demo))).json();

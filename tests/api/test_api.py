@@ -374,9 +374,21 @@ class Api(ServerTestCase):
         err = self.call("POST", "/v1/demos?format=csv&learn=uplib/s&bases=1", CSV, 422).json()
         self.assertEqual(err["field"], "bases")  # as the query names it
         first = self.call("POST", "/v1/demos?format=csv&name=twice", CSV, 202).json()
-        again = self.call("POST", "/v1/demos?format=csv&name=twice", CSV, 202).json()
-        self.assertEqual(first["recording"]["sha256"], again["recording"]["sha256"])
+        # The same upload again (a retry): the same demo and job, 200, nothing queued.
+        again = self.call("POST", "/v1/demos?format=csv&name=twice", CSV, 200).json()
+        self.assertEqual((again["demo"]["id"], again["job"]["id"], again["reused"]), (first["demo"]["id"], first["job"]["id"], True))
         self.assertTrue(again["recording"]["already_stored"])
+        # Asked otherwise, or another name: a new demo of the same stored recording.
+        fresh = self.call("POST", "/v1/demos?format=csv&name=twice&reuse=false", CSV, 202).json()
+        other = self.call("POST", "/v1/demos?format=csv&name=thrice", CSV, 202).json()
+        self.assertEqual(len({first["demo"]["id"], fresh["demo"]["id"], other["demo"]["id"]}), 3)
+        self.assertEqual(first["recording"]["sha256"], other["recording"]["sha256"])
+        # With a learn target: the same target and parameters reuse, others do not.
+        taught = self.call("POST", "/v1/demos?format=csv&name=t&learn=uplib/s&bases=12", CSV, 202).json()
+        self.assertEqual(self.call("POST", "/v1/demos?format=csv&name=t&learn=uplib/s&bases=12", CSV, 200).json()["demo"]["id"],
+                         taught["demo"]["id"])
+        self.assertNotEqual(self.call("POST", "/v1/demos?format=csv&name=t&learn=uplib/s&bases=13", CSV, 202).json()["demo"]["id"],
+                            taught["demo"]["id"])
         # A chunked upload (no Content-Length) is refused before any byte is stored, and the client
         # still reads the reply while it sends (the server drains before closing).
         with socket.create_connection(("127.0.0.1", self.server.port), timeout=30) as sock:

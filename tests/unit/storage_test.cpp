@@ -94,6 +94,27 @@ TEST(Storage, FailedJobMarksTheDemo) {
   EXPECT_EQ(s.job(job->id).state, Status::failed);
 }
 
+TEST(Storage, AnUploadSentAgainFindsItsDemoUnlessItFailed) {
+  TempDir dir;
+  SqliteStore s(dir.db());
+  s.create_library("lab", "");
+  const LearnTarget pick{"lab", "pick", R"({"bases":30})"};
+  const auto plain = s.create_demo(recording("r1"), "demo", std::nullopt);
+  const auto taught = s.create_demo(recording("r1"), "demo", pick);
+  EXPECT_EQ(s.find_upload("r1", "demo", std::nullopt)->demo.id, plain.demo.id);
+  EXPECT_EQ(s.find_upload("r1", "demo", std::nullopt)->job.id, plain.job.id);
+  EXPECT_EQ(s.find_upload("r1", "demo", pick)->demo.id, taught.demo.id);
+  EXPECT_FALSE(s.find_upload("r1", "other name", std::nullopt));
+  EXPECT_FALSE(s.find_upload("r2", "demo", std::nullopt));
+  EXPECT_FALSE(s.find_upload("r1", "demo", LearnTarget{"lab", "pick", R"({"bases":31})"}));
+  EXPECT_FALSE(s.find_upload("r1", "demo", LearnTarget{"lab", "place", R"({"bases":30})"}));
+  // A failed demo is not reused: sending it again tries again.
+  const auto job = s.claim_job();
+  ASSERT_EQ(job->id, plain.job.id);
+  s.fail_job(job->id, R"({"code":"bad","message":"x"})");
+  EXPECT_FALSE(s.find_upload("r1", "demo", std::nullopt));
+}
+
 TEST(Storage, JobsAreListedByFilterAndPage) {
   TempDir dir;
   SqliteStore s(dir.db());
