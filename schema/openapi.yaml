@@ -130,7 +130,7 @@ components:
       properties:
         demo: {$ref: "#/components/schemas/Demo"}
         job: {$ref: "#/components/schemas/Job"}
-        reused: {type: boolean, description: "The same upload (recording, name, learn target) was made before: its demo and extraction job (200), nothing new queued."}
+        reused: {type: boolean, description: "The same upload (recording and format, name, learn target) was made before: its demo and extraction job (200), nothing new queued."}
         recording:
           type: object
           required: [sha256, size, already_stored]

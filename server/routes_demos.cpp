@@ -40,8 +40,9 @@ Response upload(App& app, Request& r) {
     throw ApiError(http::status::unsupported_media_type, "unsupported_format", "the body is not a rosbag v2 (.bag) file", "body");
   const DataDir::Stored stored = app.data().store_upload(*r.upload_path, format);
   // Sent again (a retry after a lost reply): the demo the first one made, and no new work.
-  const auto same = query.reuse ? app.store().find_upload(stored.sha256, query.name, query.learn) : std::nullopt;
-  const auto created = same ? *same : app.store().create_demo({stored.sha256, stored.size, format, ""}, query.name, query.learn);
+  const storage::RecordingRow recording{stored.sha256, stored.size, format, ""};
+  const auto same = query.reuse ? app.store().find_upload(recording, query.name, query.learn) : std::nullopt;
+  const auto created = same ? *same : app.store().create_demo(recording, query.name, query.learn);
   if (!same) app.jobs().notify();
   Json body = {{"demo", demo_view(created.demo)}, {"job", job_view(created.job)},
                {"recording", {{"sha256", stored.sha256}, {"size", stored.size}, {"already_stored", stored.already_stored}}},

@@ -37,9 +37,9 @@ class SkillStore {
   };
   virtual CreatedDemo create_demo(const RecordingRow& recording, const std::string& name,
                                   const std::optional<LearnTarget>& learn) = 0;
-  // The demo an identical upload made (the same recording, name and learn target) that has not
-  // failed, with its extraction job: an upload sent again is the same demo.
-  virtual std::optional<CreatedDemo> find_upload(const std::string& sha256, const std::string& name,
+  // The demo an identical upload made (the same recording read as the same format, name and learn
+  // target) that has not failed, with its extraction job: an upload sent again is the same demo.
+  virtual std::optional<CreatedDemo> find_upload(const RecordingRow& recording, const std::string& name,
                                                  const std::optional<LearnTarget>& learn) = 0;
   virtual DemoRow demo(std::int64_t id) = 0;
   virtual std::vector<DemoRow> demos(std::int64_t limit, std::int64_t after_id) = 0;

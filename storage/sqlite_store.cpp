@@ -158,18 +158,18 @@ DemoRow SqliteStore::demo(std::int64_t id) {
   return rows::demo(st);
 }
 
-std::optional<SkillStore::CreatedDemo> SqliteStore::find_upload(const std::string& sha256, const std::string& name,
+std::optional<SkillStore::CreatedDemo> SqliteStore::find_upload(const RecordingRow& recording, const std::string& name,
                                                                 const std::optional<LearnTarget>& learn) {
   auto db = connection();
   // IS compares NULL as a value: an upload without a learn target matches only another one.
   auto st = db->prepare(
       "SELECT d.id, j.id FROM demos d JOIN jobs j ON j.demo_id = d.id AND j.kind = 'extract'"
-      " WHERE d.recording_sha256 = ? AND d.name = ? AND d.status != 'failed' AND j.library IS ? AND j.skill IS ?"
-      " AND j.params IS ? ORDER BY d.id DESC LIMIT 1");
-  st.bind(1, sha256).bind(2, name);
-  st.bind(3, learn ? std::optional(learn->library) : std::nullopt);
-  st.bind(4, learn ? std::optional(learn->skill) : std::nullopt);
-  st.bind(5, learn ? std::optional(learn->params) : std::nullopt);
+      " WHERE d.recording_sha256 = ? AND d.format = ? AND d.name = ? AND d.status != 'failed' AND j.library IS ?"
+      " AND j.skill IS ? AND j.params IS ? ORDER BY d.id DESC LIMIT 1");
+  st.bind(1, recording.sha256).bind(2, recording.format).bind(3, name);
+  st.bind(4, learn ? std::optional(learn->library) : std::nullopt);
+  st.bind(5, learn ? std::optional(learn->skill) : std::nullopt);
+  st.bind(6, learn ? std::optional(learn->params) : std::nullopt);
   if (!st.step()) return std::nullopt;
   const std::int64_t demo_id = st.integer(0), job_id = st.integer(1);
   return CreatedDemo{demo(demo_id), load_job(*db, job_id)};

@@ -18,7 +18,7 @@ class SqliteStore final : public SkillStore {
 
   CreatedDemo create_demo(const RecordingRow& recording, const std::string& name,
                           const std::optional<LearnTarget>& learn) override;
-  std::optional<CreatedDemo> find_upload(const std::string& sha256, const std::string& name,
+  std::optional<CreatedDemo> find_upload(const RecordingRow& recording, const std::string& name,
                                          const std::optional<LearnTarget>& learn) override;
   DemoRow demo(std::int64_t id) override;
   std::vector<DemoRow> demos(std::int64_t limit, std::int64_t after_id) override;

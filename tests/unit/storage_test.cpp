@@ -101,18 +101,19 @@ TEST(Storage, AnUploadSentAgainFindsItsDemoUnlessItFailed) {
   const LearnTarget pick{"lab", "pick", R"({"bases":30})"};
   const auto plain = s.create_demo(recording("r1"), "demo", std::nullopt);
   const auto taught = s.create_demo(recording("r1"), "demo", pick);
-  EXPECT_EQ(s.find_upload("r1", "demo", std::nullopt)->demo.id, plain.demo.id);
-  EXPECT_EQ(s.find_upload("r1", "demo", std::nullopt)->job.id, plain.job.id);
-  EXPECT_EQ(s.find_upload("r1", "demo", pick)->demo.id, taught.demo.id);
-  EXPECT_FALSE(s.find_upload("r1", "other name", std::nullopt));
-  EXPECT_FALSE(s.find_upload("r2", "demo", std::nullopt));
-  EXPECT_FALSE(s.find_upload("r1", "demo", LearnTarget{"lab", "pick", R"({"bases":31})"}));
-  EXPECT_FALSE(s.find_upload("r1", "demo", LearnTarget{"lab", "place", R"({"bases":30})"}));
+  EXPECT_EQ(s.find_upload(recording("r1"), "demo", std::nullopt)->demo.id, plain.demo.id);
+  EXPECT_EQ(s.find_upload(recording("r1"), "demo", std::nullopt)->job.id, plain.job.id);
+  EXPECT_EQ(s.find_upload(recording("r1"), "demo", pick)->demo.id, taught.demo.id);
+  EXPECT_FALSE(s.find_upload(recording("r1"), "other name", std::nullopt));
+  EXPECT_FALSE(s.find_upload(recording("r2"), "demo", std::nullopt));
+  EXPECT_FALSE(s.find_upload({"r1", 123, "json", ""}, "demo", std::nullopt));  // the bytes read as another format
+  EXPECT_FALSE(s.find_upload(recording("r1"), "demo", LearnTarget{"lab", "pick", R"({"bases":31})"}));
+  EXPECT_FALSE(s.find_upload(recording("r1"), "demo", LearnTarget{"lab", "place", R"({"bases":30})"}));
   // A failed demo is not reused: sending it again tries again.
   const auto job = s.claim_job();
   ASSERT_EQ(job->id, plain.job.id);
   s.fail_job(job->id, R"({"code":"bad","message":"x"})");
-  EXPECT_FALSE(s.find_upload("r1", "demo", std::nullopt));
+  EXPECT_FALSE(s.find_upload(recording("r1"), "demo", std::nullopt));
 }
 
 TEST(Storage, JobsAreListedByFilterAndPage) {
