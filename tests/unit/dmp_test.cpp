@@ -248,6 +248,7 @@ TEST(Dmp, ReplayRefusesAGoalOrientation) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "goal_orientation");
+    EXPECT_NE(std::string(e.what()).find("orientation=dmp or euler"), std::string::npos);  // and how to get one
   }
 }
 

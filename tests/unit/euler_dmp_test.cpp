@@ -236,19 +236,6 @@ TEST(EulerDmp, StartOrientationShiftsTheGoalWithIt) {
   EXPECT_LT(angular_distance(t.samples.back().orientation, turn * s.goal_orientation) / kDeg, 0.5);
 }
 
-TEST(EulerDmp, ReplaySkillsStillRefuseAGoalOrientation) {
-  const Skill s = learn_skill(fixtures::smooth_demo(), LearnParams{});
-  RolloutRequest r = on_time();
-  r.goal_orientation = Quat::Identity();
-  try {
-    rollout(SkillModel(s), r);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "goal_orientation");
-    EXPECT_NE(std::string(e.what()).find("euler"), std::string::npos);
-  }
-}
-
 TEST(EulerDmp, JsonKeepsTheEulerWeights) {
   const Skill s = learn_skill(hand_demo(), euler_params());
   const Json j = to_json(s);

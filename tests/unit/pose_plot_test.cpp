@@ -10,22 +10,17 @@
 #include "core/error.hpp"
 #include "core/pose_plot.hpp"
 #include "core/rotation.hpp"
+#include "tests/support/text_count.hpp"
 
 using namespace mimic;
 
 namespace {
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
-  return n;
-}
-
 // The points of the n-th polyline (0-based), as "x,y" pairs.
 std::size_t points_in_polyline(const std::string& svg, std::size_t n) {
   std::size_t at = 0;
   for (std::size_t i = 0; i <= n; ++i) at = svg.find("<polyline", at + 1);
   const auto first = svg.find("points=\"", at) + 8;
-  return count(svg.substr(first, svg.find('"', first) - first), ",");
+  return fixtures::count_of(svg.substr(first, svg.find('"', first) - first), ",");
 }
 
 Trajectory line(std::size_t n) {
@@ -67,7 +62,7 @@ TEST(PosePlot, TrajectoryBesideItsHandTrackDemonstration) {
     EXPECT_NE(svg.find(label), std::string::npos) << label;
   EXPECT_NE(svg.find("skill &lt;v1&gt;"), std::string::npos);
   // Seven panels x (trajectory, demonstration), then the distance.
-  EXPECT_EQ(count(svg, "<polyline"), 7u * 2 + 1);
+  EXPECT_EQ(fixtures::count_of(svg, "<polyline"), 7u * 2 + 1);
   EXPECT_EQ(points_in_polyline(svg, 0), 21u);  // X of the trajectory: every sample
   EXPECT_EQ(points_in_polyline(svg, 1), 11u);  // X of the demonstration: the gap dropped
   EXPECT_EQ(points_in_polyline(svg, 7), 11u);  // yaw of the demonstration
@@ -85,8 +80,8 @@ TEST(PosePlot, TrajectoryDemonstrationsHaveNoDistancePanel) {
   const DemoOverlay demo = demo_overlay(d);
   const std::string svg = pose_plot_svg("t", {pose_series(line(5), "a", "#000", true)}, "g", &demo);
   EXPECT_EQ(svg.find("thumb-index"), std::string::npos);
-  EXPECT_EQ(count(svg, "<polyline"), 7u * 2);
-  EXPECT_EQ(count(pose_plot_svg("t", {pose_series(line(5), "a", "#000", true)}, "g"), "<polyline"), 7u);
+  EXPECT_EQ(fixtures::count_of(svg, "<polyline"), 7u * 2);
+  EXPECT_EQ(fixtures::count_of(pose_plot_svg("t", {pose_series(line(5), "a", "#000", true)}, "g"), "<polyline"), 7u);
 }
 
 TEST(PosePlot, HandAnglesNotTheGrippersAreDrawn) {

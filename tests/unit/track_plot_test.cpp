@@ -5,16 +5,9 @@
 
 #include "core/svg_plot.hpp"
 #include "learn/track_plot.hpp"
+#include "tests/support/text_count.hpp"
 
 using namespace mimic;
-
-namespace {
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
-  return n;
-}
-}  // namespace
 
 TEST(TrackPlot, RawAgainstFilteredAnglesDistanceThresholdsAndGrasp) {
   HandTrack raw;
@@ -39,11 +32,11 @@ TEST(TrackPlot, RawAgainstFilteredAnglesDistanceThresholdsAndGrasp) {
     EXPECT_NE(svg.find(label), std::string::npos) << label;
   EXPECT_NE(svg.find("demo &lt;1&gt;"), std::string::npos);  // the title escaped
   // Three angle panels x (raw, filtered) + distance (raw, two levels) + grasp.
-  EXPECT_EQ(count(svg, "<polyline"), 3u * 2 + 3 + 1);
+  EXPECT_EQ(fixtures::count_of(svg, "<polyline"), 3u * 2 + 3 + 1);
   // The gap drops a point: 29 of 30 in each angle line.
   const auto first = svg.find("points=\"") + 8;
   const std::string points = svg.substr(first, svg.find('"', first) - first);
-  EXPECT_EQ(count(points, ","), 29u);
+  EXPECT_EQ(fixtures::count_of(points, ","), 29u);
 }
 
 TEST(TrackPlot, EmptyPanelsStillMakeADocument) {
