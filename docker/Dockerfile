@@ -1,31 +1,52 @@
-# Mimic in a container: mimicd, mimic and the MediaPipe Hands models on debian:bookworm-slim.
-# Both stages install through scripts/setup, the same path CI takes (one install path).
-#   docker build -f docker/Dockerfile -t mimic .         (from the repository root)
-#   docker run -p 8080:8080 -v mimic-data:/data mimic
+# Mimic in a container: mimicd, mimic and the MediaPipe Hands models on Debian bookworm.
+# Every stage installs through scripts/setup, the same path CI takes (one package list).
+#   docker build -f docker/Dockerfile -t mimic .                       (from the repository root)
+#   docker build -f docker/Dockerfile --target e2e -t mimic-e2e .      (+ what tests/e2e/run.sh uses)
+#   docker run -p 127.0.0.1:8080:8080 -v mimic-data:/data mimic
+# scripts/container-e2e builds both and runs the paper's experiment in them, with podman or Docker.
+#
+# The base image, in one place. By name and tag here (a registry may not answer: then
+# scripts/container-e2e makes debian:bookworm-slim locally with debootstrap); scripts/container-e2e
+# pins it by digest when it pulls (--build-arg BASE_IMAGE=debian:bookworm-slim@sha256:...).
+ARG BASE_IMAGE=debian:bookworm-slim
 
-# --- build: packages, the models (npm), a release build for any x86-64 (not -march=native) ----
-FROM debian:bookworm-slim AS build
+# --- build: the full package list, the models (npm), a release build for any x86-64 ---------------
+FROM ${BASE_IMAGE} AS build
+# npm's CA file when the machine's npm needs one (scripts/container-e2e mounts the one file for the
+# build and passes its path here); unset otherwise.
+ARG NPM_CONFIG_CAFILE
 WORKDIR /src
 COPY . .
 RUN rm -rf build models data \
  && MIMIC_PRESET=release MIMIC_CMAKE_ARGS="-DMIMIC_NATIVE=OFF -DMIMIC_MODELS_DIR=/opt/mimic/models -DBUILD_TESTING=OFF -DMIMIC_BUILD_BENCH=OFF" scripts/setup \
  && rm -rf /var/lib/apt/lists/*
 
-# --- runtime: the same packages (scripts/setup --packages-only), the binaries, the models --------
-FROM debian:bookworm-slim AS runtime
+# --- base: runtime libraries only (scripts/setup --runtime-packages-only), binaries, models --------
+FROM ${BASE_IMAGE} AS base
 COPY scripts/setup /opt/mimic/scripts/setup
-RUN cd /opt/mimic && scripts/setup --packages-only && rm -rf /var/lib/apt/lists/*
+RUN cd /opt/mimic && scripts/setup --runtime-packages-only && rm -rf /var/lib/apt/lists/* \
+ && useradd --system --create-home --uid 10001 mimic && mkdir -p /data && chown mimic /data
 COPY --from=build /src/build/release/server/mimicd /src/build/release/client/mimic /usr/local/bin/
 COPY --from=build /src/models /opt/mimic/models
-# What the e2e service runs (tests/e2e/run.sh takes the server's URL).
-COPY tests/e2e /opt/mimic/tests/e2e
-COPY tests/recording/write_bag.py /opt/mimic/tests/recording/write_bag.py
-RUN useradd --system --create-home --uid 10001 mimic && mkdir -p /data && chown mimic /data
-USER mimic
+RUN mimicd --version && mimic --version
 WORKDIR /home/mimic
 ENV MIMIC_MODELS_DIR=/opt/mimic/models MIMIC_DATA_DIR=/data MIMIC_ADDRESS=0.0.0.0 MIMIC_PORT=8080
 VOLUME /data
 EXPOSE 8080
-HEALTHCHECK --interval=10s --timeout=3s --start-period=10s --retries=3 \
-  CMD curl -fsS http://127.0.0.1:8080/healthz || exit 1
+# Readiness, not liveness: /readyz answers 200 once the database answers and 503 while draining.
+HEALTHCHECK --interval=5s --timeout=3s --start-period=10s --retries=3 \
+  CMD curl -fsS "http://127.0.0.1:${MIMIC_PORT:-8080}/readyz" || exit 1
+USER mimic
 CMD ["mimicd"]
+
+# --- e2e: the runtime image plus what tests/e2e/run.sh uses (python3, rosbag, sqlite3) ------------
+FROM base AS e2e
+USER root
+RUN cd /opt/mimic && scripts/setup --e2e-packages-only && rm -rf /var/lib/apt/lists/*
+COPY tests/e2e /opt/mimic/tests/e2e
+COPY tests/recording/write_bag.py /opt/mimic/tests/recording/write_bag.py
+USER mimic
+CMD ["bash", "/opt/mimic/tests/e2e/run.sh", "--mimic", "/usr/local/bin/mimic", "--mimicd", "/usr/local/bin/mimicd"]
+
+# --- runtime (the default target): mimicd with runtime libraries only -----------------------------
+FROM base AS runtime
