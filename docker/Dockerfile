@@ -16,6 +16,11 @@ FROM ${BASE_IMAGE} AS build
 # build and passes its path here); unset otherwise.
 ARG NPM_CONFIG_CAFILE
 WORKDIR /src
+# The packages first, in a layer of their own: a change to the sources rebuilds from here on,
+# without apt (the layer changes only with scripts/setup).
+COPY scripts/setup scripts/setup
+RUN scripts/setup --packages-only \
+ && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null
 COPY . .
 RUN rm -rf build models data \
  && MIMIC_PRESET=release MIMIC_CMAKE_ARGS="-DMIMIC_NATIVE=OFF -DMIMIC_MODELS_DIR=/opt/mimic/models -DBUILD_TESTING=OFF -DMIMIC_BUILD_BENCH=OFF" scripts/setup \
