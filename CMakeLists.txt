@@ -13,6 +13,7 @@ option(MIMIC_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(MIMIC_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 
 include(cmake/warnings.cmake)
+include(cmake/exports.cmake)
 # No code here reads errno after a math call; without the errno check sqrt() is one instruction.
 add_compile_options(-fno-math-errno)
 # The build machine's vector units (AVX2/AVX-512 for the model runner's GEMMs). For every target
@@ -58,7 +59,8 @@ if(MIMIC_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "MIMIC_FUZZ needs clang (libFuzzer); configure with CMAKE_CXX_COMPILER=clang++")
 endif()
 
-# Every target includes from the repository root: #include "core/rotation.hpp".
+# Every include names a path from the repository root (#include "core/rotation.hpp"), resolved
+# only in targets that link the library exporting that folder (cmake/exports.cmake).
 set(MIMIC_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(core)
@@ -69,10 +71,10 @@ add_subdirectory(server)
 add_subdirectory(client)
 
 if(MIMIC_FUZZ)
-  foreach(lib mimic_core mimic_learn mimic_extract mimic_storage mimic_server)
+  foreach(lib mimic_core mimic_dmp mimic_features mimic_recording mimic_extract mimic_storage mimic_server)
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
   endforeach()
-  set_source_files_properties(learn/tflite/model_file.cpp learn/tflite/model.cpp learn/tflite/memory_plan.cpp DIRECTORY learn
+  set_source_files_properties(learn/tflite/model_file.cpp learn/tflite/model.cpp learn/tflite/memory_plan.cpp DIRECTORY learn/tflite
                               PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
 

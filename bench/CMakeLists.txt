@@ -3,7 +3,8 @@ find_package(benchmark REQUIRED)
 # bench_dmp: the DMP targets of the foundation (fit, rollout, accuracy) on the smooth demo.
 add_executable(bench_dmp dmp_bench.cpp ${MIMIC_ROOT}/tests/support/smooth_demo.cpp
   ${MIMIC_ROOT}/tests/support/generalization.cpp)
-target_link_libraries(bench_dmp PRIVATE mimic_learn benchmark::benchmark)
+mimic_export_headers(bench_dmp tests/support)
+target_link_libraries(bench_dmp PRIVATE mimic_features benchmark::benchmark)
 mimic_warnings(bench_dmp)
 
 # http_load: the loopback load generator used by bench/trajectory_load.sh.
@@ -29,5 +30,5 @@ mimic_warnings(bench_hands)
 # bench_sim: the simulator (arm model, controller tick, a free-space step, the paper task against
 # real time in its contact scene).
 add_executable(bench_sim sim_bench.cpp)
-target_link_libraries(bench_sim PRIVATE mimic_sim mimic_synth mimic_learn benchmark::benchmark)
+target_link_libraries(bench_sim PRIVATE mimic_sim mimic_synth mimic_features benchmark::benchmark)
 mimic_warnings(bench_sim)

@@ -7,11 +7,12 @@
 #include <string>
 
 #include "learn/hands/hand_landmarker.hpp"
-#include "learn/hands/image_file.hpp"
+#include "learn/imageio/image_file.hpp"
 
 namespace {
 
 using namespace mimic::hands;
+using mimic::RgbImage;
 
 std::string env_or(const char* name, const char* fallback) {
   const char* v = std::getenv(name);
@@ -35,7 +36,7 @@ const RgbImage& frame_with_hand() {
 }
 
 std::shared_ptr<const HandModels> full_models() {
-  static const auto m = HandModels::load(env_or("MIMIC_MODELS_DIR", MIMIC_MODELS_DIR_DEFAULT), ModelComplexity::Full);
+  static const auto m = HandModels::load(env_or("MIMIC_MODELS_DIR", MIMIC_MODELS_DIR_DEFAULT), ModelComplexity::full);
   return m;
 }
 

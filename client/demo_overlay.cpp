@@ -2,14 +2,14 @@
 
 #include "client/files.hpp"
 #include "core/json_codec.hpp"
-#include "learn/recording/trajectory_csv.hpp"
+#include "core/demonstration_csv.hpp"
 
 namespace mimic::cli {
 
 DemoOverlay load_demo_overlay(const std::string& path, double trajectory_duration) {
   DemoOverlay d;
   if (path.ends_with(".csv")) {
-    d = demo_overlay(parse_trajectory_csv(read_file(path)));
+    d = demo_overlay(demonstration_from_csv(read_file(path)));
   } else {
     const Json j = read_json_file(path, path);
     d = j.is_object() && j.value("kind", "") == "hand_track" ? demo_overlay(hand_track_from_json(j))

@@ -1,6 +1,7 @@
 # core: value types, geometry conventions and JSON codecs. No I/O.
 add_library(mimic_core
   rotation.cpp
+  camera.cpp
   hand_track.cpp
   learn_params.cpp
   json_reader.cpp
@@ -11,11 +12,12 @@ add_library(mimic_core
   json_trajectory.cpp
   json_demonstration.cpp
   csv.cpp
+  demonstration_csv.cpp
   trajectory_writer.cpp
   svg_plot.cpp
   pose_plot.cpp
   build_info.cpp)
-target_include_directories(mimic_core PUBLIC ${MIMIC_ROOT})
+mimic_export_headers(mimic_core core)
 target_link_libraries(mimic_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 # The version and build type, for build_info.cpp alone (a new version recompiles one file).
 set_source_files_properties(build_info.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -9,8 +9,8 @@
 #include <fstream>
 
 #include "learn/dmp/rollout.hpp"
-#include "learn/learn_from.hpp"
-#include "learn/recording/trajectory_csv.hpp"
+#include "learn/features/learn_from.hpp"
+#include "core/demonstration_csv.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cannot read %s\n", argv[1]);
     return 1;
   }
-  const mimic::Demonstration demo = mimic::read_trajectory_csv(in);  // t, x, y, z, quaternion, grip
+  const mimic::Demonstration demo = mimic::read_demonstration_csv(in);  // t, x, y, z, quaternion, grip
 
   // Default parameters (30 bases, K = 156.25, critically damped, scaled formulation). A CSV is
   // learned as given: the mean filter is for camera noise in hand tracks.

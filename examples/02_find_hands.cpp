@@ -9,7 +9,7 @@
 
 #include "learn/hands/hand_landmarker.hpp"
 #include "learn/hands/hand_models.hpp"
-#include "learn/hands/image_file.hpp"
+#include "learn/imageio/image_file.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 3) {
@@ -17,10 +17,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   namespace hands = mimic::hands;
-  const auto models = hands::HandModels::load(argv[1], hands::ModelComplexity::Full);
+  const auto models = hands::HandModels::load(argv[1], hands::ModelComplexity::full);
   hands::HandLandmarker landmarker(models);  // default options: up to 2 hands, thresholds 0.5
 
-  const hands::RgbImage image = hands::read_image(argv[2]);  // RGB, EXIF orientation applied
+  const mimic::RgbImage image = hands::read_image(argv[2]);  // RGB, EXIF orientation applied
   const mimic::HandsResult result = landmarker.detect(image.view());
 
   std::printf("%dx%d image: %zu hand(s)\n", result.width, result.height, result.hands.size());

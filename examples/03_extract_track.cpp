@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "learn/extraction.hpp"
+#include "learn/extraction/extraction.hpp"
 #include "learn/recording/open_recording.hpp"
 
 int main(int argc, char** argv) {
@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   std::printf("%s recording, %zu frames\n", source->info().layout.c_str(), source->info().frames);
 
   // Null when the recording gives its own landmarks; otherwise a landmarker in tracking mode.
-  const auto models = mimic::hands::HandModels::load(argv[1], mimic::hands::ModelComplexity::Full);
+  const auto models = mimic::hands::HandModels::load(argv[1], mimic::hands::ModelComplexity::full);
   const auto landmarker = mimic::make_landmarker(*source, models);
 
   // Default options: the palm orientation, the grasp from the hand's shape, a mean filter of a

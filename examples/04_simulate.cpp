@@ -9,8 +9,8 @@
 #include <fstream>
 
 #include "learn/dmp/rollout.hpp"
-#include "learn/learn_from.hpp"
-#include "learn/recording/trajectory_csv.hpp"
+#include "learn/features/learn_from.hpp"
+#include "core/demonstration_csv.hpp"
 #include "sim/execution.hpp"
 #include "sim/scene.hpp"
 
@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cannot read %s\n", argv[1]);
     return 1;
   }
-  const mimic::Skill skill = mimic::learn_from_trajectory(mimic::read_trajectory_csv(in), mimic::LearnParams{});
+  const mimic::Skill skill = mimic::learn_from_trajectory(mimic::read_demonstration_csv(in), mimic::LearnParams{});
   const mimic::SkillModel model(skill);
 
   // Place it 5 cm further to the robot's right than the demonstration did.

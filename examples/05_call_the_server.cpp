@@ -5,13 +5,13 @@
 //
 // The server stores recordings and versioned skills and does the work in background jobs: an
 // upload answers at once with a demo and a job to poll. HttpClient is the CLI's own small client
-// (client/http_client.hpp); any HTTP client does, the API is plain JSON (schema/openapi.yaml).
+// (client/http/http_client.hpp); any HTTP client does, the API is plain JSON (schema/openapi.yaml).
 #include <chrono>
 #include <cstdio>
 #include <string>
 #include <thread>
 
-#include "client/http_client.hpp"
+#include "client/http/http_client.hpp"
 
 using mimic::cli::HttpClient;
 

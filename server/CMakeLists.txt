@@ -30,7 +30,8 @@ add_library(mimic_server
   upload_query.cpp
   views.cpp
   ${OPENAPI_CPP})
-target_link_libraries(mimic_server PUBLIC mimic_learn mimic_extract mimic_storage Boost::headers OpenSSL::Crypto Threads::Threads)
+mimic_export_headers(mimic_server server)
+target_link_libraries(mimic_server PUBLIC mimic_features mimic_extract mimic_storage Boost::headers OpenSSL::Crypto Threads::Threads)
 mimic_warnings(mimic_server)
 
 add_executable(mimicd main.cpp)

@@ -9,7 +9,7 @@
 #include "server/data_dir.hpp"
 #include "server/job_runner.hpp"
 #include "server/metrics.hpp"
-#include "server/model_cache.hpp"
+#include "server/skill_model_cache.hpp"
 #include "server/router.hpp"
 #include "storage/skill_store.hpp"
 
@@ -29,7 +29,7 @@ class App {
   DataDir& data() { return data_; }
   storage::SkillStore& store() { return store_; }
   JobRunner& jobs() { return jobs_; }
-  ModelCache& models() { return models_; }
+  SkillModelCache& skill_models() { return skill_models_; }
   Metrics& metrics() { return metrics_; }
   const Router& router() const { return router_; }
   // Admission control, before a byte of body is read: the upload's query and header
@@ -49,7 +49,7 @@ class App {
   DataDir& data_;
   storage::SkillStore& store_;
   JobRunner& jobs_;
-  ModelCache models_;
+  SkillModelCache skill_models_;
   Metrics metrics_;
   Router router_;
   std::atomic<bool> draining_{false};

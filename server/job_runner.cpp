@@ -8,7 +8,7 @@
 namespace mimic::server {
 
 JobRunner::JobRunner(storage::SkillStore& store, DataDir& data, int workers, std::string models_dir)
-    : store_(store), data_(data), models_(std::move(models_dir)) {
+    : store_(store), data_(data), hand_models_(std::move(models_dir)) {
   for (int i = 0; i < workers; ++i) threads_.emplace_back([this] { work(); });
 }
 
@@ -48,7 +48,7 @@ void JobRunner::work() {
     ++active_;
     try {
       if (job->kind == storage::JobKind::extract) {
-        run_extract(*job, store_, data_, models_);
+        run_extract(*job, store_, data_, hand_models_);
         notify();  // extraction may have queued a learn job
       } else {
         run_learn(*job, store_);

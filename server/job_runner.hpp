@@ -30,7 +30,7 @@ class JobRunner {
 
   storage::SkillStore& store_;
   DataDir& data_;
-  HandModelsProvider models_;
+  HandModelsProvider hand_models_;
   std::mutex mutex_;
   std::condition_variable wake_;
   std::atomic<bool> stopping_{false};

@@ -7,10 +7,10 @@
 #include "core/error.hpp"
 #include "core/json_codec.hpp"
 #include "learn/dmp/fit.hpp"
-#include "learn/learn_from.hpp"
-#include "learn/extraction.hpp"
+#include "learn/features/learn_from.hpp"
+#include "learn/extraction/extraction.hpp"
 #include "learn/recording/open_recording.hpp"
-#include "learn/recording/trajectory_csv.hpp"
+#include "core/demonstration_csv.hpp"
 #include "server/api.hpp"
 
 namespace mimic::server {
@@ -57,7 +57,7 @@ bool is_supported_format(const std::string& format) { return format == "csv" || 
 
 std::shared_ptr<const hands::HandModels> HandModelsProvider::get() {
   std::lock_guard lock(mutex_);
-  if (!models_) models_ = hands::HandModels::load(dir_, hands::ModelComplexity::Full);
+  if (!models_) models_ = hands::HandModels::load(dir_, hands::ModelComplexity::full);
   return models_;
 }
 
@@ -91,7 +91,7 @@ void run_extract(const storage::JobRow& job, storage::SkillStore& store, DataDir
     Json report;
     if (demo.format == "csv") {
       std::ifstream in(path, std::ios::binary);
-      const Demonstration d = read_trajectory_csv(in);
+      const Demonstration d = read_demonstration_csv(in);
       validate_demonstration(d);
       kind = "demonstration";
       content = to_json(d).dump();

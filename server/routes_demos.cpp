@@ -4,11 +4,11 @@
 #include <set>
 
 #include "core/json_codec.hpp"
-#include "learn/gap_filling.hpp"
-#include "learn/mean_filter.hpp"
+#include "learn/features/gap_filling.hpp"
+#include "learn/features/mean_filter.hpp"
 #include "learn/recording/archive_extract.hpp"
 #include "learn/recording/realsense_bag.hpp"
-#include "learn/track_plot.hpp"
+#include "learn/features/track_plot.hpp"
 #include "server/app.hpp"
 #include "server/jobs.hpp"
 #include "server/negotiation.hpp"

@@ -10,7 +10,7 @@
 #include "core/pose_plot.hpp"
 #include "core/trajectory_writer.hpp"
 #include "learn/dmp/rollout.hpp"
-#include "learn/demonstration.hpp"
+#include "learn/features/demonstration_from.hpp"
 #include "server/app.hpp"
 #include "server/caching.hpp"
 #include "server/negotiation.hpp"
@@ -37,7 +37,7 @@ Resolved resolve(App& app, const std::string& lib, const std::string& skill, std
   const auto [n, digest] = app.store().resolve_version(lib, skill, version, alias);
   // Versions are immutable and content-addressed: the digest finds the compiled model, and the
   // skill document is read only the first time.
-  auto model = app.models().get(digest, [&, number = n] {
+  auto model = app.skill_models().get(digest, [&, number = n] {
     return SkillModel(skill_from_json(Json::parse(app.store().version(lib, skill, number).skill_json)));
   });
   return {n, digest, std::move(model)};

@@ -19,7 +19,7 @@ add_library(mimic_sim
   scene.cpp
   execution.cpp
   execution_output.cpp)
-target_include_directories(mimic_sim PUBLIC ${MIMIC_ROOT})
+mimic_export_headers(mimic_sim sim)
 target_include_directories(mimic_sim SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(mimic_sim PUBLIC mimic_core Eigen3::Eigen PkgConfig::BULLET PRIVATE ${urdfdom_LIBRARIES})
 mimic_warnings(mimic_sim)

@@ -5,6 +5,6 @@ add_library(mimic_storage
   migrations.cpp
   sqlite_store.cpp
   sqlite_store_library.cpp)
-target_include_directories(mimic_storage PUBLIC ${MIMIC_ROOT})
+mimic_export_headers(mimic_storage storage)
 target_link_libraries(mimic_storage PUBLIC SQLite::SQLite3)
 mimic_warnings(mimic_storage)

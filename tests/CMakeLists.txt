@@ -3,38 +3,43 @@ include(GoogleTest)
 
 
 add_library(mimic_testsupport support/smooth_demo.cpp support/npz.cpp)
+mimic_export_headers(mimic_testsupport tests/support)
 target_link_libraries(mimic_testsupport PUBLIC mimic_core)
 target_compile_definitions(mimic_testsupport PUBLIC
   MIMIC_TESTDATA_DIR_DEFAULT="${MIMIC_TESTDATA_DIR}" MIMIC_MODELS_DIR_DEFAULT="${MIMIC_MODELS_DIR}")
 
-# mimic_test(name sources...): one GoogleTest executable, its tests registered with CTest.
+# mimic_test(name LINKS libraries... SOURCES files...): one GoogleTest executable per module of
+# tests/unit/ (the folder names the library under test), linking only what it tests, so a test
+# that reaches past its module fails to build. Its tests are registered with CTest.
 function(mimic_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE mimic_learn mimic_testsupport GTest::gtest GTest::gtest_main)
+  cmake_parse_arguments(arg "" "" "LINKS;SOURCES" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LINKS} mimic_testsupport GTest::gtest GTest::gtest_main)
   mimic_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-mimic_test(test_core unit/rotation_test.cpp unit/learn_params_test.cpp unit/json_codec_test.cpp)
-mimic_test(test_features unit/camera_test.cpp unit/depth_lookup_test.cpp unit/hand_features_test.cpp
-  unit/mean_filter_test.cpp unit/gap_filling_test.cpp unit/finite_difference_test.cpp
-  unit/demonstration_test.cpp unit/trajectory_csv_test.cpp unit/grasp_schedule_test.cpp unit/hand_fit_test.cpp
-  unit/track_plot_test.cpp unit/pose_plot_test.cpp)
-mimic_test(test_dmp unit/dmp_test.cpp unit/euler_dmp_test.cpp unit/spatial_scaling_test.cpp support/generalization.cpp)
-mimic_test(test_rollout_allocation unit/rollout_allocation_test.cpp)
-mimic_test(test_tflite unit/tflite_ops_test.cpp unit/tflite_gemm_test.cpp unit/tflite_models_test.cpp)
-target_link_libraries(test_tflite PRIVATE mimic_tflite)
+# (test_core links mimic_dmp for its fixtures: skills learned from the analytic demo.)
+mimic_test(test_core LINKS mimic_core mimic_dmp SOURCES unit/core/rotation_test.cpp unit/core/camera_test.cpp unit/core/learn_params_test.cpp
+  unit/core/json_codec_test.cpp unit/core/demonstration_csv_test.cpp unit/core/pose_plot_test.cpp)
+mimic_test(test_dmp LINKS mimic_dmp SOURCES unit/dmp/dmp_test.cpp unit/dmp/euler_dmp_test.cpp
+  unit/dmp/spatial_scaling_test.cpp unit/dmp/finite_difference_test.cpp support/generalization.cpp)
+mimic_test(test_rollout_allocation LINKS mimic_dmp SOURCES unit/dmp/rollout_allocation_test.cpp)
+mimic_test(test_features LINKS mimic_features SOURCES unit/features/depth_lookup_test.cpp unit/features/hand_features_test.cpp unit/features/mean_filter_test.cpp
+  unit/features/gap_filling_test.cpp unit/features/demonstration_test.cpp unit/features/grasp_schedule_test.cpp
+  unit/features/hand_fit_test.cpp unit/features/track_plot_test.cpp)
+mimic_test(test_tflite LINKS mimic_tflite mimic_hands SOURCES unit/tflite/tflite_ops_test.cpp
+  unit/tflite/tflite_gemm_test.cpp unit/tflite/tflite_models_test.cpp)
 add_library(mimic_testimages support/derived_images.cpp)
-target_link_libraries(mimic_testimages PUBLIC mimic_imageio)
+target_link_libraries(mimic_testimages PUBLIC mimic_testsupport mimic_imageio)
 mimic_warnings(mimic_testimages)
 # Counts every malloc by interposing glibc's; a sanitizer's allocator interposes it too, so
 # this test is left to the unsanitized build.
 if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
-  mimic_test(test_tflite_allocation unit/tflite_allocation_test.cpp)
-  target_link_libraries(test_tflite_allocation PRIVATE mimic_hands mimic_imageio)
+  mimic_test(test_tflite_allocation LINKS mimic_hands mimic_imageio SOURCES unit/tflite/tflite_allocation_test.cpp)
 endif()
-mimic_test(test_hands unit/hands_pipeline_test.cpp unit/hands_derived_test.cpp unit/hands_tracking_test.cpp)
-target_link_libraries(test_hands PRIVATE mimic_hands mimic_testimages)
+mimic_test(test_hands LINKS mimic_hands mimic_testimages SOURCES unit/hands/hands_pipeline_test.cpp
+  unit/hands/hands_derived_test.cpp unit/hands/hands_tracking_test.cpp)
 target_compile_definitions(test_hands PRIVATE MIMIC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # Test recordings (a hand photo moving over a depth plane) for the reader and extraction tests.
 add_executable(make_test_recording tools/make_test_recording.cpp)
@@ -44,19 +49,16 @@ target_include_directories(make_test_recording SYSTEM PRIVATE ${OpenCV_INCLUDE_D
 add_executable(write_derived_images tools/write_derived_images.cpp)
 target_link_libraries(write_derived_images PRIVATE mimic_testimages ${OpenCV_LIBS})
 target_include_directories(write_derived_images SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-mimic_test(test_recording unit/archive_extract_test.cpp unit/depth_align_test.cpp unit/frame_pairing_test.cpp
-  unit/read_ahead_test.cpp)
 find_package(LibArchive REQUIRED)
-target_link_libraries(test_recording PRIVATE mimic_extract LibArchive::LibArchive)
-mimic_test(test_storage unit/storage_test.cpp)
-mimic_test(test_server unit/server_query_test.cpp unit/server_router_test.cpp unit/server_caching_test.cpp
-  unit/server_negotiation_test.cpp)
-target_link_libraries(test_server PRIVATE mimic_server)
-target_link_libraries(test_storage PRIVATE mimic_storage)
+mimic_test(test_recording LINKS mimic_recording LibArchive::LibArchive SOURCES unit/recording/archive_extract_test.cpp
+  unit/recording/depth_align_test.cpp unit/recording/frame_pairing_test.cpp unit/recording/read_ahead_test.cpp)
+mimic_test(test_storage LINKS mimic_storage SOURCES unit/storage/storage_test.cpp)
+mimic_test(test_server LINKS mimic_server SOURCES unit/server/server_query_test.cpp unit/server/server_router_test.cpp
+  unit/server/server_caching_test.cpp unit/server/server_negotiation_test.cpp)
 
 # The wire contract: codec output validated against schema/ by an independent validator.
 add_executable(emit_documents tools/emit_documents.cpp)
-target_link_libraries(emit_documents PRIVATE mimic_learn mimic_testsupport)
+target_link_libraries(emit_documents PRIVATE mimic_features mimic_testsupport)
 add_test(NAME schema.documents_match_json_schemas
   COMMAND ${CMAKE_COMMAND} -E env bash -c
     "d=$(mktemp -d) && $<TARGET_FILE:emit_documents> $d && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_documents.py ${MIMIC_ROOT}/schema $d; rc=$?; rm -rf $d; exit $rc")
@@ -109,8 +111,7 @@ add_test(NAME recording.real_demonstrations
 set_tests_properties(recording.real_demonstrations PROPERTIES TIMEOUT 900)
 
 # The simulator: the arm model against the DH table, finite differences and Bullet's dynamics.
-mimic_test(test_sim unit/sim_model_test.cpp unit/sim_control_test.cpp)
-target_link_libraries(test_sim PRIVATE mimic_sim)
+mimic_test(test_sim LINKS mimic_sim SOURCES unit/sim/sim_model_test.cpp unit/sim/sim_control_test.cpp)
 # mimic execute as a user runs it: the paper's task from a synthesized video on the simulated Panda.
 add_test(NAME sim.execute_paper_task
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sim/execute_test.py $<TARGET_FILE:mimic> $<TARGET_FILE:mimicd>

@@ -11,7 +11,7 @@
 #include "core/error.hpp"
 #include "core/json_codec.hpp"
 #include "learn/hands/hand_landmarker.hpp"
-#include "learn/hands/image_file.hpp"
+#include "learn/imageio/image_file.hpp"
 
 namespace mimic::cli {
 namespace {
@@ -43,10 +43,10 @@ void run(const HandsOptions& o) {
   if (!o.overlay_dir.empty() && !std::filesystem::is_directory(o.overlay_dir))
     throw InputError("--overlay", o.overlay_dir + ": not a directory");
   // Every image is decoded before any work, so that a bad file fails the command up front.
-  std::vector<hands::RgbImage> images;
+  std::vector<RgbImage> images;
   for (const auto& path : o.images) images.push_back(hands::read_image(path));
 
-  const auto complexity = o.model_complexity == 0 ? hands::ModelComplexity::Lite : hands::ModelComplexity::Full;
+  const auto complexity = o.model_complexity == 0 ? hands::ModelComplexity::lite : hands::ModelComplexity::full;
   hands::HandLandmarkerOptions options;
   options.max_hands = o.max_hands;
   options.min_detection_confidence = o.min_detection;

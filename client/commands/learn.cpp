@@ -8,8 +8,8 @@
 #include "client/files.hpp"
 #include "core/error.hpp"
 #include "core/json_codec.hpp"
-#include "learn/learn_from.hpp"
-#include "learn/recording/trajectory_csv.hpp"
+#include "learn/features/learn_from.hpp"
+#include "core/demonstration_csv.hpp"
 
 namespace mimic::cli {
 namespace {
@@ -38,7 +38,7 @@ Skill learn_from_file(const std::string& path, const LearnParams& params) {
     }
     return learn_from_track(hand_track_from_json(j), params);
   }
-  return learn_from_trajectory(parse_trajectory_csv(content), params);
+  return learn_from_trajectory(demonstration_from_csv(content), params);
 }
 
 void run(const LearnOptions& o) {

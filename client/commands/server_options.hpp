@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "client/http_client.hpp"
+#include "client/http/http_client.hpp"
 
 namespace mimic::cli {
 

@@ -14,9 +14,9 @@
 #include "core/error.hpp"
 #include "core/json_codec.hpp"
 #include "core/learn_params.hpp"
-#include "learn/extraction.hpp"
+#include "learn/extraction/extraction.hpp"
 #include "learn/recording/open_recording.hpp"
-#include "learn/track_plot.hpp"
+#include "learn/features/track_plot.hpp"
 
 namespace mimic::cli {
 namespace {
@@ -67,8 +67,8 @@ void run(const TrackOptions& o) {
   const auto landmarker =
       source->info().landmarks.empty()
           ? make_landmarker(*source,
-                            hands::HandModels::load(o.models_dir, o.model_complexity == 0 ? hands::ModelComplexity::Lite
-                                                                                          : hands::ModelComplexity::Full),
+                            hands::HandModels::load(o.models_dir, o.model_complexity == 0 ? hands::ModelComplexity::lite
+                                                                                          : hands::ModelComplexity::full),
                             o.threads)
           : nullptr;
   try {

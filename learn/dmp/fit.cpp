@@ -10,7 +10,7 @@
 #include "learn/dmp/basis.hpp"
 #include "learn/dmp/euler_angles.hpp"
 #include "learn/dmp/step_map.hpp"
-#include "learn/finite_difference.hpp"
+#include "learn/dmp/finite_difference.hpp"
 
 namespace mimic {
 namespace {

@@ -1,5 +1,5 @@
 #pragma once
-// Fitting a Skill's DMPs to a Demonstration (no filtering here: see learn/demonstration.hpp).
+// Fitting a Skill's DMPs to a Demonstration (no filtering here: see learn/features/demonstration_from.hpp).
 //
 // Position, per axis, the forcing target from the demo's x, x', x'' (five-point differences):
 //   original: F = tau^2 x'' - K (g - x) + D tau x', regressed on s (g - x0) (the paper's LWR

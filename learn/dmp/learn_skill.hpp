@@ -6,7 +6,7 @@
 
 namespace mimic {
 
-// The demonstration is used as given (smooth it first: learn/demonstration.hpp).
+// The demonstration is used as given (smooth it first: learn/features/demonstration_from.hpp).
 Skill learn_skill(const Demonstration& demo, const LearnParams& params);
 
 // Reproduction error of a skill on a demonstration: rollout at 1 ms from the demo's start to its

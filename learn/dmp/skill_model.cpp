@@ -5,7 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/rotation.hpp"
-#include "learn/finite_difference.hpp"
+#include "learn/dmp/finite_difference.hpp"
 
 namespace mimic {
 namespace {

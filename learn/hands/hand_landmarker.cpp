@@ -32,7 +32,7 @@ HandLandmarker::HandLandmarker(std::shared_ptr<const HandModels> models, HandLan
 std::vector<NormalizedRect> HandLandmarker::detect_palms(const RgbView& image) {
   const auto box = letterbox(image.width, image.height, kPalmSize, kPalmSize);
   image_to_tensor(image, {image.width / 2.0, image.height / 2.0, box.width, box.height, 0.0}, kPalmSize, kPalmSize,
-                  Border::Zero, palm_.input().data());
+                  Border::zero, palm_.input().data());
   palm_.run();
   auto palms = weighted_nms(decode_palms(palm_.output(0).data(), palm_.output(1).data(), options_.min_detection_confidence));
   if (static_cast<int>(palms.size()) > options_.max_hands) palms.resize(options_.max_hands);
@@ -48,7 +48,7 @@ std::vector<HandLandmarks> HandLandmarker::landmarks_in(const RgbView& image, co
   std::vector<HandLandmarks> hands;
   for (const auto& roi : rois) {
     const auto crop = crop_of(roi, image.width, image.height);
-    image_to_tensor(image, crop.rect, kCropSize, kCropSize, Border::Replicate, landmark_.input().data());
+    image_to_tensor(image, crop.rect, kCropSize, kCropSize, Border::replicate, landmark_.input().data());
     landmark_.run();
     const float presence = landmark_.output(1)[0];
     if (!(presence > options_.min_presence_confidence)) continue;  // ThresholdingCalculator: strict >

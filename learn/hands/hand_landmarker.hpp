@@ -13,7 +13,7 @@
 
 #include "core/hand_landmarks.hpp"
 #include "learn/hands/hand_models.hpp"
-#include "learn/hands/image.hpp"
+#include "core/image.hpp"
 #include "learn/tflite/model.hpp"
 
 namespace mimic::hands {

@@ -58,7 +58,7 @@ void expect_shapes(const tflite::Model& m, const std::vector<int>& input, const 
 
 std::shared_ptr<const HandModels> HandModels::load(const std::string& dir, ModelComplexity complexity) {
   auto models = std::make_shared<HandModels>();
-  const bool full = complexity == ModelComplexity::Full;
+  const bool full = complexity == ModelComplexity::full;
   models->complexity = complexity;
   models->palm = load_checked(dir, full ? kPalmFull : kPalmLite);
   models->landmark = load_checked(dir, full ? kLandmarkFull : kLandmarkLite);

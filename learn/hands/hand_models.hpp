@@ -8,12 +8,12 @@
 
 namespace mimic::hands {
 
-enum class ModelComplexity { Lite = 0, Full = 1 };
+enum class ModelComplexity { lite = 0, full = 1 };
 
 struct HandModels {
   std::shared_ptr<const tflite::Model> palm;      // palm_detection_{full,lite}.tflite
   std::shared_ptr<const tflite::Model> landmark;  // hand_landmark_{full,lite}.tflite
-  ModelComplexity complexity = ModelComplexity::Full;
+  ModelComplexity complexity = ModelComplexity::full;
 
   // Loads from `dir`, checking each file's sha256 and its tensor shapes. Throws
   // tflite::ModelError naming the file (missing, unreadable, corrupt or another release).

@@ -15,7 +15,7 @@ void image_to_tensor(const RgbView& image, const PixelRect& rect, int out_w, int
       const double u = (i + 0.5) / out_w - 0.5;
       const double sx = rect.cx + u * rect.width * c - v * rect.height * s;
       const double sy = rect.cy + u * rect.width * s + v * rect.height * c;
-      if (border == Border::Zero && (sx < 0 || sx > w || sy < 0 || sy > h)) {
+      if (border == Border::zero && (sx < 0 || sx > w || sy < 0 || sy > h)) {
         out[0] = out[1] = out[2] = 0.0f;
         continue;
       }

@@ -7,11 +7,11 @@
 // in continuous pixel coordinates (pixel k's centre at k + 0.5), clamped to the edge pixels;
 // with zero borders, samples outside [0, W] x [0, H] are 0. No uint8 rounding of the result:
 // OpenCV's fixed-point warps move the landmarks by up to 10 px against Google's runtime.
-#include "learn/hands/image.hpp"
+#include "core/image.hpp"
 
 namespace mimic::hands {
 
-enum class Border { Zero, Replicate };
+enum class Border { zero, replicate };
 
 struct PixelRect {  // a rotated rectangle in pixels
   double cx = 0, cy = 0, width = 0, height = 0, rotation = 0;

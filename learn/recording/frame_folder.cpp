@@ -47,12 +47,12 @@ fs::path recording_root(fs::path dir) {
   return dir;
 }
 
-hands::RgbImage decode_color(const fs::path& p) {
+RgbImage decode_color(const fs::path& p) {
   const cv::Mat bgr = cv::imread(p.string(), cv::IMREAD_COLOR);
   if (bgr.empty()) refuse("color frame " + p.filename().string() + " cannot be decoded");
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-  hands::RgbImage out;
+  RgbImage out;
   out.width = rgb.cols, out.height = rgb.rows;
   out.pixels.assign(rgb.data, rgb.data + static_cast<std::size_t>(rgb.cols) * rgb.rows * 3);
   return out;

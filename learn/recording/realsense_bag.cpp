@@ -129,7 +129,7 @@ ImageMsg read_image(const rosbag::MessageInstance& m) {
   return im;
 }
 
-hands::RgbImage decode_color(const ImageMsg& im) {
+RgbImage decode_color(const ImageMsg& im) {
   int channels = 0;
   bool bgr = false;
   if (im.encoding == "rgb8") channels = 3;
@@ -139,7 +139,7 @@ hands::RgbImage decode_color(const ImageMsg& im) {
   else refuse("colour encoding '" + im.encoding + "' is not supported (rgb8, bgr8, rgba8, bgra8)");
   if (im.step < static_cast<std::uint32_t>(im.width * channels) || im.data_len < static_cast<std::size_t>(im.step) * im.height)
     refuse("colour image data shorter than its size");
-  hands::RgbImage out;
+  RgbImage out;
   out.width = im.width, out.height = im.height;
   out.pixels.resize(static_cast<std::size_t>(im.width) * im.height * 3);
   for (int y = 0; y < im.height; ++y) {

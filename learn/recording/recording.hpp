@@ -10,19 +10,10 @@
 
 #include <Eigen/Core>
 
-#include "learn/camera.hpp"
-#include "learn/depth_lookup.hpp"
-#include "learn/hands/image.hpp"
+#include "core/camera.hpp"
+#include "core/image.hpp"
 
 namespace mimic::recording {
-
-struct DepthImage {
-  std::vector<std::uint16_t> data;
-  int width = 0, height = 0;
-  DepthImageView view(double metres_per_unit) const {
-    return {data.data(), width, height, static_cast<std::size_t>(width), metres_per_unit};
-  }
-};
 
 enum class HandChoice { largest, left, right };  // which hand to follow (anatomical)
 HandChoice parse_hand_choice(const std::string& s, const std::string& field);
@@ -44,7 +35,7 @@ struct RecordingInfo {
 struct RgbdFrame {
   std::size_t index = 0;
   double t = 0;  // seconds since the first frame
-  hands::RgbImage color;
+  RgbImage color;
   DepthImage depth;
 };
 

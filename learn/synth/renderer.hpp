@@ -3,16 +3,15 @@
 // field (round cones blended into a rounded palm slab and a forearm), Lambert + ambient shading
 // of a skin albedo, a grey table with a soft texture; the depth image is the exact z of the first
 // hit (docs/recordings.md, "Synthesized recordings"). Square pixels: a pinhole camera.
-#include "learn/camera.hpp"
-#include "learn/hands/image.hpp"
-#include "learn/recording/recording.hpp"
-#include "learn/synth/hand_model.hpp"
+#include "core/camera.hpp"
+#include "core/image.hpp"
+#include "learn/synth/articulated_hand.hpp"
 
 namespace mimic::synth {
 
 struct RenderedFrame {
-  hands::RgbImage color;
-  recording::DepthImage depth;  // millimetres, 0 = no data
+  RgbImage color;
+  DepthImage depth;  // millimetres, 0 = no data
 };
 
 // A solid box of the scene (the sponge, the cup, the walls and sloped floor of the target box).

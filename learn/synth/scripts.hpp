@@ -3,7 +3,7 @@
 // roll, hand closure) joined by minimum-jerk segments and sampled at a frame rate.
 #include <vector>
 
-#include "learn/synth/hand_model.hpp"
+#include "learn/synth/articulated_hand.hpp"
 #include "learn/synth/renderer.hpp"
 
 namespace mimic::synth {

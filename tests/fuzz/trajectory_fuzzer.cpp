@@ -8,7 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/json_codec.hpp"
-#include "learn/recording/trajectory_csv.hpp"
+#include "core/demonstration_csv.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
   try {
     switch (data[0] % 7) {
-      case 0: parse_trajectory_csv(text); break;
+      case 0: demonstration_from_csv(text); break;
       case 1: trajectory_from_csv(text); break;
       default: {
         const auto j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);

@@ -7,7 +7,6 @@
 namespace mimic::test {
 namespace {
 
-using hands::RgbImage;
 
 RgbImage blank(int w, int h, std::uint8_t value) {
   RgbImage out;

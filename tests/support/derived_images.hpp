@@ -5,13 +5,13 @@
 #include <string>
 #include <vector>
 
-#include "learn/hands/image_file.hpp"
+#include "learn/imageio/image_file.hpp"
 
 namespace mimic::test {
 
 struct DerivedImage {
   std::string name;  // file name the oracle saw, e.g. "victory_rot30.png"
-  hands::RgbImage image;
+  RgbImage image;
 };
 
 // `source_dir`: the folder of thumbs_up.jpg, pointing_up.jpg and victory.jpg.

@@ -1,0 +1,259 @@
+#include "learn/extraction/extraction.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "learn/features/gap_filling.hpp"
+#include "learn/features/hand_features.hpp"
+#include "learn/features/mean_filter.hpp"
+#include "learn/recording/read_ahead.hpp"
+#include "learn/features/track_plausibility.hpp"
+
+namespace mimic {
+namespace {
+
+using recording::HandChoice;
+
+// The hands the followed one may be in this frame: those of the chosen side; when none has the
+// chosen label and exactly one hand is in view, that one (handedness of a lone hand flickers: a
+// hand seen from the back resembles the other hand seen from the palm).
+std::vector<const HandLandmarks*> candidates(const HandsResult& r, HandChoice choice) {
+  std::vector<const HandLandmarks*> out;
+  for (const auto& h : r.hands) {
+    if (choice == HandChoice::left && h.anatomical != "left") continue;
+    if (choice == HandChoice::right && h.anatomical != "right") continue;
+    out.push_back(&h);
+  }
+  if (out.empty() && r.hands.size() == 1) out.push_back(&r.hands[0]);
+  return out;
+}
+
+HandObservation observation(const HandLandmarks& h, int width, int height) {
+  HandObservation o;
+  for (int i = 0; i < 21; ++i) o.px[i] = {h.image[i].x() * width, h.image[i].y() * height};
+  o.world.emplace(h.world);
+  return o;
+}
+
+// What one frame gave, kept for the second pass: the followed hand and the depths at its pixels.
+struct FrameRecord {
+  double t = 0;
+  std::optional<HandObservation> hand;
+  SkinDepths skin;
+  std::optional<double> thumb_tip_depth, index_tip_depth;  // for the depth measure of the grasp
+  std::optional<double> largest_group_scale;  // of the first pass's fit, with world landmarks
+};
+
+// The sample of one frame's fitted hand, in the base frame, before the track-level checks.
+HandSample frame_sample(const FrameRecord& r, const HandFit& fit, const CameraModel& camera, const ExtractionOptions& o) {
+  HandJoints joints;
+  for (int i = 0; i < 21; ++i) joints[i] = camera.base_from_optical(fit.joints[i]);
+  HandSample s = hand_sample(r.t, joints, o.orientation_feature);
+  s.wrist = camera.base_from_optical(fit.visible_wrist);
+  s.landmarks = joints;
+  s.landmarks_agreed = fit.agreed;
+  s.hand_scale = fit.scale;
+  const HandObservation& obs = *r.hand;
+  if (o.grasp_measure == GraspMeasure::shape && obs.world) {
+    s.thumb_index = ((*obs.world)[landmark::thumb_tip] - (*obs.world)[landmark::index_tip]).norm();
+  } else {
+    // The paper's: each tip where the depth image puts it (the fitted joint where it has none).
+    auto tip = [&](int i, const std::optional<double>& d) {
+      return d ? camera.to_base(obs.px[i].x(), obs.px[i].y(), *d + below_skin(i)) : joints[i];
+    };
+    s.thumb_index = (tip(landmark::thumb_tip, r.thumb_tip_depth) - tip(landmark::index_tip, r.index_tip_depth)).norm();
+  }
+  return s;
+}
+
+// RMS second difference of the wrist over triples of consecutive samples observed in `raw`
+// (the same triples before and after filtering, so the two figures compare).
+double jitter_mm(const HandTrack& t, const HandTrack& raw) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 1; i + 1 < t.samples.size(); ++i) {
+    if (!raw.samples[i - 1].valid || !raw.samples[i].valid || !raw.samples[i + 1].valid) continue;
+    sum += (t.samples[i - 1].wrist - 2 * t.samples[i].wrist + t.samples[i + 1].wrist).squaredNorm();
+    ++n;
+  }
+  return n ? std::sqrt(sum / static_cast<double>(n)) * 1000 : 0;
+}
+
+void unwrap_track_angles(HandTrack& track) {
+  std::vector<double> angles[3];
+  for (const auto& s : track.samples)
+    angles[0].push_back(s.euler.yaw), angles[1].push_back(s.euler.pitch), angles[2].push_back(s.euler.roll);
+  for (auto& a : angles) unwrap_angles(a);
+  for (std::size_t i = 0; i < track.samples.size(); ++i) track.samples[i].euler = {angles[0][i], angles[1][i], angles[2][i]};
+}
+
+}  // namespace
+
+ExtractionOptions ExtractionOptions::from(const LearnParams& p) {
+  ExtractionOptions o;
+  o.orientation_feature = p.orientation_feature.value_or(LearnParams::kDefaultOrientationFeature);
+  o.grasp_measure = p.grasp_measure;
+  o.grasp = GraspOptions::from(p);
+  o.filter_window = p.filter_window;
+  o.max_gap = p.max_gap;
+  o.max_hand_speed = p.max_hand_speed;
+  return o;
+}
+
+nlohmann::json QualityReport::to_json() const {
+  return {{"source", layout},
+          {"frames_total", frames_total},
+          {"frames_with_hand", frames_with_hand},
+          {"frames_with_depth", frames_with_depth},
+          {"frames_kept", frames_kept},
+          {"rejected", {{"too_fast", rejected_too_fast}, {"not_hand_shaped", rejected_not_hand_shaped}}},
+          {"landmarks_agreed", {{"mean", landmarks_agreed_mean}, {"min", landmarks_agreed_min}}},
+          {"palm_detector_runs", palm_detector_runs},
+          {"longest_gap", longest_gap},
+          {"jitter_mm", {{"raw", jitter_raw_mm}, {"filtered", jitter_filtered_mm}}},
+          {"grasp", {{"measure", grasp_measure},
+                     {"threshold", grasp_threshold_auto ? nlohmann::json("auto") : nlohmann::json(grasp_close_below)},
+                     {"close_below", grasp_close_below},
+                     {"open_above", grasp_open_above},
+                     {"closes", grasp_closes}}},
+          {"duration", duration}};
+}
+
+std::unique_ptr<hands::HandLandmarker> make_landmarker(const recording::FrameSource& source,
+                                                       std::shared_ptr<const hands::HandModels> models,
+                                                       int threads) {
+  if (!source.info().landmarks.empty()) return nullptr;
+  hands::HandLandmarkerOptions lo;
+  lo.threads = threads;
+  lo.max_hands = 2;
+  lo.search_every = kSecondHandSearchEvery;
+  return std::make_unique<hands::HandLandmarker>(std::move(models), lo);
+}
+
+ExtractionResult extract_hand_track(recording::FrameSource& input, hands::HandLandmarker* landmarker,
+                                    const ExtractionOptions& o,
+                                    const std::function<void(std::size_t, std::size_t)>& progress) {
+  recording::ReadAhead source(input);  // the next frames decode while the models run on this one
+  QualityReport report;
+  report.layout = source.info().layout;
+  const bool given = !source.info().landmarks.empty();
+  if (!given && !landmarker) throw std::logic_error("extract_hand_track: no landmarker and no landmarks in the recording");
+  const HandChoice choice = o.hand.value_or(source.info().hand);
+
+  HandTrack track;
+  track.orientation_feature = to_string(o.orientation_feature);
+  // The shape measure needs MediaPipe's world landmarks; 2D landmarks given by a recording have none.
+  track.grasp_measure = to_string(given ? GraspMeasure::depth : o.grasp_measure);
+
+  // Pass 1, frame by frame: the followed hand (nearest the previous one in 3D) and its depths.
+  std::vector<FrameRecord> frames;
+  std::optional<Vec3> last_wrist;  // optical frame, of the last frame with a fitted hand
+  recording::RgbdFrame frame;
+  while (source.next(frame)) {
+    const auto& info = source.info();
+    ++report.frames_total;
+    FrameRecord rec;
+    rec.t = frame.t;
+    const auto depth = frame.depth.view(info.metres_per_unit);
+    std::vector<HandObservation> seen;
+    if (given) {
+      if (const auto& g = info.landmarks.at(frame.index)) {
+        seen.emplace_back();
+        seen.back().px = *g;
+      }
+    } else {
+      const auto r = landmarker->track(frame.color.view());
+      report.palm_detector_runs += r.palm_detector_ran;
+      auto hands = candidates(r, choice);
+      // Largest first: with no earlier hand to follow, the largest is the one.
+      std::stable_sort(hands.begin(), hands.end(), [](const HandLandmarks* a, const HandLandmarks* b) {
+        return a->roi.width * a->roi.height > b->roi.width * b->roi.height;
+      });
+      for (const HandLandmarks* h : hands) seen.push_back(observation(*h, r.width, r.height));
+    }
+    if (!seen.empty()) ++report.frames_with_hand;
+    const std::optional<Vec3> previous = last_wrist;
+    std::optional<double> best_distance;
+    for (const HandObservation& obs : seen) {
+      const SkinDepths skin = skin_depths(obs, depth, o.fit);
+      const auto fit = fit_hand(obs, skin, info.camera, o.fit);
+      if (!rec.hand) rec.hand = obs, rec.skin = skin;  // the largest, when none has depth
+      if (!fit) continue;
+      const double d = previous ? (fit->visible_wrist - *previous).norm() : 0;
+      if (!best_distance || d < *best_distance) {
+        rec.hand = obs, rec.skin = skin, best_distance = d, last_wrist = fit->visible_wrist;
+        rec.largest_group_scale = obs.world ? std::optional(fit->scale) : std::nullopt;
+      }
+      if (!previous) break;  // nothing to follow yet: the largest hand with depth
+    }
+    if (rec.hand) {
+      const auto& px = rec.hand->px;
+      rec.thumb_tip_depth = robust_depth(depth, px[landmark::thumb_tip].x(), px[landmark::thumb_tip].y(), o.fingertip_depth);
+      rec.index_tip_depth = robust_depth(depth, px[landmark::index_tip].x(), px[landmark::index_tip].y(), o.fingertip_depth);
+    }
+    frames.push_back(std::move(rec));
+    if (progress) progress(report.frames_total, info.frames);
+  }
+
+  // Pass 2: the hand's size over the demonstration (the median scale of the largest groups),
+  // then each frame's fit with the group whose scale is nearest it.
+  const CameraModel& camera = source.info().camera;
+  std::vector<double> scales;
+  for (const FrameRecord& r : frames)
+    if (r.largest_group_scale) scales.push_back(*r.largest_group_scale);
+  std::optional<double> expected_scale;
+  if (!scales.empty()) {
+    std::nth_element(scales.begin(), scales.begin() + static_cast<long>(scales.size() / 2), scales.end());
+    expected_scale = scales[scales.size() / 2];
+  }
+  long agreed_sum = 0;
+  report.landmarks_agreed_min = 21;
+  for (const FrameRecord& r : frames) {
+    HandSample gap;
+    gap.t = r.t;
+    gap.gap = r.hand ? GapReason::no_depth : GapReason::no_hand;
+    const auto fit = r.hand ? fit_hand(*r.hand, r.skin, camera, o.fit, expected_scale) : std::nullopt;
+    HandSample s = fit ? frame_sample(r, *fit, camera, o) : gap;
+    if (fit && !s.valid) s = gap;  // a degenerate palm plane
+    if (s.valid) {
+      ++report.frames_with_depth;
+      agreed_sum += s.landmarks_agreed;
+      report.landmarks_agreed_min = std::min(report.landmarks_agreed_min, s.landmarks_agreed);
+    }
+    track.samples.push_back(s);
+  }
+  if (report.frames_with_depth == 0) report.landmarks_agreed_min = 0;
+  else report.landmarks_agreed_mean = static_cast<double>(agreed_sum) / static_cast<double>(report.frames_with_depth);
+
+  if (report.frames_total == 0) throw ExtractionError("the recording has no frames", report);
+  const PlausibilityReport rejected = reject_implausible(track, {o.max_hand_speed, o.max_gap});
+  report.rejected_too_fast = rejected.too_fast;
+  report.rejected_not_hand_shaped = rejected.not_hand_shaped;
+  for (const auto& s : track.samples) report.frames_kept += s.valid;
+  if (report.frames_kept < 2)
+    throw ExtractionError("no usable hand: a hand with depth is seen in " + std::to_string(report.frames_kept) + " of " +
+                              std::to_string(report.frames_total) + " frames",
+                          report);
+  try {
+    const auto gaps = fill_gaps(track, o.max_gap);
+    report.longest_gap = gaps.longest_gap;
+  } catch (const InputError& e) {
+    throw ExtractionError(std::string("no usable hand: ") + e.what(), report);
+  }
+  const GraspSchedule grasp = apply_grasp_schedule(track, o.grasp);
+  report.grasp_measure = track.grasp_measure;
+  report.grasp_close_below = grasp.close_below;
+  report.grasp_open_above = grasp.open_above;
+  report.grasp_threshold_auto = grasp.automatic;
+  for (std::size_t i = 1; i < grasp.closed.size(); ++i) report.grasp_closes += grasp.closed[i] && !grasp.closed[i - 1];
+  unwrap_track_angles(track);
+  const HandTrack raw = track;
+  if (const int k = o.filter_window.value_or(default_track_filter_window(frame_period(track))); k > 1)
+    track = smooth_track(track, k);
+  report.jitter_raw_mm = jitter_mm(raw, raw);
+  report.jitter_filtered_mm = jitter_mm(track, raw);
+  report.duration = track.samples.back().t - track.samples.front().t;
+  return {std::move(track), report, raw};
+}
+
+}  // namespace mimic

@@ -1,0 +1,74 @@
+#include "learn/features/gap_filling.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "core/error.hpp"
+
+namespace mimic {
+namespace {
+
+std::string seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f s", s);
+  return buf;
+}
+
+void interpolate(const HandSample& a, const HandSample& b, HandSample& s) {
+  const double w = (s.t - a.t) / (b.t - a.t);
+  s.wrist = (1 - w) * a.wrist + w * b.wrist;
+  s.hand = slerp(a.hand, b.hand, w);
+  s.gripper = slerp(a.gripper, b.gripper, w);
+  auto lerp_angle = [w](double x, double y) {
+    double d = y - x;
+    d -= 2 * std::numbers::pi * std::round(d / (2 * std::numbers::pi));
+    return x + w * d;
+  };
+  s.euler = {lerp_angle(a.euler.yaw, b.euler.yaw), lerp_angle(a.euler.pitch, b.euler.pitch),
+             lerp_angle(a.euler.roll, b.euler.roll)};
+  s.thumb_index = (1 - w) * a.thumb_index + w * b.thumb_index;
+  if (a.landmarks && b.landmarks) {
+    s.landmarks.emplace();
+    for (std::size_t i = 0; i < s.landmarks->size(); ++i) (*s.landmarks)[i] = (1 - w) * (*a.landmarks)[i] + w * (*b.landmarks)[i];
+  }
+  s.hand_scale = (1 - w) * a.hand_scale + w * b.hand_scale;
+  s.grasp = a.grasp;
+  s.interpolated = true;
+}
+
+}  // namespace
+
+GapReport fill_gaps(HandTrack& track, double max_gap) {
+  auto& v = track.samples;
+  GapReport report;
+  std::size_t first = 0;
+  while (first < v.size() && !v[first].valid) ++first;
+  std::size_t last = v.size();
+  while (last > first && !v[last - 1].valid) --last;
+  if (last - first < 2)
+    throw InputError("track", "the hand is seen in fewer than 2 frames; nothing to learn from");
+  report.samples_trimmed = first + (v.size() - last);
+  v.erase(v.begin() + static_cast<long>(last), v.end());
+  v.erase(v.begin(), v.begin() + static_cast<long>(first));
+
+  std::size_t prev = 0;
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    if (!v[i].valid) continue;
+    const double gap = v[i].t - v[prev].t;
+    if (i - prev > 1) {
+      report.longest_gap = std::max(report.longest_gap, gap);
+      if (gap > max_gap + 1e-9)
+        throw InputError("track", "the hand is lost for " + seconds(gap) + " after t=" +
+                                      seconds(v[prev].t) + ", longer than max_gap " +
+                                      seconds(max_gap));
+      for (std::size_t j = prev + 1; j < i; ++j) interpolate(v[prev], v[i], v[j]);
+      ++report.gaps_filled;
+      report.samples_filled += i - prev - 1;
+    }
+    prev = i;
+  }
+  return report;
+}
+
+}  // namespace mimic

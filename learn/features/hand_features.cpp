@@ -1,0 +1,62 @@
+#include "learn/features/hand_features.hpp"
+
+#include <cmath>
+
+namespace mimic {
+using namespace landmark;
+
+EulerYpr paper_orientation(const Landmarks3D& p) {
+  const Vec3& t = p[thumb_tip];
+  const Vec3& i = p[index_tip];
+  const Vec3& w = p[wrist];
+  EulerYpr e;
+  e.yaw = std::atan2(i.x() - t.x(), t.y() - i.y());
+  e.pitch = std::atan2(w.z() - t.z(), t.x() - w.x());
+  e.roll = std::atan2(t.z() - i.z(), t.y() - i.y());
+  return e;
+}
+
+std::optional<Quat> palm_orientation(const Landmarks3D& p) {
+  const Vec3 forward = 0.5 * (p[index_mcp] + p[pinky_mcp]) - p[wrist];
+  const Vec3 lateral = p[index_mcp] - p[pinky_mcp];
+  const Vec3 normal = forward.cross(lateral);
+  if (forward.norm() < 1e-9 || lateral.norm() < 1e-9 ||
+      normal.norm() < 1e-6 * forward.norm() * lateral.norm())
+    return std::nullopt;
+  Mat3 r;
+  r.col(0) = forward.normalized();
+  r.col(2) = normal.normalized();
+  r.col(1) = r.col(2).cross(r.col(0));
+  return Quat(r).normalized();
+}
+
+double thumb_index_distance(const Landmarks3D& p) { return (p[thumb_tip] - p[index_tip]).norm(); }
+
+bool GraspDetector::update(double d) {
+  if (closed_) {
+    if (d > open_above_) closed_ = false;
+  } else if (d < close_below_) {
+    closed_ = true;
+  }
+  return closed_;
+}
+
+HandSample hand_sample(double t, const Landmarks3D& p, OrientationFeature feature) {
+  HandSample s;
+  s.t = t;
+  s.wrist = p[wrist];
+  s.thumb_index = thumb_index_distance(p);
+  if (feature == OrientationFeature::paper) {
+    s.euler = paper_orientation(p);
+    s.hand = quat_from_euler(s.euler);
+    s.valid = true;
+  } else if (auto q = palm_orientation(p)) {
+    s.hand = *q;
+    s.euler = euler_from_quat(*q);
+    s.valid = true;
+  }
+  s.gripper = gripper_from_hand(s.hand);
+  return s;
+}
+
+}  // namespace mimic

@@ -1,0 +1,150 @@
+// The grasp schedule: fixed thresholds, the automatic threshold, hysteresis and dwell.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+
+#include "learn/features/grasp_schedule.hpp"
+
+using namespace mimic;
+
+namespace {
+
+struct Signal {
+  std::vector<double> t, d;
+  std::unique_ptr<bool[]> observed;
+  std::span<const bool> seen() const { return {observed.get(), d.size()}; }
+};
+
+// 10 Hz samples of the given distances (metres), all observed.
+Signal signal(const std::vector<double>& d) {
+  Signal s;
+  s.d = d;
+  for (std::size_t i = 0; i < d.size(); ++i) s.t.push_back(0.1 * static_cast<double>(i));
+  s.observed.reset(new bool[d.size()]);
+  for (std::size_t i = 0; i < d.size(); ++i) s.observed[i] = true;
+  return s;
+}
+
+std::string flags(const GraspSchedule& g) {
+  std::string out;
+  for (bool c : g.closed) out += c ? '1' : '0';
+  return out;
+}
+
+// "1" x n, "0" x m, ...: a flag pattern built run by run.
+std::string pattern(std::initializer_list<std::pair<int, char>> runs) {
+  std::string out;
+  for (auto [n, c] : runs) out.append(static_cast<std::size_t>(n), c);
+  return out;
+}
+
+std::vector<double> steps(std::initializer_list<std::pair<int, double>> runs) {
+  std::vector<double> d;
+  for (auto [n, v] : runs) d.insert(d.end(), static_cast<std::size_t>(n), v);
+  return d;
+}
+
+}  // namespace
+
+TEST(GraspSchedule, FixedThresholdIsThePapers) {
+  const Signal s = signal(steps({{5, 0.12}, {5, 0.05}, {5, 0.12}}));
+  const GraspSchedule g = grasp_schedule(s.t, s.d, s.seen(), {0.10, std::nullopt, 0.3});
+  EXPECT_FALSE(g.automatic);
+  EXPECT_DOUBLE_EQ(g.close_below, 0.10);
+  EXPECT_EQ(flags(g), "000001111100000");
+}
+
+TEST(GraspSchedule, AutoSplitsARealHandsLevelsThatThePapersThresholdCannot) {
+  // An open hand at 7.5 cm and a whole-hand grasp at 4 cm (the real recordings' levels): the
+  // paper's 0.10 m would call the whole demonstration closed.
+  const Signal s = signal(steps({{8, 0.075}, {20, 0.040}, {8, 0.075}}));
+  const GraspSchedule g = grasp_schedule(s.t, s.d, s.seen(), {});
+  EXPECT_TRUE(g.automatic);
+  // 35 % of the way down from the open level, the release a fifth of the gap above it.
+  EXPECT_NEAR(g.close_below, 0.075 - kAutoCloseFraction * 0.035, 1e-12);
+  EXPECT_NEAR(g.open_above, g.close_below + 0.2 * 0.035, 1e-12);
+  EXPECT_EQ(flags(g), pattern({{8, '0'}, {20, '1'}, {8, '0'}}));
+  const GraspSchedule paper = grasp_schedule(s.t, s.d, s.seen(), {0.10, std::nullopt, 0.3});
+  EXPECT_EQ(flags(paper), pattern({{36, '1'}}));
+}
+
+TEST(GraspSchedule, HysteresisKeepsANoisyClosedHandClosed) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0, 0.004);
+  std::vector<double> d = steps({{10, 0.08}, {30, 0.03}});
+  for (std::size_t i = 10; i < d.size(); ++i) d[i] += noise(rng);
+  const Signal probe = signal(d);
+  const GraspSchedule levels = grasp_schedule(probe.t, probe.d, probe.seen(), {std::nullopt, std::nullopt, 0.0});
+  ASSERT_GT(levels.open_above, levels.close_below + 0.005);
+  // One frame seen half open: inside the band between the close and the reopen thresholds.
+  d[20] = 0.5 * (levels.close_below + levels.open_above);
+  const Signal s = signal(d);
+  const GraspSchedule g = grasp_schedule(s.t, s.d, s.seen(), {std::nullopt, std::nullopt, 0.0});
+  EXPECT_EQ(flags(g), pattern({{10, '0'}, {30, '1'}}));
+  // Without the band (a fixed threshold, no release above it) that frame opens the gripper.
+  const GraspSchedule bare = grasp_schedule(s.t, s.d, s.seen(), {g.close_below, std::nullopt, 0.0});
+  EXPECT_EQ(flags(bare), pattern({{10, '0'}, {10, '1'}, {1, '0'}, {19, '1'}}));
+}
+
+TEST(GraspSchedule, ACloseOrReleaseShorterThanTheDwellIsIgnored) {
+  // A 0.2 s close while open and a 0.2 s release while closed (10 Hz): both ignored at 0.3 s;
+  // kept with a dwell of 0.1 s. A state at either end is kept, however short.
+  const std::vector<double> d = steps({{1, 0.02}, {9, 0.12}, {2, 0.02}, {9, 0.12}, {15, 0.02}, {2, 0.12}, {10, 0.02}, {1, 0.12}});
+  const Signal s = signal(d);
+  const GraspSchedule g = grasp_schedule(s.t, s.d, s.seen(), {0.10, std::nullopt, 0.3});
+  EXPECT_EQ(flags(g), pattern({{1, '1'}, {20, '0'}, {27, '1'}, {1, '0'}}));
+  const GraspSchedule quick = grasp_schedule(s.t, s.d, s.seen(), {0.10, std::nullopt, 0.1});
+  EXPECT_EQ(flags(quick), pattern({{1, '1'}, {9, '0'}, {2, '1'}, {9, '0'}, {15, '1'}, {2, '0'}, {10, '1'}, {1, '0'}}));
+}
+
+TEST(GraspSchedule, AStateHeldExactlyTheDwellIsKept) {
+  // 3 frames at 10 Hz and 9 at 30 Hz are 0.3 s however the sums of 0.1 round, at every offset.
+  for (const double fps : {10.0, 30.0}) {
+    const int held = static_cast<int>(fps * 0.3 + 0.5);
+    for (int offset = 1; offset < 40; ++offset) {
+      std::vector<double> d(static_cast<std::size_t>(offset), 0.12);
+      d.insert(d.end(), static_cast<std::size_t>(held), 0.02);
+      d.insert(d.end(), 10, 0.12);
+      Signal s = signal(d);
+      for (std::size_t i = 0; i < d.size(); ++i) s.t[i] = static_cast<double>(i) / fps;
+      const GraspSchedule g = grasp_schedule(s.t, s.d, s.seen(), {0.10, std::nullopt, 0.3});
+      EXPECT_TRUE(g.closed[static_cast<std::size_t>(offset)]) << fps << " fps, offset " << offset;
+    }
+  }
+}
+
+TEST(GraspSchedule, OneGripThroughoutHasNoTransition) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0, 0.005);
+  std::vector<double> held(40, 0.04), open(40, 0.09);
+  for (auto& v : held) v += noise(rng);
+  for (auto& v : open) v += noise(rng);
+  const Signal h = signal(held), o = signal(open);
+  EXPECT_EQ(flags(grasp_schedule(h.t, h.d, h.seen(), {})), std::string(40, '1'));
+  EXPECT_EQ(flags(grasp_schedule(o.t, o.d, o.seen(), {})), std::string(40, '0'));
+}
+
+TEST(GraspSchedule, UnobservedSamplesDoNotChooseTheThreshold) {
+  Signal s = signal(steps({{10, 0.09}, {10, 0.04}, {10, 0.0}}));
+  for (std::size_t i = 20; i < 30; ++i) s.observed[i] = false;  // interpolated zeros
+  const GraspSchedule g = grasp_schedule(s.t, s.d, s.seen(), {});
+  EXPECT_NEAR(g.close_below, 0.09 - kAutoCloseFraction * 0.05, 1e-12);
+}
+
+TEST(GraspSchedule, AppliedToATrackSetsFlagsAndThresholds) {
+  HandTrack track;
+  for (int i = 0; i < 30; ++i) {
+    HandSample s;
+    s.t = 0.1 * i;
+    s.valid = true;
+    s.thumb_index = i < 10 ? 0.08 : 0.03;
+    track.samples.push_back(s);
+  }
+  const GraspSchedule g = apply_grasp_schedule(track, {});
+  EXPECT_TRUE(track.grasp_threshold_auto);
+  EXPECT_DOUBLE_EQ(track.grasp_threshold, g.close_below);
+  EXPECT_DOUBLE_EQ(track.grasp_release_threshold, g.open_above);
+  EXPECT_FALSE(track.samples[9].grasp);
+  EXPECT_TRUE(track.samples[10].grasp);
+}

@@ -1,0 +1,132 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "learn/features/hand_features.hpp"
+
+using namespace mimic;
+constexpr double kPi = std::numbers::pi;
+
+namespace {
+// A right hand lying flat, fingers along +x: wrist at the origin, thumb toward +y.
+Landmarks3D flat_right_hand() {
+  Landmarks3D p;
+  for (auto& v : p) v = Vec3::Zero();
+  p[landmark::wrist] = Vec3(0, 0, 0);
+  p[landmark::thumb_tip] = Vec3(0.08, 0.06, 0);
+  p[landmark::index_tip] = Vec3(0.08, -0.01, 0);
+  p[landmark::index_mcp] = Vec3(0.09, 0.02, 0);
+  p[landmark::pinky_mcp] = Vec3(0.08, -0.05, 0);
+  return p;
+}
+Landmarks3D transformed(const Landmarks3D& p, const Quat& r, const Vec3& shift) {
+  Landmarks3D out;
+  for (std::size_t i = 0; i < p.size(); ++i) out[i] = r * p[i] + shift;
+  return out;
+}
+}  // namespace
+
+TEST(HandFeatures, PaperFormulaOnHandComputedPoints) {
+  Landmarks3D p = flat_right_hand();
+  p[landmark::thumb_tip] = Vec3(0.05, 0.04, 0.10);
+  p[landmark::index_tip] = Vec3(0.07, 0.01, 0.12);
+  p[landmark::wrist] = Vec3(0.00, 0.00, 0.13);
+  const EulerYpr e = paper_orientation(p);
+  EXPECT_NEAR(e.yaw, std::atan((0.07 - 0.05) / (0.04 - 0.01)), 1e-12);
+  EXPECT_NEAR(e.pitch, std::atan((0.13 - 0.10) / (0.05 - 0.00)), 1e-12);
+  EXPECT_NEAR(e.roll, std::atan((0.10 - 0.12) / (0.04 - 0.01)), 1e-12);  // the print's sign negated
+}
+
+TEST(HandFeatures, PaperFormulaFollowsTrueRotationsAboutEachAxis) {
+  // The flat right hand turned by a known rotation about one axis: each of the paper's angles
+  // reads its own rotation exactly (the print's roll read -r here). A roll also leaks into the
+  // pitch through the thumb tip's offset from the hand's x axis, by the stated amount.
+  const Landmarks3D flat = flat_right_hand();
+  for (double a : {-0.6, -0.3, 0.2, 0.5}) {
+    const EulerYpr yaw = paper_orientation(transformed(flat, quat_z(a), Vec3(0.3, 0.1, 0.2)));
+    EXPECT_NEAR(yaw.yaw, a, 1e-12);
+    EXPECT_NEAR(yaw.pitch, 0, 1e-12);
+    EXPECT_NEAR(yaw.roll, 0, 1e-12);
+    const EulerYpr pitch = paper_orientation(transformed(flat, quat_from_euler({0, a, 0}), Vec3::Zero()));
+    EXPECT_NEAR(pitch.pitch, a, 1e-12);
+    EXPECT_NEAR(pitch.yaw, 0, 1e-12);
+    EXPECT_NEAR(pitch.roll, 0, 1e-12);
+    const EulerYpr roll = paper_orientation(transformed(flat, quat_from_euler({0, 0, a}), Vec3::Zero()));
+    EXPECT_NEAR(roll.roll, a, 1e-12);
+    EXPECT_NEAR(roll.yaw, 0, 1e-12);
+    const Vec3 t = flat[landmark::thumb_tip] - flat[landmark::wrist];
+    EXPECT_NEAR(roll.pitch, std::atan(-t.y() * std::sin(a) / t.x()), 1e-12);
+  }
+  // Combined, the paper's formula is approximate; the palm frame is exact (relative to the flat
+  // hand's frame, whatever the landmark layout).
+  const Quat r = quat_from_euler({0.7, 0.3, 0.2});
+  const Quat paper = quat_from_euler(paper_orientation(transformed(flat, r, Vec3::Zero())));
+  EXPECT_LT(angular_distance(paper, r), 0.25);  // 11.5 deg, measured; the print's roll: 26 deg
+  const Quat palm0 = *palm_orientation(flat), palm = *palm_orientation(transformed(flat, r, Vec3::Zero()));
+  EXPECT_NEAR(angular_distance(palm * palm0.conjugate(), r), 0, 1e-12);
+}
+
+TEST(HandFeatures, Atan2HandlesQuadrantsAndZeroDenominators) {
+  Landmarks3D p = flat_right_hand();
+  // Thumb and index tips at the same y: atan would divide by zero; atan2 gives +-90 deg.
+  p[landmark::thumb_tip] = Vec3(0.05, 0.02, 0);
+  p[landmark::index_tip] = Vec3(0.08, 0.02, 0);
+  EXPECT_NEAR(paper_orientation(p).yaw, kPi / 2, 1e-12);
+  // The hand turned around (thumb on -y): yaw near 180 deg, not near 0 as atan would say.
+  const Landmarks3D turned = transformed(flat_right_hand(), quat_z(kPi * 0.95), Vec3::Zero());
+  EXPECT_NEAR(std::abs(paper_orientation(turned).yaw), kPi * 0.95, 1e-9);
+}
+
+TEST(HandFeatures, FlatHandGivesZeroAnglesAndIdentityPalmFrame) {
+  const Landmarks3D p = flat_right_hand();
+  const EulerYpr e = paper_orientation(p);
+  EXPECT_NEAR(e.yaw, std::atan2(0.08 - 0.08, 0.07), 1e-12);
+  EXPECT_NEAR(e.pitch, 0, 1e-12);
+  EXPECT_NEAR(e.roll, 0, 1e-12);
+  const auto q = palm_orientation(p);
+  ASSERT_TRUE(q);
+  // Forward is toward the MCP midpoint (0.085, -0.015): a small yaw, no tilt.
+  const EulerYpr pe = euler_from_quat(*q);
+  EXPECT_NEAR(pe.yaw, std::atan2(-0.015, 0.085), 1e-12);
+  EXPECT_NEAR(pe.pitch, 0, 1e-12);
+  EXPECT_NEAR(pe.roll, 0, 1e-12);
+}
+
+TEST(HandFeatures, PalmFrameFollowsRigidMotion) {
+  const Landmarks3D p = flat_right_hand();
+  const Quat r = quat_from_euler({0.4, -0.3, 0.8});
+  const auto q0 = palm_orientation(p);
+  const auto q1 = palm_orientation(transformed(p, r, Vec3(0.3, -0.2, 0.5)));
+  ASSERT_TRUE(q0 && q1);
+  EXPECT_NEAR(angular_distance(*q1, r * *q0), 0, 1e-9);
+  Landmarks3D degenerate = p;
+  degenerate[landmark::index_mcp] = degenerate[landmark::pinky_mcp];
+  EXPECT_FALSE(palm_orientation(degenerate));
+}
+
+TEST(HandFeatures, ThumbIndexDistanceAndGraspThreshold) {
+  Landmarks3D p = flat_right_hand();
+  EXPECT_NEAR(thumb_index_distance(p), 0.07, 1e-12);
+  GraspDetector g(0.10);
+  EXPECT_TRUE(g.update(0.07));
+  EXPECT_FALSE(g.update(0.11));
+  EXPECT_FALSE(g.update(0.10));  // "closed when smaller"
+}
+
+TEST(HandFeatures, GraspHysteresis) {
+  GraspDetector g(0.05, 0.08);
+  EXPECT_FALSE(g.update(0.06));
+  EXPECT_TRUE(g.update(0.04));
+  EXPECT_TRUE(g.update(0.07));  // between the thresholds: stays closed
+  EXPECT_FALSE(g.update(0.09));
+  EXPECT_FALSE(g.update(0.07));  // and stays open
+}
+
+TEST(HandFeatures, SampleCarriesGripperRotation) {
+  const HandSample s = hand_sample(0.5, flat_right_hand(), OrientationFeature::paper);
+  EXPECT_TRUE(s.valid);
+  EXPECT_NEAR(angular_distance(s.gripper, gripper_from_hand(s.hand)), 0, 1e-12);
+  EXPECT_NEAR(s.thumb_index, 0.07, 1e-12);
+  EXPECT_EQ(s.wrist, Vec3::Zero());
+}
