@@ -56,6 +56,19 @@ mimic_test(test_storage LINKS mimic_storage SOURCES unit/storage/storage_test.cp
 mimic_test(test_server LINKS mimic_server SOURCES unit/server/server_query_test.cpp unit/server/server_router_test.cpp
   unit/server/server_caching_test.cpp unit/server/server_negotiation_test.cpp)
 
+# The layers are held by the build: probes that include a header of a layer above their library
+# must fail to compile (tests/layers/check_layers.sh builds them; they are not part of `all`).
+foreach(probe own_header:mimic_dmp core_includes_learn:mimic_core learn_includes_storage:mimic_features
+              storage_includes_server:mimic_storage sim_includes_server:mimic_sim)
+  string(REPLACE ":" ";" probe ${probe})
+  list(GET probe 0 name)
+  list(GET probe 1 lib)
+  add_library(layer_probe_${name} OBJECT EXCLUDE_FROM_ALL layers/${name}.cpp)
+  target_link_libraries(layer_probe_${name} PRIVATE ${lib})
+endforeach()
+add_test(NAME layers.an_include_of_a_layer_above_fails_to_build
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.sh ${CMAKE_BINARY_DIR})
+
 # The wire contract: codec output validated against schema/ by an independent validator.
 add_executable(emit_documents tools/emit_documents.cpp)
 target_link_libraries(emit_documents PRIVATE mimic_features mimic_testsupport)

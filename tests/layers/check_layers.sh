@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The layers are held by the build (cmake/exports.cmake): each probe target links one library and
+# includes a header of a layer above it, and must fail to compile naming that header; the control
+# probe includes its own library's header and must compile. Usage: check_layers.sh BUILD_DIR
+set -uo pipefail
+build=$1
+fail=0
+if out=$(cmake --build "$build" --target layer_probe_own_header 2>&1); then
+  echo "ok   a library's own header compiles"
+else
+  echo "FAIL the control probe does not compile:"; echo "$out" | tail -5; fail=1
+fi
+for probe in core_includes_learn:learn/dmp/rollout.hpp learn_includes_storage:storage/skill_store.hpp \
+             storage_includes_server:server/app.hpp sim_includes_server:server/app.hpp; do
+  name=${probe%%:*} header=${probe#*:}
+  if out=$(cmake --build "$build" --target "layer_probe_$name" 2>&1); then
+    echo "FAIL $name compiled: $header is visible to a layer below it"; fail=1
+  elif grep -q "$header: No such file" <<<"$out"; then
+    echo "ok   $name fails to build: $header not found"
+  else
+    echo "FAIL $name failed for another reason:"; echo "$out" | tail -5; fail=1
+  fi
+done
+exit $fail

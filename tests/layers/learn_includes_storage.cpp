@@ -1,0 +1,2 @@
+// Must not compile: learn knows no database.
+#include "storage/skill_store.hpp"

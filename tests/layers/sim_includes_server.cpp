@@ -1,0 +1,2 @@
+// Must not compile: sim knows no server.
+#include "server/app.hpp"
