@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -26,6 +27,19 @@ GapReason parse_gap_reason(const std::string& s, const std::string& field) {
   for (GapReason r : kGapReasons)
     if (s == to_string(r)) return r;
   throw InputError(field, "must be one of none, no_hand, no_depth, too_fast, not_hand_shaped, got '" + s + "'");
+}
+
+void unwrap_euler(HandTrack& track) {
+  std::vector<double> angles[3];
+  for (const auto& s : track.samples)
+    angles[0].push_back(s.euler.yaw), angles[1].push_back(s.euler.pitch), angles[2].push_back(s.euler.roll);
+  for (auto& a : angles) unwrap_angles(a);
+  for (std::size_t i = 0; i < track.samples.size(); ++i) track.samples[i].euler = {angles[0][i], angles[1][i], angles[2][i]};
+}
+
+void set_euler_from_hand(HandTrack& track) {
+  for (HandSample& s : track.samples) s.euler = euler_from_quat(s.hand);
+  unwrap_euler(track);
 }
 
 double frame_period(const HandTrack& track) {

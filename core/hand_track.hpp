@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/learn_params.hpp"
 #include "core/rotation.hpp"
 
 namespace mimic {
@@ -21,9 +22,8 @@ using HandJoints = std::array<Vec3, 21>;  // MediaPipe's 21 landmarks, metres
 struct HandSample {
   double t = 0;              // seconds since the first frame
   Vec3 wrist = Vec3::Zero();  // metres, base frame: the skin over the wrist the camera sees
-  Quat hand = Quat::Identity();
-  Quat gripper = Quat::Identity();  // gripper_from_hand(hand)
-  EulerYpr euler;                   // of the hand (the paper's Fig. 3 a-c), unwrapped over time
+  Quat hand = Quat::Identity();     // the orientation: the one fact the next two are read from
+  EulerYpr euler;                   // of `hand` (the paper's Fig. 3 a-c), unwrapped over time
   double thumb_index = 0;           // |thumb tip - index tip|, metres, by the track's grasp_measure
   bool grasp = false;               // the grasp schedule's flag (threshold, hysteresis, dwell)
   bool valid = false;               // false: no hand observed in this frame (a gap)
@@ -32,17 +32,25 @@ struct HandSample {
   std::optional<HandJoints> landmarks;  // joint centres, base frame (tracks from before v2: none)
   int landmarks_agreed = 0;         // landmarks whose depth agreed with the fitted hand
   double hand_scale = 1;            // image size at the fitted depth / MediaPipe's metric size
+
+  Quat gripper() const { return gripper_from_hand(hand); }  // the paper's q_d = q_h q_y(pi/2)
 };
 
 struct HandTrack {
   std::vector<HandSample> samples;
-  std::string orientation_feature = "paper";  // "paper" or "palm": how `hand` was computed
-  std::string grasp_measure = "depth";        // "shape" or "depth": how thumb_index was measured
+  OrientationFeature orientation_feature = OrientationFeature::paper;  // how `hand` was computed
+  GraspMeasure grasp_measure = GraspMeasure::depth;                    // how thumb_index was measured
   double grasp_threshold = 0.10;              // closes below (resolved when chosen automatically)
   double grasp_release_threshold = 0.10;      // reopens above
   bool grasp_threshold_auto = false;          // the thresholds came from this demonstration
   int filter_window = 1;  // mean-filter window already applied (1: raw features)
 };
+
+// Each sample's euler from its hand, then yaw, pitch and roll unwrapped along the track (no jump
+// of 2 pi between samples), so the paper's angles can be filtered and plotted as curves.
+void set_euler_from_hand(HandTrack& track);
+// Unwraps the samples' euler angles along the track as they are.
+void unwrap_euler(HandTrack& track);
 
 // The camera's frame period: the median spacing of the samples' times (0 with fewer than two).
 double frame_period(const HandTrack& track);

@@ -1,12 +1,27 @@
 #include "core/json_codec.hpp"
 #include "core/json_reader.hpp"
 
+#include <numbers>
+
 namespace mimic {
 using namespace json_detail;
 
 // 2: the 21 3D landmarks, landmarks_agreed, hand_scale and gap reasons per sample; the grasp
 // measure and both thresholds per track. Version 1 documents still read.
 inline constexpr int kHandTrackSchemaVersion = 2;
+
+// A sample's orientation is one fact, `hand`. `gripper` and `euler` are written for readers, and
+// may be left out of an uploaded track (they are derived); given, they must be the hand's.
+namespace {
+constexpr double kOrientationAgreement = 1e-3;  // radians (0.06 deg: a few printed digits)
+
+void check_agrees(const Quat& derived, const Quat& given, const std::string& field) {
+  const double off = angular_distance(derived, given);
+  if (off > kOrientationAgreement)
+    throw InputError(field, "disagrees with the sample's hand by " + std::to_string(off * 180 / std::numbers::pi) +
+                                " deg (it is derived from hand: leave it out or send the hand's)");
+}
+}  // namespace
 
 Json to_json(const HandTrack& track) {
   Json samples = Json::array();
@@ -19,7 +34,7 @@ Json to_json(const HandTrack& track) {
         {"t", s.t},
         {"wrist", vec3_json(s.wrist)},
         {"hand", quat_json(s.hand)},
-        {"gripper", quat_json(s.gripper)},
+        {"gripper", quat_json(s.gripper())},
         {"euler", {{"yaw", s.euler.yaw}, {"pitch", s.euler.pitch}, {"roll", s.euler.roll}}},
         {"thumb_index", s.thumb_index},
         {"grasp", s.grasp},
@@ -38,8 +53,8 @@ Json to_json(const HandTrack& track) {
   }
   return {{"kind", "hand_track"},
           {"schema_version", kHandTrackSchemaVersion},
-          {"orientation_feature", track.orientation_feature},
-          {"grasp_measure", track.grasp_measure},
+          {"orientation_feature", to_string(track.orientation_feature)},
+          {"grasp_measure", to_string(track.grasp_measure)},
           {"grasp_threshold", track.grasp_threshold_auto ? Json("auto") : Json(track.grasp_threshold)},
           {"grasp_close_below", track.grasp_threshold},
           {"grasp_open_above", track.grasp_release_threshold},
@@ -50,12 +65,9 @@ Json to_json(const HandTrack& track) {
 HandTrack hand_track_from_json(const Json& j) {
   check_header(j, "hand_track", kHandTrackSchemaVersion);
   HandTrack track;
-  track.orientation_feature = string(member(j, "orientation_feature", ""), "orientation_feature");
-  parse_orientation_feature(track.orientation_feature);
-  if (const auto it = j.find("grasp_measure"); it != j.end()) {
-    track.grasp_measure = string(*it, "grasp_measure");
-    parse_grasp_measure(track.grasp_measure);
-  }
+  track.orientation_feature = parse_orientation_feature(string(member(j, "orientation_feature", ""), "orientation_feature"));
+  if (const auto it = j.find("grasp_measure"); it != j.end())
+    track.grasp_measure = parse_grasp_measure(string(*it, "grasp_measure"));
   const Json& threshold = member(j, "grasp_threshold", "");
   track.grasp_threshold_auto = threshold.is_string() && threshold.get<std::string>() == "auto";
   if (track.grasp_threshold_auto) {
@@ -68,6 +80,7 @@ HandTrack hand_track_from_json(const Json& j) {
   track.filter_window = integer(member(j, "filter_window", ""), "filter_window");
   if (track.filter_window < 1) throw InputError("filter_window", "must be at least 1");
   const Json& samples = array(member(j, "samples", ""), "samples");
+  bool derive_euler = false;  // some sample left its angles out: unwrap them along the track
   track.samples.reserve(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const std::string p = index("samples", i);
@@ -81,12 +94,18 @@ HandTrack hand_track_from_json(const Json& j) {
     if (s.valid || s.interpolated) {
       s.wrist = vec3(member(js, "wrist", p), join(p, "wrist"));
       s.hand = quat_wxyz(member(js, "hand", p), join(p, "hand"));
-      s.gripper = quat_wxyz(member(js, "gripper", p), join(p, "gripper"));
-      const Json& e = member(js, "euler", p);
-      const std::string ep = join(p, "euler");
-      s.euler = {number(member(e, "yaw", ep), join(ep, "yaw")),
-                 number(member(e, "pitch", ep), join(ep, "pitch")),
-                 number(member(e, "roll", ep), join(ep, "roll"))};
+      if (auto it = js.find("gripper"); it != js.end())
+        check_agrees(s.gripper(), quat_wxyz(*it, join(p, "gripper")), join(p, "gripper"));
+      if (auto it = js.find("euler"); it != js.end()) {
+        const std::string ep = join(p, "euler");
+        s.euler = {number(member(*it, "yaw", ep), join(ep, "yaw")),
+                   number(member(*it, "pitch", ep), join(ep, "pitch")),
+                   number(member(*it, "roll", ep), join(ep, "roll"))};
+        check_agrees(s.hand, quat_from_euler(s.euler), ep);
+      } else {
+        s.euler = euler_from_quat(s.hand);
+        derive_euler = true;
+      }
       s.thumb_index = number(member(js, "thumb_index", p), join(p, "thumb_index"));
       s.grasp = boolean(member(js, "grasp", p), join(p, "grasp"));
       if (auto it = js.find("landmarks"); it != js.end()) {
@@ -103,6 +122,7 @@ HandTrack hand_track_from_json(const Json& j) {
       throw InputError(join(p, "t"), "time must increase from sample to sample");
     track.samples.push_back(s);
   }
+  if (derive_euler) unwrap_euler(track);
   return track;
 }
 

@@ -59,7 +59,7 @@ DemoOverlay demo_overlay(const HandTrack& track) {
     const bool seen = s.valid || s.interpolated;
     d.t.push_back(s.t);
     d.position.push_back(seen ? s.wrist : Vec3::Constant(gap));
-    d.orientation.push_back(seen ? s.gripper : Quat(gap, gap, gap, gap));
+    d.orientation.push_back(seen ? s.gripper() : Quat(gap, gap, gap, gap));
     d.grip.push_back(seen ? (s.grasp ? 1.0 : 0.0) : gap);
     d.thumb_index.push_back(seen ? s.thumb_index : gap);
   }

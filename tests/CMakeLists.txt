@@ -160,3 +160,6 @@ set_tests_properties(reliability.kill9_loop PROPERTIES TIMEOUT 1200)
 add_test(NAME reliability.disk_full
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_disk_full.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(reliability.disk_full PROPERTIES TIMEOUT 300)
+
+add_test(NAME docs.every_path_named_is_in_the_tree
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_paths.py ${MIMIC_ROOT})

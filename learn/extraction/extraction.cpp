@@ -79,14 +79,6 @@ double jitter_mm(const HandTrack& t, const HandTrack& raw) {
   return n ? std::sqrt(sum / static_cast<double>(n)) * 1000 : 0;
 }
 
-void unwrap_track_angles(HandTrack& track) {
-  std::vector<double> angles[3];
-  for (const auto& s : track.samples)
-    angles[0].push_back(s.euler.yaw), angles[1].push_back(s.euler.pitch), angles[2].push_back(s.euler.roll);
-  for (auto& a : angles) unwrap_angles(a);
-  for (std::size_t i = 0; i < track.samples.size(); ++i) track.samples[i].euler = {angles[0][i], angles[1][i], angles[2][i]};
-}
-
 }  // namespace
 
 ExtractionOptions ExtractionOptions::from(const LearnParams& p) {
@@ -141,9 +133,9 @@ ExtractionResult extract_hand_track(recording::FrameSource& input, hands::HandLa
   const HandChoice choice = o.hand.value_or(source.info().hand);
 
   HandTrack track;
-  track.orientation_feature = to_string(o.orientation_feature);
+  track.orientation_feature = o.orientation_feature;
   // The shape measure needs MediaPipe's world landmarks; 2D landmarks given by a recording have none.
-  track.grasp_measure = to_string(given ? GraspMeasure::depth : o.grasp_measure);
+  track.grasp_measure = given ? GraspMeasure::depth : o.grasp_measure;
 
   // Pass 1, frame by frame: the followed hand (nearest the previous one in 3D) and its depths.
   std::vector<FrameRecord> frames;
@@ -241,12 +233,12 @@ ExtractionResult extract_hand_track(recording::FrameSource& input, hands::HandLa
     throw ExtractionError(std::string("no usable hand: ") + e.what(), report);
   }
   const GraspSchedule grasp = apply_grasp_schedule(track, o.grasp);
-  report.grasp_measure = track.grasp_measure;
+  report.grasp_measure = to_string(track.grasp_measure);
   report.grasp_close_below = grasp.close_below;
   report.grasp_open_above = grasp.open_above;
   report.grasp_threshold_auto = grasp.automatic;
   for (std::size_t i = 1; i < grasp.closed.size(); ++i) report.grasp_closes += grasp.closed[i] && !grasp.closed[i - 1];
-  unwrap_track_angles(track);
+  unwrap_euler(track);
   const HandTrack raw = track;
   if (const int k = o.filter_window.value_or(default_track_filter_window(frame_period(track))); k > 1)
     track = smooth_track(track, k);

@@ -10,9 +10,9 @@ namespace mimic {
 
 HandTrack track_as_learned(HandTrack track, const LearnParams& params, GapReport* gaps) {
   // The track says how its orientation was computed; only an explicit other choice is refused.
-  if (params.orientation_feature && track.orientation_feature != to_string(*params.orientation_feature))
-    throw InputError("orientation_feature", "the track was extracted with orientation_feature=" +
-                                                track.orientation_feature +
+  if (params.orientation_feature && track.orientation_feature != *params.orientation_feature)
+    throw InputError("orientation_feature", std::string("the track was extracted with orientation_feature=") +
+                                                to_string(track.orientation_feature) +
                                                 "; extract it again to learn with " +
                                                 to_string(*params.orientation_feature) +
                                                 ", or leave orientation_feature unset to learn with the track's");
@@ -34,7 +34,7 @@ Demonstration demonstration_from_track(HandTrack track, const LearnParams& param
   for (const HandSample& s : learned.samples) {
     demo.t.push_back(s.t);
     demo.position.push_back(s.wrist);
-    demo.orientation.push_back(s.gripper.normalized());
+    demo.orientation.push_back(s.gripper().normalized());
     demo.grip.push_back(s.grasp ? 1.0 : 0.0);
   }
   return demo;

@@ -15,18 +15,32 @@ std::string seconds(double s) {
   return buf;
 }
 
-void interpolate(const HandSample& a, const HandSample& b, HandSample& s) {
+constexpr double kTurn = 2 * std::numbers::pi;
+
+// The orientation is one fact, the hand (core/hand_track.hpp). A paper track's hand comes from its
+// angles (the paper's feature, eq. 6), so the angles are interpolated and the hand read from them;
+// a palm track's hand is interpolated on the sphere and the angles read from it, each taking the
+// whole turn nearest the interpolated angle so the track stays unwrapped.
+void interpolate(const HandSample& a, const HandSample& b, HandSample& s, OrientationFeature feature) {
   const double w = (s.t - a.t) / (b.t - a.t);
   s.wrist = (1 - w) * a.wrist + w * b.wrist;
-  s.hand = slerp(a.hand, b.hand, w);
-  s.gripper = slerp(a.gripper, b.gripper, w);
   auto lerp_angle = [w](double x, double y) {
     double d = y - x;
-    d -= 2 * std::numbers::pi * std::round(d / (2 * std::numbers::pi));
+    d -= kTurn * std::round(d / kTurn);
     return x + w * d;
   };
-  s.euler = {lerp_angle(a.euler.yaw, b.euler.yaw), lerp_angle(a.euler.pitch, b.euler.pitch),
-             lerp_angle(a.euler.roll, b.euler.roll)};
+  const EulerYpr lerped{lerp_angle(a.euler.yaw, b.euler.yaw), lerp_angle(a.euler.pitch, b.euler.pitch),
+                        lerp_angle(a.euler.roll, b.euler.roll)};
+  if (feature == OrientationFeature::paper) {
+    s.euler = lerped;
+    s.hand = quat_from_euler(lerped);
+  } else {
+    s.hand = slerp(a.hand, b.hand, w);
+    s.euler = euler_from_quat(s.hand);
+    auto near = [](double angle, double target) { return angle + kTurn * std::round((target - angle) / kTurn); };
+    s.euler.yaw = near(s.euler.yaw, lerped.yaw);
+    s.euler.roll = near(s.euler.roll, lerped.roll);
+  }
   s.thumb_index = (1 - w) * a.thumb_index + w * b.thumb_index;
   if (a.landmarks && b.landmarks) {
     s.landmarks.emplace();
@@ -62,7 +76,7 @@ GapReport fill_gaps(HandTrack& track, double max_gap) {
         throw InputError("track", "the hand is lost for " + seconds(gap) + " after t=" +
                                       seconds(v[prev].t) + ", longer than max_gap " +
                                       seconds(max_gap));
-      for (std::size_t j = prev + 1; j < i; ++j) interpolate(v[prev], v[i], v[j]);
+      for (std::size_t j = prev + 1; j < i; ++j) interpolate(v[prev], v[i], v[j], track.orientation_feature);
       ++report.gaps_filled;
       report.samples_filled += i - prev - 1;
     }

@@ -55,7 +55,6 @@ HandSample hand_sample(double t, const Landmarks3D& p, OrientationFeature featur
     s.euler = euler_from_quat(*q);
     s.valid = true;
   }
-  s.gripper = gripper_from_hand(s.hand);
   return s;
 }
 

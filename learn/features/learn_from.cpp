@@ -40,12 +40,14 @@ Skill learn_from_track(const HandTrack& track, const LearnParams& params) {
                                           std::to_string(track.filter_window) + "; extract it raw (filter_window 1) to learn with " +
                                           std::to_string(*params.filter_window) + ", or leave filter_window unset");
   LearnParams used = params;
-  used.orientation_feature = parse_orientation_feature(track.orientation_feature);
+  used.orientation_feature = track.orientation_feature;
   const int k = params.track_filter_window(frame_period(track));
   const bool smoothed = track.filter_window <= 1 && k > 1;
   used.filter_window = smoothed ? k : track.filter_window;
   const Demonstration fitted = demonstration_from_track(track, params);
   if (!smoothed) return learn_measured(fitted, fitted, used, false);
+  // The input as given is the track built again without the filter, not `fitted` unsmoothed: a
+  // track is smoothed as a track (the paper feature's angles filtered as angles).
   LearnParams raw = params;
   raw.filter_window = 1;
   return learn_measured(demonstration_from_track(track, raw), fitted, used, true);

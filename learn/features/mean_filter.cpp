@@ -59,7 +59,7 @@ HandTrack smooth_track(const HandTrack& track, int k) {
       for (int a = 0; a < 3; ++a)
         run([j, a](const HandSample& s) { return (*s.landmarks)[j][a]; },
             [j, a](HandSample& s, double v) { (*s.landmarks)[j][a] = v; });
-  if (track.orientation_feature == "paper") {
+  if (track.orientation_feature == OrientationFeature::paper) {
     auto filter_angle = [&](double EulerYpr::*angle) {
       for (std::size_t i = 0; i < n; ++i) in[i] = track.samples[i].euler.*angle;
       unwrap_angles(in);
@@ -85,7 +85,6 @@ HandTrack smooth_track(const HandTrack& track, int k) {
       for (std::size_t i = 0; i < n; ++i) out.samples[i].euler.*a = angles[i];
     }
   }
-  for (HandSample& s : out.samples) s.gripper = gripper_from_hand(s.hand);
   return out;
 }
 

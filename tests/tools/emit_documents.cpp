@@ -37,7 +37,6 @@ int main(int argc, char** argv) {
     s.interpolated = !s.valid && i % 2 == 0;
     s.wrist = d.position[i];
     s.hand = d.orientation[i];
-    s.gripper = gripper_from_hand(s.hand);
     s.euler = euler_from_quat(s.hand);
     s.thumb_index = 0.05;
     s.grasp = true;
@@ -51,7 +50,7 @@ int main(int argc, char** argv) {
     }
     track.samples.push_back(s);
   }
-  track.grasp_measure = "shape";
+  track.grasp_measure = GraspMeasure::shape;
   track.grasp_threshold_auto = true;
   track.grasp_threshold = 0.054;
   track.grasp_release_threshold = 0.059;

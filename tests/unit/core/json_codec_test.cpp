@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numbers>
 
 #include "core/error.hpp"
 #include "core/json_codec.hpp"
@@ -69,7 +70,6 @@ TEST(JsonCodec, HandTrackRoundTripAndMonotonicTime) {
     s.valid = i != 2;
     s.wrist = Vec3(0.1 * i, 0.2, 0.3);
     s.hand = quat_z(0.1 * i);
-    s.gripper = gripper_from_hand(s.hand);
     s.euler = euler_from_quat(s.hand);
     s.thumb_index = 0.05 * i;
     s.grasp = i > 1;
@@ -84,7 +84,7 @@ TEST(JsonCodec, HandTrackRoundTripAndMonotonicTime) {
 
 TEST(JsonCodec, HandTrackVersion2CarriesLandmarksGapReasonsAndTheGraspSchedule) {
   HandTrack t;
-  t.grasp_measure = "shape";
+  t.grasp_measure = GraspMeasure::shape;
   t.grasp_threshold_auto = true;
   t.grasp_threshold = 0.054, t.grasp_release_threshold = 0.059;
   for (int i = 0; i < 3; ++i) {
@@ -124,13 +124,52 @@ TEST(JsonCodec, HandTrackVersion1StillReads) {
   const Json v1 = Json::parse(R"({"kind": "hand_track", "schema_version": 1, "orientation_feature": "palm",
     "grasp_threshold": 0.1, "filter_window": 1, "samples": [{"t": 0, "valid": false, "interpolated": false},
     {"t": 0.1, "valid": true, "interpolated": false, "wrist": [1, 2, 3], "hand": [1, 0, 0, 0],
-     "gripper": [1, 0, 0, 0], "euler": {"yaw": 0, "pitch": 0, "roll": 0}, "thumb_index": 0.05, "grasp": true}]})");
+     "gripper": [0.7071067811865476, 0, 0.7071067811865476, 0], "euler": {"yaw": 0, "pitch": 0, "roll": 0},
+     "thumb_index": 0.05, "grasp": true}]})");
   const HandTrack t = hand_track_from_json(v1);
-  EXPECT_EQ(t.grasp_measure, "depth");  // version 1 tracks measured the grasp by depth
+  EXPECT_EQ(t.grasp_measure, GraspMeasure::depth);  // version 1 tracks measured the grasp by depth
   EXPECT_FALSE(t.grasp_threshold_auto);
   EXPECT_DOUBLE_EQ(t.grasp_threshold, 0.1);
   EXPECT_FALSE(t.samples[1].landmarks);
   EXPECT_TRUE(t.samples[1].grasp);
+}
+
+// A sample's orientation is one fact: gripper and euler are derived from hand. Left out, they are
+// derived (the angles unwrapped along the track); given, they must agree with the hand.
+TEST(JsonCodec, HandTrackGripperAndEulerAreTheHandsOrRefused) {
+  HandTrack t;
+  for (int i = 0; i < 8; ++i) {
+    HandSample s;
+    s.t = 0.1 * i;
+    s.valid = true;
+    s.hand = quat_z(2.6 + 0.2 * i);  // the yaw passes pi: euler_from_quat wraps it to -pi
+    s.euler = euler_from_quat(s.hand);
+    t.samples.push_back(s);
+  }
+  unwrap_euler(t);
+  const Json j = to_json(t);
+  const Json& g = j["samples"][3]["gripper"];
+  const Quat written(g[0].get<double>(), g[1].get<double>(), g[2].get<double>(), g[3].get<double>());  // w, x, y, z
+  EXPECT_NEAR(angular_distance(written, gripper_from_hand(t.samples[3].hand)), 0, 1e-12);
+
+  Json bare = j;
+  for (Json& s : bare["samples"]) s.erase("gripper"), s.erase("euler");
+  const HandTrack derived = hand_track_from_json(bare);
+  for (std::size_t i = 0; i < t.samples.size(); ++i) {
+    EXPECT_NEAR(derived.samples[i].euler.yaw, 2.6 + 0.2 * static_cast<double>(i), 1e-9) << "unwrapped past pi, sample " << i;
+    EXPECT_NEAR(angular_distance(derived.samples[i].gripper(), gripper_from_hand(t.samples[i].hand)), 0, 1e-12);
+  }
+
+  Json turned = j;
+  turned["samples"][5]["euler"]["yaw"] = turned["samples"][5]["euler"]["yaw"].get<double>() + 2 * std::numbers::pi;
+  EXPECT_NO_THROW(hand_track_from_json(turned));  // a whole turn is the same orientation
+
+  Json off_gripper = j;
+  off_gripper["samples"][2]["gripper"] = {1, 0, 0, 0};
+  EXPECT_EQ(error_field([&] { hand_track_from_json(off_gripper); }), "samples[2].gripper");
+  Json off_euler = j;
+  off_euler["samples"][4]["euler"]["roll"] = 0.1;
+  EXPECT_EQ(error_field([&] { hand_track_from_json(off_euler); }), "samples[4].euler");
 }
 
 TEST(JsonCodec, TrajectoryRoundTripAndCsv) {

@@ -44,7 +44,7 @@ TEST(PosePlot, TrajectoryBesideItsHandTrackDemonstration) {
     s.t = 5 + 0.5 * i;  // its own clock: fitted onto the trajectory's duration
     s.valid = i != 4;   // one gap: a break in every line
     s.wrist = Vec3(0.3, 0.01 * i, 0.2);
-    s.gripper = gripper_from_hand(quat_z(0.05 * i));
+    s.hand = quat_z(0.05 * i);
     s.thumb_index = i < 6 ? 0.09 : 0.03;
     s.grasp = i >= 6;
     track.samples.push_back(s);

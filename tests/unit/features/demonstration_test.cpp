@@ -21,7 +21,6 @@ HandTrack track_of_demo() {
     s.wrist = d.position[i];
     s.euler = euler_from_quat(d.orientation[i]);  // the fixture's orientation, taken as the hand's
     s.hand = quat_from_euler(s.euler);
-    s.gripper = gripper_from_hand(s.hand);
     s.thumb_index = d.grip[i] > 0.5 ? 0.03 : 0.14;
     t.samples.push_back(s);
   }

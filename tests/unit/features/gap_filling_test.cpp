@@ -16,7 +16,6 @@ HandTrack track_with(std::initializer_list<bool> valid) {
     if (v) {
       s.wrist = Vec3(i, 2 * i, 0);
       s.hand = quat_z(0.2 * i);
-      s.gripper = gripper_from_hand(s.hand);
       s.euler = euler_from_quat(s.hand);
       s.thumb_index = 0.01 * i;
       s.grasp = i < 3;
@@ -69,4 +68,28 @@ TEST(GapFilling, TrimsLeadingAndTrailingGaps) {
 TEST(GapFilling, NoHandIsAnError) {
   HandTrack t = track_with({false, true, false});
   EXPECT_THROW(fill_gaps(t, 1.0), InputError);
+}
+
+// The orientation is one fact: a filled sample's angles are its hand's, for either feature, and
+// stay unwrapped across a gap where the yaw passes pi (near the angles lerped: slerp is not a
+// per-angle lerp when all three change).
+TEST(GapFilling, AFilledSamplesAnglesAreItsHands) {
+  for (OrientationFeature feature : {OrientationFeature::paper, OrientationFeature::palm}) {
+    HandTrack t;
+    t.orientation_feature = feature;
+    for (int i = 0; i < 6; ++i) {
+      HandSample s;
+      s.t = 0.1 * i;
+      s.valid = i != 2 && i != 3;
+      s.euler = {2.8 + 0.15 * i, 0.3 - 0.1 * i, 0.2 * i};  // unwrapped: the yaw goes past pi
+      s.hand = quat_from_euler(s.euler);
+      t.samples.push_back(s);
+    }
+    fill_gaps(t, 0.5);
+    for (std::size_t i : {2u, 3u}) {
+      const HandSample& s = t.samples[i];
+      EXPECT_NEAR(angular_distance(quat_from_euler(s.euler), s.hand), 0, 1e-9) << to_string(feature) << " sample " << i;
+      EXPECT_NEAR(s.euler.yaw, 2.8 + 0.15 * static_cast<double>(i), 0.1) << to_string(feature) << " sample " << i;
+    }
+  }
 }

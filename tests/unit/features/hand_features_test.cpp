@@ -123,10 +123,10 @@ TEST(HandFeatures, GraspHysteresis) {
   EXPECT_FALSE(g.update(0.07));  // and stays open
 }
 
-TEST(HandFeatures, SampleCarriesGripperRotation) {
+TEST(HandFeatures, SampleCarriesTheEulerAnglesOfItsHand) {
   const HandSample s = hand_sample(0.5, flat_right_hand(), OrientationFeature::paper);
   EXPECT_TRUE(s.valid);
-  EXPECT_NEAR(angular_distance(s.gripper, gripper_from_hand(s.hand)), 0, 1e-12);
+  EXPECT_NEAR(angular_distance(quat_from_euler(s.euler), s.hand), 0, 1e-12);
   EXPECT_NEAR(s.thumb_index, 0.07, 1e-12);
   EXPECT_EQ(s.wrist, Vec3::Zero());
 }

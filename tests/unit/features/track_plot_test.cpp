@@ -11,7 +11,7 @@ using namespace mimic;
 
 TEST(TrackPlot, RawAgainstFilteredAnglesDistanceThresholdsAndGrasp) {
   HandTrack raw;
-  raw.grasp_measure = "shape";
+  raw.grasp_measure = GraspMeasure::shape;
   raw.grasp_threshold = 0.05;
   raw.grasp_release_threshold = 0.06;
   for (int i = 0; i < 30; ++i) {
