@@ -144,7 +144,8 @@ endif()
 
 # docker/: the Dockerfile and compose file hold together with the repository and the e2e script.
 add_test(NAME docker.files_hold_together
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docker/check_docker_files.py ${MIMIC_ROOT})
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docker/check_docker_files.py ${MIMIC_ROOT}
+          $<TARGET_FILE:mimicd> $<TARGET_FILE:mimic>)
 
 # Fuzz harnesses and their seed corpora (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)

@@ -1,12 +1,14 @@
 #!/usr/bin/python3
-"""The container path without a Docker engine: docker/Dockerfile and docker/compose.yaml hold
-together with the repository (every COPY source exists, both stages install through
-scripts/setup, the runtime runs as a non-root user with a /data volume and a /healthz
-HEALTHCHECK), the compose file parses (and passes `docker-compose config` where that CLI is
-installed), and its e2e service runs tests/e2e/run.sh against the server service by URL with
-options the script accepts.
+"""The container path without a container engine: docker/Dockerfile and docker/compose.yaml hold
+together with the repository (every COPY source exists, every stage is on the one pinned base
+image and installs through scripts/setup, the runtime runs as a non-root user with a /data
+volume and a /readyz HEALTHCHECK), the runtime stage's package list is runtime libraries only
+and covers every library the built binaries link (readelf -d, dpkg -S), the compose file parses
+(and passes `docker-compose config` where that CLI is installed), publishes the port, and its
+e2e service runs tests/e2e/run.sh against the server service by URL with options the script
+accepts. scripts/container-e2e builds and runs the images for real (docs/containers.md).
 
-Usage: check_docker_files.py REPO_ROOT"""
+Usage: check_docker_files.py REPO_ROOT [BINARY...]"""
 import pathlib
 import re
 import shutil
@@ -28,11 +30,15 @@ def check(ok, what):
 dockerfile = (root / "docker" / "Dockerfile").read_text()
 lines = [l.strip() for l in dockerfile.replace("\\\n", " ").splitlines() if l.strip() and not l.strip().startswith("#")]
 stages = [l for l in lines if l.startswith("FROM ")]
-check(len(stages) >= 2 and all(s.split()[1] == "debian:bookworm-slim" for s in stages),
-      f"multi-stage on debian:bookworm-slim ({stages})")
+base_arg = [l for l in lines if l.startswith("ARG BASE_IMAGE=")]
+check(base_arg == ["ARG BASE_IMAGE=debian:bookworm-slim"], f"the base image pinned in one ARG ({base_arg})")
+names = {s.split()[3] for s in stages if len(s.split()) == 4}
+check(len(stages) >= 2 and all(s.split()[1] in ["${BASE_IMAGE}", *names] for s in stages),
+      f"multi-stage, every stage on the base image ({stages})")
+check(bool(stages) and stages[-1].split()[-1] == "runtime", "the last (default) stage is runtime")
 runs = [l for l in lines if l.startswith("RUN ")]
-check(sum("scripts/setup" in r for r in runs) >= 2, "both stages install through scripts/setup")
-check(any("--packages-only" in r for r in runs), "the runtime stage installs the packages only")
+check(sum("scripts/setup" in r for r in runs) >= 2, "the stages install through scripts/setup")
+check(any("--runtime-packages-only" in r for r in runs), "the runtime stage installs runtime packages only")
 for l in lines:
     if l.startswith("COPY ") and "--from=" not in l:
         for src in l.split()[1:-1]:
@@ -40,12 +46,34 @@ for l in lines:
 users = [l.split()[1] for l in lines if l.startswith("USER ")]
 check(bool(users) and users[-1] not in ("root", "0"), f"runs as a non-root user ({users})")
 check(any(l.startswith("VOLUME") and "/data" in l for l in lines), "the data folder is a volume")
-check(any(l.startswith("HEALTHCHECK") and "/healthz" in l for l in lines), "a HEALTHCHECK on /healthz")
+check(any(l.startswith("HEALTHCHECK") and "/readyz" in l for l in lines), "a readiness HEALTHCHECK (/readyz)")
 check(any(l.startswith("CMD") and "mimicd" in l for l in lines), "the image starts mimicd")
 check("MIMIC_NATIVE=OFF" in dockerfile, "the image's binaries are portable (no -march=native)")
 
 setup = (root / "scripts" / "setup").read_text()
-check("--packages-only" in setup, "scripts/setup knows --packages-only")
+check("--runtime-packages-only" in setup, "scripts/setup knows --runtime-packages-only")
+m = re.search(r"^runtime_packages=\((.*?)^\)", setup, re.M | re.S)
+runtime = set(re.sub(r"#[^\n]*", "", m.group(1)).split()) if m else set()
+tools = {"g++", "gcc", "clang", "cmake", "ninja-build", "pkg-config", "npm", "nodejs"}
+check(bool(runtime) and not any(p.endswith("-dev") or p in tools for p in runtime),
+      f"the runtime packages hold no headers or compilers ({sorted(p for p in runtime if p.endswith('-dev') or p in tools)})")
+# Every library the built binaries link comes from a runtime package (libc6 is in every image).
+sanitizer = re.compile(r"^lib(a|ub|l|t)san")
+for binary in sys.argv[2:]:
+    needed = re.findall(r"\(NEEDED\).*\[(.+)\]", subprocess.run(["readelf", "-d", binary], capture_output=True, text=True).stdout)
+    resolved = dict(re.findall(r"^\s*(\S+) => (\S+)", subprocess.run(["ldd", binary], capture_output=True, text=True).stdout, re.M))
+    for lib in needed:
+        if sanitizer.match(lib):
+            continue
+        owner = ""
+        path = pathlib.Path(resolved.get(lib, lib))
+        for candidate in (path, pathlib.Path("/usr") / path.relative_to("/") if path.is_absolute() and not str(path).startswith("/usr/") else path):
+            r = subprocess.run(["dpkg", "-S", str(candidate)], capture_output=True, text=True)
+            if r.returncode == 0:
+                owner = r.stdout.split(":")[0]
+                break
+        check(owner == "libc6" or owner in runtime,
+              f"{pathlib.Path(binary).name} links {lib}: its package {owner or '(none found)'} is a runtime package")
 
 compose_text = (root / "docker" / "compose.yaml").read_text()
 compose = yaml.safe_load(compose_text)
@@ -53,6 +81,8 @@ services = compose.get("services", {})
 check({"server", "e2e"} <= set(services), f"services server and e2e ({sorted(services)})")
 server, e2e = services.get("server", {}), services.get("e2e", {})
 check(server.get("build", {}).get("dockerfile") == "docker/Dockerfile", "server builds docker/Dockerfile")
+check(any(str(p).endswith(":8080") for p in server.get("ports", [])), f"server publishes its port ({server.get('ports')})")
+check("/readyz" in " ".join(server.get("healthcheck", {}).get("test", [])), "server's health check is readiness (/readyz)")
 check(e2e.get("depends_on", {}).get("server", {}).get("condition") == "service_healthy", "e2e waits for a healthy server")
 command = e2e.get("command", [])
 check(any(str(c).endswith("tests/e2e/run.sh") for c in command), "e2e runs tests/e2e/run.sh")
