@@ -8,6 +8,7 @@ add_executable(mimic
   demo_overlay.cpp
   commands/learn.cpp
   commands/rollout.cpp
+  commands/rollout_options.cpp
   commands/hands.cpp
   commands/track.cpp
   commands/synth.cpp

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "client/commands/commands.hpp"
+#include "client/commands/rollout_options.hpp"
 #include "client/commands/server_options.hpp"
 #include "client/files.hpp"
 #include "core/build_info.hpp"
@@ -35,12 +36,6 @@ SkillRef parse_skill_ref(const std::string& text, bool allow_selector) {
 namespace {
 
 using Json = nlohmann::json;
-
-// The shortest text that reads back as `v` (std::to_string's six decimals sent 1e-7 as 0).
-std::string query_number(double v) {
-  char buf[32];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
 
 std::string content_type_of(const std::string& path, const std::string& format) {
   const std::string f = !format.empty() ? format : path.ends_with(".json") ? "json" : "csv";
@@ -242,32 +237,21 @@ void add_alias(CLI::App& app) {
 
 void add_trajectory(CLI::App& app) {
   struct Options {
-    std::string ref, start, goal, start_velocity, start_orientation, goal_orientation, output, format;
-    std::optional<double> duration, dt;
+    std::string ref, output, format;
+    RolloutOptions rollout;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("trajectory", "Fetch a trajectory of LIB/SKILL[:N|@alias] from mimicd");
   auto server = add_server_options(cmd);
   cmd->add_option("skill", o->ref, "LIB/SKILL, LIB/SKILL:N or LIB/SKILL@alias")->required();
-  cmd->add_option("--start", o->start, "Start x,y,z")->required();
-  cmd->add_option("--goal", o->goal, "Goal x,y,z")->required();
-  cmd->add_option("--start-velocity", o->start_velocity, "vx,vy,vz (m/s; default at rest)");
-  cmd->add_option("--start-orientation", o->start_orientation, "w,x,y,z");
-  cmd->add_option("--goal-orientation", o->goal_orientation, "w,x,y,z");
-  cmd->add_option("--duration", o->duration, "Seconds");
-  cmd->add_option("--dt", o->dt, "Sample spacing, seconds");
+  add_rollout_options(cmd, o->rollout, true);
   cmd->add_option("-o,--output", o->output, "File to write (.json, .csv); default stdout");
   cmd->add_option("--format", o->format, "json, csv or msgpack (default from the file name, else json)");
   cmd->callback([o, server] {
     HttpClient c = server->client();
     const SkillRef r = parse_skill_ref(o->ref, true);
-    std::string format = o->format.empty() ? (o->output.ends_with(".csv") ? "csv" : "json") : o->format;
-    std::string target = r.trajectory_query(o->start, o->goal, format);
-    if (!o->start_velocity.empty()) target += "&start_velocity=" + url_encode(o->start_velocity);
-    if (!o->start_orientation.empty()) target += "&start_orientation=" + url_encode(o->start_orientation);
-    if (!o->goal_orientation.empty()) target += "&goal_orientation=" + url_encode(o->goal_orientation);
-    if (o->duration) target += "&duration=" + query_number(*o->duration);
-    if (o->dt) target += "&dt=" + query_number(*o->dt);
+    const std::string format = o->format.empty() ? (o->output.ends_with(".csv") ? "csv" : "json") : o->format;
+    const std::string target = r.trajectory_query(o->rollout.start, o->rollout.goal, format) + rollout_query(o->rollout);
     const HttpReply reply = HttpClient::expect_ok(c.request("GET", target));
     if (o->output.empty() || o->output == "-")
       std::cout << reply.body;

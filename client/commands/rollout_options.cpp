@@ -1,0 +1,67 @@
+#include "client/commands/rollout_options.hpp"
+
+#include <charconv>
+
+#include "client/cli_values.hpp"
+#include "client/http/http_client.hpp"
+
+namespace mimic::cli {
+namespace {
+// The shortest text that reads back as `v` (std::to_string's six decimals sent 1e-7 as 0).
+std::string query_number(double v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+}  // namespace
+
+void add_rollout_options(CLI::App* cmd, RolloutOptions& o, bool goal_required) {
+  cmd->add_option("--start", o.start, "Start position x,y,z (m)")->required();
+  auto* goal = cmd->add_option("--goal", o.goal, goal_required ? "Goal position x,y,z (m)"
+                                                               : "Goal position x,y,z (m); default the demo's goal");
+  if (goal_required) goal->required();
+  cmd->add_option("--start-velocity", o.start_velocity,
+                  "Velocity at the start vx,vy,vz (m/s; default at rest): replanning from a moving state");
+  cmd->add_option("--start-orientation", o.start_orientation, "Start orientation w,x,y,z");
+  cmd->add_option("--goal-orientation", o.goal_orientation, "Goal orientation w,x,y,z (orientation=dmp or euler)");
+  cmd->add_option("--duration,--tau", o.duration, "Duration tau in seconds; default the demo's");
+  cmd->add_option("--dt", o.dt, "Output sample spacing in seconds (default 0.01)");
+  cmd->add_option("--goal-tolerance", o.goal_tolerance, "Stop at tau when this close, else settle, m (default 0.001)");
+  cmd->add_option("--max-overtime", o.max_overtime, "Settle past tau for at most this many tau (default 0.1)");
+  cmd->add_flag("--stop-at-tau", o.stop_at_tau, "Stop at t = tau even if the goal is not reached");
+}
+
+RolloutRequest rollout_request(const RolloutOptions& o) {
+  RolloutRequest req;
+  req.start = parse_point(o.start, "--start");
+  if (!o.goal.empty()) req.goal = parse_point(o.goal, "--goal");
+  if (!o.start_velocity.empty()) req.start_velocity = parse_point(o.start_velocity, "--start-velocity");
+  if (!o.start_orientation.empty()) req.start_orientation = parse_quaternion(o.start_orientation, "--start-orientation");
+  if (!o.goal_orientation.empty()) req.goal_orientation = parse_quaternion(o.goal_orientation, "--goal-orientation");
+  req.duration = o.duration;
+  if (o.dt) req.dt = *o.dt;
+  if (o.goal_tolerance) req.goal_tolerance = *o.goal_tolerance;
+  if (o.max_overtime) req.max_overtime = *o.max_overtime;
+  req.continue_past_tau = !o.stop_at_tau;
+  return req;
+}
+
+std::string rollout_query(const RolloutOptions& o) {
+  std::string q;
+  auto text = [&q](const char* name, const std::string& v) {
+    if (!v.empty()) q += std::string("&") + name + "=" + url_encode(v);
+  };
+  auto number = [&q](const char* name, const std::optional<double>& v) {
+    if (v) q += std::string("&") + name + "=" + query_number(*v);
+  };
+  text("start_velocity", o.start_velocity);
+  text("start_orientation", o.start_orientation);
+  text("goal_orientation", o.goal_orientation);
+  number("duration", o.duration);
+  number("dt", o.dt);
+  number("goal_tolerance", o.goal_tolerance);
+  number("max_overtime", o.max_overtime);
+  if (o.stop_at_tau) q += "&continue_past_tau=false";
+  return q;
+}
+
+}  // namespace mimic::cli
