@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "core/error.hpp"
@@ -30,16 +32,24 @@ GapReason parse_gap_reason(const std::string& s, const std::string& field) {
 }
 
 void unwrap_euler(HandTrack& track) {
+  std::vector<HandSample*> seen;  // gaps carry no angles: they are stepped over, not unwrapped through
+  for (HandSample& s : track.samples)
+    if (s.valid || s.interpolated) seen.push_back(&s);
   std::vector<double> angles[3];
-  for (const auto& s : track.samples)
-    angles[0].push_back(s.euler.yaw), angles[1].push_back(s.euler.pitch), angles[2].push_back(s.euler.roll);
+  for (const HandSample* s : seen)
+    angles[0].push_back(s->euler.yaw), angles[1].push_back(s->euler.pitch), angles[2].push_back(s->euler.roll);
   for (auto& a : angles) unwrap_angles(a);
-  for (std::size_t i = 0; i < track.samples.size(); ++i) track.samples[i].euler = {angles[0][i], angles[1][i], angles[2][i]};
+  for (std::size_t i = 0; i < seen.size(); ++i) seen[i]->euler = {angles[0][i], angles[1][i], angles[2][i]};
 }
 
-void set_euler_from_hand(HandTrack& track) {
-  for (HandSample& s : track.samples) s.euler = euler_from_quat(s.hand);
-  unwrap_euler(track);
+EulerYpr euler_near(const Quat& hand, const EulerYpr& near) {
+  EulerYpr e = euler_from_quat(hand);
+  constexpr double turn = 2 * std::numbers::pi;
+  auto closest = [turn](double angle, double target) { return angle + turn * std::round((target - angle) / turn); };
+  e.yaw = closest(e.yaw, near.yaw);
+  e.pitch = closest(e.pitch, near.pitch);
+  e.roll = closest(e.roll, near.roll);
+  return e;
 }
 
 double frame_period(const HandTrack& track) {

@@ -46,11 +46,11 @@ struct HandTrack {
   int filter_window = 1;  // mean-filter window already applied (1: raw features)
 };
 
-// Each sample's euler from its hand, then yaw, pitch and roll unwrapped along the track (no jump
-// of 2 pi between samples), so the paper's angles can be filtered and plotted as curves.
-void set_euler_from_hand(HandTrack& track);
-// Unwraps the samples' euler angles along the track as they are.
+// Unwraps the euler angles of the samples that carry an orientation (observed or filled in) along
+// the track: no jump of 2 pi between them, so the paper's angles filter and plot as curves.
 void unwrap_euler(HandTrack& track);
+// The hand's Z-Y-X angles (pitch in [-pi/2, pi/2]), each taking the whole turn nearest `near`'s.
+EulerYpr euler_near(const Quat& hand, const EulerYpr& near);
 
 // The camera's frame period: the median spacing of the samples' times (0 with fewer than two).
 double frame_period(const HandTrack& track);

@@ -80,7 +80,6 @@ HandTrack hand_track_from_json(const Json& j) {
   track.filter_window = integer(member(j, "filter_window", ""), "filter_window");
   if (track.filter_window < 1) throw InputError("filter_window", "must be at least 1");
   const Json& samples = array(member(j, "samples", ""), "samples");
-  bool derive_euler = false;  // some sample left its angles out: unwrap them along the track
   track.samples.reserve(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const std::string p = index("samples", i);
@@ -94,17 +93,25 @@ HandTrack hand_track_from_json(const Json& j) {
     if (s.valid || s.interpolated) {
       s.wrist = vec3(member(js, "wrist", p), join(p, "wrist"));
       s.hand = quat_wxyz(member(js, "hand", p), join(p, "hand"));
-      if (auto it = js.find("gripper"); it != js.end())
+      // Samples filled in across a gap by Mimic before it kept the two in agreement (stored
+      // demos) are made to agree, not refused: a paper track's hand is read from its angles.
+      const bool check = s.valid;
+      if (auto it = js.find("gripper"); it != js.end() && check)
         check_agrees(s.gripper(), quat_wxyz(*it, join(p, "gripper")), join(p, "gripper"));
       if (auto it = js.find("euler"); it != js.end()) {
         const std::string ep = join(p, "euler");
         s.euler = {number(member(*it, "yaw", ep), join(ep, "yaw")),
                    number(member(*it, "pitch", ep), join(ep, "pitch")),
                    number(member(*it, "roll", ep), join(ep, "roll"))};
-        check_agrees(s.hand, quat_from_euler(s.euler), ep);
+        if (check) check_agrees(s.hand, quat_from_euler(s.euler), ep);
+        else if (track.orientation_feature == OrientationFeature::paper) s.hand = quat_from_euler(s.euler);
+        else s.euler = euler_near(s.hand, s.euler);
+      } else if (track.orientation_feature == OrientationFeature::paper) {
+        // The paper's feature is its angles (eq. 6, pitch over the full circle): not derivable
+        // from the quaternion without choosing a branch, so a paper track must give them.
+        throw InputError(join(p, "euler"), "is required in a track with orientation_feature paper (its angles are the feature)");
       } else {
         s.euler = euler_from_quat(s.hand);
-        derive_euler = true;
       }
       s.thumb_index = number(member(js, "thumb_index", p), join(p, "thumb_index"));
       s.grasp = boolean(member(js, "grasp", p), join(p, "grasp"));
@@ -122,7 +129,7 @@ HandTrack hand_track_from_json(const Json& j) {
       throw InputError(join(p, "t"), "time must increase from sample to sample");
     track.samples.push_back(s);
   }
-  if (derive_euler) unwrap_euler(track);
+  unwrap_euler(track);  // as given or derived, the angles are continuous along the track
   return track;
 }
 

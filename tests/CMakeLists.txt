@@ -54,7 +54,7 @@ mimic_test(test_recording LINKS mimic_recording LibArchive::LibArchive SOURCES u
   unit/recording/depth_align_test.cpp unit/recording/frame_pairing_test.cpp unit/recording/read_ahead_test.cpp)
 mimic_test(test_storage LINKS mimic_storage SOURCES unit/storage/storage_test.cpp)
 mimic_test(test_server LINKS mimic_server SOURCES unit/server/server_query_test.cpp unit/server/server_router_test.cpp
-  unit/server/server_caching_test.cpp unit/server/server_negotiation_test.cpp)
+  unit/server/server_caching_test.cpp unit/server/server_negotiation_test.cpp unit/server/jobs_test.cpp)
 
 # The layers are held by the build: probes that include a header of a layer above their library
 # must fail to compile (tests/layers/check_layers.sh builds them; they are not part of `all`).

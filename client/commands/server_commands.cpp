@@ -1,5 +1,4 @@
 // Commands that talk to mimicd: version, upload, demos, jobs, skills, versions, alias, trajectory, export, import.
-#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <iostream>

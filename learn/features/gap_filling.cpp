@@ -36,10 +36,7 @@ void interpolate(const HandSample& a, const HandSample& b, HandSample& s, Orient
     s.hand = quat_from_euler(lerped);
   } else {
     s.hand = slerp(a.hand, b.hand, w);
-    s.euler = euler_from_quat(s.hand);
-    auto near = [](double angle, double target) { return angle + kTurn * std::round((target - angle) / kTurn); };
-    s.euler.yaw = near(s.euler.yaw, lerped.yaw);
-    s.euler.roll = near(s.euler.roll, lerped.roll);
+    s.euler = euler_near(s.hand, lerped);
   }
   s.thumb_index = (1 - w) * a.thumb_index + w * b.thumb_index;
   if (a.landmarks && b.landmarks) {

@@ -1,6 +1,7 @@
 #pragma once
-// Gaps: frames with no hand or no depth. Short interior gaps are filled (positions and angles
-// linearly, orientations by slerp, the grasp flag held from before the gap); leading and
+// Gaps: frames with no hand or no depth. Short interior gaps are filled (positions linearly; the
+// orientation as the track's feature holds it: a paper track's angles linearly, a palm track's
+// hand by slerp, the other read from it; the grasp flag held from before the gap); leading and
 // trailing gaps are trimmed (the demonstration starts when the hand is first seen); a track
 // whose longest gap is longer than `max_gap` seconds is refused with an InputError.
 #include "core/hand_track.hpp"

@@ -85,13 +85,14 @@ curl -sf -XPOST "$URL_a/v1/libraries" -H 'Content-Type: application/json' -d '{"
   | /usr/bin/python3 -c "import json,sys; d=json.load(sys.stdin); sys.exit(0 if d['t'][1] == 0.5000001 else 1)" \
   && pass || fail "trajectory --duration sent exactly"
 # The end-of-trajectory options are mimic rollout's (one set, client/commands/rollout_options):
-# --stop-at-tau ends at tau exactly; a loose --goal-tolerance with --max-overtime 0 never settles.
-"$mimic" trajectory paper/sponge-to-box:2 --start 0.37,-0.34,0.22 --goal 0.51,0.11,0.31 --tau 2 --dt 0.01 --stop-at-tau "${S[@]}" \
+# with a 1 um tolerance the rollout settles past tau (it is not that close at tau), for at most
+# --max-overtime; --stop-at-tau ends it at tau exactly. Each result needs its option to arrive.
+"$mimic" trajectory paper/sponge-to-box:2 --start 0.37,-0.34,0.22 --goal 0.51,0.11,0.31 --tau 2 --dt 0.01 --goal-tolerance 0.000001 --max-overtime 0.05 "${S[@]}" \
+  | /usr/bin/python3 -c "import json,sys; d=json.load(sys.stdin); sys.exit(0 if 2.01 < d['t'][-1] <= 2.1 + 1e-9 else 1)" \
+  && pass || fail "trajectory --tau --goal-tolerance --max-overtime sent (settles past tau, bounded)"
+"$mimic" trajectory paper/sponge-to-box:2 --start 0.37,-0.34,0.22 --goal 0.51,0.11,0.31 --tau 2 --dt 0.01 --goal-tolerance 0.000001 --stop-at-tau "${S[@]}" \
   | /usr/bin/python3 -c "import json,sys; d=json.load(sys.stdin); sys.exit(0 if abs(d['t'][-1] - 2) < 1e-9 else 1)" \
-  && pass || fail "trajectory --tau --stop-at-tau ends at tau"
-"$mimic" trajectory paper/sponge-to-box:2 --start 0.37,-0.34,0.22 --goal 0.51,0.11,0.31 --tau 2 --dt 0.01 --max-overtime 0 --goal-tolerance 0.5 "${S[@]}" \
-  | /usr/bin/python3 -c "import json,sys; d=json.load(sys.stdin); sys.exit(0 if d['t'][-1] <= 2 + 1e-9 and d['reached_goal'] else 1)" \
-  && pass || fail "trajectory --goal-tolerance --max-overtime sent"
+  && pass || fail "trajectory --stop-at-tau sent (ends at tau)"
 expect_error "bad max-overtime" "max_overtime" trajectory paper/sponge-to-box:2 --start 0.37,-0.34,0.22 --goal 0.51,0.11,0.31 --max-overtime 9 "${S[@]}"
 "$mimic" export paper -o "$work/paper.json" "${S[@]}" && "$mimic" import "$work/paper.json" --server "$URL_b" | grep -q "imported library paper" && pass || fail "export/import"
 for who in a b; do

@@ -43,11 +43,29 @@ for l in lines:
     if l.startswith("COPY ") and "--from=" not in l:
         for src in l.split()[1:-1]:
             check((root / src).exists() or src == ".", f"COPY source {src} exists")
-users = [l.split()[1] for l in lines if l.startswith("USER ")]
-check(bool(users) and users[-1] not in ("root", "0"), f"runs as a non-root user ({users})")
-check(any(l.startswith("VOLUME") and "/data" in l for l in lines), "the data folder is a volume")
-check(any(l.startswith("HEALTHCHECK") and "/readyz" in l for l in lines), "a readiness HEALTHCHECK (/readyz)")
-check(any(l.startswith("CMD") and "mimicd" in l for l in lines), "the image starts mimicd")
+# The runtime image's own instructions: its stage and the stages it is built FROM, in order.
+stage_lines, parent, current = {}, {}, None
+for l in lines:
+    if l.startswith("FROM "):
+        words = l.split()
+        current = words[3] if len(words) == 4 else words[1]
+        parent[current] = words[1]
+        stage_lines[current] = []
+    elif current:
+        stage_lines[current].append(l)
+chain, name = [], "runtime"
+while name in stage_lines:
+    chain.insert(0, name)
+    name = parent[name]
+runtime_lines = [l for n in chain for l in stage_lines[n]]
+def last(instruction):
+    found = [l for l in runtime_lines if l.startswith(instruction + " ")]
+    return found[-1] if found else ""
+check(chain and chain[-1] == "runtime", f"a runtime stage ({' <- '.join(reversed(chain))})")
+check(last("USER").split()[1:2] not in ([], ["root"], ["0"]), f"the runtime image runs as a non-root user ({last('USER')})")
+check("/data" in last("VOLUME"), "the runtime image's data folder is a volume")
+check("/readyz" in last("HEALTHCHECK"), "the runtime image has a readiness HEALTHCHECK (/readyz)")
+check("mimicd" in last("CMD"), "the runtime image starts mimicd")
 check("MIMIC_NATIVE=OFF" in dockerfile, "the image's binaries are portable (no -march=native)")
 
 setup = (root / "scripts" / "setup").read_text()
@@ -61,6 +79,7 @@ check(bool(runtime) and not any(p.endswith("-dev") or p in tools for p in runtim
 sanitizer = re.compile(r"^lib(a|ub|l|t)san")
 for binary in sys.argv[2:]:
     needed = re.findall(r"\(NEEDED\).*\[(.+)\]", subprocess.run(["readelf", "-d", binary], capture_output=True, text=True).stdout)
+    check(bool(needed), f"{binary} has dynamic libraries to check (readelf -d)")
     resolved = dict(re.findall(r"^\s*(\S+) => (\S+)", subprocess.run(["ldd", binary], capture_output=True, text=True).stdout, re.M))
     for lib in needed:
         if sanitizer.match(lib):

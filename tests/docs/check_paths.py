@@ -14,9 +14,12 @@ NOT_PATHS = {
     "bench/pick": "a skill name (library bench, skill pick)",
     "core/imgproc/imgcodecs": "OpenCV's modules",
     "examples/NN_name.cpp": "a pattern",
+    "tests/data/hands/oracle_": "a file-name prefix (refresh_oracle.sh writes oracle_*.json)",
 }
 SKIP = ("tests/fuzz/corpus/", "tests/fuzz/regressions/", "tests/data/")
 TOP = r"(?:core|learn|storage|server|client|sim|schema|docs|tests|bench|docker|scripts|examples|cmake)"
+# A path starts a word. After a variable (${CMAKE_CURRENT_SOURCE_DIR}/docs/...) its base is not
+# known here, so such paths are left to the build, which fails on a missing one.
 pattern = re.compile(r"(?<![\w./-])(" + TOP + r"/[\w./-]*\w)")
 
 files = subprocess.check_output(["git", "-C", root, "ls-files"], text=True).split()
@@ -38,7 +41,7 @@ for f in files:
         path = m.group(1).split("#")[0].rstrip(".")
         if path in names or path in NOT_PATHS or any(c in path for c in "*<>{}$"):
             continue
-        if any(n.startswith(path) for n in names):  # a stem: gemm -> gemm.cpp, http_load -> http_load.cpp
+        if any(n.startswith(path + ".") for n in names):  # a stem: gemm -> gemm.cpp, http_load -> http_load.cpp
             continue
         missing.setdefault(path, set()).add(f)
 

@@ -4,6 +4,7 @@
 # probe includes its own library's header and must compile. Usage: check_layers.sh BUILD_DIR
 set -uo pipefail
 build=$1
+root=$(cd "$(dirname "$0")/../.." && pwd)
 fail=0
 if out=$(cmake --build "$build" --target layer_probe_own_header 2>&1); then
   echo "ok   a library's own header compiles"
@@ -13,9 +14,11 @@ fi
 for probe in core_includes_learn:learn/dmp/rollout.hpp learn_includes_storage:storage/skill_store.hpp \
              storage_includes_server:server/app.hpp sim_includes_server:server/app.hpp; do
   name=${probe%%:*} header=${probe#*:}
+  # The header must exist, or the probe would fail for having nothing to find.
+  if [[ ! -f $root/$header ]]; then echo "FAIL $name: $header is not in the tree (update the probe)"; fail=1; continue; fi
   if out=$(cmake --build "$build" --target "layer_probe_$name" 2>&1); then
     echo "FAIL $name compiled: $header is visible to a layer below it"; fail=1
-  elif grep -q "$header: No such file" <<<"$out"; then
+  elif grep -Eq "$header: No such file|'$header' file not found" <<<"$out"; then  # gcc's words, clang's
     echo "ok   $name fails to build: $header not found"
   else
     echo "FAIL $name failed for another reason:"; echo "$out" | tail -5; fail=1

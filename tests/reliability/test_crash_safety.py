@@ -79,7 +79,10 @@ class Client:
                                         content_type="text/csv"), csv=True)
 
     def archive_upload(self, server):
-        self.record_demo(server.request("POST", "/v1/demos?format=archive", self.archive, content_type="application/zip"))
+        # reuse=false: the same archive again is a new demo (not the first one reused), so each
+        # upload's extraction is a job a kill can land in.
+        self.record_demo(server.request("POST", "/v1/demos?format=archive&reuse=false", self.archive,
+                                        content_type="application/zip"))
 
     def archive_op(self, server, rng):
         self.archive_upload(server)

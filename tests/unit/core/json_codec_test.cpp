@@ -138,11 +138,12 @@ TEST(JsonCodec, HandTrackVersion1StillReads) {
 // derived (the angles unwrapped along the track); given, they must agree with the hand.
 TEST(JsonCodec, HandTrackGripperAndEulerAreTheHandsOrRefused) {
   HandTrack t;
+  t.orientation_feature = OrientationFeature::palm;
   for (int i = 0; i < 8; ++i) {
     HandSample s;
     s.t = 0.1 * i;
-    s.valid = true;
-    s.hand = quat_z(2.6 + 0.2 * i);  // the yaw passes pi: euler_from_quat wraps it to -pi
+    s.valid = i != 6;  // a gap: the angles are unwrapped across it, not through its zeros
+    if (s.valid) s.hand = quat_z(2.6 + 0.2 * i) * quat_y(0.3);  // the yaw passes pi: euler_from_quat wraps it
     s.euler = euler_from_quat(s.hand);
     t.samples.push_back(s);
   }
@@ -153,16 +154,24 @@ TEST(JsonCodec, HandTrackGripperAndEulerAreTheHandsOrRefused) {
   EXPECT_NEAR(angular_distance(written, gripper_from_hand(t.samples[3].hand)), 0, 1e-12);
 
   Json bare = j;
-  for (Json& s : bare["samples"]) s.erase("gripper"), s.erase("euler");
+  for (std::size_t i = 0; i < 8; i += 2) bare["samples"][i].erase("gripper"), bare["samples"][i].erase("euler");  // some left out
   const HandTrack derived = hand_track_from_json(bare);
   for (std::size_t i = 0; i < t.samples.size(); ++i) {
+    if (i == 6) continue;
     EXPECT_NEAR(derived.samples[i].euler.yaw, 2.6 + 0.2 * static_cast<double>(i), 1e-9) << "unwrapped past pi, sample " << i;
+    EXPECT_NEAR(derived.samples[i].euler.pitch, 0.3, 1e-9);
     EXPECT_NEAR(angular_distance(derived.samples[i].gripper(), gripper_from_hand(t.samples[i].hand)), 0, 1e-12);
   }
 
   Json turned = j;
   turned["samples"][5]["euler"]["yaw"] = turned["samples"][5]["euler"]["yaw"].get<double>() + 2 * std::numbers::pi;
-  EXPECT_NO_THROW(hand_track_from_json(turned));  // a whole turn is the same orientation
+  const HandTrack unwrapped = hand_track_from_json(turned);  // a whole turn is the same orientation,
+  EXPECT_NEAR(unwrapped.samples[5].euler.yaw, 3.6, 1e-9);    // and the track's angles stay continuous
+
+  Json paper = j;  // a paper track's angles are its feature: they cannot be left out
+  paper["orientation_feature"] = "paper";
+  paper["samples"][3].erase("euler");
+  EXPECT_EQ(error_field([&] { hand_track_from_json(paper); }), "samples[3].euler");
 
   Json off_gripper = j;
   off_gripper["samples"][2]["gripper"] = {1, 0, 0, 0};

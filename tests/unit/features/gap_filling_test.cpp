@@ -37,7 +37,7 @@ TEST(GapFilling, InterpolatesShortGaps) {
   EXPECT_TRUE(s.interpolated);
   EXPECT_FALSE(s.valid);
   EXPECT_NEAR((s.wrist - Vec3(2, 4, 0)).norm(), 0, 1e-12);  // linear
-  EXPECT_NEAR(angular_distance(s.hand, quat_z(0.4)), 0, 1e-12);  // slerp
+  EXPECT_NEAR(angular_distance(s.hand, quat_z(0.4)), 0, 1e-12);  // from the angles lerped (a paper track)
   EXPECT_NEAR(s.euler.yaw, 0.4, 1e-12);
   EXPECT_TRUE(s.grasp);  // held from before the gap (sample 1 was closed)
   EXPECT_TRUE(t.samples[3].grasp);

@@ -1,0 +1,145 @@
+// The job workers below the socket: run_extract and run_learn on a SQLite store and a data folder
+// in a temporary directory, claimed the way JobRunner's workers claim them (no HTTP, no threads).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/json_codec.hpp"
+#include "server/data_dir.hpp"
+#include "server/jobs.hpp"
+#include "storage/sqlite_store.hpp"
+
+using namespace mimic;
+using namespace mimic::server;
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+namespace {
+
+// 2 s at 30 Hz: a minimum-jerk reach of 0.3 m in x with a 5 cm bump in z.
+std::string reach_csv() {
+  std::string csv = "t,x,y,z\n";
+  for (int i = 0; i <= 60; ++i) {
+    const double u = i / 60.0, s = u * u * u * (10 - 15 * u + 6 * u * u);
+    csv += std::to_string(2 * u) + "," + std::to_string(0.3 + 0.3 * s) + ",0," + std::to_string(0.2 + 0.05 * std::sin(M_PI * u)) + "\n";
+  }
+  return csv;
+}
+
+// A short paper-feature hand track; `gripper_of` writes each sample's gripper from that hand.
+std::string hand_track_json(const Quat& gripper_of) {
+  HandTrack t;
+  t.orientation_feature = OrientationFeature::paper;
+  for (int i = 0; i < 30; ++i) {
+    HandSample s;
+    s.t = i / 30.0;
+    s.valid = true;
+    s.wrist = Vec3(0.3 + 0.01 * i, 0, 0.2);
+    s.hand = quat_z(0.01 * i);
+    s.euler = euler_from_quat(s.hand);
+    s.thumb_index = i < 15 ? 0.09 : 0.02;
+    t.samples.push_back(s);
+  }
+  Json j = to_json(t);
+  j["samples"][0]["gripper"] = {gripper_of.w(), gripper_of.x(), gripper_of.y(), gripper_of.z()};
+  return j.dump();
+}
+
+class Jobs : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("mimic-jobs-" + std::to_string(::getpid()) + "-" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    data_ = std::make_unique<DataDir>(root_.string());
+    store_ = std::make_unique<storage::SqliteStore>(data_->database_path());
+    store_->create_library("lib", "");
+  }
+  void TearDown() override {
+    store_.reset();
+    data_.reset();
+    fs::remove_all(root_);
+  }
+
+  // Stores `bytes` as a recording of `format` and queues its demo, as an upload does.
+  storage::SkillStore::CreatedDemo upload(const std::string& bytes, const std::string& format, const std::string& params = "{}") {
+    const std::string path = data_->new_upload_path();
+    std::ofstream(path, std::ios::binary) << bytes;
+    const DataDir::Stored stored = data_->store_upload(path, format);
+    return store_->create_demo({stored.sha256, stored.size, format, ""}, "demo", storage::LearnTarget{"lib", "skill", params});
+  }
+  // Claims the next job and runs it as a worker would.
+  storage::JobRow run_next() {
+    const auto job = store_->claim_job();
+    EXPECT_TRUE(job);
+    if (job->kind == storage::JobKind::extract)
+      run_extract(*job, *store_, *data_, models_);
+    else
+      run_learn(*job, *store_);
+    return store_->job(job->id);
+  }
+  static Json error_of(const storage::JobRow& job) { return Json::parse(job.error.value_or("{}")); }
+
+  fs::path root_;
+  std::unique_ptr<DataDir> data_;
+  std::unique_ptr<storage::SqliteStore> store_;
+  HandModelsProvider models_{"no-models-needed"};  // CSV and JSON recordings run no network
+};
+
+}  // namespace
+
+TEST_F(Jobs, ACsvUploadIsExtractedThenLearnedIntoAVersionWithItsLineage) {
+  const auto created = upload(reach_csv(), "csv");
+  const storage::JobRow extract = run_next();
+  EXPECT_EQ(extract.state, storage::Status::done);
+  const storage::DemoRow demo = store_->demo(created.demo.id);
+  EXPECT_EQ(demo.status, storage::Status::done);
+  EXPECT_EQ(demo.content_kind, "demonstration");
+  EXPECT_EQ(Json::parse(*demo.report)["source"], "trajectory_csv");
+  EXPECT_EQ(demo.frames_done, 61);
+  ASSERT_TRUE(extract.next_job);
+
+  const storage::JobRow learn = run_next();
+  EXPECT_EQ(learn.id, *extract.next_job);
+  EXPECT_EQ(learn.state, storage::Status::done) << learn.error.value_or("");
+  ASSERT_EQ(learn.result_version, 1);
+  const storage::VersionRow v = store_->version("lib", "skill", 1);
+  const Skill skill = skill_from_json(Json::parse(v.skill_json));
+  EXPECT_LT(skill.quality.reproduction_rmse, 0.5e-3);  // a clean CSV, learned as given
+  EXPECT_EQ(Json::parse(v.lineage)["recording_sha256"], demo.recording_sha256);
+  EXPECT_FALSE(store_->claim_job());  // nothing left
+}
+
+TEST_F(Jobs, AnUnreadableRecordingFailsItsJobNamingTheFieldAndQueuesNoLearning) {
+  const auto created = upload("t,x,y,z\n0,1,2\n", "csv");
+  const storage::JobRow extract = run_next();
+  EXPECT_EQ(extract.state, storage::Status::failed);
+  const Json error = error_of(extract);
+  EXPECT_EQ(error["code"], "unusable_recording");
+  EXPECT_NE(error["field"].get<std::string>().find("line 2"), std::string::npos) << error.dump();
+  EXPECT_EQ(store_->demo(created.demo.id).status, storage::Status::failed);
+  EXPECT_FALSE(store_->claim_job());
+}
+
+TEST_F(Jobs, AHandTrackWhoseGripperIsNotItsHandsIsRefusedAtExtraction) {
+  upload(hand_track_json(Quat::Identity()), "json");
+  const storage::JobRow extract = run_next();
+  EXPECT_EQ(extract.state, storage::Status::failed);
+  EXPECT_EQ(error_of(extract)["field"], "samples[0].gripper") << extract.error.value_or("");
+}
+
+TEST_F(Jobs, ALearnJobThatCannotLearnFailsNamingTheParameterAndStoresNoVersion) {
+  // The track was extracted with the paper feature; learning with another is refused.
+  upload(hand_track_json(gripper_from_hand(quat_z(0))), "json", R"({"orientation_feature": "palm"})");
+  EXPECT_EQ(run_next().state, storage::Status::done);
+  const storage::JobRow learn = run_next();
+  EXPECT_EQ(learn.state, storage::Status::failed);
+  EXPECT_EQ(error_of(learn)["code"], "unlearnable");
+  EXPECT_EQ(error_of(learn)["field"], "orientation_feature");
+  EXPECT_THROW(store_->version("lib", "skill", 1), storage::NotFound);
+}
