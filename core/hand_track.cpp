@@ -45,7 +45,7 @@ void unwrap_euler(HandTrack& track) {
 EulerYpr euler_near(const Quat& hand, const EulerYpr& near) {
   EulerYpr e = euler_from_quat(hand);
   constexpr double turn = 2 * std::numbers::pi;
-  auto closest = [turn](double angle, double target) { return angle + turn * std::round((target - angle) / turn); };
+  auto closest = [](double angle, double target) { return angle + turn * std::round((target - angle) / turn); };
   e.yaw = closest(e.yaw, near.yaw);
   e.pitch = closest(e.pitch, near.pitch);
   e.roll = closest(e.roll, near.roll);

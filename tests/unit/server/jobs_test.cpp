@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -17,7 +18,6 @@
 using namespace mimic;
 using namespace mimic::server;
 namespace fs = std::filesystem;
-using Json = nlohmann::json;
 
 namespace {
 
@@ -26,7 +26,7 @@ std::string reach_csv() {
   std::string csv = "t,x,y,z\n";
   for (int i = 0; i <= 60; ++i) {
     const double u = i / 60.0, s = u * u * u * (10 - 15 * u + 6 * u * u);
-    csv += std::to_string(2 * u) + "," + std::to_string(0.3 + 0.3 * s) + ",0," + std::to_string(0.2 + 0.05 * std::sin(M_PI * u)) + "\n";
+    csv += std::to_string(2 * u) + "," + std::to_string(0.3 + 0.3 * s) + ",0," + std::to_string(0.2 + 0.05 * std::sin(std::numbers::pi * u)) + "\n";
   }
   return csv;
 }
