@@ -143,9 +143,13 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
 endif()
 
 # docker/: the Dockerfile and compose file hold together with the repository and the e2e script.
+# The libraries the binaries link are checked against the runtime package list in the build the
+# image makes (gcc, release); a sanitized clang build links more (no --as-needed) and other runtimes.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(MIMIC_IMAGE_BINARIES $<TARGET_FILE:mimicd> $<TARGET_FILE:mimic>)
+endif()
 add_test(NAME docker.files_hold_together
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docker/check_docker_files.py ${MIMIC_ROOT}
-          $<TARGET_FILE:mimicd> $<TARGET_FILE:mimic>)
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docker/check_docker_files.py ${MIMIC_ROOT} ${MIMIC_IMAGE_BINARIES})
 
 # Fuzz harnesses and their seed corpora (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)

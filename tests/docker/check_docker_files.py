@@ -8,7 +8,8 @@ and covers every library the built binaries link (readelf -d, dpkg -S), the comp
 e2e service runs tests/e2e/run.sh against the server service by URL with options the script
 accepts. scripts/container-e2e builds and runs the images for real (docs/containers.md).
 
-Usage: check_docker_files.py REPO_ROOT [BINARY...]"""
+Usage: check_docker_files.py REPO_ROOT [BINARY...] (the binaries of a build like the image's:
+gcc, release; without them the package list is checked for headers and compilers only)"""
 import pathlib
 import re
 import shutil
