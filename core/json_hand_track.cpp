@@ -10,8 +10,9 @@ using namespace json_detail;
 // measure and both thresholds per track. Version 1 documents still read.
 inline constexpr int kHandTrackSchemaVersion = 2;
 
-// A sample's orientation is one fact, `hand`. `gripper` and `euler` are written for readers, and
-// may be left out of an uploaded track (they are derived); given, they must be the hand's.
+// A sample's orientation is one fact, `hand`. `gripper` and `euler` are written for readers; an
+// uploaded track may leave `gripper` out, and `euler` too in a palm track (both are derived; a
+// paper track's angles are its feature). Given, they must be the hand's (docs/conventions.md).
 namespace {
 constexpr double kOrientationAgreement = 1e-3;  // radians (0.06 deg: a few printed digits)
 
