@@ -173,8 +173,10 @@ void Rollout::substep() {
     // trapezoidally so the step stays stable for any D.
     const double half = 0.5 * h_over_tau_;
     const Vec3 eta_half = eta_ + (0.5 * h_) * accel_;
+    // q_ drifts from unit length by rounding only (exp gives unit quaternions), and the log
+    // below does not depend on the length: it is normalized where it is emitted, off the chain
+    // of dependent operations that bounds a step's speed.
     q_ = quat_exp(half * eta_half) * q_;
-    q_.coeffs() *= 0.5 * (3 - q_.squaredNorm());  // one Newton step towards unit length
     const Vec3 spring = K_ * 2 * quat_log_unit(q_goal_ * q_.conjugate()) + Vec3(f_end[3], f_end[4], f_end[5]);
     eta_ = (eta_half + half * spring) * verlet_damping_;
     accel_ = (spring - D_ * eta_) * inv_tau_;
@@ -192,7 +194,7 @@ void Rollout::emit() {
   out_.velocity = v_ * inv_tau_;
   out_.acceleration = (c_now_ - K_ * x_ - D_ * v_) * (inv_tau_ * inv_tau_);
   if (dmp_orientation_) {
-    out_.orientation = q_;
+    out_.orientation = q_.normalized();
     out_.angular_velocity = eta_ * inv_tau_;
   } else if (euler_orientation_) {
     out_.orientation = gripper_from_hand_euler(euler_);
