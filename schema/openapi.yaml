@@ -7,7 +7,7 @@ info:
     for new start/goal poses. Quaternions are (w, x, y, z) everywhere; lengths are metres, times
     seconds. Every error is an RFC 9457 problem document (application/problem+json: type, title,
     status, detail) with the extensions `code` (stable, machine-readable) and `field` (what is at
-    fault). When the server has a token, every write (and, with --token-for-reads, every read) needs `Authorization: Bearer <token>`.
+    fault). When the server has a token, every write (and, with --token-for-reads, every read, the batch POST of trajectories included) needs `Authorization: Bearer <token>`.
     Skill documents, trajectories, demonstrations and hand tracks are described by the JSON
     Schemas beside this file; the served /v1/openapi.json has them bundled under components.
     Any request may also get 503 too_many_connections (the server's connection cap), 431 (a
@@ -23,10 +23,10 @@ components:
   securitySchemes:
     bearer: {type: http, scheme: bearer}
   parameters:
-    lib: {name: lib, in: path, required: true, schema: {$ref: "#/components/schemas/Name"}}
-    skill: {name: skill, in: path, required: true, schema: {$ref: "#/components/schemas/Name"}}
-    alias: {name: alias, in: path, required: true, schema: {$ref: "#/components/schemas/Name"}}
-    demo_id: {name: id, in: path, required: true, schema: {type: integer, minimum: 1}}
+    lib: {name: lib, in: path, required: true, schema: {$ref: "#/components/schemas/Name"}, example: lab}
+    skill: {name: skill, in: path, required: true, schema: {$ref: "#/components/schemas/Name"}, example: pick-and-place}
+    alias: {name: alias, in: path, required: true, schema: {$ref: "#/components/schemas/Name"}, example: stable}
+    demo_id: {name: id, in: path, required: true, schema: {type: integer, minimum: 1}, example: 1}
   headers:
     ETag: {description: "A strong entity tag of the reply's bytes (a trajectory's from the build, the skill's digest, the format and the query; a version's from its document).", schema: {type: string}}
     CacheControl: {description: "no-cache: store and revalidate with the ETag (a library deleted and learned again reuses version numbers, so nothing is immutable).", schema: {type: string}}
@@ -243,31 +243,49 @@ components:
 security:
   - {}
   - bearer: []
+tags:
+  - {name: operations, description: "Health, readiness, metrics, the build and this document."}
+  - {name: demos, description: "Recordings uploaded, their extraction and the tracks found."}
+  - {name: jobs, description: "Extraction and learning jobs."}
+  - {name: libraries, description: "Skill libraries, their export and import."}
+  - {name: skills, description: "Skills of a library."}
+  - {name: versions, description: "Immutable skill versions, learned from a demo."}
+  - {name: aliases, description: "Named pointers to versions (e.g. stable)."}
+  - {name: trajectories, description: "Trajectories for new start and goal poses."}
 paths:
   /healthz:
     get:
+      operationId: getHealth
+      tags: [operations]
       summary: Liveness
       responses:
         "200":
           description: The process answers.
-          content: {application/json: {schema: {type: object, required: [status], properties: {status: {const: ok}}}}}
+          content: {application/json: {schema: {type: object, required: [status], properties: {status: {const: ok}}}, example: {status: ok}}}
   /readyz:
     get:
+      operationId: getReadiness
+      tags: [operations]
       summary: Readiness (the database answers, not shutting down)
       responses:
         "200":
           description: Ready.
-          content: {application/json: {schema: {type: object, required: [status], properties: {status: {const: ready}}}}}
+          content: {application/json: {schema: {type: object, required: [status], properties: {status: {const: ready}}}, example: {status: ready}}}
         "503": {$ref: "#/components/responses/Error"}
   /metrics:
     get:
+      operationId: getMetrics
+      tags: [operations]
       summary: Prometheus metrics (requests and latency per route, jobs by state, database size)
       responses:
         "200":
           description: Text exposition format.
-          content: {text/plain: {schema: {type: string}}}
+          content: {text/plain: {schema: {type: string}, example: "mimic_jobs{state=\"queued\"} 0\n"}}
+        "401": {$ref: "#/components/responses/Error"}
   /v1/version:
     get:
+      operationId: getBuildVersion
+      tags: [operations]
       summary: The running build (as mimicd --version and the mimic_build_info metric)
       responses:
         "200":
@@ -284,15 +302,22 @@ paths:
                   build_type: {type: string, description: "CMake's build type (Release, Debug, ...)."}
                   compiler: {type: string}
                   skill_schema_version: {type: integer, description: "The schema_version of the skill documents it writes and reads."}
+              example: {name: mimicd, version: 0.1.0, build_type: Release, compiler: GNU 12.2.0, skill_schema_version: 1}
+        "401": {$ref: "#/components/responses/Error"}
   /v1/openapi.json:
     get:
+      operationId: getOpenApi
+      tags: [operations]
       summary: This document, with the JSON Schemas bundled
       responses:
         "200":
           description: OpenAPI 3.1.
-          content: {application/json: {schema: {type: object}}}
+          content: {application/json: {schema: {type: object}, example: {openapi: 3.1.0, info: {title: Mimic API, version: "1"}, paths: {}}}}
+        "401": {$ref: "#/components/responses/Error"}
   /v1/demos:
     post:
+      operationId: uploadDemo
+      tags: [demos]
       summary: Upload a recording (streamed to disk; stored once per content)
       description: |
         The body is the recording: a trajectory CSV (`t,x,y,z[,qw,qx,qy,qz][,grip]`, text/csv), a
@@ -311,11 +336,20 @@ paths:
       requestBody:
         required: true
         content:
-          text/csv: {schema: {type: string}}
+          text/csv:
+            schema: {type: string}
+            example: "t,x,y,z,grip\n0,0.40,0.00,0.20,0\n1,0.45,0.10,0.15,1\n2,0.50,0.20,0.20,1\n"
           application/json: {schema: {type: object}}
           application/zip: {schema: {type: string, format: binary}}
           application/x-tar: {schema: {type: string, format: binary}}
-          application/gzip: {schema: {type: string, format: binary}}
+          application/gzip: {schema: {type: string, format: binary, description: "A .tar.gz (also application/x-gzip)."}}
+          application/x-gzip: {schema: {type: string, format: binary}}
+          application/x-xz: {schema: {type: string, format: binary, description: "A .tar.xz."}}
+          application/zstd: {schema: {type: string, format: binary, description: "A .tar.zst (also application/x-zstd)."}}
+          application/x-zstd: {schema: {type: string, format: binary}}
+          application/x-rosbag: {schema: {type: string, format: binary, description: "A RealSense .bag (also application/x-bag)."}}
+          application/x-bag: {schema: {type: string, format: binary}}
+          application/octet-stream: {schema: {type: string, format: binary, description: "Only with ?format=: the bytes alone do not say what the recording is."}}
       responses:
         "200":
           description: The same upload was made before (reused true); its demo and extraction job.
@@ -336,10 +370,12 @@ paths:
         "429": {$ref: "#/components/responses/TooMany"}
         "507": {$ref: "#/components/responses/Error"}
     get:
+      operationId: listDemos
+      tags: [demos]
       summary: List demos
       parameters:
-        - {name: limit, in: query, schema: {type: integer, minimum: 1, maximum: 1000, default: 100}}
-        - {name: after, in: query, schema: {type: integer, minimum: 0}, description: "Return demos with a larger id (paging)."}
+        - {name: limit, in: query, schema: {type: integer, minimum: 1, maximum: 1000, default: 100}, example: 20}
+        - {name: after, in: query, schema: {type: integer, minimum: 0}, description: "Return demos with a larger id (paging).", example: 40}
       responses:
         "200":
           description: Demos by id.
@@ -352,22 +388,31 @@ paths:
                   demos: {type: array, items: {$ref: "#/components/schemas/Demo"}}
                   next_after: {type: [integer, "null"]}
         "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
   /v1/demos/{id}:
     parameters: [{$ref: "#/components/parameters/demo_id"}]
     get:
+      operationId: getDemo
+      tags: [demos]
       summary: A demo, with its status, progress, quality report and error
       responses:
         "200": {description: The demo., content: {application/json: {schema: {$ref: "#/components/schemas/Demo"}}}}
+        "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     delete:
+      operationId: deleteDemo
+      tags: [demos]
       summary: Delete a demo (refused while a skill version depends on it)
       responses:
         "204": {description: Deleted.}
+        "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
   /v1/demos/{id}/track:
     parameters: [{$ref: "#/components/parameters/demo_id"}]
     get:
+      operationId: getDemoTrack
+      tags: [demos]
       summary: The extracted track (a demonstration or a hand track), as JSON, CSV or the paper's Fig. 4 (SVG)
       parameters:
         - {name: format, in: query, schema: {enum: [json, csv, svg]}, description: "Or the Accept header. svg: a hand track's yaw, pitch and roll raw against mean-filtered, its thumb-index distance with the grasp thresholds, and the grasp flag (the paper's Fig. 4; 400 for a trajectory demo)."}
@@ -387,15 +432,18 @@ paths:
                   t, x, y, z, qw, qx, qy, qz, grip.
             image/svg+xml: {schema: {type: string}}
         "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "406": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
   /v1/jobs:
     get:
+      operationId: listJobs
+      tags: [jobs]
       summary: List jobs (extract and learn), oldest first, filtered and paged
       parameters:
-        - {name: state, in: query, schema: {$ref: "#/components/schemas/Status"}}
+        - {name: state, in: query, schema: {$ref: "#/components/schemas/Status"}, example: running}
         - {name: kind, in: query, schema: {enum: [extract, learn]}}
         - {name: demo, in: query, schema: {type: integer, minimum: 1}, description: "The jobs of one demo."}
         - {name: limit, in: query, schema: {type: integer, minimum: 1, maximum: 1000, default: 100}}
@@ -412,15 +460,21 @@ paths:
                   jobs: {type: array, items: {$ref: "#/components/schemas/Job"}}
                   next_after: {type: [integer, "null"], description: "The last id of a full page, for after=; null on the last page."}
         "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
   /v1/jobs/{id}:
-    parameters: [{name: id, in: path, required: true, schema: {type: integer, minimum: 1}}]
+    parameters: [{name: id, in: path, required: true, schema: {type: integer, minimum: 1}, example: 2}]
     get:
+      operationId: getJob
+      tags: [jobs]
       summary: A job (extract or learn)
       responses:
         "200": {description: The job., content: {application/json: {schema: {$ref: "#/components/schemas/Job"}}}}
+        "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
   /v1/libraries:
     post:
+      operationId: createLibrary
+      tags: [libraries]
       summary: Create a library
       requestBody:
         required: true
@@ -430,13 +484,16 @@ paths:
               type: object
               required: [name]
               properties: {name: {$ref: "#/components/schemas/Name"}, description: {type: string}}
+            example: {name: lab, description: "Pick and place"}
       responses:
-        "201": {description: Created., content: {application/json: {schema: {$ref: "#/components/schemas/Library"}}}}
+        "201": {description: Created., content: {application/json: {schema: {$ref: "#/components/schemas/Library"}, example: {name: lab, description: "Pick and place", created_at: "2026-12-18T09:00:00Z"}}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
         "415": {$ref: "#/components/responses/Error"}
     get:
+      operationId: listLibraries
+      tags: [libraries]
       summary: List libraries
       responses:
         "200":
@@ -444,14 +501,18 @@ paths:
           content:
             application/json:
               schema: {type: object, required: [libraries], properties: {libraries: {type: array, items: {$ref: "#/components/schemas/Library"}}}}
+              example: {libraries: [{name: lab, description: "Pick and place", created_at: "2026-12-18T09:00:00Z"}]}
+        "401": {$ref: "#/components/responses/Error"}
   /v1/libraries/import:
     post:
+      operationId: importLibrary
+      tags: [libraries]
       summary: Import a library from an export document (every digest is checked)
       requestBody:
         required: true
         content: {application/json: {schema: {$ref: "#/components/schemas/LibraryExport"}}}
       responses:
-        "201": {description: Imported., content: {application/json: {schema: {$ref: "#/components/schemas/Library"}}}}
+        "201": {description: Imported., content: {application/json: {schema: {$ref: "#/components/schemas/Library"}, example: {name: lab, description: "Pick and place", created_at: "2026-12-18T09:00:00Z"}}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
@@ -461,6 +522,8 @@ paths:
   /v1/libraries/{lib}:
     parameters: [{$ref: "#/components/parameters/lib"}]
     get:
+      operationId: getLibrary
+      tags: [libraries]
       summary: A library and its skills
       responses:
         "200":
@@ -477,22 +540,31 @@ paths:
                   created_at: {type: string}
                   skills: {type: array, items: {$ref: "#/components/schemas/Skill"}}
         "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     delete:
+      operationId: deleteLibrary
+      tags: [libraries]
       summary: Delete a library with all its skills, versions, aliases and tags
       responses:
         "204": {description: Deleted.}
+        "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/export:
     parameters: [{$ref: "#/components/parameters/lib"}]
     get:
+      operationId: exportLibrary
+      tags: [libraries]
       summary: Export a library as one JSON document (every skill, version, alias and tag)
       responses:
         "200": {description: The export., content: {application/json: {schema: {$ref: "#/components/schemas/LibraryExport"}}}}
+        "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills:
     parameters: [{$ref: "#/components/parameters/lib"}]
     get:
+      operationId: listSkills
+      tags: [skills]
       summary: Skills of a library
       responses:
         "200":
@@ -500,15 +572,21 @@ paths:
           content:
             application/json:
               schema: {type: object, required: [skills], properties: {skills: {type: array, items: {$ref: "#/components/schemas/Skill"}}}}
+        "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}:
     parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}]
     get:
+      operationId: getSkill
+      tags: [skills]
       summary: A skill (latest version, aliases, tags)
       responses:
         "200": {description: The skill., content: {application/json: {schema: {$ref: "#/components/schemas/Skill"}}}}
+        "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     patch:
+      operationId: updateSkill
+      tags: [skills]
       summary: Change a skill's description or tags (tags are replaced as a whole)
       requestBody:
         required: true
@@ -523,10 +601,13 @@ paths:
       responses:
         "200": {description: The skill., content: {application/json: {schema: {$ref: "#/components/schemas/Skill"}}}}
         "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}/versions:
     parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}]
     post:
+      operationId: learnVersion
+      tags: [versions]
       summary: Learn a new version from a demo (identical demo + params returns the existing version)
       requestBody:
         required: true
@@ -544,11 +625,14 @@ paths:
             application/json:
               schema: {type: object, required: [version, job], properties: {version: {type: "null"}, job: {$ref: "#/components/schemas/Job"}}}
         "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
         "429": {$ref: "#/components/responses/TooMany"}
     get:
+      operationId: listVersions
+      tags: [versions]
       summary: Versions of a skill, oldest first
       responses:
         "200":
@@ -556,13 +640,16 @@ paths:
           content:
             application/json:
               schema: {type: object, required: [versions], properties: {versions: {type: array, items: {$ref: "#/components/schemas/Version"}}}}
+        "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}/versions/{n}:
     parameters:
       - {$ref: "#/components/parameters/lib"}
       - {$ref: "#/components/parameters/skill"}
-      - {name: n, in: path, required: true, schema: {type: integer, minimum: 1}}
+      - {name: n, in: path, required: true, schema: {type: integer, minimum: 1}, example: 3}
     get:
+      operationId: getVersion
+      tags: [versions]
       summary: One version (params, quality, lineage, digest; the skill document with include_skill=true)
       parameters:
         - {name: include_skill, in: query, schema: {type: boolean}}
@@ -575,10 +662,13 @@ paths:
           content: {application/json: {schema: {$ref: "#/components/schemas/Version"}}}
         "304": {$ref: "#/components/responses/NotModified"}
         "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}/aliases/{alias}:
     parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}, {$ref: "#/components/parameters/alias"}]
     get:
+      operationId: getAlias
+      tags: [aliases]
       summary: The version an alias points at
       responses:
         "200":
@@ -587,8 +677,11 @@ paths:
             application/json:
               schema: {type: object, required: [alias, version], properties: {alias: {type: string}, version: {type: integer}}}
         "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     put:
+      operationId: setAlias
+      tags: [aliases]
       summary: Point an alias (e.g. stable) at a version
       requestBody:
         required: true
@@ -602,15 +695,21 @@ paths:
             application/json:
               schema: {type: object, required: [alias, version], properties: {alias: {type: string}, version: {type: integer}}}
         "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     delete:
+      operationId: deleteAlias
+      tags: [aliases]
       summary: Remove an alias
       responses:
         "204": {description: Removed.}
+        "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}/trajectory:
     parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}]
     get:
+      operationId: getTrajectory
+      tags: [trajectories]
       summary: A trajectory for a new start and goal (the latest version unless version or alias is given)
       parameters:
         - {name: start, in: query, required: true, schema: {type: string}, description: "x,y,z"}
@@ -654,6 +753,8 @@ paths:
   /v1/libraries/{lib}/skills/{skill}/trajectories:
     parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}]
     post:
+      operationId: getTrajectories
+      tags: [trajectories]
       summary: Trajectories for a batch of start/goal pairs from one version
       requestBody:
         required: true
@@ -680,5 +781,6 @@ paths:
                   digest: {type: string}
                   trajectories: {type: array, items: {$ref: "trajectory.schema.json"}}
         "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}

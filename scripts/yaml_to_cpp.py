@@ -16,20 +16,30 @@ schemas = doc.setdefault("components", {}).setdefault("schemas", {})
 ref_re = re.compile(r"^([a-z_]+)\.schema\.json(?:#/\$defs/(\w+))?$")
 
 
-def rewrite(node):
+local_ref_re = re.compile(r"^#/\$defs/(\w+)$")
+
+
+def rewrite(node, owner=None):
+    """Rewrites $refs for the bundle: cross-file ones (x.schema.json#/$defs/d) and, inside the
+    schema file `owner`, local ones (#/$defs/d), which would dangle once its $defs move."""
     if isinstance(node, dict):
         out = {}
         for k, v in node.items():
             if k == "$ref" and isinstance(v, str):
                 m = ref_re.match(v)
+                local = local_ref_re.match(v)
                 if m:
                     v = "#/components/schemas/" + m.group(1) + ("." + m.group(2) if m.group(2) else "")
+                elif local and owner:
+                    v = f"#/components/schemas/{owner}.{local.group(1)}"
+                elif v.startswith("#/$defs/"):
+                    sys.exit(f"yaml_to_cpp: {v} outside a schema file")
             if k in ("$schema", "$id"):
                 continue
-            out[k] = rewrite(v)
+            out[k] = rewrite(v, owner)
         return out
     if isinstance(node, list):
-        return [rewrite(v) for v in node]
+        return [rewrite(v, owner) for v in node]
     return node
 
 
@@ -37,8 +47,8 @@ for path in sorted(source.parent.glob("*.schema.json")):
     name = path.name[: -len(".schema.json")]
     schema = json.loads(path.read_text())
     for d, body in schema.pop("$defs", {}).items():
-        schemas[f"{name}.{d}"] = rewrite(body)
-    schemas[name] = rewrite(schema)
+        schemas[f"{name}.{d}"] = rewrite(body, name)
+    schemas[name] = rewrite(schema, name)
 doc = rewrite(doc)
 text = json.dumps(doc, separators=(",", ":"))
 out_path = pathlib.Path(sys.argv[2])

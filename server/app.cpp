@@ -118,7 +118,10 @@ bool App::is_upload(const Request& r) const { return r.method == http::verb::pos
 
 std::optional<Response> App::check_auth(const Request& r) const {
   if (config_.token.empty()) return std::nullopt;
-  const bool write = r.method != http::verb::get && r.method != http::verb::head;
+  // The batch of trajectories is a POST only because its queries do not fit a URL: a read.
+  const bool batch_read = r.method == http::verb::post && r.path.starts_with("/v1/libraries/") &&
+                          r.path.ends_with("/trajectories");
+  const bool write = r.method != http::verb::get && r.method != http::verb::head && !batch_read;
   const bool open = r.path == "/healthz" || r.path == "/readyz";
   if (open || (!write && !config_.token_for_reads)) return std::nullopt;
   const std::string given = r.header(http::field::authorization);

@@ -84,6 +84,18 @@ add_test(NAME cli.learn_rollout_and_bad_input
 add_test(NAME api.mimicd_http
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_api.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(api.mimicd_http PROPERTIES TIMEOUT 300)
+# The served API document as tools read it: an independent validator (scripts/fetch_test_tools
+# installs the pinned npm package into MIMIC_TEST_TOOLS_DIR), operationIds, tags, examples.
+if(DEFINED ENV{MIMIC_CACHE_DIR})
+  set(MIMIC_TEST_TOOLS_DEFAULT "$ENV{MIMIC_CACHE_DIR}/test-tools")
+elseif(DEFINED ENV{XDG_CACHE_HOME})
+  set(MIMIC_TEST_TOOLS_DEFAULT "$ENV{XDG_CACHE_HOME}/mimic/test-tools")
+else()
+  set(MIMIC_TEST_TOOLS_DEFAULT "$ENV{HOME}/.cache/mimic/test-tools")
+endif()
+set(MIMIC_TEST_TOOLS_DIR "${MIMIC_TEST_TOOLS_DEFAULT}" CACHE PATH "The test suite's Node.js tools (scripts/fetch_test_tools)")
+add_test(NAME api.openapi_document
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_openapi_document.py $<TARGET_FILE:mimicd> ${MIMIC_TEST_TOOLS_DIR})
 add_test(NAME cli.server_commands
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/server_cli_test.sh $<TARGET_FILE:mimic> $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(cli.server_commands PROPERTIES TIMEOUT 300)

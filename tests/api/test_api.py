@@ -550,6 +550,9 @@ class Lifecycle(unittest.TestCase):
             for bad in ("bearer S3CRET", "Basic s3cret", "Bearer s3cret2", "Bearer", "s3cret", "Bearers3cret"):
                 self.assertEqual(s.request("POST", "/v1/libraries", {"name": "z"}, headers={"Authorization": bad}).status, 401, bad)
             self.assertEqual(s.request("GET", "/v1/libraries").status, 200)  # reads stay open
+            # The batch of trajectories is a read sent as a POST: open too (404: no such skill).
+            batch = {"requests": [{"start": [0, 0, 0], "goal": [0.1, 0, 0]}]}
+            self.assertEqual(s.request("POST", "/v1/libraries/x/skills/none/trajectories", batch).status, 404)
         finally:
             s.stop()
             shutil.rmtree(s.data_dir, ignore_errors=True)
@@ -557,6 +560,8 @@ class Lifecycle(unittest.TestCase):
         try:
             self.assertEqual(r.request("GET", "/v1/libraries").status, 401)
             self.assertEqual(r.request("GET", "/healthz").status, 200)
+            batch = {"requests": [{"start": [0, 0, 0], "goal": [0.1, 0, 0]}]}
+            self.assertEqual(r.request("POST", "/v1/libraries/x/skills/none/trajectories", batch).status, 401)
             self.assertEqual(r.request("GET", "/v1/libraries", headers={"Authorization": "Bearer s3cret"}).status, 200)
         finally:
             r.stop()
