@@ -6,8 +6,7 @@
 #include "core/json_codec.hpp"
 #include "learn/features/gap_filling.hpp"
 #include "learn/features/mean_filter.hpp"
-#include "learn/recording/archive_extract.hpp"
-#include "learn/recording/realsense_bag.hpp"
+#include "learn/recording/recording_kind.hpp"
 #include "learn/features/track_plot.hpp"
 #include "server/app.hpp"
 #include "server/jobs.hpp"
@@ -21,6 +20,23 @@ namespace {
 
 std::int64_t demo_id(const Request& r) { return path_id(r, "id", "demo"); }
 
+// The declared format against what the bytes are (recording/recording_kind.hpp, as the client
+// sniffs them): a zip sent as text/csv is refused now, not failed later by the job.
+void refuse_mismatched_body(const std::string& format, recording::RecordingKind kind) {
+  const std::string actual = recording::upload_format_of(kind);
+  if (format == "archive" && actual != "archive")
+    throw ApiError(http::status::unsupported_media_type, "unsupported_format",
+                   "the body is not an archive of frames (zip, tar, tar.gz, tar.xz, tar.zst) but " +
+                       recording::describe(kind), "body");
+  if (format == "bag" && actual != "bag")
+    throw ApiError(http::status::unsupported_media_type, "unsupported_format",
+                   "the body is not a rosbag v2 (.bag) file but " + recording::describe(kind), "body");
+  if ((format == "csv" || format == "json") && (actual == "archive" || actual == "bag"))
+    throw ApiError(http::status::unsupported_media_type, "unsupported_format",
+                   "the body is " + recording::describe(kind) + ", not " + format + ": send it as " +
+                       recording::media_type_of(kind) + " (or ?format=" + actual + ")", "body");
+}
+
 Response upload(App& app, Request& r) {
   if (!r.upload_path) throw ApiError(http::status::bad_request, "bad_request", "the recording is the request body");
   struct Cleanup {  // the partial upload never outlives the request
@@ -33,11 +49,7 @@ Response upload(App& app, Request& r) {
   const UploadQuery query = parse_upload_query(app, r);  // checked before the body too
   const std::string& format = query.format;
   if (r.upload_size == 0) throw ApiError(http::status::bad_request, "empty_body", "the recording is empty", "body");
-  if (format == "archive" && !(r.upload_path && recording::looks_like_archive(*r.upload_path)))
-    throw ApiError(http::status::unsupported_media_type, "unsupported_format",
-                   "the body is not an archive of frames (zip, tar, tar.gz, tar.xz, tar.zst)", "body");
-  if (format == "bag" && !(r.upload_path && recording::looks_like_bag(*r.upload_path)))
-    throw ApiError(http::status::unsupported_media_type, "unsupported_format", "the body is not a rosbag v2 (.bag) file", "body");
+  refuse_mismatched_body(format, recording::sniff_recording(*r.upload_path));
   const DataDir::Stored stored = app.data().store_upload(*r.upload_path, format);
   // Sent again (a retry after a lost reply): the demo the first one made, and no new work.
   const storage::RecordingRow recording{stored.sha256, stored.size, format, ""};

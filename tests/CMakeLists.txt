@@ -51,7 +51,8 @@ target_link_libraries(write_derived_images PRIVATE mimic_testimages ${OpenCV_LIB
 target_include_directories(write_derived_images SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 find_package(LibArchive REQUIRED)
 mimic_test(test_recording LINKS mimic_recording LibArchive::LibArchive SOURCES unit/recording/archive_extract_test.cpp
-  unit/recording/depth_align_test.cpp unit/recording/frame_pairing_test.cpp unit/recording/read_ahead_test.cpp)
+  unit/recording/depth_align_test.cpp unit/recording/frame_pairing_test.cpp unit/recording/read_ahead_test.cpp
+  unit/recording/recording_kind_test.cpp)
 mimic_test(test_storage LINKS mimic_storage SOURCES unit/storage/storage_test.cpp)
 mimic_test(test_server LINKS mimic_server SOURCES unit/server/server_query_test.cpp unit/server/server_router_test.cpp
   unit/server/server_caching_test.cpp unit/server/server_negotiation_test.cpp unit/server/jobs_test.cpp)

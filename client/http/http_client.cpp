@@ -1,92 +1,147 @@
 #include "client/http/http_client.hpp"
 
-#include <boost/asio/connect.hpp>
-#include <boost/asio/ip/tcp.hpp>
-#include <boost/beast/core.hpp>
-#include <boost/beast/http.hpp>
+#include <curl/curl.h>
+
+#include <cstdio>
+#include <memory>
 
 namespace mimic::cli {
-namespace beast = boost::beast;
-namespace http = beast::http;
-namespace net = boost::asio;
-using tcp = net::ip::tcp;
+namespace {
+
+// libcurl's global state, set up once before the first handle (curl_global_init is not
+// thread-safe in every release, and a function-local static is).
+void ensure_curl() {
+  static const bool ready = [] {
+    if (curl_global_init(CURL_GLOBAL_DEFAULT) != CURLE_OK) throw ConnectionError("libcurl failed to initialize");
+    return true;
+  }();
+  (void)ready;
+}
+
+struct Handle {
+  Handle() : easy(curl_easy_init()) {
+    if (!easy) throw ConnectionError("libcurl could not make a handle");
+  }
+  ~Handle() {
+    curl_slist_free_all(headers);
+    curl_easy_cleanup(easy);
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  void header(const std::string& line) { headers = curl_slist_append(headers, line.c_str()); }
+  CURL* easy;
+  curl_slist* headers = nullptr;
+};
+
+std::size_t append_body(char* data, std::size_t size, std::size_t n, void* out) {
+  static_cast<std::string*>(out)->append(data, size * n);
+  return size * n;
+}
+
+std::size_t read_file(char* buffer, std::size_t size, std::size_t n, void* file) {
+  return std::fread(buffer, size, n, static_cast<std::FILE*>(file));
+}
+
+int report_progress(void* callback, curl_off_t, curl_off_t, curl_off_t total, curl_off_t sent) {
+  (*static_cast<const UploadProgress*>(callback))(static_cast<std::uint64_t>(sent), static_cast<std::uint64_t>(total));
+  return 0;
+}
+
+}  // namespace
 
 nlohmann::json HttpReply::json() const {
   try {
     return nlohmann::json::parse(body);
   } catch (const nlohmann::json::exception&) {
-    throw ServerError("the server's answer is not JSON (HTTP " + std::to_string(status) + ")");
+    throw ServerError("the server's answer is not JSON (HTTP " + std::to_string(status) + ")", status);
   }
 }
 
 HttpClient::HttpClient(const std::string& url, std::string token) : url_(url), token_(std::move(token)) {
-  const std::string prefix = "http://";
-  if (url.rfind(prefix, 0) != 0) throw std::runtime_error("--server must be an http:// URL, got '" + url + "'");
-  std::string rest = url.substr(prefix.size());
-  if (const auto slash = rest.find('/'); slash != std::string::npos) rest = rest.substr(0, slash);
-  const auto colon = rest.rfind(':');
-  host_ = colon == std::string::npos ? rest : rest.substr(0, colon);
-  port_ = colon == std::string::npos ? "80" : rest.substr(colon + 1);
-  if (host_.empty()) throw std::runtime_error("--server has no host: '" + url + "'");
+  const auto scheme_end = url.find("://");
+  const std::string scheme = scheme_end == std::string::npos ? "" : url.substr(0, scheme_end);
+  if (scheme != "http" && scheme != "https")
+    throw std::runtime_error("--server must be an http:// or https:// URL, got '" + url + "'");
+  const std::string rest = url.substr(scheme_end + 3);
+  if (rest.empty() || rest[0] == '/' || rest[0] == ':') throw std::runtime_error("--server has no host: '" + url + "'");
+  if (rest.find_first_of("?#") != std::string::npos)
+    throw std::runtime_error("--server must not have a query or fragment: '" + url + "'");
+  base_ = url;
+  while (base_.ends_with("/")) base_.pop_back();
 }
 
 namespace {
 
-template <class Body>
-HttpReply exchange(const std::string& host, const std::string& port, const std::string& url,
-                   http::request<Body>& req) {
-  try {
-    net::io_context ioc;
-    tcp::resolver resolver(ioc);
-    beast::tcp_stream stream(ioc);
-    stream.expires_after(std::chrono::seconds(30));
-    stream.connect(resolver.resolve(host, port));
-    stream.expires_never();
-    http::write(stream, req);
-    beast::flat_buffer buffer;
-    http::response_parser<http::string_body> parser;
-    parser.body_limit(1ull << 32);
-    stream.expires_after(std::chrono::minutes(10));
-    http::read(stream, buffer, parser);
-    beast::error_code ec;
-    stream.socket().shutdown(tcp::socket::shutdown_both, ec);
-    HttpReply r;
-    r.status = static_cast<int>(parser.get().result_int());
-    r.content_type = std::string(parser.get()[http::field::content_type]);
-    r.body = std::move(parser.get().body());
-    return r;
-  } catch (const beast::system_error& e) {
-    throw ServerError("cannot reach mimicd at " + url + ": " + e.code().message());
-  }
+HttpReply perform(Handle& h, const std::string& url, const std::string& server) {
+  HttpReply r;
+  char error[CURL_ERROR_SIZE] = "";
+  curl_easy_setopt(h.easy, CURLOPT_URL, url.c_str());
+  curl_easy_setopt(h.easy, CURLOPT_HTTPHEADER, h.headers);
+  curl_easy_setopt(h.easy, CURLOPT_USERAGENT, "mimic");
+  curl_easy_setopt(h.easy, CURLOPT_WRITEFUNCTION, append_body);
+  curl_easy_setopt(h.easy, CURLOPT_WRITEDATA, &r.body);
+  curl_easy_setopt(h.easy, CURLOPT_ERRORBUFFER, error);
+  curl_easy_setopt(h.easy, CURLOPT_NOSIGNAL, 1L);
+  curl_easy_setopt(h.easy, CURLOPT_CONNECTTIMEOUT, 30L);
+  // No total timeout (a long upload or trajectory is fine), but a stalled transfer ends: under
+  // 1 byte/s for 10 minutes.
+  curl_easy_setopt(h.easy, CURLOPT_LOW_SPEED_LIMIT, 1L);
+  curl_easy_setopt(h.easy, CURLOPT_LOW_SPEED_TIME, 600L);
+  const CURLcode rc = curl_easy_perform(h.easy);
+  if (rc != CURLE_OK)
+    throw ConnectionError("cannot reach mimicd at " + server + ": " + (error[0] ? error : curl_easy_strerror(rc)));
+  long status = 0;
+  curl_easy_getinfo(h.easy, CURLINFO_RESPONSE_CODE, &status);
+  r.status = static_cast<int>(status);
+  const char* type = nullptr;
+  curl_easy_getinfo(h.easy, CURLINFO_CONTENT_TYPE, &type);
+  if (type) r.content_type = type;
+  return r;
 }
 
 }  // namespace
 
 HttpReply HttpClient::request(const std::string& method, const std::string& target, const std::string& body,
                               const std::string& content_type) {
-  http::request<http::string_body> req{http::string_to_verb(method), target, 11};
-  req.set(http::field::host, host_);
-  req.set(http::field::user_agent, "mimic");
-  if (!token_.empty()) req.set(http::field::authorization, "Bearer " + token_);
-  if (!body.empty()) {
-    req.set(http::field::content_type, content_type);
-    req.body() = body;
+  ensure_curl();
+  Handle h;
+  if (!token_.empty()) h.header("Authorization: Bearer " + token_);
+  if (method == "HEAD") {
+    curl_easy_setopt(h.easy, CURLOPT_NOBODY, 1L);
+  } else if (method != "GET") {
+    curl_easy_setopt(h.easy, CURLOPT_CUSTOMREQUEST, method.c_str());
   }
-  req.prepare_payload();
-  return exchange(host_, port_, url_, req);
+  if (!body.empty() || method == "POST" || method == "PUT" || method == "PATCH") {
+    h.header("Content-Type: " + content_type);
+    curl_easy_setopt(h.easy, CURLOPT_POSTFIELDS, body.data());
+    curl_easy_setopt(h.easy, CURLOPT_POSTFIELDSIZE_LARGE, static_cast<curl_off_t>(body.size()));
+  }
+  return perform(h, base_ + target, url_);
 }
 
-HttpReply HttpClient::upload(const std::string& target, const std::string& path, const std::string& content_type) {
-  http::request<http::file_body> req{http::verb::post, target, 11};
-  req.set(http::field::host, host_);
-  req.set(http::field::user_agent, "mimic");
-  req.set(http::field::content_type, content_type);
-  if (!token_.empty()) req.set(http::field::authorization, "Bearer " + token_);
-  beast::error_code ec;
-  req.body().open(path.c_str(), beast::file_mode::scan, ec);
-  if (ec) throw std::runtime_error("cannot read " + path + ": " + ec.message());
-  req.prepare_payload();
-  return exchange(host_, port_, url_, req);
+HttpReply HttpClient::upload(const std::string& target, const std::string& path, const std::string& content_type,
+                             const UploadProgress& progress) {
+  ensure_curl();
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
+  if (!file) throw std::runtime_error("cannot read " + path);
+  std::fseek(file.get(), 0, SEEK_END);
+  const long size = std::ftell(file.get());
+  std::fseek(file.get(), 0, SEEK_SET);
+  if (size < 0) throw std::runtime_error("cannot read " + path);
+  Handle h;
+  if (!token_.empty()) h.header("Authorization: Bearer " + token_);
+  h.header("Content-Type: " + content_type);
+  h.header("Expect:");  // the body follows at once: no wait for a 100 Continue
+  curl_easy_setopt(h.easy, CURLOPT_POST, 1L);
+  curl_easy_setopt(h.easy, CURLOPT_READFUNCTION, read_file);
+  curl_easy_setopt(h.easy, CURLOPT_READDATA, file.get());
+  curl_easy_setopt(h.easy, CURLOPT_POSTFIELDSIZE_LARGE, static_cast<curl_off_t>(size));
+  if (progress) {
+    curl_easy_setopt(h.easy, CURLOPT_NOPROGRESS, 0L);
+    curl_easy_setopt(h.easy, CURLOPT_XFERINFOFUNCTION, report_progress);
+    curl_easy_setopt(h.easy, CURLOPT_XFERINFODATA, &progress);
+  }
+  return perform(h, base_ + target, url_);
 }
 
 const HttpReply& HttpClient::expect_ok(const HttpReply& r) {
@@ -99,7 +154,7 @@ const HttpReply& HttpClient::expect_ok(const HttpReply& r) {
   } catch (const std::exception&) {
     line += ": " + r.body.substr(0, 200);
   }
-  throw ServerError(line);
+  throw ServerError(line, r.status);
 }
 
 std::string url_encode(const std::string& s) {

@@ -3,6 +3,7 @@
 find_package(LibArchive REQUIRED)
 add_library(mimic_recording
   archive_extract.cpp
+  recording_kind.cpp
   recording_config.cpp
   frame_folder.cpp
   open_recording.cpp

@@ -3,13 +3,13 @@
 #include <archive.h>
 #include <archive_entry.h>
 
-#include <array>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <vector>
 
 #include "core/error.hpp"
+#include "learn/recording/recording_kind.hpp"
 
 namespace mimic::recording {
 namespace fs = std::filesystem;
@@ -43,18 +43,7 @@ struct ArchiveCloser {
 
 }  // namespace
 
-bool looks_like_archive(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::array<unsigned char, 512> head{};
-  in.read(reinterpret_cast<char*>(head.data()), head.size());
-  const auto n = static_cast<std::size_t>(in.gcount());
-  const auto starts = [&](std::initializer_list<unsigned char> magic) {
-    return n >= magic.size() && std::equal(magic.begin(), magic.end(), head.begin());
-  };
-  if (starts({'P', 'K', 3, 4}) || starts({'P', 'K', 5, 6})) return true;  // zip (or an empty one)
-  if (starts({0x1f, 0x8b}) || starts({0xfd, '7', 'z', 'X', 'Z', 0}) || starts({0x28, 0xb5, 0x2f, 0xfd})) return true;
-  return n >= 262 && std::equal(head.begin() + 257, head.begin() + 262, "ustar");
-}
+bool looks_like_archive(const std::string& path) { return upload_format_of(sniff_recording(path)) == "archive"; }
 
 std::uint64_t extract_archive(const std::string& path, const std::string& dest, const ArchiveLimits& limits) {
   std::unique_ptr<archive, ArchiveCloser> a(archive_read_new());

@@ -5,12 +5,12 @@
 
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <optional>
 
 #include "core/error.hpp"
 #include "learn/recording/depth_align.hpp"
 #include "learn/recording/frame_pairing.hpp"
+#include "learn/recording/recording_kind.hpp"
 
 namespace mimic::recording {
 namespace {
@@ -352,12 +352,7 @@ class BagSource final : public FrameSource {
 
 }  // namespace
 
-bool looks_like_bag(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  char head[13] = {};
-  in.read(head, 13);
-  return in.gcount() == 13 && std::memcmp(head, "#ROSBAG V2.0\n", 13) == 0;
-}
+bool looks_like_bag(const std::string& path) { return sniff_recording(path) == RecordingKind::bag; }
 
 std::unique_ptr<FrameSource> open_realsense_bag(const std::string& path, const BagLimits& limits) {
   return std::make_unique<BagSource>(path, limits);

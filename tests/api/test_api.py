@@ -3,6 +3,7 @@
 response held to the OpenAPI document; restart with pending and interrupted jobs; the data-folder
 lock; a newer database refused; auth; upload limits; export -> import -> identical trajectories.
 Usage: test_api.py MIMICD_BINARY EXAMPLE_CSV"""
+import io
 import json
 import math
 import os
@@ -13,6 +14,7 @@ import subprocess
 import sys
 import tempfile
 import unittest
+import zipfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from mimicd_harness import Server, ServerTestCase  # noqa: E402
@@ -366,6 +368,18 @@ class Api(ServerTestCase):
         self.call("POST", "/v1/demos", CSV, 415)  # no format, no Content-Type
         self.call("POST", "/v1/demos?format=bag", CSV, 415)
         self.call("POST", "/v1/demos", CSV, 415, content_type="application/zip")
+        # A declared CSV or JSON whose bytes are an archive or a bag: refused before any job, with
+        # the media type to send it as (the zip once failed later, "unknown column 'PK...'").
+        before = len(self.call("GET", "/v1/jobs?limit=1000", status=200).json()["jobs"])
+        zipped = io.BytesIO()
+        with zipfile.ZipFile(zipped, "w") as z:
+            z.writestr("demo.csv", CSV)
+        for ctype, body, media in (("text/csv", zipped.getvalue(), "application/zip"),
+                                   ("application/json", b"#ROSBAG V2.0\n" + bytes(64), "application/x-rosbag")):
+            err = self.call("POST", "/v1/demos", body, 415, content_type=ctype).json()
+            self.assertEqual((err["code"], err["field"]), ("unsupported_format", "body"))
+            self.assertIn(media, err["detail"])
+        self.assertEqual(len(self.call("GET", "/v1/jobs?limit=1000", status=200).json()["jobs"]), before)
         self.call("POST", "/v1/demos?format=csv", b"", 400)
         self.call("POST", "/v1/demos?format=csv&learn=nolib/skill", CSV, 404)
         self.call("POST", "/v1/demos?format=csv&learn=noslash", CSV, 400)
