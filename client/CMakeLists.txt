@@ -6,6 +6,8 @@ add_executable(mimic
   cli_values.cpp
   files.cpp
   demo_overlay.cpp
+  output.cpp
+  pack_folder.cpp
   commands/learn.cpp
   commands/rollout.cpp
   commands/rollout_options.cpp
@@ -13,8 +15,15 @@ add_executable(mimic
   commands/track.cpp
   commands/synth.cpp
   commands/server_commands.cpp
+  commands/server_calls.cpp
+  commands/upload.cpp
+  commands/demo_commands.cpp
+  commands/library_commands.cpp
+  commands/trajectory_commands.cpp
+  commands/completion.cpp
   commands/execute.cpp)
+find_package(LibArchive REQUIRED)  # a folder of frames is uploaded as a tar
 target_link_libraries(mimic PRIVATE mimic_features mimic_hands mimic_imageio mimic_extract mimic_synth mimic_sim mimic_http_client
-                                    CLI11::CLI11)
+                                    mimic_recording LibArchive::LibArchive CLI11::CLI11)
 mimic_export_headers(mimic client)
 mimic_warnings(mimic)

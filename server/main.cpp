@@ -63,8 +63,10 @@ int main(int argc, char** argv) {
     HttpServer server(app);
     const std::uint16_t port = server.listen(config.address, config.port);
     // Said before the port file appears: whoever waits for the file finds this line written.
+    // An IPv6 address goes in brackets in a URL (http://[::1]:8080).
+    const std::string host = config.address.find(':') != std::string::npos ? "[" + config.address + "]" : config.address;
     std::fprintf(stderr, "mimicd: listening on http://%s:%u, data in %s (%d interrupted job(s) requeued, %zu partial upload(s) removed)\n",
-                 config.address.c_str(), port, config.data_dir.c_str(), requeued, data.partial_uploads_removed());
+                 host.c_str(), port, config.data_dir.c_str(), requeued, data.partial_uploads_removed());
     if (!config.port_file.empty()) {
       const std::string tmp = config.port_file + ".tmp";
       std::ofstream(tmp) << port << "\n";

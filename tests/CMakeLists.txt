@@ -97,6 +97,12 @@ endif()
 set(MIMIC_TEST_TOOLS_DIR "${MIMIC_TEST_TOOLS_DEFAULT}" CACHE PATH "The test suite's Node.js tools (scripts/fetch_test_tools)")
 add_test(NAME api.openapi_document
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_openapi_document.py $<TARGET_FILE:mimicd> ${MIMIC_TEST_TOOLS_DIR})
+# Every client command against real servers: each recording kind uploaded as its bytes say,
+# --json, exit statuses, https with a path prefix, IPv6, bash completion.
+add_test(NAME cli.client_commands
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/client_test.py $<TARGET_FILE:mimic> $<TARGET_FILE:mimicd>
+    ${MIMIC_ROOT}/examples/pick-and-place.csv $<TARGET_FILE:make_test_recording> ${MIMIC_TESTDATA_DIR}/hands)
+set_tests_properties(cli.client_commands PROPERTIES TIMEOUT 600)
 add_test(NAME cli.server_commands
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/server_cli_test.sh $<TARGET_FILE:mimic> $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(cli.server_commands PROPERTIES TIMEOUT 300)

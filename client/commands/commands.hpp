@@ -6,6 +6,11 @@
 
 namespace mimic::cli {
 
+// Exit status: 0 done; 1 bad input (InputError, files); 2 bad usage (the command line);
+// 3 the task ran and failed (ExitStatus: a failed job, a failed execution); 4 the server refused
+// (ServerError: an HTTP error); 5 no server answered (ConnectionError). docs/cli.md lists them.
+inline constexpr int kExitTaskFailed = 3, kExitServerRefused = 4, kExitNoServer = 5;
+
 // A command that ran but whose outcome is a failure (a failed task): its own exit status, so
 // scripts tell it from bad input (1) and bad usage (2).
 struct ExitStatus {
@@ -21,8 +26,15 @@ void add_hands(CLI::App& app);
 void add_track(CLI::App& app);
 // synth: synthesized RGB-D demonstrations with ground truth.
 void add_synth(CLI::App& app);
-// upload, demos, skills, versions, alias, trajectory, export, import (talk to mimicd).
+// version, upload, demos, jobs, libraries, skills, versions, alias, trajectory, trajectories,
+// export, import (talk to mimicd; server_commands.cpp registers them all).
 void add_server_commands(CLI::App& app);
+void add_upload(CLI::App& app);
+void add_demo_commands(CLI::App& app);
+void add_library_commands(CLI::App& app);
+void add_trajectory_commands(CLI::App& app);
+// completion: a bash completion script made from the commands themselves.
+void add_completion(CLI::App& app);
 // execute: a trajectory on the simulated Panda (sim/).
 void add_execute(CLI::App& app);
 

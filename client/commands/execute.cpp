@@ -8,6 +8,7 @@
 
 #include "client/cli_values.hpp"
 #include "client/commands/commands.hpp"
+#include "client/commands/rollout_options.hpp"
 #include "client/commands/server_options.hpp"
 #include "client/demo_overlay.hpp"
 #include "client/files.hpp"
@@ -22,24 +23,28 @@ namespace mimic::cli {
 namespace {
 
 struct Options {
-  std::string ref, start, goal, trajectory_file, scene = "paper", write_scene, law = "tracking";
+  std::string ref, trajectory_file, scene = "paper", write_scene, law = "tracking";
   std::string log_file, plot_file, report_file, demo_file;
   sim::ExecutionOptions run;
+  RolloutOptions rollout;  // with a skill: the trajectory's query, as `mimic trajectory` sends it
 };
 
 Trajectory fetch(const Options& o, const ServerOptions& server) {
   if (!o.trajectory_file.empty()) {
     if (!o.ref.empty()) throw InputError("--trajectory", "give a skill or a trajectory file, not both");
+    if (!o.rollout.start.empty() || !o.rollout.goal.empty() || !rollout_query(o.rollout).empty())
+      throw InputError("--trajectory", "is executed as it is: the rollout options (--start, --goal, --tau, ...) are for a skill");
     if (o.trajectory_file.ends_with(".csv")) return trajectory_from_csv(read_file(o.trajectory_file));
     return trajectory_from_json(read_json_file(o.trajectory_file, "--trajectory"));
   }
   if (o.ref.empty()) throw InputError("skill", "give LIB/SKILL with --start and --goal, or --trajectory FILE");
-  if (o.start.empty() || o.goal.empty()) throw InputError("--start", "a skill needs --start and --goal");
+  if (o.rollout.start.empty() || o.rollout.goal.empty()) throw InputError("--start", "a skill needs --start and --goal");
   const SkillRef r = parse_skill_ref(o.ref, true);
-  parse_point(o.start, "--start");
-  parse_point(o.goal, "--goal");
+  parse_point(o.rollout.start, "--start");
+  parse_point(o.rollout.goal, "--goal");
   HttpClient c = server.client();
-  return trajectory_from_json(HttpClient::expect_ok(c.request("GET", r.trajectory_query(o.start, o.goal, "json"))).json());
+  const std::string target = r.trajectory_query(o.rollout.start, o.rollout.goal, "json") + rollout_query(o.rollout);
+  return trajectory_from_json(HttpClient::expect_ok(c.request("GET", target)).json());
 }
 
 std::optional<sim::Scene> load_scene(const Options& o, const Trajectory& t) {
@@ -56,8 +61,7 @@ void add_execute(CLI::App& app) {
       "execute", "Execute a trajectory on the simulated Panda (Bullet, Cartesian impedance control) and report");
   auto server = add_server_options(cmd);
   cmd->add_option("skill", o->ref, "LIB/SKILL, LIB/SKILL:N or LIB/SKILL@alias (fetched from mimicd)");
-  cmd->add_option("--start", o->start, "Start x,y,z (with a skill)");
-  cmd->add_option("--goal", o->goal, "Goal x,y,z (with a skill)");
+  add_rollout_options(cmd, o->rollout, false, false);  // with a skill: --start, --goal, --tau, --dt, ...
   cmd->add_option("--trajectory", o->trajectory_file, "A trajectory file (.json or .csv) instead of a skill")
       ->check(CLI::ExistingFile);
   cmd->add_option("--scene", o->scene, "paper (built around the trajectory), none, or a scene JSON file")
@@ -116,7 +120,7 @@ void add_execute(CLI::App& app) {
     if (r.has_task) {
       std::printf("task: %s (payload at %.3f, %.3f, %.3f)\n", r.success ? "success" : "FAILED", r.payload_final.x(),
                   r.payload_final.y(), r.payload_final.z());
-      if (!r.success) throw ExitStatus{3, "task failed: the payload did not end inside the goal region"};
+      if (!r.success) throw ExitStatus{kExitTaskFailed, "task failed: the payload did not end inside the goal region"};
     }
   });
 }

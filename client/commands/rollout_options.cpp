@@ -14,8 +14,9 @@ std::string query_number(double v) {
 }
 }  // namespace
 
-void add_rollout_options(CLI::App* cmd, RolloutOptions& o, bool goal_required) {
-  cmd->add_option("--start", o.start, "Start position x,y,z (m)")->required();
+void add_rollout_options(CLI::App* cmd, RolloutOptions& o, bool goal_required, bool start_required) {
+  auto* start = cmd->add_option("--start", o.start, "Start position x,y,z (m)");
+  if (start_required) start->required();
   auto* goal = cmd->add_option("--goal", o.goal, goal_required ? "Goal position x,y,z (m)"
                                                                : "Goal position x,y,z (m); default the demo's goal");
   if (goal_required) goal->required();

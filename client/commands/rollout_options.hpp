@@ -17,9 +17,10 @@ struct RolloutOptions {
   bool stop_at_tau = false;
 };
 
-// --start, --goal (required when goal_required), --start-velocity, --start-orientation,
+// --start (required unless start_required is false: `mimic execute --trajectory FILE` needs
+// none), --goal (required when goal_required), --start-velocity, --start-orientation,
 // --goal-orientation, --duration (or --tau), --dt, --goal-tolerance, --max-overtime, --stop-at-tau.
-void add_rollout_options(CLI::App* cmd, RolloutOptions& o, bool goal_required);
+void add_rollout_options(CLI::App* cmd, RolloutOptions& o, bool goal_required, bool start_required = true);
 
 // Offline: the request, each value checked and an error naming the option.
 RolloutRequest rollout_request(const RolloutOptions& o);

@@ -57,7 +57,8 @@ nlohmann::json HttpReply::json() const {
   }
 }
 
-HttpClient::HttpClient(const std::string& url, std::string token) : url_(url), token_(std::move(token)) {
+HttpClient::HttpClient(const std::string& url, std::string token, std::string ca_file)
+    : url_(url), token_(std::move(token)), ca_file_(std::move(ca_file)) {
   const auto scheme_end = url.find("://");
   const std::string scheme = scheme_end == std::string::npos ? "" : url.substr(0, scheme_end);
   if (scheme != "http" && scheme != "https")
@@ -72,7 +73,7 @@ HttpClient::HttpClient(const std::string& url, std::string token) : url_(url), t
 
 namespace {
 
-HttpReply perform(Handle& h, const std::string& url, const std::string& server) {
+HttpReply perform(Handle& h, const std::string& url, const std::string& server, const std::string& ca_file) {
   HttpReply r;
   char error[CURL_ERROR_SIZE] = "";
   curl_easy_setopt(h.easy, CURLOPT_URL, url.c_str());
@@ -82,6 +83,7 @@ HttpReply perform(Handle& h, const std::string& url, const std::string& server) 
   curl_easy_setopt(h.easy, CURLOPT_WRITEDATA, &r.body);
   curl_easy_setopt(h.easy, CURLOPT_ERRORBUFFER, error);
   curl_easy_setopt(h.easy, CURLOPT_NOSIGNAL, 1L);
+  if (!ca_file.empty()) curl_easy_setopt(h.easy, CURLOPT_CAINFO, ca_file.c_str());
   curl_easy_setopt(h.easy, CURLOPT_CONNECTTIMEOUT, 30L);
   // No total timeout (a long upload or trajectory is fine), but a stalled transfer ends: under
   // 1 byte/s for 10 minutes.
@@ -116,7 +118,7 @@ HttpReply HttpClient::request(const std::string& method, const std::string& targ
     curl_easy_setopt(h.easy, CURLOPT_POSTFIELDS, body.data());
     curl_easy_setopt(h.easy, CURLOPT_POSTFIELDSIZE_LARGE, static_cast<curl_off_t>(body.size()));
   }
-  return perform(h, base_ + target, url_);
+  return perform(h, base_ + target, url_, ca_file_);
 }
 
 HttpReply HttpClient::upload(const std::string& target, const std::string& path, const std::string& content_type,
@@ -141,7 +143,7 @@ HttpReply HttpClient::upload(const std::string& target, const std::string& path,
     curl_easy_setopt(h.easy, CURLOPT_XFERINFOFUNCTION, report_progress);
     curl_easy_setopt(h.easy, CURLOPT_XFERINFODATA, &progress);
   }
-  return perform(h, base_ + target, url_);
+  return perform(h, base_ + target, url_, ca_file_);
 }
 
 const HttpReply& HttpClient::expect_ok(const HttpReply& r) {

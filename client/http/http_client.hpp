@@ -39,8 +39,9 @@ using UploadProgress = std::function<void(std::uint64_t sent, std::uint64_t tota
 
 class HttpClient {
  public:
-  // url: http[s]://HOST[:PORT][/PREFIX]; token: sent as Authorization: Bearer when not empty.
-  HttpClient(const std::string& url, std::string token);
+  // url: http[s]://HOST[:PORT][/PREFIX]; token: sent as Authorization: Bearer when not empty;
+  // ca_file: PEM certificates to trust for https (default: the system's).
+  HttpClient(const std::string& url, std::string token, std::string ca_file = "");
   // target: the API path and query, e.g. "/v1/demos?limit=10" (the prefix is added).
   HttpReply request(const std::string& method, const std::string& target, const std::string& body = "",
                     const std::string& content_type = "application/json");
@@ -51,7 +52,7 @@ class HttpClient {
   const std::string& url() const { return url_; }
 
  private:
-  std::string url_, base_, token_;  // base_: scheme://authority/prefix, without a trailing slash
+  std::string url_, base_, token_, ca_file_;  // base_: scheme://authority/prefix, without a trailing slash
 };
 
 // Percent-encodes a query value or path segment.

@@ -39,7 +39,8 @@ expect_error() {
   shift 2
   "$mimic" "$@" >"$work/out" 2>"$work/err"
   local rc=$? lines
-  lines=$(wc -l <"$work/err")
+  # One line says what went wrong (progress lines may precede it when stderr is no terminal).
+  lines=$(grep -c '^mimic: ' "$work/err")
   if [[ $rc -eq 0 ]]; then fail "$name: exit 0"; return; fi
   if [[ $lines -ne 1 ]]; then fail "$name: $lines lines: $(cat "$work/err")"; return; fi
   grep -qF -- "$want" "$work/err" || { fail "$name: '$want' not in $(cat "$work/err")"; return; }
@@ -108,9 +109,9 @@ expect_error "missing version" "has no version 9" trajectory paper/sponge-to-box
 expect_error "bad start" "(field start)" trajectory paper/sponge-to-box --start 0,0 --goal 1,1,1 "${S[@]}"
 expect_error "bad skill ref" "expected LIB/SKILL" versions paper "${S[@]}"
 expect_error "bad param" "(field bases)" upload "$example" --learn paper/x --param bases=1 "${S[@]}"
-expect_error "param syntax" "--param must be KEY=VALUE" upload "$example" --learn paper/x --param bases "${S[@]}"
+expect_error "param syntax" "--param: must be KEY=VALUE" upload "$example" --learn paper/x --param bases "${S[@]}"
 expect_error "import conflict" "HTTP 409 conflict" import "$work/paper.json" --server "$URL_b"
-expect_error "not a url" "--server must be an http:// URL" demos --server localhost:8080
+expect_error "not a url" "--server must be an http:// or https:// URL" demos --server localhost:8080
 
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]

@@ -173,7 +173,7 @@ with tempfile.TemporaryDirectory(prefix="mimic-execute-") as tmp:
         check(r.returncode == 0 and served.get("task", {}).get("success"),
               f"execute a skill fetched from mimicd ({r.stdout.strip()} {r.stderr.strip()[:200]})")
         r = run("execute", "paper/no-such-skill", "--start", point(start), "--goal", point(goal), "--server", url)
-        one_line_error(r, 1, "no-such-skill", "an unknown skill on the server")
+        one_line_error(r, 4, "no-such-skill", "an unknown skill on the server (4: the server refused)")
     finally:
         server.stop()
 

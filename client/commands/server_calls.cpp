@@ -1,0 +1,40 @@
+#include "client/commands/server_calls.hpp"
+
+#include <chrono>
+#include <thread>
+
+#include "client/commands/commands.hpp"
+#include "client/output.hpp"
+
+namespace mimic::cli {
+
+nlohmann::json call(HttpClient& c, const std::string& method, const std::string& target, const nlohmann::json& body) {
+  const HttpReply reply = HttpClient::expect_ok(c.request(method, target, body.is_null() ? "" : body.dump()));
+  return reply.body.empty() ? nlohmann::json::object() : reply.json();
+}
+
+nlohmann::json wait_for_job(HttpClient& c, long long id, int timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
+  const std::string job_path = "/v1/jobs/" + std::to_string(id);
+  Progress progress("job " + std::to_string(id));
+  while (std::chrono::steady_clock::now() < deadline) {
+    const nlohmann::json job = call(c, "GET", job_path);
+    const std::string state = job["state"];
+    if (job["kind"] == "extract") {
+      const nlohmann::json demo = call(c, "GET", "/v1/demos/" + std::to_string(job["demo"].get<long long>()));
+      progress.update(demo["progress"]["frames_done"].get<std::uint64_t>(), demo["progress"]["frames_total"].get<std::uint64_t>(),
+                      "frames", state);
+    }
+    if (state == "done" || state == "failed") {
+      progress.finish();
+      if (state == "failed")
+        throw ExitStatus{kExitTaskFailed, "job " + std::to_string(id) + " failed: " + job["error"].value("message", std::string("?"))};
+      return job;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  progress.finish();
+  throw ExitStatus{kExitTaskFailed, "job " + std::to_string(id) + " did not finish within " + std::to_string(timeout_s) + " s"};
+}
+
+}  // namespace mimic::cli

@@ -1,0 +1,18 @@
+#pragma once
+// What the commands that talk to mimicd share: one call with its reply checked, and waiting for a
+// job with its progress.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "client/http/http_client.hpp"
+
+namespace mimic::cli {
+
+// The JSON reply of a call that must succeed (ServerError otherwise: exit status 4).
+nlohmann::json call(HttpClient& c, const std::string& method, const std::string& target, const nlohmann::json& body = nullptr);
+
+// Polls job `id` until it is done; an extraction shows the demo's frames as it goes. A failed
+// job, or one still running after `timeout_s`, ends the command with exit status 3.
+nlohmann::json wait_for_job(HttpClient& c, long long id, int timeout_s);
+
+}  // namespace mimic::cli
