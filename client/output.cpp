@@ -22,6 +22,7 @@ void print_json(const nlohmann::json& document) { std::printf("%s\n", document.d
 Progress::Progress(std::string task) : task_(std::move(task)), terminal_(::isatty(STDERR_FILENO) != 0) {}
 
 void Progress::update(std::uint64_t done, std::uint64_t total, const std::string& unit, const std::string& note) {
+  std::fflush(stdout);  // what the command said so far comes before its progress
   const double share = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 0.0;
   if (terminal_) {
     constexpr int kWidth = 30;
