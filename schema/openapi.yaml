@@ -276,7 +276,7 @@ paths:
     get:
       operationId: getMetrics
       tags: [operations]
-      summary: Prometheus metrics (requests and latency per route, jobs by state, database size)
+      summary: Prometheus metrics (requests and latency per route, jobs by state, finished jobs by kind and outcome with their durations, database size, build, process_*)
       responses:
         "200":
           description: Text exposition format.

@@ -20,6 +20,7 @@ add_library(mimic_server
   job_runner.cpp
   jobs.cpp
   metrics.cpp
+  process_metrics.cpp
   negotiation.cpp
   query.cpp
   router.cpp

@@ -46,13 +46,17 @@ void JobRunner::work() {
       continue;
     }
     ++active_;
+    const auto started = std::chrono::steady_clock::now();
+    const bool extract = job->kind == storage::JobKind::extract;
     try {
-      if (job->kind == storage::JobKind::extract) {
+      if (extract) {
         run_extract(*job, store_, data_, hand_models_);
         notify();  // extraction may have queued a learn job
       } else {
         run_learn(*job, store_);
       }
+      const std::chrono::duration<double> took = std::chrono::steady_clock::now() - started;
+      metrics_.observe(extract ? "extract" : "learn", storage::to_string(store_.job(job->id).state), took.count());
     } catch (const std::exception& e) {
       // The job could not even record its failure (the database refused): it stays running and
       // is requeued at the next start. The worker carries on.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "server/data_dir.hpp"
+#include "server/metrics.hpp"
 #include "server/jobs.hpp"
 #include "storage/skill_store.hpp"
 
@@ -24,6 +25,7 @@ class JobRunner {
   // Lets running jobs finish, then joins the workers; queued jobs stay queued for next start.
   void stop();
   int active() const { return active_.load(); }
+  const JobMetrics& metrics() const { return metrics_; }
 
  private:
   void work();
@@ -35,6 +37,7 @@ class JobRunner {
   std::condition_variable wake_;
   std::atomic<bool> stopping_{false};
   std::atomic<int> active_{0};
+  JobMetrics metrics_;
   std::uint64_t pending_wakeups_ = 0;
   std::vector<std::thread> threads_;
 };

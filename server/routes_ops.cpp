@@ -24,6 +24,7 @@ void add_ops_routes(Router& router, App& app) {
     const BuildInfo& build = build_info();
     extra += "# HELP mimic_build_info The running build (always 1).\n# TYPE mimic_build_info gauge\n";
     extra += "mimic_build_info{version=\"" + build.version + "\",build_type=\"" + build.build_type + "\"} 1\n";
+    extra += app.jobs().metrics().render() + process_metrics();
     return Response{http::status::ok, "text/plain; version=0.0.4", app.metrics().render(extra), {}};
   });
   router.add(http::verb::get, "/v1/version", [](Request&) {

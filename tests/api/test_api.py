@@ -7,12 +7,14 @@ import io
 import json
 import math
 import os
+import re
 import shutil
 import socket
 import sqlite3
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 import zipfile
 
@@ -78,6 +80,28 @@ class Api(ServerTestCase):
         r = self.server.request("PUT", "/v1/demos")
         self.assertEqual(r.status, 405)
         self.assertIn("GET", r.headers["allow"])
+
+    def test_metrics_count_jobs_and_the_process(self):
+        self.learned_skill(lib="metrics", skill="jobs-counted")
+        text = self.call("GET", "/metrics", status=200).body.decode()
+        samples = {}
+        for line in text.splitlines():  # the text exposition format, line by line
+            if line.startswith("# "):
+                self.assertRegex(line, r"^# (HELP|TYPE) [a-z_]+ .+$")
+                continue
+            m = re.match(r'^([a-z_]+)(\{[a-z_]+="[^"]*"(?:,[a-z_]+="[^"]*")*\})? (\S+)$', line)
+            self.assertIsNotNone(m, line)
+            samples[m.group(1) + (m.group(2) or "")] = float(m.group(3))
+        self.assertGreaterEqual(samples['mimic_jobs_finished_total{kind="extract",outcome="done"}'], 1)
+        self.assertGreaterEqual(samples['mimic_jobs_finished_total{kind="learn",outcome="done"}'], 1)
+        self.assertGreaterEqual(samples['mimic_job_duration_seconds_count{kind="learn"}'], 1)
+        self.assertEqual(samples['mimic_job_duration_seconds_bucket{kind="learn",le="+Inf"}'],
+                         samples['mimic_job_duration_seconds_count{kind="learn"}'])
+        self.assertGreater(samples["process_cpu_seconds_total"], 0)
+        self.assertGreater(samples["process_resident_memory_bytes"], 1e6)
+        self.assertGreater(samples["process_open_fds"], 3)
+        self.assertLessEqual(samples["process_open_fds"], samples["process_max_fds"])
+        self.assertLess(abs(samples["process_start_time_seconds"] - time.time()), 3600)
 
     # --- libraries -------------------------------------------------------------------------------
 
