@@ -149,7 +149,7 @@ components:
     Skill:
       type: object
       additionalProperties: false
-      required: [library, name, description, created_at, latest_version, version_count, aliases, tags]
+      required: [library, name, description, created_at, latest_version, version_count, aliases, tags, default_alias]
       properties:
         library: {type: string}
         name: {type: string}
@@ -159,6 +159,7 @@ components:
         version_count: {type: integer}
         aliases: {type: object, additionalProperties: {type: integer}}
         tags: {type: object, additionalProperties: {type: string}}
+        default_alias: {type: [string, "null"], description: "The alias that trajectory requests without version or alias follow (null: the latest version). Learning a new version then changes nothing a robot receives until the alias moves."}
     Version:
       type: object
       additionalProperties: false
@@ -226,6 +227,7 @@ components:
               created_at: {type: string}
               aliases: {type: object, additionalProperties: {type: integer}}
               tags: {type: object, additionalProperties: {type: string}}
+              default_alias: {type: [string, "null"]}
               versions:
                 type: array
                 items:
@@ -587,7 +589,7 @@ paths:
     patch:
       operationId: updateSkill
       tags: [skills]
-      summary: Change a skill's description or tags (tags are replaced as a whole)
+      summary: Change a skill's description, tags (replaced as a whole) or default alias
       requestBody:
         required: true
         content:
@@ -598,11 +600,14 @@ paths:
               properties:
                 description: {type: string}
                 tags: {type: object, additionalProperties: {type: string}}
+                default_alias: {type: [string, "null"], description: "An existing alias (422 unknown_alias otherwise), or null for none."}
+            example: {default_alias: stable}
       responses:
         "200": {description: The skill., content: {application/json: {schema: {$ref: "#/components/schemas/Skill"}}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}/versions:
     parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}]
     post:
@@ -700,17 +705,18 @@ paths:
     delete:
       operationId: deleteAlias
       tags: [aliases]
-      summary: Remove an alias
+      summary: Remove an alias (409 while it is the skill's default alias)
       responses:
         "204": {description: Removed.}
         "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}/trajectory:
     parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}]
     get:
       operationId: getTrajectory
       tags: [trajectories]
-      summary: A trajectory for a new start and goal (the latest version unless version or alias is given)
+      summary: A trajectory for a new start and goal (the version or alias given, else the skill's default alias, else the latest version; X-Mimic-Skill-Version says which)
       parameters:
         - {name: start, in: query, required: true, schema: {type: string}, description: "x,y,z"}
         - {name: goal, in: query, required: true, schema: {type: string}, description: "x,y,z"}

@@ -50,6 +50,7 @@ Json export_document(const storage::SkillStore::LibraryExport& e) {
                       {"created_at", s.skill.created_at},
                       {"aliases", s.skill.aliases},
                       {"tags", s.skill.tags},
+                      {"default_alias", s.skill.default_alias ? Json(*s.skill.default_alias) : Json(nullptr)},
                       {"versions", versions}});
   }
   return {{"kind", "library_export"},
@@ -102,6 +103,11 @@ storage::SkillStore::LibraryExport import_document(const Json& j) {
       }
     if (skills[i].contains("tags"))
       for (const auto& [k, v] : skills[i]["tags"].items()) s.skill.tags[k] = string(v, join(join(p, "tags"), k));
+    if (skills[i].contains("default_alias") && !skills[i]["default_alias"].is_null()) {
+      s.skill.default_alias = string(skills[i]["default_alias"], join(p, "default_alias"));
+      if (!s.skill.aliases.count(*s.skill.default_alias))
+        throw InputError(join(p, "default_alias"), "is not one of the skill's aliases");
+    }
     e.skills.push_back(std::move(s));
   }
   return e;
@@ -163,11 +169,23 @@ void add_library_routes(Router& router, App& app) {
     const std::string lib = lib_of(r), skill = skill_of(r);
     const Json body = json_body(r);
     if (!body.is_object()) throw ApiError(http::status::bad_request, "invalid_json", "the body must be an object", "body");
-    std::optional<std::string> description;
-    std::optional<std::map<std::string, std::string>> tags;
+    storage::SkillStore::SkillUpdate update;
+    auto& [description, tags, default_alias] = update;
     for (const auto& [k, v] : body.items()) {
       if (k == "description") {
         description = text_field(body, "description", "", 10000);
+      } else if (k == "default_alias") {
+        // An alias of the skill that unpinned trajectory requests follow; null: the latest.
+        if (v.is_null()) {
+          default_alias.emplace(std::nullopt);
+        } else {
+          if (!v.is_string()) throw ApiError(http::status::bad_request, "invalid_field", "default_alias must be an alias name or null", "default_alias");
+          require_name(v.get<std::string>(), "default_alias");
+          if (!store.skill(lib, skill).aliases.count(v.get<std::string>()))
+            throw ApiError(http::status::unprocessable_entity, "unknown_alias",
+                           "skill '" + lib + "/" + skill + "' has no alias '" + v.get<std::string>() + "': set it first", "default_alias");
+          default_alias.emplace(v.get<std::string>());
+        }
       } else if (k == "tags") {
         if (!v.is_object()) throw ApiError(http::status::bad_request, "invalid_field", "tags must be an object of strings", "tags");
         tags.emplace();
@@ -177,10 +195,10 @@ void add_library_routes(Router& router, App& app) {
           (*tags)[tk] = tv.get<std::string>();
         }
       } else {
-        throw ApiError(http::status::bad_request, "invalid_field", k + " cannot be changed (description, tags)", k);
+        throw ApiError(http::status::bad_request, "invalid_field", k + " cannot be changed (description, tags, default_alias)", k);
       }
     }
-    store.update_skill(lib, skill, description, tags);
+    store.update_skill(lib, skill, update);
     return json_response(http::status::ok, skill_view(store.skill(lib, skill)));
   });
   router.add(http::verb::post, "/v1/libraries/{lib}/skills/{skill}/versions", [&app, &store](Request& r) {

@@ -51,7 +51,8 @@ Json skill_view(const storage::SkillRow& s) {
           {"latest_version", s.latest_version ? Json(s.latest_version) : Json(nullptr)},
           {"version_count", s.version_count},
           {"aliases", s.aliases},
-          {"tags", s.tags}};
+          {"tags", s.tags},
+          {"default_alias", s.default_alias ? Json(*s.default_alias) : Json(nullptr)}};
 }
 
 Json version_view(const storage::VersionRow& v, bool include_skill) {

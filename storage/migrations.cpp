@@ -94,6 +94,10 @@ CREATE TABLE tags (
   FOREIGN KEY (library, skill) REFERENCES skills(library, name) ON DELETE CASCADE
 );
 )sql",
+    // 2: a skill's default alias, which unpinned trajectory requests follow (NULL: the latest).
+    R"sql(
+ALTER TABLE skills ADD COLUMN default_alias TEXT;
+)sql",
 };
 
 #undef MIMIC_NOW

@@ -64,6 +64,7 @@ struct SkillRow {
   std::int64_t version_count = 0;
   std::map<std::string, std::int64_t> aliases;
   std::map<std::string, std::string> tags;
+  std::optional<std::string> default_alias;  // unpinned requests follow it; none: the latest
 };
 
 struct VersionRow {

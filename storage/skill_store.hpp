@@ -77,17 +77,22 @@ class SkillStore {
   virtual void delete_library(const std::string& name) = 0;
   virtual std::vector<SkillRow> skills(const std::string& library) = 0;
   virtual SkillRow skill(const std::string& library, const std::string& name) = 0;
-  virtual void update_skill(const std::string& library, const std::string& name,
-                            const std::optional<std::string>& description,
-                            const std::optional<std::map<std::string, std::string>>& tags) = 0;
+  // What a PATCH of a skill changes (absent: unchanged).
+  struct SkillUpdate {
+    std::optional<std::string> description;
+    std::optional<std::map<std::string, std::string>> tags;  // replaced as a whole
+    std::optional<std::optional<std::string>> default_alias;  // an existing alias, or nullopt: none
+  };
+  // NotFound for a default alias the skill does not have.
+  virtual void update_skill(const std::string& library, const std::string& name, const SkillUpdate& update) = 0;
   virtual std::vector<VersionRow> versions(const std::string& library, const std::string& skill) = 0;
   virtual VersionRow version(const std::string& library, const std::string& skill, std::int64_t n) = 0;
   // Cheap look-ups for the trajectory hot path (no skill document read): the highest version
   // number (NotFound when the skill has none), and a version's digest.
   virtual std::int64_t latest_version(const std::string& library, const std::string& skill) = 0;
   virtual std::string version_digest(const std::string& library, const std::string& skill, std::int64_t n) = 0;
-  // Version number and digest of LIB/SKILL at version n, else at alias, else the latest, in one
-  // query (NotFound naming what is missing).
+  // Version number and digest of LIB/SKILL at version n, else at alias, else at the skill's
+  // default alias, else the latest, in one query (NotFound naming what is missing).
   struct ResolvedVersion {
     std::int64_t number = 0;
     std::string digest;
@@ -101,6 +106,7 @@ class SkillStore {
                                      const std::string& alias) = 0;
   virtual void set_alias(const std::string& library, const std::string& skill,
                          const std::string& alias, std::int64_t version) = 0;
+  // Conflict while it is the skill's default alias.
   virtual void delete_alias(const std::string& library, const std::string& skill,
                             const std::string& alias) = 0;
 

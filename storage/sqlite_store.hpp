@@ -43,9 +43,7 @@ class SqliteStore final : public SkillStore {
   void delete_library(const std::string& name) override;
   std::vector<SkillRow> skills(const std::string& library) override;
   SkillRow skill(const std::string& library, const std::string& name) override;
-  void update_skill(const std::string& library, const std::string& name,
-                    const std::optional<std::string>& description,
-                    const std::optional<std::map<std::string, std::string>>& tags) override;
+  void update_skill(const std::string& library, const std::string& name, const SkillUpdate& update) override;
   std::vector<VersionRow> versions(const std::string& library, const std::string& skill) override;
   VersionRow version(const std::string& library, const std::string& skill, std::int64_t n) override;
   std::int64_t latest_version(const std::string& library, const std::string& skill) override;

@@ -13,7 +13,7 @@ void require_library(Database& db, const std::string& name) {
 
 SkillRow load_skill(Database& db, const std::string& lib, const std::string& name) {
   auto st = db.prepare(
-      "SELECT s.description, s.created_at, COALESCE(MAX(v.number), 0), COUNT(v.number) "
+      "SELECT s.description, s.created_at, COALESCE(MAX(v.number), 0), COUNT(v.number), s.default_alias "
       "FROM skills s LEFT JOIN versions v ON v.library = s.library AND v.skill = s.name "
       "WHERE s.library = ? AND s.name = ? GROUP BY s.library, s.name");
   st.bind(1, lib).bind(2, name);
@@ -25,6 +25,7 @@ SkillRow load_skill(Database& db, const std::string& lib, const std::string& nam
   s.created_at = st.text(1);
   s.latest_version = st.integer(2);
   s.version_count = st.integer(3);
+  s.default_alias = st.optional_text(4);
   auto al = db.prepare("SELECT alias, version FROM aliases WHERE library = ? AND skill = ? ORDER BY alias");
   al.bind(1, lib).bind(2, name);
   while (al.step()) s.aliases[al.text(0)] = al.integer(1);
@@ -114,16 +115,21 @@ SkillRow SqliteStore::skill(const std::string& library, const std::string& name)
   return load_skill(*db, library, name);
 }
 
-void SqliteStore::update_skill(const std::string& library, const std::string& name,
-                               const std::optional<std::string>& description,
-                               const std::optional<std::map<std::string, std::string>>& tags) {
+void SqliteStore::update_skill(const std::string& library, const std::string& name, const SkillUpdate& update) {
+  const auto& [description, tags, default_alias] = update;
   auto db = connection();
   Transaction tx(*db);
   require_library(*db, library);
-  load_skill(*db, library, name);  // NotFound
+  const SkillRow current = load_skill(*db, library, name);  // NotFound
   if (description)
     db->prepare("UPDATE skills SET description = ? WHERE library = ? AND name = ?")
         .bind(1, *description).bind(2, library).bind(3, name).run();
+  if (default_alias) {
+    if (*default_alias && !current.aliases.count(**default_alias))
+      throw NotFound("skill '" + library + "/" + name + "' has no alias '" + **default_alias + "' to make its default");
+    db->prepare("UPDATE skills SET default_alias = ? WHERE library = ? AND name = ?")
+        .bind(1, *default_alias).bind(2, library).bind(3, name).run();
+  }
   if (tags) {
     db->prepare("DELETE FROM tags WHERE library = ? AND skill = ?").bind(1, library).bind(2, name).run();
     auto ins = db->prepare("INSERT INTO tags (library, skill, key, value) VALUES (?, ?, ?, ?)");
@@ -175,8 +181,10 @@ SkillStore::ResolvedVersion SqliteStore::resolve_version(const std::string& libr
     auto db = connection();
     auto st = db->prepare_cached(
         "SELECT number, digest FROM versions WHERE library = ?1 AND skill = ?2 AND number = COALESCE(?3, "
-        "(SELECT version FROM aliases WHERE library = ?1 AND skill = ?2 AND alias = ?4), "
-        "CASE WHEN ?4 IS NULL THEN (SELECT MAX(number) FROM versions WHERE library = ?1 AND skill = ?2) END)");
+        "(SELECT version FROM aliases WHERE library = ?1 AND skill = ?2 AND alias = COALESCE(?4, "
+        "(SELECT default_alias FROM skills WHERE library = ?1 AND name = ?2))), "
+        "CASE WHEN ?4 IS NULL AND (SELECT default_alias FROM skills WHERE library = ?1 AND name = ?2) IS NULL "
+        "THEN (SELECT MAX(number) FROM versions WHERE library = ?1 AND skill = ?2) END)");
     st.bind(1, library).bind(2, skill).bind(3, n).bind(4, alias);
     if (st.step()) return {st.integer(0), st.text(1)};
   }
@@ -227,6 +235,13 @@ void SqliteStore::set_alias(const std::string& library, const std::string& skill
 void SqliteStore::delete_alias(const std::string& library, const std::string& skill, const std::string& alias) {
   auto db = connection();
   Transaction tx(*db);
+  {
+    auto st = db->prepare("SELECT 1 FROM skills WHERE library = ? AND name = ? AND default_alias = ?");
+    st.bind(1, library).bind(2, skill).bind(3, alias);
+    if (st.step())
+      throw Conflict("alias '" + alias + "' is the default of skill '" + library + "/" + skill +
+                     "': unpinned requests follow it; set another default (or none) first");
+  }
   db->prepare("DELETE FROM aliases WHERE library = ? AND skill = ? AND alias = ?")
       .bind(1, library).bind(2, skill).bind(3, alias).run();
   if (db->changes() == 0) missing(*db, library, skill, "has no alias '" + alias + "'");
@@ -279,6 +294,12 @@ void SqliteStore::import_library(const LibraryExport& doc) {
     for (const auto& [k, v] : s.skill.tags)
       db->prepare("INSERT INTO tags (library, skill, key, value) VALUES (?, ?, ?, ?)")
           .bind(1, doc.library.name).bind(2, s.skill.name).bind(3, k).bind(4, v).run();
+    if (s.skill.default_alias) {  // after its alias
+      if (!s.skill.aliases.count(*s.skill.default_alias))
+        throw Conflict("skill '" + s.skill.name + "': default_alias '" + *s.skill.default_alias + "' is not one of its aliases");
+      db->prepare("UPDATE skills SET default_alias = ? WHERE library = ? AND name = ?")
+          .bind(1, *s.skill.default_alias).bind(2, doc.library.name).bind(3, s.skill.name).run();
+    }
   }
   tx.commit();
 }

@@ -92,8 +92,9 @@ void add_libraries(CLI::App& app) {
 
 void add_skills(CLI::App& app) {
   struct Options {
-    std::string library, ref, description;
+    std::string library, ref, description, default_alias;
     std::vector<std::string> tags;
+    bool no_default_alias = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* skills = app.add_subcommand("skills", "List libraries and their skills (or one library's); show or change a skill");
@@ -126,19 +127,25 @@ void add_skills(CLI::App& app) {
     std::printf("%s/%s: %s\n", s["library"].get<std::string>().c_str(), s["name"].get<std::string>().c_str(),
                 s["description"].get<std::string>().c_str());
     print_skill_line(s);
+    if (s["default_alias"].is_string())
+      std::printf("  unpinned requests follow @%s\n", s["default_alias"].get<std::string>().c_str());
     for (const auto& [k, v] : s["tags"].items()) std::printf("  tag %s=%s\n", k.c_str(), v.get<std::string>().c_str());
   });
-  CLI::App* set = skills->add_subcommand("set", "Change a skill's description or tags (--tag replaces them all)");
+  CLI::App* set = skills->add_subcommand("set", "Change a skill's description, tags (--tag replaces them all) or default alias");
   set->add_option("skill", o->ref, "LIB/SKILL")->required();
   set->add_option("--description", o->description, "New description");
   set->add_option("--tag", o->tags, "KEY=VALUE (repeatable): the skill's tags, replaced as a whole");
+  auto* default_alias = set->add_option("--default-alias", o->default_alias,
+                                        "An alias of the skill that requests without :N or @alias follow");
+  set->add_flag("--no-default-alias", o->no_default_alias, "Unpinned requests follow the latest version again")
+      ->excludes(default_alias);
   set->callback([set, o, server] {
     Json patch = Json::object();
     if (set->count("--description")) patch["description"] = o->description;
-    if (set->count("--tag")) {
-      patch["tags"] = key_values(o->tags, "--tag");
-    }
-    if (patch.empty()) throw InputError("skills set", "give --description or --tag");
+    if (set->count("--tag")) patch["tags"] = key_values(o->tags, "--tag");
+    if (set->count("--default-alias")) patch["default_alias"] = o->default_alias;
+    if (o->no_default_alias) patch["default_alias"] = nullptr;
+    if (patch.empty()) throw InputError("skills set", "give --description, --tag, --default-alias or --no-default-alias");
     HttpClient c = server->client();
     const Json s = call(c, "PATCH", parse_skill_ref(o->ref, false).path(), patch);
     json_output() ? print_json(s) : (void)std::printf("updated %s\n", o->ref.c_str());

@@ -81,6 +81,35 @@ class Api(ServerTestCase):
         self.assertEqual(r.status, 405)
         self.assertIn("GET", r.headers["allow"])
 
+    def test_unpinned_requests_follow_the_default_alias(self):
+        demo, v1 = self.learned_skill(lib="defaults", skill="pick")
+        base = "/v1/libraries/defaults/skills/pick"
+        r = self.call("POST", f"{base}/versions", {"demo": demo, "params": {"bases": 40}}, 202)
+        v2 = self.server.wait_job(r.json()["job"]["id"])["result_version"]
+        query = f"{base}/trajectory?start={q(PAIRS[0][0])}&goal={q(PAIRS[0][1])}"
+        served = lambda: int(self.call("GET", query, status=200).headers["x-mimic-skill-version"])  # noqa: E731
+        self.assertEqual(served(), v2)  # no default alias: the latest
+        self.error(self.call("PATCH", base, {"default_alias": "stable"}), 422, "default_alias", "unknown_alias")
+        self.call("PUT", f"{base}/aliases/stable", {"version": v1}, 200)
+        skill = self.call("PATCH", base, {"default_alias": "stable"}, 200).json()
+        self.assertEqual(skill["default_alias"], "stable")
+        self.assertEqual(served(), v1)
+        r = self.call("POST", f"{base}/trajectories", {"requests": [{"start": list(PAIRS[0][0]), "goal": list(PAIRS[0][1])}]}, 200)
+        self.assertEqual(r.json()["version"], v1)
+        # Learning another version changes nothing a robot gets until the alias moves.
+        r = self.call("POST", f"{base}/versions", {"demo": demo, "params": {"bases": 35}}, 202)
+        self.server.wait_job(r.json()["job"]["id"])
+        self.assertEqual(served(), v1)
+        self.call("PUT", f"{base}/aliases/stable", {"version": v2}, 200)
+        self.assertEqual(served(), v2)
+        self.assertEqual(int(self.call("GET", query + f"&version={v1}", status=200).headers["x-mimic-skill-version"]), v1)
+        self.error(self.call("DELETE", f"{base}/aliases/stable"), 409)  # the default stays resolvable
+        exported = self.call("GET", "/v1/libraries/defaults/export", status=200).json()
+        self.assertEqual(exported["skills"][0]["default_alias"], "stable")
+        self.error(self.call("PATCH", base, {"default_alias": 3}), 400, "default_alias")
+        self.assertIsNone(self.call("PATCH", base, {"default_alias": None}, 200).json()["default_alias"])
+        self.call("DELETE", f"{base}/aliases/stable", status=204)
+
     def test_metrics_count_jobs_and_the_process(self):
         self.learned_skill(lib="metrics", skill="jobs-counted")
         text = self.call("GET", "/metrics", status=200).body.decode()

@@ -193,7 +193,7 @@ class Client(unittest.TestCase):
         self.ok("skills", "set", "newlib/pick", "--description", "pick it", "--tag", "robot=panda", "--tag", "cell=3")
         s = self.js("skills", "show", "newlib/pick")
         self.assertEqual((s["description"], s["tags"]), ("pick it", {"robot": "panda", "cell": "3"}))
-        self.refused(1, "give --description or --tag", "skills", "set", "newlib/pick")
+        self.refused(1, "give --description, --tag", "skills", "set", "newlib/pick")
 
         learned = self.js("versions", "learn", "newlib/pick", "--demo", "1", "--param", "bases=40", "--param", "formulation=original", "--wait")
         n = learned["learned"]["version"]
@@ -207,6 +207,15 @@ class Client(unittest.TestCase):
 
         self.assertIn("newlib/pick@stable -> v1", self.ok("alias", "newlib/pick", "stable", "1").stdout)
         self.assertEqual(self.js("alias", "newlib/pick", "stable")["version"], 1)
+        # A default alias: trajectories without :N or @alias follow it, whatever is learned next.
+        self.refused(4, "HTTP 422 unknown_alias", "skills", "set", "newlib/pick", "--default-alias", "nope")
+        self.ok("skills", "set", "newlib/pick", "--default-alias", "stable")
+        self.assertIn("unpinned requests follow @stable", self.ok("skills", "show", "newlib/pick").stdout)
+        unpinned = json.loads(self.ok("trajectory", "newlib/pick", "--start", START, "--goal", GOAL).stdout)
+        pinned = json.loads(self.ok("trajectory", "newlib/pick:1", "--start", START, "--goal", GOAL).stdout)
+        self.assertEqual(unpinned["position"], pinned["position"])
+        self.refused(4, "HTTP 409", "alias", "newlib/pick", "stable", "--delete")
+        self.assertIsNone(self.js("skills", "set", "newlib/pick", "--no-default-alias")["default_alias"])
         self.ok("alias", "newlib/pick", "stable", "--delete")
         self.refused(4, "HTTP 404", "alias", "newlib/pick", "stable")
 

@@ -176,7 +176,7 @@ TEST(Storage, AliasesTagsAndNotFound) {
   EXPECT_THROW(s.set_alias("lib", "skill", "stable", 9), NotFound);
   EXPECT_THROW(s.resolve_alias("lib", "skill", "nope"), NotFound);
   EXPECT_THROW(s.resolve_alias("lib", "nope", "stable"), NotFound);
-  s.update_skill("lib", "skill", "picks things", std::map<std::string, std::string>{{"robot", "panda"}});
+  s.update_skill("lib", "skill", {"picks things", std::map<std::string, std::string>{{"robot", "panda"}}, std::nullopt});
   const SkillRow row = s.skill("lib", "skill");
   EXPECT_EQ(row.description, "picks things");
   EXPECT_EQ(row.tags.at("robot"), "panda");
@@ -186,6 +186,33 @@ TEST(Storage, AliasesTagsAndNotFound) {
   EXPECT_THROW(s.version("lib", "skill", 3), NotFound);
   EXPECT_THROW(s.library("other"), NotFound);
   EXPECT_THROW(s.create_library("lib", ""), Conflict);
+}
+
+TEST(Storage, UnpinnedRequestsFollowTheDefaultAlias) {
+  TempDir dir;
+  SqliteStore s(dir.db());
+  s.create_library("lib", "");
+  learn(s, "lib", "skill", "d1", "p");
+  learn(s, "lib", "skill", "d2", "p");
+  EXPECT_EQ(s.resolve_version("lib", "skill", std::nullopt, std::nullopt).number, 2);  // the latest
+  s.set_alias("lib", "skill", "stable", 1);
+  EXPECT_THROW(s.update_skill("lib", "skill", {std::nullopt, std::nullopt, std::optional<std::string>("nope")}), NotFound);
+  s.update_skill("lib", "skill", {std::nullopt, std::nullopt, std::optional<std::string>("stable")});
+  EXPECT_EQ(s.skill("lib", "skill").default_alias, "stable");
+  learn(s, "lib", "skill", "d3", "p");  // a new version changes nothing unpinned requests get
+  EXPECT_EQ(s.resolve_version("lib", "skill", std::nullopt, std::nullopt).number, 1);
+  EXPECT_EQ(s.resolve_version("lib", "skill", 3, std::nullopt).number, 3);  // pinned ones still choose
+  s.set_alias("lib", "skill", "stable", 3);
+  EXPECT_EQ(s.resolve_version("lib", "skill", std::nullopt, std::nullopt).number, 3);
+  EXPECT_THROW(s.delete_alias("lib", "skill", "stable"), Conflict);  // the default stays resolvable
+  const auto doc = s.export_library("lib");
+  s.delete_library("lib");
+  s.import_library(doc);
+  EXPECT_EQ(s.skill("lib", "skill").default_alias, "stable");
+  s.update_skill("lib", "skill", {std::nullopt, std::nullopt, std::optional<std::string>()});  // none again
+  EXPECT_EQ(s.skill("lib", "skill").default_alias, std::nullopt);
+  EXPECT_NO_THROW(s.delete_alias("lib", "skill", "stable"));
+  EXPECT_EQ(s.resolve_version("lib", "skill", std::nullopt, std::nullopt).number, 3);
 }
 
 TEST(Storage, DemoDeletionIsRefusedWhileAVersionDependsOnIt) {
@@ -209,7 +236,7 @@ TEST(Storage, ExportImportRoundTripAndNamesAreData) {
   learn(s, lib, "skill \"1\"", "z1", "p");
   learn(s, lib, "skill \"1\"", "z2", "p");
   s.set_alias(lib, "skill \"1\"", "stable", 1);
-  s.update_skill(lib, "skill \"1\"", std::nullopt, std::map<std::string, std::string>{{"k", "v"}});
+  s.update_skill(lib, "skill \"1\"", {std::nullopt, std::map<std::string, std::string>{{"k", "v"}}, std::nullopt});
   const auto doc = s.export_library(lib);
   t.import_library(doc);
   const auto back = t.export_library(lib);
