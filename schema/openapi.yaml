@@ -473,6 +473,15 @@ paths:
         "200": {description: The job., content: {application/json: {schema: {$ref: "#/components/schemas/Job"}}}}
         "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
+    delete:
+      operationId: cancelJob
+      tags: [jobs]
+      summary: Cancel a queued job (it ends failed with error code cancelled; for an extraction its demo too)
+      responses:
+        "200": {description: The cancelled job., content: {application/json: {schema: {$ref: "#/components/schemas/Job"}}}}
+        "401": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
   /v1/libraries:
     post:
       operationId: createLibrary

@@ -177,6 +177,11 @@ void add_demo_routes(Router& router, App& app) {
   router.add(http::verb::get, "/v1/jobs/{id}", [&app](Request& r) {
     return json_response(http::status::ok, job_view(app.store().job(path_id(r, "id", "job"))));
   });
+  // Cancelling: only a queued job (a running one finishes); it ends failed, code "cancelled".
+  router.add(http::verb::delete_, "/v1/jobs/{id}", [&app](Request& r) {
+    const Json error = {{"code", "cancelled"}, {"message", "cancelled by a client before it ran"}};
+    return json_response(http::status::ok, job_view(app.store().cancel_job(path_id(r, "id", "job"), error.dump())));
+  });
 }
 
 }  // namespace mimic::server

@@ -64,6 +64,9 @@ class SkillStore {
                                                   const std::string& content,
                                                   const std::string& report) = 0;
   virtual void fail_job(std::int64_t job_id, const std::string& error_json) = 0;
+  // A queued job ends failed with `error_json` (its demo too, for an extraction) and is returned;
+  // Conflict when it is running or has ended (a claim and a cancel never both win), NotFound.
+  virtual JobRow cancel_job(std::int64_t job_id, const std::string& error_json) = 0;
   // Learning finished: the new version (or the identical existing one), job done.
   virtual VersionRow finish_learning(std::int64_t job_id, const NewVersion& v) = 0;
   // After a restart: running jobs (and their demos) go back to the queue. Returns how many.

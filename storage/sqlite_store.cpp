@@ -306,6 +306,29 @@ void SqliteStore::fail_job(std::int64_t job_id, const std::string& error_json) {
   tx.commit();
 }
 
+JobRow SqliteStore::cancel_job(std::int64_t job_id, const std::string& error_json) {
+  auto db = connection();
+  Transaction tx(*db);
+  const JobRow job = load_job(*db, job_id);  // NotFound
+  // Only while queued: the same row claim_job updates, in one statement, so one of them wins.
+  db->prepare(std::string("UPDATE jobs SET state = 'failed', error = ?, updated_at = ") + kNow +
+              " WHERE id = ? AND state = 'queued'")
+      .bind(1, error_json)
+      .bind(2, job_id)
+      .run();
+  if (db->changes() == 0)
+    throw Conflict("job " + std::to_string(job_id) + " is " + to_string(job.state) +
+                   (job.state == Status::running ? ": a running job finishes (it cannot be stopped halfway)" : ": it has ended"));
+  if (job.kind == JobKind::extract)
+    db->prepare(std::string("UPDATE demos SET status = 'failed', error = ?, updated_at = ") + kNow + " WHERE id = ?")
+        .bind(1, error_json)
+        .bind(2, job.demo_id)
+        .run();
+  JobRow cancelled = load_job(*db, job_id);
+  tx.commit();
+  return cancelled;
+}
+
 VersionRow SqliteStore::finish_learning(std::int64_t job_id, const NewVersion& v) {
   auto db = connection();
   Transaction tx(*db);

@@ -33,6 +33,7 @@ class SqliteStore final : public SkillStore {
   std::optional<JobRow> finish_extraction(std::int64_t job_id, const std::string& content_kind,
                                           const std::string& content, const std::string& report) override;
   void fail_job(std::int64_t job_id, const std::string& error_json) override;
+  JobRow cancel_job(std::int64_t job_id, const std::string& error_json) override;
   VersionRow finish_learning(std::int64_t job_id, const NewVersion& v) override;
   int requeue_interrupted() override;
   std::map<std::string, std::int64_t> job_counts() override;

@@ -1,4 +1,4 @@
-// mimic demos [show ID | delete ID | track ID] and mimic jobs [show ID]: the uploads on mimicd,
+// mimic demos [show ID | delete ID | track ID] and mimic jobs [show ID | cancel ID]: the uploads on mimicd,
 // their extracted tracks and the jobs that made them.
 #include <cstdio>
 #include <iostream>
@@ -97,7 +97,7 @@ void add_jobs(CLI::App& app) {
     long long demo = 0, id = 0;
   };
   auto o = std::make_shared<JobOptions>();
-  CLI::App* jobs = app.add_subcommand("jobs", "List the jobs on mimicd (extract and learn), oldest first; show one");
+  CLI::App* jobs = app.add_subcommand("jobs", "List the jobs on mimicd (extract and learn), oldest first; show or cancel one");
   auto server = add_server_options(jobs);
   jobs->add_option("--state", o->state, "queued, running, done or failed");
   jobs->add_option("--kind", o->kind, "extract or learn");
@@ -119,6 +119,13 @@ void add_jobs(CLI::App& app) {
       std::printf("%-6lld %-8s %-8s %-6lld %s\n", j["id"].get<long long>(), j["kind"].get<std::string>().c_str(),
                   j["state"].get<std::string>().c_str(), j["demo"].get<long long>(), result.c_str());
     }
+  });
+  CLI::App* cancel = jobs->add_subcommand("cancel", "Cancel a queued job (a running one finishes)");
+  cancel->add_option("id", o->id, "Job id")->required()->check(CLI::PositiveNumber);
+  cancel->callback([o, server] {
+    HttpClient c = server->client();
+    const Json j = call(c, "DELETE", "/v1/jobs/" + std::to_string(o->id));
+    json_output() ? print_json(j) : (void)std::printf("cancelled job %lld\n", o->id);
   });
   CLI::App* show = jobs->add_subcommand("show", "A job: kind, state, attempts, result or error");
   show->add_option("id", o->id, "Job id")->required()->check(CLI::PositiveNumber);

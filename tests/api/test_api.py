@@ -191,6 +191,9 @@ class Api(ServerTestCase):
         page = self.call("GET", f"/v1/jobs?demo={demo}&limit=1", status=200).json()
         self.assertEqual((len(page["jobs"]), page["next_after"]), (1, mine[0]["id"]))
         rest = self.call("GET", f"/v1/jobs?demo={demo}&after={page['next_after']}", status=200).json()
+        # Only a queued job can be cancelled (tests/api/test_recordings_api.py cancels one).
+        self.error(self.call("DELETE", f"/v1/jobs/{job['id']}"), 409)
+        self.error(self.call("DELETE", "/v1/jobs/999999"), 404)
         self.assertEqual(([j["id"] for j in rest["jobs"]], rest["next_after"]), ([j["id"] for j in mine[1:]], None))
         self.assertEqual(self.call("GET", "/v1/jobs?state=sleeping", status=400).json()["field"], "state")
         self.assertEqual(self.call("GET", "/v1/jobs?kind=train", status=400).json()["field"], "kind")

@@ -10,6 +10,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -38,11 +39,32 @@ class Recordings(ServerTestCase):
         super().tearDownClass()
         shutil.rmtree(cls.work, ignore_errors=True)
 
-    def recording(self, name, *args):
+    def recording(self, name, *args, frames=20):
         folder = os.path.join(self.work, name)
         if not os.path.exists(folder):
-            subprocess.run([MAKER, HANDS, folder, "--frames", "20", *args], check=True)
+            subprocess.run([MAKER, HANDS, folder, "--frames", str(frames), *args], check=True)
         return folder
+
+    def test_a_queued_job_is_cancelled_a_running_one_is_not(self):
+        # One worker: a long extraction runs while an upload behind it waits in the queue.
+        long = read(archives.make_zip(self.recording("long", frames=150), os.path.join(self.work, "long.zip")))
+        running = self.call("POST", "/v1/demos?name=long", long, 202, content_type="application/zip").json()
+        waiting = self.call("POST", "/v1/demos?name=waits&reuse=false", read(archives.make_zip(self.recording("good"),
+                            os.path.join(self.work, "waits.zip"))), 202, content_type="application/zip").json()
+        self.assertEqual(waiting["job"]["state"], "queued")
+        cancelled = self.call("DELETE", f"/v1/jobs/{waiting['job']['id']}", status=200).json()
+        self.assertEqual((cancelled["state"], cancelled["error"]["code"]), ("failed", "cancelled"))
+        demo = self.call("GET", f"/v1/demos/{waiting['demo']['id']}", status=200).json()
+        self.assertEqual((demo["status"], demo["error"]["code"]), ("failed", "cancelled"))
+        self.error(self.call("DELETE", f"/v1/jobs/{waiting['job']['id']}"), 409)  # it has ended
+        job = running["job"]["id"]
+        for _ in range(200):  # bounded: until the worker has it
+            if self.call("GET", f"/v1/jobs/{job}", status=200).json()["state"] != "queued":
+                break
+            time.sleep(0.02)
+        # Running (or, on a fast machine, done already): never cut short.
+        self.assertRegex(self.error(self.call("DELETE", f"/v1/jobs/{job}"), 409)["detail"], "is (running|done)")
+        self.assertEqual(self.server.wait_job(job, timeout=120)["state"], "done")
 
     def test_archive_upload_extracts_learns_and_serves(self):
         self.call("POST", "/v1/libraries", {"name": "rec"}, 201)

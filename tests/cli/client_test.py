@@ -173,6 +173,7 @@ class Client(unittest.TestCase):
         self.assertTrue(jobs and all(j["kind"] == "learn" for j in jobs))
         self.assertRegex(self.ok("jobs", "show", str(jobs[0]["id"])).stdout, r"^job \d+: learn done, demo 1, version 1")
         self.assertEqual(self.js("jobs", "show", "1")["kind"], "extract")
+        self.refused(4, "HTTP 409 conflict: job 1 is done: it has ended", "jobs", "cancel", "1")
         spare = self.js("upload", EXAMPLE, "--name", "spare", "--again", "--wait")["upload"]["demo"]["id"]
         self.assertEqual(self.js("demos", "delete", str(spare)), {"deleted": {"demo": spare}})
         self.refused(4, "HTTP 404", "demos", "show", str(spare))

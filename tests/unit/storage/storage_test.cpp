@@ -141,6 +141,21 @@ TEST(Storage, JobsAreListedByFilterAndPage) {
   EXPECT_EQ(ids(s.jobs({}, 2, b.job.id)), (std::vector<std::int64_t>{c.job.id}));
 }
 
+TEST(Storage, OnlyAQueuedJobIsCancelled) {
+  TempDir dir;
+  SqliteStore s(dir.db());
+  const auto a = s.create_demo(recording("a1"), "a", std::nullopt);
+  const auto b = s.create_demo(recording("b1"), "b", std::nullopt);
+  ASSERT_EQ(s.claim_job()->id, a.job.id);
+  EXPECT_THROW(s.cancel_job(a.job.id, R"({"code":"cancelled"})"), Conflict);  // running
+  const JobRow cancelled = s.cancel_job(b.job.id, R"({"code":"cancelled"})");
+  EXPECT_EQ(cancelled.state, Status::failed);
+  EXPECT_EQ(s.demo(b.demo.id).status, Status::failed);
+  EXPECT_THROW(s.cancel_job(b.job.id, "{}"), Conflict);  // ended
+  EXPECT_THROW(s.cancel_job(999, "{}"), NotFound);
+  EXPECT_FALSE(s.claim_job());  // the cancelled job is never claimed
+}
+
 TEST(Storage, VersionsAreNumberedPerSkillAndIdenticalInputReturnsTheExistingOne) {
   TempDir dir;
   SqliteStore s(dir.db());
