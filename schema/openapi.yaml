@@ -27,6 +27,7 @@ components:
     skill: {name: skill, in: path, required: true, schema: {$ref: "#/components/schemas/Name"}, example: pick-and-place}
     alias: {name: alias, in: path, required: true, schema: {$ref: "#/components/schemas/Name"}, example: stable}
     demo_id: {name: id, in: path, required: true, schema: {type: integer, minimum: 1}, example: 1}
+    limit: {name: limit, in: query, schema: {type: integer, minimum: 1, maximum: 1000, default: 100}, description: "At most this many (paging)."}
   headers:
     ETag: {description: "A strong entity tag of the reply's bytes (a trajectory's from the build, the skill's digest, the format and the query; a version's from its document).", schema: {type: string}}
     CacheControl: {description: "no-cache: store and revalidate with the ETag (a library deleted and learned again reuses version numbers, so nothing is immutable).", schema: {type: string}}
@@ -505,14 +506,19 @@ paths:
     get:
       operationId: listLibraries
       tags: [libraries]
-      summary: List libraries
+      summary: List libraries by name, filtered and paged
+      parameters:
+        - {name: prefix, in: query, schema: {type: string}, description: "Only names that start with it.", example: la}
+        - {$ref: "#/components/parameters/limit"}
+        - {name: after, in: query, schema: {type: string}, description: "Return names after this one (paging: next_after)."}
       responses:
         "200":
           description: Libraries by name.
           content:
             application/json:
-              schema: {type: object, required: [libraries], properties: {libraries: {type: array, items: {$ref: "#/components/schemas/Library"}}}}
-              example: {libraries: [{name: lab, description: "Pick and place", created_at: "2026-12-18T09:00:00Z"}]}
+              schema: {type: object, required: [libraries, next_after], properties: {libraries: {type: array, items: {$ref: "#/components/schemas/Library"}}, next_after: {type: [string, "null"], description: "The last name of a full page, for after=; null on the last page."}}}
+              example: {libraries: [{name: lab, description: "Pick and place", created_at: "2026-12-18T09:00:00Z"}], next_after: null}
+        "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
   /v1/libraries/import:
     post:
@@ -576,13 +582,18 @@ paths:
     get:
       operationId: listSkills
       tags: [skills]
-      summary: Skills of a library
+      summary: Skills of a library by name, filtered by a tag and paged
+      parameters:
+        - {name: tag, in: query, schema: {type: string}, description: "KEY:VALUE: only skills with this tag.", example: "robot:panda"}
+        - {$ref: "#/components/parameters/limit"}
+        - {name: after, in: query, schema: {type: string}, description: "Return names after this one (paging: next_after)."}
       responses:
         "200":
           description: Skills by name.
           content:
             application/json:
-              schema: {type: object, required: [skills], properties: {skills: {type: array, items: {$ref: "#/components/schemas/Skill"}}}}
+              schema: {type: object, required: [skills, next_after], properties: {skills: {type: array, items: {$ref: "#/components/schemas/Skill"}}, next_after: {type: [string, "null"]}}}
+        "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}:
@@ -647,13 +658,17 @@ paths:
     get:
       operationId: listVersions
       tags: [versions]
-      summary: Versions of a skill, oldest first
+      summary: Versions of a skill, oldest first, paged
+      parameters:
+        - {$ref: "#/components/parameters/limit"}
+        - {name: after, in: query, schema: {type: integer, minimum: 0}, description: "Return versions with a larger number (paging: next_after)."}
       responses:
         "200":
           description: Versions.
           content:
             application/json:
-              schema: {type: object, required: [versions], properties: {versions: {type: array, items: {$ref: "#/components/schemas/Version"}}}}
+              schema: {type: object, required: [versions, next_after], properties: {versions: {type: array, items: {$ref: "#/components/schemas/Version"}}, next_after: {type: [integer, "null"]}}}
+        "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}/versions/{n}:

@@ -113,6 +113,24 @@ storage::SkillStore::LibraryExport import_document(const Json& j) {
   return e;
 }
 
+// limit= (1..1000, default 100) and after= (a name, or for versions a number) of a listing.
+storage::Page page_of(const QueryReader& q, bool numbered) {
+  storage::Page page;
+  page.limit = q.integer("limit", 1, 1000).value_or(100);
+  if (numbered) {
+    page.after = std::to_string(q.integer("after", 0, INT64_MAX).value_or(0));
+  } else if (auto after = q.text("after")) {
+    page.after = *after;
+  }
+  return page;
+}
+
+// The key of the last row of a full page, for after=; null on the last page.
+template <class Row, class Key>
+Json next_after(const std::vector<Row>& rows, const storage::Page& page, Key key) {
+  return static_cast<std::int64_t>(rows.size()) == page.limit ? key(rows.back()) : Json(nullptr);
+}
+
 }  // namespace
 
 void add_library_routes(Router& router, App& app) {
@@ -128,16 +146,20 @@ void add_library_routes(Router& router, App& app) {
     res.headers["Location"] = "/v1/libraries/" + name;
     return res;
   });
-  router.add(http::verb::get, "/v1/libraries", [&store](Request&) {
+  router.add(http::verb::get, "/v1/libraries", [&store](Request& r) {
+    const QueryReader q(r);
+    const auto page = page_of(q, false);
+    const std::string prefix = q.text("prefix").value_or("");
     Json items = Json::array();
-    for (const auto& l : store.libraries()) items.push_back(library_view(l));
-    return json_response(http::status::ok, {{"libraries", items}});
+    const auto rows = store.libraries(page, prefix);
+    for (const auto& l : rows) items.push_back(library_view(l));
+    return json_response(http::status::ok, {{"libraries", items}, {"next_after", next_after(rows, page, [](const auto& l) { return Json(l.name); })}});
   });
   router.add(http::verb::get, "/v1/libraries/{lib}", [&store](Request& r) {
     const std::string lib = lib_of(r);
     Json j = library_view(store.library(lib));
     Json skills = Json::array();
-    for (const auto& s : store.skills(lib)) skills.push_back(skill_view(s));
+    for (const auto& s : store.skills(lib, {}, std::nullopt)) skills.push_back(skill_view(s));
     j["skills"] = skills;
     return json_response(http::status::ok, j);
   });
@@ -158,9 +180,19 @@ void add_library_routes(Router& router, App& app) {
     return res;
   });
   router.add(http::verb::get, "/v1/libraries/{lib}/skills", [&store](Request& r) {
+    const QueryReader q(r);
+    const auto page = page_of(q, false);
+    std::optional<std::pair<std::string, std::string>> tag;
+    if (auto t = q.text("tag")) {
+      const auto colon = t->find(':');
+      if (colon == std::string::npos || colon == 0)
+        throw ApiError(http::status::bad_request, "invalid_parameter", "tag must be KEY:VALUE", "tag");
+      tag.emplace(t->substr(0, colon), t->substr(colon + 1));
+    }
     Json items = Json::array();
-    for (const auto& s : store.skills(lib_of(r))) items.push_back(skill_view(s));
-    return json_response(http::status::ok, {{"skills", items}});
+    const auto rows = store.skills(lib_of(r), page, tag);
+    for (const auto& s : rows) items.push_back(skill_view(s));
+    return json_response(http::status::ok, {{"skills", items}, {"next_after", next_after(rows, page, [](const auto& s) { return Json(s.name); })}});
   });
   router.add(http::verb::get, "/v1/libraries/{lib}/skills/{skill}", [&store](Request& r) {
     return json_response(http::status::ok, skill_view(store.skill(lib_of(r), skill_of(r))));
@@ -223,9 +255,11 @@ void add_library_routes(Router& router, App& app) {
     return res;
   });
   router.add(http::verb::get, "/v1/libraries/{lib}/skills/{skill}/versions", [&store](Request& r) {
+    const auto page = page_of(QueryReader(r), true);
     Json items = Json::array();
-    for (const auto& v : store.versions(lib_of(r), skill_of(r))) items.push_back(version_view(v, false));
-    return json_response(http::status::ok, {{"versions", items}});
+    const auto rows = store.versions(lib_of(r), skill_of(r), page);
+    for (const auto& v : rows) items.push_back(version_view(v, false));
+    return json_response(http::status::ok, {{"versions", items}, {"next_after", next_after(rows, page, [](const auto& v) { return Json(v.number); })}});
   });
   router.add(http::verb::get, "/v1/libraries/{lib}/skills/{skill}/versions/{n}", [&store](Request& r) {
     const bool include = QueryReader(r).boolean("include_skill").value_or(false);

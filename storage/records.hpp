@@ -58,6 +58,12 @@ struct LibraryRow {
   std::string created_at;
 };
 
+// A page of a listing: at most `limit` rows after `after` (a name, or a version number), in order.
+struct Page {
+  std::int64_t limit = -1;  // -1: all
+  std::string after;        // "" (or "0" for versions): from the first
+};
+
 struct SkillRow {
   std::string library, name, description, created_at;
   std::int64_t latest_version = 0;  // 0: none yet

@@ -75,10 +75,13 @@ class SkillStore {
 
   // Libraries, skills, versions, aliases, tags.
   virtual LibraryRow create_library(const std::string& name, const std::string& description) = 0;
-  virtual std::vector<LibraryRow> libraries() = 0;
+  // Libraries by name; `prefix` filters ("" all).
+  virtual std::vector<LibraryRow> libraries(const Page& page, const std::string& prefix) = 0;
   virtual LibraryRow library(const std::string& name) = 0;
   virtual void delete_library(const std::string& name) = 0;
-  virtual std::vector<SkillRow> skills(const std::string& library) = 0;
+  // Skills by name; with `tag` (key, value) only those carrying it.
+  virtual std::vector<SkillRow> skills(const std::string& library, const Page& page,
+                                       const std::optional<std::pair<std::string, std::string>>& tag) = 0;
   virtual SkillRow skill(const std::string& library, const std::string& name) = 0;
   // What a PATCH of a skill changes (absent: unchanged).
   struct SkillUpdate {
@@ -88,7 +91,8 @@ class SkillStore {
   };
   // NotFound for a default alias the skill does not have.
   virtual void update_skill(const std::string& library, const std::string& name, const SkillUpdate& update) = 0;
-  virtual std::vector<VersionRow> versions(const std::string& library, const std::string& skill) = 0;
+  // Versions by number (page.after: a number as text).
+  virtual std::vector<VersionRow> versions(const std::string& library, const std::string& skill, const Page& page) = 0;
   virtual VersionRow version(const std::string& library, const std::string& skill, std::int64_t n) = 0;
   // Cheap look-ups for the trajectory hot path (no skill document read): the highest version
   // number (NotFound when the skill has none), and a version's digest.

@@ -39,13 +39,14 @@ class SqliteStore final : public SkillStore {
   std::map<std::string, std::int64_t> job_counts() override;
 
   LibraryRow create_library(const std::string& name, const std::string& description) override;
-  std::vector<LibraryRow> libraries() override;
+  std::vector<LibraryRow> libraries(const Page& page, const std::string& prefix) override;
   LibraryRow library(const std::string& name) override;
   void delete_library(const std::string& name) override;
-  std::vector<SkillRow> skills(const std::string& library) override;
+  std::vector<SkillRow> skills(const std::string& library, const Page& page,
+                               const std::optional<std::pair<std::string, std::string>>& tag) override;
   SkillRow skill(const std::string& library, const std::string& name) override;
   void update_skill(const std::string& library, const std::string& name, const SkillUpdate& update) override;
-  std::vector<VersionRow> versions(const std::string& library, const std::string& skill) override;
+  std::vector<VersionRow> versions(const std::string& library, const std::string& skill, const Page& page) override;
   VersionRow version(const std::string& library, const std::string& skill, std::int64_t n) override;
   std::int64_t latest_version(const std::string& library, const std::string& skill) override;
   std::string version_digest(const std::string& library, const std::string& skill, std::int64_t n) override;

@@ -71,9 +71,12 @@ LibraryRow SqliteStore::create_library(const std::string& name, const std::strin
   return row;
 }
 
-std::vector<LibraryRow> SqliteStore::libraries() {
+std::vector<LibraryRow> SqliteStore::libraries(const Page& page, const std::string& prefix) {
   auto db = connection();
-  auto st = db->prepare("SELECT name, description, created_at FROM libraries ORDER BY name");
+  // The prefix by substr, not LIKE: '%' and '_' in a name are data.
+  auto st = db->prepare("SELECT name, description, created_at FROM libraries WHERE name > ?1 AND "
+                        "substr(name, 1, length(?2)) = ?2 ORDER BY name LIMIT ?3");
+  st.bind(1, page.after).bind(2, prefix).bind(3, page.limit);
   std::vector<LibraryRow> out;
   while (st.step()) out.push_back({st.text(0), st.text(1), st.text(2)});
   return out;
@@ -95,13 +98,17 @@ void SqliteStore::delete_library(const std::string& name) {
   tx.commit();
 }
 
-std::vector<SkillRow> SqliteStore::skills(const std::string& library) {
+std::vector<SkillRow> SqliteStore::skills(const std::string& library, const Page& page,
+                                          const std::optional<std::pair<std::string, std::string>>& tag) {
   auto db = connection();
   require_library(*db, library);
   std::vector<std::string> names;
   {
-    auto st = db->prepare("SELECT name FROM skills WHERE library = ? ORDER BY name");
-    st.bind(1, library);
+    auto st = db->prepare(
+        "SELECT name FROM skills s WHERE library = ?1 AND name > ?2 AND (?3 IS NULL OR EXISTS (SELECT 1 FROM tags t "
+        "WHERE t.library = s.library AND t.skill = s.name AND t.key = ?3 AND t.value = ?4)) ORDER BY name LIMIT ?5");
+    st.bind(1, library).bind(2, page.after).bind(3, tag ? std::optional(tag->first) : std::nullopt)
+        .bind(4, tag ? std::optional(tag->second) : std::nullopt).bind(5, page.limit);
     while (st.step()) names.push_back(st.text(0));
   }
   std::vector<SkillRow> out;
@@ -142,11 +149,17 @@ void SqliteStore::update_skill(const std::string& library, const std::string& na
   tx.commit();
 }
 
-std::vector<VersionRow> SqliteStore::versions(const std::string& library, const std::string& skill) {
+std::vector<VersionRow> SqliteStore::versions(const std::string& library, const std::string& skill, const Page& page) {
   auto db = connection();
   require_library(*db, library);
   load_skill(*db, library, skill);
-  return load_versions(*db, library, skill);
+  auto st = db->prepare(std::string("SELECT ") + rows::kVersionColumns +
+                        " FROM versions WHERE library = ? AND skill = ? AND number > ? ORDER BY number LIMIT ?");
+  const std::int64_t after = page.after.empty() ? 0 : static_cast<std::int64_t>(std::stoll(page.after));
+  st.bind(1, library).bind(2, skill).bind(3, after).bind(4, page.limit);
+  std::vector<VersionRow> out;
+  while (st.step()) out.push_back(rows::version(st));
+  return out;
 }
 
 VersionRow SqliteStore::version(const std::string& library, const std::string& skill, std::int64_t n) {

@@ -14,18 +14,6 @@ namespace {
 
 using Json = nlohmann::json;
 
-// Every page of a listing (`key` is "demos" or "jobs"), in id order.
-Json all_pages(HttpClient& c, const std::string& path, const std::string& key, const std::string& filter) {
-  Json items = Json::array();
-  long long after = 0;
-  for (;;) {
-    const Json page = call(c, "GET", path + "?limit=1000&after=" + std::to_string(after) + filter);
-    for (const Json& item : page[key]) items.push_back(item);
-    if (page["next_after"].is_null()) return items;
-    after = page["next_after"];
-  }
-}
-
 void print_demo(const Json& d) {
   std::printf("demo %lld: %s, %s, %lld/%lld frames%s%s\n", d["id"].get<long long>(), d["status"].get<std::string>().c_str(),
               d["format"].get<std::string>().c_str(), d["progress"]["frames_done"].get<long long>(),

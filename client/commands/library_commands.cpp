@@ -53,9 +53,9 @@ void add_libraries(CLI::App& app) {
   libs->callback([libs, server] {
     if (!libs->get_subcommands().empty()) return;
     HttpClient c = server->client();
-    const Json all = call(c, "GET", "/v1/libraries");
-    if (json_output()) return print_json(all);
-    for (const Json& l : all["libraries"])
+    const Json all = all_pages(c, "/v1/libraries", "libraries");
+    if (json_output()) return print_json({{"libraries", all}});
+    for (const Json& l : all)
       std::printf("%-24s %s  %s\n", l["name"].get<std::string>().c_str(), l["created_at"].get<std::string>().c_str(),
                   l["description"].get<std::string>().c_str());
   });
@@ -107,11 +107,10 @@ void add_skills(CLI::App& app) {
     if (!o->library.empty()) {
       libs.push_back(o->library);
     } else {
-      const Json all_libraries = call(c, "GET", "/v1/libraries");  // kept: the loop reads into it
-      for (const Json& l : all_libraries["libraries"]) libs.push_back(l["name"]);
+      for (const Json& l : all_pages(c, "/v1/libraries", "libraries")) libs.push_back(l["name"]);
     }
     Json all = Json::object();
-    for (const std::string& name : libs) all[name] = call(c, "GET", library_path(name) + "/skills")["skills"];
+    for (const std::string& name : libs) all[name] = all_pages(c, library_path(name) + "/skills", "skills");
     if (json_output()) return print_json({{"libraries", all}});
     for (const auto& [name, list] : all.items()) {
       if (o->library.empty()) std::printf("%s/\n", name.c_str());
@@ -168,10 +167,10 @@ void add_versions(CLI::App& app) {
     if (!versions->get_subcommands().empty()) return;
     if (o->ref.empty()) throw InputError("skill", "give LIB/SKILL");
     HttpClient c = server->client();
-    const Json list = call(c, "GET", parse_skill_ref(o->ref, false).path() + "/versions");
-    if (json_output()) return print_json(list);
+    const Json list = all_pages(c, parse_skill_ref(o->ref, false).path() + "/versions", "versions");
+    if (json_output()) return print_json({{"versions", list}});
     std::printf("%-4s %-6s %-12s %-12s %s\n", "v", "demo", "rmse_mm", "formulation", "created_at");
-    for (const Json& v : list["versions"])
+    for (const Json& v : list)
       std::printf("%-4lld %-6s %-12.4f %-12s %s\n", v["number"].get<long long>(),
                   v["demo"].is_null() ? "-" : std::to_string(v["demo"].get<long long>()).c_str(),
                   v["quality"].value("reproduction_rmse", 0.0) * 1000, v["params"].value("formulation", std::string("?")).c_str(),

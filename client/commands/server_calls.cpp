@@ -13,6 +13,18 @@ nlohmann::json call(HttpClient& c, const std::string& method, const std::string&
   return reply.body.empty() ? nlohmann::json::object() : reply.json();
 }
 
+nlohmann::json all_pages(HttpClient& c, const std::string& path, const std::string& key, const std::string& filter) {
+  nlohmann::json items = nlohmann::json::array();
+  std::string after;
+  for (;;) {
+    const nlohmann::json page = call(c, "GET", path + "?limit=1000" + (after.empty() ? "" : "&after=" + url_encode(after)) + filter);
+    for (const nlohmann::json& item : page[key]) items.push_back(item);
+    const nlohmann::json& next = page["next_after"];
+    if (next.is_null()) return items;
+    after = next.is_string() ? next.get<std::string>() : next.dump();
+  }
+}
+
 nlohmann::json wait_for_job(HttpClient& c, long long id, int timeout_s) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
   const std::string job_path = "/v1/jobs/" + std::to_string(id);

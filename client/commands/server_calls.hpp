@@ -11,6 +11,10 @@ namespace mimic::cli {
 // The JSON reply of a call that must succeed (ServerError otherwise: exit status 4).
 nlohmann::json call(HttpClient& c, const std::string& method, const std::string& target, const nlohmann::json& body = nullptr);
 
+// Every page of a listing: the `key` items of GET path?limit=1000&after=...&filter ("&k=v..."),
+// following next_after (an id, a number or a name) to the last page.
+nlohmann::json all_pages(HttpClient& c, const std::string& path, const std::string& key, const std::string& filter = "");
+
 // Polls job `id` until it is done; an extraction shows the demo's frames as it goes. A failed
 // job, or one still running after `timeout_s`, ends the command with exit status 3.
 nlohmann::json wait_for_job(HttpClient& c, long long id, int timeout_s);

@@ -81,6 +81,34 @@ class Api(ServerTestCase):
         self.assertEqual(r.status, 405)
         self.assertIn("GET", r.headers["allow"])
 
+    def test_libraries_skills_and_versions_are_paged_and_filtered(self):
+        for name in ("page-a", "page-b", "page-c", "other"):
+            self.server.request("POST", "/v1/libraries", {"name": name})
+        first = self.call("GET", "/v1/libraries?prefix=page-&limit=2", status=200).json()
+        self.assertEqual([l["name"] for l in first["libraries"]], ["page-a", "page-b"])
+        self.assertEqual(first["next_after"], "page-b")
+        rest = self.call("GET", "/v1/libraries?prefix=page-&limit=2&after=page-b", status=200).json()
+        self.assertEqual(([l["name"] for l in rest["libraries"]], rest["next_after"]), (["page-c"], None))
+        self.assertEqual(self.call("GET", "/v1/libraries?prefix=%25", status=200).json()["libraries"], [])  # data, not a pattern
+        self.call("GET", "/v1/libraries?limit=0", status=400)
+        demo, _ = self.learned_skill(lib="page-a", skill="one")
+        self.learned_skill(lib="page-a", skill="two")
+        self.call("PATCH", "/v1/libraries/page-a/skills/two", {"tags": {"robot": "panda"}}, 200)
+        tagged = self.call("GET", "/v1/libraries/page-a/skills?tag=robot:panda", status=200).json()
+        self.assertEqual([s["name"] for s in tagged["skills"]], ["two"])
+        page = self.call("GET", "/v1/libraries/page-a/skills?limit=1", status=200).json()
+        self.assertEqual(([s["name"] for s in page["skills"]], page["next_after"]), (["one"], "one"))
+        after = self.call("GET", "/v1/libraries/page-a/skills?limit=1&after=one", status=200).json()
+        self.assertEqual([s["name"] for s in after["skills"]], ["two"])
+        self.error(self.call("GET", "/v1/libraries/page-a/skills?tag=robot"), 400, "tag")
+        r = self.call("POST", "/v1/libraries/page-a/skills/one/versions", {"demo": demo, "params": {"bases": 40}}, 202)
+        self.server.wait_job(r.json()["job"]["id"])
+        v = self.call("GET", "/v1/libraries/page-a/skills/one/versions?limit=1", status=200).json()
+        self.assertEqual(([x["number"] for x in v["versions"]], v["next_after"]), ([1], 1))
+        v = self.call("GET", "/v1/libraries/page-a/skills/one/versions?limit=1&after=1", status=200).json()
+        self.assertEqual([x["number"] for x in v["versions"]], [2])
+        self.error(self.call("GET", "/v1/libraries/page-a/skills/one/versions?after=x"), 400, "after")
+
     def test_unpinned_requests_follow_the_default_alias(self):
         demo, v1 = self.learned_skill(lib="defaults", skill="pick")
         base = "/v1/libraries/defaults/skills/pick"

@@ -171,7 +171,7 @@ TEST(Storage, VersionsAreNumberedPerSkillAndIdenticalInputReturnsTheExistingOne)
   ASSERT_EQ(s.claim_job()->id, learn_again.id);
   EXPECT_EQ(s.finish_learning(learn_again.id, new_version(*v1.demo_id, "p1")).number, 1);
   EXPECT_EQ(s.job(learn_again.id).result_version, 1);
-  EXPECT_EQ(s.versions("paper", "sponge-to-box").size(), 2u);
+  EXPECT_EQ(s.versions("paper", "sponge-to-box", {}).size(), 2u);
   EXPECT_TRUE(s.find_version("paper", "sponge-to-box", *v1.demo_id, "p1"));
   const SkillRow skill = s.skill("paper", "sponge-to-box");
   EXPECT_EQ(skill.latest_version, 2);
