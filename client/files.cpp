@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 #include <unistd.h>
@@ -46,6 +47,19 @@ void write_file_atomically(const std::string& path, const std::string& content) 
     std::filesystem::remove(tmp);
     throw std::runtime_error("cannot write " + path + ": " + ec.message());
   }
+}
+
+void write_output(const std::string& path, const std::string& content) {
+  if (path.empty() || path == "-")
+    std::cout << content;
+  else
+    write_file_atomically(path, content);
+}
+
+std::string format_from_name(const std::string& path, const std::string& otherwise) {
+  if (path.ends_with(".csv")) return "csv";
+  if (path.ends_with(".svg")) return "svg";
+  return otherwise;
 }
 
 }  // namespace mimic::cli

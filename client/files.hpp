@@ -11,5 +11,9 @@ std::string read_file(const std::string& path);
 // the path the user gave).
 nlohmann::json read_json_file(const std::string& path, const std::string& field);
 void write_file_atomically(const std::string& path, const std::string& content);
+// A command's output: to stdout when `path` is empty or "-", else written atomically.
+void write_output(const std::string& path, const std::string& content);
+// The format an output file's name asks for (".csv" -> csv, ".svg" -> svg), else `otherwise`.
+std::string format_from_name(const std::string& path, const std::string& otherwise);
 
 }  // namespace mimic::cli

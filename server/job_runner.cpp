@@ -30,6 +30,16 @@ void JobRunner::stop() {
   threads_.clear();
 }
 
+// The outcome as the job recorded it; a job whose row is gone (its demo deleted meanwhile) or
+// unreadable is not counted.
+void JobRunner::count_finished(const storage::JobRow& job, bool extract, std::chrono::steady_clock::duration took) {
+  try {
+    const std::string outcome = storage::to_string(store_.job(job.id).state);
+    metrics_.observe(extract ? "extract" : "learn", outcome, std::chrono::duration<double>(took).count());
+  } catch (const std::exception&) {
+  }
+}
+
 void JobRunner::work() {
   while (!stopping_) {
     std::optional<storage::JobRow> job;
@@ -55,13 +65,12 @@ void JobRunner::work() {
       } else {
         run_learn(*job, store_);
       }
-      const std::chrono::duration<double> took = std::chrono::steady_clock::now() - started;
-      metrics_.observe(extract ? "extract" : "learn", storage::to_string(store_.job(job->id).state), took.count());
     } catch (const std::exception& e) {
       // The job could not even record its failure (the database refused): it stays running and
       // is requeued at the next start. The worker carries on.
       std::fprintf(stderr, "mimicd: job %lld: %s\n", static_cast<long long>(job->id), e.what());
     }
+    count_finished(*job, extract, std::chrono::steady_clock::now() - started);
     --active_;
   }
 }

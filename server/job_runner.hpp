@@ -4,6 +4,7 @@
 // back in the queue and run again. HTTP threads never run jobs, so trajectory requests are not
 // blocked by them.
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <mutex>
 #include <thread>
@@ -29,6 +30,7 @@ class JobRunner {
 
  private:
   void work();
+  void count_finished(const storage::JobRow& job, bool extract, std::chrono::steady_clock::duration took);
 
   storage::SkillStore& store_;
   DataDir& data_;

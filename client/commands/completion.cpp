@@ -6,7 +6,6 @@
 #include <set>
 
 #include "client/commands/commands.hpp"
-#include "core/error.hpp"
 
 namespace mimic::cli {
 namespace {
@@ -70,11 +69,8 @@ std::string bash_script(const CLI::App& root) {
 void add_completion(CLI::App& app) {
   auto shell = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("completion", "Print a shell completion script: source <(mimic completion bash)");
-  cmd->add_option("shell", *shell, "bash")->required();
-  cmd->callback([shell, &app] {
-    if (*shell != "bash") throw InputError("shell", "only bash is supported, got '" + *shell + "'");
-    std::fputs(bash_script(app).c_str(), stdout);
-  });
+  cmd->add_option("shell", *shell, "bash (the only one so far)")->required()->check(CLI::IsMember({"bash"}));
+  cmd->callback([&app] { std::fputs(bash_script(app).c_str(), stdout); });
 }
 
 }  // namespace mimic::cli

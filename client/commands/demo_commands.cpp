@@ -1,7 +1,6 @@
 // mimic demos [show ID | delete ID | track ID] and mimic jobs [show ID | cancel ID]: the uploads on mimicd,
 // their extracted tracks and the jobs that made them.
 #include <cstdio>
-#include <iostream>
 
 #include "client/commands/commands.hpp"
 #include "client/commands/server_calls.hpp"
@@ -66,16 +65,10 @@ void add_demos(CLI::App& app) {
   track->add_option("--format", t->format, "json, csv or svg (default from the file name, else json)");
   track->callback([t, server] {
     HttpClient c = server->client();
-    const std::string format = !t->format.empty()       ? t->format
-                               : t->output.ends_with(".csv") ? "csv"
-                               : t->output.ends_with(".svg") ? "svg"
-                                                             : "json";
+    const std::string format = !t->format.empty() ? t->format : format_from_name(t->output, "json");
     const HttpReply reply =
         HttpClient::expect_ok(c.request("GET", "/v1/demos/" + std::to_string(t->id) + "/track?format=" + url_encode(format)));
-    if (t->output.empty() || t->output == "-")
-      std::cout << reply.body;
-    else
-      write_file_atomically(t->output, reply.body);
+    write_output(t->output, reply.body);
   });
 }
 
@@ -110,14 +103,16 @@ void add_jobs(CLI::App& app) {
   });
   CLI::App* cancel = jobs->add_subcommand("cancel", "Cancel a queued job (a running one finishes)");
   cancel->add_option("id", o->id, "Job id")->required()->check(CLI::PositiveNumber);
-  cancel->callback([o, server] {
+  cancel->callback([cancel, o, server] {
+    refuse_listing_options(cancel);
     HttpClient c = server->client();
     const Json j = call(c, "DELETE", "/v1/jobs/" + std::to_string(o->id));
     json_output() ? print_json(j) : (void)std::printf("cancelled job %lld\n", o->id);
   });
   CLI::App* show = jobs->add_subcommand("show", "A job: kind, state, attempts, result or error");
   show->add_option("id", o->id, "Job id")->required()->check(CLI::PositiveNumber);
-  show->callback([o, server] {
+  show->callback([show, o, server] {
+    refuse_listing_options(show);
     HttpClient c = server->client();
     const Json j = call(c, "GET", "/v1/jobs/" + std::to_string(o->id));
     if (json_output()) return print_json(j);

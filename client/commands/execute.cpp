@@ -61,7 +61,7 @@ void add_execute(CLI::App& app) {
       "execute", "Execute a trajectory on the simulated Panda (Bullet, Cartesian impedance control) and report");
   auto server = add_server_options(cmd);
   cmd->add_option("skill", o->ref, "LIB/SKILL, LIB/SKILL:N or LIB/SKILL@alias (fetched from mimicd)");
-  add_rollout_options(cmd, o->rollout, false, false);  // with a skill: --start, --goal, --tau, --dt, ...
+  add_rollout_options(cmd, o->rollout, PointsNeeded::with_a_skill);
   cmd->add_option("--trajectory", o->trajectory_file, "A trajectory file (.json or .csv) instead of a skill")
       ->check(CLI::ExistingFile);
   cmd->add_option("--scene", o->scene, "paper (built around the trajectory), none, or a scene JSON file")

@@ -1,7 +1,6 @@
 // The skill library on mimicd: libraries [create|show|delete], skills [show|set], versions
 // [show|learn], alias, export, import.
 #include <cstdio>
-#include <iostream>
 
 #include "client/commands/commands.hpp"
 #include "client/commands/server_calls.hpp"
@@ -16,17 +15,6 @@ namespace {
 using Json = nlohmann::json;
 
 std::string library_path(const std::string& name) { return "/v1/libraries/" + url_encode(name); }
-
-// KEY=VALUE pairs as a JSON object of strings.
-Json key_values(const std::vector<std::string>& pairs, const std::string& option) {
-  Json out = Json::object();
-  for (const std::string& kv : pairs) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) throw InputError(option, "must be KEY=VALUE, got '" + kv + "'");
-    out[kv.substr(0, eq)] = kv.substr(eq + 1);
-  }
-  return out;
-}
 
 // Learning parameters: a value that reads as a JSON scalar (40, 0.1, true) is that, any other a
 // string (formulation=original).
@@ -119,7 +107,8 @@ void add_skills(CLI::App& app) {
   });
   CLI::App* show = skills->add_subcommand("show", "A skill: latest version, aliases, tags, description");
   show->add_option("skill", o->ref, "LIB/SKILL")->required();
-  show->callback([o, server] {
+  show->callback([show, o, server] {
+    refuse_listing_options(show);
     HttpClient c = server->client();
     const Json s = call(c, "GET", parse_skill_ref(o->ref, false).path());
     if (json_output()) return print_json(s);
@@ -139,6 +128,7 @@ void add_skills(CLI::App& app) {
   set->add_flag("--no-default-alias", o->no_default_alias, "Unpinned requests follow the latest version again")
       ->excludes(default_alias);
   set->callback([set, o, server] {
+    refuse_listing_options(set);
     Json patch = Json::object();
     if (set->count("--description")) patch["description"] = o->description;
     if (set->count("--tag")) patch["tags"] = key_values(o->tags, "--tag");
@@ -179,7 +169,8 @@ void add_versions(CLI::App& app) {
   CLI::App* show = versions->add_subcommand("show", "One version: params, quality, lineage, digest (--skill-document: the skill too)");
   show->add_option("version", o->ref, "LIB/SKILL:N")->required();
   show->add_flag("--skill-document", o->skill_document, "Include the skill document");
-  show->callback([o, server] {
+  show->callback([show, o, server] {
+    refuse_listing_options(show);
     const SkillRef r = parse_skill_ref(o->ref, true);
     if (r.version.empty()) throw InputError("version", "give LIB/SKILL:N, got '" + o->ref + "'");
     HttpClient c = server->client();
@@ -197,7 +188,8 @@ void add_versions(CLI::App& app) {
   learn->add_option("--param", o->params, "Learning parameter KEY=VALUE (repeatable), e.g. bases=40");
   learn->add_flag("--wait", o->wait, "Wait for the job and print the version");
   learn->add_option("--timeout", o->timeout, "Seconds to wait at most")->capture_default_str();
-  learn->callback([o, server] {
+  learn->callback([learn, o, server] {
+    refuse_listing_options(learn);
     HttpClient c = server->client();
     Json body = {{"demo", o->demo}};
     if (!o->params.empty()) body["params"] = learn_params(o->params);
@@ -258,11 +250,7 @@ void add_export_import(CLI::App& app) {
   ex->add_option("-o,--output", o->output, "File to write; default stdout");
   ex->callback([o, s1] {
     HttpClient c = s1->client();
-    const HttpReply reply = HttpClient::expect_ok(c.request("GET", library_path(o->library) + "/export"));
-    if (o->output.empty() || o->output == "-")
-      std::cout << reply.body;
-    else
-      write_file_atomically(o->output, reply.body);
+    write_output(o->output, HttpClient::expect_ok(c.request("GET", library_path(o->library) + "/export")).body);
   });
   CLI::App* im = app.add_subcommand("import", "Import a library from an export document");
   auto s2 = add_server_options(im);

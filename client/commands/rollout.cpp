@@ -57,7 +57,7 @@ void add_rollout(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("rollout", "Generate a trajectory from a skill for a new start/goal");
   cmd->add_option("skill", o->skill, "Skill file (JSON) from mimic learn")->required();
-  add_rollout_options(cmd, o->rollout, false);
+  add_rollout_options(cmd, o->rollout, PointsNeeded::start);
   cmd->add_option("-o,--output", o->output, "Output file (.csv or .json); default CSV on stdout");
   cmd->add_option("--format", o->format, "csv or json (default from the file name)")
       ->check(CLI::IsMember({"csv", "json"}));

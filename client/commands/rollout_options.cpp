@@ -14,12 +14,14 @@ std::string query_number(double v) {
 }
 }  // namespace
 
-void add_rollout_options(CLI::App* cmd, RolloutOptions& o, bool goal_required, bool start_required) {
-  auto* start = cmd->add_option("--start", o.start, "Start position x,y,z (m)");
-  if (start_required) start->required();
-  auto* goal = cmd->add_option("--goal", o.goal, goal_required ? "Goal position x,y,z (m)"
-                                                               : "Goal position x,y,z (m); default the demo's goal");
-  if (goal_required) goal->required();
+void add_rollout_options(CLI::App* cmd, RolloutOptions& o, PointsNeeded needed) {
+  const bool with_a_skill = needed == PointsNeeded::with_a_skill;
+  auto* start = cmd->add_option("--start", o.start, with_a_skill ? "Start position x,y,z (m), with a skill" : "Start position x,y,z (m)");
+  if (!with_a_skill) start->required();
+  auto* goal = cmd->add_option("--goal", o.goal, needed == PointsNeeded::start ? "Goal position x,y,z (m); default the demo's goal"
+                                                 : with_a_skill                ? "Goal position x,y,z (m), with a skill"
+                                                                               : "Goal position x,y,z (m)");
+  if (needed == PointsNeeded::start_and_goal) goal->required();
   cmd->add_option("--start-velocity", o.start_velocity,
                   "Velocity at the start vx,vy,vz (m/s; default at rest): replanning from a moving state");
   cmd->add_option("--start-orientation", o.start_orientation, "Start orientation w,x,y,z");

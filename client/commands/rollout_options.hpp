@@ -17,10 +17,14 @@ struct RolloutOptions {
   bool stop_at_tau = false;
 };
 
-// --start (required unless start_required is false: `mimic execute --trajectory FILE` needs
-// none), --goal (required when goal_required), --start-velocity, --start-orientation,
-// --goal-orientation, --duration (or --tau), --dt, --goal-tolerance, --max-overtime, --stop-at-tau.
-void add_rollout_options(CLI::App* cmd, RolloutOptions& o, bool goal_required, bool start_required = true);
+// Which of --start and --goal a command requires: `mimic rollout` the start (the goal defaults to
+// the demo's), `mimic trajectory` both, `mimic execute` both with a skill and none with a file
+// (it checks that itself).
+enum class PointsNeeded { start, start_and_goal, with_a_skill };
+
+// --start, --goal (as `needed` says), --start-velocity, --start-orientation, --goal-orientation,
+// --duration (or --tau), --dt, --goal-tolerance, --max-overtime, --stop-at-tau.
+void add_rollout_options(CLI::App* cmd, RolloutOptions& o, PointsNeeded needed);
 
 // Offline: the request, each value checked and an error naming the option.
 RolloutRequest rollout_request(const RolloutOptions& o);

@@ -5,12 +5,23 @@
 
 #include "client/commands/commands.hpp"
 #include "client/output.hpp"
+#include "core/error.hpp"
 
 namespace mimic::cli {
 
 nlohmann::json call(HttpClient& c, const std::string& method, const std::string& target, const nlohmann::json& body) {
   const HttpReply reply = HttpClient::expect_ok(c.request(method, target, body.is_null() ? "" : body.dump()));
   return reply.body.empty() ? nlohmann::json::object() : reply.json();
+}
+
+nlohmann::json key_values(const std::vector<std::string>& pairs, const std::string& option) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const std::string& kv : pairs) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) throw InputError(option, "must be KEY=VALUE, got '" + kv + "'");
+    out[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  return out;
 }
 
 nlohmann::json all_pages(HttpClient& c, const std::string& path, const std::string& key, const std::string& filter) {
@@ -34,8 +45,13 @@ nlohmann::json wait_for_job(HttpClient& c, long long id, int timeout_s) {
     const std::string state = job["state"];
     if (job["kind"] == "extract") {
       const nlohmann::json demo = call(c, "GET", "/v1/demos/" + std::to_string(job["demo"].get<long long>()));
-      progress.update(demo["progress"]["frames_done"].get<std::uint64_t>(), demo["progress"]["frames_total"].get<std::uint64_t>(),
-                      "frames", state);
+      const auto total = demo["progress"]["frames_total"].get<std::uint64_t>();
+      if (total > 0)
+        progress.update(demo["progress"]["frames_done"].get<std::uint64_t>(), total, "frames", state);
+      else
+        progress.state(state);  // the frames are not counted yet
+    } else {
+      progress.state("learn " + state);
     }
     if (state == "done" || state == "failed") {
       progress.finish();

@@ -3,6 +3,7 @@
 // job with its progress.
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "client/http/http_client.hpp"
 
@@ -10,6 +11,9 @@ namespace mimic::cli {
 
 // The JSON reply of a call that must succeed (ServerError otherwise: exit status 4).
 nlohmann::json call(HttpClient& c, const std::string& method, const std::string& target, const nlohmann::json& body = nullptr);
+
+// KEY=VALUE pairs (--param, --tag) as a JSON object of strings; InputError naming `option`.
+nlohmann::json key_values(const std::vector<std::string>& pairs, const std::string& option);
 
 // Every page of a listing: the `key` items of GET path?limit=1000&after=...&filter ("&k=v..."),
 // following next_after (an id, a number or a name) to the last page.

@@ -30,6 +30,7 @@ SkillRef parse_skill_ref(const std::string& text, bool allow_selector) {
     throw InputError("skill", "expected LIB/SKILL" + std::string(allow_selector ? "[:N|@alias]" : "") + ", got '" + text + "'");
   r.library = rest.substr(0, slash);
   r.skill = rest.substr(slash + 1);
+  if (!r.version.empty()) version_number(r);  // the same typo refused the same way by every command
   return r;
 }
 

@@ -26,6 +26,19 @@ inline std::shared_ptr<ServerOptions> add_server_options(CLI::App* cmd) {
   return o;
 }
 
+// A subcommand of a listing (jobs show, skills set): the listing's own options and arguments fall
+// through to it from the command line but mean nothing there, so they are refused (exit 2)
+// rather than ignored. The server options are shared and stay.
+inline void refuse_listing_options(const CLI::App* leaf) {
+  const CLI::App* listing = leaf->get_parent();
+  for (const CLI::Option* opt : listing->get_options()) {
+    const std::string name = opt->get_name();
+    if (opt->count() > 0 && name != "--server" && name != "--token" && name != "--cacert")
+      throw CLI::ValidationError(name, "belongs to `mimic " + listing->get_name() + "`, not to `mimic " + listing->get_name() +
+                                           " " + leaf->get_name() + "`");
+  }
+}
+
 // "LIB/SKILL", optionally with ":N" (a version) or "@alias".
 struct SkillRef {
   std::string library, skill, selector;  // selector: "&version=N", "&alias=A" or ""

@@ -1,6 +1,5 @@
 // mimic trajectory (one start/goal, the rollout options of mimic rollout) and mimic trajectories
 // (a batch of requests from a JSON file, one version for all) from mimicd.
-#include <iostream>
 
 #include "client/commands/commands.hpp"
 #include "client/commands/rollout_options.hpp"
@@ -14,13 +13,6 @@ namespace {
 
 using Json = nlohmann::json;
 
-void write_output(const std::string& output, const std::string& body) {
-  if (output.empty() || output == "-")
-    std::cout << body;
-  else
-    write_file_atomically(output, body);
-}
-
 void add_trajectory(CLI::App& app) {
   struct Options {
     std::string ref, output, format;
@@ -30,16 +22,13 @@ void add_trajectory(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("trajectory", "Fetch a trajectory of LIB/SKILL[:N|@alias] from mimicd");
   auto server = add_server_options(cmd);
   cmd->add_option("skill", o->ref, "LIB/SKILL, LIB/SKILL:N or LIB/SKILL@alias")->required();
-  add_rollout_options(cmd, o->rollout, true);
+  add_rollout_options(cmd, o->rollout, PointsNeeded::start_and_goal);
   cmd->add_option("-o,--output", o->output, "File to write (.json, .csv, .svg); default stdout");
   cmd->add_option("--format", o->format, "json, csv, msgpack or svg (default from the file name, else json)");
   cmd->callback([o, server] {
     HttpClient c = server->client();
     const SkillRef r = parse_skill_ref(o->ref, true);
-    const std::string format = !o->format.empty()            ? o->format
-                               : o->output.ends_with(".csv") ? "csv"
-                               : o->output.ends_with(".svg") ? "svg"
-                                                             : "json";
+    const std::string format = !o->format.empty() ? o->format : format_from_name(o->output, "json");
     const std::string target = r.trajectory_query(o->rollout.start, o->rollout.goal, format) + rollout_query(o->rollout);
     write_output(o->output, HttpClient::expect_ok(c.request("GET", target)).body);
   });

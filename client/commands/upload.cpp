@@ -72,13 +72,14 @@ Body body_of(const UploadOptions& o, TemporaryFile& packed) {
 // The library of --learn, created when missing (as a registry creates a model on its first
 // version); true when it was.
 bool ensure_library(HttpClient& c, const std::string& library) {
-  const std::string path = "/v1/libraries/" + url_encode(library);
-  const HttpReply reply = c.request("GET", path);
+  const HttpReply reply = c.request("GET", "/v1/libraries/" + url_encode(library));
   if (reply.status != 404) {
     HttpClient::expect_ok(reply);
     return false;
   }
-  call(c, "POST", "/v1/libraries", Json{{"name", library}});
+  const HttpReply created = c.request("POST", "/v1/libraries", Json{{"name", library}}.dump());
+  if (created.status == 409) return false;  // another client made it meanwhile
+  HttpClient::expect_ok(created);
   return true;
 }
 
@@ -95,11 +96,8 @@ void run_upload(const UploadOptions& o, const ServerOptions& server) {
     out["created_library"] = ensure_library(c, ref.library);
     if (out["created_library"].get<bool>() && !json_output()) std::printf("created library %s\n", ref.library.c_str());
   }
-  for (const std::string& kv : o.params) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) throw InputError("--param", "must be KEY=VALUE, got '" + kv + "'");
-    target += url_encode(kv.substr(0, eq)) + "=" + url_encode(kv.substr(eq + 1)) + "&";
-  }
+  const Json params = key_values(o.params, "--param");  // kept: items() refers into it
+  for (const auto& [key, value] : params.items()) target += url_encode(key) + "=" + url_encode(value.get<std::string>()) + "&";
   target.pop_back();  // the last '&' (or the '?' of a bare upload)
   Progress progress("upload");
   const Json created = HttpClient::expect_ok(c.upload(target, body.path, body.media_type, [&](std::uint64_t sent, std::uint64_t total) {
@@ -113,13 +111,20 @@ void run_upload(const UploadOptions& o, const ServerOptions& server) {
                 created["reused"].get<bool>() ? ": the same upload as before, reused"
                 : created["recording"]["already_stored"].get<bool>() ? ", recording already stored" : "");
   if (o.wait) {
-    const Json extract = wait_for_job(c, job, o.timeout);
-    out["demo"] = call(c, "GET", "/v1/demos/" + std::to_string(demo));
-    if (!json_output()) std::printf("demo %lld done: %s\n", demo, out["demo"]["report"].dump().c_str());
-    if (!extract["next_job"].is_null()) {
-      const Json learned = wait_for_job(c, extract["next_job"].get<long long>(), o.timeout);
-      out["learned"] = {{"skill", o.learn}, {"version", learned["result_version"]}};
-      if (!json_output()) std::printf("learned %s v%lld\n", o.learn.c_str(), learned["result_version"].get<long long>());
+    try {
+      const Json extract = wait_for_job(c, job, o.timeout);
+      out["demo"] = call(c, "GET", "/v1/demos/" + std::to_string(demo));
+      if (!json_output()) std::printf("demo %lld done: %s\n", demo, out["demo"]["report"].dump().c_str());
+      if (!extract["next_job"].is_null()) {
+        const Json learned = wait_for_job(c, extract["next_job"].get<long long>(), o.timeout);
+        out["learned"] = {{"skill", o.learn}, {"version", learned["result_version"]}};
+        if (!json_output()) std::printf("learned %s v%lld\n", o.learn.c_str(), learned["result_version"].get<long long>());
+      }
+    } catch (const ExitStatus& failed) {
+      // The upload is stored whatever its job did: a script still gets its demo and job.
+      out["failed"] = failed.message;
+      if (json_output()) print_json(out);
+      throw;
     }
   }
   if (json_output()) print_json(out);

@@ -31,6 +31,7 @@ struct Handle {
   void header(const std::string& line) { headers = curl_slist_append(headers, line.c_str()); }
   CURL* easy;
   curl_slist* headers = nullptr;
+  char error[CURL_ERROR_SIZE] = "";  // lives as long as the handle that writes into it
 };
 
 std::size_t append_body(char* data, std::size_t size, std::size_t n, void* out) {
@@ -75,13 +76,12 @@ namespace {
 
 HttpReply perform(Handle& h, const std::string& url, const std::string& server, const std::string& ca_file) {
   HttpReply r;
-  char error[CURL_ERROR_SIZE] = "";
   curl_easy_setopt(h.easy, CURLOPT_URL, url.c_str());
   curl_easy_setopt(h.easy, CURLOPT_HTTPHEADER, h.headers);
   curl_easy_setopt(h.easy, CURLOPT_USERAGENT, "mimic");
   curl_easy_setopt(h.easy, CURLOPT_WRITEFUNCTION, append_body);
   curl_easy_setopt(h.easy, CURLOPT_WRITEDATA, &r.body);
-  curl_easy_setopt(h.easy, CURLOPT_ERRORBUFFER, error);
+  curl_easy_setopt(h.easy, CURLOPT_ERRORBUFFER, h.error);
   curl_easy_setopt(h.easy, CURLOPT_NOSIGNAL, 1L);
   if (!ca_file.empty()) curl_easy_setopt(h.easy, CURLOPT_CAINFO, ca_file.c_str());
   curl_easy_setopt(h.easy, CURLOPT_CONNECTTIMEOUT, 30L);
@@ -90,8 +90,11 @@ HttpReply perform(Handle& h, const std::string& url, const std::string& server, 
   curl_easy_setopt(h.easy, CURLOPT_LOW_SPEED_LIMIT, 1L);
   curl_easy_setopt(h.easy, CURLOPT_LOW_SPEED_TIME, 600L);
   const CURLcode rc = curl_easy_perform(h.easy);
-  if (rc != CURLE_OK)
-    throw ConnectionError("cannot reach mimicd at " + server + ": " + (error[0] ? error : curl_easy_strerror(rc)));
+  const std::string why = h.error[0] ? h.error : curl_easy_strerror(rc);
+  // A URL curl cannot read is the user's input, not an absent server.
+  if (rc == CURLE_URL_MALFORMAT || rc == CURLE_UNSUPPORTED_PROTOCOL)
+    throw std::runtime_error("--server: '" + server + "' is not a usable URL: " + why);
+  if (rc != CURLE_OK) throw ConnectionError("cannot reach mimicd at " + server + ": " + why);
   long status = 0;
   curl_easy_getinfo(h.easy, CURLINFO_RESPONSE_CODE, &status);
   r.status = static_cast<int>(status);
@@ -113,7 +116,9 @@ HttpReply HttpClient::request(const std::string& method, const std::string& targ
   } else if (method != "GET") {
     curl_easy_setopt(h.easy, CURLOPT_CUSTOMREQUEST, method.c_str());
   }
-  if (!body.empty() || method == "POST" || method == "PUT" || method == "PATCH") {
+  const bool with_body = method == "POST" || method == "PUT" || method == "PATCH";
+  if (!body.empty() && !with_body) throw std::logic_error("HttpClient: a " + method + " request has no body");
+  if (with_body) {
     h.header("Content-Type: " + content_type);
     curl_easy_setopt(h.easy, CURLOPT_POSTFIELDS, body.data());
     curl_easy_setopt(h.easy, CURLOPT_POSTFIELDSIZE_LARGE, static_cast<curl_off_t>(body.size()));

@@ -25,11 +25,13 @@ RecordingKind sniff_recording(const std::string& path) {
   if (starts({0x28, 0xb5, 0x2f, 0xfd})) return RecordingKind::zstd;
   if (n >= 262 && std::equal(head.begin() + 257, head.begin() + 262, "ustar")) return RecordingKind::tar;
   if (starts({'#', 'R', 'O', 'S', 'B', 'A', 'G', ' ', 'V', '2', '.', '0', '\n'})) return RecordingKind::bag;
-  const auto* first = std::find_if(head.begin(), head.begin() + static_cast<long>(n),
-                                   [](unsigned char c) { return c != ' ' && c != '\t' && c != '\r' && c != '\n'; });
-  if (first != head.begin() + static_cast<long>(n) && (*first == '{' || *first == '[')) return RecordingKind::json;
+  // A UTF-8 byte-order mark (some editors write one) comes before the text it marks.
+  const auto end = head.begin() + static_cast<long>(n);
+  const auto text_start = starts({0xef, 0xbb, 0xbf}) ? head.begin() + 3 : head.begin();
+  const auto first = std::find_if(text_start, end, [](unsigned char c) { return c != ' ' && c != '\t' && c != '\r' && c != '\n'; });
+  if (first != end && (*first == '{' || *first == '[')) return RecordingKind::json;
   // Text: tabs and line ends, no other control bytes (UTF-8 multibyte sequences are >= 0x80).
-  const bool text = std::all_of(head.begin(), head.begin() + static_cast<long>(n), [](unsigned char c) {
+  const bool text = std::all_of(head.begin(), end, [](unsigned char c) {
     return c >= 0x20 || c == '\t' || c == '\n' || c == '\r';
   });
   return text ? RecordingKind::csv : RecordingKind::unknown;

@@ -152,8 +152,13 @@ class Api(ServerTestCase):
         self.assertGreaterEqual(samples['mimic_jobs_finished_total{kind="extract",outcome="done"}'], 1)
         self.assertGreaterEqual(samples['mimic_jobs_finished_total{kind="learn",outcome="done"}'], 1)
         self.assertGreaterEqual(samples['mimic_job_duration_seconds_count{kind="learn"}'], 1)
-        self.assertEqual(samples['mimic_job_duration_seconds_bucket{kind="learn",le="+Inf"}'],
-                         samples['mimic_job_duration_seconds_count{kind="learn"}'])
+        # Cumulative buckets that rise to the count; a learning from a CSV takes well under 5 s.
+        bounds = ["0.1", "0.25", "0.5", "1", "2.5", "5", "10", "30", "60", "120", "300", "900", "+Inf"]
+        counts = [samples[f'mimic_job_duration_seconds_bucket{{kind="learn",le="{b}"}}'] for b in bounds]
+        self.assertEqual(counts, sorted(counts))
+        self.assertEqual(counts[-1], samples['mimic_job_duration_seconds_count{kind="learn"}'])
+        self.assertGreaterEqual(samples['mimic_job_duration_seconds_bucket{kind="learn",le="5"}'], 1)
+        self.assertGreater(samples['mimic_job_duration_seconds_sum{kind="learn"}'], 0)
         self.assertGreater(samples["process_cpu_seconds_total"], 0)
         self.assertGreater(samples["process_resident_memory_bytes"], 1e6)
         self.assertGreater(samples["process_open_fds"], 3)

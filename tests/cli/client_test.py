@@ -205,6 +205,11 @@ class Client(unittest.TestCase):
                                                 "--param", "formulation=original").stdout)
         self.assertIn(n, [x["number"] for x in self.js("versions", "newlib/pick")["versions"]])
         self.refused(1, "must be a positive integer", "versions", "show", "newlib/pick:x")
+        for command in (["trajectory", "newlib/pick:0", "--start", START, "--goal", GOAL], ["trajectories", "newlib/pick:0", EXAMPLE]):
+            self.refused(1, "must be a positive integer", *command)
+        # A listing's own options mean nothing to its subcommands: refused, not ignored.
+        self.assertEqual(run("jobs", "show", "1", "--kind", "learn", "--server", self.url).returncode, 2)
+        self.assertEqual(run("versions", "show", "newlib/pick:1", "other/skill", "--server", self.url).returncode, 2)
 
         self.assertIn("newlib/pick@stable -> v1", self.ok("alias", "newlib/pick", "stable", "1").stdout)
         self.assertEqual(self.js("alias", "newlib/pick", "stable")["version"], 1)
@@ -268,6 +273,7 @@ class Client(unittest.TestCase):
         self.refused(4, "HTTP 404 not_found: skill 'newlib/nope' does not exist", "trajectory", "newlib/nope",
                      "--start", START, "--goal", GOAL)
         self.refused(1, "--server must be an http:// or https:// URL", "demos", server="localhost:8080")
+        self.refused(1, "is not a usable URL", "demos", server="http://[::1")
         self.refused(1, "expected LIB/SKILL", "versions", "newlib")
         self.assertEqual(run("demos", "show").returncode, 2)  # the id is missing: usage
         self.assertEqual(run("no-such-command").returncode, 2)
@@ -329,7 +335,7 @@ class Client(unittest.TestCase):
         self.assertIn("--json", complete("versions", "learn", "--"))
         self.assertIn("--param", complete("versions", "learn", "--"))
         self.assertEqual(complete("upload", "--le"), ["--learn"])
-        self.refused(1, "only bash", "completion", "zsh", server="")
+        self.assertEqual(run("completion", "zsh").returncode, 2)  # a usage error
 
 
 if __name__ == "__main__":

@@ -43,6 +43,7 @@ expect_error() {
   lines=$(grep -c '^mimic: ' "$work/err")
   if [[ $rc -eq 0 ]]; then fail "$name: exit 0"; return; fi
   if [[ $lines -ne 1 ]]; then fail "$name: $lines lines: $(cat "$work/err")"; return; fi
+  if ! tail -n 1 "$work/err" | grep -q '^mimic: '; then fail "$name: the error is not the last line: $(cat "$work/err")"; return; fi
   grep -qF -- "$want" "$work/err" || { fail "$name: '$want' not in $(cat "$work/err")"; return; }
   pass
 }

@@ -62,6 +62,7 @@ TEST(RecordingKind, BagsJsonAndCsv) {
   EXPECT_EQ(media_type_of(RecordingKind::bag), "application/x-rosbag");
   EXPECT_EQ(sniff_recording(write_file("t.txt", "\n  {\"kind\": \"hand_track\"}")), RecordingKind::json);
   EXPECT_EQ(sniff_recording(write_file("u.txt", "[1, 2]")), RecordingKind::json);
+  EXPECT_EQ(sniff_recording(write_file("bom.json", "\xef\xbb\xbf{\"kind\": \"demonstration\"}")), RecordingKind::json);
   EXPECT_EQ(sniff_recording(write_file("v.bin", "# a demo\r\nt,x,y,z\r\n0,0.4,0,0.2\r\n")), RecordingKind::csv);
   EXPECT_EQ(sniff_recording(write_file("w.csv", "t,x\tnote \xc3\xa9\n")), RecordingKind::csv);  // UTF-8 is text
   EXPECT_EQ(media_type_of(RecordingKind::csv), "text/csv");
