@@ -164,7 +164,7 @@ components:
     Version:
       type: object
       additionalProperties: false
-      required: [library, skill, number, demo, params, quality, lineage, digest, created_at]
+      required: [library, skill, number, demo, params, quality, lineage, digest, created_at, description, tags]
       properties:
         library: {type: string}
         skill: {type: string}
@@ -186,6 +186,8 @@ components:
           properties: {demo_id: {type: integer}, demo_name: {type: string}, recording_sha256: {type: string}}
         digest: {type: string, description: "sha256 of the skill document"}
         created_at: {type: string}
+        description: {type: string, description: "What people say of this version (PATCH; the content above never changes)."}
+        tags: {type: object, additionalProperties: {type: string}}
         skill_document: {$ref: "skill.schema.json"}
     LearnRequest:
       type: object
@@ -243,6 +245,8 @@ components:
                     quality: {type: object}
                     lineage: {type: object}
                     created_at: {type: string}
+                    description: {type: string}
+                    tags: {type: object, additionalProperties: {type: string}}
 security:
   - {}
   - bearer: []
@@ -693,6 +697,27 @@ paths:
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
+    patch:
+      operationId: updateVersion
+      tags: [versions]
+      summary: Change a version's description or tags (replaced as a whole); its content is immutable
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              properties:
+                description: {type: string}
+                tags: {type: object, additionalProperties: {type: string}}
+            example: {description: "passed the bin test on cell 3", tags: {validated: "2026-12-18"}}
+      responses:
+        "200": {description: The version., content: {application/json: {schema: {$ref: "#/components/schemas/Version"}}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}/aliases/{alias}:
     parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}, {$ref: "#/components/parameters/alias"}]
     get:

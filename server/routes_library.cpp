@@ -44,7 +44,9 @@ Json export_document(const storage::SkillStore::LibraryExport& e) {
                           {"digest", v.digest},
                           {"quality", Json::parse(v.quality)},
                           {"lineage", Json::parse(v.lineage)},
-                          {"created_at", v.created_at}});
+                          {"created_at", v.created_at},
+                          {"description", v.description},
+                          {"tags", Json::parse(v.tags)}});
     skills.push_back({{"name", s.skill.name},
                       {"description", s.skill.description},
                       {"created_at", s.skill.created_at},
@@ -94,6 +96,12 @@ storage::SkillStore::LibraryExport import_document(const Json& j) {
       row.quality = member(v, "quality", vp).dump();
       row.lineage = member(v, "lineage", vp).dump();
       row.created_at = v.contains("created_at") ? string(v["created_at"], join(vp, "created_at")) : "";
+      row.description = v.contains("description") ? string(v["description"], join(vp, "description")) : "";
+      if (v.contains("tags")) {
+        if (!v["tags"].is_object()) throw InputError(join(vp, "tags"), "must be an object of strings");
+        for (const auto& [tk, tv] : v["tags"].items()) string(tv, join(join(vp, "tags"), tk));
+        row.tags = v["tags"].dump();
+      }
       s.versions.push_back(std::move(row));
     }
     if (skills[i].contains("aliases"))
@@ -111,6 +119,18 @@ storage::SkillStore::LibraryExport import_document(const Json& j) {
     e.skills.push_back(std::move(s));
   }
   return e;
+}
+
+// A PATCH's "tags": an object of strings (keys up to 64, values up to 1000 characters).
+std::map<std::string, std::string> tags_field(const Json& v) {
+  if (!v.is_object()) throw ApiError(http::status::bad_request, "invalid_field", "tags must be an object of strings", "tags");
+  std::map<std::string, std::string> tags;
+  for (const auto& [tk, tv] : v.items()) {
+    if (!tv.is_string() || tk.empty() || tk.size() > 64 || tv.get<std::string>().size() > 1000)
+      throw ApiError(http::status::bad_request, "invalid_field", "tag " + tk + " must be a string (keys up to 64, values up to 1000 characters)", "tags." + tk);
+    tags[tk] = tv.get<std::string>();
+  }
+  return tags;
 }
 
 // limit= (1..1000, default 100) and after= (a name, or for versions a number) of a listing.
@@ -219,13 +239,7 @@ void add_library_routes(Router& router, App& app) {
           default_alias.emplace(v.get<std::string>());
         }
       } else if (k == "tags") {
-        if (!v.is_object()) throw ApiError(http::status::bad_request, "invalid_field", "tags must be an object of strings", "tags");
-        tags.emplace();
-        for (const auto& [tk, tv] : v.items()) {
-          if (!tv.is_string() || tk.empty() || tk.size() > 64 || tv.get<std::string>().size() > 1000)
-            throw ApiError(http::status::bad_request, "invalid_field", "tag " + tk + " must be a string (keys up to 64, values up to 1000 characters)", "tags." + tk);
-          (*tags)[tk] = tv.get<std::string>();
-        }
+        tags = tags_field(v);
       } else {
         throw ApiError(http::status::bad_request, "invalid_field", k + " cannot be changed (description, tags, default_alias)", k);
       }
@@ -270,6 +284,24 @@ void add_library_routes(Router& router, App& app) {
     if (auto unchanged = not_modified(r, etag, false)) return *unchanged;
     set_cache_headers(res, etag, false);
     return res;
+  });
+  // What people say of a version: its description and tags (its content never changes).
+  router.add(http::verb::patch, "/v1/libraries/{lib}/skills/{skill}/versions/{n}", [&store](Request& r) {
+    const std::string lib = lib_of(r), skill = skill_of(r);
+    const std::int64_t n = version_of(r);
+    const Json body = json_body(r);
+    if (!body.is_object()) throw ApiError(http::status::bad_request, "invalid_json", "the body must be an object", "body");
+    std::optional<std::string> description, tags;
+    for (const auto& [k, v] : body.items()) {
+      if (k == "description")
+        description = text_field(body, "description", "", 10000);
+      else if (k == "tags")
+        tags = Json(tags_field(v)).dump();
+      else
+        throw ApiError(http::status::bad_request, "invalid_field", k + " cannot be changed (description, tags): a version's content is immutable", k);
+    }
+    store.update_version(lib, skill, n, description, tags);
+    return json_response(http::status::ok, version_view(store.version(lib, skill, n), false));
   });
   router.add(http::verb::put, "/v1/libraries/{lib}/skills/{skill}/aliases/{alias}", [&store](Request& r) {
     const std::string lib = lib_of(r), skill = skill_of(r), alias = r.param("alias");

@@ -64,7 +64,9 @@ Json version_view(const storage::VersionRow& v, bool include_skill) {
             {"quality", Json::parse(v.quality)},
             {"lineage", Json::parse(v.lineage)},
             {"digest", v.digest},
-            {"created_at", v.created_at}};
+            {"created_at", v.created_at},
+            {"description", v.description},
+            {"tags", Json::parse(v.tags)}};
   if (include_skill) j["skill_document"] = Json::parse(v.skill_json);
   return j;
 }

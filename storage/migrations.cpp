@@ -98,6 +98,11 @@ CREATE TABLE tags (
     R"sql(
 ALTER TABLE skills ADD COLUMN default_alias TEXT;
 )sql",
+    // 3: a version's own description and tags (its content stays immutable; these describe it).
+    R"sql(
+ALTER TABLE versions ADD COLUMN description TEXT NOT NULL DEFAULT '';
+ALTER TABLE versions ADD COLUMN tags TEXT NOT NULL DEFAULT '{}';
+)sql",
 };
 
 #undef MIMIC_NOW

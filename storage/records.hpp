@@ -84,6 +84,8 @@ struct VersionRow {
   std::string quality;     // JSON
   std::string lineage;     // JSON: where it came from (demo id, recording sha256, name)
   std::string created_at;
+  std::string description;  // what people say of it (changeable; the content above is not)
+  std::string tags = "{}";  // JSON object of strings, changeable
 };
 
 struct NewVersion {

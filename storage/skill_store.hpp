@@ -94,6 +94,9 @@ class SkillStore {
   // Versions by number (page.after: a number as text).
   virtual std::vector<VersionRow> versions(const std::string& library, const std::string& skill, const Page& page) = 0;
   virtual VersionRow version(const std::string& library, const std::string& skill, std::int64_t n) = 0;
+  // A version's description and tags (JSON object of strings), each when given; NotFound.
+  virtual void update_version(const std::string& library, const std::string& skill, std::int64_t n,
+                              const std::optional<std::string>& description, const std::optional<std::string>& tags_json) = 0;
   // Cheap look-ups for the trajectory hot path (no skill document read): the highest version
   // number (NotFound when the skill has none), and a version's digest.
   virtual std::int64_t latest_version(const std::string& library, const std::string& skill) = 0;

@@ -76,6 +76,8 @@ VersionRow version(const Statement& st) {
   v.quality = st.text(8);
   v.lineage = st.text(9);
   v.created_at = st.text(10);
+  v.description = st.text(11);
+  v.tags = st.text(12);
   return v;
 }
 

@@ -48,6 +48,8 @@ class SqliteStore final : public SkillStore {
   void update_skill(const std::string& library, const std::string& name, const SkillUpdate& update) override;
   std::vector<VersionRow> versions(const std::string& library, const std::string& skill, const Page& page) override;
   VersionRow version(const std::string& library, const std::string& skill, std::int64_t n) override;
+  void update_version(const std::string& library, const std::string& skill, std::int64_t n,
+                      const std::optional<std::string>& description, const std::optional<std::string>& tags_json) override;
   std::int64_t latest_version(const std::string& library, const std::string& skill) override;
   std::string version_digest(const std::string& library, const std::string& skill, std::int64_t n) override;
   ResolvedVersion resolve_version(const std::string& library, const std::string& skill, std::optional<std::int64_t> n,

@@ -37,7 +37,7 @@ JobRow job(const Statement& st);
 
 inline constexpr const char* kVersionColumns =
     "library, skill, number, demo_id, params, params_digest, skill_json, digest, quality, lineage, "
-    "created_at";
+    "created_at, description, tags";
 VersionRow version(const Statement& st);
 
 }  // namespace rows

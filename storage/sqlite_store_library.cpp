@@ -208,6 +208,17 @@ SkillStore::ResolvedVersion SqliteStore::resolve_version(const std::string& libr
   throw NotFound("skill '" + library + "/" + skill + "' has no such version");
 }
 
+void SqliteStore::update_version(const std::string& library, const std::string& skill, std::int64_t n,
+                                 const std::optional<std::string>& description, const std::optional<std::string>& tags_json) {
+  auto db = connection();
+  Transaction tx(*db);
+  db->prepare("UPDATE versions SET description = COALESCE(?1, description), tags = COALESCE(?2, tags) "
+              "WHERE library = ?3 AND skill = ?4 AND number = ?5")
+      .bind(1, description).bind(2, tags_json).bind(3, library).bind(4, skill).bind(5, n).run();
+  if (db->changes() == 0) missing(*db, library, skill, "has no version " + std::to_string(n));
+  tx.commit();
+}
+
 std::optional<VersionRow> SqliteStore::find_version(const std::string& library, const std::string& skill,
                                                     std::int64_t demo_id, const std::string& params_digest) {
   auto db = connection();
@@ -297,10 +308,10 @@ void SqliteStore::import_library(const LibraryExport& doc) {
         .bind(1, doc.library.name).bind(2, s.skill.name).bind(3, s.skill.description).bind(4, s.skill.created_at).run();
     for (const VersionRow& v : s.versions)
       db->prepare("INSERT INTO versions (library, skill, number, demo_id, params, params_digest, skill_json, digest, "
-                  "quality, lineage, created_at) VALUES (?, ?, ?, NULL, ?, ?, ?, ?, ?, ?, ?)")
+                  "quality, lineage, created_at, description, tags) VALUES (?, ?, ?, NULL, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
           .bind(1, doc.library.name).bind(2, s.skill.name).bind(3, v.number).bind(4, v.params)
           .bind(5, v.params_digest).bind(6, v.skill_json).bind(7, v.digest).bind(8, v.quality)
-          .bind(9, v.lineage).bind(10, v.created_at).run();
+          .bind(9, v.lineage).bind(10, v.created_at).bind(11, v.description).bind(12, v.tags).run();
     for (const auto& [alias, n] : s.skill.aliases)
       db->prepare("INSERT INTO aliases (library, skill, alias, version) VALUES (?, ?, ?, ?)")
           .bind(1, doc.library.name).bind(2, s.skill.name).bind(3, alias).bind(4, n).run();

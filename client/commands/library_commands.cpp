@@ -143,9 +143,9 @@ void add_skills(CLI::App& app) {
 
 void add_versions(CLI::App& app) {
   struct Options {
-    std::string ref;
+    std::string ref, description;
     long long demo = 0;
-    std::vector<std::string> params;
+    std::vector<std::string> params, tags;
     bool skill_document = false, wait = false;
     int timeout = 600;
   };
@@ -181,6 +181,22 @@ void add_versions(CLI::App& app) {
                 v["number"].get<long long>(), v["demo"].is_null() ? "-" : std::to_string(v["demo"].get<long long>()).c_str(),
                 v["digest"].get<std::string>().c_str());
     std::printf("params %s\nquality %s\n", v["params"].dump().c_str(), v["quality"].dump().c_str());
+  });
+  CLI::App* set = versions->add_subcommand("set", "Change a version's description or tags (--tag replaces them all)");
+  set->add_option("version", o->ref, "LIB/SKILL:N")->required();
+  set->add_option("--description", o->description, "New description");
+  set->add_option("--tag", o->tags, "KEY=VALUE (repeatable): the version's tags, replaced as a whole");
+  set->callback([set, o, server] {
+    refuse_listing_options(set);
+    const SkillRef r = parse_skill_ref(o->ref, true);
+    if (r.version.empty()) throw InputError("version", "give LIB/SKILL:N, got '" + o->ref + "'");
+    Json patch = Json::object();
+    if (set->count("--description")) patch["description"] = o->description;
+    if (set->count("--tag")) patch["tags"] = key_values(o->tags, "--tag");
+    if (patch.empty()) throw InputError("versions set", "give --description or --tag");
+    HttpClient c = server->client();
+    const Json v = call(c, "PATCH", r.path() + "/versions/" + std::to_string(version_number(r)), patch);
+    json_output() ? print_json(v) : (void)std::printf("updated %s\n", o->ref.c_str());
   });
   CLI::App* learn = versions->add_subcommand("learn", "Learn a new version of LIB/SKILL on the server from a demo");
   learn->add_option("skill", o->ref, "LIB/SKILL")->required();

@@ -109,6 +109,21 @@ class Api(ServerTestCase):
         self.assertEqual([x["number"] for x in v["versions"]], [2])
         self.error(self.call("GET", "/v1/libraries/page-a/skills/one/versions?after=x"), 400, "after")
 
+    def test_a_versions_description_and_tags(self):
+        self.learned_skill(lib="described", skill="pick")
+        path = "/v1/libraries/described/skills/pick/versions/1"
+        before = self.call("GET", path, status=200)
+        v = self.call("PATCH", path, {"description": "passed the bin test", "tags": {"cell": "3"}}, 200).json()
+        self.assertEqual((v["description"], v["tags"]), ("passed the bin test", {"cell": "3"}))
+        after = self.call("GET", path, status=200)
+        self.assertEqual(after.json()["digest"], before.json()["digest"])
+        self.assertNotEqual(after.headers["etag"], before.headers["etag"])  # the document changed
+        self.error(self.call("PATCH", path, {"params": {}}), 400, "params")  # the content is immutable
+        self.error(self.call("PATCH", path, {"tags": {"cell": 3}}), 400, "tags.cell")
+        self.error(self.call("PATCH", "/v1/libraries/described/skills/pick/versions/9", {"description": "x"}), 404)
+        exported = self.call("GET", "/v1/libraries/described/export", status=200).json()
+        self.assertEqual(exported["skills"][0]["versions"][0]["tags"], {"cell": "3"})
+
     def test_unpinned_requests_follow_the_default_alias(self):
         demo, v1 = self.learned_skill(lib="defaults", skill="pick")
         base = "/v1/libraries/defaults/skills/pick"

@@ -205,6 +205,9 @@ class Client(unittest.TestCase):
                                                 "--param", "formulation=original").stdout)
         self.assertIn(n, [x["number"] for x in self.js("versions", "newlib/pick")["versions"]])
         self.refused(1, "must be a positive integer", "versions", "show", "newlib/pick:x")
+        self.ok("versions", "set", f"newlib/pick:{n}", "--description", "bin test passed", "--tag", "cell=3")
+        v = self.js("versions", "show", f"newlib/pick:{n}")
+        self.assertEqual((v["description"], v["tags"]), ("bin test passed", {"cell": "3"}))
         for command in (["trajectory", "newlib/pick:0", "--start", START, "--goal", GOAL], ["trajectories", "newlib/pick:0", EXAMPLE]):
             self.refused(1, "must be a positive integer", *command)
         # A listing's own options mean nothing to its subcommands: refused, not ignored.

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <filesystem>
 #include <unistd.h>
 
@@ -228,6 +230,24 @@ TEST(Storage, UnpinnedRequestsFollowTheDefaultAlias) {
   EXPECT_EQ(s.skill("lib", "skill").default_alias, std::nullopt);
   EXPECT_NO_THROW(s.delete_alias("lib", "skill", "stable"));
   EXPECT_EQ(s.resolve_version("lib", "skill", std::nullopt, std::nullopt).number, 3);
+}
+
+TEST(Storage, AVersionsDescriptionAndTagsChangeItsContentDoesNot) {
+  TempDir dir;
+  SqliteStore s(dir.db());
+  s.create_library("lib", "");
+  const VersionRow before = learn(s, "lib", "skill", "v1", "p");
+  EXPECT_EQ(std::pair(before.description, before.tags), (std::pair<std::string, std::string>{"", "{}"}));
+  s.update_version("lib", "skill", 1, std::string("validated"), std::string(R"({"cell":"3"})"));
+  s.update_version("lib", "skill", 1, std::nullopt, std::nullopt);  // nothing given: nothing changes
+  const VersionRow after = s.version("lib", "skill", 1);
+  EXPECT_EQ(std::pair(after.description, after.tags), (std::pair<std::string, std::string>{"validated", R"({"cell":"3"})"}));
+  EXPECT_EQ(std::tuple(after.digest, after.skill_json, after.params), std::tuple(before.digest, before.skill_json, before.params));
+  const auto doc = s.export_library("lib");
+  s.delete_library("lib");
+  s.import_library(doc);
+  EXPECT_EQ(s.version("lib", "skill", 1).description, "validated");
+  EXPECT_THROW(s.update_version("lib", "skill", 2, std::string("x"), std::nullopt), NotFound);
 }
 
 TEST(Storage, DemoDeletionIsRefusedWhileAVersionDependsOnIt) {
