@@ -261,18 +261,18 @@ void add_export_import(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* ex = app.add_subcommand("export", "Export a library as one JSON document");
-  auto s1 = add_server_options(ex);
+  auto export_server = add_server_options(ex);
   ex->add_option("library", o->library, "Library")->required();
   ex->add_option("-o,--output", o->output, "File to write; default stdout");
-  ex->callback([o, s1] {
-    HttpClient c = s1->client();
+  ex->callback([o, export_server] {
+    HttpClient c = export_server->client();
     write_output(o->output, HttpClient::expect_ok(c.request("GET", library_path(o->library) + "/export")).body);
   });
   CLI::App* im = app.add_subcommand("import", "Import a library from an export document");
-  auto s2 = add_server_options(im);
+  auto import_server = add_server_options(im);
   im->add_option("file", o->file, "Export document (JSON)")->required()->check(CLI::ExistingFile);
-  im->callback([o, s2] {
-    HttpClient c = s2->client();
+  im->callback([o, import_server] {
+    HttpClient c = import_server->client();
     const Json imported = HttpClient::expect_ok(c.upload("/v1/libraries/import", o->file, "application/json")).json();
     json_output() ? print_json(imported) : (void)std::printf("imported library %s\n", imported["name"].get<std::string>().c_str());
   });

@@ -1,8 +1,7 @@
 #include <gtest/gtest.h>
 
-#include <tuple>
-
 #include <filesystem>
+#include <tuple>
 #include <unistd.h>
 
 #include "storage/migrations.hpp"
