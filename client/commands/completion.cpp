@@ -70,7 +70,10 @@ void add_completion(CLI::App& app) {
   auto shell = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("completion", "Print a shell completion script: source <(mimic completion bash)");
   cmd->add_option("shell", *shell, "bash (the only one so far)")->required()->check(CLI::IsMember({"bash"}));
-  cmd->callback([&app] { std::fputs(bash_script(app).c_str(), stdout); });
+  // The callback owns `shell`: the option writes into it while the command line is parsed.
+  cmd->callback([shell, &app] {
+    if (*shell == "bash") std::fputs(bash_script(app).c_str(), stdout);
+  });
 }
 
 }  // namespace mimic::cli
