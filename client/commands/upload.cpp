@@ -58,7 +58,9 @@ Body body_of(const UploadOptions& o, TemporaryFile& packed) {
   if (!o.format.empty()) {
     if (o.format != "csv" && o.format != "json" && o.format != "archive" && o.format != "bag")
       throw InputError("--format", "must be csv, json, archive or bag, got '" + o.format + "'");
-    if (recording::upload_format_of(recording::sniff_recording(b.path)) != o.format) {
+    // What the bytes sent are: the packed tar for a folder, else the file as sniffed above.
+    const RecordingKind sent = kind == RecordingKind::folder ? RecordingKind::tar : kind;
+    if (recording::upload_format_of(sent) != o.format) {
       b.media_type = "application/octet-stream";
       b.format_query = "format=" + o.format + "&";
     }
@@ -89,15 +91,15 @@ void run_upload(const UploadOptions& o, const ServerOptions& server) {
   const Body body = body_of(o, packed);
   std::string target = "/v1/demos?" + body.format_query + (o.again ? "reuse=false&" : "");
   if (!o.name.empty()) target += "name=" + url_encode(o.name) + "&";
+  const Json params = key_values(o.params, "--param");  // kept: items() refers into it
+  for (const auto& [key, value] : params.items()) target += url_encode(key) + "=" + url_encode(value.get<std::string>()) + "&";
   Json out;
-  if (!o.learn.empty()) {
+  if (!o.learn.empty()) {  // last: a malformed argument above must not leave a library behind
     const SkillRef ref = parse_skill_ref(o.learn, false);
     target += "learn=" + url_encode(ref.library) + "/" + url_encode(ref.skill) + "&";
     out["created_library"] = ensure_library(c, ref.library);
     if (out["created_library"].get<bool>() && !json_output()) std::printf("created library %s\n", ref.library.c_str());
   }
-  const Json params = key_values(o.params, "--param");  // kept: items() refers into it
-  for (const auto& [key, value] : params.items()) target += url_encode(key) + "=" + url_encode(value.get<std::string>()) + "&";
   target.pop_back();  // the last '&' (or the '?' of a bare upload)
   Progress progress("upload");
   const Json created = HttpClient::expect_ok(c.upload(target, body.path, body.media_type, [&](std::uint64_t sent, std::uint64_t total) {

@@ -143,7 +143,8 @@ class Client(unittest.TestCase):
             f.write(b"\x89PNG\r\n\x1a\n\x00\x00")
         self.refused(1, "say what it is with --format", "upload", junk)
         self.refused(1, "--format: must be csv, json, archive or bag", "upload", EXAMPLE, "--format", "pdf")
-        self.refused(1, "--param: must be KEY=VALUE", "upload", EXAMPLE, "--learn", "newlib/x", "--param", "bases")
+        self.refused(1, "--param: must be KEY=VALUE", "upload", EXAMPLE, "--learn", "nolib/x", "--param", "bases")
+        self.assertNotIn("nolib", [l["name"] for l in self.js("libraries")["libraries"]])  # nothing made
         self.refused(4, "(field bases)", "upload", EXAMPLE, "--learn", "newlib/x", "--param", "bases=1")
 
     def test_reupload_is_reused_unless_again(self):
