@@ -57,10 +57,11 @@ inline Quat quat_exp(const Vec3& r) {
   if (n2 < 1e-2) {
     // Taylor series of cos |r| and sin |r| / |r|: exact to double precision below |r| = 0.1 (the
     // first omitted term is |r|^10 / 10! < 3e-17), and free of the trigonometric calls that
-    // dominate a rollout step. Multiplications by the reciprocals: a division chain here was
-    // most of a quaternion step's latency.
-    const double c = 1 - n2 * (1.0 / 2) * (1 - n2 * (1.0 / 12) * (1 - n2 * (1.0 / 30) * (1 - n2 * (1.0 / 56))));
-    const double s = 1 - n2 * (1.0 / 6) * (1 - n2 * (1.0 / 20) * (1 - n2 * (1.0 / 42) * (1 - n2 * (1.0 / 72))));
+    // dominate a rollout step. Horner's form with the coefficients as constants: one
+    // multiply-add per term on the chain of a quaternion rollout step (a division per term was
+    // most of its latency once).
+    const double c = 1 + n2 * (-1.0 / 2 + n2 * (1.0 / 24 + n2 * (-1.0 / 720 + n2 * (1.0 / 40320))));
+    const double s = 1 + n2 * (-1.0 / 6 + n2 * (1.0 / 120 + n2 * (-1.0 / 5040 + n2 * (1.0 / 362880))));
     return Quat(c, s * r.x(), s * r.y(), s * r.z());
   }
   const double n = std::sqrt(n2);

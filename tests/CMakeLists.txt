@@ -23,7 +23,8 @@ endfunction()
 mimic_test(test_core LINKS mimic_core mimic_dmp SOURCES unit/core/rotation_test.cpp unit/core/camera_test.cpp unit/core/learn_params_test.cpp
   unit/core/json_codec_test.cpp unit/core/demonstration_csv_test.cpp unit/core/pose_plot_test.cpp)
 mimic_test(test_dmp LINKS mimic_dmp SOURCES unit/dmp/dmp_test.cpp unit/dmp/euler_dmp_test.cpp
-  unit/dmp/spatial_scaling_test.cpp unit/dmp/finite_difference_test.cpp support/generalization.cpp)
+  unit/dmp/spatial_scaling_test.cpp unit/dmp/finite_difference_test.cpp unit/dmp/unit_quat_log_test.cpp
+  support/generalization.cpp)
 mimic_test(test_rollout_allocation LINKS mimic_dmp SOURCES unit/dmp/rollout_allocation_test.cpp)
 mimic_test(test_features LINKS mimic_features SOURCES unit/features/depth_lookup_test.cpp unit/features/hand_features_test.cpp unit/features/mean_filter_test.cpp
   unit/features/gap_filling_test.cpp unit/features/demonstration_test.cpp unit/features/grasp_schedule_test.cpp

@@ -72,15 +72,25 @@ Vec3 hand_euler_near(const Quat& gripper, const Vec3& reference) {
   return best;
 }
 
-Quat gripper_from_hand_euler(const Vec3& ypr) {
-  return gripper_from_hand(quat_from_euler({ypr[0], ypr[1], ypr[2]}));
-}
+Quat gripper_from_hand_euler(const Vec3& ypr) { return gripper_motion_from_hand_euler(ypr, Vec3::Zero()).orientation; }
 
 Vec3 angular_velocity_from_euler_rates(const Vec3& ypr, const Vec3& rates) {
-  const double cy = std::cos(ypr[0]), sy = std::sin(ypr[0]);
-  const double cp = std::cos(ypr[1]), sp = std::sin(ypr[1]);
-  // R_z(yaw) y = (-sy, cy, 0); R_z(yaw) R_y(pitch) x = (cy cp, sy cp, -sp).
-  return rates[0] * Vec3(0, 0, 1) + rates[1] * Vec3(-sy, cy, 0) + rates[2] * Vec3(cy * cp, sy * cp, -sp);
+  return gripper_motion_from_hand_euler(ypr, rates).angular_velocity;
+}
+
+GripperMotion gripper_motion_from_hand_euler(const Vec3& ypr, const Vec3& rates) {
+  // Half angles for the quaternion; the full yaw and pitch by the double-angle formulas.
+  const double sy = std::sin(ypr[0] / 2), cy = std::cos(ypr[0] / 2);
+  const double sp = std::sin(ypr[1] / 2), cp = std::cos(ypr[1] / 2);
+  const double sr = std::sin(ypr[2] / 2), cr = std::cos(ypr[2] / 2);
+  const Quat hand(cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+                  cr * cp * sy - sr * sp * cy);
+  const double sin_yaw = 2 * sy * cy, cos_yaw = 1 - 2 * sy * sy;
+  const double sin_pitch = 2 * sp * cp, cos_pitch = 1 - 2 * sp * sp;
+  // R_z(yaw) y = (-sin yaw, cos yaw, 0); R_z(yaw) R_y(pitch) x = (cos yaw cos pitch, sin yaw cos pitch, -sin pitch).
+  return {gripper_from_hand(hand),
+          rates[0] * Vec3(0, 0, 1) + rates[1] * Vec3(-sin_yaw, cos_yaw, 0) +
+              rates[2] * Vec3(cos_yaw * cos_pitch, sin_yaw * cos_pitch, -sin_pitch)};
 }
 
 }  // namespace mimic

@@ -32,4 +32,11 @@ Quat gripper_from_hand_euler(const Vec3& ypr);
 // them is constant).
 Vec3 angular_velocity_from_euler_rates(const Vec3& ypr, const Vec3& rates);
 
+// Both at once, from one sine and cosine per angle (a rollout's output sample needs both).
+struct GripperMotion {
+  Quat orientation;
+  Vec3 angular_velocity;
+};
+GripperMotion gripper_motion_from_hand_euler(const Vec3& ypr, const Vec3& rates);
+
 }  // namespace mimic

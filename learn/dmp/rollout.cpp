@@ -6,17 +6,12 @@
 #include "core/error.hpp"
 #include "core/rotation.hpp"
 #include "learn/dmp/euler_angles.hpp"
+#include "learn/dmp/unit_quat_log.hpp"
 
 namespace mimic {
 namespace {
 
-// log of a unit quaternion (no normalization), the short way.
-Vec3 quat_log_unit(const Quat& q) {
-  const double sign = q.w() < 0 ? -1.0 : 1.0;
-  const Vec3 v = sign * q.vec();
-  const double n = v.norm();
-  return n < 1e-12 ? v : Vec3(std::atan2(n, sign * q.w()) / n * v);
-}
+Eigen::Vector4d padded(const Vec3& v) { return {v.x(), v.y(), v.z(), 0}; }
 
 void check_point(const std::optional<Vec3>& p, const char* field) {
   if (p && (!p->allFinite() || p->cwiseAbs().maxCoeff() > RolloutRequest::kMaxCoordinate))
@@ -74,10 +69,15 @@ void Rollout::reset(const RolloutRequest& r) {
   rk4_ = sk.params.integrator == Integrator::rk4;
   dmp_orientation_ = sk.params.orientation == OrientationMode::dmp;
   euler_orientation_ = sk.params.orientation == OrientationMode::euler;
-  channels_ = sk.params.orientation == OrientationMode::replay ? 3 : kForcingChannels;
+  switch (sk.params.orientation) {
+    case OrientationMode::replay: substep_ = &Rollout::substep<OrientationMode::replay>; break;
+    case OrientationMode::dmp: substep_ = &Rollout::substep<OrientationMode::dmp>; break;
+    case OrientationMode::euler: substep_ = &Rollout::substep<OrientationMode::euler>; break;
+  }
   tau_ = tau;
   K_ = model_->stiffness();
   D_ = model_->damping();
+  K_goal_ = padded(K_ * goal_);
   substeps_ = static_cast<int>(std::ceil(r.dt / r.max_substep - 1e-9));
   h_ = r.dt / substeps_;
   inv_tau_ = 1 / tau;
@@ -85,10 +85,12 @@ void Rollout::reset(const RolloutRequest& r) {
   verlet_damping_ = 1 / (1 + 0.5 * h_over_tau_ * D_);
   decay_h_ = std::exp(-model_->basis().alpha_s() * h_ / tau_);
   decay_half_ = std::exp(-model_->basis().alpha_s() * 0.5 * h_ / tau_);
-  scale_ = form_ == Formulation::original ? Vec3(goal_ - start_) : Vec3(K_ * (goal_ - start_));
+  scale_ = padded(form_ == Formulation::original ? Vec3(goal_ - start_) : Vec3(K_ * (goal_ - start_)));
   const SpatialScaling scaling = spatial_scaling(sk.goal - sk.start, sk.extent, goal_ - start_);
-  transform_ = scaling.transform;
-  residual_ = scaling.residual;
+  transform_.setZero();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) transform_(i, j) = scaling.transform(i, j);
+  residual_ = padded(scaling.residual);
   on_time_ = static_cast<std::size_t>(std::floor(tau / r.dt + 1e-9)) + 1;
   capacity_ = static_cast<std::size_t>(samples);
 
@@ -109,31 +111,44 @@ void Rollout::reset(const RolloutRequest& r) {
 
   t_ = 0;
   s_ = 1;
-  x_ = start_;
-  v_ = tau * r.start_velocity.value_or(Vec3::Zero());  // the state is tau x'.
+  x_ = padded(start_);
+  v_ = padded(tau * r.start_velocity.value_or(Vec3::Zero()));  // the state is tau x'.
   eta_.setZero();
-  q_ = q_start;
+  q_error_ = q_goal_ * q_start.conjugate();
   euler_ = euler_start_;
   euler_tau_rate_.setZero();
   model_->forcing(0, f_now_);
-  accel_ = dmp_orientation_ ? Vec3((K_ * 2 * quat_log_unit(q_goal_ * q_.conjugate()) +
-                                    Vec3(f_now_[3], f_now_[4], f_now_[5])) / tau_)
-                            : Vec3::Zero();
+  // The orientation step's coefficients (substep() derives them); eta starts at rest.
+  const double half = 0.5 * h_over_tau_;
+  const double a = verlet_damping_ * (1 - half * D_);
+  half_step_decay_ = a;
+  half_step_gain_ = half * half * (a + 1);
+  eta_from_half_step_ = verlet_damping_ / half;
+  eta_from_spring_ = half * verlet_damping_;
+  half_step_ = dmp_orientation_ ? Vec3(half * half * orientation_spring(f_now_)) : Vec3::Zero();
   map_ = step_map(K_, D_, tau_, h_, rk4_);
   c_now_ = drive(0, s_, f_now_);
   euler_drive_now_ = euler_orientation_ ? euler_drive(s_, f_now_) : Vec3::Zero();
+  grip_events_ = sk.grip_events;
+  next_grip_ = 0;
+  gripper_ = sk.grip_initial;
   emitted_ = 0;
   done_ = false;
 }
 
-[[gnu::always_inline]] inline Vec3 Rollout::drive(double u, double s, const Forcing& f) const {
-  const Vec3 force(f[0], f[1], f[2]);
+[[gnu::always_inline]] inline Eigen::Vector4d Rollout::drive(double u, double s, const Forcing& f) const {
+  const Padded force(f[0], f[1], f[2], 0);
   switch (form_) {
-    case Formulation::original: return K_ * goal_ + scale_.cwiseProduct(force);
-    case Formulation::modified: return K_ * goal_ + K_ * force - s * scale_;
+    case Formulation::original: return K_goal_ + scale_.cwiseProduct(force);
+    case Formulation::modified: return K_goal_ + K_ * force - s * scale_;
     case Formulation::scaled: break;
   }
-  return K_ * goal_ + transform_ * force + blend_drive(u, K_, D_) * residual_;
+  return K_goal_ + transform_ * force + blend_drive(u, K_, D_) * residual_;
+}
+
+// K 2 log(g q*) + f_o: the orientation DMP's spring and forcing.
+Vec3 Rollout::orientation_spring(const Forcing& f) const {
+  return (2 * K_) * unit_quat_log(q_error_) + Vec3(f[3], f[4], f[5]);
 }
 
 // The paper's modified DMP on the Euler angles: K g + K f - s K (g - e0).
@@ -141,45 +156,55 @@ void Rollout::reset(const RolloutRequest& r) {
   return K_ * euler_goal_ + K_ * Vec3(f[3], f[4], f[5]) - s * euler_scale_;
 }
 
+// One sub-step, compiled per orientation mode: the mode's branches and the forcing's channel
+// count resolved at compile time, so the compiler schedules the step as one block.
+template <OrientationMode Mode>
 void Rollout::substep() {
+  constexpr bool euler_orientation = Mode == OrientationMode::euler;
+  constexpr bool dmp_orientation = Mode == OrientationMode::dmp;
   const double u = t_ * inv_tau_;
   const double s_mid = s_ * decay_half_, s_end = s_ * decay_h_;
   Forcing f_end;
-  const Vec3 c0 = c_now_;
-  model_->forcing(u + h_over_tau_, f_end, channels_);
-  const Vec3 c1 = drive(u + h_over_tau_, s_end, f_end);
-  Vec3 cm = Vec3::Zero(), euler_cm = Vec3::Zero();
+  const Padded c0 = c_now_;
+  model_->forcing<Mode == OrientationMode::replay ? 3 : kForcingChannels>(u + h_over_tau_, f_end);
+  const Padded c1 = drive(u + h_over_tau_, s_end, f_end);
+  Padded cm = Padded::Zero();
+  Vec3 euler_cm = Vec3::Zero();
   if (rk4_) {
     Forcing f_mid;
     // The quaternion step uses f at t only; the Euler angles integrate as the position does.
-    model_->forcing(u + 0.5 * h_over_tau_, f_mid, euler_orientation_ ? kForcingChannels : 3);
+    model_->forcing<euler_orientation ? kForcingChannels : 3>(u + 0.5 * h_over_tau_, f_mid);
     cm = drive(u + 0.5 * h_over_tau_, s_mid, f_mid);
-    if (euler_orientation_) euler_cm = euler_drive(s_mid, f_mid);
+    if constexpr (euler_orientation) euler_cm = euler_drive(s_mid, f_mid);
   }
-  const Vec3 x = x_;
+  const Padded x = x_;
   const StepMap& m = map_;
   x_ = m.p_xx * x + m.p_xv * v_ + m.g0_x * c0 + m.gm_x * cm + m.g1_x * c1;
   v_ = m.p_vx * x + m.p_vv * v_ + m.g0_v * c0 + m.gm_v * cm + m.g1_v * c1;
-  if (euler_orientation_) {
+  if constexpr (euler_orientation) {
     // The same linear step as the position's, on the angles' own drive.
     const Vec3 euler_c0 = euler_drive_now_, euler_c1 = euler_drive(s_end, f_end), e = euler_;
     euler_ = m.p_xx * e + m.p_xv * euler_tau_rate_ + m.g0_x * euler_c0 + m.gm_x * euler_cm + m.g1_x * euler_c1;
     euler_tau_rate_ = m.p_vx * e + m.p_vv * euler_tau_rate_ + m.g0_v * euler_c0 + m.gm_v * euler_cm + m.g1_v * euler_c1;
     euler_drive_now_ = euler_c1;
   }
-  if (dmp_orientation_) {
+  if constexpr (dmp_orientation) {
     // tau eta' = K 2 log(g q*) - D eta + f_o,  q' = (1/2) (eta / tau) q: velocity Verlet on the
     // rotation group (second order, one log and one exp per step), the damping taken
-    // trapezoidally so the step stays stable for any D.
-    const double half = 0.5 * h_over_tau_;
-    const Vec3 eta_half = eta_ + (0.5 * h_) * accel_;
-    // q_ drifts from unit length by rounding only (exp gives unit quaternions), and the log
-    // below does not depend on the length: it is normalized where it is emitted, off the chain
-    // of dependent operations that bounds a step's speed.
-    q_ = quat_exp(half * eta_half) * q_;
-    const Vec3 spring = K_ * 2 * quat_log_unit(q_goal_ * q_.conjugate()) + Vec3(f_end[3], f_end[4], f_end[5]);
-    eta_ = (eta_half + half * spring) * verlet_damping_;
-    accel_ = (spring - D_ * eta_) * inv_tau_;
+    // trapezoidally so the step stays stable for any D. With a = h / (2 tau) and the spring
+    // S = K 2 log(g q*) + f_o, one step is
+    //   eta_half = eta + a (S - D eta),  q <- exp(a eta_half) q,  eta <- (eta_half + a S') / (1 + a D)
+    // which, eliminating eta, is a recurrence on the half-step rotation r = a eta_half alone:
+    //   r' = A r + a^2 (A + 1) S',  A = (1 - a D) / (1 + a D).
+    // The state is r and the error g q* (q' = exp(r) q makes it g q* exp(r)*), so the chain of
+    // dependent operations that bounds a step's speed is exp, one product, log and one
+    // multiply-add; eta and q are read off it (docs/performance.md#rollout).
+    q_error_ = q_error_ * quat_exp(half_step_).conjugate();
+    const Vec3 f_o(f_end[3], f_end[4], f_end[5]);
+    const Vec3 log_error = unit_quat_log(q_error_);
+    eta_ = eta_from_half_step_ * half_step_ + eta_from_spring_ * ((2 * K_) * log_error + f_o);
+    // The log's term last: the rest does not wait for it.
+    half_step_ = (half_step_decay_ * half_step_ + half_step_gain_ * f_o) + (half_step_gain_ * 2 * K_) * log_error;
   }
   t_ += h_;
   s_ = s_end;
@@ -190,15 +215,20 @@ void Rollout::substep() {
 void Rollout::emit() {
   const double u = t_ * inv_tau_;
   out_.t = static_cast<double>(emitted_) * request_.dt;
-  out_.position = x_;
-  out_.velocity = v_ * inv_tau_;
-  out_.acceleration = (c_now_ - K_ * x_ - D_ * v_) * (inv_tau_ * inv_tau_);
+  out_.position = x_.head<3>();
+  out_.velocity = v_.head<3>() * inv_tau_;
+  out_.acceleration = ((c_now_ - K_ * x_ - D_ * v_) * (inv_tau_ * inv_tau_)).head<3>();
   if (dmp_orientation_) {
-    out_.orientation = q_.normalized();
+    // q_error_ drifts from unit length by rounding only (exp gives unit quaternions), so one
+    // Newton step of 1 / |q| normalizes it to double precision without a sqrt and a division,
+    // which cost a sixth of a step here.
+    const Quat q = q_error_.conjugate() * q_goal_;
+    out_.orientation.coeffs() = (1.5 - 0.5 * q.squaredNorm()) * q.coeffs();
     out_.angular_velocity = eta_ * inv_tau_;
   } else if (euler_orientation_) {
-    out_.orientation = gripper_from_hand_euler(euler_);
-    out_.angular_velocity = angular_velocity_from_euler_rates(euler_, euler_tau_rate_ * inv_tau_);
+    const GripperMotion motion = gripper_motion_from_hand_euler(euler_, euler_tau_rate_ * inv_tau_);
+    out_.orientation = motion.orientation;
+    out_.angular_velocity = motion.angular_velocity;
   } else {
     Quat q;
     Vec3 w_u;
@@ -206,16 +236,17 @@ void Rollout::emit() {
     out_.orientation = offset_ * q;
     out_.angular_velocity = offset_ * w_u * inv_tau_;
   }
-  out_.gripper = model_->gripper(u);
+  while (next_grip_ < grip_events_.size() && grip_events_[next_grip_].u <= u) gripper_ = grip_events_[next_grip_++].value;
+  out_.gripper = gripper_;
   ++emitted_;
   const bool past_tau = emitted_ >= on_time_;
-  const bool within = distance_to_goal() <= request_.goal_tolerance;
+  const bool within = (x_.head<3>() - goal_).squaredNorm() <= request_.goal_tolerance * request_.goal_tolerance;
   done_ = emitted_ >= capacity_ || (past_tau && (!request_.continue_past_tau || within));
 }
 
 const TrajectorySample& Rollout::next() {
   if (emitted_ > 0)
-    for (int i = 0; i < substeps_; ++i) substep();
+    for (int i = 0; i < substeps_; ++i) (this->*substep_)();
   emit();
   return out_;
 }

@@ -13,6 +13,7 @@
 // goal, for at most max_overtime * tau (continue_past_tau = false stops at tau); the trajectory
 // reports the distance left.
 #include <optional>
+#include <span>
 
 #include "core/trajectory.hpp"
 #include "learn/dmp/skill_model.hpp"
@@ -56,12 +57,14 @@ class Rollout {
   const TrajectorySample& next();
   // Upper bound of the samples this request produces (to preallocate).
   std::size_t capacity() const { return capacity_; }
-  double distance_to_goal() const { return (x_ - goal_).norm(); }
+  double distance_to_goal() const { return (x_.head<3>() - goal_).norm(); }
 
  private:
   // tau v' = K (g - x) - D v + c(t): c(t), the part that does not depend on the state.
-  Vec3 drive(double u, double s, const Forcing& f) const;
+  Eigen::Vector4d drive(double u, double s, const Forcing& f) const;
   Vec3 euler_drive(double s, const Forcing& f) const;
+  Vec3 orientation_spring(const Forcing& f) const;
+  template <OrientationMode Mode>
   void substep();
   void emit();
 
@@ -72,23 +75,35 @@ class Rollout {
   double tau_ = 1, h_ = 1e-3, K_ = 0, D_ = 0, decay_h_ = 1, decay_half_ = 1;
   double inv_tau_ = 1, h_over_tau_ = 1e-3, verlet_damping_ = 1;  // divisions hoisted out of the step
   int substeps_ = 1;
-  int channels_ = kForcingChannels;  // forcing channels in use: 3 when orientation is replayed
+  void (Rollout::*substep_)() = &Rollout::substep<OrientationMode::replay>;  // for the skill's mode
   std::size_t emitted_ = 0, on_time_ = 0, capacity_ = 0;
-  Vec3 start_, goal_, scale_;  // scale_: (g - x0) (original) or K (g - x0) (modified)
-  Mat3 transform_ = Mat3::Identity();  // scaled: T and r (learn/dmp/spatial_scaling.hpp)
-  Vec3 residual_ = Vec3::Zero();
+  // The position's vectors padded with a zero fourth lane: one AVX register each, so a step's
+  // linear algebra is whole-register arithmetic instead of pairs and singles.
+  using Padded = Eigen::Vector4d;
+  Vec3 start_, goal_;
+  Padded K_goal_, scale_;  // scale_: (g - x0) (original) or K (g - x0) (modified)
+  Eigen::Matrix4d transform_ = Eigen::Matrix4d::Identity();  // scaled: T and r (learn/dmp/spatial_scaling.hpp)
+  Padded residual_ = Padded::Zero();
   StepMap map_;  // one sub-step of the chosen integrator on the linear part
   Quat offset_ = Quat::Identity(), q_goal_ = Quat::Identity();
   Vec3 euler_start_ = Vec3::Zero(), euler_goal_ = Vec3::Zero(), euler_scale_ = Vec3::Zero();
   // State.
   double t_ = 0, s_ = 1;
-  Vec3 x_, v_, eta_;
-  Vec3 accel_ = Vec3::Zero();  // d(eta)/dt at the current state (orientation DMP)
-  Quat q_ = Quat::Identity();
+  Padded x_, v_;
+  Vec3 eta_;
+  // Orientation DMP: the error g q*, the rotation of the next half step, and the coefficients
+  // of its recurrence (substep()).
+  Quat q_error_ = Quat::Identity();
+  Vec3 half_step_ = Vec3::Zero();
+  double half_step_decay_ = 1, half_step_gain_ = 0, eta_from_half_step_ = 0, eta_from_spring_ = 0;
   Vec3 euler_ = Vec3::Zero(), euler_tau_rate_ = Vec3::Zero();  // Euler angles, tau times their rates
   Forcing f_now_{};
-  Vec3 c_now_ = Vec3::Zero();  // drive(s_, f_now_), shared by the next step and the output
+  Padded c_now_ = Padded::Zero();  // drive(s_, f_now_), shared by the next step and the output
   Vec3 euler_drive_now_ = Vec3::Zero();  // euler_drive(s_, f_now_)
+  // The gripper schedule, walked forward as the phase advances.
+  std::span<const GripEvent> grip_events_;
+  std::size_t next_grip_ = 0;
+  double gripper_ = 0;
   TrajectorySample out_;
 };
 

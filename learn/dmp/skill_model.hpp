@@ -32,9 +32,10 @@ class SkillModel {
   double stiffness() const { return skill_.params.stiffness; }
   double damping() const { return damping_; }
 
-  // Forcing values s * sum(w psi) / sum(psi) at phase time u (>= 0) for the first `channels`
+  // Forcing values s * sum(w psi) / sum(psi) at phase time u (>= 0) for the first Channels
   // channels (3: position only; 6: position and rotation).
-  void forcing(double u, Forcing& out, int channels = kForcingChannels) const;
+  template <int Channels = kForcingChannels>
+  void forcing(double u, Forcing& out) const;
   void forcing_exact(double u, Forcing& out) const;
 
   // The demo's orientation at phase time u (clamped to [0, 1]) and its angular velocity
@@ -67,8 +68,10 @@ class SkillModel {
   std::vector<std::uint32_t> cell_segment_;
 };
 
-// Inline: called twice per rollout sub-step.
-inline void SkillModel::forcing(double u, Forcing& out, int channels) const {
+// Inline, with the channel count fixed at compile time: called twice per rollout sub-step.
+template <int Channels>
+inline void SkillModel::forcing(double u, Forcing& out) const {
+  static_assert(Channels == 3 || Channels == kForcingChannels);
   const double x = u * kNodesPerUnit;
   const auto last = static_cast<double>(table_.size() - 1);
   if (!(x < last)) {  // past the table: s < exp(-3 alpha_s), exact but slow (never in a rollout)
@@ -82,7 +85,7 @@ inline void SkillModel::forcing(double u, Forcing& out, int channels) const {
   constexpr double h = 1.0 / kNodesPerUnit;
   const auto& a = table_[k];
   const auto& b = table_[k + 1];
-  for (std::size_t c = 0; c < static_cast<std::size_t>(channels); ++c)
+  for (std::size_t c = 0; c < static_cast<std::size_t>(Channels); ++c)
     out[c] = h00 * a[c] + h10 * h * a[kForcingChannels + c] + h01 * b[c] +
              h11 * h * b[kForcingChannels + c];
 }
