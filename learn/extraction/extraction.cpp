@@ -119,6 +119,7 @@ std::unique_ptr<hands::HandLandmarker> make_landmarker(const recording::FrameSou
   lo.threads = threads;
   lo.max_hands = 2;
   lo.search_every = kSecondHandSearchEvery;
+  lo.search_in_background = true;
   return std::make_unique<hands::HandLandmarker>(std::move(models), lo);
 }
 

@@ -29,19 +29,44 @@ HandLandmarker::HandLandmarker(std::shared_ptr<const HandModels> models, HandLan
       palm_(models_->palm, options.threads),
       landmark_(models_->landmark, options.threads) {}
 
-std::vector<NormalizedRect> HandLandmarker::detect_palms(const RgbView& image) {
+HandLandmarker::~HandLandmarker() {
+  if (search_.valid()) search_.wait();  // it uses this object's palm session
+}
+
+void HandLandmarker::palm_input(const RgbView& image) {
   const auto box = letterbox(image.width, image.height, kPalmSize, kPalmSize);
   image_to_tensor(image, {image.width / 2.0, image.height / 2.0, box.width, box.height, 0.0}, kPalmSize, kPalmSize,
                   Border::zero, palm_.input().data());
+}
+
+std::vector<NormalizedRect> HandLandmarker::palms_found(int image_w, int image_h) {
+  const auto box = letterbox(image_w, image_h, kPalmSize, kPalmSize);
   palm_.run();
   auto palms = weighted_nms(decode_palms(palm_.output(0).data(), palm_.output(1).data(), options_.min_detection_confidence));
   if (static_cast<int>(palms.size()) > options_.max_hands) palms.resize(options_.max_hands);
   std::vector<NormalizedRect> rois;
   for (auto& p : palms) {
     remove_letterbox(p, box.pad_x, box.pad_y);
-    rois.push_back(palm_to_roi(p, image.width, image.height));
+    rois.push_back(palm_to_roi(p, image_w, image_h));
   }
   return rois;
+}
+
+std::vector<NormalizedRect> HandLandmarker::detect_palms(const RgbView& image) {
+  finish_search();  // the palm session is the background search's until it ends
+  palm_input(image);
+  return palms_found(image.width, image.height);
+}
+
+std::vector<NormalizedRect> HandLandmarker::finish_search() {
+  if (!search_.valid()) return {};
+  return search_.get();
+}
+
+void HandLandmarker::reset_tracking() {
+  finish_search();
+  tracked_.clear();
+  frames_since_search_ = 0;
 }
 
 std::vector<HandLandmarks> HandLandmarker::landmarks_in(const RgbView& image, const std::vector<NormalizedRect>& rois) {
@@ -70,11 +95,23 @@ HandsResult HandLandmarker::track(const RgbView& frame) {
   HandsResult r;
   r.width = frame.width, r.height = frame.height;
   std::vector<NormalizedRect> rois;
+  // A background search's palms join the frame two after its own (or this one, when no hand is
+  // tracked and the detector is needed now).
+  if (search_.valid() && (tracked_.empty() || ++search_age_ >= 2)) rois = finish_search();
   if (static_cast<int>(tracked_.size()) < options_.max_hands &&
       (tracked_.empty() || ++frames_since_search_ >= options_.search_every)) {
-    rois = detect_palms(frame);
     r.palm_detector_ran = true;
     frames_since_search_ = 0;
+    if (options_.search_in_background && !tracked_.empty() && !search_.valid()) {
+      palm_input(frame);  // the frame is the caller's only during this call
+      search_age_ = 0;
+      search_ = std::async(std::launch::async, [this, w = frame.width, h = frame.height] { return palms_found(w, h); });
+    } else {
+      const auto earlier = finish_search();
+      rois.insert(rois.end(), earlier.begin(), earlier.end());
+      const auto palms = detect_palms(frame);
+      rois.insert(rois.end(), palms.begin(), palms.end());
+    }
   }
   // Palm rects first, then last frame's landmark rects: on overlap the tracked hand wins.
   rois.insert(rois.end(), tracked_.begin(), tracked_.end());

@@ -86,6 +86,68 @@ TEST(HandsTracking, FollowsAMovingHandAndRedetectsAfterLosingIt) {
   EXPECT_EQ(again.hands.size(), 1u);
 }
 
+// Half the size, each pixel the mean of a 2x2 block.
+RgbImage halved(const RgbImage& src) {
+  RgbImage out;
+  out.width = src.width / 2, out.height = src.height / 2;
+  out.pixels.resize(static_cast<std::size_t>(out.width) * out.height * 3);
+  auto at = [&](int x, int y, int c) { return src.pixels[(static_cast<std::size_t>(y) * src.width + x) * 3 + c]; };
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x)
+      for (int c = 0; c < 3; ++c)
+        out.pixels[(static_cast<std::size_t>(y) * out.width + x) * 3 + c] = static_cast<std::uint8_t>(
+            (at(2 * x, 2 * y, c) + at(2 * x + 1, 2 * y, c) + at(2 * x, 2 * y + 1, c) + at(2 * x + 1, 2 * y + 1, c) + 2) / 4);
+  return out;
+}
+
+// `b` pasted over `a` at (x0, y0).
+RgbImage pasted(RgbImage a, const RgbImage& b, int x0, int y0) {
+  for (int y = 0; y < b.height; ++y)
+    for (int x = 0; x < b.width; ++x)
+      std::copy_n(b.pixels.data() + (static_cast<std::size_t>(y) * b.width + x) * 3, 3,
+                  a.pixels.data() + (static_cast<std::size_t>(y + y0) * a.width + x + x0) * 3);
+  return a;
+}
+
+// The search for a second hand in the background: the palms found on frame k join frame k + 2,
+// always, so two runs give the same hands; in the frame (the default), they join frame k.
+TEST(HandsTracking, ABackgroundSearchAddsTheSecondHandTwoFramesOnDeterministically) {
+  const auto a = halved(read_image(test::testdata_dir() + "/hands/thumbs_up.jpg"));
+  const auto b = halved(read_image(test::testdata_dir() + "/hands/victory.jpg"));
+  const auto one = on_frame(b, 0, 270);
+  const auto two = pasted(one, a, 380, 0);  // where the palm detector finds both at this size
+  HandLandmarker still(models(), {});
+  ASSERT_EQ(still.detect(two.view()).hands.size(), 2u) << "the test frame must show two hands";
+
+  // Frames 0-2 show one hand, frames 3-7 two; a search every 3rd frame starts on frame 3.
+  auto run = [&](bool background) {
+    HandLandmarkerOptions o;
+    o.search_every = 3;
+    o.search_in_background = background;
+    HandLandmarker tracker(models(), o);
+    std::vector<HandsResult> results;
+    for (int frame = 0; frame < 8; ++frame) results.push_back(tracker.track((frame < 3 ? one : two).view()));
+    return results;
+  };
+  const auto in_frame = run(false), background = run(true), again = run(true);
+  for (int frame = 0; frame < 8; ++frame) {
+    EXPECT_EQ(in_frame[frame].palm_detector_ran, frame == 0 || frame == 3) << frame;
+    EXPECT_EQ(background[frame].palm_detector_ran, frame == 0 || frame == 3) << frame;
+    EXPECT_EQ(in_frame[frame].hands.size(), frame < 3 ? 1u : 2u) << frame;
+    EXPECT_EQ(background[frame].hands.size(), frame < 5 ? 1u : 2u) << frame;
+    ASSERT_EQ(again[frame].hands.size(), background[frame].hands.size()) << frame;
+    for (std::size_t h = 0; h < background[frame].hands.size(); ++h)
+      EXPECT_EQ(max_xy_diff(again[frame].hands[h], background[frame].hands[h]), 0) << frame;
+  }
+  // Once both are tracked, the two ways agree on where the hands are.
+  ASSERT_EQ(background[7].hands.size(), 2u);
+  for (const auto& h : background[7].hands) {
+    double nearest = 1;
+    for (const auto& g : in_frame[7].hands) nearest = std::min(nearest, max_xy_diff(h, g));
+    EXPECT_LT(nearest, 0.01);
+  }
+}
+
 TEST(HandsTracking, LandmarkRoiPointsFromTheWristThroughTheKnuckles) {
   // An upright synthetic hand in a square image: wrist at the bottom, MCPs above it.
   std::array<Eigen::Vector3d, kHandLandmarks> lm;
