@@ -8,7 +8,7 @@
 #include "core/error.hpp"
 #include "server/negotiation.hpp"
 #include "server/upload_query.hpp"
-#include "storage/sqlite.hpp"
+#include "storage/skill_store.hpp"
 
 namespace mimic::server {
 namespace {
@@ -28,11 +28,23 @@ Response current_failure(const Request& request) {
     return error_response(http::status::not_found, "not_found", e.what());
   } catch (const storage::Conflict& e) {
     return error_response(http::status::conflict, "conflict", e.what());
-  } catch (const storage::SqliteError& e) {
-    if (e.is_full())
-      return error_response(http::status::insufficient_storage, "disk_full", "the data folder is full; nothing was stored");
-    if ((e.code() & 0xff) == SQLITE_BUSY || (e.code() & 0xff) == SQLITE_LOCKED)
-      return error_response(http::status::service_unavailable, "busy", "the database is busy; try again");
+  } catch (const storage::StoreError& e) {
+    using Kind = storage::StoreError::Kind;
+    switch (e.kind()) {
+      case Kind::full:
+        return error_response(http::status::insufficient_storage, "disk_full", "the database has no space left; nothing was stored");
+      case Kind::busy:
+        return error_response(http::status::service_unavailable, "busy", "the database is busy; try again");
+      case Kind::unavailable: {
+        Response res = error_response(http::status::service_unavailable, "database_unavailable",
+                                      "the database cannot be reached; try again");
+        res.headers["Retry-After"] = "1";
+        return res;
+      }
+      case Kind::other: break;
+    }
+    std::fprintf(stderr, "mimicd: %s %s: %s\n", std::string(http::to_string(request.method)).c_str(),
+                 request.path.c_str(), e.what());
     return error_response(http::status::internal_server_error, "internal", e.what());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mimicd: %s %s: %s\n", std::string(http::to_string(request.method)).c_str(),

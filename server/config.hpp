@@ -9,6 +9,8 @@ struct ServerConfig {
   std::string address = "127.0.0.1";     // MIMIC_ADDRESS
   std::uint16_t port = 8080;             // MIMIC_PORT; 0 picks a free port (printed at start)
   std::string data_dir = "data";         // MIMIC_DATA_DIR
+  // MIMIC_DATABASE: a postgresql:// URL; empty: SQLite in the data folder (storage/open_store.hpp).
+  std::string database;
   std::string models_dir = MIMIC_MODELS_DIR_DEFAULT;  // MIMIC_MODELS_DIR (MediaPipe Hands models)
   int threads = 2;                       // MIMIC_THREADS: HTTP threads
   int job_workers = 1;                   // MIMIC_JOB_WORKERS

@@ -11,7 +11,7 @@
 #include "core/build_info.hpp"
 #include "server/app.hpp"
 #include "server/http_server.hpp"
-#include "storage/sqlite_store.hpp"
+#include "storage/open_store.hpp"
 
 using namespace mimic::server;
 
@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
   cli.add_option("--address", config.address, "Address to listen on")->envname("MIMIC_ADDRESS")->capture_default_str();
   cli.add_option("--port", config.port, "Port; 0 picks a free one")->envname("MIMIC_PORT")->capture_default_str();
   cli.add_option("--data-dir", config.data_dir, "Data folder: database and recordings")->envname("MIMIC_DATA_DIR")->capture_default_str();
+  cli.add_option("--database", config.database, "A postgresql:// URL to share one database between instances; none: SQLite in the data folder")
+      ->envname("MIMIC_DATABASE")
+      ->check([](const std::string& v) { return v.empty() || mimic::storage::is_postgres_url(v) ? std::string() : std::string("must be a postgresql:// URL"); });
   cli.add_option("--models-dir", config.models_dir, "Hand-landmark models")->envname("MIMIC_MODELS_DIR")->capture_default_str();
   cli.add_option("--threads", config.threads, "HTTP threads")->envname("MIMIC_THREADS")->check(CLI::Range(1, 256))->capture_default_str();
   cli.add_option("--job-workers", config.job_workers, "Job workers")->envname("MIMIC_JOB_WORKERS")->check(CLI::Range(1, 64))->capture_default_str();
@@ -52,7 +55,8 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   try {
     DataDir data(config.data_dir);
-    mimic::storage::SqliteStore store(data.database_path(), config.threads + config.job_workers + 2);
+    const auto opened = mimic::storage::open_store(config.database, data.database_path(), config.threads + config.job_workers + 2);
+    mimic::storage::SkillStore& store = *opened;
     const int requeued = store.requeue_interrupted();
     // Video recordings need the MediaPipe Hands models; say so at start rather than at the first upload.
     if (!std::filesystem::exists(config.models_dir + "/palm_detection_full.tflite"))
@@ -65,8 +69,9 @@ int main(int argc, char** argv) {
     // Said before the port file appears: whoever waits for the file finds this line written.
     // An IPv6 address goes in brackets in a URL (http://[::1]:8080).
     const std::string host = config.address.find(':') != std::string::npos ? "[" + config.address + "]" : config.address;
-    std::fprintf(stderr, "mimicd: listening on http://%s:%u, data in %s (%d interrupted job(s) requeued, %zu partial upload(s) removed)\n",
-                 host.c_str(), port, config.data_dir.c_str(), requeued, data.partial_uploads_removed());
+    std::fprintf(stderr, "mimicd: listening on http://%s:%u, data in %s, %s database (%d interrupted job(s) requeued, %zu partial upload(s) removed)\n",
+                 host.c_str(), port, config.data_dir.c_str(), mimic::storage::store_kind(config.database).c_str(), requeued,
+                 data.partial_uploads_removed());
     if (!config.port_file.empty()) {
       const std::string tmp = config.port_file + ".tmp";
       std::ofstream(tmp) << port << "\n";

@@ -1,7 +1,9 @@
 #pragma once
 // SkillStore: everything the server keeps, behind an interface sized so that another backend
 // (PostgreSQL) can be added without touching the server. Every method is one transaction.
-// Errors: NotFound, Conflict (both carry a message naming the thing), or the backend's own.
+// Errors: NotFound, Conflict (both carry a message naming the thing), and StoreError for what
+// the backend itself reports, by kind: the server answers each kind the same way whichever
+// backend raised it (each backend's own error type derives from StoreError).
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -18,6 +20,20 @@ class NotFound : public std::runtime_error {
 class Conflict : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+class StoreError : public std::runtime_error {
+ public:
+  enum class Kind {
+    busy,         // locked or contended: the same request may succeed if tried again
+    full,         // no space left for the database
+    unavailable,  // the database cannot be reached (a server restarting, a dropped connection)
+    other,        // anything else: a bug or a damaged database
+  };
+  StoreError(Kind kind, const std::string& what) : std::runtime_error(what), kind_(kind) {}
+  Kind kind() const { return kind_; }
+
+ private:
+  Kind kind_;
 };
 
 struct LearnTarget {

@@ -11,16 +11,27 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "storage/skill_store.hpp"
+
 namespace mimic::storage {
 
-class SqliteError : public std::runtime_error {
+class SqliteError : public StoreError {
  public:
-  SqliteError(int code, const std::string& what) : std::runtime_error(what), code_(code) {}
+  SqliteError(int code, const std::string& what) : StoreError(kind_of(code), what), code_(code) {}
   int code() const { return code_; }  // extended result code
   bool is_constraint() const { return (code_ & 0xff) == SQLITE_CONSTRAINT; }
   bool is_full() const { return (code_ & 0xff) == SQLITE_FULL; }
 
  private:
+  static Kind kind_of(int code) {
+    switch (code & 0xff) {
+      case SQLITE_BUSY:
+      case SQLITE_LOCKED: return Kind::busy;
+      case SQLITE_FULL: return Kind::full;
+      default: return Kind::other;
+    }
+  }
+
   int code_;
 };
 

@@ -12,11 +12,11 @@ target_compile_definitions(mimic_testsupport PUBLIC
 # tests/unit/ (the folder names the library under test), linking only what it tests, so a test
 # that reaches past its module fails to build. Its tests are registered with CTest.
 function(mimic_test name)
-  cmake_parse_arguments(arg "" "" "LINKS;SOURCES" ${ARGN})
+  cmake_parse_arguments(arg "" "" "LINKS;SOURCES;PROPERTIES" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE ${arg_LINKS} mimic_testsupport GTest::gtest GTest::gtest_main)
   mimic_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${arg_PROPERTIES})
 endfunction()
 
 # (test_core links mimic_dmp for its fixtures: skills learned from the analytic demo.)
@@ -54,7 +54,16 @@ find_package(LibArchive REQUIRED)
 mimic_test(test_recording LINKS mimic_recording LibArchive::LibArchive SOURCES unit/recording/archive_extract_test.cpp
   unit/recording/depth_align_test.cpp unit/recording/frame_pairing_test.cpp unit/recording/read_ahead_test.cpp
   unit/recording/recording_kind_test.cpp)
-mimic_test(test_storage LINKS mimic_storage SOURCES unit/storage/storage_test.cpp)
+# A PostgreSQL for the tests that need one (tests/support/postgres.sh), started once and stopped
+# by its pid; its URL in postgres/url.
+set(MIMIC_TEST_POSTGRES ${CMAKE_CURRENT_BINARY_DIR}/postgres)
+add_test(NAME postgres.start COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/support/postgres.sh start ${MIMIC_TEST_POSTGRES})
+add_test(NAME postgres.stop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/support/postgres.sh stop ${MIMIC_TEST_POSTGRES})
+set_tests_properties(postgres.start PROPERTIES FIXTURES_SETUP postgres TIMEOUT 120)
+set_tests_properties(postgres.stop PROPERTIES FIXTURES_CLEANUP postgres)
+set(MIMIC_POSTGRES_TEST_PROPERTIES FIXTURES_REQUIRED postgres ENVIRONMENT MIMIC_TEST_POSTGRES_URL_FILE=${MIMIC_TEST_POSTGRES}/url)
+mimic_test(test_storage LINKS mimic_storage SOURCES unit/storage/storage_test.cpp
+  PROPERTIES ${MIMIC_POSTGRES_TEST_PROPERTIES})
 mimic_test(test_server LINKS mimic_server SOURCES unit/server/server_query_test.cpp unit/server/server_router_test.cpp
   unit/server/server_caching_test.cpp unit/server/server_negotiation_test.cpp unit/server/jobs_test.cpp)
 
@@ -123,6 +132,13 @@ add_test(NAME api.recordings
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_recordings_api.py $<TARGET_FILE:mimicd>
     $<TARGET_FILE:make_test_recording> ${MIMIC_TESTDATA_DIR}/hands)
 set_tests_properties(api.recordings PROPERTIES TIMEOUT 600)
+# The same two API suites with mimicd on PostgreSQL (a database per server, tests/api/mimicd_harness.py).
+add_test(NAME api.mimicd_http_postgresql
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_api.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+add_test(NAME api.recordings_postgresql
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_recordings_api.py $<TARGET_FILE:mimicd>
+    $<TARGET_FILE:make_test_recording> ${MIMIC_TESTDATA_DIR}/hands)
+set_tests_properties(api.mimicd_http_postgresql api.recordings_postgresql PROPERTIES TIMEOUT 600 ${MIMIC_POSTGRES_TEST_PROPERTIES})
 # Synthesized recordings with exact ground truth: the extraction's accuracy targets.
 # Under a sanitizer (about 10x slower) a short run through every layout stands in for it.
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")

@@ -15,6 +15,21 @@ import unittest
 import jsonschema
 
 
+_databases = 0
+
+
+def new_postgres_database(url_file):
+    """A new, empty database on the test PostgreSQL; its URL."""
+    global _databases
+    with open(url_file) as f:
+        server = f.read().strip()
+    _databases += 1
+    name = f"mimic_api_{os.getpid()}_{_databases}"
+    subprocess.run(["psql", server, "-q", "-v", "ON_ERROR_STOP=1", "-c", f"DROP DATABASE IF EXISTS {name}",
+                    "-c", f"CREATE DATABASE {name}"], check=True, capture_output=True, timeout=60)
+    return server.rsplit("/", 1)[0] + "/" + name
+
+
 class Server:
     def __init__(self, binary, data_dir=None, args=(), preexec_fn=None, env=None):
         self.binary = binary
@@ -25,6 +40,43 @@ class Server:
         self.args = list(args)
         self.proc = None
         self.port = None
+        self.database = None
+        # MIMIC_TEST_POSTGRES_URL_FILE (the test PostgreSQL, tests/support/postgres.sh): this
+        # server on a database of its own there, kept across its restarts, instead of SQLite.
+        url_file = os.environ.get("MIMIC_TEST_POSTGRES_URL_FILE")
+        if url_file and "--database" not in self.args:
+            self.database = new_postgres_database(url_file)
+            self.args += ["--database", self.database]
+
+    def sql(self, *statements):
+        """Runs statements on the server's database (stopped server), whichever backend it is."""
+        if self.database:
+            cmd = ["psql", self.database, "-q", "-v", "ON_ERROR_STOP=1"]
+            for st in statements:
+                cmd += ["-c", st]
+            subprocess.run(cmd, check=True, capture_output=True, timeout=60)
+            return
+        import sqlite3
+        db = sqlite3.connect(os.path.join(self.data_dir, "mimic.db"))
+        for st in statements:
+            db.execute(st)
+        db.commit()
+        db.close()
+
+    def set_schema_version(self, version):
+        self.sql(f"UPDATE schema_version SET version = {int(version)}" if self.database
+                 else f"PRAGMA user_version = {int(version)}")
+
+    def database_sound(self):
+        """SQLite's integrity check; PostgreSQL keeps its own (a query answering is enough)."""
+        if self.database:
+            out = subprocess.run(["psql", self.database, "-At", "-c", "SELECT 1"], capture_output=True, text=True, timeout=60)
+            return out.stdout.strip() == "1"
+        import sqlite3
+        db = sqlite3.connect(os.path.join(self.data_dir, "mimic.db"))
+        ok = db.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+        db.close()
+        return ok
 
     def start(self, expect_failure=False):
         port_file = os.path.join(self.data_dir, "port")

@@ -10,7 +10,6 @@ import os
 import re
 import shutil
 import socket
-import sqlite3
 import subprocess
 import sys
 import tempfile
@@ -562,13 +561,8 @@ class Lifecycle(unittest.TestCase):
         s.wait_job(up["job"]["id"])
         self.assertEqual(s.stop(), 0)
         # As if the server had died mid-job: the extract job running, a learn job still queued.
-        db = sqlite3.connect(os.path.join(s.data_dir, "mimic.db"))
-        db.execute("UPDATE jobs SET state='running' WHERE kind='extract'")
-        db.execute("UPDATE demos SET status='running'")
-        db.execute("DELETE FROM versions")
-        db.execute("UPDATE jobs SET state='queued', result_version=NULL WHERE kind='learn'")
-        db.commit()
-        db.close()
+        s.sql("UPDATE jobs SET state='running' WHERE kind='extract'", "UPDATE demos SET status='running'",
+              "DELETE FROM versions", "UPDATE jobs SET state='queued', result_version=NULL WHERE kind='learn'")
         s.start()
         try:
             self.assertIn("1 interrupted job(s) requeued", s.output())
@@ -580,9 +574,7 @@ class Lifecycle(unittest.TestCase):
             while __import__("time").time() < deadline and not versions:
                 versions = s.request("GET", "/v1/libraries/lib/skills/skill/versions").json().get("versions", [])
             self.assertTrue(versions)
-            db = sqlite3.connect(os.path.join(s.data_dir, "mimic.db"))
-            self.assertEqual(db.execute("PRAGMA integrity_check").fetchone()[0], "ok")
-            db.close()
+            self.assertTrue(s.database_sound())
         finally:
             self.assertEqual(s.stop(), 0)
             shutil.rmtree(s.data_dir, ignore_errors=True)
@@ -601,10 +593,7 @@ class Lifecycle(unittest.TestCase):
     def test_a_newer_database_is_refused(self):
         s = Server(MIMICD).start()
         self.assertEqual(s.stop(), 0)
-        db = sqlite3.connect(os.path.join(s.data_dir, "mimic.db"))
-        db.execute("PRAGMA user_version = 999")
-        db.commit()
-        db.close()
+        s.set_schema_version(999)
         s.start(expect_failure=True)
         self.assertNotEqual(s.proc.wait(timeout=15), 0)
         self.assertIn("newer than this build", s.output())
@@ -632,7 +621,8 @@ class Lifecycle(unittest.TestCase):
     def test_environment_settings_are_checked_as_the_flags_are(self):
         # A MIMIC_* variable goes through its flag's parser and range check; a flag given wins.
         for name, value, flag in [("MIMIC_MAX_UPLOADS", "0", "--max-uploads"), ("MIMIC_PORT", "70000", "--port"),
-                                  ("MIMIC_THREADS", "many", "--threads"), ("MIMIC_REQUEST_TIMEOUT", "-1", "--request-timeout")]:
+                                  ("MIMIC_THREADS", "many", "--threads"), ("MIMIC_REQUEST_TIMEOUT", "-1", "--request-timeout"),
+                                  ("MIMIC_DATABASE", "mysql://db/mimic", "--database")]:
             data = tempfile.mkdtemp(prefix="mimicd-env-")
             try:
                 p = subprocess.run([MIMICD, "--data-dir", data], env=dict(os.environ, **{name: value}),
@@ -653,6 +643,19 @@ class Lifecycle(unittest.TestCase):
         finally:
             s.stop()
             shutil.rmtree(s.data_dir, ignore_errors=True)
+
+    def test_an_unreachable_database_is_said_in_one_line_without_its_password(self):
+        data = tempfile.mkdtemp(prefix="mimicd-db-")
+        try:
+            p = subprocess.run([MIMICD, "--data-dir", data, "--port", "0", "--database",
+                                "postgresql://mimic:hunter2@127.0.0.1:1/mimic?connect_timeout=2"],
+                               capture_output=True, text=True, timeout=30)
+        finally:
+            shutil.rmtree(data, ignore_errors=True)
+        self.assertEqual(p.returncode, 1, p.stderr)
+        self.assertIn("cannot connect to PostgreSQL", p.stderr)
+        self.assertEqual(len(p.stderr.strip().splitlines()), 1, p.stderr)
+        self.assertNotIn("hunter2", p.stderr)
 
     def test_token_protects_writes(self):
         s = Server(MIMICD, args=["--token", "s3cret"]).start()

@@ -1,10 +1,22 @@
+// The SkillStore contract, run against each backend: SQLite (a file in a temporary folder) and
+// PostgreSQL (a new database per store on the server tests/support/postgres.sh started; its URL
+// in the file MIMIC_TEST_POSTGRES_URL_FILE names). Backend-specific checks (migrations,
+// integrity) follow the contract.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
+#include <set>
+#include <thread>
 #include <filesystem>
+#include <fstream>
+#include <memory>
+#include <mutex>
 #include <tuple>
 #include <unistd.h>
 
 #include "storage/migrations.hpp"
+#include "storage/postgres_store.hpp"
 #include "storage/sqlite_store.hpp"
 
 using namespace mimic::storage;
@@ -19,6 +31,66 @@ struct TempDir {
   std::string db() const { return (path / "mimic.db").string(); }
 };
 
+// The test server's URL (its maintenance database); the test fails when none was started.
+std::string postgres_server_url() {
+  const char* file = std::getenv("MIMIC_TEST_POSTGRES_URL_FILE");
+  std::string url;
+  if (file) std::getline(std::ifstream(file), url);
+  if (url.empty()) throw std::runtime_error("no test PostgreSQL: run through ctest (tests/support/postgres.sh)");
+  return url;
+}
+
+// A new, empty PostgreSQL database, dropped at the end.
+class TempPgDatabase {
+ public:
+  TempPgDatabase() : server_(postgres_server_url()) {
+    static std::atomic<int> counter{0};
+    name_ = "mimic_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
+    PgConnection(server_).exec(("DROP DATABASE IF EXISTS " + name_ + "; ").c_str());
+    PgConnection(server_).exec(("CREATE DATABASE " + name_).c_str());
+  }
+  ~TempPgDatabase() {
+    try {
+      PgConnection(server_).exec(("DROP DATABASE IF EXISTS " + name_ + " WITH (FORCE)").c_str());
+    } catch (...) {
+    }
+  }
+  std::string url() const { return server_.substr(0, server_.rfind('/') + 1) + name_; }
+
+ private:
+  std::string server_, name_;
+};
+
+// One store of the backend under test, with whatever holds its data.
+struct TestStore {
+  std::unique_ptr<TempDir> dir;
+  std::unique_ptr<TempPgDatabase> database;
+  std::unique_ptr<SkillStore> store;
+  explicit TestStore(const std::string& backend) {
+    if (backend == "sqlite") dir = std::make_unique<TempDir>();
+    else database = std::make_unique<TempPgDatabase>();
+    store = open();
+  }
+  // Another store on the same data: a second instance of the server.
+  std::unique_ptr<SkillStore> open() const {
+    if (dir) return std::make_unique<SqliteStore>(dir->db());
+    return std::make_unique<PgStore>(database->url());
+  }
+  ~TestStore() { store.reset(); }  // before its database goes
+};
+
+class Storage : public testing::TestWithParam<std::string> {
+ protected:
+  // A store of this test's backend; each call a new, empty one.
+  SkillStore& store() { return *stores_.emplace_back(std::make_unique<TestStore>(GetParam()))->store; }
+  // A second store on the data of the last store(): what another mimicd on the same database sees.
+  SkillStore& instance_beside() { return *others_.emplace_back(stores_.back()->open()); }
+
+ private:
+  std::vector<std::unique_ptr<TestStore>> stores_;
+  std::vector<std::unique_ptr<SkillStore>> others_;  // destroyed before stores_ (declared after)
+};
+
 RecordingRow recording(const std::string& sha) { return {sha, 123, "csv", ""}; }
 
 NewVersion new_version(std::int64_t demo, const std::string& digest) {
@@ -27,7 +99,7 @@ NewVersion new_version(std::int64_t demo, const std::string& digest) {
 }
 
 // Runs the whole extract -> learn path for a new demo; returns the version.
-VersionRow learn(SqliteStore& s, const std::string& lib, const std::string& skill, const std::string& sha,
+VersionRow learn(SkillStore& s, const std::string& lib, const std::string& skill, const std::string& sha,
                  const std::string& params_digest) {
   auto created = s.create_demo(recording(sha), "demo", LearnTarget{lib, skill, "{}"});
   auto job = s.claim_job();
@@ -40,7 +112,10 @@ VersionRow learn(SqliteStore& s, const std::string& lib, const std::string& skil
 }
 }  // namespace
 
-TEST(Storage, MigratesAndRefusesANewerDatabase) {
+INSTANTIATE_TEST_SUITE_P(Backends, Storage, testing::Values("sqlite", "postgresql"),
+                         [](const testing::TestParamInfo<std::string>& p) { return p.param; });
+
+TEST(SqliteStorage, MigratesAndRefusesANewerDatabase) {
   TempDir dir;
   { SqliteStore store(dir.db()); }
   {
@@ -58,9 +133,8 @@ TEST(Storage, MigratesAndRefusesANewerDatabase) {
   }
 }
 
-TEST(Storage, DemoJobLifecycleAndRequeue) {
-  TempDir dir;
-  SqliteStore s(dir.db());
+TEST_P(Storage, DemoJobLifecycleAndRequeue) {
+  SkillStore& s = store();
   auto created = s.create_demo(recording("aa"), "first", std::nullopt);
   EXPECT_EQ(created.demo.status, Status::queued);
   EXPECT_EQ(created.job.state, Status::queued);
@@ -84,9 +158,8 @@ TEST(Storage, DemoJobLifecycleAndRequeue) {
   EXPECT_EQ(s.job_counts()["done"], 1);
 }
 
-TEST(Storage, FailedJobMarksTheDemo) {
-  TempDir dir;
-  SqliteStore s(dir.db());
+TEST_P(Storage, FailedJobMarksTheDemo) {
+  SkillStore& s = store();
   auto created = s.create_demo(recording("bb"), "bad", std::nullopt);
   auto job = s.claim_job();
   s.fail_job(job->id, R"({"code":"bad_recording","message":"line 3"})");
@@ -95,9 +168,8 @@ TEST(Storage, FailedJobMarksTheDemo) {
   EXPECT_EQ(s.job(job->id).state, Status::failed);
 }
 
-TEST(Storage, AnUploadSentAgainFindsItsDemoUnlessItFailed) {
-  TempDir dir;
-  SqliteStore s(dir.db());
+TEST_P(Storage, AnUploadSentAgainFindsItsDemoUnlessItFailed) {
+  SkillStore& s = store();
   s.create_library("lab", "");
   const LearnTarget pick{"lab", "pick", R"({"bases":30})"};
   const auto plain = s.create_demo(recording("r1"), "demo", std::nullopt);
@@ -117,9 +189,8 @@ TEST(Storage, AnUploadSentAgainFindsItsDemoUnlessItFailed) {
   EXPECT_FALSE(s.find_upload(recording("r1"), "demo", std::nullopt));
 }
 
-TEST(Storage, JobsAreListedByFilterAndPage) {
-  TempDir dir;
-  SqliteStore s(dir.db());
+TEST_P(Storage, JobsAreListedByFilterAndPage) {
+  SkillStore& s = store();
   s.create_library("lab", "");
   const auto a = s.create_demo(recording("a1"), "a", std::nullopt);
   const auto b = s.create_demo(recording("b1"), "b", LearnTarget{"lab", "pick", "{}"});
@@ -142,9 +213,8 @@ TEST(Storage, JobsAreListedByFilterAndPage) {
   EXPECT_EQ(ids(s.jobs({}, 2, b.job.id)), (std::vector<std::int64_t>{c.job.id}));
 }
 
-TEST(Storage, OnlyAQueuedJobIsCancelled) {
-  TempDir dir;
-  SqliteStore s(dir.db());
+TEST_P(Storage, OnlyAQueuedJobIsCancelled) {
+  SkillStore& s = store();
   const auto a = s.create_demo(recording("a1"), "a", std::nullopt);
   const auto b = s.create_demo(recording("b1"), "b", std::nullopt);
   ASSERT_EQ(s.claim_job()->id, a.job.id);
@@ -157,9 +227,8 @@ TEST(Storage, OnlyAQueuedJobIsCancelled) {
   EXPECT_FALSE(s.claim_job());  // the cancelled job is never claimed
 }
 
-TEST(Storage, VersionsAreNumberedPerSkillAndIdenticalInputReturnsTheExistingOne) {
-  TempDir dir;
-  SqliteStore s(dir.db());
+TEST_P(Storage, VersionsAreNumberedPerSkillAndIdenticalInputReturnsTheExistingOne) {
+  SkillStore& s = store();
   s.create_library("paper", "the paper's task");
   const VersionRow v1 = learn(s, "paper", "sponge-to-box", "s1", "p1");
   const VersionRow v2 = learn(s, "paper", "sponge-to-box", "s2", "p1");
@@ -179,9 +248,8 @@ TEST(Storage, VersionsAreNumberedPerSkillAndIdenticalInputReturnsTheExistingOne)
   EXPECT_EQ(skill.version_count, 2);
 }
 
-TEST(Storage, AliasesTagsAndNotFound) {
-  TempDir dir;
-  SqliteStore s(dir.db());
+TEST_P(Storage, AliasesTagsAndNotFound) {
+  SkillStore& s = store();
   s.create_library("lib", "");
   learn(s, "lib", "skill", "x1", "p");
   learn(s, "lib", "skill", "x2", "p");
@@ -204,9 +272,8 @@ TEST(Storage, AliasesTagsAndNotFound) {
   EXPECT_THROW(s.create_library("lib", ""), Conflict);
 }
 
-TEST(Storage, UnpinnedRequestsFollowTheDefaultAlias) {
-  TempDir dir;
-  SqliteStore s(dir.db());
+TEST_P(Storage, UnpinnedRequestsFollowTheDefaultAlias) {
+  SkillStore& s = store();
   s.create_library("lib", "");
   learn(s, "lib", "skill", "d1", "p");
   learn(s, "lib", "skill", "d2", "p");
@@ -231,9 +298,8 @@ TEST(Storage, UnpinnedRequestsFollowTheDefaultAlias) {
   EXPECT_EQ(s.resolve_version("lib", "skill", std::nullopt, std::nullopt).number, 3);
 }
 
-TEST(Storage, AVersionsDescriptionAndTagsChangeItsContentDoesNot) {
-  TempDir dir;
-  SqliteStore s(dir.db());
+TEST_P(Storage, AVersionsDescriptionAndTagsChangeItsContentDoesNot) {
+  SkillStore& s = store();
   s.create_library("lib", "");
   const VersionRow before = learn(s, "lib", "skill", "v1", "p");
   EXPECT_EQ(std::pair(before.description, before.tags), (std::pair<std::string, std::string>{"", "{}"}));
@@ -249,9 +315,8 @@ TEST(Storage, AVersionsDescriptionAndTagsChangeItsContentDoesNot) {
   EXPECT_THROW(s.update_version("lib", "skill", 2, std::string("x"), std::nullopt), NotFound);
 }
 
-TEST(Storage, DemoDeletionIsRefusedWhileAVersionDependsOnIt) {
-  TempDir dir;
-  SqliteStore s(dir.db());
+TEST_P(Storage, DemoDeletionIsRefusedWhileAVersionDependsOnIt) {
+  SkillStore& s = store();
   s.create_library("lib", "");
   const VersionRow v = learn(s, "lib", "skill", "y1", "p");
   EXPECT_THROW(s.delete_demo(*v.demo_id), Conflict);
@@ -262,9 +327,9 @@ TEST(Storage, DemoDeletionIsRefusedWhileAVersionDependsOnIt) {
   EXPECT_THROW(s.delete_demo(*v.demo_id), NotFound);
 }
 
-TEST(Storage, ExportImportRoundTripAndNamesAreData) {
-  TempDir a, b;
-  SqliteStore s(a.db()), t(b.db());
+TEST_P(Storage, ExportImportRoundTripAndNamesAreData) {
+  SkillStore& s = store();
+  SkillStore& t = store();
   const std::string lib = "robert'); DROP TABLE versions; --";
   s.create_library(lib, "quotes are data");
   learn(s, lib, "skill \"1\"", "z1", "p");
@@ -282,6 +347,87 @@ TEST(Storage, ExportImportRoundTripAndNamesAreData) {
   EXPECT_EQ(back.skills[0].skill.aliases.at("stable"), 1);
   EXPECT_EQ(back.skills[0].skill.tags.at("k"), "v");
   EXPECT_THROW(t.import_library(doc), Conflict);
-  EXPECT_EQ(t.integrity_check(), "ok");
   EXPECT_GT(t.database_bytes(), 0);
+  if (auto* sqlite = dynamic_cast<SqliteStore*>(&t)) {
+    EXPECT_EQ(sqlite->integrity_check(), "ok");
+  }
+}
+
+// Instances on one database: each queued job is claimed once, concurrent versions of one skill
+// get distinct numbers 1..N, and racing moves of an alias leave it on one of the versions.
+TEST_P(Storage, InstancesSharingADatabaseClaimOnceAndNumberDistinctly) {
+  SkillStore& a = store();
+  SkillStore& b = instance_beside();
+  a.create_library("lab", "");
+  constexpr int kJobs = 12;
+  std::vector<std::int64_t> demo_of_job(1000, 0);
+  // Every extraction queued before any learn job, so the claims below take them in turn.
+  for (int i = 0; i < kJobs; ++i) a.create_demo(recording("race" + std::to_string(i)), "demo", LearnTarget{"lab", "pick", "{}"});
+  for (int i = 0; i < kJobs; ++i) {
+    const auto extract = a.claim_job();
+    ASSERT_TRUE(extract && extract->kind == JobKind::extract);
+    const auto learn_job = a.finish_extraction(extract->id, "demonstration", "{}", "{}");
+    ASSERT_TRUE(learn_job);
+    demo_of_job.at(static_cast<std::size_t>(learn_job->id)) = extract->demo_id;
+  }
+  std::mutex m;
+  std::vector<std::int64_t> claimed, numbers;
+  auto worker = [&](SkillStore& s) {
+    while (auto job = s.claim_job()) {
+      const std::string params_digest = std::to_string(job->id);  // a version of its own per job
+      const VersionRow v = s.finish_learning(job->id, new_version(demo_of_job.at(static_cast<std::size_t>(job->id)), params_digest));
+      std::lock_guard lock(m);
+      claimed.push_back(job->id);
+      numbers.push_back(v.number);
+    }
+  };
+  {
+    std::vector<std::jthread> threads;
+    for (int i = 0; i < 4; ++i) threads.emplace_back(worker, std::ref(i % 2 ? a : b));
+  }
+  ASSERT_EQ(claimed.size(), static_cast<std::size_t>(kJobs));
+  EXPECT_EQ(std::set(claimed.begin(), claimed.end()).size(), claimed.size()) << "a job was claimed twice";
+  std::sort(numbers.begin(), numbers.end());
+  for (int i = 0; i < kJobs; ++i) EXPECT_EQ(numbers[static_cast<std::size_t>(i)], i + 1);
+  {
+    std::vector<std::jthread> movers;
+    for (int i = 0; i < 4; ++i)
+      movers.emplace_back([&, i] {
+        for (int k = 0; k < 10; ++k) (i % 2 ? a : b).set_alias("lab", "pick", "stable", 1 + (i * 10 + k) % kJobs);
+      });
+  }
+  const std::int64_t stable = b.resolve_alias("lab", "pick", "stable");
+  EXPECT_TRUE(stable >= 1 && stable <= kJobs);
+  EXPECT_EQ(a.skill("lab", "pick").aliases.size(), 1u);
+}
+
+TEST(PostgresStorage, MigratesOnceAndRefusesANewerDatabase) {
+  TempPgDatabase db;
+  { PgStore first(db.url()), second(db.url()); }  // the second finds it migrated
+  PgConnection c(db.url());
+  EXPECT_EQ(c.query("SELECT version FROM schema_version").integer(0, 0), latest_postgres_schema_version());
+  c.query("UPDATE schema_version SET version = $1", {latest_postgres_schema_version() + 1});
+  try {
+    PgStore again(db.url());
+    FAIL() << "a newer database was opened";
+  } catch (const PgError& e) {
+    EXPECT_NE(std::string(e.what()).find("newer than this build"), std::string::npos);
+  }
+}
+
+TEST(PostgresStorage, ErrorsHaveBackendNeutralKinds) {
+  // No server at this port: unavailable, whatever libpq says.
+  try {
+    PgStore none("postgresql://mimic@127.0.0.1:1/postgres?connect_timeout=2");
+    FAIL() << "connected to nothing";
+  } catch (const StoreError& e) {
+    EXPECT_EQ(e.kind(), StoreError::Kind::unavailable);
+    EXPECT_NE(std::string(e.what()).find("cannot connect"), std::string::npos);
+  }
+  EXPECT_EQ(PgError("40001", "serialization").kind(), StoreError::Kind::busy);
+  EXPECT_EQ(PgError("53100", "disk full").kind(), StoreError::Kind::full);
+  EXPECT_EQ(PgError("57P01", "admin shutdown").kind(), StoreError::Kind::unavailable);
+  EXPECT_EQ(PgError("42601", "syntax").kind(), StoreError::Kind::other);
+  EXPECT_EQ(SqliteError(SQLITE_BUSY, "busy").kind(), StoreError::Kind::busy);
+  EXPECT_EQ(SqliteError(SQLITE_FULL, "full").kind(), StoreError::Kind::full);
 }

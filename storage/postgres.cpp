@@ -1,0 +1,133 @@
+#include "storage/postgres.hpp"
+
+#include <charconv>
+#include <vector>
+
+namespace mimic::storage {
+namespace {
+
+// SQLSTATE classes (PostgreSQL manual, appendix A) to what the server can tell a client.
+StoreError::Kind kind_of(const std::string& state) {
+  using Kind = StoreError::Kind;
+  if (state.rfind("08", 0) == 0) return Kind::unavailable;  // connection exceptions
+  if (state == "57P01" || state == "57P02" || state == "57P03") return Kind::unavailable;  // shutting down, starting
+  if (state == "40001" || state == "40P01" || state == "55P03") return Kind::busy;  // serialization, deadlock, lock
+  if (state == "53300") return Kind::busy;  // too many connections
+  if (state == "53100") return Kind::full;  // disk full
+  return Kind::other;
+}
+
+// libpq's messages span lines (a cause, then a hint); one line for a log or a terminal.
+std::string one_line(std::string msg) {
+  std::string out;
+  for (std::size_t i = 0; i < msg.size(); ++i) {
+    if (msg[i] == '\n' || msg[i] == '\t' || msg[i] == '\r') {
+      while (i + 1 < msg.size() && (msg[i + 1] == '\n' || msg[i + 1] == '\t' || msg[i + 1] == ' ')) ++i;
+      if (i + 1 < msg.size()) out += "; ";
+    } else {
+      out += msg[i];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+PgError::PgError(const std::string& sqlstate, const std::string& what)
+    : StoreError(kind_of(sqlstate), what), sqlstate_(sqlstate) {}
+
+std::int64_t PgRows::affected() const {
+  const char* n = PQcmdTuples(result_.get());
+  return *n ? std::stoll(n) : 0;
+}
+
+std::int64_t PgRows::integer(int row, int col) const {
+  const char* v = PQgetvalue(result_.get(), row, col);
+  std::int64_t out = 0;
+  const auto end = v + std::char_traits<char>::length(v);
+  if (std::from_chars(v, end, out).ec != std::errc())
+    throw PgError("XX000", std::string("not an integer in a result: '") + v + "'");
+  return out;
+}
+
+std::optional<std::string> PgRows::optional_text(int row, int col) const {
+  if (is_null(row, col)) return std::nullopt;
+  return text(row, col);
+}
+
+std::optional<std::int64_t> PgRows::optional_integer(int row, int col) const {
+  if (is_null(row, col)) return std::nullopt;
+  return integer(row, col);
+}
+
+PgConnection::PgConnection(const std::string& url) : conn_(PQconnectdb(url.c_str())) {
+  if (PQstatus(conn_) != CONNECTION_OK) {
+    const std::string msg = conn_ ? PQerrorMessage(conn_) : "out of memory";
+    PQfinish(conn_);
+    // The message names host and port; the URL itself may hold a password.
+    throw PgError("08001", "cannot connect to PostgreSQL: " + one_line(msg));
+  }
+  // Notices (e.g. "relation already exists, skipping") are not the server's log material.
+  PQsetNoticeProcessor(conn_, [](void*, const char*) {}, nullptr);
+}
+
+PgConnection::~PgConnection() { PQfinish(conn_); }
+
+void PgConnection::fail(PGresult* r, std::string_view what) {
+  std::string state = "08006";  // no result: the connection is gone
+  std::string msg = PQerrorMessage(conn_);
+  if (r) {
+    if (const char* s = PQresultErrorField(r, PG_DIAG_SQLSTATE)) state = s;
+    msg = PQresultErrorMessage(r);
+    PQclear(r);
+  }
+  if (PQstatus(conn_) == CONNECTION_BAD) state = "08006";
+  msg = std::string(what) + ": " + one_line(msg);
+  if (state == "23505") throw Conflict(msg);  // a unique key raced by another writer
+  throw PgError(state, msg);
+}
+
+PgRows PgConnection::query(std::string_view sql, std::initializer_list<PgArg> args) {
+  std::vector<const char*> values;
+  values.reserve(args.size());
+  for (const PgArg& a : args) values.push_back(a.text ? a.text->c_str() : nullptr);
+  const std::string statement(sql);
+  PGresult* r = PQexecParams(conn_, statement.c_str(), static_cast<int>(values.size()), nullptr, values.data(),
+                             nullptr, nullptr, 0);
+  const auto status = r ? PQresultStatus(r) : PGRES_FATAL_ERROR;
+  if (status != PGRES_TUPLES_OK && status != PGRES_COMMAND_OK) fail(r, "query");
+  return PgRows(r);
+}
+
+void PgConnection::exec(const char* sql) {
+  PGresult* r = PQexec(conn_, sql);
+  const auto status = r ? PQresultStatus(r) : PGRES_FATAL_ERROR;
+  if (status != PGRES_TUPLES_OK && status != PGRES_COMMAND_OK) fail(r, "exec");
+  PQclear(r);
+}
+
+void PgConnection::reset_if_broken() {
+  if (PQstatus(conn_) == CONNECTION_OK) return;
+  PQreset(conn_);
+  if (PQstatus(conn_) != CONNECTION_OK) {
+    const std::string msg = PQerrorMessage(conn_);
+    throw PgError("08006", "PostgreSQL connection lost: " + one_line(msg));
+  }
+}
+
+PgTransaction::PgTransaction(PgConnection& c) : c_(c) { c_.exec("BEGIN"); }
+
+PgTransaction::~PgTransaction() {
+  if (done_) return;
+  try {
+    c_.exec("ROLLBACK");
+  } catch (...) {  // a dropped connection rolls back by itself
+  }
+}
+
+void PgTransaction::commit() {
+  c_.exec("COMMIT");
+  done_ = true;
+}
+
+}  // namespace mimic::storage

@@ -1,0 +1,87 @@
+#pragma once
+// The PostgreSQL backend of SkillStore (--database postgresql://...): the same schema semantics as
+// the SQLite one (immutable versions, aliases, lineage, digests; its own migrations), for many
+// mimicd instances on one database (docs/postgresql.md). A pool of connections, each query one
+// round trip with its values bound; a dropped connection is reconnected on its next use.
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "storage/postgres.hpp"
+#include "storage/skill_store.hpp"
+
+namespace mimic::storage {
+
+class PgStore final : public SkillStore {
+ public:
+  // Connects (`connections` at most), and migrates the database (one instance at a time).
+  explicit PgStore(std::string url, int connections = 8);
+
+  CreatedDemo create_demo(const RecordingRow& recording, const std::string& name,
+                          const std::optional<LearnTarget>& learn) override;
+  std::optional<CreatedDemo> find_upload(const RecordingRow& recording, const std::string& name,
+                                         const std::optional<LearnTarget>& learn) override;
+  DemoRow demo(std::int64_t id) override;
+  std::vector<DemoRow> demos(std::int64_t limit, std::int64_t after_id) override;
+  void delete_demo(std::int64_t id) override;
+  bool recording_in_use(const std::string& sha256) override;
+
+  std::optional<JobRow> claim_job() override;
+  JobRow job(std::int64_t id) override;
+  std::vector<JobRow> jobs(const JobFilter& filter, std::int64_t limit, std::int64_t after_id) override;
+  JobRow enqueue_learn(std::int64_t demo_id, const LearnTarget& target) override;
+  void set_progress(std::int64_t demo_id, std::int64_t done, std::int64_t total) override;
+  std::optional<JobRow> finish_extraction(std::int64_t job_id, const std::string& content_kind,
+                                          const std::string& content, const std::string& report) override;
+  void fail_job(std::int64_t job_id, const std::string& error_json) override;
+  JobRow cancel_job(std::int64_t job_id, const std::string& error_json) override;
+  VersionRow finish_learning(std::int64_t job_id, const NewVersion& v) override;
+  int requeue_interrupted() override;
+  std::map<std::string, std::int64_t> job_counts() override;
+
+  LibraryRow create_library(const std::string& name, const std::string& description) override;
+  std::vector<LibraryRow> libraries(const Page& page, const std::string& prefix) override;
+  LibraryRow library(const std::string& name) override;
+  void delete_library(const std::string& name) override;
+  std::vector<SkillRow> skills(const std::string& library, const Page& page,
+                               const std::optional<std::pair<std::string, std::string>>& tag) override;
+  SkillRow skill(const std::string& library, const std::string& name) override;
+  void update_skill(const std::string& library, const std::string& name, const SkillUpdate& update) override;
+  std::vector<VersionRow> versions(const std::string& library, const std::string& skill, const Page& page) override;
+  VersionRow version(const std::string& library, const std::string& skill, std::int64_t n) override;
+  void update_version(const std::string& library, const std::string& skill, std::int64_t n,
+                      const std::optional<std::string>& description, const std::optional<std::string>& tags_json) override;
+  std::int64_t latest_version(const std::string& library, const std::string& skill) override;
+  std::string version_digest(const std::string& library, const std::string& skill, std::int64_t n) override;
+  ResolvedVersion resolve_version(const std::string& library, const std::string& skill, std::optional<std::int64_t> n,
+                                  const std::optional<std::string>& alias) override;
+  std::optional<VersionRow> find_version(const std::string& library, const std::string& skill,
+                                         std::int64_t demo_id, const std::string& params_digest) override;
+  std::int64_t resolve_alias(const std::string& library, const std::string& skill,
+                             const std::string& alias) override;
+  void set_alias(const std::string& library, const std::string& skill, const std::string& alias,
+                 std::int64_t version) override;
+  void delete_alias(const std::string& library, const std::string& skill, const std::string& alias) override;
+
+  LibraryExport export_library(const std::string& name) override;
+  void import_library(const LibraryExport& doc) override;
+
+  std::int64_t database_bytes() override;
+
+ private:
+  class Lease;  // a pooled connection, returned on destruction
+  Lease connection();
+
+  std::string url_;
+  std::mutex mutex_;
+  std::condition_variable available_;
+  std::vector<std::unique_ptr<PgConnection>> idle_;
+  int open_ = 0, max_open_ = 0;
+};
+
+// Brings the database to the latest schema (storage/postgres_migrations.cpp); returns its version.
+int migrate_postgres(PgConnection& c);
+int latest_postgres_schema_version();
+
+}  // namespace mimic::storage
