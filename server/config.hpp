@@ -9,11 +9,13 @@ struct ServerConfig {
   std::string address = "127.0.0.1";     // MIMIC_ADDRESS
   std::uint16_t port = 8080;             // MIMIC_PORT; 0 picks a free port (printed at start)
   std::string data_dir = "data";         // MIMIC_DATA_DIR
+  std::string recordings_dir;            // MIMIC_RECORDINGS_DIR; empty: data_dir/recordings
   // MIMIC_DATABASE: a postgresql:// URL; empty: SQLite in the data folder (storage/open_store.hpp).
   std::string database;
   std::string models_dir = MIMIC_MODELS_DIR_DEFAULT;  // MIMIC_MODELS_DIR (MediaPipe Hands models)
   int threads = 2;                       // MIMIC_THREADS: HTTP threads
   int job_workers = 1;                   // MIMIC_JOB_WORKERS
+  double job_lease = 30;                 // MIMIC_JOB_LEASE: seconds a claimed job is this instance's without renewal
   std::uint64_t upload_limit = 2ull << 30;  // MIMIC_UPLOAD_LIMIT, bytes
   std::uint64_t body_limit = 64ull << 20;   // JSON request bodies (imports can be large)
   std::string token;                     // MIMIC_TOKEN: when set, writes need "Authorization: Bearer <token>"

@@ -63,9 +63,10 @@ std::string sha256_file(const std::string& path) {
   return d.hex();
 }
 
-DataDir::DataDir(std::string root) : root_(std::move(root)) {
+DataDir::DataDir(std::string root, std::string recordings)
+    : root_(std::move(root)), recordings_(recordings.empty() ? root_ + "/recordings" : std::move(recordings)) {
   fs::create_directories(root_ + "/uploads");
-  fs::create_directories(root_ + "/recordings");
+  fs::create_directories(recordings_);
   const std::string lock = root_ + "/mimicd.lock";
   lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (lock_fd_ < 0) throw std::runtime_error("cannot open " + lock + ": " + std::strerror(errno));
@@ -106,7 +107,7 @@ std::string DataDir::new_upload_path() {
 }
 
 std::string DataDir::recording_path(const std::string& sha256, const std::string& format) const {
-  return root_ + "/recordings/" + sha256 + "." + format;
+  return recordings_ + "/" + sha256 + "." + format;
 }
 
 DataDir::Stored DataDir::store_upload(const std::string& upload, const std::string& format) {
@@ -119,12 +120,27 @@ DataDir::Stored DataDir::store_upload(const std::string& upload, const std::stri
     s.already_stored = true;
   } else {
     // fsync the data before it becomes visible under its final name.
-    const int fd = ::open(upload.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd >= 0) {
-      ::fsync(fd);
-      ::close(fd);
+    auto sync = [](const std::string& path) {
+      const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+      if (fd >= 0) {
+        ::fsync(fd);
+        ::close(fd);
+      }
+    };
+    sync(upload);
+    std::error_code ec;
+    fs::rename(upload, dest, ec);
+    if (ec == std::errc::cross_device_link) {
+      // Another file system (a shared recordings folder): a copy beside the final name, named
+      // for this upload alone, then the same atomic rename.
+      const std::string beside = dest + "." + fs::path(upload).filename().string() + ".tmp";
+      fs::copy_file(upload, beside, fs::copy_options::overwrite_existing);
+      sync(beside);
+      fs::rename(beside, dest);
+      fs::remove(upload);
+    } else if (ec) {
+      throw fs::filesystem_error("cannot store the recording", upload, dest, ec);
     }
-    fs::rename(upload, dest);
   }
   return s;
 }

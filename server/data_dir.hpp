@@ -1,6 +1,7 @@
 #pragma once
-// The data folder: the SQLite database, recordings stored by content (sha256), uploads in
-// progress, and a lock file so that two servers cannot share (and corrupt) one folder.
+// The data folder: the SQLite database, recordings stored by content (sha256; or in a folder of
+// their own), uploads in progress, scratch space, and a lock file so that two servers cannot
+// share (and corrupt) one folder.
 #include <cstdint>
 #include <string>
 
@@ -9,8 +10,9 @@ namespace mimic::server {
 class DataDir {
  public:
   // Creates the layout, takes the lock (throws a clear error when another mimicd holds it) and
-  // removes partial uploads a crash left behind.
-  explicit DataDir(std::string root);
+  // removes partial uploads a crash left behind. Recordings go to `recordings` when given (a
+  // folder instances on one database share; docs/postgresql.md), else to root/recordings.
+  explicit DataDir(std::string root, std::string recordings = "");
   ~DataDir();
   DataDir(const DataDir&) = delete;
   DataDir& operator=(const DataDir&) = delete;
@@ -19,8 +21,10 @@ class DataDir {
   std::string database_path() const { return root_ + "/mimic.db"; }
   // A fresh path for an upload in progress.
   std::string new_upload_path();
-  // Moves a finished upload to recordings/<sha256>.<format> (or drops it when that recording is
-  // already stored: re-uploading is free). Returns the sha256 and size.
+  // Moves a finished upload to <recordings>/<sha256>.<format> (or drops it when that recording is
+  // already stored: re-uploading is free), by an atomic rename: a recording is never seen half
+  // written, and two instances storing the same bytes at once leave one whole file. Across file
+  // systems it is copied beside its final name first. Returns the sha256 and size.
   struct Stored {
     std::string sha256;
     std::int64_t size = 0;
@@ -35,7 +39,7 @@ class DataDir {
   std::uint64_t free_space() const;
 
  private:
-  std::string root_;
+  std::string root_, recordings_;
   int lock_fd_ = -1;
   std::size_t partial_removed_ = 0;
 };

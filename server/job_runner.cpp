@@ -2,14 +2,47 @@
 
 #include <chrono>
 #include <cstdio>
+#include <random>
+#include <unistd.h>
 
 #include "server/jobs.hpp"
 
 namespace mimic::server {
 
-JobRunner::JobRunner(storage::SkillStore& store, DataDir& data, int workers, std::string models_dir)
-    : store_(store), data_(data), hand_models_(std::move(models_dir)) {
+namespace {
+
+std::string instance_id() {
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "unknown");
+  std::random_device random;
+  char id[320];
+  std::snprintf(id, sizeof id, "%s:%d:%08x", host, static_cast<int>(::getpid()), random());
+  return id;
+}
+
+}  // namespace
+
+JobRunner::JobRunner(storage::SkillStore& store, DataDir& data, int workers, std::string models_dir, double lease_seconds)
+    : store_(store), data_(data), claimant_{instance_id(), lease_seconds}, hand_models_(std::move(models_dir)) {
   for (int i = 0; i < workers; ++i) threads_.emplace_back([this] { work(); });
+  heartbeat_ = std::thread([this] { renew_leases(); });
+}
+
+// While jobs run, their leases are renewed every third of a lease: a missed renewal or two (a
+// slow database) does not hand a job to another instance.
+void JobRunner::renew_leases() {
+  const auto period = std::chrono::duration<double>(claimant_.lease_seconds / 3);
+  std::unique_lock lock(mutex_);
+  while (!heartbeat_wake_.wait_for(lock, period, [&] { return stopping_.load(); })) {
+    if (active_ == 0) continue;
+    lock.unlock();
+    try {
+      store_.renew_leases(claimant_);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "mimicd: cannot renew job leases: %s\n", e.what());
+    }
+    lock.lock();
+  }
 }
 
 JobRunner::~JobRunner() { stop(); }
@@ -23,11 +56,16 @@ void JobRunner::notify() {
 }
 
 void JobRunner::stop() {
-  stopping_ = true;
+  {
+    std::lock_guard lock(mutex_);  // no wake-up is lost between a waiter's check and its wait
+    stopping_ = true;
+  }
   wake_.notify_all();
+  heartbeat_wake_.notify_all();
   for (auto& t : threads_)
     if (t.joinable()) t.join();
   threads_.clear();
+  if (heartbeat_.joinable()) heartbeat_.join();
 }
 
 // The outcome as the job recorded it; a job whose row is gone (its demo deleted meanwhile) or
@@ -44,7 +82,7 @@ void JobRunner::work() {
   while (!stopping_) {
     std::optional<storage::JobRow> job;
     try {
-      job = store_.claim_job();
+      job = store_.claim_job(claimant_);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "mimicd: cannot claim a job: %s\n", e.what());
     }
@@ -60,14 +98,17 @@ void JobRunner::work() {
     const bool extract = job->kind == storage::JobKind::extract;
     try {
       if (extract) {
-        run_extract(*job, store_, data_, hand_models_);
+        run_extract(claimant_, *job, store_, data_, hand_models_);
         notify();  // extraction may have queued a learn job
       } else {
-        run_learn(*job, store_);
+        run_learn(claimant_, *job, store_);
       }
+    } catch (const storage::Conflict& e) {
+      // Its lease ran out (this instance stalled) and another instance holds the job now.
+      std::fprintf(stderr, "mimicd: job %lld left to its new holder: %s\n", static_cast<long long>(job->id), e.what());
     } catch (const std::exception& e) {
-      // The job could not even record its failure (the database refused): it stays running and
-      // is requeued at the next start. The worker carries on.
+      // The job could not even record its failure (the database refused): it stays running, and
+      // is claimed again once its lease runs out (or requeued at the next start). The worker carries on.
       std::fprintf(stderr, "mimicd: job %lld: %s\n", static_cast<long long>(job->id), e.what());
     }
     count_finished(*job, extract, std::chrono::steady_clock::now() - started);

@@ -19,21 +19,26 @@ namespace mimic::server {
 
 class JobRunner {
  public:
-  JobRunner(storage::SkillStore& store, DataDir& data, int workers, std::string models_dir);
+  // Jobs are claimed under a lease of `lease_seconds` (renewed every third of it while they run),
+  // in the name of this process: its host, pid and a random number.
+  JobRunner(storage::SkillStore& store, DataDir& data, int workers, std::string models_dir, double lease_seconds = 30);
   ~JobRunner();  // stop()
   // Wakes a worker (a job was queued).
   void notify();
   // Lets running jobs finish, then joins the workers; queued jobs stay queued for next start.
   void stop();
   int active() const { return active_.load(); }
+  const storage::Claimant& claimant() const { return claimant_; }
   const JobMetrics& metrics() const { return metrics_; }
 
  private:
   void work();
+  void renew_leases();
   void count_finished(const storage::JobRow& job, bool extract, std::chrono::steady_clock::duration took);
 
   storage::SkillStore& store_;
   DataDir& data_;
+  storage::Claimant claimant_;
   HandModelsProvider hand_models_;
   std::mutex mutex_;
   std::condition_variable wake_;
@@ -42,6 +47,8 @@ class JobRunner {
   JobMetrics metrics_;
   std::uint64_t pending_wakeups_ = 0;
   std::vector<std::thread> threads_;
+  std::thread heartbeat_;
+  std::condition_variable heartbeat_wake_;  // its own: a worker's notify_one must reach a worker
 };
 
 }  // namespace mimic::server

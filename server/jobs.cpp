@@ -37,17 +37,21 @@ Json demonstration_report(const Demonstration& d, const char* source) {
 
 // Runs a job's body; a failure is recorded on the job as {code, message, field}: bad input as
 // `input_code`, a missing row as not_found, anything else as `failed_code`.
+// A lease lost meanwhile (storage::Conflict from the store) is not the job's failure: the
+// instance that holds it now finishes it, and it propagates to the runner.
 template <class Body>
-void recording_failures(storage::SkillStore& store, std::int64_t job_id, const char* input_code,
-                        const char* failed_code, Body&& body) {
+void recording_failures(const storage::Claimant& by, storage::SkillStore& store, std::int64_t job_id,
+                        const char* input_code, const char* failed_code, Body&& body) {
   try {
     body();
+  } catch (const storage::Conflict&) {
+    throw;
   } catch (const InputError& e) {
-    store.fail_job(job_id, error_doc(input_code, e.what(), e.field()));
+    store.fail_job(by, job_id, error_doc(input_code, e.what(), e.field()));
   } catch (const storage::NotFound& e) {
-    store.fail_job(job_id, error_doc("not_found", e.what(), ""));
+    store.fail_job(by, job_id, error_doc("not_found", e.what(), ""));
   } catch (const std::exception& e) {
-    store.fail_job(job_id, error_doc(failed_code, e.what(), ""));
+    store.fail_job(by, job_id, error_doc(failed_code, e.what(), ""));
   }
 }
 
@@ -83,8 +87,9 @@ ExtractionResult extract_archive_recording(const std::string& path, std::int64_t
 
 }  // namespace
 
-void run_extract(const storage::JobRow& job, storage::SkillStore& store, DataDir& data, HandModelsProvider& models) {
-  recording_failures(store, job.id, "unusable_recording", "extraction_failed", [&] {
+void run_extract(const storage::Claimant& by, const storage::JobRow& job, storage::SkillStore& store, DataDir& data,
+                 HandModelsProvider& models) {
+  recording_failures(by, store, job.id, "unusable_recording", "extraction_failed", [&] {
     const storage::DemoRow demo = store.demo(job.demo_id);
     const std::string path = data.recording_path(demo.recording_sha256, demo.format);
     std::string kind, content;
@@ -138,7 +143,7 @@ void run_extract(const storage::JobRow& job, storage::SkillStore& store, DataDir
         // The report says what was found (frames, hands, depth) next to why it is not enough.
         Json doc = error_json("unusable_recording", e.what(), e.field());
         doc["report"] = e.report().to_json();
-        store.fail_job(job.id, dump_json(doc));
+        store.fail_job(by, job.id, dump_json(doc));
         return;
       }
     } else {
@@ -146,12 +151,12 @@ void run_extract(const storage::JobRow& job, storage::SkillStore& store, DataDir
     }
     const auto frames = report["frames_total"].get<std::int64_t>();
     store.set_progress(job.demo_id, frames, frames);
-    store.finish_extraction(job.id, kind, content, report.dump());
+    store.finish_extraction(by, job.id, kind, content, report.dump());
   });
 }
 
-void run_learn(const storage::JobRow& job, storage::SkillStore& store) {
-  recording_failures(store, job.id, "unlearnable", "learning_failed", [&] {
+void run_learn(const storage::Claimant& by, const storage::JobRow& job, storage::SkillStore& store) {
+  recording_failures(by, store, job.id, "unlearnable", "learning_failed", [&] {
     const storage::DemoRow demo = store.demo(job.demo_id);
     if (demo.status != storage::Status::done || !demo.content)
       throw InputError("demo", "demo " + std::to_string(demo.id) + " has no extracted content");
@@ -170,7 +175,7 @@ void run_learn(const storage::JobRow& job, storage::SkillStore& store) {
     quality["tau"] = skill.tau;
     v.quality = quality.dump();
     v.lineage = dump_json(Json{{"demo_id", demo.id}, {"demo_name", demo.name}, {"recording_sha256", demo.recording_sha256}});
-    store.finish_learning(job.id, v);
+    store.finish_learning(by, job.id, v);
   });
 }
 

@@ -27,7 +27,9 @@ class HandModelsProvider {
   std::shared_ptr<const hands::HandModels> models_;
 };
 
-void run_extract(const storage::JobRow& job, storage::SkillStore& store, DataDir& data, HandModelsProvider& models);
-void run_learn(const storage::JobRow& job, storage::SkillStore& store);
+// `by` holds the job's lease: what it writes is written only while it still does.
+void run_extract(const storage::Claimant& by, const storage::JobRow& job, storage::SkillStore& store, DataDir& data,
+                 HandModelsProvider& models);
+void run_learn(const storage::Claimant& by, const storage::JobRow& job, storage::SkillStore& store);
 
 }  // namespace mimic::server

@@ -22,12 +22,14 @@ int main(int argc, char** argv) {
   cli.add_option("--address", config.address, "Address to listen on")->envname("MIMIC_ADDRESS")->capture_default_str();
   cli.add_option("--port", config.port, "Port; 0 picks a free one")->envname("MIMIC_PORT")->capture_default_str();
   cli.add_option("--data-dir", config.data_dir, "Data folder: database and recordings")->envname("MIMIC_DATA_DIR")->capture_default_str();
+  cli.add_option("--recordings-dir", config.recordings_dir, "Where recordings are stored (by sha256); instances on one database share one; default: DATA_DIR/recordings")->envname("MIMIC_RECORDINGS_DIR");
   cli.add_option("--database", config.database, "A postgresql:// URL to share one database between instances; none: SQLite in the data folder")
       ->envname("MIMIC_DATABASE")
       ->check([](const std::string& v) { return v.empty() || mimic::storage::is_postgres_url(v) ? std::string() : std::string("must be a postgresql:// URL"); });
   cli.add_option("--models-dir", config.models_dir, "Hand-landmark models")->envname("MIMIC_MODELS_DIR")->capture_default_str();
   cli.add_option("--threads", config.threads, "HTTP threads")->envname("MIMIC_THREADS")->check(CLI::Range(1, 256))->capture_default_str();
   cli.add_option("--job-workers", config.job_workers, "Job workers")->envname("MIMIC_JOB_WORKERS")->check(CLI::Range(1, 64))->capture_default_str();
+  cli.add_option("--job-lease", config.job_lease, "Seconds a running job stays this instance's without a renewal; another instance on the same database claims it after")->envname("MIMIC_JOB_LEASE")->check(CLI::Range(1.0, 3600.0))->capture_default_str();
   cli.add_option("--upload-limit", config.upload_limit, "Largest upload in bytes")->envname("MIMIC_UPLOAD_LIMIT")->capture_default_str();
   cli.add_option("--token", config.token, "Bearer token required for writes")->envname("MIMIC_TOKEN");
   cli.add_flag("--token-for-reads", config.token_for_reads, "Reads need the token too")->envname("MIMIC_TOKEN_FOR_READS");
@@ -54,7 +56,7 @@ int main(int argc, char** argv) {
   // the signal ending the server.
   std::signal(SIGXFSZ, SIG_IGN);
   try {
-    DataDir data(config.data_dir);
+    DataDir data(config.data_dir, config.recordings_dir);
     const auto opened = mimic::storage::open_store(config.database, data.database_path(), config.threads + config.job_workers + 2);
     mimic::storage::SkillStore& store = *opened;
     const int requeued = store.requeue_interrupted();
@@ -62,7 +64,7 @@ int main(int argc, char** argv) {
     if (!std::filesystem::exists(config.models_dir + "/palm_detection_full.tflite"))
       std::fprintf(stderr, "mimicd: no MediaPipe Hands models in %s: RGB-D recordings cannot be extracted "
                    "(run scripts/fetch_models, or pass --models-dir)\n", config.models_dir.c_str());
-    JobRunner jobs(store, data, config.job_workers, config.models_dir);
+    JobRunner jobs(store, data, config.job_workers, config.models_dir, config.job_lease);
     App app(config, data, store, jobs);
     HttpServer server(app);
     const std::uint16_t port = server.listen(config.address, config.port);

@@ -103,6 +103,11 @@ ALTER TABLE skills ADD COLUMN default_alias TEXT;
 ALTER TABLE versions ADD COLUMN description TEXT NOT NULL DEFAULT '';
 ALTER TABLE versions ADD COLUMN tags TEXT NOT NULL DEFAULT '{}';
 )sql",
+    // 4: a running job's lease: who holds it and until when (storage/skill_store.hpp).
+    R"sql(
+ALTER TABLE jobs ADD COLUMN lease_owner TEXT;
+ALTER TABLE jobs ADD COLUMN lease_until TEXT;
+)sql",
 };
 
 #undef MIMIC_NOW

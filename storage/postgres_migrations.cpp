@@ -104,6 +104,11 @@ CREATE TABLE tags (
   FOREIGN KEY (library, skill) REFERENCES skills(library, name) ON DELETE CASCADE
 );
 )sql",
+    // 2: a running job's lease: who holds it and until when (storage/skill_store.hpp).
+    R"sql(
+ALTER TABLE jobs ADD COLUMN lease_owner TEXT;
+ALTER TABLE jobs ADD COLUMN lease_until TEXT;
+)sql",
 };
 
 #undef MIMIC_NOW

@@ -42,6 +42,8 @@ JobRow job(const PgRows& r, int i) {
   j.created_at = r.text(i, 10);
   j.updated_at = r.text(i, 11);
   j.next_job = r.optional_integer(i, 12);
+  j.lease_owner = r.optional_text(i, 13);
+  j.lease_until = r.optional_text(i, 14);
   return j;
 }
 
@@ -61,6 +63,11 @@ VersionRow version(const PgRows& r, int i) {
   v.description = r.text(i, 11);
   v.tags = r.text(i, 12);
   return v;
+}
+
+std::string lease_until(int n) {
+  return "to_char((now() + make_interval(secs => $" + std::to_string(n) +
+         "::double precision)) AT TIME ZONE 'UTC', 'YYYY-MM-DD\"T\"HH24:MI:SS.MS\"Z\"')";
 }
 
 std::optional<std::int64_t> limit_of(std::int64_t limit) {
@@ -84,6 +91,15 @@ DemoRow load_demo(PgConnection& c, std::int64_t id) {
   if (r.empty()) throw NotFound("demo " + std::to_string(id) + " does not exist");
   return pg::demo(r, 0);
 }
+
+// Finishing a job is for the instance that holds its lease (the row locked until the commit).
+void require_lease(PgConnection& c, std::int64_t job_id, const Claimant& by) {
+  if (c.query("SELECT 1 FROM jobs WHERE id = $1 AND state = 'running' AND lease_owner = $2 FOR UPDATE", {job_id, by.id}).empty())
+    throw Conflict("job " + std::to_string(job_id) + " is no longer held by " + by.id +
+                   " (its lease ran out and another instance claimed it, or it ended)");
+}
+
+std::string seconds(double s) { return std::to_string(s); }
 
 JobRow insert_learn_job(PgConnection& c, std::int64_t demo_id, const LearnTarget& t) {
   auto r = c.query(std::string("INSERT INTO jobs (kind, demo_id, state, library, skill, params) VALUES "
@@ -199,18 +215,28 @@ bool PgStore::recording_in_use(const std::string& sha256) {
   return !c->query("SELECT 1 FROM demos WHERE recording_sha256 = $1 LIMIT 1", {sha256}).empty();
 }
 
-std::optional<JobRow> PgStore::claim_job() {
+std::optional<JobRow> PgStore::claim_job(const Claimant& by) {
   auto c = connection();
   PgTransaction tx(*c);
-  auto r = c->query("UPDATE jobs SET state = 'running', attempts = attempts + 1, updated_at = " + kNow +
-                    " WHERE id = (SELECT id FROM jobs WHERE state = 'queued' ORDER BY id LIMIT 1 FOR UPDATE SKIP LOCKED)"
-                    " RETURNING " + rows::kJobColumns);
+  auto r = c->query("UPDATE jobs SET state = 'running', attempts = attempts + 1, lease_owner = $1, lease_until = " +
+                        pg::lease_until(2) + ", updated_at = " + kNow +
+                        " WHERE id = (SELECT id FROM jobs WHERE state = 'queued' OR (state = 'running' AND lease_until < " +
+                        kNow + ") ORDER BY id LIMIT 1 FOR UPDATE SKIP LOCKED) RETURNING " + rows::kJobColumns,
+                    {by.id, seconds(by.lease_seconds)});
   if (r.empty()) return std::nullopt;
   JobRow job = pg::job(r, 0);
   if (job.kind == JobKind::extract)
     c->query("UPDATE demos SET status = 'running', updated_at = " + kNow + " WHERE id = $1", {job.demo_id});
   tx.commit();
   return job;
+}
+
+int PgStore::renew_leases(const Claimant& by) {
+  auto c = connection();
+  return static_cast<int>(c->query("UPDATE jobs SET lease_until = " + pg::lease_until(1) +
+                                       " WHERE state = 'running' AND lease_owner = $2",
+                                   {seconds(by.lease_seconds), by.id})
+                              .affected());
 }
 
 JobRow PgStore::job(std::int64_t id) {
@@ -242,15 +268,16 @@ void PgStore::set_progress(std::int64_t demo_id, std::int64_t done, std::int64_t
            {done, total, demo_id});
 }
 
-std::optional<JobRow> PgStore::finish_extraction(std::int64_t job_id, const std::string& kind,
+std::optional<JobRow> PgStore::finish_extraction(const Claimant& by, std::int64_t job_id, const std::string& kind,
                                                  const std::string& content, const std::string& report) {
   auto c = connection();
   PgTransaction tx(*c);
-  const JobRow job = load_job(*c, job_id);
+  const JobRow job = load_job(*c, job_id);  // NotFound
+  require_lease(*c, job_id, by);
   c->query("UPDATE demos SET status = 'done', content_kind = $1, content = $2, report = $3, error = NULL, updated_at = " +
                kNow + " WHERE id = $4",
            {kind, content, report, job.demo_id});
-  c->query("UPDATE jobs SET state = 'done', error = NULL, updated_at = " + kNow + " WHERE id = $1", {job_id});
+  c->query("UPDATE jobs SET state = 'done', error = NULL, lease_until = NULL, updated_at = " + kNow + " WHERE id = $1", {job_id});
   std::optional<JobRow> learn;
   if (job.library && job.skill) {
     learn = insert_learn_job(*c, job.demo_id, {*job.library, *job.skill, job.params.value_or("{}")});
@@ -260,11 +287,13 @@ std::optional<JobRow> PgStore::finish_extraction(std::int64_t job_id, const std:
   return learn;
 }
 
-void PgStore::fail_job(std::int64_t job_id, const std::string& error_json) {
+void PgStore::fail_job(const Claimant& by, std::int64_t job_id, const std::string& error_json) {
   auto c = connection();
   PgTransaction tx(*c);
-  const JobRow job = load_job(*c, job_id);
-  c->query("UPDATE jobs SET state = 'failed', error = $1, updated_at = " + kNow + " WHERE id = $2", {error_json, job_id});
+  const JobRow job = load_job(*c, job_id);  // NotFound
+  require_lease(*c, job_id, by);
+  c->query("UPDATE jobs SET state = 'failed', error = $1, lease_until = NULL, updated_at = " + kNow + " WHERE id = $2",
+           {error_json, job_id});
   if (job.kind == JobKind::extract)
     c->query("UPDATE demos SET status = 'failed', error = $1, updated_at = " + kNow + " WHERE id = $2",
              {error_json, job.demo_id});
@@ -289,10 +318,11 @@ JobRow PgStore::cancel_job(std::int64_t job_id, const std::string& error_json) {
   return pg::job(r, 0);
 }
 
-VersionRow PgStore::finish_learning(std::int64_t job_id, const NewVersion& v) {
+VersionRow PgStore::finish_learning(const Claimant& by, std::int64_t job_id, const NewVersion& v) {
   auto c = connection();
   PgTransaction tx(*c);
-  const JobRow job = load_job(*c, job_id);
+  const JobRow job = load_job(*c, job_id);  // NotFound
+  require_lease(*c, job_id, by);
   if (!job.library || !job.skill) throw Conflict("job " + std::to_string(job_id) + " is not a learn job");
   const std::string& lib = *job.library;
   const std::string& skill = *job.skill;
@@ -314,7 +344,8 @@ VersionRow PgStore::finish_learning(std::int64_t job_id, const NewVersion& v) {
              "VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10)",
              {lib, skill, number, v.demo_id, v.params, v.params_digest, v.skill_json, v.digest, v.quality, v.lineage});
   }
-  c->query("UPDATE jobs SET state = 'done', result_version = $1, error = NULL, updated_at = " + kNow + " WHERE id = $2",
+  c->query("UPDATE jobs SET state = 'done', result_version = $1, error = NULL, lease_until = NULL, updated_at = " + kNow +
+               " WHERE id = $2",
            {number, job_id});
   auto r = c->query(std::string("SELECT ") + rows::kVersionColumns +
                         " FROM versions WHERE library = $1 AND skill = $2 AND number = $3",
@@ -325,12 +356,15 @@ VersionRow PgStore::finish_learning(std::int64_t job_id, const NewVersion& v) {
 }
 
 int PgStore::requeue_interrupted() {
+  // Only jobs no live instance holds: other instances on this database keep theirs.
   auto c = connection();
   PgTransaction tx(*c);
-  c->exec("UPDATE demos SET status = 'queued' WHERE status = 'running'");
-  auto r = c->query("UPDATE jobs SET state = 'queued' WHERE state = 'running'");
+  auto r = c->query("UPDATE jobs SET state = 'queued', lease_owner = NULL, lease_until = NULL WHERE state = 'running' AND "
+                    "(lease_until IS NULL OR lease_until < " + kNow + ") RETURNING kind, demo_id");
+  for (int i = 0; i < r.size(); ++i)
+    if (r.text(i, 0) == "extract") c->query("UPDATE demos SET status = 'queued' WHERE id = $1", {r.integer(i, 1)});
   tx.commit();
-  return static_cast<int>(r.affected());
+  return r.size();
 }
 
 std::map<std::string, std::int64_t> PgStore::job_counts() {

@@ -27,16 +27,17 @@ class PgStore final : public SkillStore {
   void delete_demo(std::int64_t id) override;
   bool recording_in_use(const std::string& sha256) override;
 
-  std::optional<JobRow> claim_job() override;
+  std::optional<JobRow> claim_job(const Claimant& by) override;
+  int renew_leases(const Claimant& by) override;
   JobRow job(std::int64_t id) override;
   std::vector<JobRow> jobs(const JobFilter& filter, std::int64_t limit, std::int64_t after_id) override;
   JobRow enqueue_learn(std::int64_t demo_id, const LearnTarget& target) override;
   void set_progress(std::int64_t demo_id, std::int64_t done, std::int64_t total) override;
-  std::optional<JobRow> finish_extraction(std::int64_t job_id, const std::string& content_kind,
+  std::optional<JobRow> finish_extraction(const Claimant& by, std::int64_t job_id, const std::string& content_kind,
                                           const std::string& content, const std::string& report) override;
-  void fail_job(std::int64_t job_id, const std::string& error_json) override;
+  void fail_job(const Claimant& by, std::int64_t job_id, const std::string& error_json) override;
   JobRow cancel_job(std::int64_t job_id, const std::string& error_json) override;
-  VersionRow finish_learning(std::int64_t job_id, const NewVersion& v) override;
+  VersionRow finish_learning(const Claimant& by, std::int64_t job_id, const NewVersion& v) override;
   int requeue_interrupted() override;
   std::map<std::string, std::int64_t> job_counts() override;
 

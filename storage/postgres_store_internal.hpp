@@ -29,6 +29,9 @@ namespace pg {
 // Now, as the SQLite backend writes it (ISO 8601, UTC, milliseconds).
 inline constexpr const char* kNow = "to_char(now() AT TIME ZONE 'UTC', 'YYYY-MM-DD\"T\"HH24:MI:SS.MS\"Z\"')";
 
+// Now + the lease whose length (seconds) is parameter $n, in the same text form.
+std::string lease_until(int n);
+
 DemoRow demo(const PgRows& r, int row);
 JobRow job(const PgRows& r, int row);
 VersionRow version(const PgRows& r, int row);

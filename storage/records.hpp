@@ -50,6 +50,7 @@ struct JobRow {
   std::optional<std::string> error;  // JSON {code, message, field}
   std::int64_t attempts = 0;
   std::string created_at, updated_at;
+  std::optional<std::string> lease_owner, lease_until;  // while running: who holds it, until when
 };
 
 struct LibraryRow {

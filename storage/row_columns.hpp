@@ -8,7 +8,7 @@ inline constexpr const char* kDemoColumns =
     "content_kind, content, created_at, updated_at";
 inline constexpr const char* kJobColumns =
     "id, kind, demo_id, state, library, skill, params, result_version, error, attempts, created_at, "
-    "updated_at, next_job";
+    "updated_at, next_job, lease_owner, lease_until";
 inline constexpr const char* kVersionColumns =
     "library, skill, number, demo_id, params, params_digest, skill_json, digest, quality, lineage, "
     "created_at, description, tags";

@@ -36,6 +36,12 @@ class StoreError : public std::runtime_error {
   Kind kind_;
 };
 
+// Who runs a job: an instance's id (unique per process start) and the lease it takes.
+struct Claimant {
+  std::string id;
+  double lease_seconds = 30;
+};
+
 struct LearnTarget {
   std::string library, skill;
   std::string params;  // JSON
@@ -62,8 +68,13 @@ class SkillStore {
   virtual void delete_demo(std::int64_t id) = 0;  // Conflict while a version depends on it
   virtual bool recording_in_use(const std::string& sha256) = 0;
 
-  // Jobs. claim_job takes the oldest queued job and marks it running (nullopt: none).
-  virtual std::optional<JobRow> claim_job() = 0;
+  // Jobs. A running job is leased: `by` (an instance) holds it until now + lease_seconds, and
+  // renews the lease while it works. claim_job takes the oldest job that is queued, or running
+  // under a lease that has run out (its instance died: counted as another attempt), and marks it
+  // running under `by` (nullopt: none).
+  virtual std::optional<JobRow> claim_job(const Claimant& by) = 0;
+  // Extends the lease of every job `by` runs; returns how many it holds.
+  virtual int renew_leases(const Claimant& by) = 0;
   virtual JobRow job(std::int64_t id) = 0;
   // Jobs with id > after_id matching every filter given, oldest first, at most `limit`.
   struct JobFilter {
@@ -76,16 +87,19 @@ class SkillStore {
   virtual void set_progress(std::int64_t demo_id, std::int64_t done, std::int64_t total) = 0;
   // Extraction finished: stores the content and report, marks demo and job done, and enqueues
   // the learn job the upload asked for (returned).
-  virtual std::optional<JobRow> finish_extraction(std::int64_t job_id, const std::string& content_kind,
+  // These three finish a job only while `by` holds its lease: once another instance has claimed
+  // it, Conflict, and nothing is written (a job is done once, whoever finishes last).
+  virtual std::optional<JobRow> finish_extraction(const Claimant& by, std::int64_t job_id, const std::string& content_kind,
                                                   const std::string& content,
                                                   const std::string& report) = 0;
-  virtual void fail_job(std::int64_t job_id, const std::string& error_json) = 0;
+  virtual void fail_job(const Claimant& by, std::int64_t job_id, const std::string& error_json) = 0;
   // A queued job ends failed with `error_json` (its demo too, for an extraction) and is returned;
   // Conflict when it is running or has ended (a claim and a cancel never both win), NotFound.
   virtual JobRow cancel_job(std::int64_t job_id, const std::string& error_json) = 0;
   // Learning finished: the new version (or the identical existing one), job done.
-  virtual VersionRow finish_learning(std::int64_t job_id, const NewVersion& v) = 0;
-  // After a restart: running jobs (and their demos) go back to the queue. Returns how many.
+  virtual VersionRow finish_learning(const Claimant& by, std::int64_t job_id, const NewVersion& v) = 0;
+  // After a restart: running jobs (and their demos) no one holds go back to the queue: SQLite,
+  // every one (one server per data folder); PostgreSQL, those whose lease has run out. Returns how many.
   virtual int requeue_interrupted() = 0;
   virtual std::map<std::string, std::int64_t> job_counts() = 0;
 

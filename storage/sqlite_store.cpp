@@ -1,6 +1,8 @@
 // SqliteStore: the connection pool, recordings, demos and jobs.
 #include "storage/sqlite_store.hpp"
 
+#include <cstdio>
+
 #include "storage/migrations.hpp"
 #include "storage/sqlite_store_internal.hpp"
 
@@ -60,6 +62,8 @@ JobRow job(const Statement& st) {
   j.created_at = st.text(10);
   j.updated_at = st.text(11);
   j.next_job = st.optional_integer(12);
+  j.lease_owner = st.optional_text(13);
+  j.lease_until = st.optional_text(14);
   return j;
 }
 
@@ -91,6 +95,22 @@ JobRow load_job(Database& db, std::int64_t id) {
   st.bind(1, id);
   if (!st.step()) throw NotFound("job " + std::to_string(id) + " does not exist");
   return rows::job(st);
+}
+
+// strftime's modifier for now + the lease.
+std::string lease_modifier(const Claimant& by) {
+  char m[64];
+  std::snprintf(m, sizeof m, "+%.3f seconds", by.lease_seconds);
+  return m;
+}
+
+// Finishing a job is for the instance that holds its lease (in the same transaction).
+void require_lease(Database& db, std::int64_t job_id, const Claimant& by) {
+  auto st = db.prepare("SELECT 1 FROM jobs WHERE id = ? AND state = 'running' AND lease_owner = ?");
+  st.bind(1, job_id).bind(2, by.id);
+  if (!st.step())
+    throw Conflict("job " + std::to_string(job_id) + " is no longer held by " + by.id +
+                   " (its lease ran out and another instance claimed it, or it ended)");
 }
 
 JobRow insert_learn_job(Database& db, std::int64_t demo_id, const LearnTarget& t) {
@@ -212,12 +232,14 @@ bool SqliteStore::recording_in_use(const std::string& sha256) {
   return st.step();
 }
 
-std::optional<JobRow> SqliteStore::claim_job() {
+std::optional<JobRow> SqliteStore::claim_job(const Claimant& by) {
   auto db = connection();
   Transaction tx(*db);
-  auto st = db->prepare(std::string("UPDATE jobs SET state = 'running', attempts = attempts + 1, updated_at = ") +
-                        kNow + " WHERE id = (SELECT id FROM jobs WHERE state = 'queued' ORDER BY id LIMIT 1) RETURNING " +
-                        rows::kJobColumns);
+  auto st = db->prepare(std::string("UPDATE jobs SET state = 'running', attempts = attempts + 1, lease_owner = ?1, "
+                                    "lease_until = strftime('%Y-%m-%dT%H:%M:%fZ', 'now', ?2), updated_at = ") +
+                        kNow + " WHERE id = (SELECT id FROM jobs WHERE state = 'queued' OR (state = 'running' AND lease_until < " +
+                        kNow + ") ORDER BY id LIMIT 1) RETURNING " + rows::kJobColumns);
+  st.bind(1, by.id).bind(2, lease_modifier(by));
   if (!st.step()) return std::nullopt;
   JobRow job = rows::job(st);
   st.reset();
@@ -227,6 +249,15 @@ std::optional<JobRow> SqliteStore::claim_job() {
         .run();
   tx.commit();
   return job;
+}
+
+int SqliteStore::renew_leases(const Claimant& by) {
+  auto db = connection();
+  db->prepare("UPDATE jobs SET lease_until = strftime('%Y-%m-%dT%H:%M:%fZ', 'now', ?1) WHERE state = 'running' AND lease_owner = ?2")
+      .bind(1, lease_modifier(by))
+      .bind(2, by.id)
+      .run();
+  return db->changes();
 }
 
 JobRow SqliteStore::job(std::int64_t id) {
@@ -268,11 +299,12 @@ void SqliteStore::set_progress(std::int64_t demo_id, std::int64_t done, std::int
       .run();
 }
 
-std::optional<JobRow> SqliteStore::finish_extraction(std::int64_t job_id, const std::string& kind,
+std::optional<JobRow> SqliteStore::finish_extraction(const Claimant& by, std::int64_t job_id, const std::string& kind,
                                                      const std::string& content, const std::string& report) {
   auto db = connection();
   Transaction tx(*db);
   const JobRow job = load_job(*db, job_id);
+  require_lease(*db, job_id, by);
   db->prepare(std::string("UPDATE demos SET status = 'done', content_kind = ?, content = ?, report = ?, "
                           "error = NULL, updated_at = ") + kNow + " WHERE id = ?")
       .bind(1, kind)
@@ -280,7 +312,7 @@ std::optional<JobRow> SqliteStore::finish_extraction(std::int64_t job_id, const 
       .bind(3, report)
       .bind(4, job.demo_id)
       .run();
-  db->prepare(std::string("UPDATE jobs SET state = 'done', error = NULL, updated_at = ") + kNow + " WHERE id = ?")
+  db->prepare(std::string("UPDATE jobs SET state = 'done', error = NULL, lease_until = NULL, updated_at = ") + kNow + " WHERE id = ?")
       .bind(1, job_id)
       .run();
   std::optional<JobRow> learn;
@@ -292,11 +324,12 @@ std::optional<JobRow> SqliteStore::finish_extraction(std::int64_t job_id, const 
   return learn;
 }
 
-void SqliteStore::fail_job(std::int64_t job_id, const std::string& error_json) {
+void SqliteStore::fail_job(const Claimant& by, std::int64_t job_id, const std::string& error_json) {
   auto db = connection();
   Transaction tx(*db);
   const JobRow job = load_job(*db, job_id);
-  db->prepare(std::string("UPDATE jobs SET state = 'failed', error = ?, updated_at = ") + kNow + " WHERE id = ?")
+  require_lease(*db, job_id, by);
+  db->prepare(std::string("UPDATE jobs SET state = 'failed', error = ?, lease_until = NULL, updated_at = ") + kNow + " WHERE id = ?")
       .bind(1, error_json)
       .bind(2, job_id)
       .run();
@@ -331,10 +364,11 @@ JobRow SqliteStore::cancel_job(std::int64_t job_id, const std::string& error_jso
   return cancelled;
 }
 
-VersionRow SqliteStore::finish_learning(std::int64_t job_id, const NewVersion& v) {
+VersionRow SqliteStore::finish_learning(const Claimant& by, std::int64_t job_id, const NewVersion& v) {
   auto db = connection();
   Transaction tx(*db);
   const JobRow job = load_job(*db, job_id);
+  require_lease(*db, job_id, by);
   if (!job.library || !job.skill) throw Conflict("job " + std::to_string(job_id) + " is not a learn job");
   const std::string& lib = *job.library;
   const std::string& skill = *job.skill;
@@ -361,7 +395,7 @@ VersionRow SqliteStore::finish_learning(std::int64_t job_id, const NewVersion& v
         .bind(6, v.params_digest).bind(7, v.skill_json).bind(8, v.digest).bind(9, v.quality).bind(10, v.lineage)
         .run();
   }
-  db->prepare(std::string("UPDATE jobs SET state = 'done', result_version = ?, error = NULL, updated_at = ") + kNow + " WHERE id = ?")
+  db->prepare(std::string("UPDATE jobs SET state = 'done', result_version = ?, error = NULL, lease_until = NULL, updated_at = ") + kNow + " WHERE id = ?")
       .bind(1, number)
       .bind(2, job_id)
       .run();
@@ -378,7 +412,7 @@ int SqliteStore::requeue_interrupted() {
   auto db = connection();
   Transaction tx(*db);
   db->exec("UPDATE demos SET status = 'queued' WHERE status = 'running'");
-  db->exec("UPDATE jobs SET state = 'queued' WHERE state = 'running'");
+  db->exec("UPDATE jobs SET state = 'queued', lease_owner = NULL, lease_until = NULL WHERE state = 'running'");
   const int n = db->changes();
   tx.commit();
   return n;

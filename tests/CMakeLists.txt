@@ -65,7 +65,8 @@ set(MIMIC_POSTGRES_TEST_PROPERTIES FIXTURES_REQUIRED postgres ENVIRONMENT MIMIC_
 mimic_test(test_storage LINKS mimic_storage SOURCES unit/storage/storage_test.cpp
   PROPERTIES ${MIMIC_POSTGRES_TEST_PROPERTIES})
 mimic_test(test_server LINKS mimic_server SOURCES unit/server/server_query_test.cpp unit/server/server_router_test.cpp
-  unit/server/server_caching_test.cpp unit/server/server_negotiation_test.cpp unit/server/jobs_test.cpp)
+  unit/server/server_caching_test.cpp unit/server/server_negotiation_test.cpp unit/server/jobs_test.cpp
+  unit/server/data_dir_test.cpp)
 
 # The layers are held by the build: probes that include a header of a layer above their library
 # must fail to compile (tests/layers/check_layers.sh builds them; they are not part of `all`).
@@ -139,6 +140,11 @@ add_test(NAME api.recordings_postgresql
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_recordings_api.py $<TARGET_FILE:mimicd>
     $<TARGET_FILE:make_test_recording> ${MIMIC_TESTDATA_DIR}/hands)
 set_tests_properties(api.mimicd_http_postgresql api.recordings_postgresql PROPERTIES TIMEOUT 600 ${MIMIC_POSTGRES_TEST_PROPERTIES})
+# Three instances on one database and one recordings folder: round-robin uploads done once, a kill -9 mid-extraction.
+add_test(NAME api.three_instances_postgresql
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_instances.py $<TARGET_FILE:mimicd>
+    ${MIMIC_ROOT}/examples/pick-and-place.csv $<TARGET_FILE:make_test_recording> ${MIMIC_TESTDATA_DIR}/hands)
+set_tests_properties(api.three_instances_postgresql PROPERTIES TIMEOUT 600 ${MIMIC_POSTGRES_TEST_PROPERTIES})
 # Synthesized recordings with exact ground truth: the extraction's accuracy targets.
 # Under a sanitizer (about 10x slower) a short run through every layout stands in for it.
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")

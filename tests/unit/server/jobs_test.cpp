@@ -75,16 +75,17 @@ class Jobs : public ::testing::Test {
   }
   // Claims the next job and runs it as a worker would.
   storage::JobRow run_next() {
-    const auto job = store_->claim_job();
+    const auto job = store_->claim_job(worker_);
     EXPECT_TRUE(job);
     if (job->kind == storage::JobKind::extract)
-      run_extract(*job, *store_, *data_, models_);
+      run_extract(worker_, *job, *store_, *data_, models_);
     else
-      run_learn(*job, *store_);
+      run_learn(worker_, *job, *store_);
     return store_->job(job->id);
   }
   static Json error_of(const storage::JobRow& job) { return Json::parse(job.error.value_or("{}")); }
 
+  const storage::Claimant worker_{"test-worker", 30};
   fs::path root_;
   std::unique_ptr<DataDir> data_;
   std::unique_ptr<storage::SqliteStore> store_;
@@ -112,7 +113,7 @@ TEST_F(Jobs, ACsvUploadIsExtractedThenLearnedIntoAVersionWithItsLineage) {
   const Skill skill = skill_from_json(Json::parse(v.skill_json));
   EXPECT_LT(skill.quality.reproduction_rmse, 0.5e-3);  // a clean CSV, learned as given
   EXPECT_EQ(Json::parse(v.lineage)["recording_sha256"], demo.recording_sha256);
-  EXPECT_FALSE(store_->claim_job());  // nothing left
+  EXPECT_FALSE(store_->claim_job(worker_));  // nothing left
 }
 
 TEST_F(Jobs, AnUnreadableRecordingFailsItsJobNamingTheFieldAndQueuesNoLearning) {
@@ -123,7 +124,7 @@ TEST_F(Jobs, AnUnreadableRecordingFailsItsJobNamingTheFieldAndQueuesNoLearning) 
   EXPECT_EQ(error["code"], "unusable_recording");
   EXPECT_NE(error["field"].get<std::string>().find("line 2"), std::string::npos) << error.dump();
   EXPECT_EQ(store_->demo(created.demo.id).status, storage::Status::failed);
-  EXPECT_FALSE(store_->claim_job());
+  EXPECT_FALSE(store_->claim_job(worker_));
 }
 
 TEST_F(Jobs, AHandTrackWhoseGripperIsNotItsHandsIsRefusedAtExtraction) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <set>
 #include <thread>
 #include <filesystem>
@@ -93,6 +94,8 @@ class Storage : public testing::TestWithParam<std::string> {
 
 RecordingRow recording(const std::string& sha) { return {sha, 123, "csv", ""}; }
 
+const Claimant kWorker{"worker-a", 30};
+
 NewVersion new_version(std::int64_t demo, const std::string& digest) {
   return {demo, R"({"bases":30})", digest, R"({"kind":"skill"})", "sha-" + digest, R"({"reproduction_rmse":0.1})",
           R"({"demo_id":1})"};
@@ -102,13 +105,13 @@ NewVersion new_version(std::int64_t demo, const std::string& digest) {
 VersionRow learn(SkillStore& s, const std::string& lib, const std::string& skill, const std::string& sha,
                  const std::string& params_digest) {
   auto created = s.create_demo(recording(sha), "demo", LearnTarget{lib, skill, "{}"});
-  auto job = s.claim_job();
+  auto job = s.claim_job(kWorker);
   EXPECT_TRUE(job && job->kind == JobKind::extract);
-  auto next = s.finish_extraction(job->id, "demonstration", "{}", "{}");
+  auto next = s.finish_extraction(kWorker, job->id, "demonstration", "{}", "{}");
   EXPECT_TRUE(next);
-  auto learn_job = s.claim_job();
+  auto learn_job = s.claim_job(kWorker);
   EXPECT_TRUE(learn_job && learn_job->kind == JobKind::learn);
-  return s.finish_learning(learn_job->id, new_version(created.demo.id, params_digest));
+  return s.finish_learning(kWorker, learn_job->id, new_version(created.demo.id, params_digest));
 }
 }  // namespace
 
@@ -138,19 +141,26 @@ TEST_P(Storage, DemoJobLifecycleAndRequeue) {
   auto created = s.create_demo(recording("aa"), "first", std::nullopt);
   EXPECT_EQ(created.demo.status, Status::queued);
   EXPECT_EQ(created.job.state, Status::queued);
-  auto job = s.claim_job();
+  const Claimant crashing{"crashing", 0.3};
+  auto job = s.claim_job(crashing);
   ASSERT_TRUE(job);
+  EXPECT_EQ(job->lease_owner, "crashing");
   EXPECT_EQ(s.demo(created.demo.id).status, Status::running);
-  EXPECT_FALSE(s.claim_job());  // nothing else queued
-  // A crash here: after restart the running job is queued again and runs again.
+  EXPECT_FALSE(s.claim_job(kWorker));  // nothing else queued, and its lease runs
+  // A crash here: after restart (and, on a shared database, once no one renews the lease) the
+  // running job is queued again and runs again.
+  if (GetParam() == "postgresql") {
+    EXPECT_EQ(s.requeue_interrupted(), 0);  // another instance may be running it
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   EXPECT_EQ(s.requeue_interrupted(), 1);
-  auto again = s.claim_job();
+  auto again = s.claim_job(kWorker);
   ASSERT_TRUE(again);
   EXPECT_EQ(again->id, job->id);
   EXPECT_EQ(again->attempts, 2);
   s.set_progress(created.demo.id, 5, 10);
   EXPECT_EQ(s.demo(created.demo.id).frames_done, 5);
-  EXPECT_FALSE(s.finish_extraction(again->id, "demonstration", R"({"kind":"demonstration"})", R"({"frames_total":10})"));
+  EXPECT_FALSE(s.finish_extraction(kWorker, again->id, "demonstration", R"({"kind":"demonstration"})", R"({"frames_total":10})"));
   const DemoRow d = s.demo(created.demo.id);
   EXPECT_EQ(d.status, Status::done);
   EXPECT_EQ(*d.content_kind, "demonstration");
@@ -161,8 +171,8 @@ TEST_P(Storage, DemoJobLifecycleAndRequeue) {
 TEST_P(Storage, FailedJobMarksTheDemo) {
   SkillStore& s = store();
   auto created = s.create_demo(recording("bb"), "bad", std::nullopt);
-  auto job = s.claim_job();
-  s.fail_job(job->id, R"({"code":"bad_recording","message":"line 3"})");
+  auto job = s.claim_job(kWorker);
+  s.fail_job(kWorker, job->id, R"({"code":"bad_recording","message":"line 3"})");
   EXPECT_EQ(s.demo(created.demo.id).status, Status::failed);
   EXPECT_NE(s.demo(created.demo.id).error->find("line 3"), std::string::npos);
   EXPECT_EQ(s.job(job->id).state, Status::failed);
@@ -183,9 +193,9 @@ TEST_P(Storage, AnUploadSentAgainFindsItsDemoUnlessItFailed) {
   EXPECT_FALSE(s.find_upload(recording("r1"), "demo", LearnTarget{"lab", "pick", R"({"bases":31})"}));
   EXPECT_FALSE(s.find_upload(recording("r1"), "demo", LearnTarget{"lab", "place", R"({"bases":30})"}));
   // A failed demo is not reused: sending it again tries again.
-  const auto job = s.claim_job();
+  const auto job = s.claim_job(kWorker);
   ASSERT_EQ(job->id, plain.job.id);
-  s.fail_job(job->id, R"({"code":"bad","message":"x"})");
+  s.fail_job(kWorker, job->id, R"({"code":"bad","message":"x"})");
   EXPECT_FALSE(s.find_upload(recording("r1"), "demo", std::nullopt));
 }
 
@@ -195,9 +205,9 @@ TEST_P(Storage, JobsAreListedByFilterAndPage) {
   const auto a = s.create_demo(recording("a1"), "a", std::nullopt);
   const auto b = s.create_demo(recording("b1"), "b", LearnTarget{"lab", "pick", "{}"});
   const auto c = s.create_demo(recording("c1"), "c", std::nullopt);
-  const auto first = s.claim_job();  // a's extraction, then done
+  const auto first = s.claim_job(kWorker);  // a's extraction, then done
   ASSERT_EQ(first->id, a.job.id);
-  s.finish_extraction(first->id, "demonstration", R"({"kind":"demonstration"})", R"({"frames_total":1})");
+  s.finish_extraction(kWorker, first->id, "demonstration", R"({"kind":"demonstration"})", R"({"frames_total":1})");
   auto ids = [](const std::vector<JobRow>& rows) {
     std::vector<std::int64_t> out;
     for (const JobRow& j : rows) out.push_back(j.id);
@@ -217,14 +227,14 @@ TEST_P(Storage, OnlyAQueuedJobIsCancelled) {
   SkillStore& s = store();
   const auto a = s.create_demo(recording("a1"), "a", std::nullopt);
   const auto b = s.create_demo(recording("b1"), "b", std::nullopt);
-  ASSERT_EQ(s.claim_job()->id, a.job.id);
+  ASSERT_EQ(s.claim_job(kWorker)->id, a.job.id);
   EXPECT_THROW(s.cancel_job(a.job.id, R"({"code":"cancelled"})"), Conflict);  // running
   const JobRow cancelled = s.cancel_job(b.job.id, R"({"code":"cancelled"})");
   EXPECT_EQ(cancelled.state, Status::failed);
   EXPECT_EQ(s.demo(b.demo.id).status, Status::failed);
   EXPECT_THROW(s.cancel_job(b.job.id, "{}"), Conflict);  // ended
   EXPECT_THROW(s.cancel_job(999, "{}"), NotFound);
-  EXPECT_FALSE(s.claim_job());  // the cancelled job is never claimed
+  EXPECT_FALSE(s.claim_job(kWorker));  // the cancelled job is never claimed
 }
 
 TEST_P(Storage, VersionsAreNumberedPerSkillAndIdenticalInputReturnsTheExistingOne) {
@@ -238,8 +248,8 @@ TEST_P(Storage, VersionsAreNumberedPerSkillAndIdenticalInputReturnsTheExistingOn
   EXPECT_EQ(other.number, 1);
   // The same demo and params again: the existing version, no new number.
   auto learn_again = s.enqueue_learn(*v1.demo_id, {"paper", "sponge-to-box", "{}"});
-  ASSERT_EQ(s.claim_job()->id, learn_again.id);
-  EXPECT_EQ(s.finish_learning(learn_again.id, new_version(*v1.demo_id, "p1")).number, 1);
+  ASSERT_EQ(s.claim_job(kWorker)->id, learn_again.id);
+  EXPECT_EQ(s.finish_learning(kWorker, learn_again.id, new_version(*v1.demo_id, "p1")).number, 1);
   EXPECT_EQ(s.job(learn_again.id).result_version, 1);
   EXPECT_EQ(s.versions("paper", "sponge-to-box", {}).size(), 2u);
   EXPECT_TRUE(s.find_version("paper", "sponge-to-box", *v1.demo_id, "p1"));
@@ -364,18 +374,18 @@ TEST_P(Storage, InstancesSharingADatabaseClaimOnceAndNumberDistinctly) {
   // Every extraction queued before any learn job, so the claims below take them in turn.
   for (int i = 0; i < kJobs; ++i) a.create_demo(recording("race" + std::to_string(i)), "demo", LearnTarget{"lab", "pick", "{}"});
   for (int i = 0; i < kJobs; ++i) {
-    const auto extract = a.claim_job();
+    const auto extract = a.claim_job(kWorker);
     ASSERT_TRUE(extract && extract->kind == JobKind::extract);
-    const auto learn_job = a.finish_extraction(extract->id, "demonstration", "{}", "{}");
+    const auto learn_job = a.finish_extraction(kWorker, extract->id, "demonstration", "{}", "{}");
     ASSERT_TRUE(learn_job);
     demo_of_job.at(static_cast<std::size_t>(learn_job->id)) = extract->demo_id;
   }
   std::mutex m;
   std::vector<std::int64_t> claimed, numbers;
-  auto worker = [&](SkillStore& s) {
-    while (auto job = s.claim_job()) {
+  auto worker = [&](SkillStore& s, const Claimant& by) {
+    while (auto job = s.claim_job(by)) {
       const std::string params_digest = std::to_string(job->id);  // a version of its own per job
-      const VersionRow v = s.finish_learning(job->id, new_version(demo_of_job.at(static_cast<std::size_t>(job->id)), params_digest));
+      const VersionRow v = s.finish_learning(by, job->id, new_version(demo_of_job.at(static_cast<std::size_t>(job->id)), params_digest));
       std::lock_guard lock(m);
       claimed.push_back(job->id);
       numbers.push_back(v.number);
@@ -383,7 +393,7 @@ TEST_P(Storage, InstancesSharingADatabaseClaimOnceAndNumberDistinctly) {
   };
   {
     std::vector<std::jthread> threads;
-    for (int i = 0; i < 4; ++i) threads.emplace_back(worker, std::ref(i % 2 ? a : b));
+    for (int i = 0; i < 4; ++i) threads.emplace_back(worker, std::ref(i % 2 ? a : b), Claimant{"worker-" + std::to_string(i), 30});
   }
   ASSERT_EQ(claimed.size(), static_cast<std::size_t>(kJobs));
   EXPECT_EQ(std::set(claimed.begin(), claimed.end()).size(), claimed.size()) << "a job was claimed twice";
@@ -399,6 +409,47 @@ TEST_P(Storage, InstancesSharingADatabaseClaimOnceAndNumberDistinctly) {
   const std::int64_t stable = b.resolve_alias("lab", "pick", "stable");
   EXPECT_TRUE(stable >= 1 && stable <= kJobs);
   EXPECT_EQ(a.skill("lab", "pick").aliases.size(), 1u);
+}
+
+// A job whose instance stops renewing its lease is claimed by another, as another attempt; from
+// then on only the new holder can finish it, so it is done once.
+TEST_P(Storage, AJobWhoseLeaseRanOutIsClaimedAgainAndFinishedOnce) {
+  SkillStore& s = store();
+  SkillStore& other = instance_beside();
+  const auto created = s.create_demo(recording("lease"), "demo", std::nullopt);
+  const Claimant stalled{"stalled", 0.4}, healthy{"healthy", 30};
+  const auto first = s.claim_job(stalled);
+  ASSERT_TRUE(first);
+  EXPECT_EQ(s.renew_leases(stalled), 1);
+  EXPECT_FALSE(other.claim_job(healthy));  // held
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  const auto again = other.claim_job(healthy);
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->id, first->id);
+  EXPECT_EQ(again->attempts, 2);
+  EXPECT_EQ(again->lease_owner, "healthy");
+  EXPECT_EQ(s.renew_leases(stalled), 0);
+  EXPECT_THROW(s.finish_extraction(stalled, first->id, "demonstration", "{}", "{}"), Conflict);
+  EXPECT_EQ(s.demo(created.demo.id).status, Status::running);  // nothing written
+  EXPECT_FALSE(other.finish_extraction(healthy, again->id, "demonstration", R"({"kind":"demonstration"})", "{}"));
+  EXPECT_EQ(s.job(first->id).state, Status::done);
+  EXPECT_THROW(s.fail_job(stalled, first->id, R"({"code":"late"})"), Conflict);
+  EXPECT_EQ(s.job(first->id).state, Status::done);
+  EXPECT_EQ(s.demo(created.demo.id).status, Status::done);
+  EXPECT_THROW(s.finish_extraction(healthy, 999, "demonstration", "{}", "{}"), NotFound);
+}
+
+// Renewed in time, a lease keeps the job with its holder however long the job takes.
+TEST_P(Storage, ARenewedLeaseKeepsTheJob) {
+  SkillStore& s = store();
+  s.create_demo(recording("renewed"), "demo", std::nullopt);
+  const Claimant busy{"busy", 0.5}, other{"other", 30};
+  ASSERT_TRUE(s.claim_job(busy));
+  for (int i = 0; i < 6; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    EXPECT_EQ(s.renew_leases(busy), 1);
+    EXPECT_FALSE(s.claim_job(other)) << i;
+  }
 }
 
 TEST(PostgresStorage, MigratesOnceAndRefusesANewerDatabase) {
