@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   mimic::cli::add_synth(app);
   mimic::cli::add_server_commands(app);
   mimic::cli::add_execute(app);
+  mimic::cli::add_admin(app);
   mimic::cli::add_completion(app);
   try {
     app.parse(argc, argv);

@@ -114,6 +114,11 @@ add_test(NAME cli.client_commands
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/client_test.py $<TARGET_FILE:mimic> $<TARGET_FILE:mimicd>
     ${MIMIC_ROOT}/examples/pick-and-place.csv $<TARGET_FILE:make_test_recording> ${MIMIC_TESTDATA_DIR}/hands)
 set_tests_properties(cli.client_commands PROPERTIES TIMEOUT 600)
+# mimic admin migrate: SQLite -> PostgreSQL -> SQLite, verified by what mimicd serves.
+add_test(NAME cli.admin_migrate_postgresql
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/admin_migrate_test.py $<TARGET_FILE:mimic> $<TARGET_FILE:mimicd>
+    ${MIMIC_ROOT}/examples/pick-and-place.csv)
+set_tests_properties(cli.admin_migrate_postgresql PROPERTIES TIMEOUT 300 ${MIMIC_POSTGRES_TEST_PROPERTIES})
 add_test(NAME cli.server_commands
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/server_cli_test.sh $<TARGET_FILE:mimic> $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(cli.server_commands PROPERTIES TIMEOUT 300)

@@ -37,5 +37,7 @@ void add_trajectory_commands(CLI::App& app);
 void add_completion(CLI::App& app);
 // execute: a trajectory on the simulated Panda (sim/).
 void add_execute(CLI::App& app);
+// admin migrate: skill libraries copied between stores (SQLite data folder, PostgreSQL).
+void add_admin(CLI::App& app);
 
 }  // namespace mimic::cli
