@@ -114,13 +114,4 @@ void SkillModel::profile(double u, Quat& q, Vec3& omega_u) const {
   omega_u = (1 - f) * profile_w_[k] + f * profile_w_[k + 1];
 }
 
-double SkillModel::gripper(double u) const {
-  double v = skill_.grip_initial;
-  for (const GripEvent& e : skill_.grip_events) {
-    if (e.u > u) break;
-    v = e.value;
-  }
-  return v;
-}
-
 }  // namespace mimic

@@ -42,9 +42,6 @@ class SkillModel {
   // d(rotation)/du in the world frame (radians per unit of u).
   void profile(double u, Quat& q, Vec3& omega_u) const;
 
-  // The gripper schedule at phase time u.
-  double gripper(double u) const;
-
   // orientation=euler: the demo's first and last hand angles (yaw, pitch, roll); zero otherwise.
   const Vec3& euler_start() const { return skill_.euler_start; }
   const Vec3& euler_goal() const { return skill_.euler_goal; }
