@@ -14,6 +14,7 @@ StoreError::Kind kind_of(const std::string& state) {
   if (state == "40001" || state == "40P01" || state == "55P03") return Kind::busy;  // serialization, deadlock, lock
   if (state == "53300") return Kind::busy;  // too many connections
   if (state == "53100") return Kind::full;  // disk full
+  if (state == "25006") return Kind::unavailable;  // read-only transaction (a standby, or read-only by setting)
   return Kind::other;
 }
 
@@ -87,23 +88,49 @@ void PgConnection::fail(PGresult* r, std::string_view what) {
   throw PgError(state, msg);
 }
 
+namespace {
+
+// A statement that may run again after a reconnect: a BEGIN, or a read outside a transaction. A
+// pooled connection whose server restarted fails its first statement without running it; a write
+// outside a transaction is not retried (it may have committed before the reply was lost).
+bool retryable(PGconn* c, std::string_view sql) {
+  return PQtransactionStatus(c) == PQTRANS_IDLE && (sql == "BEGIN" || sql.rfind("SELECT ", 0) == 0);
+}
+
+bool succeeded(PGresult* r) {
+  const auto status = r ? PQresultStatus(r) : PGRES_FATAL_ERROR;
+  return status == PGRES_TUPLES_OK || status == PGRES_COMMAND_OK;
+}
+
+}  // namespace
+
+template <class Run>
+PGresult* PgConnection::run_once_more_if_dropped(std::string_view sql, Run run, std::string_view what) {
+  const bool again = retryable(conn_, sql);
+  PGresult* r = run();
+  if (succeeded(r)) return r;
+  if (again && PQstatus(conn_) == CONNECTION_BAD) {
+    PQclear(r);
+    reset_if_broken();
+    r = run();
+    if (succeeded(r)) return r;
+  }
+  fail(r, what);
+}
+
 PgRows PgConnection::query(std::string_view sql, std::initializer_list<PgArg> args) {
   std::vector<const char*> values;
   values.reserve(args.size());
   for (const PgArg& a : args) values.push_back(a.text ? a.text->c_str() : nullptr);
   const std::string statement(sql);
-  PGresult* r = PQexecParams(conn_, statement.c_str(), static_cast<int>(values.size()), nullptr, values.data(),
-                             nullptr, nullptr, 0);
-  const auto status = r ? PQresultStatus(r) : PGRES_FATAL_ERROR;
-  if (status != PGRES_TUPLES_OK && status != PGRES_COMMAND_OK) fail(r, "query");
-  return PgRows(r);
+  return PgRows(run_once_more_if_dropped(sql, [&] {
+    return PQexecParams(conn_, statement.c_str(), static_cast<int>(values.size()), nullptr, values.data(), nullptr,
+                        nullptr, 0);
+  }, "query"));
 }
 
 void PgConnection::exec(const char* sql) {
-  PGresult* r = PQexec(conn_, sql);
-  const auto status = r ? PQresultStatus(r) : PGRES_FATAL_ERROR;
-  if (status != PGRES_TUPLES_OK && status != PGRES_COMMAND_OK) fail(r, "exec");
-  PQclear(r);
+  PQclear(run_once_more_if_dropped(sql, [&] { return PQexec(conn_, sql); }, "exec"));
 }
 
 void PgConnection::reset_if_broken() {

@@ -74,6 +74,10 @@ class PgConnection {
 
  private:
   [[noreturn]] void fail(PGresult* r, std::string_view what);
+  // run(), and once more after a reconnect when the connection had dropped and the statement may
+  // safely run again; a result that succeeded, or throws.
+  template <class Run>
+  PGresult* run_once_more_if_dropped(std::string_view sql, Run run, std::string_view what);
   PGconn* conn_;
 };
 

@@ -212,6 +212,11 @@ set_tests_properties(reliability.kill9_loop PROPERTIES TIMEOUT 1200)
 add_test(NAME reliability.disk_full
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_disk_full.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(reliability.disk_full PROPERTIES TIMEOUT 300)
+# PostgreSQL restarted under load and made read-only (a cluster of its own: it restarts it).
+add_test(NAME reliability.postgres_restart
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_postgres_restart.py $<TARGET_FILE:mimicd>
+    ${MIMIC_ROOT}/examples/pick-and-place.csv ${CMAKE_CURRENT_SOURCE_DIR}/support/postgres.sh)
+set_tests_properties(reliability.postgres_restart PROPERTIES TIMEOUT 300)
 
 add_test(NAME docs.every_path_named_is_in_the_tree
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_paths.py ${MIMIC_ROOT})

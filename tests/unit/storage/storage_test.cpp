@@ -478,7 +478,38 @@ TEST(PostgresStorage, ErrorsHaveBackendNeutralKinds) {
   EXPECT_EQ(PgError("40001", "serialization").kind(), StoreError::Kind::busy);
   EXPECT_EQ(PgError("53100", "disk full").kind(), StoreError::Kind::full);
   EXPECT_EQ(PgError("57P01", "admin shutdown").kind(), StoreError::Kind::unavailable);
+  EXPECT_EQ(PgError("25006", "read-only transaction").kind(), StoreError::Kind::unavailable);
   EXPECT_EQ(PgError("42601", "syntax").kind(), StoreError::Kind::other);
   EXPECT_EQ(SqliteError(SQLITE_BUSY, "busy").kind(), StoreError::Kind::busy);
   EXPECT_EQ(SqliteError(SQLITE_FULL, "full").kind(), StoreError::Kind::full);
+}
+
+// A pooled connection whose server session ended (a database restart, an administrator) fails its
+// next statement without running it: a read or a BEGIN runs again on a new session, and a write
+// outside a transaction is refused as unavailable (it may have committed before its reply was lost).
+TEST(PostgresStorage, ADroppedConnectionRunsItsNextReadAgainButNotAWrite) {
+  TempPgDatabase db;
+  PgConnection c(db.url()), admin(db.url());
+  c.exec("CREATE TABLE t (x integer)");
+  const auto terminate = [&] {
+    const auto pid = c.query("SELECT pg_backend_pid()").integer(0, 0);
+    admin.query("SELECT pg_terminate_backend($1::integer)", {pid});
+  };
+  terminate();
+  EXPECT_EQ(c.query("SELECT 1 + 1").integer(0, 0), 2);
+  terminate();
+  {
+    PgTransaction tx(c);
+    c.query("INSERT INTO t VALUES (1)");
+    tx.commit();
+  }
+  terminate();
+  try {
+    c.query("INSERT INTO t VALUES (2)");
+    FAIL() << "a write ran again on a new session";
+  } catch (const StoreError& e) {
+    EXPECT_EQ(e.kind(), StoreError::Kind::unavailable) << e.what();
+  }
+  c.reset_if_broken();
+  EXPECT_EQ(c.query("SELECT count(*) FROM t").integer(0, 0), 1);
 }
