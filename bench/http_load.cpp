@@ -1,6 +1,6 @@
 // http_load: a loopback HTTP/1.1 load generator (keep-alive, N connections, fixed duration) that
 // reports throughput and latency percentiles. It refuses any host but 127.0.0.1 / localhost.
-// Usage: http_load --port P [--connections 64] [--seconds 10] [--threads 1] [--rate R] TARGET_FILE
+// Usage: http_load --port P [--port P2 ...] [--connections 64] [--seconds 10] [--threads 1] [--rate R] TARGET_FILE
 //   TARGET_FILE: one request target (path?query) per line, used round-robin.
 //   Without --rate each connection sends its next request as soon as the last is answered (a
 //   closed loop: the server saturates, latency is queueing). With --rate R the connections share
@@ -145,11 +145,11 @@ double percentile(std::vector<double>& v, double p) {
 int main(int argc, char** argv) {
   CLI::App app{"http_load: loopback HTTP load generator"};
   std::string host = "127.0.0.1", target_file;
-  unsigned short port = 0;
+  std::vector<unsigned short> ports;  // several: the connections spread over them round-robin
   int connections = 64, seconds = 10, threads = 1;
   double rate = 0;
   app.add_option("--host", host, "127.0.0.1 or localhost only");
-  app.add_option("--port", port)->required();
+  app.add_option("--port", ports, "One or more ports (instances behind no balancer)")->required();
   app.add_option("--connections", connections)->check(CLI::Range(1, 1024));
   app.add_option("--seconds", seconds)->check(CLI::Range(1, 600));
   app.add_option("--threads", threads)->check(CLI::Range(1, 16));
@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   net::io_context ioc;
-  const tcp::endpoint ep(net::ip::make_address("127.0.0.1"), port);
+  const auto loopback = net::ip::make_address("127.0.0.1");
   std::vector<Stats> stats(static_cast<std::size_t>(connections));
   const auto started = Clock::now();
   const auto stop_at = started + std::chrono::seconds(seconds);
@@ -179,6 +179,7 @@ int main(int argc, char** argv) {
     const auto interval = rate > 0 ? std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(connections / rate))
                                    : Clock::duration{};
     const auto first_due = started + std::chrono::milliseconds(200) + interval * i / connections;
+    const tcp::endpoint ep(loopback, ports[static_cast<std::size_t>(i) % ports.size()]);
     std::make_shared<Connection>(ioc, ep, targets, static_cast<std::size_t>(i) * 7919, stop_at,
                                  stats[static_cast<std::size_t>(i)], interval, first_due)->start();
   }

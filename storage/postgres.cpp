@@ -118,14 +118,24 @@ PGresult* PgConnection::run_once_more_if_dropped(std::string_view sql, Run run, 
   fail(r, what);
 }
 
+// Every statement is prepared on its connection the first time it runs there (PostgreSQL then
+// parses and plans it once per session, as SQLite's prepare_cached does), under a name of its own.
 PgRows PgConnection::query(std::string_view sql, std::initializer_list<PgArg> args) {
   std::vector<const char*> values;
   values.reserve(args.size());
   for (const PgArg& a : args) values.push_back(a.text ? a.text->c_str() : nullptr);
+  const int n = static_cast<int>(values.size());
   const std::string statement(sql);
-  return PgRows(run_once_more_if_dropped(sql, [&] {
-    return PQexecParams(conn_, statement.c_str(), static_cast<int>(values.size()), nullptr, values.data(), nullptr,
-                        nullptr, 0);
+  return PgRows(run_once_more_if_dropped(sql, [&]() -> PGresult* {
+    auto it = prepared_.find(statement);
+    if (it == prepared_.end()) {
+      std::string name = "mimic_" + std::to_string(prepared_.size());
+      PGresult* p = PQprepare(conn_, name.c_str(), statement.c_str(), n, nullptr);
+      if (!succeeded(p)) return p;
+      PQclear(p);
+      it = prepared_.emplace(statement, std::move(name)).first;
+    }
+    return PQexecPrepared(conn_, it->second.c_str(), n, values.data(), nullptr, nullptr, 0);
   }, "query"));
 }
 
@@ -135,6 +145,7 @@ void PgConnection::exec(const char* sql) {
 
 void PgConnection::reset_if_broken() {
   if (PQstatus(conn_) == CONNECTION_OK) return;
+  prepared_.clear();  // they were the old session's
   PQreset(conn_);
   if (PQstatus(conn_) != CONNECTION_OK) {
     const std::string msg = PQerrorMessage(conn_);

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 
 #include "storage/skill_store.hpp"
 
@@ -65,7 +66,7 @@ class PgConnection {
   PgConnection(const PgConnection&) = delete;
   PgConnection& operator=(const PgConnection&) = delete;
 
-  // One statement with its parameters (text format).
+  // One statement with its parameters (text format), prepared on this connection at its first use.
   PgRows query(std::string_view sql, std::initializer_list<PgArg> args = {});
   // Statements without parameters, several allowed (migrations, BEGIN, COMMIT).
   void exec(const char* sql);
@@ -79,6 +80,7 @@ class PgConnection {
   template <class Run>
   PGresult* run_once_more_if_dropped(std::string_view sql, Run run, std::string_view what);
   PGconn* conn_;
+  std::unordered_map<std::string, std::string> prepared_;  // SQL -> its prepared statement's name
 };
 
 // BEGIN now; ROLLBACK in the destructor unless commit() ran.
