@@ -2,6 +2,7 @@
 # Every stage installs through scripts/setup, the same path CI takes (one package list).
 #   docker build -f docker/Dockerfile -t mimic .                       (from the repository root)
 #   docker build -f docker/Dockerfile --target e2e -t mimic-e2e .      (+ what tests/e2e/run.sh uses)
+#   --target database / --target balancer: the scale-out profile's PostgreSQL and nginx
 #   docker run -p 127.0.0.1:8080:8080 -v mimic-data:/data mimic
 # scripts/container-e2e builds both and runs the paper's experiment in them, with podman or Docker.
 #
@@ -30,7 +31,7 @@ RUN rm -rf build models data \
 FROM ${BASE_IMAGE} AS base
 COPY scripts/setup /opt/mimic/scripts/setup
 RUN cd /opt/mimic && scripts/setup --runtime-packages-only && rm -rf /var/lib/apt/lists/* \
- && useradd --system --create-home --uid 10001 mimic && mkdir -p /data && chown mimic /data
+ && useradd --system --create-home --uid 10001 mimic && mkdir -p /data /recordings && chown mimic /data /recordings
 COPY --from=build /src/build/release/server/mimicd /src/build/release/client/mimic /usr/local/bin/
 COPY --from=build /src/models /opt/mimic/models
 RUN mimicd --version && mimic --version
@@ -52,6 +53,34 @@ COPY tests/e2e /opt/mimic/tests/e2e
 COPY tests/recording/write_bag.py /opt/mimic/tests/recording/write_bag.py
 USER mimic
 CMD ["bash", "/opt/mimic/tests/e2e/run.sh", "--mimic", "/usr/local/bin/mimic", "--mimicd", "/usr/local/bin/mimicd"]
+
+# --- database: the scale-out profile's PostgreSQL (Debian's), a cluster made on an empty volume ----
+FROM ${BASE_IMAGE} AS database
+COPY scripts/setup /opt/mimic/scripts/setup
+RUN cd /opt/mimic && scripts/setup --database-packages-only && rm -rf /var/lib/apt/lists/* \
+ && mkdir -p /var/lib/postgresql/data && chown postgres /var/lib/postgresql/data && chmod 700 /var/lib/postgresql/data
+COPY docker/database.sh /usr/local/bin/mimic-database
+ENV PGDATA=/var/lib/postgresql/data MIMIC_DB_PORT=5432
+VOLUME /var/lib/postgresql/data
+EXPOSE 5432
+HEALTHCHECK --interval=2s --timeout=3s --start-period=10s --retries=10 \
+  CMD pg_isready -q -h 127.0.0.1 -p "${MIMIC_DB_PORT}" -U mimic -d mimic || exit 1
+USER postgres
+CMD ["mimic-database"]
+
+# --- balancer: the scale-out profile's nginx in front of the mimicd replicas ---------------------
+FROM ${BASE_IMAGE} AS balancer
+COPY scripts/setup /opt/mimic/scripts/setup
+RUN cd /opt/mimic && scripts/setup --balancer-packages-only && rm -rf /var/lib/apt/lists/*
+COPY docker/balancer.sh /usr/local/bin/mimic-balancer
+COPY docker/nginx.conf.in /etc/mimic/nginx.conf.in
+ENV MIMIC_BALANCER_PORT=8080
+EXPOSE 8080
+# Ready when a replica behind it is (its /readyz, through nginx).
+HEALTHCHECK --interval=2s --timeout=3s --start-period=5s --retries=10 \
+  CMD curl -fsS "http://127.0.0.1:${MIMIC_BALANCER_PORT}/readyz" || exit 1
+USER www-data
+CMD ["mimic-balancer"]
 
 # --- runtime (the default target): mimicd with runtime libraries only -----------------------------
 FROM base AS runtime

@@ -10,6 +10,7 @@ add_library(mimic_storage
   sqlite_store_library.cpp
   postgres.cpp
   postgres_migrations.cpp
+  postgres_resolutions.cpp
   postgres_store.cpp
   postgres_store_library.cpp
   open_store.cpp)

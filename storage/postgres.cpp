@@ -1,5 +1,7 @@
 #include "storage/postgres.hpp"
 
+#include <poll.h>
+
 #include <charconv>
 #include <vector>
 
@@ -151,6 +153,20 @@ void PgConnection::reset_if_broken() {
     const std::string msg = PQerrorMessage(conn_);
     throw PgError("08006", "PostgreSQL connection lost: " + one_line(msg));
   }
+}
+
+int PgConnection::wait_for_notifications(int timeout_ms) {
+  pollfd fd{PQsocket(conn_), POLLIN, 0};
+  if (fd.fd < 0) throw PgError("08006", "PostgreSQL connection lost: no socket");
+  if (::poll(&fd, 1, timeout_ms) < 0) return 0;  // a signal: the caller waits again
+  if (fd.revents != 0 && (PQconsumeInput(conn_) == 0 || PQstatus(conn_) == CONNECTION_BAD))
+    throw PgError("08006", "PostgreSQL connection lost: " + one_line(PQerrorMessage(conn_)));
+  int n = 0;
+  while (PGnotify* note = PQnotifies(conn_)) {
+    PQfreemem(note);
+    ++n;
+  }
+  return n;
 }
 
 PgTransaction::PgTransaction(PgConnection& c) : c_(c) { c_.exec("BEGIN"); }

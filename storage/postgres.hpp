@@ -72,6 +72,9 @@ class PgConnection {
   void exec(const char* sql);
   // After a dropped connection: reconnects (throws PgError of kind unavailable when it cannot).
   void reset_if_broken();
+  // For a connection that ran LISTEN: waits up to timeout_ms for notifications; how many came
+  // (0 on a timeout). Throws PgError of kind unavailable when the connection is gone.
+  int wait_for_notifications(int timeout_ms);
 
  private:
   [[noreturn]] void fail(PGresult* r, std::string_view what);

@@ -109,6 +109,21 @@ CREATE TABLE tags (
 ALTER TABLE jobs ADD COLUMN lease_owner TEXT;
 ALTER TABLE jobs ADD COLUMN lease_until TEXT;
 )sql",
+    // 3: every change to what a request resolves to (versions, aliases, a skill's default alias,
+    // cascaded deletes included) is announced to the instances' caches (storage/postgres_resolutions.hpp).
+    R"sql(
+CREATE FUNCTION mimic_notify_resolution() RETURNS trigger LANGUAGE plpgsql AS $$
+BEGIN
+  PERFORM pg_notify('mimic_resolution', TG_TABLE_NAME);
+  RETURN NULL;
+END $$;
+CREATE TRIGGER versions_resolution AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON versions
+  FOR EACH STATEMENT EXECUTE FUNCTION mimic_notify_resolution();
+CREATE TRIGGER aliases_resolution AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON aliases
+  FOR EACH STATEMENT EXECUTE FUNCTION mimic_notify_resolution();
+CREATE TRIGGER skills_resolution AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON skills
+  FOR EACH STATEMENT EXECUTE FUNCTION mimic_notify_resolution();
+)sql",
 };
 
 #undef MIMIC_NOW

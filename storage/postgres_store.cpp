@@ -119,6 +119,7 @@ PgStore::PgStore(std::string url, int connections) : url_(std::move(url)), max_o
   migrate_postgres(*first);
   idle_.push_back(std::move(first));
   open_ = 1;
+  resolutions_ = std::make_unique<PgResolutions>(url_);  // after the migration that adds its triggers
 }
 
 PgStore::Lease PgStore::connection() {
@@ -319,6 +320,7 @@ JobRow PgStore::cancel_job(std::int64_t job_id, const std::string& error_json) {
 }
 
 VersionRow PgStore::finish_learning(const Claimant& by, std::int64_t job_id, const NewVersion& v) {
+  const auto forget = changing_resolutions();  // a new latest version
   auto c = connection();
   PgTransaction tx(*c);
   const JobRow job = load_job(*c, job_id);  // NotFound

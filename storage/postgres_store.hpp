@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "storage/postgres.hpp"
+#include "storage/postgres_resolutions.hpp"
 #include "storage/skill_store.hpp"
 
 namespace mimic::storage {
@@ -73,12 +74,20 @@ class PgStore final : public SkillStore {
  private:
   class Lease;  // a pooled connection, returned on destruction
   Lease connection();
+  // Declared at the top of a method that changes what requests resolve to: the cached answers
+  // are dropped when it returns (after its commit), whatever the outcome.
+  struct ForgetResolutions {
+    PgResolutions& r;
+    ~ForgetResolutions() { r.forget_all(); }
+  };
+  ForgetResolutions changing_resolutions() { return {*resolutions_}; }
 
   std::string url_;
   std::mutex mutex_;
   std::condition_variable available_;
   std::vector<std::unique_ptr<PgConnection>> idle_;
   int open_ = 0, max_open_ = 0;
+  std::unique_ptr<PgResolutions> resolutions_;
 };
 
 // Brings the database to the latest schema (storage/postgres_migrations.cpp); returns its version.

@@ -79,6 +79,7 @@ LibraryRow PgStore::library(const std::string& name) {
 }
 
 void PgStore::delete_library(const std::string& name) {
+  const auto forget = changing_resolutions();
   auto c = connection();
   if (c->query("DELETE FROM libraries WHERE name = $1", {name}).affected() == 0)  // cascades
     throw NotFound("library '" + name + "' does not exist");
@@ -110,6 +111,7 @@ SkillRow PgStore::skill(const std::string& library, const std::string& name) {
 }
 
 void PgStore::update_skill(const std::string& library, const std::string& name, const SkillUpdate& update) {
+  const auto forget = changing_resolutions();
   const auto& [description, tags, default_alias] = update;
   auto c = connection();
   PgTransaction tx(*c);
@@ -171,6 +173,9 @@ std::string PgStore::version_digest(const std::string& library, const std::strin
 SkillStore::ResolvedVersion PgStore::resolve_version(const std::string& library, const std::string& skill,
                                                      std::optional<std::int64_t> n,
                                                      const std::optional<std::string>& alias) {
+  const std::string key = PgResolutions::key(library, skill, n, alias);
+  const auto cached = resolutions_->find(key);
+  if (cached.hit) return *cached.hit;
   {
     auto c = connection();
     // One round trip: the version asked for, else the alias's, else the default alias's, else the latest.
@@ -181,7 +186,11 @@ SkillStore::ResolvedVersion PgStore::resolve_version(const std::string& library,
         "CASE WHEN $4::text IS NULL AND (SELECT default_alias FROM skills WHERE library = $1 AND name = $2) IS NULL "
         "THEN (SELECT MAX(number) FROM versions WHERE library = $1 AND skill = $2) END)",
         {library, skill, n, alias});
-    if (!r.empty()) return {r.integer(0, 0), r.text(0, 1)};
+    if (!r.empty()) {
+      const ResolvedVersion found{r.integer(0, 0), r.text(0, 1)};
+      resolutions_->remember(cached.generation, key, found);
+      return found;
+    }
   }
   // Not found: the slower calls say what is missing.
   if (n) version_digest(library, skill, *n);
@@ -218,6 +227,7 @@ std::int64_t PgStore::resolve_alias(const std::string& library, const std::strin
 
 void PgStore::set_alias(const std::string& library, const std::string& skill, const std::string& alias,
                         std::int64_t version) {
+  const auto forget = changing_resolutions();
   auto c = connection();
   PgTransaction tx(*c);
   require_library(*c, library);
@@ -232,6 +242,7 @@ void PgStore::set_alias(const std::string& library, const std::string& skill, co
 }
 
 void PgStore::delete_alias(const std::string& library, const std::string& skill, const std::string& alias) {
+  const auto forget = changing_resolutions();
   auto c = connection();
   PgTransaction tx(*c);
   if (!c->query("SELECT 1 FROM skills WHERE library = $1 AND name = $2 AND default_alias = $3 FOR UPDATE",
@@ -265,6 +276,7 @@ SkillStore::LibraryExport PgStore::export_library(const std::string& name) {
 }
 
 void PgStore::import_library(const LibraryExport& doc) {
+  const auto forget = changing_resolutions();
   auto c = connection();
   PgTransaction tx(*c);
   const std::string& lib = doc.library.name;

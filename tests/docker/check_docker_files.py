@@ -6,7 +6,8 @@ volume and a /readyz HEALTHCHECK), the runtime stage's package list is runtime l
 and covers every library the built binaries link (readelf -d, dpkg -S), the compose file parses
 (and passes `docker-compose config` where that CLI is installed), publishes the port, and its
 e2e service runs tests/e2e/run.sh against the server service by URL with options the script
-accepts. scripts/container-e2e builds and runs the images for real (docs/containers.md).
+accepts; the scale-out profile (PostgreSQL, two replicas, nginx) holds together the same way.
+scripts/container-e2e builds and runs the images for real (docs/containers.md).
 
 Usage: check_docker_files.py REPO_ROOT [BINARY...] (the binaries of a build like the image's:
 gcc, release; without them the package list is checked for headers and compilers only)"""
@@ -114,6 +115,40 @@ script = (root / "tests" / "e2e" / "run.sh").read_text()
 accepted = set(re.findall(r"^\s+(--[a-z-]+)\)", script, re.M))
 given = {c for c in command if str(c).startswith("--")}
 check(given <= accepted, f"run.sh accepts the options compose passes ({sorted(given)} within {sorted(accepted)})")
+
+# The scale-out profile: PostgreSQL, two replicas on it sharing one recordings volume, nginx in
+# front of both, and the same e2e through nginx; the database and balancer stages install through
+# scripts/setup, and the balancer's configuration template is what its entrypoint fills in.
+for stage, flag in (("database", "--database-packages-only"), ("balancer", "--balancer-packages-only")):
+    check(any(flag in l for l in stage_lines.get(stage, [])), f"the {stage} stage installs with scripts/setup {flag}")
+    check(flag in setup, f"scripts/setup knows {flag}")
+    check(any(l.startswith("HEALTHCHECK") for l in stage_lines.get(stage, [])), f"the {stage} stage has a HEALTHCHECK")
+    check(any(l.startswith("USER ") and l.split()[1] not in ("root", "0") for l in stage_lines.get(stage, [])),
+          f"the {stage} stage runs as a non-root user")
+scale_out = {name for name, svc in services.items() if "scale-out" in svc.get("profiles", [])}
+check({"db", "server-1", "server-2", "balancer", "e2e-scale-out"} <= scale_out,
+      f"the scale-out profile has db, two replicas, a balancer and its e2e ({sorted(scale_out)})")
+replicas = [services.get(n, {}) for n in ("server-1", "server-2")]
+urls = {r.get("environment", {}).get("MIMIC_DATABASE", "") for r in replicas}
+check(len(urls) == 1 and next(iter(urls)).startswith("postgresql://") and "@db:" in next(iter(urls)),
+      f"both replicas use the db service ({sorted(urls)})")
+shared = [set(r.get("volumes", [])) for r in replicas]
+check(all(r.get("environment", {}).get("MIMIC_RECORDINGS_DIR") for r in replicas) and shared[0] == shared[1] and
+      any(v.endswith(":" + replicas[0]["environment"]["MIMIC_RECORDINGS_DIR"]) for v in shared[0]),
+      "both replicas mount one recordings volume at MIMIC_RECORDINGS_DIR")
+upstreams = services.get("balancer", {}).get("environment", {}).get("MIMIC_UPSTREAMS", "").split()
+check(sorted(upstreams) == ["server-1:8080", "server-2:8080"], f"the balancer fronts both replicas ({upstreams})")
+command2 = services.get("e2e-scale-out", {}).get("command", [])
+check("--server" in command2 and command2[command2.index("--server") + 1] == "http://balancer:8080",
+      "e2e-scale-out runs through the balancer")
+template = (root / "docker" / "nginx.conf.in").read_text()
+entry = (root / "docker" / "balancer.sh").read_text()
+check(all(k in template and k in entry for k in ("@PORT@", "@SERVERS@")), "balancer.sh fills in every placeholder of nginx.conf.in")
+check("proxy_request_buffering off" in template and "client_max_body_size 0" in template,
+      "nginx streams uploads through and leaves their limits to mimicd")
+container_e2e = (root / "scripts" / "container-e2e").read_text()
+check("--target" in container_e2e and "build database" in container_e2e and "build balancer" in container_e2e,
+      "scripts/container-e2e builds and runs the scale-out profile")
 
 cli = shutil.which("docker-compose")
 if cli:

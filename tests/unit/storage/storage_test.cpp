@@ -411,6 +411,50 @@ TEST_P(Storage, InstancesSharingADatabaseClaimOnceAndNumberDistinctly) {
   EXPECT_EQ(a.skill("lab", "pick").aliases.size(), 1u);
 }
 
+// What a request resolves to (the latest version, an alias, the default alias) changes for every
+// instance when one of them changes it: at once on the instance that made the change, and within
+// seconds on the others (PostgreSQL's instances keep answers until notified, docs/postgresql.md).
+std::int64_t resolved_soon(SkillStore& s, std::optional<std::string> alias, std::int64_t want) {
+  std::int64_t got = 0;
+  for (int i = 0; i < 500; ++i) {  // 5 s at most
+    got = s.resolve_version("lab", "pick", std::nullopt, alias).number;
+    if (got == want) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return got;
+}
+
+TEST_P(Storage, WhatARequestResolvesToChangesForEveryInstance) {
+  SkillStore& a = store();
+  SkillStore& b = instance_beside();
+  a.create_library("lab", "");
+  learn(a, "lab", "pick", "r1", "p1");
+  EXPECT_EQ(b.resolve_version("lab", "pick", std::nullopt, std::nullopt).number, 1);
+  learn(a, "lab", "pick", "r2", "p2");  // a new latest version
+  EXPECT_EQ(a.resolve_version("lab", "pick", std::nullopt, std::nullopt).number, 2);
+  EXPECT_EQ(resolved_soon(b, std::nullopt, 2), 2);
+  a.set_alias("lab", "pick", "stable", 1);
+  EXPECT_EQ(b.resolve_version("lab", "pick", std::nullopt, "stable").number, 1);
+  a.set_alias("lab", "pick", "stable", 2);  // moved
+  EXPECT_EQ(a.resolve_version("lab", "pick", std::nullopt, "stable").number, 2);
+  EXPECT_EQ(resolved_soon(b, "stable", 2), 2);
+  a.set_alias("lab", "pick", "old", 1);
+  b.update_skill("lab", "pick", {std::nullopt, std::nullopt, std::optional<std::string>("old")});  // default alias
+  EXPECT_EQ(b.resolve_version("lab", "pick", std::nullopt, std::nullopt).number, 1);
+  EXPECT_EQ(resolved_soon(a, std::nullopt, 1), 1);
+  b.delete_alias("lab", "pick", "stable");
+  EXPECT_THROW(b.resolve_version("lab", "pick", std::nullopt, "stable"), NotFound);
+  for (int i = 0; i < 500; ++i) {
+    try {
+      a.resolve_version("lab", "pick", std::nullopt, "stable");
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    } catch (const NotFound&) {
+      break;
+    }
+  }
+  EXPECT_THROW(a.resolve_version("lab", "pick", std::nullopt, "stable"), NotFound);
+}
+
 // A job whose instance stops renewing its lease is claimed by another, as another attempt; from
 // then on only the new holder can finish it, so it is done once.
 TEST_P(Storage, AJobWhoseLeaseRanOutIsClaimedAgainAndFinishedOnce) {
@@ -512,4 +556,28 @@ TEST(PostgresStorage, ADroppedConnectionRunsItsNextReadAgainButNotAWrite) {
   }
   c.reset_if_broken();
   EXPECT_EQ(c.query("SELECT count(*) FROM t").integer(0, 0), 1);
+}
+
+// The connection that hears changes is cut (an administrator, a restart): answers kept before are
+// not served after a change made meanwhile, and once it is back, changes are heard again.
+TEST(PostgresStorage, ResolutionsStayCurrentWhenTheListeningConnectionIsCut) {
+  TempPgDatabase db;
+  PgStore a(db.url()), b(db.url());
+  a.create_library("lab", "");
+  learn(a, "lab", "pick", "r1", "p1");
+  learn(a, "lab", "pick", "r2", "p2");
+  b.set_alias("lab", "pick", "stable", 1);
+  EXPECT_EQ(resolved_soon(a, "stable", 1), 1);
+  PgConnection admin(db.url());
+  const auto cut = [&] {
+    return admin.query("SELECT count(pg_terminate_backend(pid)) FROM pg_stat_activity WHERE datname = current_database()"
+                       " AND query = 'LISTEN mimic_resolution'").integer(0, 0);
+  };
+  EXPECT_EQ(cut(), 2);  // a's and b's
+  b.set_alias("lab", "pick", "stable", 2);
+  EXPECT_EQ(resolved_soon(a, "stable", 2), 2);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // both listening again (a retry a second)
+  EXPECT_EQ(a.resolve_version("lab", "pick", std::nullopt, "stable").number, 2);
+  b.set_alias("lab", "pick", "stable", 1);
+  EXPECT_EQ(resolved_soon(a, "stable", 1), 1);
 }

@@ -1,0 +1,90 @@
+#include "storage/postgres_resolutions.hpp"
+
+#include <chrono>
+#include <memory>
+
+#include "storage/postgres.hpp"
+
+namespace mimic::storage {
+
+PgResolutions::PgResolutions(std::string url) : url_(std::move(url)) {
+  listener_ = std::thread([this] { listen(); });
+}
+
+PgResolutions::~PgResolutions() {
+  stopping_ = true;
+  listener_.join();  // its waits are bounded (250 ms)
+}
+
+std::string PgResolutions::key(const std::string& library, const std::string& skill, std::optional<std::int64_t> n,
+                               const std::optional<std::string>& alias) {
+  // Names hold no NUL (the API refuses them), so NUL separates the parts unambiguously.
+  std::string k = library;
+  k += '\0';
+  k += skill;
+  k += '\0';
+  if (n) k += std::to_string(*n);
+  k += '\0';
+  if (alias) k += '@' + *alias;  // '@' tells an alias from none
+  return k;
+}
+
+PgResolutions::Lookup PgResolutions::find(const std::string& key) {
+  std::lock_guard lock(mutex_);
+  const auto it = listening_ ? answers_.find(key) : answers_.end();
+  if (it != answers_.end()) return {it->second, generation_};
+  return {std::nullopt, generation_};
+}
+
+void PgResolutions::remember(std::uint64_t generation, const std::string& key, const SkillStore::ResolvedVersion& v) {
+  std::lock_guard lock(mutex_);
+  // A change since the caller's find() (a notification, a write here) may postdate its read.
+  if (!listening_ || generation != generation_) return;
+  if (answers_.size() >= kCapacity) answers_.clear();
+  answers_.emplace(key, v);
+}
+
+void PgResolutions::forget_all() {
+  std::lock_guard lock(mutex_);
+  answers_.clear();
+  ++generation_;
+}
+
+bool PgResolutions::listening() {
+  std::lock_guard lock(mutex_);
+  return listening_;
+}
+
+void PgResolutions::set_listening(bool on) {
+  std::lock_guard lock(mutex_);
+  listening_ = on;
+  answers_.clear();
+  ++generation_;
+}
+
+// (Re)connects once a second while down; once LISTEN runs, answers are kept, and every
+// notification drops them all (changes are rare beside reads: no finer bookkeeping).
+void PgResolutions::listen() {
+  std::unique_ptr<PgConnection> c;
+  auto last_try = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  while (!stopping_) {
+    try {
+      if (!c) {
+        if (std::chrono::steady_clock::now() - last_try < std::chrono::seconds(1)) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(50));
+          continue;
+        }
+        last_try = std::chrono::steady_clock::now();
+        c = std::make_unique<PgConnection>(url_);
+        c->exec("LISTEN mimic_resolution");
+        set_listening(true);  // from here on no change goes unheard
+      }
+      if (c->wait_for_notifications(250) > 0) forget_all();
+    } catch (const std::exception&) {
+      c.reset();
+      set_listening(false);
+    }
+  }
+}
+
+}  // namespace mimic::storage
