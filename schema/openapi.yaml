@@ -332,7 +332,8 @@ paths:
         (Open3D or TUM layout, optional mimic.json; application/zip, application/x-tar,
         application/gzip, application/x-xz, application/zstd, or ?format=archive) or a RealSense
         .bag (application/x-rosbag or ?format=bag), from which MediaPipe Hands extracts a hand
-        track. Extraction runs as a job.
+        track. Extraction runs as a job. The body comes with a Content-Length or chunked
+        (Transfer-Encoding: chunked; the upload limit then holds as it streams).
         With `learn=LIBRARY/SKILL` a new skill version is learned when extraction succeeds; any
         learning parameter (schema learn_params) may then be given as a query parameter.
       parameters:

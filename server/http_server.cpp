@@ -83,23 +83,28 @@ class Session : public std::enable_shared_from_this<Session> {
     }
     if (app_.is_upload(req_)) {
       if (auto denied = app_.check_auth(req_)) return reply(*denied, true);  // before reading a byte of body
-      if (header_->content_length() && *header_->content_length() > app_.config().upload_limit)
+      const auto length = header_->content_length();  // none when chunked
+      if (length && *length > app_.config().upload_limit)
         return reply(error_response(http::status::payload_too_large, "too_large",
                                     "the recording is larger than the upload limit of " +
                                         std::to_string(app_.config().upload_limit) + " bytes", "body"), true);
-      if (!header_->content_length())
+      if (!length && !header_->chunked())
         return reply(error_response(http::status::length_required, "length_required",
-                                    "an upload needs a Content-Length (chunked uploads are not accepted)", "Content-Length"), true);
-      if (auto refused = app_.admit_upload(req_, *header_->content_length())) return reply(*refused, true);
+                                    "an upload needs a body: a Content-Length, or Transfer-Encoding: chunked",
+                                    "Content-Length"), true);
+      // A chunked upload's size is known only at its end: the disk check here is for the space
+      // kept free, the upload limit is held while it streams, and a disk that fills answers 507.
+      if (auto refused = app_.admit_upload(req_, length.value_or(0))) return reply(*refused, true);
       upload_slot_ = true;
-      upload_remaining_ = *header_->content_length();
-      upload_length_ = upload_remaining_;
+      upload_received_ = 0;
       upload_started_ = std::chrono::steady_clock::now();
       upload_path_ = app_.data().new_upload_path();
       upload_fd_ = ::open(upload_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
       if (upload_fd_ < 0)
         return reply(error_response(http::status::insufficient_storage, "cannot_store",
                                     std::string("cannot store the upload: ") + std::strerror(errno)), true);
+      upload_.emplace(std::move(*header_));
+      upload_->body_limit(app_.config().upload_limit);
       return continue_then(&Session::read_upload);
     }
     // Refused on its Content-Length, before the body is awaited.
@@ -138,25 +143,36 @@ class Session : public std::enable_shared_from_this<Session> {
     respond();
   }
 
-  // The body goes straight from the socket to the file in chunks of up to 1 MiB (the bytes that
-  // arrived with the header first), so memory stays flat whatever the size.
+  // The body goes straight from the socket to the file in pieces of up to 1 MiB, whether it
+  // comes with a Content-Length or chunked (Beast's parser decodes the chunks into the buffer),
+  // so memory stays flat whatever the size.
   void read_upload() {
     if (!upload_buffer_) upload_buffer_ = std::make_unique<char[]>(kUploadChunk);
-    const auto leftover = std::min<std::uint64_t>(buffer_.size(), upload_remaining_);
-    if (leftover > 0) {
-      if (!write_upload(static_cast<const char*>(buffer_.data().data()), static_cast<std::size_t>(leftover))) return;
-      buffer_.consume(static_cast<std::size_t>(leftover));
-    }
-    if (upload_remaining_ == 0) return finish_upload();
-    stream_.expires_after(timeout());  // per chunk: a large upload may take long, a stalled one may not
-    stream_.async_read_some(net::buffer(upload_buffer_.get(), static_cast<std::size_t>(std::min<std::uint64_t>(kUploadChunk, upload_remaining_))),
-                            beast::bind_front_handler(&Session::on_upload, shared_from_this()));
+    if (upload_->is_done()) return finish_upload();
+    auto& body = upload_->get().body();
+    body.data = upload_buffer_.get();
+    body.size = kUploadChunk;
+    stream_.expires_after(timeout());  // per piece: a large upload may take long, a stalled one may not
+    http::async_read_some(stream_, buffer_, *upload_, beast::bind_front_handler(&Session::on_upload, shared_from_this()));
   }
 
-  void on_upload(beast::error_code ec, std::size_t n) {
+  void on_upload(beast::error_code ec, std::size_t) {
+    if (ec == http::error::need_buffer) ec = {};  // the piece is full
+    if (ec == http::error::body_limit) {
+      drop_upload();
+      return reply(error_response(http::status::payload_too_large, "too_large",
+                                  "the recording is larger than the upload limit of " +
+                                      std::to_string(app_.config().upload_limit) + " bytes; nothing was stored", "body"),
+                   true);
+    }
+    if (ec && ec.category() == http::make_error_code(http::error::bad_chunk).category() && ec != http::error::partial_message) {
+      drop_upload();
+      return reply(error_response(http::status::bad_request, "bad_request", "malformed upload body: " + ec.message(), "body"), true);
+    }
     if (ec) return close();  // the client went away or stalled: the partial file is removed
-    if (!write_upload(upload_buffer_.get(), n)) return;
-    if (upload_remaining_ == 0) return finish_upload();
+    const std::size_t got = kUploadChunk - upload_->get().body().size;
+    if (got > 0 && !write_upload(upload_buffer_.get(), got)) return;
+    if (upload_->is_done()) return finish_upload();
     if (too_slow()) {
       drop_upload();
       return reply(error_response(http::status::request_timeout, "too_slow",
@@ -172,12 +188,12 @@ class Session : public std::enable_shared_from_this<Session> {
   bool too_slow() const {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - upload_started_).count();
     if (elapsed <= app_.config().request_timeout_s) return false;
-    const double received = static_cast<double>(upload_length_ - upload_remaining_);
+    const double received = static_cast<double>(upload_received_);
     return received < static_cast<double>(app_.config().min_upload_rate) * elapsed;
   }
 
   bool write_upload(const char* p, std::size_t n) {
-    upload_remaining_ -= n;
+    upload_received_ += n;
     while (n > 0) {
       const ssize_t w = ::write(upload_fd_, p, n);
       if (w < 0 && errno == EINTR) continue;
@@ -207,6 +223,7 @@ class Session : public std::enable_shared_from_this<Session> {
   }
 
   void drop_upload() {
+    upload_.reset();
     if (upload_slot_) app_.end_upload();
     upload_slot_ = false;
     if (upload_fd_ >= 0) ::close(upload_fd_);
@@ -278,8 +295,8 @@ class Session : public std::enable_shared_from_this<Session> {
   static constexpr std::size_t kDrainChunk = 64 << 10;
   std::unique_ptr<char[]> drain_buffer_;
   std::unique_ptr<char[]> upload_buffer_;
-  std::uint64_t upload_remaining_ = 0;
-  std::uint64_t upload_length_ = 0;
+  std::optional<http::request_parser<http::buffer_body>> upload_;
+  std::uint64_t upload_received_ = 0;
   std::chrono::steady_clock::time_point upload_started_;
   bool upload_slot_ = false;
   int upload_fd_ = -1;

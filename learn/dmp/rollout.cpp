@@ -212,51 +212,58 @@ void Rollout::substep() {
   c_now_ = c1;
 }
 
-void Rollout::emit() {
+void Rollout::emit(TrajectorySample& out) {
   const double u = t_ * inv_tau_;
-  out_.t = static_cast<double>(emitted_) * request_.dt;
-  out_.position = x_.head<3>();
-  out_.velocity = v_.head<3>() * inv_tau_;
-  out_.acceleration = ((c_now_ - K_ * x_ - D_ * v_) * (inv_tau_ * inv_tau_)).head<3>();
+  out.t = static_cast<double>(emitted_) * request_.dt;
+  out.position = x_.head<3>();
+  out.velocity = v_.head<3>() * inv_tau_;
+  out.acceleration = ((c_now_ - K_ * x_ - D_ * v_) * (inv_tau_ * inv_tau_)).head<3>();
   if (dmp_orientation_) {
     // q_error_ drifts from unit length by rounding only (exp gives unit quaternions), so one
     // Newton step of 1 / |q| normalizes it to double precision without a sqrt and a division,
     // which cost a sixth of a step here.
     const Quat q = q_error_.conjugate() * q_goal_;
-    out_.orientation.coeffs() = (1.5 - 0.5 * q.squaredNorm()) * q.coeffs();
-    out_.angular_velocity = eta_ * inv_tau_;
+    out.orientation.coeffs() = (1.5 - 0.5 * q.squaredNorm()) * q.coeffs();
+    out.angular_velocity = eta_ * inv_tau_;
   } else if (euler_orientation_) {
     const GripperMotion motion = gripper_motion_from_hand_euler(euler_, euler_tau_rate_ * inv_tau_);
-    out_.orientation = motion.orientation;
-    out_.angular_velocity = motion.angular_velocity;
+    out.orientation = motion.orientation;
+    out.angular_velocity = motion.angular_velocity;
   } else {
     Quat q;
     Vec3 w_u;
     model_->profile(u, q, w_u);
-    out_.orientation = offset_ * q;
-    out_.angular_velocity = offset_ * w_u * inv_tau_;
+    out.orientation = offset_ * q;
+    out.angular_velocity = offset_ * w_u * inv_tau_;
   }
   while (next_grip_ < grip_events_.size() && grip_events_[next_grip_].u <= u) gripper_ = grip_events_[next_grip_++].value;
-  out_.gripper = gripper_;
+  out.gripper = gripper_;
   ++emitted_;
   const bool past_tau = emitted_ >= on_time_;
   const bool within = (x_.head<3>() - goal_).squaredNorm() <= request_.goal_tolerance * request_.goal_tolerance;
   done_ = emitted_ >= capacity_ || (past_tau && (!request_.continue_past_tau || within));
 }
 
-const TrajectorySample& Rollout::next() {
+void Rollout::next_into(TrajectorySample& out) {
   if (emitted_ > 0)
     for (int i = 0; i < substeps_; ++i) (this->*substep_)();
-  emit();
+  emit(out);
+}
+
+const TrajectorySample& Rollout::next() {
+  next_into(out_);
   return out_;
 }
 
 void rollout_into(const SkillModel& model, const RolloutRequest& request, Trajectory& out) {
   Rollout r(model);
   r.reset(request);
-  out.samples.clear();
-  out.samples.reserve(r.capacity());
-  while (!r.done()) out.samples.push_back(r.next());
+  // Written in place: a trajectory reused for the next request keeps its samples' storage, and
+  // resizing it to the same size constructs nothing.
+  out.samples.resize(r.capacity());
+  std::size_t n = 0;
+  while (!r.done()) r.next_into(out.samples[n++]);
+  out.samples.resize(n);
   out.goal_distance = r.distance_to_goal();
   out.reached_goal = out.goal_distance <= request.goal_tolerance;
 }

@@ -55,6 +55,8 @@ class Rollout {
   bool done() const { return done_; }
   // The next output sample (the first call gives t = 0).
   const TrajectorySample& next();
+  // The same, written into `out` (no copy of a sample).
+  void next_into(TrajectorySample& out);
   // Upper bound of the samples this request produces (to preallocate).
   std::size_t capacity() const { return capacity_; }
   double distance_to_goal() const { return (x_.head<3>() - goal_).norm(); }
@@ -66,7 +68,7 @@ class Rollout {
   Vec3 orientation_spring(const Forcing& f) const;
   template <OrientationMode Mode>
   void substep();
-  void emit();
+  void emit(TrajectorySample& out);
 
   const SkillModel* model_;
   RolloutRequest request_;

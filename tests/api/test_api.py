@@ -18,7 +18,7 @@ import unittest
 import zipfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mimicd_harness import Server, ServerTestCase  # noqa: E402
+from mimicd_harness import Server, ServerTestCase, read_reply  # noqa: E402
 
 MIMICD, EXAMPLE = sys.argv[1], sys.argv[2]
 CSV = open(EXAMPLE, "rb").read()
@@ -506,16 +506,26 @@ class Api(ServerTestCase):
                          taught["demo"]["id"])
         self.assertNotEqual(self.call("POST", "/v1/demos?format=csv&name=t&learn=uplib/s&bases=13", CSV, 202).json()["demo"]["id"],
                             taught["demo"]["id"])
-        # A chunked upload (no Content-Length) is refused before any byte is stored, and the client
-        # still reads the reply while it sends (the server drains before closing).
+        # A chunked upload is taken as one with a Content-Length: the same recording, stored once.
+        chunks = [CSV[i:i + 700] for i in range(0, len(CSV), 700)]
         with socket.create_connection(("127.0.0.1", self.server.port), timeout=30) as sock:
-            sock.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: text/csv\r\n"
-                         b"Transfer-Encoding: chunked\r\n\r\n")
-            for _ in range(20):
-                sock.sendall(b"400\r\n" + b"x" * 1024 + b"\r\n")
+            sock.sendall(b"POST /v1/demos?format=csv&name=chunked HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: text/csv\r\n"
+                         b"Transfer-Encoding: chunked\r\nConnection: close\r\n\r\n")
+            for c in chunks:
+                sock.sendall(b"%x\r\n" % len(c) + c + b"\r\n")
+            sock.sendall(b"0\r\n\r\n")
             reply = sock.makefile("rb").read()
-        self.assertTrue(reply.startswith(b"HTTP/1.1 411"), reply[:200])
-        self.assertIn(b'"field":"Content-Length"', reply)
+        self.assertTrue(reply.startswith(b"HTTP/1.1 202"), reply[:300])
+        chunked = json.loads(reply.split(b"\r\n\r\n", 1)[1])
+        self.assertEqual(chunked["recording"]["sha256"], first["recording"]["sha256"])
+        self.assertEqual(chunked["recording"]["size"], len(CSV))
+        self.assertEqual(self.server.wait_job(chunked["job"]["id"])["state"], "done")
+        # Malformed chunks: 400, nothing stored. No body at all (neither framing): 411.
+        for framing, status in [(b"Transfer-Encoding: chunked\r\n\r\nzz\r\nabc\r\n", b"400"), (b"\r\n", b"411")]:
+            with socket.create_connection(("127.0.0.1", self.server.port), timeout=30) as sock:
+                sock.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: text/csv\r\n" + framing)
+                reply = read_reply(sock, 5)
+            self.assertTrue(reply.startswith(b"HTTP/1.1 " + status), reply[:300])
         rec_dir = os.path.join(self.server.data_dir, "recordings")
         self.assertEqual(len([f for f in os.listdir(rec_dir) if f.startswith(first["recording"]["sha256"])]), 1)
         self.assertEqual(os.listdir(os.path.join(self.server.data_dir, "uploads")), [])

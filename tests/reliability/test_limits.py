@@ -291,5 +291,35 @@ class Limits(ServerTestCase):
         self.call("POST", "/v1/libraries", {"name": "tok"}, 201, headers=AUTH)
 
 
+class ChunkedUploadLimit(ServerTestCase):
+    """A chunked upload has no size up front: the upload limit holds as it streams."""
+    MIMICD = MIMICD
+    server_args = ("--upload-limit", "4096")
+
+    def test_a_chunked_upload_past_the_limit_is_refused_and_dropped(self):
+        with socket.create_connection(("127.0.0.1", self.server.port), timeout=10) as sock:
+            sock.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: x\r\nContent-Type: text/csv\r\n"
+                         b"Transfer-Encoding: chunked\r\n\r\n")
+            try:
+                for _ in range(8):  # 8 KiB in 1 KiB chunks
+                    sock.sendall(b"400\r\n" + b"#" * 1024 + b"\r\n")
+                sock.sendall(b"0\r\n\r\n")
+            except (BrokenPipeError, ConnectionResetError):
+                pass
+            reply = read_reply(sock, 5)
+        self.assertTrue(reply.startswith(b"HTTP/1.1 413"), reply[:300])
+        self.assertIn(b"nothing was stored", reply)
+        self.assertEqual(os.listdir(os.path.join(self.server.data_dir, "uploads")), [])
+        self.assertEqual(self.server.request("GET", "/v1/demos").json()["demos"], [])
+        # Within the limit, chunked: taken.
+        body = CSV[:4000]
+        with socket.create_connection(("127.0.0.1", self.server.port), timeout=10) as sock:
+            sock.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: x\r\nContent-Type: text/csv\r\n"
+                         b"Transfer-Encoding: chunked\r\nConnection: close\r\n\r\n" + b"%x\r\n" % len(body) + body +
+                         b"\r\n0\r\n\r\n")
+            reply = read_reply(sock, 5)
+        self.assertTrue(reply.startswith(b"HTTP/1.1 202"), reply[:300])
+
+
 if __name__ == "__main__":
     unittest.main(argv=[sys.argv[0], "-v"])
