@@ -20,6 +20,7 @@ add_executable(mimic
   commands/demo_commands.cpp
   commands/library_commands.cpp
   commands/trajectory_commands.cpp
+  commands/token_commands.cpp
   commands/completion.cpp
   commands/execute.cpp
   commands/admin.cpp)

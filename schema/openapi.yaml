@@ -7,7 +7,10 @@ info:
     for new start/goal poses. Quaternions are (w, x, y, z) everywhere; lengths are metres, times
     seconds. Every error is an RFC 9457 problem document (application/problem+json: type, title,
     status, detail) with the extensions `code` (stable, machine-readable) and `field` (what is at
-    fault). When the server has a token, every write (and, with --token-for-reads, every read, the batch POST of trajectories included) needs `Authorization: Bearer <token>`.
+    fault). When the server has a token (--token, the admin token), every write (and, with
+    --token-for-reads, every read, the batch POST of trajectories included) needs
+    `Authorization: Bearer <token>`: the admin token or one issued by POST /v1/tokens, whose scope
+    (read, write, admin) must cover the request (else 403 insufficient_scope); /v1/tokens needs admin.
     Skill documents, trajectories, demonstrations and hand tracks are described by the JSON
     Schemas beside this file; the served /v1/openapi.json has them bundled under components.
     Any request may also get 503 too_many_connections (the server's connection cap), 431 (a
@@ -49,6 +52,22 @@ components:
       content:
         application/problem+json: {schema: {$ref: "#/components/schemas/Error"}}
   schemas:
+    Token:
+      type: object
+      required: [id, name, scope, created_at, revoked_at]
+      properties:
+        id: {type: string, pattern: "^[0-9a-f]{12}$"}
+        name: {type: string}
+        scope: {enum: [read, write, admin]}
+        created_at: {type: string}
+        revoked_at: {type: [string, "null"]}
+    TokenIssued:
+      allOf:
+        - {$ref: "#/components/schemas/Token"}
+        - type: object
+          required: [token]
+          properties:
+            token: {type: string, pattern: "^mimic_[0-9a-f]{12}_[0-9a-f]{64}$", description: "Authorization: Bearer <token>. Shown once."}
     Name:
       type: string
       pattern: "^[A-Za-z0-9_-][A-Za-z0-9._-]{0,63}$"
@@ -259,7 +278,63 @@ tags:
   - {name: versions, description: "Immutable skill versions, learned from a demo."}
   - {name: aliases, description: "Named pointers to versions (e.g. stable)."}
   - {name: trajectories, description: "Trajectories for new start and goal poses."}
+  - {name: tokens, description: "API tokens with scopes (read, write, admin); an admin token manages them."}
 paths:
+  /v1/tokens:
+    post:
+      operationId: createToken
+      tags: [tokens]
+      summary: Issue a token (its secret is in this reply only; the server keeps its sha256)
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [name, scope]
+              additionalProperties: false
+              properties:
+                name: {type: string, minLength: 1, maxLength: 200, description: "Who or what holds it."}
+                scope: {enum: [read, write, admin]}
+            example: {name: robot-3, scope: read}
+      responses:
+        "201":
+          description: Issued.
+          headers: {Location: {schema: {type: string}}}
+          content: {application/json: {schema: {$ref: "#/components/schemas/TokenIssued"}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+    get:
+      operationId: listTokens
+      tags: [tokens]
+      summary: Every token issued, revoked ones included (no secrets)
+      responses:
+        "200":
+          description: The tokens, oldest first.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [tokens]
+                properties: {tokens: {type: array, items: {$ref: "#/components/schemas/Token"}}}
+              example: {tokens: [{id: 3f9c2a71b0de, name: robot-3, scope: read, created_at: "2026-12-18T08:00:00.000Z", revoked_at: null}]}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+  /v1/tokens/{id}:
+    parameters: [{name: id, in: path, required: true, schema: {type: string}, example: 3f9c2a71b0de}]
+    delete:
+      operationId: revokeToken
+      tags: [tokens]
+      summary: Revoke a token (at once on this instance, within 5 s on others; revoking again changes nothing)
+      responses:
+        "204": {description: Revoked.}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
   /healthz:
     get:
       operationId: getHealth
@@ -289,6 +364,7 @@ paths:
           description: Text exposition format.
           content: {text/plain: {schema: {type: string}, example: "mimic_jobs{state=\"queued\"} 0\n"}}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
   /v1/version:
     get:
       operationId: getBuildVersion
@@ -311,6 +387,7 @@ paths:
                   skill_schema_version: {type: integer, description: "The schema_version of the skill documents it writes and reads."}
               example: {name: mimicd, version: 0.1.0, build_type: Release, compiler: GNU 12.2.0, skill_schema_version: 1}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
   /v1/openapi.json:
     get:
       operationId: getOpenApi
@@ -321,6 +398,7 @@ paths:
           description: OpenAPI 3.1.
           content: {application/json: {schema: {type: object}, example: {openapi: 3.1.0, info: {title: Mimic API, version: "1"}, paths: {}}}}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
   /v1/demos:
     post:
       operationId: uploadDemo
@@ -369,6 +447,7 @@ paths:
           content: {application/json: {schema: {$ref: "#/components/schemas/DemoCreated"}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "413": {$ref: "#/components/responses/Error"}
         "411": {$ref: "#/components/responses/Error"}
@@ -397,6 +476,7 @@ paths:
                   next_after: {type: [integer, "null"]}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
   /v1/demos/{id}:
     parameters: [{$ref: "#/components/parameters/demo_id"}]
     get:
@@ -406,6 +486,7 @@ paths:
       responses:
         "200": {description: The demo., content: {application/json: {schema: {$ref: "#/components/schemas/Demo"}}}}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     delete:
       operationId: deleteDemo
@@ -414,6 +495,7 @@ paths:
       responses:
         "204": {description: Deleted.}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
   /v1/demos/{id}/track:
@@ -441,6 +523,7 @@ paths:
             image/svg+xml: {schema: {type: string}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "406": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
@@ -469,6 +552,7 @@ paths:
                   next_after: {type: [integer, "null"], description: "The last id of a full page, for after=; null on the last page."}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
   /v1/jobs/{id}:
     parameters: [{name: id, in: path, required: true, schema: {type: integer, minimum: 1}, example: 2}]
     get:
@@ -478,6 +562,7 @@ paths:
       responses:
         "200": {description: The job., content: {application/json: {schema: {$ref: "#/components/schemas/Job"}}}}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     delete:
       operationId: cancelJob
@@ -486,6 +571,7 @@ paths:
       responses:
         "200": {description: The cancelled job., content: {application/json: {schema: {$ref: "#/components/schemas/Job"}}}}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
   /v1/libraries:
@@ -506,6 +592,7 @@ paths:
         "201": {description: Created., content: {application/json: {schema: {$ref: "#/components/schemas/Library"}, example: {name: lab, description: "Pick and place", created_at: "2026-12-18T09:00:00Z"}}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
         "415": {$ref: "#/components/responses/Error"}
     get:
@@ -525,6 +612,7 @@ paths:
               example: {libraries: [{name: lab, description: "Pick and place", created_at: "2026-12-18T09:00:00Z"}], next_after: null}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
   /v1/libraries/import:
     post:
       operationId: importLibrary
@@ -537,6 +625,7 @@ paths:
         "201": {description: Imported., content: {application/json: {schema: {$ref: "#/components/schemas/Library"}, example: {name: lab, description: "Pick and place", created_at: "2026-12-18T09:00:00Z"}}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
         "413": {$ref: "#/components/responses/Error"}
         "415": {$ref: "#/components/responses/Error"}
@@ -563,6 +652,7 @@ paths:
                   skills: {type: array, items: {$ref: "#/components/schemas/Skill"}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     delete:
       operationId: deleteLibrary
@@ -571,6 +661,7 @@ paths:
       responses:
         "204": {description: Deleted.}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/export:
     parameters: [{$ref: "#/components/parameters/lib"}]
@@ -581,6 +672,7 @@ paths:
       responses:
         "200": {description: The export., content: {application/json: {schema: {$ref: "#/components/schemas/LibraryExport"}}}}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills:
     parameters: [{$ref: "#/components/parameters/lib"}]
@@ -600,6 +692,7 @@ paths:
               schema: {type: object, required: [skills, next_after], properties: {skills: {type: array, items: {$ref: "#/components/schemas/Skill"}}, next_after: {type: [string, "null"]}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}:
     parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}]
@@ -610,6 +703,7 @@ paths:
       responses:
         "200": {description: The skill., content: {application/json: {schema: {$ref: "#/components/schemas/Skill"}}}}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     patch:
       operationId: updateSkill
@@ -631,6 +725,7 @@ paths:
         "200": {description: The skill., content: {application/json: {schema: {$ref: "#/components/schemas/Skill"}}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}/versions:
@@ -656,6 +751,7 @@ paths:
               schema: {type: object, required: [version, job], properties: {version: {type: "null"}, job: {$ref: "#/components/schemas/Job"}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
@@ -675,6 +771,7 @@ paths:
               schema: {type: object, required: [versions, next_after], properties: {versions: {type: array, items: {$ref: "#/components/schemas/Version"}}, next_after: {type: [integer, "null"]}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}/versions/{n}:
     parameters:
@@ -697,6 +794,7 @@ paths:
         "304": {$ref: "#/components/responses/NotModified"}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     patch:
       operationId: updateVersion
@@ -717,6 +815,7 @@ paths:
         "200": {description: The version., content: {application/json: {schema: {$ref: "#/components/schemas/Version"}}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "415": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}/aliases/{alias}:
@@ -733,6 +832,7 @@ paths:
               schema: {type: object, required: [alias, version], properties: {alias: {type: string}, version: {type: integer}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     put:
       operationId: setAlias
@@ -751,6 +851,7 @@ paths:
               schema: {type: object, required: [alias, version], properties: {alias: {type: string}, version: {type: integer}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     delete:
       operationId: deleteAlias
@@ -759,6 +860,7 @@ paths:
       responses:
         "204": {description: Removed.}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}/trajectory:
@@ -803,6 +905,7 @@ paths:
         "304": {$ref: "#/components/responses/NotModified"}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "406": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
@@ -838,5 +941,6 @@ paths:
                   trajectories: {type: array, items: {$ref: "trajectory.schema.json"}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}

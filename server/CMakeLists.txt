@@ -14,6 +14,7 @@ add_custom_command(OUTPUT ${OPENAPI_CPP}
 
 add_library(mimic_server
   app.cpp
+  auth.cpp
   caching.cpp
   data_dir.cpp
   http_server.cpp
@@ -27,6 +28,7 @@ add_library(mimic_server
   routes_demos.cpp
   routes_library.cpp
   routes_ops.cpp
+  routes_tokens.cpp
   routes_trajectory.cpp
   upload_query.cpp
   views.cpp

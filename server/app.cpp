@@ -56,8 +56,9 @@ Response current_failure(const Request& request) {
 }  // namespace
 
 App::App(ServerConfig config, DataDir& data, storage::SkillStore& store, JobRunner& jobs)
-    : config_(std::move(config)), data_(data), store_(store), jobs_(jobs) {
+    : config_(std::move(config)), data_(data), store_(store), jobs_(jobs), auth_(store, config_.token) {
   add_ops_routes(router_, *this);
+  add_token_routes(router_, *this);
   add_demo_routes(router_, *this);
   add_library_routes(router_, *this);
   add_trajectory_routes(router_, *this);
@@ -82,6 +83,16 @@ Json json_body(const Request& r) {
   } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number past double's range (1e400)
     throw ApiError(http::status::bad_request, "invalid_json", std::string("the body is not valid JSON: ") + e.what(), "body");
   }
+}
+
+std::string text_field(const Json& body, const std::string& key, const std::string& fallback, std::size_t max) {
+  if (!body.contains(key)) return fallback;
+  if (!body[key].is_string())
+    throw ApiError(http::status::bad_request, "invalid_field", key + " must be a string", key);
+  std::string v = body[key].get<std::string>();
+  if (v.size() > max)
+    throw ApiError(http::status::bad_request, "invalid_field", key + " is longer than " + std::to_string(max), key);
+  return v;
 }
 
 std::optional<Response> App::admit_upload(const Request& request, std::uint64_t content_length) {
@@ -128,33 +139,41 @@ void App::require_job_capacity() {
 
 bool App::is_upload(const Request& r) const { return r.method == http::verb::post && r.path == "/v1/demos"; }
 
-std::optional<Response> App::check_auth(const Request& r) const {
-  if (config_.token.empty()) return std::nullopt;
+std::optional<Response> App::check_auth(const Request& r) {
+  if (!auth_.enabled()) return std::nullopt;
+  if (r.path == "/healthz" || r.path == "/readyz") return std::nullopt;
   // The batch of trajectories is a POST only because its queries do not fit a URL: a read.
   const bool batch_read = r.method == http::verb::post && r.path.starts_with("/v1/libraries/") &&
                           r.path.ends_with("/trajectories");
   const bool write = r.method != http::verb::get && r.method != http::verb::head && !batch_read;
-  const bool open = r.path == "/healthz" || r.path == "/readyz";
-  if (open || (!write && !config_.token_for_reads)) return std::nullopt;
+  const bool tokens = r.path == "/v1/tokens" || r.path.starts_with("/v1/tokens/");
+  const Scope needed = tokens ? Scope::admin : write ? Scope::write : Scope::read;
+  if (needed == Scope::read && !config_.token_for_reads) return std::nullopt;
   const std::string given = r.header(http::field::authorization);
-  // "Bearer TOKEN": the scheme is case-insensitive (RFC 9110, 11.1), the token is not.
-  const std::size_t space = given.find(' ');
-  std::string scheme = given.substr(0, space);
-  std::transform(scheme.begin(), scheme.end(), scheme.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  const std::size_t start = space == std::string::npos ? std::string::npos : given.find_first_not_of(' ', space);
-  const std::string token = start == std::string::npos ? "" : given.substr(start);
-  const std::string& expected = config_.token;
-  // Constant-time comparison: the time taken does not tell how much of a guess was right.
-  unsigned diff = scheme == "bearer" && token.size() == expected.size() ? 0u : 1u;
-  for (std::size_t i = 0; i < token.size() && i < expected.size(); ++i)
-    diff |= static_cast<unsigned>(token[i] ^ expected[i]);
-  if (diff == 0) return std::nullopt;
-  Response res = error_response(http::status::unauthorized, "unauthorized",
-                                given.empty() ? "this request needs Authorization: Bearer <token>"
-                                              : "the bearer token is not valid",
-                                "Authorization");
-  res.headers["WWW-Authenticate"] = "Bearer";
-  return res;
+  std::optional<Scope> scope;
+  try {
+    scope = auth_.scope_of(given);
+  } catch (...) {  // the database did not answer the look-up (this may run on an I/O thread: never throw)
+    return current_failure(r);
+  }
+  if (!scope) {
+    Response res = error_response(http::status::unauthorized, "unauthorized",
+                                  given.empty() ? "this request needs Authorization: Bearer <token>"
+                                                : "the bearer token is not valid (unknown, revoked or malformed)",
+                                  "Authorization");
+    res.headers["WWW-Authenticate"] = "Bearer";
+    return res;
+  }
+  if (*scope < needed) {
+    Response res = error_response(http::status::forbidden, "insufficient_scope",
+                                  std::string("this token's scope is ") + to_string(*scope) + "; this request needs " +
+                                      to_string(needed),
+                                  "Authorization");
+    // RFC 6750, 3.1.
+    res.headers["WWW-Authenticate"] = std::string("Bearer error=\"insufficient_scope\", scope=\"") + to_string(needed) + "\"";
+    return res;
+  }
+  return std::nullopt;
 }
 
 Response App::handle(Request& request) {

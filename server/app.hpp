@@ -5,6 +5,7 @@
 #include <atomic>
 #include <memory>
 
+#include "server/auth.hpp"
 #include "server/config.hpp"
 #include "server/data_dir.hpp"
 #include "server/job_runner.hpp"
@@ -22,7 +23,7 @@ class App {
   // Handles one request: auth, routing, error mapping, metrics. Never throws.
   Response handle(Request& request);
   // Auth check on the header alone (uploads are refused before their body is read).
-  std::optional<Response> check_auth(const Request& request) const;
+  std::optional<Response> check_auth(const Request& request);
   bool is_upload(const Request& request) const;
 
   const ServerConfig& config() const { return config_; }
@@ -31,6 +32,7 @@ class App {
   JobRunner& jobs() { return jobs_; }
   SkillModelCache& skill_models() { return skill_models_; }
   Metrics& metrics() { return metrics_; }
+  Authenticator& auth() { return auth_; }
   const Router& router() const { return router_; }
   // Admission control, before a byte of body is read: the upload's query and header
   // (server/upload_query.hpp), the free space, then one of config.max_uploads slots held from its
@@ -52,6 +54,7 @@ class App {
   SkillModelCache skill_models_;
   Metrics metrics_;
   Router router_;
+  Authenticator auth_;
   std::atomic<bool> draining_{false};
   std::atomic<int> uploads_in_flight_{0};
   std::atomic<int> connections_{0};
@@ -62,10 +65,13 @@ void add_demo_routes(Router& r, App& app);
 void add_library_routes(Router& r, App& app);
 void add_trajectory_routes(Router& r, App& app);
 void add_ops_routes(Router& r, App& app);
+void add_token_routes(Router& r, App& app);
 
 // Library, skill and alias names: 1 to 64 of [A-Za-z0-9._-], not starting with '.'.
 void require_name(const std::string& value, const std::string& field);
 // A JSON request body, or 400/415.
 Json json_body(const Request& r);
+// body[key] as a string of at most `max` bytes, `fallback` when absent; 400 naming the key otherwise.
+std::string text_field(const Json& body, const std::string& key, const std::string& fallback, std::size_t max);
 
 }  // namespace mimic::server

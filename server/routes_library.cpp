@@ -22,16 +22,6 @@ std::string skill_of(const Request& r) {
 }
 std::int64_t version_of(const Request& r) { return path_id(r, "n", "version"); }
 
-std::string text_field(const Json& body, const std::string& key, const std::string& fallback, std::size_t max) {
-  if (!body.contains(key)) return fallback;
-  if (!body[key].is_string())
-    throw ApiError(http::status::bad_request, "invalid_field", key + " must be a string", key);
-  std::string v = body[key].get<std::string>();
-  if (v.size() > max)
-    throw ApiError(http::status::bad_request, "invalid_field", key + " is longer than " + std::to_string(max), key);
-  return v;
-}
-
 Json export_document(const storage::SkillStore::LibraryExport& e) {
   Json skills = Json::array();
   for (const auto& s : e.skills) {

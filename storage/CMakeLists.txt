@@ -8,9 +8,11 @@ add_library(mimic_storage
   migrations.cpp
   sqlite_store.cpp
   sqlite_store_library.cpp
+  sqlite_store_tokens.cpp
   postgres.cpp
   postgres_migrations.cpp
   postgres_resolutions.cpp
+  postgres_store_tokens.cpp
   postgres_store.cpp
   postgres_store_library.cpp
   open_store.cpp)

@@ -108,6 +108,17 @@ ALTER TABLE versions ADD COLUMN tags TEXT NOT NULL DEFAULT '{}';
 ALTER TABLE jobs ADD COLUMN lease_owner TEXT;
 ALTER TABLE jobs ADD COLUMN lease_until TEXT;
 )sql",
+    // 5: API tokens with scopes, their secrets hashed (docs/api.md#tokens).
+    R"sql(
+CREATE TABLE tokens (
+  id            TEXT PRIMARY KEY,
+  name          TEXT NOT NULL,
+  scope         TEXT NOT NULL CHECK (scope IN ('read', 'write', 'admin')),
+  secret_sha256 TEXT NOT NULL,
+  created_at    TEXT NOT NULL DEFAULT )sql" MIMIC_NOW R"sql(,
+  revoked_at    TEXT
+);
+)sql",
 };
 
 #undef MIMIC_NOW

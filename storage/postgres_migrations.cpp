@@ -124,6 +124,17 @@ CREATE TRIGGER aliases_resolution AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE O
 CREATE TRIGGER skills_resolution AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON skills
   FOR EACH STATEMENT EXECUTE FUNCTION mimic_notify_resolution();
 )sql",
+    // 4: API tokens with scopes, their secrets hashed (docs/api.md#tokens).
+    R"sql(
+CREATE TABLE tokens (
+  id            TEXT PRIMARY KEY,
+  name          TEXT NOT NULL,
+  scope         TEXT NOT NULL CHECK (scope IN ('read', 'write', 'admin')),
+  secret_sha256 TEXT NOT NULL,
+  created_at    TEXT NOT NULL DEFAULT )sql" MIMIC_NOW R"sql(,
+  revoked_at    TEXT
+);
+)sql",
 };
 
 #undef MIMIC_NOW

@@ -69,6 +69,12 @@ class PgStore final : public SkillStore {
   LibraryExport export_library(const std::string& name) override;
   void import_library(const LibraryExport& doc) override;
 
+  TokenRow create_token(const std::string& id, const std::string& name, const std::string& scope,
+                        const std::string& secret_sha256) override;
+  std::vector<TokenRow> tokens() override;
+  std::optional<TokenRow> token(const std::string& id) override;
+  TokenRow revoke_token(const std::string& id) override;
+
   std::int64_t database_bytes() override;
 
  private:

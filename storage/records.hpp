@@ -94,4 +94,14 @@ struct NewVersion {
   std::string params, params_digest, skill_json, digest, quality, lineage;
 };
 
+// An API token (docs/api.md#tokens): its secret is never stored, only the secret's sha256.
+struct TokenRow {
+  std::string id;     // public: the part of the token before its secret
+  std::string name;   // for people: who or what holds it
+  std::string scope;  // read, write or admin
+  std::string secret_sha256;
+  std::string created_at;
+  std::optional<std::string> revoked_at;
+};
+
 }  // namespace mimic::storage

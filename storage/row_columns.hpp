@@ -1,5 +1,5 @@
 #pragma once
-// The columns every backend selects for a demo, a job and a version, in the order its row
+// The columns every backend selects for a demo, a job, a version and a token, in the order its row
 // reader takes them: one list, so the backends read the same rows.
 namespace mimic::storage::rows {
 
@@ -12,5 +12,6 @@ inline constexpr const char* kJobColumns =
 inline constexpr const char* kVersionColumns =
     "library, skill, number, demo_id, params, params_digest, skill_json, digest, quality, lineage, "
     "created_at, description, tags";
+inline constexpr const char* kTokenColumns = "id, name, scope, secret_sha256, created_at, revoked_at";
 
 }  // namespace mimic::storage::rows

@@ -162,6 +162,14 @@ class SkillStore {
   virtual LibraryExport export_library(const std::string& name) = 0;
   virtual void import_library(const LibraryExport& doc) = 0;  // Conflict if it exists
 
+  // API tokens. create_token: Conflict when the id exists; revoke_token: NotFound for an unknown
+  // id, and a token revoked before stays revoked (its first revocation time kept).
+  virtual TokenRow create_token(const std::string& id, const std::string& name, const std::string& scope,
+                                const std::string& secret_sha256) = 0;
+  virtual std::vector<TokenRow> tokens() = 0;
+  virtual std::optional<TokenRow> token(const std::string& id) = 0;
+  virtual TokenRow revoke_token(const std::string& id) = 0;
+
   virtual std::int64_t database_bytes() = 0;
 };
 

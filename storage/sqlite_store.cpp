@@ -88,7 +88,7 @@ VersionRow version(const Statement& st) {
 }  // namespace rows
 
 namespace {
-constexpr const char* kNow = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
+using rows::kNow;
 
 JobRow load_job(Database& db, std::int64_t id) {
   auto st = db.prepare(std::string("SELECT ") + rows::kJobColumns + " FROM jobs WHERE id = ?");

@@ -26,6 +26,9 @@ class SqliteStore::Lease {
 
 namespace rows {
 
+// Now as SQL, in the text form every timestamp has (ISO 8601, UTC, milliseconds).
+inline constexpr const char* kNow = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
+
 DemoRow demo(const Statement& st);
 
 JobRow job(const Statement& st);

@@ -33,6 +33,7 @@ void add_upload(CLI::App& app);
 void add_demo_commands(CLI::App& app);
 void add_library_commands(CLI::App& app);
 void add_trajectory_commands(CLI::App& app);
+void add_token_commands(CLI::App& app);
 // completion: a bash completion script made from the commands themselves.
 void add_completion(CLI::App& app);
 // execute: a trajectory on the simulated Panda (sim/).

@@ -560,6 +560,64 @@ class Api(ServerTestCase):
         up = self.call("POST", "/v1/demos", json.dumps(doc).encode(), 202, content_type="application/json").json()
         self.assertEqual(self.server.wait_job(up["job"]["id"])["state"], "done")
 
+    def test_scoped_tokens(self):
+        # Without --token no request needs one, so none is issued.
+        self.error(self.call("POST", "/v1/tokens", {"name": "robot", "scope": "read"}), 409, code="auth_disabled")
+        s = Server(MIMICD, args=["--token", "s3cret", "--token-for-reads"]).start()
+        admin = {"Authorization": "Bearer s3cret"}
+        try:
+            issued = {}
+            for scope in ("read", "write", "admin"):
+                r = self.call("POST", "/v1/tokens", {"name": f"robot-{scope}", "scope": scope}, 201, server=s, headers=admin)
+                self.assertRegex(r.json()["token"], r"^mimic_[0-9a-f]{12}_[0-9a-f]{64}$")
+                self.assertEqual(r.headers["cache-control"], "no-store")
+                issued[scope] = r.json()
+            bearer = {k: {"Authorization": "Bearer " + v["token"]} for k, v in issued.items()}
+            # What each scope may do: read < write < admin.
+            self.call("GET", "/v1/libraries", status=200, server=s, headers=bearer["read"])
+            r = self.call("POST", "/v1/libraries", {"name": "lab"}, 403, server=s, headers=bearer["read"])
+            self.assertEqual((r.json()["code"], r.json()["field"]), ("insufficient_scope", "Authorization"))
+            self.assertEqual(r.headers["www-authenticate"], 'Bearer error="insufficient_scope", scope="write"')
+            self.call("POST", "/v1/libraries", {"name": "lab"}, 201, server=s, headers=bearer["write"])
+            self.call("GET", "/v1/tokens", status=403, server=s, headers=bearer["write"])
+            listed = self.call("GET", "/v1/tokens", status=200, server=s, headers=bearer["admin"]).json()["tokens"]
+            self.assertEqual([t["scope"] for t in listed], ["read", "write", "admin"])
+            self.assertFalse(any("token" in t or "secret" in str(t) for t in listed))  # no secret is ever listed
+            # Stored hashed: the database holds no token's secret.
+            if s.database:
+                stored = subprocess.run(["psql", s.database, "-At", "-c", "SELECT * FROM tokens"], check=True,
+                                        capture_output=True, timeout=60).stdout
+                self.assertIn(issued["read"]["id"].encode(), stored)
+            else:
+                with open(os.path.join(s.data_dir, "mimic.db"), "rb") as f:
+                    stored = f.read()
+            for t in issued.values():
+                self.assertNotIn(t["token"].rsplit("_", 1)[1].encode(), stored)
+            # A guessed secret for a real id, and a malformed token: 401.
+            forged = "Bearer mimic_" + issued["admin"]["id"] + "_" + "0" * 64
+            self.call("GET", "/v1/libraries", status=401, server=s, headers={"Authorization": forged})
+            self.call("GET", "/v1/libraries", status=401, server=s, headers={"Authorization": "Bearer mimic_zz"})
+            # Revoked: refused at once; revoking again changes nothing; an unknown id is 404.
+            self.call("DELETE", f"/v1/tokens/{issued['write']['id']}", status=204, server=s, headers=bearer["admin"])
+            self.call("POST", "/v1/libraries", {"name": "lab2"}, 401, server=s, headers=bearer["write"])
+            self.call("DELETE", f"/v1/tokens/{issued['write']['id']}", status=204, server=s, headers=admin)
+            self.call("DELETE", "/v1/tokens/000000000000", status=404, server=s, headers=admin)
+            after = self.call("GET", "/v1/tokens", status=200, server=s, headers=admin).json()["tokens"]
+            self.assertIsNotNone(after[1]["revoked_at"])
+            self.assertEqual(after[1]["revoked_at"], [t for t in after if t["id"] == issued["write"]["id"]][0]["revoked_at"])
+            self.error(self.call("POST", "/v1/tokens", {"name": "x", "scope": "root"}, server=s, headers=admin), 400, field="scope")
+            self.error(self.call("POST", "/v1/tokens", {"scope": "read"}, server=s, headers=admin), 400, field="name")
+            self.error(self.call("POST", "/v1/tokens", {"name": "x", "scope": "read", "ttl": 5}, server=s, headers=admin), 400, field="ttl")
+            # Tokens outlive a restart (they are in the database).
+            s.stop()
+            s.start()
+            self.call("GET", "/v1/libraries", status=200, server=s, headers=bearer["read"])
+            self.call("POST", "/v1/libraries", {"name": "lab3"}, 401, server=s, headers=bearer["write"])
+        finally:
+            s.stop()
+            s.close_log()
+            shutil.rmtree(s.data_dir, ignore_errors=True)
+
 
 class Lifecycle(unittest.TestCase):
     """Restarts, crashes, locks, limits and auth, each on its own server."""

@@ -282,6 +282,32 @@ class Client(unittest.TestCase):
         self.assertEqual(run("demos", "show").returncode, 2)  # the id is missing: usage
         self.assertEqual(run("no-such-command").returncode, 2)
 
+    def test_tokens(self):
+        s = Server(MIMICD, args=["--token", "adm1n"]).start()
+        url = f"http://127.0.0.1:{s.port}"
+        try:
+            self.refused(4, "HTTP 401", "tokens", server=url)
+            made = self.ok("tokens", "create", "robot-3", "--scope", "write", "--token", "adm1n", server=url)
+            token = made.stdout.strip()
+            self.assertRegex(token, r"^mimic_[0-9a-f]{12}_[0-9a-f]{64}$")
+            self.assertIn("not shown again", made.stderr)
+            listed = self.js("tokens", "--token", "adm1n", server=url)["tokens"]
+            self.assertEqual([(t["name"], t["scope"], t["revoked_at"]) for t in listed], [("robot-3", "write", None)])
+            table = self.ok("tokens", "--token", "adm1n", server=url).stdout
+            self.assertIn("robot-3", table)
+            self.assertNotIn(token.rsplit("_", 1)[1], table)
+            # The new token writes (MIMIC_TOKEN works as --token does), but cannot manage tokens.
+            env = dict(os.environ, MIMIC_TOKEN=token)
+            r = subprocess.run([MIMIC, "libraries", "create", "tok", "--server", url], capture_output=True, text=True, env=env, timeout=60)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.refused(4, "insufficient_scope", "tokens", "--token", token, server=url)
+            self.assertIn("revoked token", self.ok("tokens", "revoke", listed[0]["id"], "--token", "adm1n", server=url).stdout)
+            self.refused(4, "HTTP 401", "libraries", "create", "tok2", "--token", token, server=url)
+            self.assertEqual(run("tokens", "create", "x", "--scope", "root", "--token", "adm1n", server=url).returncode, 2)
+        finally:
+            s.stop()
+            shutil.rmtree(s.data_dir, ignore_errors=True)
+
     def test_https_with_a_path_prefix(self):
         self.learned()
         key, cert = os.path.join(self.work, "key.pem"), os.path.join(self.work, "cert.pem")

@@ -411,6 +411,26 @@ TEST_P(Storage, InstancesSharingADatabaseClaimOnceAndNumberDistinctly) {
   EXPECT_EQ(a.skill("lab", "pick").aliases.size(), 1u);
 }
 
+TEST_P(Storage, TokensAreIssuedListedAndRevokedOnce) {
+  SkillStore& s = store();
+  const TokenRow t = s.create_token("0123456789ab", "robot-3", "read", std::string(64, 'f'));
+  EXPECT_EQ((t.id, t.name, t.scope, t.secret_sha256), ("0123456789ab", "robot-3", "read", std::string(64, 'f')));
+  EXPECT_FALSE(t.revoked_at);
+  EXPECT_THROW(s.create_token("0123456789ab", "again", "write", std::string(64, 'e')), Conflict);
+  EXPECT_THROW(s.create_token("0123456789ac", "bad scope", "root", std::string(64, 'e')), StoreError);
+  s.create_token("ba9876543210", "operator", "admin", std::string(64, 'e'));
+  ASSERT_EQ(s.tokens().size(), 2u);
+  EXPECT_EQ(s.token("0123456789ab")->name, "robot-3");
+  EXPECT_FALSE(s.token("ffffffffffff"));
+  const TokenRow revoked = s.revoke_token("0123456789ab");
+  ASSERT_TRUE(revoked.revoked_at);
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_EQ(s.revoke_token("0123456789ab").revoked_at, revoked.revoked_at);  // the first time kept
+  EXPECT_TRUE(s.token("0123456789ab")->revoked_at);
+  EXPECT_FALSE(s.token("ba9876543210")->revoked_at);
+  EXPECT_THROW(s.revoke_token("ffffffffffff"), NotFound);
+}
+
 // What a request resolves to (the latest version, an alias, the default alias) changes for every
 // instance when one of them changes it: at once on the instance that made the change, and within
 // seconds on the others (PostgreSQL's instances keep answers until notified, docs/postgresql.md).
