@@ -1,10 +1,12 @@
 #!/usr/bin/python3
-"""PostgreSQL restarted under load, and made read-only: two mimicd instances on one database, with
+"""PostgreSQL restarted under load, made read-only, and full: two mimicd instances on one database, with
 clients reading trajectories and creating libraries the whole time. While the database is down,
 clients get 503 (database_unavailable, with Retry-After), never a 500; once it is back, both
 instances serve again by themselves within seconds (no restart of theirs); every write they
 acknowledged is there, trajectories are byte-identical to before, and a job queued afterwards
-runs. A read-only database refuses writes with 503 and keeps serving reads.
+runs. A read-only database refuses writes with 503 and keeps serving reads; a database whose disk is full
+(the library tables moved to a tablespace on a small tmpfs; skipped where tmpfs cannot be
+mounted) answers writes 507 and keeps serving reads.
 The test starts a PostgreSQL of its own (tests/support/postgres.sh), as it restarts it.
 Usage: test_postgres_restart.py MIMICD EXAMPLE_CSV POSTGRES_SH"""
 import http.client
@@ -105,8 +107,10 @@ class PostgresRestart(unittest.TestCase):
         return learn["result_version"]
 
     def sql(self, statement):
-        subprocess.run(["psql", self.database, "-q", "-v", "ON_ERROR_STOP=1", "-c", statement],
-                       check=True, capture_output=True, timeout=60)
+        r = subprocess.run(["psql", self.database, "-q", "-v", "ON_ERROR_STOP=1", "-c", statement],
+                           capture_output=True, text=True, timeout=60)
+        if r.returncode != 0:
+            raise subprocess.CalledProcessError(r.returncode, statement, r.stdout, r.stderr)
 
     def test_a_restart_under_load_loses_nothing_and_the_instances_reconnect(self):
         a, b = self.servers
@@ -168,6 +172,40 @@ class PostgresRestart(unittest.TestCase):
         while a.request("POST", "/v1/libraries", {"name": "accepted"}).status != 201:
             self.assertLess(time.time(), deadline, "writes refused after the database is writable again")
             time.sleep(0.1)
+
+    def test_a_full_database_answers_507_and_serves_reads(self):
+        a, _ = self.servers
+        self.learn(a, "demo", library_exists=False)
+        holder = tempfile.mkdtemp(prefix="mimic-pg-full-")  # reachable by the server's user
+        os.chmod(holder, 0o755)
+        disk = os.path.join(holder, "tiny")
+        os.makedirs(disk)
+        if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=1m", "tmpfs", disk], capture_output=True).returncode != 0:
+            self.skipTest("cannot mount a tmpfs here (needs root): the full disk is not simulated")
+        try:
+            if os.getuid() == 0:
+                shutil.chown(disk, "nobody")  # the server's user (tests/support/postgres.sh)
+            self.sql(f"CREATE TABLESPACE tiny LOCATION '{disk}'")
+            self.sql("ALTER TABLE libraries SET TABLESPACE tiny")
+            statuses = []
+            for i in range(400):  # 400 x 10 KB: far past 1 MB
+                r = a.request("POST", "/v1/libraries", {"name": f"big{i}", "description": os.urandom(5000).hex()})
+                statuses.append(r.status)
+                if r.status != 201:
+                    break
+            self.assertEqual(statuses[-1], 507, f"{statuses[-5:]} {r!r}")
+            self.assertEqual(r.json()["code"], "disk_full")
+            self.assertNotIn(500, statuses)
+            self.assertEqual(a.request("GET", TRAJECTORY).status, 200)
+            self.assertEqual(a.request("GET", "/v1/libraries/big0").status, 200)  # acknowledged, still there
+        finally:
+            for statement in ("ALTER TABLE libraries SET TABLESPACE pg_default", "DROP TABLESPACE IF EXISTS tiny"):
+                try:
+                    self.sql(statement)
+                except subprocess.CalledProcessError:
+                    pass
+            subprocess.run(["umount", disk], capture_output=True)
+            shutil.rmtree(holder, ignore_errors=True)
 
 
 if __name__ == "__main__":
