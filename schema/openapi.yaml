@@ -126,7 +126,7 @@ components:
     Job:
       type: object
       additionalProperties: false
-      required: [id, kind, state, demo, learn, params, result_version, next_job, error, attempts, created_at, updated_at, links]
+      required: [id, kind, state, demo, learn, params, result_version, next_job, error, attempts, lease, created_at, updated_at, links]
       properties:
         id: {type: integer}
         kind: {enum: [extract, learn]}
@@ -140,6 +140,11 @@ components:
         next_job: {type: [integer, "null"], description: "The learn job a finished extraction queued (upload with learn=)."}
         error: {$ref: "#/components/schemas/JobError"}
         attempts: {type: integer}
+        lease:
+          type: [object, "null"]
+          description: "A running job's lease: the instance that holds it (host:pid:random) and until when; null otherwise."
+          required: [owner, until]
+          properties: {owner: {type: string}, until: {type: [string, "null"]}}
         created_at: {type: string}
         updated_at: {type: string}
         links: {type: object}

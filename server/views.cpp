@@ -34,6 +34,9 @@ Json job_view(const storage::JobRow& j) {
           {"next_job", j.next_job ? Json(*j.next_job) : Json(nullptr)},
           {"error", parsed_or_null(j.error)},
           {"attempts", j.attempts},
+          // Which instance holds a running job, and until when (docs/postgresql.md).
+          {"lease", j.lease_owner && j.state == storage::Status::running ? Json{{"owner", *j.lease_owner}, {"until", j.lease_until ? Json(*j.lease_until) : Json(nullptr)}}
+                                  : Json(nullptr)},
           {"created_at", j.created_at},
           {"updated_at", j.updated_at},
           {"links", {{"self", job_url(j.id)}, {"demo", "/v1/demos/" + std::to_string(j.demo_id)}}}};

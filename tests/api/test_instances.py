@@ -102,6 +102,8 @@ class Instances(unittest.TestCase):
             time.sleep(0.05)
         else:
             self.fail("the extraction did not start on the first instance")
+        lease = a.request("GET", f"/v1/jobs/{job}").json()["lease"]
+        self.assertTrue(lease["owner"].split(":")[1] == str(a.proc.pid) and lease["until"], lease)
         a.kill()
         killed = time.time()
         b.start()
@@ -118,8 +120,11 @@ class Instances(unittest.TestCase):
         # ...and not before: b, starting while a's lease still ran, left the job alone. (a renewed
         # its lease at most a third of a lease before the kill.)
         self.assertGreater(claimed, LEASE / 2, "claimed while the dead instance's lease still ran")
+        held = b.request("GET", f"/v1/jobs/{job}").json()["lease"]
+        self.assertNotEqual(held and held["owner"], lease["owner"])  # another instance's now
         done = self.wait(b, job, 300)  # the extraction itself, from the start (slower when sanitized)
         self.assertEqual((done["state"], done["attempts"]), ("done", 2), done)
+        self.assertIsNone(done["lease"])
         learn = self.wait(c, done["next_job"], 60)
         self.assertEqual((learn["state"], learn["result_version"]), ("done", 1), learn)
         self.assertEqual(c.request("GET", "/v1/libraries").json()["libraries"][0]["name"], "lab")  # acknowledged before
