@@ -8,6 +8,7 @@
 
 #include "client/cli_values.hpp"
 #include "client/commands/commands.hpp"
+#include "client/output.hpp"
 #include "client/commands/rollout_options.hpp"
 #include "client/commands/server_options.hpp"
 #include "client/demo_overlay.hpp"
@@ -107,6 +108,11 @@ void add_execute(CLI::App& app) {
                                                                   demo ? &*demo : nullptr));
     }
     if (!o->report_file.empty()) write_file_atomically(o->report_file, report.dump(1) + "\n");
+    if (json_output()) {
+      print_json(report);
+      if (r.has_task && !r.success) throw ExitStatus{kExitTaskFailed, "task failed: the payload did not end inside the goal region"};
+      return;
+    }
     std::printf("tracking: position rms %.2f mm, max %.2f mm; orientation rms %.2f deg, max %.2f deg\n",
                 report["position_rms_mm"].get<double>(), report["position_max_mm"].get<double>(),
                 report["orientation_rms_deg"].get<double>(), report["orientation_max_deg"].get<double>());

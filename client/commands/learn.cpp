@@ -5,6 +5,7 @@
 
 #include "client/cli_values.hpp"
 #include "client/commands/commands.hpp"
+#include "client/output.hpp"
 #include "client/files.hpp"
 #include "core/error.hpp"
 #include "core/json_codec.hpp"
@@ -54,6 +55,9 @@ void run(const LearnOptions& o) {
   const Skill skill = learn_from_file(o.demo, params);
   write_file_atomically(o.output, to_json(skill).dump(1) + "\n");
   const SkillQuality& q = skill.quality;
+  if (json_output())
+    return print_json({{"skill", o.output}, {"demo_samples", skill.demo_samples}, {"tau", skill.tau},
+                       {"quality", to_json(skill)["quality"]}});
   std::string filtered;
   if (q.filtered_rmse)
     filtered = ", " + std::to_string(*skill.params.filter_window) + "-sample mean filtered demo: RMSE " +

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "client/commands/commands.hpp"
+#include "client/output.hpp"
 #include "client/commands/rollout_options.hpp"
 #include "client/files.hpp"
 #include "core/error.hpp"
@@ -29,6 +30,9 @@ Skill load_skill(const std::string& path) {
 }
 
 void run(const Options& o) {
+  const bool to_stdout = o.output.empty() || o.output == "-";
+  if (json_output() && to_stdout)
+    throw InputError("--json", "prints a summary on stdout: give the trajectory a file with -o");
   const SkillModel model(load_skill(o.skill));
   const RolloutRequest req = rollout_request(o.rollout);
   Trajectory traj;
@@ -42,10 +46,14 @@ void run(const Options& o) {
   std::string format = o.format;
   if (format.empty()) format = o.output.ends_with(".json") ? "json" : "csv";
   const std::string text = format == "json" ? to_json(traj).dump() + "\n" : trajectory_to_csv(traj);
-  if (o.output.empty() || o.output == "-")
+  if (to_stdout)
     std::cout << text;
   else
     write_file_atomically(o.output, text);
+  if (json_output())
+    return print_json({{"trajectory", o.output}, {"samples", traj.size()}, {"duration", traj.samples.back().t},
+                       {"tau", req.duration.value_or(model.skill().tau)}, {"goal_distance", traj.goal_distance},
+                       {"reached_goal", traj.reached_goal}});
   std::fprintf(stderr, "%zu samples over %.3f s (tau %.3f s), final distance to goal %.4f mm%s\n", traj.size(),
                traj.samples.back().t, req.duration.value_or(model.skill().tau), traj.goal_distance * 1000,
                traj.reached_goal ? "" : " (goal tolerance not reached after settling)");

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "client/commands/commands.hpp"
+#include "client/output.hpp"
 #include "core/error.hpp"
 #include "learn/synth/synth_writer.hpp"
 
@@ -29,6 +30,8 @@ void run(const SynthCli& c) {
   const auto frames = synth::sample_script(keys, c.options.fps);
   const auto n = synth::write_synth_recording(frames, c.options, c.out,
                                               c.script == "paper" ? synth::paper_scene(frames) : std::vector<std::vector<synth::SceneBox>>{});
+  if (json_output())
+    return print_json({{"recording", c.out}, {"frames", n}, {"duration", frames.back().t}, {"fps", c.options.fps}});
   std::fprintf(stderr, "synthesized %zu frames (%.1f s at %g fps) into %s\n", n, frames.back().t, c.options.fps, c.out.c_str());
 }
 

@@ -10,6 +10,7 @@
 
 #include "client/cli_values.hpp"
 #include "client/commands/commands.hpp"
+#include "client/output.hpp"
 #include "client/files.hpp"
 #include "core/error.hpp"
 #include "core/json_codec.hpp"
@@ -78,10 +79,18 @@ void run(const TrackOptions& o) {
     if (!o.output.empty()) write_file_atomically(o.output, track);
     if (!o.plot.empty())
       write_file_atomically(o.plot, track_plot_svg(result.raw, result.track, std::filesystem::path(o.recording).filename().string()));
-    if (o.report) std::cout << result.report.to_json().dump(1) << "\n";
-    else if (o.output.empty()) std::cout << track;
+    if (json_output()) {
+      // One document: the report, and the track itself unless it went to a file.
+      Json doc = {{"report", result.report.to_json()}, {"track", o.output.empty() ? Json(to_json(result.track)) : Json(o.output)}};
+      print_json(doc);
+    } else if (o.report) {
+      std::cout << result.report.to_json().dump(1) << "\n";
+    } else if (o.output.empty()) {
+      std::cout << track;
+    }
   } catch (const ExtractionError& e) {
-    if (o.report) std::cout << e.report().to_json().dump(1) << "\n";
+    if (json_output()) print_json({{"report", e.report().to_json()}, {"track", nullptr}});
+    else if (o.report) std::cout << e.report().to_json().dump(1) << "\n";
     throw;
   }
 }

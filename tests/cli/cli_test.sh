@@ -92,6 +92,20 @@ PY
 import json,sys
 d=json.load(open(sys.argv[1])); d['samples'][60]['t']=0.1; json.dump(d,open(sys.argv[2],'w'))" "$work/track.json" "$work/track-bad.json"
 
+# --json: one JSON document on stdout, for scripts.
+# json_has FILE KEY...: FILE is one JSON object with every KEY.
+json_has() {
+  /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if all(k in d for k in sys.argv[2:]) else 1)" "$@"
+}
+"$mimic" learn "$example" -o "$work/skill-j.json" --json >"$work/j" 2>/dev/null && json_has "$work/j" skill tau quality demo_samples \
+  && pass || fail "learn --json: $(cat "$work/j")"
+"$mimic" rollout "$work/skill.json" --start 0.37,-0.34,0.22 -o "$work/tj.csv" --json >"$work/j" 2>/dev/null \
+  && json_has "$work/j" trajectory samples duration goal_distance reached_goal && pass || fail "rollout --json: $(cat "$work/j")"
+"$mimic" --json execute --trajectory "$work/tj.csv" --scene none >"$work/j" 2>/dev/null && json_has "$work/j" position_rms_mm \
+  && pass || fail "execute --json: $(cat "$work/j")"
+"$mimic" synth random "$work/synth.zip" --duration 1 --json >"$work/j" 2>/dev/null && json_has "$work/j" recording frames fps \
+  && pass || fail "synth --json: $(cat "$work/j")"
+
 # --- bad input: one line, non-zero exit, nothing written -----------------------------------------
 printf 't,x,y,z\n0,0.1,0.2,0.3\n0.1,0.1,oops,0.3\n' >"$work/malformed.csv"
 expect_error "malformed csv" "line 3, column y" "$work/out.json" -- learn "$work/malformed.csv" -o "$work/out.json"
@@ -123,6 +137,7 @@ expect_error "track learned with another feature" "orientation_feature" "$work/o
 import json,sys
 d=json.load(open(sys.argv[1])); d['filter_window']=10; json.dump(d,open(sys.argv[2],'w'))" "$work/track.json" "$work/track-smoothed.json"
 expect_error "smoothed track with another window" "filter_window" "$work/out.json" -- learn "$work/track-smoothed.json" --filter-window 5 -o "$work/out.json"
+expect_error "rollout --json to stdout" "--json: prints a summary on stdout" "$work/none" -- rollout "$work/skill.json" --start 0.4,0.1,0.2 --json
 expect_error "no subcommand" "subcommand" "$work/none" --
 
 echo "$passed passed, $failed failed"

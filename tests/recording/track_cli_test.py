@@ -73,6 +73,13 @@ with tempfile.TemporaryDirectory() as work:
           "the track carries the 21 3D landmarks")
     check(report["jitter_mm"]["filtered"] < report["jitter_mm"]["raw"], "the filter reduces jitter")
     check(json.load(open(out))["filter_window"] == 10, "track written with the filter window")
+    # --json: one document, the report and the track (or the file it went to).
+    r = track(folder, "--json")
+    doc = json.loads(r.stdout) if r.returncode == 0 else {}
+    check(doc.get("report", {}).get("frames_total") == 12 and len(doc.get("track", {}).get("samples", [])) == 12,
+          f"--json: report and track in one document: {r.stderr}")
+    r = track(folder, "--json", "-o", os.path.join(work, "j.json"))
+    check(r.returncode == 0 and json.loads(r.stdout)["track"] == os.path.join(work, "j.json"), "--json with -o names the file")
 
     tum = make(os.path.join(work, "tum"), "--layout", "tum")
     r = track(tum, "--filter-window", "1")
