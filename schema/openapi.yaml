@@ -285,61 +285,6 @@ tags:
   - {name: trajectories, description: "Trajectories for new start and goal poses."}
   - {name: tokens, description: "API tokens with scopes (read, write, admin); an admin token manages them."}
 paths:
-  /v1/tokens:
-    post:
-      operationId: createToken
-      tags: [tokens]
-      summary: Issue a token (its secret is in this reply only; the server keeps its sha256)
-      requestBody:
-        required: true
-        content:
-          application/json:
-            schema:
-              type: object
-              required: [name, scope]
-              additionalProperties: false
-              properties:
-                name: {type: string, minLength: 1, maxLength: 200, description: "Who or what holds it."}
-                scope: {enum: [read, write, admin]}
-            example: {name: robot-3, scope: read}
-      responses:
-        "201":
-          description: Issued.
-          headers: {Location: {schema: {type: string}}}
-          content: {application/json: {schema: {$ref: "#/components/schemas/TokenIssued"}}}
-        "400": {$ref: "#/components/responses/Error"}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
-        "409": {$ref: "#/components/responses/Error"}
-    get:
-      operationId: listTokens
-      tags: [tokens]
-      summary: Every token issued, revoked ones included (no secrets)
-      responses:
-        "200":
-          description: The tokens, oldest first.
-          content:
-            application/json:
-              schema:
-                type: object
-                required: [tokens]
-                properties: {tokens: {type: array, items: {$ref: "#/components/schemas/Token"}}}
-              example: {tokens: [{id: 3f9c2a71b0de, name: robot-3, scope: read, created_at: "2026-12-18T08:00:00.000Z", revoked_at: null}]}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
-        "409": {$ref: "#/components/responses/Error"}
-  /v1/tokens/{id}:
-    parameters: [{name: id, in: path, required: true, schema: {type: string}, example: 3f9c2a71b0de}]
-    delete:
-      operationId: revokeToken
-      tags: [tokens]
-      summary: Revoke a token (at once on this instance, within 5 s on others; revoking again changes nothing)
-      responses:
-        "204": {description: Revoked.}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
-        "404": {$ref: "#/components/responses/Error"}
-        "409": {$ref: "#/components/responses/Error"}
   /healthz:
     get:
       operationId: getHealth
@@ -949,3 +894,58 @@ paths:
         "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
+  /v1/tokens:
+    post:
+      operationId: createToken
+      tags: [tokens]
+      summary: Issue a token (its secret is in this reply only; the server keeps its sha256)
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [name, scope]
+              additionalProperties: false
+              properties:
+                name: {type: string, minLength: 1, maxLength: 200, description: "Who or what holds it."}
+                scope: {enum: [read, write, admin]}
+            example: {name: robot-3, scope: read}
+      responses:
+        "201":
+          description: Issued.
+          headers: {Location: {schema: {type: string}}}
+          content: {application/json: {schema: {$ref: "#/components/schemas/TokenIssued"}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+    get:
+      operationId: listTokens
+      tags: [tokens]
+      summary: Every token issued, revoked ones included (no secrets)
+      responses:
+        "200":
+          description: The tokens, oldest first.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [tokens]
+                properties: {tokens: {type: array, items: {$ref: "#/components/schemas/Token"}}}
+              example: {tokens: [{id: 3f9c2a71b0de, name: robot-3, scope: read, created_at: "2026-12-18T08:00:00.000Z", revoked_at: null}]}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+  /v1/tokens/{id}:
+    parameters: [{name: id, in: path, required: true, schema: {type: string}, example: 3f9c2a71b0de}]
+    delete:
+      operationId: revokeToken
+      tags: [tokens]
+      summary: Revoke a token (at once on this instance, within 5 s on others; revoking again changes nothing)
+      responses:
+        "204": {description: Revoked.}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
