@@ -236,6 +236,8 @@ components:
         goal_tolerance: {type: number}
         continue_past_tau: {type: boolean}
         max_overtime: {type: number}
+        start_time: {type: number, description: "Seconds into the movement where the rollout begins, from start (ROS dmp's t_0)."}
+        segment: {type: number, description: "Seconds of trajectory from start_time (ROS dmp's seg_length); default to the end."}
     LibraryExport:
       type: object
       required: [kind, schema_version, library, skills]
@@ -833,6 +835,8 @@ paths:
         - {name: goal_tolerance, in: query, description: "Metres: at tau the rollout stops if this close to the goal, else it settles (max_overtime). The distance left is in goal_distance (JSON) and the X-Mimic-Goal-Distance header.", schema: {type: number, minimum: 0.000001, maximum: 1, default: 0.001}}
         - {name: continue_past_tau, in: query, schema: {type: boolean, default: true}}
         - {name: max_overtime, in: query, description: "Settling past tau, in units of tau.", schema: {type: number, minimum: 0, maximum: 2, default: 0.1}}
+        - {name: start_time, in: query, description: "Seconds into the movement where the rollout begins (ROS dmp's t_0): the phase, forcing and gripper schedule start there, from start and start_velocity (the robot's state then); sample times run from it. Below the duration.", schema: {type: number, minimum: 0, maximum: 3600, default: 0}}
+        - {name: segment, in: query, description: "Seconds of trajectory from start_time (ROS dmp's seg_length); default to the end.", schema: {type: number, minimum: 0.0001, maximum: 3600}}
         - {name: format, in: query, schema: {enum: [json, csv, msgpack, svg]}, description: "Or the Accept header. svg: the paper's Fig. 5, X, Y, Z, yaw, pitch, roll and gripper over time beside the demonstration the version learned from, and its thumb-index distance."}
         - name: precision
           in: query

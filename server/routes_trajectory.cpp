@@ -72,6 +72,8 @@ RolloutRequest request_from_query(const Request& r) {
   req.goal_tolerance = q.number("goal_tolerance", 1e-6, 1).value_or(req.goal_tolerance);
   req.continue_past_tau = q.boolean("continue_past_tau").value_or(true);
   req.max_overtime = q.number("max_overtime", 0, 2).value_or(req.max_overtime);
+  req.start_time = q.number("start_time", 0, 3600).value_or(0);  // below the duration: the rollout's 422
+  req.segment = q.number("segment", 1e-4, 3600);
   return req;
 }
 
@@ -94,6 +96,8 @@ RolloutRequest request_from_json(const Json& j, const std::string& path) {
     else if (key == "goal_tolerance") req.goal_tolerance = number(value, f);
     else if (key == "continue_past_tau") req.continue_past_tau = boolean(value, f);
     else if (key == "max_overtime") req.max_overtime = number(value, f);
+    else if (key == "start_time") req.start_time = number(value, f);
+    else if (key == "segment") req.segment = number(value, f);
     else throw InputError(f, "is not a trajectory request field");
   }
   if (!req.start) throw InputError(join(path, "start"), "is required");
@@ -165,8 +169,8 @@ void add_trajectory_routes(Router& router, App& app) {
     const Resolved skill = resolve(app, r.param("lib"), r.param("skill"), q.integer("version", 1, INT64_MAX), q.text("alias"));
     for (const auto& [key, value] : r.query) {
       static const std::set<std::string> known = {"start", "goal", "start_velocity", "start_orientation", "goal_orientation", "duration", "tau", "dt",
-                                                  "goal_tolerance", "continue_past_tau", "max_overtime", "format", "version", "alias",
-                                                  "precision"};
+                                                  "goal_tolerance", "continue_past_tau", "max_overtime", "start_time", "segment",
+                                                  "format", "version", "alias", "precision"};
       if (!known.count(key))
         throw ApiError(http::status::bad_request, "invalid_parameter", "unknown query parameter '" + key + "'", key);
     }

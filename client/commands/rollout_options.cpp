@@ -31,6 +31,9 @@ void add_rollout_options(CLI::App* cmd, RolloutOptions& o, PointsNeeded needed) 
   cmd->add_option("--goal-tolerance", o.goal_tolerance, "Stop at tau when this close, else settle, m (default 0.001)");
   cmd->add_option("--max-overtime", o.max_overtime, "Settle past tau for at most this many tau (default 0.1)");
   cmd->add_flag("--stop-at-tau", o.stop_at_tau, "Stop at t = tau even if the goal is not reached");
+  cmd->add_option("--start-time", o.start_time,
+                  "Begin this many seconds into the movement, from --start (ROS dmp's t_0: replanning mid-motion)");
+  cmd->add_option("--segment", o.segment, "Only this many seconds of trajectory from the start time (ROS dmp's seg_length)");
 }
 
 RolloutRequest rollout_request(const RolloutOptions& o) {
@@ -45,6 +48,8 @@ RolloutRequest rollout_request(const RolloutOptions& o) {
   if (o.goal_tolerance) req.goal_tolerance = *o.goal_tolerance;
   if (o.max_overtime) req.max_overtime = *o.max_overtime;
   req.continue_past_tau = !o.stop_at_tau;
+  if (o.start_time) req.start_time = *o.start_time;
+  req.segment = o.segment;
   return req;
 }
 
@@ -63,6 +68,8 @@ std::string rollout_query(const RolloutOptions& o) {
   number("dt", o.dt);
   number("goal_tolerance", o.goal_tolerance);
   number("max_overtime", o.max_overtime);
+  number("start_time", o.start_time);
+  number("segment", o.segment);
   if (o.stop_at_tau) q += "&continue_past_tau=false";
   return q;
 }

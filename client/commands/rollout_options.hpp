@@ -13,7 +13,7 @@ namespace mimic::cli {
 
 struct RolloutOptions {
   std::string start, goal, start_velocity, start_orientation, goal_orientation;
-  std::optional<double> duration, dt, goal_tolerance, max_overtime;
+  std::optional<double> duration, dt, goal_tolerance, max_overtime, start_time, segment;
   bool stop_at_tau = false;
 };
 

@@ -48,8 +48,13 @@ void Rollout::reset(const RolloutRequest& r) {
     throw InputError("max_overtime", "must be in [0, 2] (units of the duration)");
   if (!std::isfinite(r.max_substep) || r.max_substep < 1e-5 || r.max_substep > 0.1)
     throw InputError("max_substep", "must be between 0.00001 and 0.1 seconds");
-  const double span = r.continue_past_tau ? tau * (1 + r.max_overtime) : tau;
-  const double samples = std::floor(span / r.dt + 1e-9) + 1;
+  if (!std::isfinite(r.start_time) || r.start_time < 0 || r.start_time >= tau)
+    throw InputError("start_time", "must be in [0, duration) seconds");
+  if (r.segment && (!std::isfinite(*r.segment) || *r.segment < r.dt || *r.segment > 3600))
+    throw InputError("segment", "must be at least dt and at most 3600 seconds");
+  const double span = (r.continue_past_tau ? tau * (1 + r.max_overtime) : tau) - r.start_time;
+  double samples = std::floor(span / r.dt + 1e-9) + 1;
+  if (r.segment) samples = std::min(samples, std::floor(*r.segment / r.dt + 1e-9) + 1);
   if (samples > static_cast<double>(r.max_samples))
     throw InputError("dt", "duration / dt gives " + std::to_string(static_cast<long long>(samples)) +
                                " samples, more than the limit of " + std::to_string(r.max_samples));
@@ -91,7 +96,7 @@ void Rollout::reset(const RolloutRequest& r) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) transform_(i, j) = scaling.transform(i, j);
   residual_ = padded(scaling.residual);
-  on_time_ = static_cast<std::size_t>(std::floor(tau / r.dt + 1e-9)) + 1;
+  on_time_ = static_cast<std::size_t>(std::floor((tau - r.start_time) / r.dt + 1e-9)) + 1;
   capacity_ = static_cast<std::size_t>(samples);
 
   const Quat q_start = r.start_orientation ? r.start_orientation->normalized()
@@ -109,15 +114,16 @@ void Rollout::reset(const RolloutRequest& r) {
     euler_scale_ = K_ * (euler_goal_ - euler_start_);
   }
 
-  t_ = 0;
-  s_ = 1;
+  t_ = r.start_time;
+  const double u0 = t_ * inv_tau_;
+  s_ = std::exp(-model_->basis().alpha_s() * u0);
   x_ = padded(start_);
   v_ = padded(tau * r.start_velocity.value_or(Vec3::Zero()));  // the state is tau x'.
   eta_.setZero();
   q_error_ = q_goal_ * q_start.conjugate();
   euler_ = euler_start_;
   euler_tau_rate_.setZero();
-  model_->forcing(0, f_now_);
+  model_->forcing(u0, f_now_);
   // The orientation step's coefficients (substep() derives them); eta starts at rest.
   const double half = 0.5 * h_over_tau_;
   const double a = verlet_damping_ * (1 - half * D_);
@@ -127,7 +133,7 @@ void Rollout::reset(const RolloutRequest& r) {
   eta_from_spring_ = half * verlet_damping_;
   half_step_ = dmp_orientation_ ? Vec3(half * half * orientation_spring(f_now_)) : Vec3::Zero();
   map_ = step_map(K_, D_, tau_, h_, rk4_);
-  c_now_ = drive(0, s_, f_now_);
+  c_now_ = drive(u0, s_, f_now_);
   euler_drive_now_ = euler_orientation_ ? euler_drive(s_, f_now_) : Vec3::Zero();
   grip_events_ = sk.grip_events;
   next_grip_ = 0;
@@ -214,7 +220,7 @@ void Rollout::substep() {
 
 void Rollout::emit(TrajectorySample& out) {
   const double u = t_ * inv_tau_;
-  out.t = static_cast<double>(emitted_) * request_.dt;
+  out.t = request_.start_time + static_cast<double>(emitted_) * request_.dt;
   out.position = x_.head<3>();
   out.velocity = v_.head<3>() * inv_tau_;
   out.acceleration = ((c_now_ - K_ * x_ - D_ * v_) * (inv_tau_ * inv_tau_)).head<3>();

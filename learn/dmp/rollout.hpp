@@ -36,6 +36,12 @@ struct RolloutRequest {
   std::optional<Quat> goal_orientation;   // only with orientation=dmp or euler
   std::optional<double> duration;         // tau in seconds; default: the demo's duration
   double dt = 0.01;
+  // Seconds into the movement where this rollout begins (ROS dmp's t_0): the phase, the forcing
+  // and the gripper schedule start there, from `start` and `start_velocity` (the robot's state
+  // then); sample times run from start_time. In [0, duration).
+  double start_time = 0;
+  // Seconds of output from start_time (ROS dmp's seg_length); none: to the end.
+  std::optional<double> segment;
   // At tau the rollout stops if within goal_tolerance of the goal; otherwise it settles for at
   // most max_overtime * tau more (a robot has no use for seconds of sub-millimetre creeping).
   double goal_tolerance = 1e-3;  // metres

@@ -311,6 +311,12 @@ class Api(ServerTestCase):
         moving = self.call("GET", base + "&start_velocity=0.1,0,-0.05", status=200).json()
         self.assertEqual(moving["velocity"][0], [0.1, 0, -0.05])
         self.assertEqual(self.call("GET", base + "&start_velocity=30,0,0", status=422).json()["field"], "start_velocity")
+        # ...and a start time and segment (t_0, seg_length): samples timed from it, that long.
+        window = self.call("GET", base + "&start_time=1.5&segment=0.5&dt=0.01", status=200).json()
+        self.assertEqual((window["t"][0], len(window["t"])), (1.5, 51))
+        self.assertAlmostEqual(window["t"][-1], 2.0, places=9)
+        self.assertEqual(self.call("GET", base + "&start_time=99", status=422).json()["field"], "start_time")
+        self.assertEqual(self.call("GET", base + "&segment=0", status=400).json()["field"], "segment")
         mp = self.call("GET", base + "&format=msgpack", status=200)
         self.assertEqual(mp.headers["content-type"], "application/msgpack")
         self.call("GET", base + "&duration=8&dt=0.004&continue_past_tau=false", status=200)
@@ -373,9 +379,12 @@ class Api(ServerTestCase):
         single = self.call("GET", f"/v1/libraries/paper/skills/sponge-to-box/trajectory?start={q(PAIRS[1][0])}&goal={q(PAIRS[1][1])}&alias=stable", status=200).json()
         self.assertEqual(out["trajectories"][1], single)
         knobs = {"alias": "stable", "requests": [{"start": list(PAIRS[0][0]), "goal": list(PAIRS[0][1]), "tau": 5,
-                                                  "start_velocity": [0.1, 0, -0.05]}]}
-        moving = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/trajectories", knobs, 200).json()["trajectories"][0]
+                                                  "start_velocity": [0.1, 0, -0.05]},
+                                                 {"start": list(PAIRS[0][0]), "goal": list(PAIRS[0][1]), "start_time": 1,
+                                                  "segment": 0.2}]}
+        moving, window = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/trajectories", knobs, 200).json()["trajectories"]
         self.assertEqual((moving["velocity"][0], moving["t"][-1] >= 5), ([0.1, 0, -0.05], True))
+        self.assertEqual((window["t"][0], len(window["t"])), (1, 21))
         self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/trajectories", {"requests": []}, 400)
         err = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/trajectories",
                         {"requests": [{"start": [0, 0, 0]}]}, 422).json()

@@ -1,6 +1,8 @@
 // The DMPs: accuracy targets, formulations as intended, time semantics, orientation, gripper.
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
@@ -528,6 +530,57 @@ TEST(Dmp, RidgeFitsTheForcingTargetInClosedForm) {
     const Eigen::VectorXd w = gram.ldlt().solve(A.transpose() * F) / (q.pos(q.tau)[axis] - q.x0[axis]);
     for (int i = 0; i < p.bases; ++i)
       EXPECT_NEAR(s.position_weights(axis, i), w[i], 1e-6 * std::max(1.0, std::abs(w[i]))) << "axis " << axis << " basis " << i;
+  }
+}
+
+TEST(Dmp, AStartTimeAndSegmentPlanFromMidMotion) {
+  // Replanning mid-motion (ROS dmp's t_0 and seg_length): from the state a full rollout has at
+  // t0, the plan starts at t0 with that state, the phase and gripper of t0, covers the segment
+  // asked for, and, planned to the end, still arrives; at t0 = 0 it is the full rollout itself.
+  const Skill s = learn_skill(fixtures::smooth_demo(), LearnParams{});
+  const SkillModel model(s);
+  ASSERT_EQ(s.grip_events.size(), 2u);
+  RolloutRequest r = shifted(s);
+  const Trajectory full = rollout(model, r);
+  const auto k = static_cast<std::size_t>(std::lround(0.6 / r.dt));  // t0 = 0.6 s
+  const TrajectorySample& at = full.samples[k];
+  RolloutRequest mid = r;
+  mid.start = at.position;
+  mid.start_velocity = at.velocity;
+  mid.start_time = at.t;
+  mid.segment = 0.5;
+  const Trajectory seg = rollout(model, mid);
+  ASSERT_EQ(seg.size(), static_cast<std::size_t>(std::lround(0.5 / r.dt)) + 1);
+  EXPECT_DOUBLE_EQ(seg.samples.front().t, at.t);
+  EXPECT_NEAR(seg.samples.back().t, at.t + 0.5, 1e-12);
+  EXPECT_LT((seg.samples.front().position - at.position).norm(), 1e-15);
+  EXPECT_LT((seg.samples.front().velocity - at.velocity).norm(), 1e-12);
+  for (std::size_t i = 0; i < seg.size(); ++i)  // the same gripper schedule, by time
+    EXPECT_EQ(seg.samples[i].gripper, full.samples[k + i].gripper) << "t " << seg.samples[i].t;
+  // Planned to the end, it arrives. (It is not the full plan's remainder: as in ROS dmp, the
+  // start -> goal scaling is taken from the state given, docs/dmp.md#replanning.)
+  mid.segment.reset();
+  const Trajectory rest = rollout(model, mid);
+  EXPECT_LT((rest.samples.back().position - *r.goal).norm(), 1e-3);
+  EXPECT_NEAR(rest.samples.back().t, full.samples.back().t, 0.2);
+  RolloutRequest zero = r;
+  zero.start_time = 0;
+  zero.segment = 100;
+  const Trajectory same = rollout(model, zero);
+  ASSERT_EQ(same.size(), full.size());
+  EXPECT_EQ(same.samples.back().position, full.samples.back().position);
+  // Out of range: named.
+  for (const auto& [t0, segment, field] : {std::tuple{s.tau, 1.0, "start_time"}, std::tuple{-0.1, 1.0, "start_time"},
+                                           std::tuple{0.0, 0.0, "segment"}}) {
+    RolloutRequest bad = r;
+    bad.start_time = t0;
+    bad.segment = segment;
+    try {
+      rollout(model, bad);
+      FAIL() << field;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), field);
+    }
   }
 }
 
