@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Extraction throughput (issue: scale-out): JOBS uploads of the paper's synthesized RGB-D
-# demonstration (mimic synth paper, 207 frames), each its own demo and extraction job, done by
+# demonstration (mimic synth paper, 104 frames), each its own demo and extraction job, done by
 # one mimicd on PostgreSQL and then by INSTANCES of them on one database and recordings folder
 # (the uploads spread round-robin). Prints the wall time until every job is done, and jobs/min.
 # Extraction is CPU-bound: on 2 cores more instances share the same cores.
@@ -44,7 +44,8 @@ run() {  # run N: N instances on a new database; the wall time of $jobs extracti
   for id in "${ids[@]}"; do
     for _ in $(seq 6000); do  # 10 min at most
       state=$(curl -sf "http://127.0.0.1:${ports[0]}/v1/jobs/$id" | /usr/bin/python3 -c 'import json, sys; print(json.load(sys.stdin)["state"])')
-      [[ $state == done || $state == failed ]] && break
+      [[ $state == failed ]] && { echo "scale_out_jobs: job $id failed" >&2; exit 1; }
+      [[ $state == done ]] && break
       sleep 0.1
     done
   done

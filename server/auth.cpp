@@ -13,7 +13,7 @@ namespace {
 constexpr std::size_t kIdHex = 12, kSecretHex = 64;  // 48 and 256 random bits
 
 // Constant time in the contents: the time taken does not tell how much of a guess was right.
-bool same(std::string_view a, std::string_view b) {
+bool constant_time_equal(std::string_view a, std::string_view b) {
   unsigned diff = a.size() == b.size() ? 0u : 1u;
   for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) diff |= static_cast<unsigned>(a[i] ^ b[i]);
   return diff == 0;
@@ -55,20 +55,28 @@ const char* to_string(Scope s) {
 }
 
 Authenticator::Authenticator(storage::SkillStore& store, std::string admin_token)
-    : store_(store), admin_token_(std::move(admin_token)) {}
+    : store_(store), enabled_(!admin_token.empty()), admin_sha256_(enabled_ ? sha256_hex(admin_token) : "") {}
 
 std::optional<storage::TokenRow> Authenticator::lookup(const std::string& id) {
   const auto now = std::chrono::steady_clock::now();
+  std::uint64_t generation = 0;
   {
     std::lock_guard lock(mutex_);
     if (auto it = known_.find(id); it != known_.end() && now - it->second.read_at < kRecheck) return it->second.row;
+    generation = revocations_;
   }
   auto row = store_.token(id);
   if (!row) return std::nullopt;  // unknown ids are not kept: a guesser cannot fill the map
-  std::lock_guard lock(mutex_);
-  if (known_.size() > 10000) known_.clear();
-  known_[id] = {*row, now};
-  return row;
+  {
+    std::lock_guard lock(mutex_);
+    if (revocations_ == generation) {
+      if (known_.size() > 10000) known_.clear();
+      known_[id] = {*row, now};
+      return row;
+    }
+  }
+  // A revocation here since the read may postdate it: read again, and keep nothing.
+  return store_.token(id);
 }
 
 std::optional<Scope> Authenticator::scope_of(std::string_view given) {
@@ -79,7 +87,8 @@ std::optional<Scope> Authenticator::scope_of(std::string_view given) {
   const std::size_t start = given.find_first_not_of(' ', space);
   if (scheme != "bearer" || start == std::string_view::npos) return std::nullopt;
   const std::string_view token = given.substr(start);
-  if (!admin_token_.empty() && same(token, admin_token_)) return Scope::admin;
+  // Digests compared, so the time taken does not depend on the admin token's length either.
+  if (enabled_ && constant_time_equal(sha256_hex(token), admin_sha256_)) return Scope::admin;
   // mimic_<id>_<secret>
   constexpr std::string_view kPrefix = "mimic_";
   if (token.size() != kPrefix.size() + kIdHex + 1 + kSecretHex || !token.starts_with(kPrefix) ||
@@ -89,7 +98,7 @@ std::optional<Scope> Authenticator::scope_of(std::string_view given) {
   const std::string_view secret = token.substr(kPrefix.size() + kIdHex + 1);
   if (!is_hex(id) || !is_hex(secret)) return std::nullopt;
   const auto row = lookup(id);
-  if (!row || row->revoked_at || !same(sha256_hex(secret), row->secret_sha256)) return std::nullopt;
+  if (!row || row->revoked_at || !constant_time_equal(sha256_hex(secret), row->secret_sha256)) return std::nullopt;
   return parse_scope(row->scope);
 }
 
@@ -104,6 +113,7 @@ storage::TokenRow Authenticator::revoke(const std::string& id) {
   auto row = store_.revoke_token(id);
   std::lock_guard lock(mutex_);
   known_.erase(id);
+  ++revocations_;
   return row;
 }
 

@@ -5,6 +5,7 @@
 // (reads; needed only with --token-for-reads), write (reads and writes), admin (all of that and
 // the tokens themselves). Without --token every request is allowed.
 #include <chrono>
+#include <cstdint>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -22,7 +23,7 @@ const char* to_string(Scope s);
 class Authenticator {
  public:
   Authenticator(storage::SkillStore& store, std::string admin_token);
-  bool enabled() const { return !admin_token_.empty(); }
+  bool enabled() const { return enabled_; }
   // The scope an Authorization header value grants; none for a missing, malformed, unknown or
   // revoked token. The scheme is case-insensitive (RFC 9110, 11.1), the token is not.
   std::optional<Scope> scope_of(std::string_view authorization);
@@ -46,9 +47,11 @@ class Authenticator {
   std::optional<storage::TokenRow> lookup(const std::string& id);
 
   storage::SkillStore& store_;
-  std::string admin_token_;
+  bool enabled_;
+  std::string admin_sha256_;
   std::mutex mutex_;
   std::unordered_map<std::string, Known> known_;
+  std::uint64_t revocations_ = 0;  // counts revocations here: a look-up racing one keeps nothing
 };
 
 }  // namespace mimic::server

@@ -97,6 +97,7 @@ class Session : public std::enable_shared_from_this<Session> {
       if (auto refused = app_.admit_upload(req_, length.value_or(0))) return reply(*refused, true);
       upload_slot_ = true;
       upload_received_ = 0;
+      upload_watches_space_ = !length;
       upload_started_ = std::chrono::steady_clock::now();
       upload_path_ = app_.data().new_upload_path();
       upload_fd_ = ::open(upload_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -172,6 +173,14 @@ class Session : public std::enable_shared_from_this<Session> {
     if (ec) return close();  // the client went away or stalled: the partial file is removed
     const std::size_t got = kUploadChunk - upload_->get().body().size;
     if (got > 0 && !write_upload(upload_buffer_.get(), got)) return;
+    // A chunked upload's size was not known up front: the space kept free is watched as it grows.
+    if (upload_watches_space_ && app_.data().free_space() < app_.config().min_free_space) {
+      drop_upload();
+      return reply(error_response(http::status::insufficient_storage, "disk_full",
+                                  "the data folder is down to the " + std::to_string(app_.config().min_free_space) +
+                                      " bytes kept free; nothing was stored", "body"),
+                   true);
+    }
     if (upload_->is_done()) return finish_upload();
     if (too_slow()) {
       drop_upload();
@@ -297,6 +306,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::unique_ptr<char[]> upload_buffer_;
   std::optional<http::request_parser<http::buffer_body>> upload_;
   std::uint64_t upload_received_ = 0;
+  bool upload_watches_space_ = false;
   std::chrono::steady_clock::time_point upload_started_;
   bool upload_slot_ = false;
   int upload_fd_ = -1;

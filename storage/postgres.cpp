@@ -63,7 +63,16 @@ std::optional<std::int64_t> PgRows::optional_integer(int row, int col) const {
   return integer(row, col);
 }
 
-PgConnection::PgConnection(const std::string& url) : conn_(PQconnectdb(url.c_str())) {
+PgConnection::PgConnection(const std::string& url, std::initializer_list<std::pair<const char*, const char*>> options) {
+  // The URL as libpq's "dbname" (expanded), then the options, which override what it says.
+  std::vector<const char*> keys{"dbname"}, values{url.c_str()};
+  for (const auto& [k, v] : options) {
+    keys.push_back(k);
+    values.push_back(v);
+  }
+  keys.push_back(nullptr);
+  values.push_back(nullptr);
+  conn_ = PQconnectdbParams(keys.data(), values.data(), 1);
   if (PQstatus(conn_) != CONNECTION_OK) {
     const std::string msg = conn_ ? PQerrorMessage(conn_) : "out of memory";
     PQfinish(conn_);
@@ -146,6 +155,13 @@ void PgConnection::exec(const char* sql) {
 }
 
 void PgConnection::reset_if_broken() {
+  // An idle connection has nothing to read, unless its server ended the session (a restart, an
+  // administrator): then its last words and the close are waiting, and reading them marks the
+  // connection bad here, before any statement is sent on it.
+  if (PQstatus(conn_) == CONNECTION_OK && PQtransactionStatus(conn_) == PQTRANS_IDLE) {
+    pollfd fd{PQsocket(conn_), POLLIN, 0};
+    if (fd.fd >= 0 && ::poll(&fd, 1, 0) > 0) PQconsumeInput(conn_);
+  }
   if (PQstatus(conn_) == CONNECTION_OK) return;
   prepared_.clear();  // they were the old session's
   PQreset(conn_);

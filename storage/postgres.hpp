@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <unordered_map>
 
 #include "storage/skill_store.hpp"
@@ -61,7 +62,8 @@ class PgRows {
 
 class PgConnection {
  public:
-  explicit PgConnection(const std::string& url);
+  // `options`: libpq connection keywords on top of the URL's (e.g. keepalives_idle).
+  explicit PgConnection(const std::string& url, std::initializer_list<std::pair<const char*, const char*>> options = {});
   ~PgConnection();
   PgConnection(const PgConnection&) = delete;
   PgConnection& operator=(const PgConnection&) = delete;
@@ -70,7 +72,8 @@ class PgConnection {
   PgRows query(std::string_view sql, std::initializer_list<PgArg> args = {});
   // Statements without parameters, several allowed (migrations, BEGIN, COMMIT).
   void exec(const char* sql);
-  // After a dropped connection: reconnects (throws PgError of kind unavailable when it cannot).
+  // Before a connection is used again: reconnects when its session ended (a dropped connection,
+  // or one the server closed while it sat idle); throws PgError of kind unavailable when it cannot.
   void reset_if_broken();
   // For a connection that ran LISTEN: waits up to timeout_ms for notifications; how many came
   // (0 on a timeout). Throws PgError of kind unavailable when the connection is gone.

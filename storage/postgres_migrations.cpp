@@ -132,7 +132,8 @@ CREATE TABLE tokens (
   scope         TEXT NOT NULL CHECK (scope IN ('read', 'write', 'admin')),
   secret_sha256 TEXT NOT NULL,
   created_at    TEXT NOT NULL DEFAULT )sql" MIMIC_NOW R"sql(,
-  revoked_at    TEXT
+  revoked_at    TEXT,
+  seq           BIGINT GENERATED ALWAYS AS IDENTITY  -- the order they were issued in
 );
 )sql",
 };

@@ -13,7 +13,7 @@ PgResolutions::PgResolutions(std::string url) : url_(std::move(url)) {
 
 PgResolutions::~PgResolutions() {
   stopping_ = true;
-  listener_.join();  // its waits are bounded (250 ms)
+  listener_.join();  // its waits are bounded: 250 ms, a connect 5 s
 }
 
 std::string PgResolutions::key(const std::string& library, const std::string& skill, std::optional<std::int64_t> n,
@@ -75,7 +75,11 @@ void PgResolutions::listen() {
           continue;
         }
         last_try = std::chrono::steady_clock::now();
-        c = std::make_unique<PgConnection>(url_);
+        // It only ever waits, so a connection dropped without a word (a NAT, a firewall) would
+        // go unnoticed: TCP keepalives find it within ~10 s, and a connect gives up in 5 s.
+        c = std::make_unique<PgConnection>(url_, std::initializer_list<std::pair<const char*, const char*>>{
+                                                     {"connect_timeout", "5"}, {"keepalives", "1"}, {"keepalives_idle", "4"},
+                                                     {"keepalives_interval", "2"}, {"keepalives_count", "3"}});
         c->exec("LISTEN mimic_resolution");
         set_listening(true);  // from here on no change goes unheard
       }

@@ -76,6 +76,8 @@ class PgStore final : public SkillStore {
   TokenRow revoke_token(const std::string& id) override;
 
   std::int64_t database_bytes() override;
+  // True while this store hears the database's change notifications (and so keeps resolutions).
+  bool hears_changes() { return resolutions_->listening(); }
 
  private:
   class Lease;  // a pooled connection, returned on destruction

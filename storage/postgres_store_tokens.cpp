@@ -22,7 +22,7 @@ TokenRow PgStore::create_token(const std::string& id, const std::string& name, c
 
 std::vector<TokenRow> PgStore::tokens() {
   auto c = connection();
-  auto r = c->query(std::string("SELECT ") + rows::kTokenColumns + " FROM tokens ORDER BY created_at, id");
+  auto r = c->query(std::string("SELECT ") + rows::kTokenColumns + " FROM tokens ORDER BY seq");
   std::vector<TokenRow> out;
   for (int i = 0; i < r.size(); ++i) out.push_back(token_row(r, i));
   return out;

@@ -31,7 +31,8 @@ TokenRow SqliteStore::create_token(const std::string& id, const std::string& nam
 
 std::vector<TokenRow> SqliteStore::tokens() {
   auto db = connection();
-  auto st = db->prepare(std::string("SELECT ") + rows::kTokenColumns + " FROM tokens ORDER BY created_at, id");
+  // rowid: the order they were issued in.
+  auto st = db->prepare(std::string("SELECT ") + rows::kTokenColumns + " FROM tokens ORDER BY rowid");
   std::vector<TokenRow> out;
   while (st.step()) out.push_back(token_row(st));
   return out;

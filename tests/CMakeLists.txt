@@ -138,11 +138,11 @@ add_test(NAME api.recordings
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_recordings_api.py $<TARGET_FILE:mimicd>
     $<TARGET_FILE:make_test_recording> ${MIMIC_TESTDATA_DIR}/hands)
 set_tests_properties(api.recordings PROPERTIES TIMEOUT 600)
-# The same two API suites with mimicd on PostgreSQL (a database per server, tests/api/mimicd_harness.py).
 # A client made from the served OpenAPI document alone calls every route.
 add_test(NAME api.generated_client
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_generated_client.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(api.generated_client PROPERTIES TIMEOUT 300)
+# The same two API suites with mimicd on PostgreSQL (a database per server, tests/api/mimicd_harness.py).
 add_test(NAME api.mimicd_http_postgresql
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_api.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 add_test(NAME api.recordings_postgresql

@@ -48,7 +48,7 @@ void add_token_commands(CLI::App& app) {
 
   auto id = std::make_shared<std::string>();
   CLI::App* revoke = tokens->add_subcommand("revoke", "Revoke a token (at once on this instance, within 5 s on others)");
-  revoke->add_option("id", *id, "Token id (the part after mimic_, as `mimic tokens` lists it)")->required();
+  revoke->add_option("id", *id, "Token id (the 12 hex digits after mimic_, as `mimic tokens` lists it)")->required();
   revoke->callback([id, server] {
     HttpClient c = server->client();
     call(c, "DELETE", "/v1/tokens/" + url_encode(*id));

@@ -597,9 +597,13 @@ class Api(ServerTestCase):
                 stored = subprocess.run(["psql", s.database, "-At", "-c", "SELECT * FROM tokens"], check=True,
                                         capture_output=True, timeout=60).stdout
                 self.assertIn(issued["read"]["id"].encode(), stored)
-            else:
-                with open(os.path.join(s.data_dir, "mimic.db"), "rb") as f:
-                    stored = f.read()
+            else:  # the database and its write-ahead log, where fresh rows are
+                stored = b""
+                for name in ("mimic.db", "mimic.db-wal"):
+                    if os.path.exists(os.path.join(s.data_dir, name)):
+                        with open(os.path.join(s.data_dir, name), "rb") as f:
+                            stored += f.read()
+                self.assertIn(issued["read"]["id"].encode(), stored)
             for t in issued.values():
                 self.assertNotIn(t["token"].rsplit("_", 1)[1].encode(), stored)
             # A guessed secret for a real id, and a malformed token: 401.
@@ -609,11 +613,13 @@ class Api(ServerTestCase):
             # Revoked: refused at once; revoking again changes nothing; an unknown id is 404.
             self.call("DELETE", f"/v1/tokens/{issued['write']['id']}", status=204, server=s, headers=bearer["admin"])
             self.call("POST", "/v1/libraries", {"name": "lab2"}, 401, server=s, headers=bearer["write"])
+            first = self.call("GET", "/v1/tokens", status=200, server=s, headers=admin).json()["tokens"][1]["revoked_at"]
+            time.sleep(0.01)
             self.call("DELETE", f"/v1/tokens/{issued['write']['id']}", status=204, server=s, headers=admin)
             self.call("DELETE", "/v1/tokens/000000000000", status=404, server=s, headers=admin)
             after = self.call("GET", "/v1/tokens", status=200, server=s, headers=admin).json()["tokens"]
-            self.assertIsNotNone(after[1]["revoked_at"])
-            self.assertEqual(after[1]["revoked_at"], [t for t in after if t["id"] == issued["write"]["id"]][0]["revoked_at"])
+            self.assertEqual((after[1]["id"], after[1]["revoked_at"]), (issued["write"]["id"], first))
+            self.assertIsNotNone(first)
             self.error(self.call("POST", "/v1/tokens", {"name": "x", "scope": "root"}, server=s, headers=admin), 400, field="scope")
             self.error(self.call("POST", "/v1/tokens", {"scope": "read"}, server=s, headers=admin), 400, field="name")
             self.error(self.call("POST", "/v1/tokens", {"name": "x", "scope": "read", "ttl": 5}, server=s, headers=admin), 400, field="ttl")

@@ -121,7 +121,8 @@ class Instances(unittest.TestCase):
         # its lease at most a third of a lease before the kill.)
         self.assertGreater(claimed, LEASE / 2, "claimed while the dead instance's lease still ran")
         held = b.request("GET", f"/v1/jobs/{job}").json()["lease"]
-        self.assertNotEqual(held and held["owner"], lease["owner"])  # another instance's now
+        self.assertIsNotNone(held)
+        self.assertNotEqual(held["owner"], lease["owner"])  # another instance's now
         done = self.wait(b, job, 300)  # the extraction itself, from the start (slower when sanitized)
         self.assertEqual((done["state"], done["attempts"]), ("done", 2), done)
         self.assertIsNone(done["lease"])

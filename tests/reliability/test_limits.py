@@ -6,13 +6,16 @@ queue, path traversal, NaN/inf/huge numbers, wrong content types, bad tokens.
 Usage: test_limits.py MIMICD_BINARY EXAMPLE_CSV"""
 import os
 import re
+import shutil
 import socket
+import subprocess
 import sys
+import tempfile
 import time
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "api"))
-from mimicd_harness import ServerTestCase, read_reply  # noqa: E402
+from mimicd_harness import Server, ServerTestCase, read_reply  # noqa: E402
 
 MIMICD, EXAMPLE = sys.argv[1], sys.argv[2]
 CSV = open(EXAMPLE, "rb").read()
@@ -319,6 +322,35 @@ class ChunkedUploadLimit(ServerTestCase):
                          b"\r\n0\r\n\r\n")
             reply = read_reply(sock, 5)
         self.assertTrue(reply.startswith(b"HTTP/1.1 202"), reply[:300])
+
+    def test_a_chunked_upload_stops_at_the_space_kept_free(self):
+        # A 4 MB data folder keeping 1 MB free: a 6 MB chunked upload is admitted (its size is not
+        # known) and refused as the free space reaches the reserve; nothing is stored.
+        folder = tempfile.mkdtemp(prefix="mimic-small-disk-")
+        if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=4m", "tmpfs", folder], capture_output=True).returncode != 0:
+            os.rmdir(folder)
+            self.skipTest("cannot mount a tmpfs here (needs root)")
+        s = Server(MIMICD, data_dir=folder, args=["--min-free-space", str(1 << 20)])
+        try:
+            s.start()
+            with socket.create_connection(("127.0.0.1", s.port), timeout=10) as sock:
+                sock.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: x\r\nContent-Type: text/csv\r\n"
+                             b"Transfer-Encoding: chunked\r\n\r\n")
+                try:
+                    for _ in range(96):  # 6 MB in 64 KiB chunks
+                        sock.sendall(b"10000\r\n" + b"#" * 65536 + b"\r\n")
+                    sock.sendall(b"0\r\n\r\n")
+                except (BrokenPipeError, ConnectionResetError):
+                    pass
+                reply = read_reply(sock, 5)
+            self.assertTrue(reply.startswith(b"HTTP/1.1 507"), reply[:300])
+            self.assertIn(b"kept free; nothing was stored", reply)
+            self.assertEqual(os.listdir(os.path.join(folder, "uploads")), [])
+        finally:
+            s.stop()
+            s.close_log()
+            subprocess.run(["umount", folder], capture_output=True)
+            shutil.rmtree(folder, ignore_errors=True)
 
 
 if __name__ == "__main__":

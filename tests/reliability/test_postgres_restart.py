@@ -136,13 +136,15 @@ class PostgresRestart(unittest.TestCase):
             self.assertEqual(load.wrong, [], load.name)
             outage = [status for t, _, status in load.log if went_down < t < back]
             self.assertIn(503, outage, f"{load.name}: no request met the database down")
-            # Back by itself: from some moment after the restart on, every request succeeds.
+            # Back by itself: from its first success after the restart on, every request succeeds
+            # (a pooled connection whose session the restart ended is replaced before use).
             after = [(t, status) for t, _, status in load.log if t > back]
-            last_failure = max((t for t, status in after if status == 503), default=back)
-            self.assertLess(last_failure - back, BACK_WITHIN - 2,
-                            f"{load.name} still failed {last_failure - back:.1f} s after the database was back")
-            self.assertGreater(sum(1 for t, status in after if t > last_failure and status in (200, 201)), 10)
-
+            first = min((t for t, status in after if status in (200, 201)), default=None)
+            self.assertIsNotNone(first, f"{load.name}: nothing succeeded after the restart")
+            self.assertLess(first - back, BACK_WITHIN - 2, f"{load.name} failed for {first - back:.1f} s after the database was back")
+            late = [status for t, status in after if t > first and status != 200 and status != 201]
+            self.assertEqual(late, [], f"{load.name}: failures after it was serving again")
+            self.assertGreater(sum(1 for t, status in after if t > first), 10)
         for load in loads:
             lost = [name for name in load.acked if b.request("GET", f"/v1/libraries/{name}").status != 200]
             self.assertEqual(lost, [], f"{load.name}: acknowledged libraries lost")

@@ -44,7 +44,7 @@ restart() {
   local dir
   dir=$(cat "$state/cluster")
   halt "$dir"
-  sleep "${3:-0}"
+  sleep "${1:-0}"
   launch "$dir" "$(cat "$state/port")"
 }
 
@@ -67,7 +67,7 @@ start() {
 
 case $cmd in
   start) start ;;
-  restart) restart ;;
+  restart) restart "${3:-0}" ;;
   stop) stop ;;
   *) echo "postgres.sh: start, restart or stop" >&2; exit 2 ;;
 esac

@@ -594,9 +594,15 @@ TEST(PostgresStorage, ResolutionsStayCurrentWhenTheListeningConnectionIsCut) {
                        " AND query = 'LISTEN mimic_resolution'").integer(0, 0);
   };
   EXPECT_EQ(cut(), 2);  // a's and b's
+  const auto until = [](auto done) {
+    for (int i = 0; i < 500 && !done(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return done();
+  };
+  ASSERT_TRUE(until([&] { return !a.hears_changes(); })) << "the cut was not noticed";
+  // Not listening: nothing kept, so a change made meanwhile is what a resolves at once.
   b.set_alias("lab", "pick", "stable", 2);
-  EXPECT_EQ(resolved_soon(a, "stable", 2), 2);
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // both listening again (a retry a second)
+  EXPECT_EQ(a.resolve_version("lab", "pick", std::nullopt, "stable").number, 2);
+  ASSERT_TRUE(until([&] { return a.hears_changes(); })) << "not listening again";
   EXPECT_EQ(a.resolve_version("lab", "pick", std::nullopt, "stable").number, 2);
   b.set_alias("lab", "pick", "stable", 1);
   EXPECT_EQ(resolved_soon(a, "stable", 1), 1);
