@@ -49,6 +49,12 @@ class Session : public std::enable_shared_from_this<Session> {
  private:
   std::chrono::seconds timeout() const { return std::chrono::seconds(app_.config().request_timeout_s); }
 
+  Response upload_too_large() const {
+    return error_response(http::status::payload_too_large, "too_large",
+                          "the recording is larger than the upload limit of " +
+                              std::to_string(app_.config().upload_limit) + " bytes; nothing was stored", "body");
+  }
+
   void read_header() {
     header_.emplace();
     header_->header_limit(16 * 1024);
@@ -84,10 +90,7 @@ class Session : public std::enable_shared_from_this<Session> {
     if (app_.is_upload(req_)) {
       if (auto denied = app_.check_auth(req_)) return reply(*denied, true);  // before reading a byte of body
       const auto length = header_->content_length();  // none when chunked
-      if (length && *length > app_.config().upload_limit)
-        return reply(error_response(http::status::payload_too_large, "too_large",
-                                    "the recording is larger than the upload limit of " +
-                                        std::to_string(app_.config().upload_limit) + " bytes", "body"), true);
+      if (length && *length > app_.config().upload_limit) return reply(upload_too_large(), true);
       if (!length && !header_->chunked())
         return reply(error_response(http::status::length_required, "length_required",
                                     "an upload needs a body: a Content-Length, or Transfer-Encoding: chunked",
@@ -159,12 +162,9 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void on_upload(beast::error_code ec, std::size_t) {
     if (ec == http::error::need_buffer) ec = {};  // the piece is full
-    if (ec == http::error::body_limit) {
+    if (ec == http::error::body_limit) {  // chunked, past the limit as it streamed
       drop_upload();
-      return reply(error_response(http::status::payload_too_large, "too_large",
-                                  "the recording is larger than the upload limit of " +
-                                      std::to_string(app_.config().upload_limit) + " bytes; nothing was stored", "body"),
-                   true);
+      return reply(upload_too_large(), true);
     }
     if (ec && ec.category() == http::make_error_code(http::error::bad_chunk).category() && ec != http::error::partial_message) {
       drop_upload();
