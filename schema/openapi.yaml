@@ -188,7 +188,7 @@ components:
     Version:
       type: object
       additionalProperties: false
-      required: [library, skill, number, demo, params, quality, lineage, digest, created_at, description, tags]
+      required: [library, skill, number, demo, params, quality, lineage, digest, created_at, description, tags, archived]
       properties:
         library: {type: string}
         skill: {type: string}
@@ -208,6 +208,7 @@ components:
         lineage:
           type: object
           properties: {demo_id: {type: integer}, demo_name: {type: string}, recording_sha256: {type: string}}
+        archived: {type: boolean, description: "Kept and served by number, but never the latest for an unpinned request, and no alias points at it."}
         digest: {type: string, description: "sha256 of the skill document"}
         created_at: {type: string}
         description: {type: string, description: "What people say of this version (PATCH; the content above never changes)."}
@@ -273,6 +274,7 @@ components:
                     created_at: {type: string}
                     description: {type: string}
                     tags: {type: object, additionalProperties: {type: string}}
+                    archived: {type: boolean, default: false}
 security:
   - {}
   - bearer: []
@@ -657,6 +659,16 @@ paths:
         "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
+    delete:
+      operationId: deleteSkill
+      tags: [skills]
+      summary: Delete a skill with its versions, aliases and tags (refused while a job is learning it; its numbers may be learned again)
+      responses:
+        "204": {description: Deleted.}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
     patch:
       operationId: updateSkill
       tags: [skills]
@@ -751,7 +763,12 @@ paths:
     patch:
       operationId: updateVersion
       tags: [versions]
-      summary: Change a version's description or tags (replaced as a whole); its content is immutable
+      summary: Change a version's description or tags (replaced as a whole), or archive it; its content is immutable
+      description: |
+        An archived version is kept, and served when asked for by number (version=N), but an
+        unpinned request never gets it as the latest, and no alias may point at it: archiving a
+        version an alias points at is a 409 (move or delete the alias first), as is setting an
+        alias to an archived version. archived false restores it.
       requestBody:
         required: true
         content:
@@ -762,6 +779,7 @@ paths:
               properties:
                 description: {type: string}
                 tags: {type: object, additionalProperties: {type: string}}
+                archived: {type: boolean}
             example: {description: "passed the bin test on cell 3", tags: {validated: "2026-12-18"}}
       responses:
         "200": {description: The version., content: {application/json: {schema: {$ref: "#/components/schemas/Version"}}}}
@@ -769,6 +787,7 @@ paths:
         "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
         "415": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}/aliases/{alias}:
     parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}, {$ref: "#/components/parameters/alias"}]
@@ -805,6 +824,7 @@ paths:
         "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
     delete:
       operationId: deleteAlias
       tags: [aliases]

@@ -36,7 +36,8 @@ Json export_document(const storage::SkillStore::LibraryExport& e) {
                           {"lineage", Json::parse(v.lineage)},
                           {"created_at", v.created_at},
                           {"description", v.description},
-                          {"tags", Json::parse(v.tags)}});
+                          {"tags", Json::parse(v.tags)},
+                          {"archived", v.archived}});
     skills.push_back({{"name", s.skill.name},
                       {"description", s.skill.description},
                       {"created_at", s.skill.created_at},
@@ -92,6 +93,7 @@ storage::SkillStore::LibraryExport import_document(const Json& j) {
         for (const auto& [tk, tv] : v["tags"].items()) string(tv, join(join(vp, "tags"), tk));
         row.tags = v["tags"].dump();
       }
+      row.archived = v.contains("archived") && boolean(v["archived"], join(vp, "archived"));
       s.versions.push_back(std::move(row));
     }
     if (skills[i].contains("aliases"))
@@ -207,6 +209,10 @@ void add_library_routes(Router& router, App& app) {
   router.add(http::verb::get, "/v1/libraries/{lib}/skills/{skill}", [&store](Request& r) {
     return json_response(http::status::ok, skill_view(store.skill(lib_of(r), skill_of(r))));
   });
+  router.add(http::verb::delete_, "/v1/libraries/{lib}/skills/{skill}", [&store](Request& r) {
+    store.delete_skill(lib_of(r), skill_of(r));
+    return Response{http::status::no_content, "", "", {}};
+  });
   router.add(http::verb::patch, "/v1/libraries/{lib}/skills/{skill}", [&store](Request& r) {
     const std::string lib = lib_of(r), skill = skill_of(r);
     const Json body = json_body(r);
@@ -275,21 +281,29 @@ void add_library_routes(Router& router, App& app) {
     set_cache_headers(res, etag, false);
     return res;
   });
-  // What people say of a version: its description and tags (its content never changes).
+  // What people say of a version: its description and tags, and whether it is archived (its
+  // content never changes).
   router.add(http::verb::patch, "/v1/libraries/{lib}/skills/{skill}/versions/{n}", [&store](Request& r) {
     const std::string lib = lib_of(r), skill = skill_of(r);
     const std::int64_t n = version_of(r);
     const Json body = json_body(r);
     if (!body.is_object()) throw ApiError(http::status::bad_request, "invalid_json", "the body must be an object", "body");
     std::optional<std::string> description, tags;
+    std::optional<bool> archived;
     for (const auto& [k, v] : body.items()) {
       if (k == "description")
         description = text_field(body, "description", "", 10000);
       else if (k == "tags")
         tags = Json(tags_field(v)).dump();
+      else if (k == "archived" && v.is_boolean())
+        archived = v.get<bool>();
+      else if (k == "archived")
+        throw ApiError(http::status::bad_request, "invalid_field", "archived must be true or false", k);
       else
-        throw ApiError(http::status::bad_request, "invalid_field", k + " cannot be changed (description, tags): a version's content is immutable", k);
+        throw ApiError(http::status::bad_request, "invalid_field",
+                       k + " cannot be changed (description, tags, archived): a version's content is immutable", k);
     }
+    if (archived) store.set_archived(lib, skill, n, *archived);  // first: a refusal changes nothing
     store.update_version(lib, skill, n, description, tags);
     return json_response(http::status::ok, version_view(store.version(lib, skill, n), false));
   });

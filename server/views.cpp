@@ -69,7 +69,8 @@ Json version_view(const storage::VersionRow& v, bool include_skill) {
             {"digest", v.digest},
             {"created_at", v.created_at},
             {"description", v.description},
-            {"tags", Json::parse(v.tags)}};
+            {"tags", Json::parse(v.tags)},
+            {"archived", v.archived}};
   if (include_skill) j["skill_document"] = Json::parse(v.skill_json);
   return j;
 }

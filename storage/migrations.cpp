@@ -119,6 +119,10 @@ CREATE TABLE tokens (
   revoked_at    TEXT
 );
 )sql",
+    // 6: archived versions (storage/skill_store.hpp: set_archived).
+    R"sql(
+ALTER TABLE versions ADD COLUMN archived INTEGER NOT NULL DEFAULT 0;
+)sql",
 };
 
 #undef MIMIC_NOW

@@ -136,6 +136,10 @@ CREATE TABLE tokens (
   seq           BIGINT GENERATED ALWAYS AS IDENTITY  -- the order they were issued in
 );
 )sql",
+    // 5: archived versions (storage/skill_store.hpp: set_archived).
+    R"sql(
+ALTER TABLE versions ADD COLUMN archived INTEGER NOT NULL DEFAULT 0;
+)sql",
 };
 
 #undef MIMIC_NOW

@@ -62,6 +62,7 @@ VersionRow version(const PgRows& r, int i) {
   v.created_at = r.text(i, 10);
   v.description = r.text(i, 11);
   v.tags = r.text(i, 12);
+  v.archived = r.integer(i, 13) != 0;
   return v;
 }
 

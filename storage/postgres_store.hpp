@@ -54,6 +54,8 @@ class PgStore final : public SkillStore {
   VersionRow version(const std::string& library, const std::string& skill, std::int64_t n) override;
   void update_version(const std::string& library, const std::string& skill, std::int64_t n,
                       const std::optional<std::string>& description, const std::optional<std::string>& tags_json) override;
+  void set_archived(const std::string& library, const std::string& skill, std::int64_t n, bool archived) override;
+  void delete_skill(const std::string& library, const std::string& skill) override;
   std::int64_t latest_version(const std::string& library, const std::string& skill) override;
   std::string version_digest(const std::string& library, const std::string& skill, std::int64_t n) override;
   ResolvedVersion resolve_version(const std::string& library, const std::string& skill, std::optional<std::int64_t> n,

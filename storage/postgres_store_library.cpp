@@ -1,5 +1,6 @@
 // PgStore: libraries, skills, versions, aliases, tags, export and import (the SQLite backend's
 // storage/sqlite_store_library.cpp in PostgreSQL's dialect).
+#include "storage/library_rules.hpp"
 #include "storage/postgres_store.hpp"
 #include "storage/postgres_store_internal.hpp"
 
@@ -184,7 +185,7 @@ SkillStore::ResolvedVersion PgStore::resolve_version(const std::string& library,
         "(SELECT version FROM aliases WHERE library = $1 AND skill = $2 AND alias = COALESCE($4::text, "
         "(SELECT default_alias FROM skills WHERE library = $1 AND name = $2))), "
         "CASE WHEN $4::text IS NULL AND (SELECT default_alias FROM skills WHERE library = $1 AND name = $2) IS NULL "
-        "THEN (SELECT MAX(number) FROM versions WHERE library = $1 AND skill = $2) END)",
+        "THEN (SELECT MAX(number) FROM versions WHERE library = $1 AND skill = $2 AND archived = 0) END)",
         {library, skill, n, alias});
     if (!r.empty()) {
       const ResolvedVersion found{r.integer(0, 0), r.text(0, 1)};
@@ -196,6 +197,7 @@ SkillStore::ResolvedVersion PgStore::resolve_version(const std::string& library,
   if (n) version_digest(library, skill, *n);
   if (alias) resolve_alias(library, skill, *alias);
   latest_version(library, skill);
+  if (!n && !alias) throw NotFound("every version of skill '" + library + "/" + skill + "' is archived: ask for one by number");
   throw NotFound("skill '" + library + "/" + skill + "' has no such version");
 }
 
@@ -232,12 +234,45 @@ void PgStore::set_alias(const std::string& library, const std::string& skill, co
   PgTransaction tx(*c);
   require_library(*c, library);
   load_skill(*c, library, skill);
-  if (c->query("SELECT 1 FROM versions WHERE library = $1 AND skill = $2 AND number = $3", {library, skill, version}).empty())
-    throw NotFound("skill '" + library + "/" + skill + "' has no version " + std::to_string(version));
+  // The version's row locked: an archiving of it waits for this move, or this move for it.
+  auto v = c->query("SELECT archived FROM versions WHERE library = $1 AND skill = $2 AND number = $3 FOR UPDATE",
+                    {library, skill, version});
+  if (v.empty()) throw NotFound("skill '" + library + "/" + skill + "' has no version " + std::to_string(version));
+  if (v.integer(0, 0) != 0) throw Conflict(archived_version(library, skill, version));
   // One statement: concurrent moves of one alias serialize on its row, the last one wins whole.
   c->query("INSERT INTO aliases (library, skill, alias, version) VALUES ($1, $2, $3, $4) "
            "ON CONFLICT (library, skill, alias) DO UPDATE SET version = EXCLUDED.version",
            {library, skill, alias, version});
+  tx.commit();
+}
+
+void PgStore::set_archived(const std::string& library, const std::string& skill, std::int64_t n, bool archived) {
+  const auto forget = changing_resolutions();
+  auto c = connection();
+  PgTransaction tx(*c);
+  if (c->query("SELECT 1 FROM versions WHERE library = $1 AND skill = $2 AND number = $3 FOR UPDATE", {library, skill, n}).empty())
+    missing(*c, library, skill, "has no version " + std::to_string(n));
+  if (archived) {
+    auto al = c->query("SELECT alias FROM aliases WHERE library = $1 AND skill = $2 AND version = $3 ORDER BY alias LIMIT 1",
+                       {library, skill, n});
+    if (!al.empty()) throw Conflict(aliased_version(library, skill, n, al.text(0, 0)));
+  }
+  c->query("UPDATE versions SET archived = $1 WHERE library = $2 AND skill = $3 AND number = $4",
+           {archived ? 1 : 0, library, skill, n});
+  tx.commit();
+}
+
+void PgStore::delete_skill(const std::string& library, const std::string& skill) {
+  const auto forget = changing_resolutions();
+  auto c = connection();
+  PgTransaction tx(*c);
+  load_skill(*c, library, skill);
+  // The skill's row locked: a learn job finishing now waits (and then finds no skill) or went first.
+  c->query("SELECT 1 FROM skills WHERE library = $1 AND name = $2 FOR UPDATE", {library, skill});
+  auto jobs = c->query("SELECT id FROM jobs WHERE library = $1 AND skill = $2 AND state IN ('queued', 'running') LIMIT 1",
+                       {library, skill});
+  if (!jobs.empty()) throw Conflict(skill_being_learned(library, skill, jobs.integer(0, 0)));
+  c->query("DELETE FROM skills WHERE library = $1 AND name = $2", {library, skill});  // cascades
   tx.commit();
 }
 
@@ -290,9 +325,10 @@ void PgStore::import_library(const LibraryExport& doc) {
              {lib, s.skill.name, s.skill.description, s.skill.created_at});
     for (const VersionRow& v : s.versions)
       c->query("INSERT INTO versions (library, skill, number, demo_id, params, params_digest, skill_json, digest, "
-               "quality, lineage, created_at, description, tags) VALUES ($1, $2, $3, NULL, $4, $5, $6, $7, $8, $9, $10, $11, $12)",
+               "quality, lineage, created_at, description, tags, archived) VALUES ($1, $2, $3, NULL, $4, $5, $6, $7, $8, $9, "
+               "$10, $11, $12, $13)",
                {lib, s.skill.name, v.number, v.params, v.params_digest, v.skill_json, v.digest, v.quality, v.lineage,
-                v.created_at, v.description, v.tags});
+                v.created_at, v.description, v.tags, v.archived ? 1 : 0});
     for (const auto& [alias, n] : s.skill.aliases)
       c->query("INSERT INTO aliases (library, skill, alias, version) VALUES ($1, $2, $3, $4)", {lib, s.skill.name, alias, n});
     for (const auto& [k, v] : s.skill.tags)

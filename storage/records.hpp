@@ -87,6 +87,7 @@ struct VersionRow {
   std::string created_at;
   std::string description;  // what people say of it (changeable; the content above is not)
   std::string tags = "{}";  // JSON object of strings, changeable
+  bool archived = false;    // kept and served when asked for by number, never the latest nor aliased
 };
 
 struct NewVersion {

@@ -11,7 +11,7 @@ inline constexpr const char* kJobColumns =
     "updated_at, next_job, lease_owner, lease_until";
 inline constexpr const char* kVersionColumns =
     "library, skill, number, demo_id, params, params_digest, skill_json, digest, quality, lineage, "
-    "created_at, description, tags";
+    "created_at, description, tags, archived";
 inline constexpr const char* kTokenColumns = "id, name, scope, secret_sha256, created_at, revoked_at";
 
 }  // namespace mimic::storage::rows

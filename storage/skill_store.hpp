@@ -127,6 +127,13 @@ class SkillStore {
   // A version's description and tags (JSON object of strings), each when given; NotFound.
   virtual void update_version(const std::string& library, const std::string& skill, std::int64_t n,
                               const std::optional<std::string>& description, const std::optional<std::string>& tags_json) = 0;
+  // Archives (or restores) a version: kept, and served when asked for by number, but never what
+  // an unpinned request gets as the latest, and no alias may point at it. Conflict when an alias
+  // points at it (archiving) or for aliasing an archived one (set_alias); NotFound.
+  virtual void set_archived(const std::string& library, const std::string& skill, std::int64_t n, bool archived) = 0;
+  // Deletes a skill with its versions, aliases and tags (its numbers may then be learned again);
+  // Conflict while a learn job for it is queued or running; NotFound.
+  virtual void delete_skill(const std::string& library, const std::string& skill) = 0;
   // Cheap look-ups for the trajectory hot path (no skill document read): the highest version
   // number (NotFound when the skill has none), and a version's digest.
   virtual std::int64_t latest_version(const std::string& library, const std::string& skill) = 0;

@@ -82,6 +82,7 @@ VersionRow version(const Statement& st) {
   v.created_at = st.text(10);
   v.description = st.text(11);
   v.tags = st.text(12);
+  v.archived = st.integer(13) != 0;
   return v;
 }
 

@@ -1,4 +1,5 @@
 // SqliteStore: libraries, skills, versions, aliases, tags, export and import.
+#include "storage/library_rules.hpp"
 #include "storage/sqlite_store.hpp"
 #include "storage/sqlite_store_internal.hpp"
 
@@ -197,7 +198,7 @@ SkillStore::ResolvedVersion SqliteStore::resolve_version(const std::string& libr
         "(SELECT version FROM aliases WHERE library = ?1 AND skill = ?2 AND alias = COALESCE(?4, "
         "(SELECT default_alias FROM skills WHERE library = ?1 AND name = ?2))), "
         "CASE WHEN ?4 IS NULL AND (SELECT default_alias FROM skills WHERE library = ?1 AND name = ?2) IS NULL "
-        "THEN (SELECT MAX(number) FROM versions WHERE library = ?1 AND skill = ?2) END)");
+        "THEN (SELECT MAX(number) FROM versions WHERE library = ?1 AND skill = ?2 AND archived = 0) END)");
     st.bind(1, library).bind(2, skill).bind(3, n).bind(4, alias);
     if (st.step()) return {st.integer(0), st.text(1)};
   }
@@ -205,6 +206,7 @@ SkillStore::ResolvedVersion SqliteStore::resolve_version(const std::string& libr
   if (n) version_digest(library, skill, *n);
   if (alias) resolve_alias(library, skill, *alias);
   latest_version(library, skill);
+  if (!n && !alias) throw NotFound("every version of skill '" + library + "/" + skill + "' is archived: ask for one by number");
   throw NotFound("skill '" + library + "/" + skill + "' has no such version");
 }
 
@@ -245,14 +247,40 @@ void SqliteStore::set_alias(const std::string& library, const std::string& skill
   require_library(*db, library);
   load_skill(*db, library, skill);
   {
-    auto st = db->prepare("SELECT 1 FROM versions WHERE library = ? AND skill = ? AND number = ?");
+    auto st = db->prepare("SELECT archived FROM versions WHERE library = ? AND skill = ? AND number = ?");
     st.bind(1, library).bind(2, skill).bind(3, version);
     if (!st.step())
       throw NotFound("skill '" + library + "/" + skill + "' has no version " + std::to_string(version));
+    if (st.integer(0) != 0) throw Conflict(archived_version(library, skill, version));
   }
   db->prepare("INSERT INTO aliases (library, skill, alias, version) VALUES (?, ?, ?, ?) "
               "ON CONFLICT(library, skill, alias) DO UPDATE SET version = excluded.version")
       .bind(1, library).bind(2, skill).bind(3, alias).bind(4, version).run();
+  tx.commit();
+}
+
+void SqliteStore::set_archived(const std::string& library, const std::string& skill, std::int64_t n, bool archived) {
+  auto db = connection();
+  Transaction tx(*db);
+  if (archived) {
+    auto al = db->prepare("SELECT alias FROM aliases WHERE library = ? AND skill = ? AND version = ? ORDER BY alias LIMIT 1");
+    al.bind(1, library).bind(2, skill).bind(3, n);
+    if (al.step()) throw Conflict(aliased_version(library, skill, n, al.text(0)));
+  }
+  db->prepare("UPDATE versions SET archived = ? WHERE library = ? AND skill = ? AND number = ?")
+      .bind(1, archived ? 1 : 0).bind(2, library).bind(3, skill).bind(4, n).run();
+  if (db->changes() == 0) missing(*db, library, skill, "has no version " + std::to_string(n));
+  tx.commit();
+}
+
+void SqliteStore::delete_skill(const std::string& library, const std::string& skill) {
+  auto db = connection();
+  Transaction tx(*db);
+  load_skill(*db, library, skill);
+  auto jobs = db->prepare("SELECT id FROM jobs WHERE library = ? AND skill = ? AND state IN ('queued', 'running') LIMIT 1");
+  jobs.bind(1, library).bind(2, skill);
+  if (jobs.step()) throw Conflict(skill_being_learned(library, skill, jobs.integer(0)));
+  db->prepare("DELETE FROM skills WHERE library = ? AND name = ?").bind(1, library).bind(2, skill).run();  // cascades
   tx.commit();
 }
 
@@ -308,10 +336,11 @@ void SqliteStore::import_library(const LibraryExport& doc) {
         .bind(1, doc.library.name).bind(2, s.skill.name).bind(3, s.skill.description).bind(4, s.skill.created_at).run();
     for (const VersionRow& v : s.versions)
       db->prepare("INSERT INTO versions (library, skill, number, demo_id, params, params_digest, skill_json, digest, "
-                  "quality, lineage, created_at, description, tags) VALUES (?, ?, ?, NULL, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
+                  "quality, lineage, created_at, description, tags, archived) VALUES (?, ?, ?, NULL, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
           .bind(1, doc.library.name).bind(2, s.skill.name).bind(3, v.number).bind(4, v.params)
           .bind(5, v.params_digest).bind(6, v.skill_json).bind(7, v.digest).bind(8, v.quality)
-          .bind(9, v.lineage).bind(10, v.created_at).bind(11, v.description).bind(12, v.tags).run();
+          .bind(9, v.lineage).bind(10, v.created_at).bind(11, v.description).bind(12, v.tags)
+          .bind(13, v.archived ? 1 : 0).run();
     for (const auto& [alias, n] : s.skill.aliases)
       db->prepare("INSERT INTO aliases (library, skill, alias, version) VALUES (?, ?, ?, ?)")
           .bind(1, doc.library.name).bind(2, s.skill.name).bind(3, alias).bind(4, n).run();

@@ -85,7 +85,7 @@ void add_skills(CLI::App& app) {
     bool no_default_alias = false;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* skills = app.add_subcommand("skills", "List libraries and their skills (or one library's); show or change a skill");
+  CLI::App* skills = app.add_subcommand("skills", "List libraries and their skills (or one library's); show, change or delete a skill");
   auto server = add_server_options(skills);
   skills->add_option("library", o->library, "Library name");
   skills->callback([skills, o, server] {
@@ -139,6 +139,14 @@ void add_skills(CLI::App& app) {
     const Json s = call(c, "PATCH", parse_skill_ref(o->ref, false).path(), patch);
     json_output() ? print_json(s) : (void)std::printf("updated %s\n", o->ref.c_str());
   });
+  CLI::App* del = skills->add_subcommand("delete", "Delete a skill with its versions, aliases and tags (refused while a job learns it)");
+  del->add_option("skill", o->ref, "LIB/SKILL")->required();
+  del->callback([del, o, server] {
+    refuse_listing_options(del);
+    HttpClient c = server->client();
+    call(c, "DELETE", parse_skill_ref(o->ref, false).path());
+    json_output() ? print_json({{"deleted", {{"skill", o->ref}}}}) : (void)std::printf("deleted skill %s\n", o->ref.c_str());
+  });
 }
 
 void add_versions(CLI::App& app) {
@@ -146,7 +154,7 @@ void add_versions(CLI::App& app) {
     std::string ref, description;
     long long demo = 0;
     std::vector<std::string> params, tags;
-    bool skill_document = false, wait = false;
+    bool skill_document = false, wait = false, archive = false, unarchive = false;
     int timeout = 600;
   };
   auto o = std::make_shared<Options>();
@@ -159,12 +167,12 @@ void add_versions(CLI::App& app) {
     HttpClient c = server->client();
     const Json list = all_pages(c, parse_skill_ref(o->ref, false).path() + "/versions", "versions");
     if (json_output()) return print_json({{"versions", list}});
-    std::printf("%-4s %-6s %-12s %-12s %s\n", "v", "demo", "rmse_mm", "formulation", "created_at");
+    std::printf("%-4s %-6s %-12s %-12s %-24s %s\n", "v", "demo", "rmse_mm", "formulation", "created_at", "");
     for (const Json& v : list)
-      std::printf("%-4lld %-6s %-12.4f %-12s %s\n", v["number"].get<long long>(),
+      std::printf("%-4lld %-6s %-12.4f %-12s %-24s %s\n", v["number"].get<long long>(),
                   v["demo"].is_null() ? "-" : std::to_string(v["demo"].get<long long>()).c_str(),
                   v["quality"].value("reproduction_rmse", 0.0) * 1000, v["params"].value("formulation", std::string("?")).c_str(),
-                  v["created_at"].get<std::string>().c_str());
+                  v["created_at"].get<std::string>().c_str(), v.value("archived", false) ? "archived" : "");
   });
   CLI::App* show = versions->add_subcommand("show", "One version: params, quality, lineage, digest (--skill-document: the skill too)");
   show->add_option("version", o->ref, "LIB/SKILL:N")->required();
@@ -182,10 +190,13 @@ void add_versions(CLI::App& app) {
                 v["digest"].get<std::string>().c_str());
     std::printf("params %s\nquality %s\n", v["params"].dump().c_str(), v["quality"].dump().c_str());
   });
-  CLI::App* set = versions->add_subcommand("set", "Change a version's description or tags (--tag replaces them all)");
+  CLI::App* set = versions->add_subcommand("set", "Change a version's description or tags (--tag replaces them all), or archive it");
   set->add_option("version", o->ref, "LIB/SKILL:N")->required();
   set->add_option("--description", o->description, "New description");
   set->add_option("--tag", o->tags, "KEY=VALUE (repeatable): the version's tags, replaced as a whole");
+  auto* archive = set->add_flag("--archive", o->archive,
+                                "Archive it: served by number only, never the latest, no alias (refused while an alias points at it)");
+  set->add_flag("--unarchive", o->unarchive, "Restore an archived version")->excludes(archive);
   set->callback([set, o, server] {
     refuse_listing_options(set);
     const SkillRef r = parse_skill_ref(o->ref, true);
@@ -193,7 +204,8 @@ void add_versions(CLI::App& app) {
     Json patch = Json::object();
     if (set->count("--description")) patch["description"] = o->description;
     if (set->count("--tag")) patch["tags"] = key_values(o->tags, "--tag");
-    if (patch.empty()) throw InputError("versions set", "give --description or --tag");
+    if (o->archive || o->unarchive) patch["archived"] = o->archive;
+    if (patch.empty()) throw InputError("versions set", "give --description, --tag, --archive or --unarchive");
     HttpClient c = server->client();
     const Json v = call(c, "PATCH", r.path() + "/versions/" + std::to_string(version_number(r)), patch);
     json_output() ? print_json(v) : (void)std::printf("updated %s\n", o->ref.c_str());

@@ -569,6 +569,33 @@ class Api(ServerTestCase):
         up = self.call("POST", "/v1/demos", json.dumps(doc).encode(), 202, content_type="application/json").json()
         self.assertEqual(self.server.wait_job(up["job"]["id"])["state"], "done")
 
+    def test_archived_versions_and_deleted_skills(self):
+        self.server.request("POST", "/v1/libraries", {"name": "arch"})
+        for i in (1, 2):
+            r = self.call("POST", f"/v1/demos?learn=arch/pick&name=a{i}&bases={20 + i}", CSV, 202, content_type="text/csv").json()
+            self.assertEqual(self.server.wait_job(self.server.wait_job(r["job"]["id"])["next_job"])["state"], "done")
+        base = "/v1/libraries/arch/skills/pick"
+        query = "/trajectory?start=0.4,-0.3,0.2&goal=0.5,0.2,0.3"
+        self.assertEqual(self.call("GET", base + query, status=200).headers["x-mimic-skill-version"], "2")
+        v2 = self.call("PATCH", base + "/versions/2", {"archived": True}, 200).json()
+        self.assertTrue(v2["archived"])
+        self.assertEqual(self.call("GET", base + query, status=200).headers["x-mimic-skill-version"], "1")
+        self.call("GET", base + query + "&version=2", status=200)  # by number: still served
+        self.assertEqual(self.call("PUT", base + "/aliases/stable", {"version": 2}, 409).json()["code"], "conflict")
+        self.call("PUT", base + "/aliases/stable", {"version": 1}, 200)
+        err = self.call("PATCH", base + "/versions/1", {"archived": True, "description": "x"}, 409).json()
+        self.assertIn("alias 'stable'", err["detail"])
+        self.assertEqual(self.call("GET", base + "/versions/1", status=200).json()["description"], "")  # nothing changed
+        self.call("PATCH", base + "/versions/1", {"archived": "yes"}, 400)
+        self.assertEqual([v["archived"] for v in self.call("GET", base + "/versions", status=200).json()["versions"]], [False, True])
+        self.call("PATCH", base + "/versions/2", {"archived": False}, 200)
+        self.assertEqual(self.call("GET", base + query, status=200).headers["x-mimic-skill-version"], "2")
+        # The skill deleted: its versions and aliases with it; then 404.
+        self.call("DELETE", base, status=204)
+        self.call("GET", base, status=404)
+        self.call("GET", base + query + "&alias=stable", status=404)
+        self.call("DELETE", base, status=404)
+
     def test_scoped_tokens(self):
         # Without --token no request needs one, so none is issued.
         self.error(self.call("POST", "/v1/tokens", {"name": "robot", "scope": "read"}), 409, code="auth_disabled")

@@ -4,7 +4,7 @@ reads /v1/openapi.json and makes one method per operationId, with the operation'
 parameters as keyword arguments (unknown or missing required ones refused, as a generated client
 would) and its request body; nothing below names a URL. The scenario then runs the whole API
 through it (tokens, libraries, uploads, jobs, skills, versions, aliases, trajectories, export and
-import, deletes), every reply held to the document, and checks that no operation was left out.
+import, archiving, deletes), every reply held to the document, and checks that no operation was left out.
 Usage: test_generated_client.py MIMICD_BINARY EXAMPLE_CSV"""
 import json
 import os
@@ -131,6 +131,7 @@ class GeneratedClientCallsEveryRoute(ServerTestCase):
         self.assertEqual([v["number"] for v in self.expect(api.listVersions(lib="gen", skill="reach"), 200)["versions"]], [1, 2])
         self.expect(api.getVersion(lib="gen", skill="reach", n=1), 200)
         self.expect(api.updateVersion(lib="gen", skill="reach", n=1, body={"description": "first"}), 200)
+        self.assertTrue(self.expect(api.updateVersion(lib="gen", skill="reach", n=2, body={"archived": True}), 200)["archived"])
         self.expect(api.setAlias(lib="gen", skill="reach", alias="stable", body={"version": 1}), 200)
         self.assertEqual(self.expect(api.getAlias(lib="gen", skill="reach", alias="stable"), 200)["version"], 1)
         one = self.expect(api.getTrajectory(lib="gen", skill="reach", start="0.4,-0.3,0.2", goal="0.5,0.2,0.3",
@@ -147,6 +148,7 @@ class GeneratedClientCallsEveryRoute(ServerTestCase):
         other = self.expect(api.uploadDemo(body=csv, content_type="text/csv", name="unused"), 202)
         self.wait(api, other["job"]["id"])
         self.expect(api.deleteDemo(id=other["demo"]["id"]), 204)
+        self.expect(api.deleteSkill(lib="gen-copy", skill="reach"), 204)
         self.expect(api.deleteLibrary(lib="gen-copy"), 204)
 
         self.assertEqual(set(api.operations) - api.called, set(), "operations the generated client never called")

@@ -229,6 +229,19 @@ class Client(unittest.TestCase):
         self.ok("alias", "newlib/pick", "stable", "--delete")
         self.refused(4, "HTTP 404", "alias", "newlib/pick", "stable")
 
+    def test_archive_a_version_and_delete_a_skill(self):
+        self.learned()
+        self.ok("upload", EXAMPLE, "--learn", "arch/pick", "--name", "arch1", "--wait")
+        learned = self.js("versions", "learn", "arch/pick", "--demo", self.js("demos")["demos"][-1]["id"].__str__(),
+                          "--param", "bases=25", "--wait")["learned"]["version"]
+        self.assertTrue(self.js("versions", "set", f"arch/pick:{learned}", "--archive")["archived"])
+        self.assertIn("archived", self.ok("versions", "arch/pick").stdout)
+        self.refused(4, "HTTP 409", "alias", "arch/pick", "stable", str(learned))
+        self.assertFalse(self.js("versions", "set", f"arch/pick:{learned}", "--unarchive")["archived"])
+        self.assertEqual(run("versions", "set", "arch/pick:1", "--archive", "--unarchive", "--server", self.url).returncode, 2)
+        self.assertIn("deleted skill arch/pick", self.ok("skills", "delete", "arch/pick").stdout)
+        self.refused(4, "HTTP 404", "skills", "show", "arch/pick")
+
     def test_trajectories_one_and_a_batch(self):
         self.learned()
         one = json.loads(self.ok("trajectory", "newlib/pick:1", "--start", START, "--goal", GOAL).stdout)

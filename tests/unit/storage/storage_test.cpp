@@ -411,6 +411,48 @@ TEST_P(Storage, InstancesSharingADatabaseClaimOnceAndNumberDistinctly) {
   EXPECT_EQ(a.skill("lab", "pick").aliases.size(), 1u);
 }
 
+// An archived version stays (served by number, exported) but is never the latest nor aliased;
+// a deleted skill takes its versions, aliases and tags with it, unless a job is learning it.
+TEST_P(Storage, ArchivedVersionsAndDeletedSkills) {
+  SkillStore& s = store();
+  s.create_library("lab", "");
+  learn(s, "lab", "pick", "a1", "p1");
+  learn(s, "lab", "pick", "a2", "p2");
+  const auto latest = [&] { return s.resolve_version("lab", "pick", std::nullopt, std::nullopt).number; };
+  EXPECT_EQ(latest(), 2);
+  s.set_archived("lab", "pick", 2, true);
+  EXPECT_TRUE(s.version("lab", "pick", 2).archived);
+  EXPECT_EQ(latest(), 1);                                                        // the latest not archived
+  EXPECT_EQ(s.resolve_version("lab", "pick", 2, std::nullopt).number, 2);        // by number: served
+  EXPECT_THROW(s.set_alias("lab", "pick", "stable", 2), Conflict);               // no alias on it
+  s.set_alias("lab", "pick", "stable", 1);
+  EXPECT_THROW(s.set_archived("lab", "pick", 1, true), Conflict);                // aliased: refused
+  EXPECT_FALSE(s.version("lab", "pick", 1).archived);
+  EXPECT_TRUE(s.export_library("lab").skills[0].versions[1].archived);
+  s.delete_alias("lab", "pick", "stable");
+  s.set_archived("lab", "pick", 1, true);
+  EXPECT_THROW(latest(), NotFound);                                               // every version archived
+  s.set_archived("lab", "pick", 2, false);
+  EXPECT_EQ(latest(), 2);
+  EXPECT_THROW(s.set_archived("lab", "pick", 9, true), NotFound);
+  // A new version is numbered after the archived ones.
+  EXPECT_EQ(learn(s, "lab", "pick", "a3", "p3").number, 3);
+
+  // Deleting a skill: refused while a job would learn it, then everything of it goes.
+  s.create_demo(recording("a4"), "demo", LearnTarget{"lab", "pick", "{}"});
+  EXPECT_THROW(s.delete_skill("lab", "pick"), Conflict);
+  const auto job = s.claim_job(kWorker);
+  ASSERT_TRUE(job);
+  s.fail_job(kWorker, job->id, R"({"code":"test","message":"stopped"})");
+  s.set_alias("lab", "pick", "stable", 3);
+  s.delete_skill("lab", "pick");
+  EXPECT_THROW(s.skill("lab", "pick"), NotFound);
+  EXPECT_THROW(s.version("lab", "pick", 1), NotFound);
+  EXPECT_THROW(s.resolve_version("lab", "pick", std::nullopt, "stable"), NotFound);
+  EXPECT_THROW(s.delete_skill("lab", "pick"), NotFound);
+  EXPECT_EQ(learn(s, "lab", "pick", "a5", "p5").number, 1);  // learned again: numbered anew
+}
+
 TEST_P(Storage, TokensAreIssuedListedAndRevokedOnce) {
   SkillStore& s = store();
   const TokenRow t = s.create_token("0123456789ab", "robot-3", "read", std::string(64, 'f'));
