@@ -21,6 +21,7 @@ add_executable(mimic
   commands/library_commands.cpp
   commands/trajectory_commands.cpp
   commands/token_commands.cpp
+  commands/ops_commands.cpp
   commands/completion.cpp
   commands/execute.cpp
   commands/admin.cpp)

@@ -34,6 +34,8 @@ void add_demo_commands(CLI::App& app);
 void add_library_commands(CLI::App& app);
 void add_trajectory_commands(CLI::App& app);
 void add_token_commands(CLI::App& app);
+// status, metrics, openapi: the operations endpoints.
+void add_ops_commands(CLI::App& app);
 // completion: a bash completion script made from the commands themselves.
 void add_completion(CLI::App& app);
 // execute: a trajectory on the simulated Panda (sim/).

@@ -1,7 +1,7 @@
 // The commands that talk to mimicd: their registration, skill references (LIB/SKILL[:N|@alias])
 // and `mimic version`. Each family has its file: upload.cpp, demo_commands.cpp (demos, jobs),
 // library_commands.cpp (libraries, skills, versions, alias, export, import),
-// trajectory_commands.cpp (trajectory, trajectories), token_commands.cpp (tokens).
+// trajectory_commands.cpp (trajectory, trajectories), token_commands.cpp (tokens), ops_commands.cpp (status, metrics, openapi).
 #include <cstdio>
 
 #include "client/commands/commands.hpp"
@@ -71,6 +71,7 @@ void add_server_commands(CLI::App& app) {
   add_library_commands(app);
   add_trajectory_commands(app);
   add_token_commands(app);
+  add_ops_commands(app);
 }
 
 }  // namespace mimic::cli

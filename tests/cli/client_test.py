@@ -295,6 +295,17 @@ class Client(unittest.TestCase):
         self.assertEqual(run("demos", "show").returncode, 2)  # the id is missing: usage
         self.assertEqual(run("no-such-command").returncode, 2)
 
+    def test_status_metrics_and_the_api_document(self):
+        self.assertRegex(self.ok("status").stdout, r"^mimicd \S+ at http://127\.0\.0\.1:\d+: live, ready\n$")
+        st = self.js("status")
+        self.assertEqual((st["live"], st["ready"], st["version"]["name"]), (True, True, "mimicd"))
+        self.assertIn("mimic_http_requests_total", self.ok("metrics").stdout)
+        out = os.path.join(self.work, "openapi.json")
+        self.ok("openapi", "-o", out)
+        with open(out) as f:
+            self.assertEqual(json.load(f)["openapi"], "3.1.0")
+        self.refused(5, "cannot reach mimicd", "status", server="http://127.0.0.1:1")
+
     def test_tokens(self):
         s = Server(MIMICD, args=["--token", "adm1n"]).start()
         url = f"http://127.0.0.1:{s.port}"
