@@ -456,7 +456,8 @@ TEST_P(Storage, ArchivedVersionsAndDeletedSkills) {
 TEST_P(Storage, TokensAreIssuedListedAndRevokedOnce) {
   SkillStore& s = store();
   const TokenRow t = s.create_token("0123456789ab", "robot-3", "read", std::string(64, 'f'));
-  EXPECT_EQ((t.id, t.name, t.scope, t.secret_sha256), ("0123456789ab", "robot-3", "read", std::string(64, 'f')));
+  EXPECT_EQ(std::tie(t.id, t.name, t.scope, t.secret_sha256),
+            std::make_tuple(std::string("0123456789ab"), std::string("robot-3"), std::string("read"), std::string(64, 'f')));
   EXPECT_FALSE(t.revoked_at);
   EXPECT_THROW(s.create_token("0123456789ab", "again", "write", std::string(64, 'e')), Conflict);
   EXPECT_THROW(s.create_token("0123456789ac", "bad scope", "root", std::string(64, 'e')), StoreError);
