@@ -158,9 +158,12 @@ void PgConnection::reset_if_broken() {
   // An idle connection has nothing to read, unless its server ended the session (a restart, an
   // administrator): then its last words and the close are waiting, and reading them marks the
   // connection bad here, before any statement is sent on it.
-  if (PQstatus(conn_) == CONNECTION_OK && PQtransactionStatus(conn_) == PQTRANS_IDLE) {
+  // (The notice and the close may take two reads: libpq sees the end only on a read that
+  // returns nothing.)
+  for (int reads = 0; reads < 4 && PQstatus(conn_) == CONNECTION_OK && PQtransactionStatus(conn_) == PQTRANS_IDLE; ++reads) {
     pollfd fd{PQsocket(conn_), POLLIN, 0};
-    if (fd.fd >= 0 && ::poll(&fd, 1, 0) > 0) PQconsumeInput(conn_);
+    if (fd.fd < 0 || ::poll(&fd, 1, 0) <= 0) break;
+    PQconsumeInput(conn_);
   }
   if (PQstatus(conn_) == CONNECTION_OK) return;
   prepared_.clear();  // they were the old session's
