@@ -12,16 +12,7 @@ build=${1:-build/release}
 seconds=${2:-10}
 connections=${3:-64}
 instances=${4:-2}
-root=$(cd "$(dirname "$0")/.." && pwd)
-work=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
-  for p in "${pids[@]}"; do wait "$p" 2>/dev/null || true; done
-  bash "$root/tests/support/postgres.sh" stop "$work/pg" >/dev/null 2>&1 || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
+source "$(dirname "$0")/postgres_bench.sh"
 
 start_mimicd() {  # start_mimicd NAME ARGS...: its port in $work/NAME.port
   local name=$1
@@ -60,8 +51,7 @@ kill "${pids[0]}"
 wait "${pids[0]}" 2>/dev/null || true
 pids=()
 
-bash "$root/tests/support/postgres.sh" start "$work/pg" >/dev/null
-server=$(cat "$work/pg/url")
+start_postgres
 psql "$server" -q -c "CREATE DATABASE bench"
 database=${server%/*}/bench
 ports=()

@@ -9,20 +9,10 @@ set -euo pipefail
 build=${1:-build/release}
 jobs=${2:-6}
 instances=${3:-3}
-root=$(cd "$(dirname "$0")/.." && pwd)
-work=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
-  for p in "${pids[@]}"; do wait "$p" 2>/dev/null || true; done
-  bash "$root/tests/support/postgres.sh" stop "$work/pg" >/dev/null 2>&1 || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
+source "$(dirname "$0")/postgres_bench.sh"
 
 "$build/client/mimic" synth paper "$work/paper.zip" >/dev/null
-bash "$root/tests/support/postgres.sh" start "$work/pg" >/dev/null
-server=$(cat "$work/pg/url")
+start_postgres
 
 run() {  # run N: N instances on a new database; the wall time of $jobs extractions
   local n=$1 db=bench_$1 ports=() i start
