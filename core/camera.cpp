@@ -75,6 +75,11 @@ Vec3 CameraModel::base_from_optical(const Vec3& p) const {
   return camera_to_base * p;
 }
 
+Eigen::Vector2d CameraModel::pixel_of(const Vec3& base) const {
+  const Vec3 p = camera_to_base.inverse() * base;
+  return std::visit([&](const auto& cam) { return cam.project(p); }, intrinsics);
+}
+
 int CameraModel::width() const {
   return std::visit([](const auto& cam) { return cam.width; }, intrinsics);
 }

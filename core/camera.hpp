@@ -57,6 +57,8 @@ struct CameraModel {
   // on to the base frame (for the FOV model through its table frame, z = H - depth).
   Vec3 optical(double xp, double yp, double depth) const;
   Vec3 base_from_optical(const Vec3& p) const;
+  // Inverse of to_base: the pixel a base-frame point is seen at (for overlays of a track).
+  Eigen::Vector2d pixel_of(const Vec3& base) const;
   int width() const;
   int height() const;
 };

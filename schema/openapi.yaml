@@ -288,7 +288,35 @@ tags:
   - {name: aliases, description: "Named pointers to versions (e.g. stable)."}
   - {name: trajectories, description: "Trajectories for new start and goal poses."}
   - {name: tokens, description: "API tokens with scopes (read, write, admin); an admin token manages them."}
+  - {name: web, description: "The web face: the page and its files (docs/web.md)."}
 paths:
+  /:
+    get:
+      operationId: getWebPage
+      tags: [web]
+      summary: The web face (the skill library in the browser; docs/web.md)
+      description: "The single page; no token needed (it holds no data and asks for a token when the API wants one). Served with a Content-Security-Policy that allows no inline script."
+      responses:
+        "200":
+          description: index.html
+          content: {text/html: {schema: {type: string}, example: "<!doctype html>"}}
+        "304": {description: Not modified (If-None-Match).}
+  /ui/{file}:
+    parameters: [{name: file, in: path, required: true, schema: {type: string}, example: app.js}]
+    get:
+      operationId: getWebFile
+      tags: [web]
+      summary: A file of the web face (scripts, the stylesheet, the icon), compiled into mimicd
+      responses:
+        "200":
+          description: The file.
+          content:
+            text/javascript: {schema: {type: string}}
+            text/css: {schema: {type: string}}
+            image/svg+xml: {schema: {type: string}}
+            text/html: {schema: {type: string}}
+        "304": {description: Not modified (If-None-Match).}
+        "404": {$ref: "#/components/responses/Error"}
   /healthz:
     get:
       operationId: getHealth
@@ -475,6 +503,57 @@ paths:
                   then l0_x, l0_y, l0_z ... l20_z (the 21 3D landmarks, empty on gaps). A demonstration:
                   t, x, y, z, qw, qx, qy, qz, grip.
             image/svg+xml: {schema: {type: string}}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "406": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
+  /v1/demos/{id}/frames/{n}:
+    parameters:
+      - {$ref: "#/components/parameters/demo_id"}
+      - {name: n, in: path, required: true, schema: {type: integer, minimum: 0}, example: 10, description: "The frame's index in the recording, from 0."}
+    get:
+      operationId: getDemoFrame
+      tags: [demos]
+      summary: A frame of a recording with the demo's hand drawn on it (JPEG), or where that hand lies in it (JSON)
+      description: >-
+        The colour frame, scaled to `width`, with the 21 landmarks of the demo's track at the frame's
+        time projected through the recording's camera (the 3D hand that was learned from, not a new
+        detection); filled-in samples are drawn grey, and a caption gives the frame, its time and
+        any gap. The first request for a recording decodes all its frames once (a cache in the data
+        folder); later ones take milliseconds. format=json gives the same facts as numbers.
+      parameters:
+        - {name: width, in: query, schema: {type: integer, minimum: 16, maximum: 640, default: 320}, description: "The picture's width in pixels (its aspect kept)."}
+        - {name: landmarks, in: query, schema: {type: boolean, default: true}, description: "false: the frame alone."}
+        - {name: format, in: query, schema: {enum: [jpeg, json], default: jpeg}}
+      responses:
+        "200":
+          description: The frame.
+          headers:
+            X-Landmarks-Drawn: {schema: {enum: ["true", "false"]}, description: "Whether a hand was drawn (JPEG)."}
+          content:
+            image/jpeg: {schema: {type: string, format: binary}}
+            application/json:
+              schema:
+                type: object
+                required: [frame, t, width, height, sample, landmarks]
+                properties:
+                  frame: {type: integer, minimum: 0}
+                  t: {type: number, description: "Seconds since the first frame."}
+                  width: {type: integer, description: "Of the recording's colour images."}
+                  height: {type: integer}
+                  sample:
+                    description: "The track's sample at this frame's time; null when the track was trimmed there."
+                    oneOf:
+                      - {type: "null"}
+                      - {type: object, required: [t, valid, interpolated, gap], properties: {t: {type: number}, valid: {type: boolean}, interpolated: {type: boolean}, gap: {type: string}}}
+                  landmarks:
+                    description: "The 21 landmarks' pixels (x right, y down; pixel centres at i + 0.5) in the recording's image; null on a gap."
+                    oneOf:
+                      - {type: "null"}
+                      - {type: array, minItems: 21, maxItems: 21, items: {type: array, minItems: 2, maxItems: 2, items: {type: number}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}

@@ -12,11 +12,20 @@ add_custom_command(OUTPUT ${OPENAPI_CPP}
   DEPENDS ${MIMIC_ROOT}/schema/openapi.yaml ${MIMIC_ROOT}/scripts/yaml_to_cpp.py ${MIMIC_SCHEMAS}
   COMMENT "Embedding schema/openapi.yaml")
 
+# The web face (server/web/), compiled in.
+file(GLOB MIMIC_WEB_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/*)
+set(WEB_ASSETS_CPP ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
+add_custom_command(OUTPUT ${WEB_ASSETS_CPP}
+  COMMAND /usr/bin/python3 ${MIMIC_ROOT}/scripts/embed_web.py ${WEB_ASSETS_CPP} ${MIMIC_WEB_FILES}
+  DEPENDS ${MIMIC_WEB_FILES} ${MIMIC_ROOT}/scripts/embed_web.py
+  COMMENT "Embedding the web face (server/web/)")
+
 add_library(mimic_server
   app.cpp
   auth.cpp
   caching.cpp
   data_dir.cpp
+  demo_frames.cpp
   http_server.cpp
   job_runner.cpp
   jobs.cpp
@@ -30,11 +39,13 @@ add_library(mimic_server
   routes_ops.cpp
   routes_tokens.cpp
   routes_trajectory.cpp
+  routes_web.cpp
   upload_query.cpp
   views.cpp
-  ${OPENAPI_CPP})
+  ${OPENAPI_CPP}
+  ${WEB_ASSETS_CPP})
 mimic_export_headers(mimic_server server)
-target_link_libraries(mimic_server PUBLIC mimic_features mimic_extract mimic_storage Boost::headers OpenSSL::Crypto Threads::Threads)
+target_link_libraries(mimic_server PUBLIC mimic_features mimic_extract mimic_storage mimic_imageio Boost::headers OpenSSL::Crypto Threads::Threads)
 mimic_warnings(mimic_server)
 
 add_executable(mimicd main.cpp)

@@ -56,12 +56,13 @@ Response current_failure(const Request& request) {
 }  // namespace
 
 App::App(ServerConfig config, DataDir& data, storage::SkillStore& store, JobRunner& jobs)
-    : config_(std::move(config)), data_(data), store_(store), jobs_(jobs), auth_(store, config_.token) {
+    : config_(std::move(config)), data_(data), store_(store), jobs_(jobs), demo_frames_(data), auth_(store, config_.token) {
   add_ops_routes(router_, *this);
   add_token_routes(router_, *this);
   add_demo_routes(router_, *this);
   add_library_routes(router_, *this);
   add_trajectory_routes(router_, *this);
+  add_web_routes(router_, *this);
 }
 
 void require_name(const std::string& v, const std::string& field) {
@@ -142,6 +143,8 @@ bool App::is_upload(const Request& r) const { return r.method == http::verb::pos
 std::optional<Response> App::check_auth(const Request& r) {
   if (!auth_.enabled()) return std::nullopt;
   if (r.path == "/healthz" || r.path == "/readyz") return std::nullopt;
+  // The web face's files hold no data; the page asks for a token when the API wants one.
+  if (r.method == http::verb::get && (r.path == "/" || r.path.starts_with("/ui/"))) return std::nullopt;
   // The batch of trajectories is a POST only because its queries do not fit a URL: a read.
   const bool batch_read = r.method == http::verb::post && r.path.starts_with("/v1/libraries/") &&
                           r.path.ends_with("/trajectories");

@@ -8,6 +8,7 @@
 #include "server/auth.hpp"
 #include "server/config.hpp"
 #include "server/data_dir.hpp"
+#include "server/demo_frames.hpp"
 #include "server/job_runner.hpp"
 #include "server/metrics.hpp"
 #include "server/skill_model_cache.hpp"
@@ -31,6 +32,7 @@ class App {
   storage::SkillStore& store() { return store_; }
   JobRunner& jobs() { return jobs_; }
   SkillModelCache& skill_models() { return skill_models_; }
+  DemoFrames& demo_frames() { return demo_frames_; }
   Metrics& metrics() { return metrics_; }
   Authenticator& auth() { return auth_; }
   const Router& router() const { return router_; }
@@ -52,6 +54,7 @@ class App {
   storage::SkillStore& store_;
   JobRunner& jobs_;
   SkillModelCache skill_models_;
+  DemoFrames demo_frames_;
   Metrics metrics_;
   Router router_;
   Authenticator auth_;
@@ -66,6 +69,7 @@ void add_library_routes(Router& r, App& app);
 void add_trajectory_routes(Router& r, App& app);
 void add_ops_routes(Router& r, App& app);
 void add_token_routes(Router& r, App& app);
+void add_web_routes(Router& r, App& app);
 
 // Library, skill and alias names: 1 to 64 of [A-Za-z0-9._-], not starting with '.'.
 void require_name(const std::string& value, const std::string& field);

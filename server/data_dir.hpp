@@ -34,6 +34,9 @@ class DataDir {
   std::string recording_path(const std::string& sha256, const std::string& format) const;
   // Where extraction unpacks archives (emptied at start: a crash may leave files behind).
   std::string scratch_dir() const { return root_ + "/scratch"; }
+  // Colour frames of recordings cached as small JPEGs for the web face (server/demo_frames.hpp):
+  // derived data, rebuilt when missing, so it stays with this instance.
+  std::string frames_cache_dir() const { return root_ + "/cache/frames"; }
   std::size_t partial_uploads_removed() const { return partial_removed_; }
   // Bytes an unprivileged writer may still put in the data folder's file system.
   std::uint64_t free_space() const;

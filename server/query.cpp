@@ -42,12 +42,12 @@ std::optional<double> parse_finite(std::string_view s) {
   return v;
 }
 
-std::int64_t path_id(const Request& r, const std::string& param, const std::string& what) {
+std::int64_t path_id(const Request& r, const std::string& param, const std::string& what, std::int64_t min) {
   const std::string& s = r.param(param);
   std::int64_t v = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || end != s.data() + s.size() || v < 1)
-    throw ApiError(http::status::not_found, "not_found", "no " + what + " '" + s + "'");
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size() || v < min)
+    throw ApiError(http::status::not_found, "not_found", "no " + what + " '" + s + "'", param);
   return v;
 }
 

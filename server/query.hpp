@@ -35,8 +35,8 @@ class QueryReader {
 // A finite number parsed from the whole of `s`, or nullopt.
 std::optional<double> parse_finite(std::string_view s);
 
-// The id in path parameter `param` (decimal digits only, >= 1); anything else is a 404 "no
+// The id in path parameter `param` (decimal digits only, >= min); anything else is a 404 "no
 // <what> '<text>'": such a resource cannot exist.
-std::int64_t path_id(const Request& r, const std::string& param, const std::string& what);
+std::int64_t path_id(const Request& r, const std::string& param, const std::string& what, std::int64_t min = 1);
 
 }  // namespace mimic::server

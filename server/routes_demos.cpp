@@ -81,6 +81,51 @@ std::string track_figure(const storage::DemoRow& d, const Json& content, const Q
   return track_plot_svg(raw, smooth_track(filled, k), "demo " + std::to_string(d.id) + ": " + d.name);
 }
 
+// Frame n of a demo's recording as JPEG with the demo's track drawn on it, or (format=json) where
+// the track's sample at that frame lies in the image (server/demo_frames.hpp).
+Response frame_image(App& app, Request& r) {
+  const storage::DemoRow d = app.store().demo(demo_id(r));
+  const std::int64_t n = path_id(r, "n", "frame", 0);
+  QueryReader q(r);
+  for (const auto& [key, value] : r.query)
+    if (key != "width" && key != "landmarks" && key != "format")
+      throw ApiError(http::status::bad_request, "invalid_parameter", "unknown query parameter '" + key + "'", key);
+  const int width = static_cast<int>(q.integer("width", 16, DemoFrames::kCachedWidth).value_or(320));
+  const bool landmarks = q.boolean("landmarks").value_or(true);
+  const std::string format = q.text("format").value_or("jpeg");
+  if (format != "jpeg" && format != "json")
+    throw ApiError(http::status::bad_request, "invalid_parameter", "format must be jpeg or json", "format");
+  if (d.format != "archive" && d.format != "bag")
+    throw ApiError(http::status::not_found, "no_frames",
+                   "demo " + std::to_string(d.id) + " was uploaded as " + d.format + ", not a recording: it has no frames", "id");
+  if (d.status != storage::Status::done || !d.content)
+    throw ApiError(http::status::conflict, "not_ready",
+                   "demo " + std::to_string(d.id) + " is " + storage::to_string(d.status) + "; its frames are drawn once it is done");
+  const HandTrack track = hand_track_from_json(Json::parse(*d.content));
+  const DemoFrames::Frame f =
+      app.demo_frames().render(d.recording_sha256, d.format, static_cast<std::size_t>(n), track, format == "jpeg" ? width : 0, landmarks);
+  Response res;
+  if (format == "json") {
+    Json body = {{"frame", n}, {"t", f.t}, {"width", f.width}, {"height", f.height}};
+    body["sample"] = f.sample ? Json{{"t", f.sample->t}, {"valid", f.sample->valid}, {"interpolated", f.sample->interpolated},
+                                     {"gap", to_string(f.sample->gap)}}
+                              : Json(nullptr);
+    Json px = nullptr;
+    if (f.pixels) {
+      px = Json::array();
+      for (const auto& p : *f.pixels) px.push_back({p.x(), p.y()});
+    }
+    body["landmarks"] = px;
+    res = json_response(http::status::ok, body);
+  } else {
+    res = Response{http::status::ok, "image/jpeg", f.jpeg, {}};
+    res.headers["X-Landmarks-Drawn"] = landmarks && f.pixels ? "true" : "false";
+  }
+  // A demo's recording and track never change: the browser may keep the picture.
+  res.headers["Cache-Control"] = "private, max-age=86400";
+  return res;
+}
+
 }  // namespace
 
 void add_demo_routes(Router& router, App& app) {
@@ -105,6 +150,7 @@ void add_demo_routes(Router& router, App& app) {
     if (!app.store().recording_in_use(d.recording_sha256)) {  // no other demo shares these bytes
       std::error_code ec;
       std::filesystem::remove(app.data().recording_path(d.recording_sha256, d.format), ec);
+      app.demo_frames().forget(d.recording_sha256);
     }
     return Response{http::status::no_content, "application/json", "", {}};
   });
@@ -148,6 +194,7 @@ void add_demo_routes(Router& router, App& app) {
     }
     return Response{http::status::ok, "text/csv", csv, vary};
   });
+  router.add(http::verb::get, "/v1/demos/{id}/frames/{n}", [&app](Request& r) { return frame_image(app, r); });
   router.add(http::verb::get, "/v1/jobs", [&app](Request& r) {
     QueryReader q(r);
     for (const auto& [key, value] : r.query)  // a misspelt filter must not list every job

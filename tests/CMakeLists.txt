@@ -193,6 +193,18 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   set_tests_properties(e2e.paper_experiment PROPERTIES TIMEOUT 900)
 endif()
 
+# The web face in Debian's headless Chromium (tests/web/browser_test.mjs, playwright-core from
+# MIMIC_TEST_TOOLS_DIR): upload, jobs, versions, the explorer against the API, an alias, a 401,
+# every page at 1280x800 and 390x844 (screenshots in the build's web-screenshots/). The page is
+# the same bytes in either build and its server routes run sanitized through api.*, so it is left
+# to the unsanitized build.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME web.browser
+    COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/web/browser_test.mjs --mimicd $<TARGET_FILE:mimicd> --mimic $<TARGET_FILE:mimic>
+      --tools ${MIMIC_TEST_TOOLS_DIR} --csv ${MIMIC_ROOT}/examples/pick-and-place.csv --out ${CMAKE_BINARY_DIR}/web-screenshots)
+  set_tests_properties(web.browser PROPERTIES TIMEOUT 600)
+endif()
+
 # docker/: the Dockerfile and compose file hold together with the repository and the e2e script.
 # The libraries the binaries link are checked against the runtime package list in the build the
 # image makes (gcc, release); a sanitized clang build links more (no --as-needed) and other runtimes.

@@ -569,6 +569,36 @@ class Api(ServerTestCase):
         up = self.call("POST", "/v1/demos", json.dumps(doc).encode(), 202, content_type="application/json").json()
         self.assertEqual(self.server.wait_job(up["job"]["id"])["state"], "done")
 
+    def test_web_face_is_served_with_its_policy_and_needs_no_token(self):
+        page = self.call("GET", "/", status=200)
+        self.assertTrue(page.headers["content-type"].startswith("text/html"))
+        self.assertIn(b'<script type="module" src="/ui/app.js">', page.body)
+        csp = page.headers["content-security-policy"]
+        self.assertIn("script-src 'self'", csp)
+        self.assertNotIn("unsafe-inline", csp)
+        self.assertIn("frame-ancestors 'none'", csp)
+        self.assertEqual(page.headers["x-content-type-options"], "nosniff")
+        script = self.call("GET", "/ui/app.js", status=200)
+        self.assertTrue(script.headers["content-type"].startswith("text/javascript"))
+        self.assertEqual(self.call("GET", "/ui/style.css", status=200).headers["content-type"], "text/css; charset=utf-8")
+        # A strong ETag: the same bytes are answered 304.
+        again = self.call("GET", "/ui/app.js", headers={"If-None-Match": script.headers["etag"]}, status=304)
+        self.assertEqual(again.body, b"")
+        self.assertEqual(self.error(self.call("GET", "/ui/no-such.js"), 404)["field"], "file")
+        # Frames: a trajectory demo has none, a frame past nothing is refused by its name.
+        demo, _ = self.learned_skill("webface", "frames")
+        self.assertEqual(self.error(self.call("GET", f"/v1/demos/{demo}/frames/0"), 404)["code"], "no_frames")
+        self.assertEqual(self.error(self.call("GET", f"/v1/demos/{demo}/frames/x"), 404)["field"], "n")
+        # With reads behind the token, the page still loads (it then asks for the token).
+        s = Server(MIMICD, args=["--token", "s3cret", "--token-for-reads"]).start()
+        try:
+            self.assertEqual(s.request("GET", "/").status, 200)
+            self.assertEqual(s.request("GET", "/ui/api.js").status, 200)
+            self.assertEqual(s.request("GET", "/v1/demos").status, 401)
+        finally:
+            s.stop()
+            shutil.rmtree(s.data_dir, ignore_errors=True)
+
     def test_archived_versions_and_deleted_skills(self):
         self.server.request("POST", "/v1/libraries", {"name": "arch"})
         for i in (1, 2):

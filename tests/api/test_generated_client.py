@@ -120,6 +120,9 @@ class GeneratedClientCallsEveryRoute(ServerTestCase):
         self.assertIn(demo, [d["id"] for d in self.expect(api.listDemos(limit=10), 200)["demos"]])
         self.expect(api.getDemo(id=demo), 200)
         self.expect(api.getDemoTrack(id=demo, format="json"), 200)
+        self.assertEqual(self.expect(api.getDemoFrame(id=demo, n=0), 404)["code"], "no_frames")  # a CSV has none
+        self.assertIn(b"<!doctype html>", self.expect(api.getWebPage(), 200).body)
+        self.expect(api.getWebFile(file="app.js"), 200)
         self.assertEqual(len(self.expect(api.listJobs(demo=demo), 200)["jobs"]), 2)
         self.expect(api.cancelJob(id=extract["id"]), 409)  # it ran: only a queued job is cancelled
 

@@ -21,7 +21,7 @@ from mimicd_harness import ServerTestCase  # noqa: E402
 MIMICD, TOOLS = sys.argv[1], sys.argv[2]
 VALIDATOR = os.path.join(TOOLS, "node_modules", "@seriousme", "openapi-schema-validator", "bin", "validate-api-cli.js")
 METHODS = ("get", "post", "put", "patch", "delete")
-OPEN_ROUTES = {"/healthz", "/readyz"}  # answered whatever the token
+OPEN_ROUTES = {"/healthz", "/readyz", "/", "/ui/{file}"}  # answered whatever the token (the web face holds no data)
 
 
 def operations(spec):

@@ -110,6 +110,56 @@ class Recordings(ServerTestCase):
         # Seven panels of the generated trajectory and the demonstration, and the distance.
         self.assertEqual(svg.count("<polyline"), 7 * 2 + 1)
 
+    def test_frames_show_the_track_where_the_camera_saw_the_hand(self):
+        # make_test_recording moves the hand 3 px right per frame at a constant depth: the track's
+        # 3D landmarks, projected back through the recording's camera, must move the same.
+        # Bytes of its own (21 frames), so that deleting its demo leaves no other demo on them.
+        body = read(archives.make_zip(self.recording("frames", frames=21), os.path.join(self.work, "frames.zip")))
+        r = self.call("POST", "/v1/demos?name=frames&reuse=false", body, 202, content_type="application/zip").json()
+        self.assertEqual(self.server.wait_job(r["job"]["id"], timeout=120)["state"], "done")
+        demo = r["demo"]["id"]
+        first = self.call("GET", f"/v1/demos/{demo}/frames/0?format=json", status=200).json()
+        later = self.call("GET", f"/v1/demos/{demo}/frames/10?format=json", status=200).json()
+        self.assertEqual((first["width"], first["height"]), (640, 480))
+        self.assertEqual(len(first["landmarks"]), 21)
+        self.assertTrue(first["sample"]["valid"])
+        # The hand as a whole 30 px right at the same height; each landmark within the few pixels
+        # MediaPipe's landmarks move by on a shifted image.
+        dx = [later["landmarks"][k][0] - first["landmarks"][k][0] for k in range(21)]
+        dy = [later["landmarks"][k][1] - first["landmarks"][k][1] for k in range(21)]
+        self.assertAlmostEqual(sum(dx) / 21, 30, delta=1.5, msg=dx)
+        self.assertAlmostEqual(sum(dy) / 21, 0, delta=1.5, msg=dy)
+        for k in range(21):
+            self.assertAlmostEqual(dx[k], 30, delta=6, msg=dx)
+            self.assertAlmostEqual(dy[k], 0, delta=6, msg=dy)
+        for x, y in first["landmarks"]:
+            self.assertTrue(0 <= x < 640 and 0 <= y < 480, (x, y))
+        self.assertAlmostEqual(later["t"] - first["t"], 10 / 30, places=6)
+        # The picture: a JPEG of the asked width (its SOF0 marker), the hand drawn unless asked not to.
+        jpeg = self.call("GET", f"/v1/demos/{demo}/frames/10?width=200", status=200)
+        self.assertEqual(jpeg.headers["content-type"], "image/jpeg")
+        self.assertEqual(jpeg.headers["x-landmarks-drawn"], "true")
+        sof = jpeg.body.index(b"\xff\xc0")
+        self.assertEqual(int.from_bytes(jpeg.body[sof + 7:sof + 9], "big"), 200)
+        self.assertEqual(int.from_bytes(jpeg.body[sof + 5:sof + 7], "big"), 150)
+        bare = self.call("GET", f"/v1/demos/{demo}/frames/10?width=200&landmarks=false", status=200)
+        self.assertEqual(bare.headers["x-landmarks-drawn"], "false")
+        self.assertNotEqual(bare.body, jpeg.body)
+        # Bad input names its field; a trajectory demo has no frames.
+        self.assertEqual(self.error(self.call("GET", f"/v1/demos/{demo}/frames/21"), 404)["field"], "n")
+        self.assertEqual(self.error(self.call("GET", f"/v1/demos/{demo}/frames/-1"), 404)["field"], "n")
+        self.assertEqual(self.error(self.call("GET", f"/v1/demos/{demo}/frames/0?width=5"), 400)["field"], "width")
+        self.assertEqual(self.error(self.call("GET", f"/v1/demos/{demo}/frames/0?format=png"), 400)["field"], "format")
+        self.assertEqual(self.error(self.call("GET", f"/v1/demos/{demo}/frames/0?size=1"), 400)["field"], "size")
+        csv = self.call("POST", "/v1/demos?name=traj", b"t,x,y,z,qw,qx,qy,qz,grip\n0,0,0,0,1,0,0,0,0\n1,0.1,0,0,1,0,0,0,0\n",
+                        202, content_type="text/csv").json()
+        self.server.wait_job(csv["job"]["id"], timeout=60)
+        self.assertEqual(self.error(self.call("GET", f"/v1/demos/{csv['demo']['id']}/frames/0"), 404)["code"], "no_frames")
+        # Deleting the demo (the last one of these bytes) drops the cached frames with the recording.
+        self.call("DELETE", f"/v1/demos/{demo}", status=204)
+        cache = os.path.join(self.server.data_dir, "cache", "frames")
+        self.assertEqual([d for d in os.listdir(cache) if not d.startswith(".")] if os.path.isdir(cache) else [], [])
+
     def test_extraction_uses_the_orientation_feature_it_is_asked_to_learn_with(self):
         self.call("POST", "/v1/libraries", {"name": "feat"}, 201)
         body = read(archives.make_tar(self.recording("good"), os.path.join(self.work, "feat.tar"), "w"))

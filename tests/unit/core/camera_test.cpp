@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 #include "core/camera.hpp"
 
@@ -78,4 +79,21 @@ TEST(Camera, CameraToBaseTransformApplies) {
   const Vec3 p = model.to_base(320, 240, 0.9);
   EXPECT_NEAR((p - Vec3(0.5, 0, 0.1)).norm(), 0, 1e-12);
   EXPECT_EQ(model.width(), 640);
+}
+
+TEST(Camera, PixelOfInvertsToBaseForBothModels) {
+  // The overlay of a track on its frames (GET /v1/demos/{id}/frames/{n}) stands on this.
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(0.4, Vec3(0.3, -0.8, 0.5).normalized()).toRotationMatrix();
+  T.translation() = Vec3(0.2, -0.1, 0.9);
+  for (const bool pinhole : {false, true}) {
+    CameraModel model;
+    if (pinhole) model.intrinsics = PinholeCamera{600, 605, 318, 242, 640, 480, {0.1, -0.2, 0.001, 0.0005, 0.05}};
+    model.camera_to_base = T;
+    for (const auto& [xp, yp, d] : {std::tuple{100.0, 50.0, 0.6}, {320.0, 240.0, 0.8}, {600.5, 470.25, 0.45}}) {
+      const Eigen::Vector2d px = model.pixel_of(model.to_base(xp, yp, d));
+      EXPECT_NEAR(px.x(), xp, 1e-6) << (pinhole ? "pinhole" : "fov");
+      EXPECT_NEAR(px.y(), yp, 1e-6) << (pinhole ? "pinhole" : "fov");
+    }
+  }
 }

@@ -1,0 +1,116 @@
+// Upload: a recording dropped (or chosen) on the page goes to POST /v1/demos with the skill to
+// learn and its parameters; the page then follows the demo and its jobs until the version exists.
+import { api, all, enc, upload } from './api.js';
+import { code, h, when } from './dom.js';
+import { current, notify, onLeave } from './app.js';
+
+// The upload's format from the file's name (the server checks it against the bytes).
+export function formatOf(name) {
+  const n = name.toLowerCase();
+  if (n.endsWith('.csv')) return ['csv', 'text/csv'];
+  if (n.endsWith('.json')) return ['json', 'application/json'];
+  if (n.endsWith('.bag')) return ['bag', 'application/x-rosbag'];
+  if (n.endsWith('.zip')) return ['archive', 'application/zip'];
+  return ['archive', 'application/octet-stream'];
+}
+
+const PARAMS = [
+  ['bases', 'number', 'Gaussian bases per dimension (default: the server\'s)'],
+  ['formulation', ['', 'scaled', 'modified', 'original'], 'DMP formulation'],
+  ['orientation', ['', 'dmp', 'euler', 'replay'], 'How orientation is learned'],
+  ['filter_window', 'number', 'Mean filter window in frames (default: a third of a second)'],
+  ['grasp_threshold', 'text', 'Grasp threshold in metres, or auto'],
+];
+
+export async function uploadPage(gen) {
+  const file = h('input', { type: 'file', id: 'upload-file', accept: '.zip,.tar,.gz,.tgz,.xz,.zst,.bag,.csv,.json' });
+  const chosen = h('p', { class: 'muted', id: 'upload-chosen' }, 'No file chosen.');
+  let picked = null;
+  const pick = f => { picked = f; chosen.textContent = f ? `${f.name} (${(f.size / 1e6).toFixed(2)} MB, sent as ${formatOf(f.name)[0]})` : 'No file chosen.'; };
+  file.addEventListener('change', () => pick(file.files[0]));
+  const drop = h('div', { class: 'dropzone', id: 'dropzone', tabindex: 0 },
+    h('p', {}, 'Drop a recording here: an archive of frames (zip, tar, tar.gz, tar.xz, tar.zst), a RealSense .bag, or a trajectory CSV / JSON.'),
+    h('label', { class: 'button secondary' }, 'Choose a file', file), chosen);
+  drop.addEventListener('dragover', e => { e.preventDefault(); drop.classList.add('over'); });
+  drop.addEventListener('dragleave', () => drop.classList.remove('over'));
+  drop.addEventListener('drop', e => { e.preventDefault(); drop.classList.remove('over'); pick(e.dataTransfer.files[0]); });
+  const libraries = await all('/v1/libraries', 'libraries').catch(() => []);
+  const lib = h('input', { id: 'upload-library', required: true, placeholder: 'library', list: 'known-libraries', value: libraries[0]?.name || 'lab' });
+  const skill = h('input', { id: 'upload-skill', required: true, placeholder: 'skill', value: 'new-skill' });
+  const name = h('input', { id: 'upload-name', placeholder: 'demo name (optional)' });
+  const params = PARAMS.map(([key, kind, help]) => {
+    const input = Array.isArray(kind)
+      ? h('select', { id: `param-${key}`, name: key }, kind.map(o => h('option', { value: o }, o || 'default')))
+      : h('input', { id: `param-${key}`, name: key, type: kind === 'number' ? 'number' : 'text', placeholder: 'default' });
+    return [key, input, h('label', { title: help }, key, input)];
+  });
+  const bar = h('progress', { id: 'upload-progress', max: 1, value: 0, hidden: true });
+  const log = h('div', { id: 'upload-log' });
+  const submit = h('button', { type: 'submit', id: 'upload-submit' }, 'Upload and learn');
+  const form = h('form', { id: 'upload-form', onsubmit: async e => {
+    e.preventDefault();
+    if (!picked) { notify('Choose a recording first.'); return; }
+    const [format, type] = formatOf(picked.name);
+    const query = new URLSearchParams({ format, learn: `${lib.value}/${skill.value}` });
+    if (name.value) query.set('name', name.value);
+    for (const [key, input] of params) if (input.value) query.set(key, input.value);
+    submit.disabled = true;
+    bar.hidden = false;
+    log.replaceChildren(h('p', {}, `Uploading ${picked.name}…`));
+    try {
+      // The library is made on the way, as `mimic upload --learn` does.
+      if (!libraries.some(l => l.name === lib.value)) {
+        await api('/v1/libraries', { method: 'POST', body: { name: lib.value } }).catch(err => { if (err.status !== 409) throw err; });
+      }
+      const reply = await upload(`/v1/demos?${query}`, picked, type, (done, total) => { bar.max = total; bar.value = done; });
+      log.append(h('p', {}, 'Stored as ', h('a', { href: `#/demos/${reply.demo.id}`, id: 'upload-demo-link' }, `demo #${reply.demo.id}`),
+        reply.reused ? ' (the same recording was uploaded before: its demo again)' : '', '.'),
+      code(`mimic upload ${picked.name} --learn ${lib.value}/${skill.value} --wait`));
+      follow(reply.demo.id, gen, log);
+    } catch (err) {
+      notify(err.describe ? err.describe() : String(err));
+      log.append(h('p', { class: 'error' }, err.describe ? err.describe() : String(err)));
+    } finally {
+      submit.disabled = false;
+    }
+  } },
+  drop,
+  h('datalist', { id: 'known-libraries' }, libraries.map(l => h('option', { value: l.name }))),
+  h('div', { class: 'form-row' }, h('label', {}, 'Library', lib), h('label', {}, 'Skill', skill), h('label', {}, 'Demo name', name)),
+  h('details', {}, h('summary', {}, 'Learning parameters'), h('div', { class: 'form-row' }, params.map(p => p[2]))),
+  submit, bar);
+  return h('section', {}, h('h1', {}, 'Upload a demonstration'), form, log);
+}
+
+// Follows the demo's jobs until the learned version exists (or a job fails).
+function follow(demoId, gen, log) {
+  const line = h('p', { id: 'upload-state' }, 'Waiting for the jobs…');
+  const bar = h('progress', { max: 1, value: 0 });
+  log.append(line, bar);
+  let timer = null;
+  const tick = async () => {
+    if (!current(gen)) return;
+    try {
+      const [demo, jobs] = await Promise.all([api(`/v1/demos/${demoId}`), all(`/v1/jobs?demo=${demoId}`, 'jobs')]);
+      const p = demo.progress || {};
+      if (p.frames_total) { bar.max = p.frames_total; bar.value = p.frames_done; }
+      const failed = jobs.find(j => j.state === 'failed');
+      const learned = jobs.find(j => j.kind === 'learn' && j.state === 'done' && j.result_version);
+      if (failed) {
+        line.replaceChildren(h('span', { class: 'error' }, `${failed.kind} failed: ${failed.error?.code}: ${failed.error?.message}`));
+        return;
+      }
+      if (learned) {
+        bar.value = bar.max;
+        const href = `#/skills/${enc(learned.learn.library)}/${enc(learned.learn.skill)}/versions/${learned.result_version}`;
+        line.replaceChildren('Learned ', h('a', { href, id: 'upload-version-link' }, `${learned.learn.library}/${learned.learn.skill} v${learned.result_version}`), ` at ${when(learned.updated_at)}.`);
+        return;
+      }
+      const running = jobs.find(j => j.state === 'running') || jobs.find(j => j.state === 'queued');
+      line.textContent = running ? `${running.kind}: ${running.state}${p.frames_total && running.kind === 'extract' ? ` (${p.frames_done} of ${p.frames_total} frames)` : ''}` : `demo ${demo.status}`;
+    } catch { /* try again */ }
+    timer = setTimeout(tick, 500);
+  };
+  tick();
+  onLeave(() => clearTimeout(timer));
+}

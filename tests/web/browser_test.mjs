@@ -1,0 +1,302 @@
+// The web face in a real browser: Debian's Chromium, headless, driven by playwright-core (pinned
+// in tests/tools/node). mimicd runs on 127.0.0.1 with a data folder of its own and a token.
+//   upload a synthesized demonstration through the page, follow its jobs, open the new version,
+//   explore a trajectory and hold the plotted numbers to the API's, set an alias, meet a 401,
+//   read the API page; every page without console errors or failed requests, at 1280x800 and at
+//   390x844 (screenshots in --out), and none wider than a phone.
+// With --bench: each page's load time with 100 versions in the library, printed (bench/web_pages.sh).
+//
+// usage: node browser_test.mjs --mimicd BIN --mimic BIN --tools DIR --csv examples/pick-and-place.csv --out DIR [--bench]
+import { spawn, execFileSync } from 'node:child_process';
+import { createRequire } from 'node:module';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+
+const args = Object.fromEntries(process.argv.slice(2).reduce((acc, a, i, all) => {
+  if (a.startsWith('--')) acc.push([a.slice(2), all[i + 1] && !all[i + 1].startsWith('--') ? all[i + 1] : true]);
+  return acc;
+}, []));
+for (const need of ['mimicd', 'mimic', 'tools', 'csv', 'out'])
+  if (!args[need]) { console.error(`browser_test: --${need} is required`); process.exit(2); }
+const require = createRequire(path.join(path.resolve(args.tools), 'node_modules', 'x.js'));
+const { chromium } = require('playwright-core');
+
+const TOKEN = 'web-test-admin-token';
+const work = fs.mkdtempSync(path.join(os.tmpdir(), 'mimic-web-'));
+fs.mkdirSync(args.out, { recursive: true });
+let failures = 0;
+const check = (ok, what) => {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures++;
+  return ok;
+};
+const sleep = ms => new Promise(r => setTimeout(r, ms));
+
+// --- the server -------------------------------------------------------------------------------
+async function startServer() {
+  const portFile = path.join(work, 'port');
+  const log = fs.openSync(path.join(work, 'mimicd.log'), 'w');
+  const proc = spawn(args.mimicd, ['--port', '0', '--port-file', portFile, '--data-dir', path.join(work, 'data'), '--token', TOKEN],
+    { stdio: ['ignore', log, log] });
+  for (let i = 0; i < 300; ++i) {  // 30 s at most
+    if (fs.existsSync(portFile) && fs.readFileSync(portFile, 'utf8').trim()) return { proc, port: Number(fs.readFileSync(portFile, 'utf8')) };
+    if (proc.exitCode !== null) break;
+    await sleep(100);
+  }
+  throw new Error('mimicd did not start: ' + fs.readFileSync(path.join(work, 'mimicd.log'), 'utf8'));
+}
+
+function client(base) {
+  return async (method, p, body, type = 'application/json') => {
+    const res = await fetch(base + p, { method, body: body === undefined ? undefined : (typeof body === 'string' || body instanceof Buffer ? body : JSON.stringify(body)),
+      headers: { Authorization: `Bearer ${TOKEN}`, 'Content-Type': type } });
+    const text = await res.text();
+    if (!res.ok) throw new Error(`${method} ${p}: ${res.status} ${text}`);
+    return text ? JSON.parse(text) : null;
+  };
+}
+
+async function waitJob(call, id) {
+  for (let i = 0; i < 1200; ++i) {  // 2 min at most
+    const job = await call('GET', `/v1/jobs/${id}`);
+    if (job.state === 'done' || job.state === 'failed') return job;
+    await sleep(100);
+  }
+  throw new Error(`job ${id} did not finish`);
+}
+
+// A skill of 100 versions (the example learned with 100 numbers of bases): what pages must carry.
+async function seed(call) {
+  await call('POST', '/v1/libraries', { name: 'perf' });
+  const up = await call('POST', '/v1/demos?learn=perf/many&name=example&bases=10', fs.readFileSync(args.csv), 'text/csv');
+  let job = await waitJob(call, up.job.id);
+  if (job.next_job) job = await waitJob(call, job.next_job);
+  for (let first = 11; first < 110; first += 25) {  // in batches, below the job queue's limit
+    const jobs = [];
+    for (let bases = first; bases < Math.min(first + 25, 110); ++bases)
+      jobs.push((await call('POST', '/v1/libraries/perf/skills/many/versions', { demo: up.demo.id, params: { bases } })).job.id);
+    for (const id of jobs) if ((await waitJob(call, id)).state !== 'done') throw new Error(`learning job ${id} failed`);
+  }
+  await call('PUT', '/v1/libraries/perf/skills/many/aliases/stable', { version: 7 });
+}
+
+// --- the browser ------------------------------------------------------------------------------
+// Console errors, page errors, failed requests and error statuses, each with what the page was.
+function watch(page, problems, allowed) {
+  page.on('console', m => { if (m.type() === 'error' && !allowed.some(a => m.text().includes(a))) problems.push(`console: ${m.text()}`); });
+  page.on('pageerror', e => problems.push(`page error: ${e.message}`));
+  page.on('requestfailed', r => { if (!r.failure()?.errorText.includes('ERR_ABORTED')) problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`); });
+  page.on('response', r => { if (r.status() >= 400 && !allowed.some(a => String(r.status()) === a)) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
+}
+
+async function ready(page) {
+  await page.waitForFunction(() => document.body.dataset.ready !== undefined, null, { timeout: 15000 });
+}
+
+async function goto(page, base, hash) {
+  await page.evaluate(() => { delete document.body.dataset.ready; }).catch(() => {});
+  if (page.url().startsWith(base)) await page.evaluate(h => { location.hash = h; }, hash);
+  else await page.goto(`${base}/${hash}`);
+  await ready(page);
+}
+
+async function shoot(page, name) {
+  const file = path.join(args.out, `${name}.png`);
+  await page.screenshot({ path: file, fullPage: true });
+  return file;
+}
+
+async function main() {
+  execFileSync(args.mimic, ['synth', 'paper', path.join(work, 'demo.zip'), '--fps', '10'], { stdio: 'inherit' });
+  const { proc, port } = await startServer();
+  const base = `http://127.0.0.1:${port}`;
+  const call = client(base);
+  const browser = await chromium.launch({
+    executablePath: process.env.MIMIC_CHROMIUM || '/usr/bin/chromium',
+    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync', '--disable-dev-shm-usage'],
+  });
+  try {
+    await seed(call);
+    if (args.bench) await bench(browser, base);
+    else await tests(browser, base, call);
+  } finally {
+    await browser.close();
+    proc.kill('SIGTERM');
+    for (let i = 0; i < 100 && proc.exitCode === null; ++i) await sleep(100);
+    if (proc.exitCode === null) proc.kill('SIGKILL');
+    fs.rmSync(work, { recursive: true, force: true });
+  }
+}
+
+async function tests(browser, base, call) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
+  const page = await context.newPage();
+  const problems = [];
+  const allowed = [];
+  watch(page, problems, allowed);
+
+  // The page's own headers: a Content-Security-Policy without inline scripts.
+  const index = await fetch(base + '/');
+  const csp = index.headers.get('content-security-policy') || '';
+  check(csp.includes("script-src 'self'") && !csp.includes('unsafe-inline'), `/ has a CSP without inline scripts: ${csp}`);
+  const html = await index.text();
+  check(!/<script(?![^>]*\bsrc=)/.test(html) && !/\son[a-z]+=/.test(html), 'index.html has no inline script or handler');
+
+  // The library, with the token entered through its dialog (kept in sessionStorage only).
+  await page.goto(base + '/');
+  await ready(page);
+  check(await page.locator('table.skills').getByText('perf/many').count() === 1, 'the library lists perf/many');
+  await page.click('#token-button');
+  await page.fill('#token-input', TOKEN);
+  await page.click('#token-dialog button[value=save]');
+  await ready(page);
+  check(await page.evaluate(() => sessionStorage.getItem('mimic.token')) === 'web-test-admin-token' &&
+    await page.evaluate(() => localStorage.length) === 0, 'the token is in the tab\'s sessionStorage, not localStorage');
+  await page.fill('#skill-search', 'zzz-no-such-skill');
+  check(await page.getByText('No skill matches.').count() === 1, 'searching filters the skills');
+  await page.fill('#skill-search', '');
+
+  // Upload through the page and follow the jobs to the new version.
+  await goto(page, base, '#/upload');
+  await page.setInputFiles('#upload-file', path.join(work, 'demo.zip'));
+  await page.fill('#upload-library', 'web');
+  await page.fill('#upload-skill', 'from-video');
+  await page.click('#upload-submit');
+  await page.waitForSelector('#upload-version-link', { timeout: 240000 });
+  const versionHref = await page.getAttribute('#upload-version-link', 'href');
+  check(/#\/skills\/web\/from-video\/versions\/1$/.test(versionHref), `the upload became a version: ${versionHref}`);
+  const demoId = Number((await page.getAttribute('#upload-demo-link', 'href')).split('/').pop());
+  await shoot(page, 'desktop-upload');
+
+  // The new version: its digest as the API has it.
+  await page.click('#upload-version-link');
+  await ready(page);
+  const apiVersion = await call('GET', '/v1/libraries/web/skills/from-video/versions/1');
+  check(await page.textContent('#digest') === apiVersion.digest, 'the version page shows the API\'s digest');
+  check(await page.locator('#params-table').getByText('formulation').count() > 0, 'the version page lists its parameters');
+
+  // The demo: filmstrip with the hand drawn, 3D wrist path, grasp signal with thresholds, Fig. 4.
+  await goto(page, base, `#/demos/${demoId}`);
+  await page.waitForFunction(() => [...document.querySelectorAll('#filmstrip img')].length > 0 &&
+    [...document.querySelectorAll('#filmstrip img, #fig4')].every(i => i.complete && i.naturalWidth > 0), null, { timeout: 60000 });
+  check(await page.locator('#filmstrip img').count() === 8, 'the demo shows a filmstrip of 8 frames');
+  check(await page.locator('#grasp-plot [data-hline]').count() >= 1, 'the grasp signal is drawn with its threshold');
+  check(await page.locator('#wrist-3d').count() === 1, 'the demo shows the 3D wrist path');
+  const frame = await fetch(`${base}/v1/demos/${demoId}/frames/10?width=200`, { headers: { Authorization: `Bearer ${TOKEN}` } });
+  check(frame.headers.get('content-type') === 'image/jpeg' && frame.headers.get('x-landmarks-drawn') === 'true', 'a frame with the hand has its landmarks drawn');
+  await shoot(page, 'desktop-demo');
+
+  // The explorer: what is plotted is what the API serves.
+  const q = 'start=0.37,-0.34,0.22&goal=0.51,0.11,0.31';
+  await goto(page, base, `#/skills/web/from-video/versions/1/explore?${q}`);
+  const traj = await call('GET', `/v1/libraries/web/skills/from-video/trajectory?version=1&${q}&dt=0.01&format=json`);
+  const plotted = async (id, series) => page.$eval(`#${id} path[data-series="${series}"]`, p => ({ x: JSON.parse(p.dataset.x), y: JSON.parse(p.dataset.y), d: p.getAttribute('d'),
+    xr: JSON.parse(p.ownerSVGElement.dataset.xRange), yr: JSON.parse(p.ownerSVGElement.dataset.yRange), box: JSON.parse(p.ownerSVGElement.dataset.box) }));
+  for (const [id, k] of [['plot-x', 0], ['plot-y', 1], ['plot-z', 2]]) {
+    const p = await plotted(id, 'generated');
+    const same = p.y.length === traj.t.length && p.y.every((v, i) => v === traj.position[i][k]) && p.x.every((v, i) => v === traj.t[i]);
+    // The first and last points drawn where the axis puts those numbers.
+    const px = v => p.box.left + (v - p.xr[0]) / (p.xr[1] - p.xr[0]) * (p.box.right - p.box.left);
+    const py = v => p.box.bottom - (v - p.yr[0]) / (p.yr[1] - p.yr[0]) * (p.box.bottom - p.box.top);
+    const first = p.d.match(/^M([-\d.]+),([-\d.]+)/);
+    const last = p.d.match(/L([-\d.]+),([-\d.]+)$/);
+    const near = (m, x, y) => m && Math.abs(Number(m[1]) - px(x)) < 0.01 && Math.abs(Number(m[2]) - py(y)) < 0.01;
+    check(same && near(first, p.x[0], p.y[0]) && near(last, p.x.at(-1), p.y.at(-1)), `${id}: the plotted points are the API's (${p.y.length})`);
+  }
+  const grip = await plotted('plot-gripper', 'generated');
+  check(grip.y.every((v, i) => v === traj.gripper[i]), 'plot-gripper: the plotted gripper is the API\'s');
+  check(await page.locator('#fig5 path[data-series="demonstration"]').count() === 7, 'every Fig. 5 panel has the demonstration beside the trajectory');
+  const curl = await page.locator('pre.code').first().textContent();
+  check(curl.includes(`/v1/libraries/web/skills/from-video/trajectory?version=1&start=0.37%2C-0.34%2C0.22`), 'the explorer gives the curl command of what it shows');
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#download-csv')]);
+  const csvText = fs.readFileSync(await download.path(), 'utf8');
+  check(csvText.split('\n').filter(Boolean).length === traj.t.length + 1, 'the CSV download has every sample');
+  await shoot(page, 'desktop-explore');
+
+  // An alias set from the skill page.
+  await goto(page, base, '#/skills/perf/many');
+  check(await page.locator('#versions-table tbody tr').count() === 100, 'the skill page lists 100 versions');
+  await page.fill('#alias-name', 'candidate');
+  await page.selectOption('#alias-version', '42');
+  await page.click('#alias-form button[type=submit]');
+  await page.waitForSelector('#alias-table >> text=candidate');
+  check((await call('GET', '/v1/libraries/perf/skills/many/aliases/candidate')).version === 42, 'the alias set on the page is the API\'s');
+  await page.check('#versions-table tbody tr:nth-child(1) input[type=checkbox]');
+  await page.check('#versions-table tbody tr:nth-child(2) input[type=checkbox]');
+  await page.click('#compare-link');
+  await ready(page);
+  check(await page.locator('table.compare').count() === 3, 'two versions compared side by side');
+  await shoot(page, 'desktop-skill-compare');
+
+  // A wrong token: the 401 is met with the token dialog, not a broken page.
+  await goto(page, base, '#/skills/perf/many');
+  await page.evaluate(() => sessionStorage.setItem('mimic.token', 'wrong-token'));
+  allowed.push('401', 'status of 401');
+  await page.fill('#alias-name', 'refused');
+  await page.click('#alias-form button[type=submit]');
+  await page.waitForSelector('#token-dialog[open]');
+  check((await page.textContent('#token-reason')).includes('refused this token'), 'a 401 opens the token dialog saying why');
+  await shoot(page, 'desktop-401');
+  await page.fill('#token-input', TOKEN);
+  await page.click('#token-dialog button[value=save]');
+  await ready(page);
+  allowed.splice(0);
+
+  // The API page: every operation of the served document.
+  const openapi = await call('GET', '/v1/openapi.json');
+  const operations = Object.values(openapi.paths).flatMap(item => Object.keys(item).filter(m => ['get', 'put', 'post', 'delete', 'patch'].includes(m))).length;
+  await goto(page, base, '#/api');
+  check(await page.locator('.operation').count() === operations, `the API page shows all ${operations} operations`);
+
+  // Every page at both sizes: no errors, nothing wider than the window.
+  const pages = { library: '#/', skill: '#/skills/perf/many', version: '#/skills/perf/many/versions/7', demos: '#/demos',
+    demo: `#/demos/${demoId}`, upload: '#/upload', explore: `#/skills/web/from-video/versions/1/explore?${q}`, api: '#/api' };
+  for (const [w, hgt, label] of [[1280, 800, 'desktop'], [390, 844, 'phone']]) {
+    await page.setViewportSize({ width: w, height: hgt });
+    for (const [name, hash] of Object.entries(pages)) {
+      await goto(page, base, hash);
+      await page.waitForLoadState('networkidle');
+      const wide = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+      const file = await shoot(page, `${label}-${name}`);
+      check(wide <= 1, `${label} ${name}: fits the window (${wide} px over; ${path.basename(file)})`);
+      // No value shown as JavaScript's placeholders for a missing one.
+      const junk = await page.evaluate(() => {
+        const walker = document.createTreeWalker(document.querySelector('main'), NodeFilter.SHOW_TEXT);
+        const found = [];
+        for (let n = walker.nextNode(); n; n = walker.nextNode())
+          if (/^(null|undefined|NaN)$|\[object Object\]/.test(n.textContent.trim())) found.push(n.textContent.trim());
+        return found;
+      });
+      check(junk.length === 0, `${label} ${name}: no 'null', 'undefined' or '[object Object]' shown${junk.length ? ': ' + junk.join(', ') : ''}`);
+    }
+  }
+  check(problems.length === 0, `no console errors or failed requests${problems.length ? ':\n  ' + problems.join('\n  ') : ''}`);
+  await context.close();
+}
+
+// Load time of each page with 100 versions: a fresh tab to the view drawn (median of 5).
+async function bench(browser, base) {
+  const pages = { library: '#/', skill: '#/skills/perf/many', version: '#/skills/perf/many/versions/50',
+    compare: '#/skills/perf/many/compare/1/100', explore: '#/skills/perf/many/versions/50/explore', demos: '#/demos', api: '#/api' };
+  for (const [name, hash] of Object.entries(pages)) {
+    const times = [];
+    for (let i = 0; i < 6; ++i) {
+      const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+      await context.addInitScript(t => sessionStorage.setItem('mimic.token', t), TOKEN);
+      const page = await context.newPage();
+      await page.goto(`${base}/${hash}`);
+      await ready(page);
+      if (i > 0) times.push(await page.evaluate(() => window.mimicReadyAt));  // the first warms the server
+      await context.close();
+    }
+    times.sort((a, b) => a - b);
+    console.log(`${name.padEnd(8)} median ${times[2].toFixed(0)} ms, max ${times.at(-1).toFixed(0)} ms (navigation start to view drawn)`);
+  }
+}
+
+main().then(() => {
+  if (!args.bench) console.log(failures ? `${failures} checks failed` : 'all checks passed');
+  process.exit(failures ? 1 : 0);
+}, err => { console.error(err); process.exit(1); });
