@@ -108,7 +108,7 @@ async function shoot(page, name) {
 }
 
 async function main() {
-  execFileSync(args.mimic, ['synth', 'paper', path.join(work, 'demo.zip'), '--fps', '10'], { stdio: 'inherit' });
+  if (!args.bench) execFileSync(args.mimic, ['synth', 'paper', path.join(work, 'demo.zip'), '--fps', '10'], { stdio: 'inherit' });
   const { proc, port } = await startServer();
   const base = `http://127.0.0.1:${port}`;
   const call = client(base);
