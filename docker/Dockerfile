@@ -18,9 +18,9 @@ FROM ${BASE_IMAGE} AS build
 ARG NPM_CONFIG_CAFILE
 WORKDIR /src
 # The packages first, in a layer of their own: a change to the sources rebuilds from here on,
-# without apt (the layer changes only with scripts/setup).
+# without apt (the layer changes only with scripts/setup). No tests are built here, so no browser.
 COPY scripts/setup scripts/setup
-RUN scripts/setup --packages-only \
+RUN MIMIC_CMAKE_ARGS="-DBUILD_TESTING=OFF" scripts/setup --packages-only \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null
 COPY . .
 RUN rm -rf build models data \

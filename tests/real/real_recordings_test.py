@@ -111,6 +111,23 @@ with tempfile.TemporaryDirectory() as work:
             check("l20_z" in header and len(rows) == 40 and all(row["l20_z"] and row["l0_x"] for row in kept)
                   and all(row["gap"] in ("no_hand", "no_depth", "too_fast", "not_hand_shaped") for row in rows if row["valid"] == "0"),
                   f"the track's CSV has the 21 3D landmarks per kept frame and a gap reason per gap ({len(header)} columns)")
+            # The web face's frames: the track's 3D landmarks, projected back through the recording's
+            # camera (mimic.json's intrinsics and extrinsics), land on the hand MediaPipe finds in
+            # that frame's image (static mode, on its own).
+            for n in (5, 20, 35):
+                frame = server.request("GET", f"/v1/demos/{demo_id}/frames/{n}?format=json").json()
+                found = json.loads(subprocess.run([mimic, "hands", os.path.join(root, "task_1", "color", f"{n:06d}.jpg")],
+                                                  capture_output=True, text=True, check=True).stdout)["images"][0]["hands"]
+                if frame["landmarks"] and found:
+                    seen = [(x * frame["width"], y * frame["height"]) for x, y, _ in found[0]["landmarks"]]
+                    off = [((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2) ** 0.5 for a, b in zip(frame["landmarks"], seen)]
+                    check(sum(off) / 21 < 6 and max(off) < 15,
+                          f"frame {n}: the track drawn on the real frame lies on the hand ({sum(off) / 21:.1f} px mean, {max(off):.1f} px max from MediaPipe's)")
+                else:
+                    check(False, f"frame {n}: a hand in the track and in the image ({frame['sample']}, {len(found)} found)")
+            picture = server.request("GET", f"/v1/demos/{demo_id}/frames/20")
+            check(picture.status == 200 and picture.headers.get("x-landmarks-drawn") == "true" and picture.body[:2] == b"\xff\xd8",
+                  f"frame 20 as a JPEG with the hand drawn ({picture.status}, {len(picture.body)} bytes)")
             learn = server.wait_job(job["next_job"], timeout=300)
             check(learn["state"] == "done", f"learn job done: {learn}")
             t = server.request("GET", "/v1/libraries/real/skills/pick-toy/trajectory?start=0.45,-0.15,0.95&goal=0.40,0.20,1.05")
