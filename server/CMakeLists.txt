@@ -41,6 +41,7 @@ add_library(mimic_server
   routes_trajectory.cpp
   routes_web.cpp
   upload_query.cpp
+  upload_sink.cpp
   views.cpp
   ${OPENAPI_CPP}
   ${WEB_ASSETS_CPP})

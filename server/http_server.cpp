@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "server/query.hpp"
+#include "server/upload_sink.hpp"
 
 namespace mimic::server {
 namespace beast = boost::beast;
@@ -49,11 +50,7 @@ class Session : public std::enable_shared_from_this<Session> {
  private:
   std::chrono::seconds timeout() const { return std::chrono::seconds(app_.config().request_timeout_s); }
 
-  Response upload_too_large() const {
-    return error_response(http::status::payload_too_large, "too_large",
-                          "the recording is larger than the upload limit of " +
-                              std::to_string(app_.config().upload_limit) + " bytes; nothing was stored", "body");
-  }
+  Response upload_too_large() const { return UploadSink::too_large(app_); }
 
   void read_header() {
     header_.emplace();
@@ -99,14 +96,11 @@ class Session : public std::enable_shared_from_this<Session> {
       // kept free, the upload limit is held while it streams, and a disk that fills answers 507.
       if (auto refused = app_.admit_upload(req_, length.value_or(0))) return reply(*refused, true);
       upload_slot_ = true;
-      upload_received_ = 0;
-      upload_watches_space_ = !length;
-      upload_started_ = std::chrono::steady_clock::now();
-      upload_path_ = app_.data().new_upload_path();
-      upload_fd_ = ::open(upload_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-      if (upload_fd_ < 0)
-        return reply(error_response(http::status::insufficient_storage, "cannot_store",
-                                    std::string("cannot store the upload: ") + std::strerror(errno)), true);
+      sink_.emplace(app_, length.has_value());
+      if (auto refused = sink_->open()) {
+        drop_upload();
+        return reply(*refused, true);
+      }
       upload_.emplace(std::move(*header_));
       upload_->body_limit(app_.config().upload_limit);
       return continue_then(&Session::read_upload);
@@ -172,61 +166,22 @@ class Session : public std::enable_shared_from_this<Session> {
     }
     if (ec) return close();  // the client went away or stalled: the partial file is removed
     const std::size_t got = kUploadChunk - upload_->get().body().size;
-    if (got > 0 && !write_upload(upload_buffer_.get(), got)) return;
-    // A chunked upload's size was not known up front: the space kept free is watched as it grows.
-    if (upload_watches_space_ && app_.data().free_space() < app_.config().min_free_space) {
-      drop_upload();
-      return reply(error_response(http::status::insufficient_storage, "disk_full",
-                                  "the data folder is down to the " + std::to_string(app_.config().min_free_space) +
-                                      " bytes kept free; nothing was stored", "body"),
-                   true);
+    if (got > 0) {
+      if (auto refused = sink_->append(upload_buffer_.get(), got)) {
+        drop_upload();
+        return reply(*refused, true);
+      }
     }
     if (upload_->is_done()) return finish_upload();
-    if (too_slow()) {
+    if (auto refused = sink_->too_slow()) {
       drop_upload();
-      return reply(error_response(http::status::request_timeout, "too_slow",
-                                  "the upload arrives slower than " + std::to_string(app_.config().min_upload_rate) +
-                                      " bytes/s; nothing was stored", "body"),
-                   true);
+      return reply(*refused, true);
     }
     read_upload();
   }
 
-  // A client trickling bytes resets the per-chunk timer forever (slowloris on the body): after
-  // the first timeout period the average rate must stay above min_upload_rate.
-  bool too_slow() const {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - upload_started_).count();
-    if (elapsed <= app_.config().request_timeout_s) return false;
-    const double received = static_cast<double>(upload_received_);
-    return received < static_cast<double>(app_.config().min_upload_rate) * elapsed;
-  }
-
-  bool write_upload(const char* p, std::size_t n) {
-    upload_received_ += n;
-    while (n > 0) {
-      const ssize_t w = ::write(upload_fd_, p, n);
-      if (w < 0 && errno == EINTR) continue;
-      if (w <= 0) {
-        // EFBIG: a file-size limit (RLIMIT_FSIZE, a quota) is a full disk to the client too.
-        const bool full = errno == ENOSPC || errno == EDQUOT || errno == EFBIG;
-        drop_upload();
-        reply(full ? error_response(http::status::insufficient_storage, "disk_full", "the data folder is full; nothing was stored")
-                   : error_response(http::status::internal_server_error, "cannot_store", std::string("cannot store the upload: ") + std::strerror(errno)),
-              true);
-        return false;
-      }
-      p += w;
-      n -= static_cast<std::size_t>(w);
-    }
-    return true;
-  }
-
   void finish_upload() {
-    ::close(upload_fd_);
-    upload_fd_ = -1;
-    req_.upload_path = upload_path_;
-    std::error_code fec;
-    req_.upload_size = static_cast<std::size_t>(std::filesystem::file_size(upload_path_, fec));
+    sink_->hand_to(req_);
     respond();
     drop_upload();  // stored by the handler, or to be discarded
   }
@@ -235,13 +190,7 @@ class Session : public std::enable_shared_from_this<Session> {
     upload_.reset();
     if (upload_slot_) app_.end_upload();
     upload_slot_ = false;
-    if (upload_fd_ >= 0) ::close(upload_fd_);
-    upload_fd_ = -1;
-    if (!upload_path_.empty()) {
-      std::error_code ec;
-      std::filesystem::remove(upload_path_, ec);
-      upload_path_.clear();
-    }
+    sink_.reset();  // the partial file goes with it
   }
 
   void respond() { reply(app_.handle(req_), false, true); }
@@ -305,12 +254,8 @@ class Session : public std::enable_shared_from_this<Session> {
   std::unique_ptr<char[]> drain_buffer_;
   std::unique_ptr<char[]> upload_buffer_;
   std::optional<http::request_parser<http::buffer_body>> upload_;
-  std::uint64_t upload_received_ = 0;
-  bool upload_watches_space_ = false;
-  std::chrono::steady_clock::time_point upload_started_;
   bool upload_slot_ = false;
-  int upload_fd_ = -1;
-  std::string upload_path_;
+  std::optional<UploadSink> sink_;
   Request req_;
   bool keep_alive_ = true;
   bool method_known_ = false;  // the request line has been read

@@ -15,6 +15,7 @@
 #include "server/caching.hpp"
 #include "server/negotiation.hpp"
 #include "server/query.hpp"
+#include "server/trajectory_query.hpp"
 
 namespace mimic::server {
 namespace {
@@ -161,26 +162,36 @@ std::string trajectory_figure(App& app, const Request& r, const Resolved& skill,
 
 }  // namespace
 
+PreparedTrajectory prepare_trajectory(App& app, const Request& r) {
+  QueryReader q(r);
+  const RolloutRequest req = request_from_query(r);
+  const Resolved skill = resolve(app, r.param("lib"), r.param("skill"), q.integer("version", 1, INT64_MAX), q.text("alias"));
+  for (const auto& [key, value] : r.query) {
+    static const std::set<std::string> known = {"start", "goal", "start_velocity", "start_orientation", "goal_orientation", "duration", "tau", "dt",
+                                                "goal_tolerance", "continue_past_tau", "max_overtime", "start_time", "segment",
+                                                "format", "version", "alias", "precision"};
+    if (!known.count(key))
+      throw ApiError(http::status::bad_request, "invalid_parameter", "unknown query parameter '" + key + "'", key);
+  }
+  return {req, skill.version, skill.digest, skill.model};
+}
+
+Trajectory roll_out(const App& app, const PreparedTrajectory& p) { return run(app, *p.model, p.request); }
+
 void add_trajectory_routes(Router& router, App& app) {
   router.add(http::verb::get, "/v1/libraries/{lib}/skills/{skill}/trajectory", [&app](Request& r) {
     QueryReader q(r);
-    const RolloutRequest req = request_from_query(r);
     const std::string format = format_of(r);
-    const Resolved skill = resolve(app, r.param("lib"), r.param("skill"), q.integer("version", 1, INT64_MAX), q.text("alias"));
-    for (const auto& [key, value] : r.query) {
-      static const std::set<std::string> known = {"start", "goal", "start_velocity", "start_orientation", "goal_orientation", "duration", "tau", "dt",
-                                                  "goal_tolerance", "continue_past_tau", "max_overtime", "start_time", "segment",
-                                                  "format", "version", "alias", "precision"};
-      if (!known.count(key))
-        throw ApiError(http::status::bad_request, "invalid_parameter", "unknown query parameter '" + key + "'", key);
-    }
+    const PreparedTrajectory prepared = prepare_trajectory(app, r);
+    const Resolved skill{prepared.version, prepared.digest, prepared.model};
+    const RolloutRequest& req = prepared.request;
     const NumberFormat precision = precision_of(q);
     // The same build, digest, format and query give the same bytes: a matching If-None-Match
     // needs no rollout.
     const std::string etag = entity_tag({build_info().version, skill.digest, format, canonical_query(r)});
     const bool by_accept = !q.has("format");
     if (auto unchanged = not_modified(r, etag, by_accept)) return *unchanged;
-    const Trajectory traj = run(app, *skill.model, req);
+    const Trajectory traj = roll_out(app, prepared);
     Response res;
     set_cache_headers(res, etag, by_accept);
     if (format == "csv") {
