@@ -49,7 +49,9 @@ mimic_export_headers(mimic_server server)
 target_link_libraries(mimic_server PUBLIC mimic_features mimic_extract mimic_storage mimic_imageio Boost::headers OpenSSL::Crypto Threads::Threads)
 mimic_warnings(mimic_server)
 
+add_subdirectory(grpc)
+
 add_executable(mimicd main.cpp)
-target_link_libraries(mimicd PRIVATE mimic_server CLI11::CLI11)
+target_link_libraries(mimicd PRIVATE mimic_server mimic_grpc CLI11::CLI11)
 mimic_warnings(mimicd)
 target_compile_definitions(mimic_server PUBLIC MIMIC_MODELS_DIR_DEFAULT="${MIMIC_MODELS_DIR}")

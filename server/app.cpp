@@ -11,10 +11,6 @@
 #include "storage/skill_store.hpp"
 
 namespace mimic::server {
-namespace {
-
-// The reply for the exception being handled (call inside a catch block): each failure type to its
-// status, a 500 (logged) for anything unexpected.
 Response current_failure(const Request& request) {
   try {
     throw;
@@ -52,8 +48,6 @@ Response current_failure(const Request& request) {
     return error_response(http::status::internal_server_error, "internal", e.what());
   }
 }
-
-}  // namespace
 
 App::App(ServerConfig config, DataDir& data, storage::SkillStore& store, JobRunner& jobs)
     : config_(std::move(config)), data_(data), store_(store), jobs_(jobs), demo_frames_(data), auth_(store, config_.token) {

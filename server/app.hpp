@@ -63,6 +63,10 @@ class App {
   std::atomic<int> connections_{0};
 };
 
+// The reply for the exception being handled (call inside a catch block): each failure type to its
+// status, a 500 (logged) for anything unexpected. What App::handle answers a throwing route with.
+Response current_failure(const Request& request);
+
 // Route registration, one file each.
 void add_demo_routes(Router& r, App& app);
 void add_library_routes(Router& r, App& app);

@@ -30,6 +30,8 @@ struct ServerConfig {
   std::size_t max_queued_jobs = 64;      // MIMIC_MAX_QUEUED_JOBS: uploads and learn requests get 429 beyond this
   std::uint64_t min_free_space = 64ull << 20;  // MIMIC_MIN_FREE_SPACE, bytes: an upload must leave this much free (else 507)
   std::string port_file;                 // write the bound port here once listening (tests)
+  int grpc_port = -1;                    // MIMIC_GRPC_PORT: the gRPC face's port (0: a free one); -1: off
+  std::string grpc_port_file;            // where the bound gRPC port is written once listening
 };
 
 }  // namespace mimic::server

@@ -4,16 +4,30 @@
 #include <filesystem>
 #include <boost/asio/signal_set.hpp>
 #include <csignal>
+#include <optional>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
 #include "core/build_info.hpp"
 #include "server/app.hpp"
+#include "server/grpc/grpc_face.hpp"
 #include "server/http_server.hpp"
 #include "storage/open_store.hpp"
 
 using namespace mimic::server;
+
+namespace {
+
+// The bound port, for whoever waits for the file (tests): written whole, then renamed into place.
+void write_port_file(const std::string& path, int port) {
+  if (path.empty()) return;
+  const std::string tmp = path + ".tmp";
+  std::ofstream(tmp) << port << "\n";
+  std::rename(tmp.c_str(), path.c_str());
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   ServerConfig config;
@@ -41,6 +55,9 @@ int main(int argc, char** argv) {
   cli.add_option("--max-queued-jobs", config.max_queued_jobs, "Waiting jobs; more uploads or learn requests are answered 429")->envname("MIMIC_MAX_QUEUED_JOBS")->check(CLI::Range(1, 1 << 20))->capture_default_str();
   cli.add_option("--min-free-space", config.min_free_space, "Bytes an upload must leave free in the data folder, else 507")->envname("MIMIC_MIN_FREE_SPACE")->capture_default_str();
   cli.add_option("--port-file", config.port_file, "Write the bound port to this file once listening");
+  cli.add_option("--grpc-port", config.grpc_port, "The gRPC face (mimic.v1.SkillLibrary, health, reflection) on this port of --address; 0 picks a free one; off unless given")
+      ->envname("MIMIC_GRPC_PORT")->check(CLI::Range(-1, 65535));
+  cli.add_option("--grpc-port-file", config.grpc_port_file, "Write the bound gRPC port to this file once listening");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -68,22 +85,28 @@ int main(int argc, char** argv) {
     App app(config, data, store, jobs);
     HttpServer server(app);
     const std::uint16_t port = server.listen(config.address, config.port);
+    // The gRPC face, on its own port (its own threads: gRPC's), over the same App.
+    std::optional<GrpcFace> grpc_face;
+    if (config.grpc_port >= 0) {
+      grpc_face.emplace(app);
+      const int bound = grpc_face->start(config.address, config.grpc_port);
+      std::fprintf(stderr, "mimicd: gRPC (mimic.v1.SkillLibrary) on %s:%d\n",
+                   config.address.find(':') != std::string::npos ? ("[" + config.address + "]").c_str() : config.address.c_str(), bound);
+      write_port_file(config.grpc_port_file, bound);
+    }
     // Said before the port file appears: whoever waits for the file finds this line written.
     // An IPv6 address goes in brackets in a URL (http://[::1]:8080).
     const std::string host = config.address.find(':') != std::string::npos ? "[" + config.address + "]" : config.address;
     std::fprintf(stderr, "mimicd: listening on http://%s:%u, data in %s, %s database (%d interrupted job(s) requeued, %zu partial upload(s) removed)\n",
                  host.c_str(), port, config.data_dir.c_str(), mimic::storage::store_kind(config.database).c_str(), requeued,
                  data.partial_uploads_removed());
-    if (!config.port_file.empty()) {
-      const std::string tmp = config.port_file + ".tmp";
-      std::ofstream(tmp) << port << "\n";
-      std::rename(tmp.c_str(), config.port_file.c_str());
-    }
+    write_port_file(config.port_file, port);
     boost::asio::signal_set signals(server.io(), SIGINT, SIGTERM);
     signals.async_wait([&](const boost::system::error_code& ec, int sig) {
       if (ec) return;
       std::fprintf(stderr, "mimicd: signal %d: finishing running jobs, then stopping\n", sig);
       app.set_draining(true);
+      if (grpc_face) grpc_face->stop();
       jobs.stop();  // running jobs finish; queued ones stay queued for the next start
       server.stop();
     });

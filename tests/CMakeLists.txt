@@ -193,6 +193,14 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   set_tests_properties(e2e.paper_experiment PROPERTIES TIMEOUT 900)
 endif()
 
+# The gRPC face from Python (code generated in the test from schema/proto): every RPC and its bad
+# input, auth, health and reflection, the same doubles as REST, kill -9 during a streamed upload;
+# and examples/06_grpc_client.py.
+add_test(NAME grpc.python_contract
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/grpc/test_grpc.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/schema/proto
+    ${MIMIC_ROOT}/examples/pick-and-place.csv ${MIMIC_ROOT}/examples/06_grpc_client.py)
+set_tests_properties(grpc.python_contract PROPERTIES TIMEOUT 600)
+
 # The web face in Debian's headless Chromium (tests/web/browser_test.mjs, playwright-core from
 # MIMIC_TEST_TOOLS_DIR): upload, jobs, versions, the explorer against the API, an alias, a 401,
 # every page at 1280x800 and 390x844 (screenshots in the build's web-screenshots/). The page is

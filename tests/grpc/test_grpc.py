@@ -1,0 +1,320 @@
+#!/usr/bin/python3
+"""The gRPC face against a live mimicd, from Python (Debian's python3-grpcio, the code generated
+here from schema/proto by protoc and grpc_python_plugin): every RPC of mimic.v1.SkillLibrary, each
+bad input with its status and the field named in the status details, auth and scopes, the health
+service and reflection, the REST and gRPC faces giving the same doubles for the same query, and a
+kill -9 during a streamed upload storing nothing. Then the Python example of examples/ runs.
+Usage: test_grpc.py MIMICD PROTO_DIR EXAMPLE_CSV EXAMPLE_PY"""
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "api"))
+from mimicd_harness import Server  # noqa: E402
+
+MIMICD, PROTO_DIR, CSV, EXAMPLE = sys.argv[1:5]
+GEN = tempfile.mkdtemp(prefix="mimic-grpc-gen-")
+subprocess.run(["protoc", f"--proto_path={PROTO_DIR}", f"--python_out={GEN}", f"--grpc_out={GEN}",
+                "--plugin=protoc-gen-grpc=/usr/bin/grpc_python_plugin",
+                os.path.join(PROTO_DIR, "mimic", "v1", "skill_library.proto")], check=True)
+sys.path.insert(0, GEN)
+import grpc  # noqa: E402
+from mimic.v1 import skill_library_pb2 as pb  # noqa: E402
+from mimic.v1 import skill_library_pb2_grpc as rpc  # noqa: E402
+
+ADMIN = "grpc-admin-token"
+START, GOAL = (0.37, -0.34, 0.22), (0.51, 0.11, 0.31)
+
+
+def vec(p):
+    return pb.Vec3(x=p[0], y=p[1], z=p[2])
+
+
+def struct(**fields):
+    from google.protobuf import struct_pb2
+    s = struct_pb2.Struct()
+    s.update(fields)
+    return s
+
+
+def grpc_server(*args):
+    work = tempfile.mkdtemp(prefix="mimicd-grpc-")
+    port_file = os.path.join(work, "grpc-port")
+    s = Server(MIMICD, data_dir=os.path.join(work, "data"),
+               args=["--grpc-port", "0", "--grpc-port-file", port_file, *args]).start()
+    for _ in range(200):  # written before the HTTP port file; bounded anyway
+        if os.path.exists(port_file):
+            break
+        time.sleep(0.02)
+    s.grpc_port = int(open(port_file).read())
+    s.work = work
+    return s
+
+
+def problem(err):
+    """The mimic.v1.Problem in a failed call's status details."""
+    details = dict(err.trailing_metadata() or ()).get("grpc-status-details-bin")
+    assert details, f"no status details: {err.code()} {err.details()}"
+    status = pb.RpcStatus.FromString(details)
+    p = pb.Problem()
+    assert status.details[0].Unpack(p)
+    assert status.code == err.code().value[0]
+    return p
+
+
+class Recorder:
+    """The stub, recording which RPCs were called (every one must be)."""
+
+    def __init__(self, channel, token):
+        self.stub, self.called, self.token = rpc.SkillLibraryStub(channel), set(), token
+
+    def __getattr__(self, name):
+        method = getattr(self.stub, name)
+
+        def call(request, token=None, **kw):
+            self.called.add(name)
+            t = self.token if token is None else token
+            return method(request, metadata=[("authorization", f"Bearer {t}")] if t else [], timeout=120, **kw)
+        return call
+
+
+class Grpc(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.server = grpc_server("--token", ADMIN)
+        cls.channel = grpc.insecure_channel(f"127.0.0.1:{cls.server.grpc_port}")
+        cls.api = Recorder(cls.channel, ADMIN)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.channel.close()
+        assert cls.server.stop() == 0, cls.server.output()
+        shutil.rmtree(cls.server.work, ignore_errors=True)
+
+    def refused(self, code, field, fn, *args, **kw):
+        with self.assertRaises(grpc.RpcError) as caught:
+            r = fn(*args, **kw)
+            if hasattr(r, "__iter__") and not isinstance(r, (bytes, str)):
+                list(r)
+        err = caught.exception
+        self.assertEqual(err.code(), code, err.details())
+        p = problem(err)
+        self.assertEqual(p.field, field, p)
+        self.assertTrue(p.message and p.code, p)
+        return p
+
+    def upload(self, data, **header):
+        def parts():
+            yield pb.UploadDemoRequest(header=pb.UploadHeader(**header))
+            for i in range(0, len(data), 4096):
+                yield pb.UploadDemoRequest(chunk=data[i:i + 4096])
+        return self.api.UploadDemo(parts())
+
+    def watch(self, job_id):
+        states = list(self.api.WatchJob(pb.JobRef(id=job_id)))
+        self.assertIn(states[-1].state, ("done", "failed"))
+        self.assertEqual(len({(s.state, s.updated_at, s.progress.frames_done) for s in states}), len(states), "only changes are sent")
+        return states
+
+    def test_every_rpc_its_errors_and_the_same_numbers_as_rest(self):
+        api, I = self.api, grpc.StatusCode.INVALID_ARGUMENT
+        with open(CSV, "rb") as f:
+            csv = f.read()
+        # Libraries.
+        self.assertEqual(api.CreateLibrary(pb.CreateLibraryRequest(name="arm", description="a lab")).name, "arm")
+        self.refused(grpc.StatusCode.FAILED_PRECONDITION, "", api.CreateLibrary, pb.CreateLibraryRequest(name="arm"))
+        self.refused(I, "name", api.CreateLibrary, pb.CreateLibraryRequest(name="no spaces"))
+        self.assertIn("arm", [l.name for l in api.ListLibraries(pb.ListLibrariesRequest(prefix="a")).libraries])
+        self.assertEqual(api.GetLibrary(pb.LibraryRef(lib="arm")).description, "a lab")
+        self.refused(grpc.StatusCode.NOT_FOUND, "", api.GetLibrary, pb.LibraryRef(lib="none"))
+        self.refused(I, "lib", api.GetLibrary, pb.LibraryRef())
+        # A demo streamed in, extracted and learned, each job watched to its end.
+        up = self.upload(csv, format="csv", name="example", learn="arm/reach", size=len(csv))
+        self.assertEqual((up.demo.name, up.job.kind, up.reused), ("example", "extract", False))
+        extract = self.watch(up.job.id)
+        self.assertEqual(extract[-1].state, "done")
+        self.assertEqual(extract[-1].progress.frames_total, extract[-1].progress.frames_done)
+        learn = self.watch(extract[-1].next_job)[-1]
+        self.assertEqual((learn.state, learn.result_version, learn.learn.library, learn.learn.skill), ("done", 1, "arm", "reach"))
+        again = self.upload(csv, format="csv", name="example", learn="arm/reach", size=len(csv))
+        self.assertTrue(again.reused)  # the HTTP default: the same upload is the same demo
+        # Uploads refused as the HTTP API refuses them, by field.
+        self.refused(I, "header", api.UploadDemo, iter([pb.UploadDemoRequest(chunk=b"t,x\n")]))
+        self.refused(I, "format", lambda: self.upload(csv, name="no-format"))
+        self.refused(I, "size", lambda: self.upload(csv, format="csv", size=len(csv) + 10))
+        self.refused(I, "learn", lambda: self.upload(csv, format="csv", learn="no-slash"))
+        self.refused(I, "bases", lambda: self.upload(csv, format="csv", learn="arm/reach", params={"bases": "many"}))
+        self.refused(grpc.StatusCode.RESOURCE_EXHAUSTED, "body", lambda: self.upload(csv, format="csv", size=1 << 40))
+        self.refused(I, "body", lambda: self.upload(b"PK\x03\x04 not really", format="csv"))
+        # Demos and jobs.
+        demo = up.demo.id
+        self.assertIn(demo, [d.id for d in api.ListDemos(pb.ListDemosRequest(limit=10)).demos])
+        got = api.GetDemo(pb.DemoRef(id=demo))
+        self.assertEqual((got.status, got.format, got.content_kind), ("done", "csv", "demonstration"))
+        self.assertEqual(got.report.fields["frames_total"].number_value, 121)
+        self.assertEqual(json.loads(api.GetDemoTrack(pb.DemoRef(id=demo)).json)["kind"], "demonstration")
+        self.refused(I, "id", api.GetDemo, pb.DemoRef(id=0))  # proto3: 0 is no id at all
+        self.refused(grpc.StatusCode.NOT_FOUND, "", api.GetDemo, pb.DemoRef(id=12345))
+        self.assertEqual(len(api.ListJobs(pb.ListJobsRequest(demo=demo)).jobs), 2)
+        self.refused(I, "state", api.ListJobs, pb.ListJobsRequest(state="sleeping"))
+        self.assertEqual(api.GetJob(pb.JobRef(id=up.job.id)).state, "done")
+        self.refused(grpc.StatusCode.FAILED_PRECONDITION, "", api.CancelJob, pb.JobRef(id=up.job.id))
+        self.refused(grpc.StatusCode.NOT_FOUND, "", api.WatchJob, pb.JobRef(id=9999))
+        spare = self.upload(csv + b"\n", format="csv", name="spare")
+        self.watch(spare.job.id)
+        api.DeleteDemo(pb.DemoRef(id=spare.demo.id))
+        self.refused(grpc.StatusCode.NOT_FOUND, "", api.GetDemo, pb.DemoRef(id=spare.demo.id))
+        # Skills, versions, aliases.
+        self.assertEqual([s.name for s in api.ListSkills(pb.ListSkillsRequest(lib="arm")).skills], ["reach"])
+        skill = api.UpdateSkill(pb.UpdateSkillRequest(lib="arm", skill="reach", description="reach over", tags={"robot": "panda"}))
+        self.assertEqual((skill.description, dict(skill.tags)), ("reach over", {"robot": "panda"}))
+        self.assertEqual(api.GetSkill(pb.SkillRef(lib="arm", skill="reach")).latest_version, 1)
+        self.refused(I, "default_alias", api.UpdateSkill, pb.UpdateSkillRequest(lib="arm", skill="reach", default_alias="missing"))
+        learned = api.LearnVersion(pb.LearnVersionRequest(lib="arm", skill="reach", demo=demo, params=struct(bases=20)))
+        self.assertEqual(self.watch(learned.job.id)[-1].result_version, 2)
+        same = api.LearnVersion(pb.LearnVersionRequest(lib="arm", skill="reach", demo=demo, params=struct(bases=20)))
+        self.assertEqual(same.version.number, 2)  # learned already: the version, no job
+        self.refused(grpc.StatusCode.INVALID_ARGUMENT, "params.bases", api.LearnVersion,
+                     pb.LearnVersionRequest(lib="arm", skill="reach", demo=demo, params=struct(bases=-3)))
+        self.assertEqual([v.number for v in api.ListVersions(pb.ListVersionsRequest(lib="arm", skill="reach")).versions], [1, 2])
+        v2 = api.GetVersion(pb.VersionRef(lib="arm", skill="reach", n=2, include_skill=True))
+        self.assertEqual((v2.params.fields["bases"].number_value, v2.demo), (20, demo))
+        self.assertGreater(v2.skill_document.fields["tau"].number_value, 0)
+        self.assertEqual(api.UpdateVersion(pb.UpdateVersionRequest(lib="arm", skill="reach", n=2, description="finer")).description, "finer")
+        self.assertEqual(api.SetAlias(pb.SetAliasRequest(lib="arm", skill="reach", alias="stable", version=1)).version, 1)
+        self.assertEqual(api.GetAlias(pb.AliasRef(lib="arm", skill="reach", alias="stable")).version, 1)
+        self.refused(grpc.StatusCode.NOT_FOUND, "", api.SetAlias, pb.SetAliasRequest(lib="arm", skill="reach", alias="x", version=9))
+        self.refused(I, "alias", api.GetAlias, pb.AliasRef(lib="arm", skill="reach", alias=".hidden"))
+        # Trajectories: the same doubles as the HTTP face's precision=full JSON, bit for bit.
+        request = pb.TrajectoryRequest(lib="arm", skill="reach", version=2, start=vec(START), goal=vec(GOAL), dt=0.005)
+        t = api.GetTrajectory(request)
+        rest = self.server.request("GET", "/v1/libraries/arm/skills/reach/trajectory?version=2&precision=full&dt=0.005&start="
+                                   + ",".join(map(repr, START)) + "&goal=" + ",".join(map(repr, GOAL))).json()
+        self.assertEqual(list(t.t), rest["t"])
+        self.assertEqual([[p.x, p.y, p.z] for p in t.position], rest["position"])
+        self.assertEqual([[q.w, q.x, q.y, q.z] for q in t.orientation], rest["orientation"])
+        self.assertEqual([[p.x, p.y, p.z] for p in t.velocity], rest["velocity"])
+        self.assertEqual(list(t.gripper), rest["gripper"])
+        self.assertEqual((t.version, t.reached_goal, t.goal_distance), (2, rest["reached_goal"], rest["goal_distance"]))
+        self.assertEqual(api.GetTrajectory(pb.TrajectoryRequest(lib="arm", skill="reach", alias="stable", start=vec(START), goal=vec(GOAL))).version, 1)
+        self.refused(I, "goal", api.GetTrajectory, pb.TrajectoryRequest(lib="arm", skill="reach", start=vec(START)))
+        self.refused(I, "start", api.GetTrajectory, pb.TrajectoryRequest(lib="arm", skill="reach", start=vec((1e6, 0, 0)), goal=vec(GOAL)))
+        self.refused(I, "dt", api.GetTrajectory, pb.TrajectoryRequest(lib="arm", skill="reach", start=vec(START), goal=vec(GOAL), dt=1e-4, duration=3000))
+        self.refused(I, "alias", api.GetTrajectory, pb.TrajectoryRequest(lib="arm", skill="reach", version=1, alias="stable", start=vec(START), goal=vec(GOAL)))
+        self.refused(grpc.StatusCode.NOT_FOUND, "", api.GetTrajectory, pb.TrajectoryRequest(lib="arm", skill="none", start=vec(START), goal=vec(GOAL)))
+        # Streamed: the same samples, in order; paced, on the trajectory's own clock.
+        fast = list(api.StreamTrajectory(pb.StreamTrajectoryRequest(trajectory=request)))
+        self.assertEqual([s.t for s in fast], list(t.t))
+        self.assertEqual([[s.position.x, s.position.y, s.position.z] for s in fast], rest["position"])
+        self.assertEqual(([s.index for s in fast], fast[-1].last, fast[0].last), (list(range(len(fast))), True, False))
+        short = pb.TrajectoryRequest(lib="arm", skill="reach", start=vec(START), goal=vec(GOAL), duration=0.5, dt=0.01, continue_past_tau=False)
+        paced = list(api.StreamTrajectory(pb.StreamTrajectoryRequest(trajectory=short, paced=True)))
+        sent = (paced[-1].sent_unix_ns - paced[0].sent_unix_ns) / 1e9
+        self.assertAlmostEqual(sent, paced[-1].t - paced[0].t, delta=0.05, msg="paced at the trajectory's dt")
+        self.refused(I, "goal", api.StreamTrajectory, pb.StreamTrajectoryRequest(trajectory=pb.TrajectoryRequest(lib="arm", skill="reach", start=vec(START))))
+        # Export, import elsewhere, then the deletes.
+        doc = json.loads(api.ExportLibrary(pb.LibraryRef(lib="arm")).json)
+        self.assertEqual(doc["kind"], "library_export")
+        text = api.ExportLibrary(pb.LibraryRef(lib="arm")).json.replace('"name":"arm"', '"name":"arm-copy"', 1)
+        self.assertEqual(api.ImportLibrary(pb.Document(json=text)).name, "arm-copy")
+        self.refused(I, "json", api.ImportLibrary, pb.Document(json="{not json"))
+        api.DeleteAlias(pb.AliasRef(lib="arm", skill="reach", alias="stable"))
+        self.refused(grpc.StatusCode.NOT_FOUND, "", api.GetAlias, pb.AliasRef(lib="arm", skill="reach", alias="stable"))
+        api.DeleteSkill(pb.SkillRef(lib="arm-copy", skill="reach"))
+        api.DeleteLibrary(pb.LibraryRef(lib="arm-copy"))
+        self.refused(grpc.StatusCode.NOT_FOUND, "", api.GetLibrary, pb.LibraryRef(lib="arm-copy"))
+        # Every RPC of the service was called.
+        methods = set(pb.DESCRIPTOR.services_by_name["SkillLibrary"].methods_by_name)
+        self.assertEqual(methods - api.called, set(), "RPCs this test never called")
+
+    def test_auth_takes_the_token_from_the_metadata_with_the_http_scopes(self):
+        api = self.api
+        self.refused(grpc.StatusCode.UNAUTHENTICATED, "Authorization", api.CreateLibrary, pb.CreateLibraryRequest(name="x"), token="")
+        self.refused(grpc.StatusCode.UNAUTHENTICATED, "Authorization", api.CreateLibrary, pb.CreateLibraryRequest(name="x"), token="wrong")
+        issued = self.server.request("POST", "/v1/tokens", {"name": "reader", "scope": "read"},
+                                     headers={"Authorization": f"Bearer {ADMIN}"}).json()
+        p = self.refused(grpc.StatusCode.PERMISSION_DENIED, "Authorization", api.CreateLibrary, pb.CreateLibraryRequest(name="x"), token=issued["token"])
+        self.assertEqual(p.code, "insufficient_scope")
+        self.assertEqual(p.http_status, 403)
+        api.ListLibraries(pb.ListLibrariesRequest(), token=issued["token"])  # reads stay open
+        api.ListLibraries(pb.ListLibrariesRequest(), token="")
+
+    def test_health_and_reflection(self):
+        # grpc.health.v1.Health/Check with the service's name: SERVING (HealthCheckResponse.status 1).
+        check = self.channel.unary_unary("/grpc.health.v1.Health/Check")
+        name = b"mimic.v1.SkillLibrary"
+        self.assertEqual(check(b"", timeout=10), b"\x08\x01")
+        self.assertEqual(check(b"\x0a" + bytes([len(name)]) + name, timeout=10), b"\x08\x01")
+        # Server reflection lists the service (ServerReflectionRequest.list_services, field 7).
+        reflect = self.channel.stream_stream("/grpc.reflection.v1alpha.ServerReflection/ServerReflectionInfo")
+        replies = list(reflect(iter([b"\x3a\x00"]), timeout=10))
+        self.assertIn(name, replies[0])
+        self.assertIn(b"grpc.health.v1.Health", replies[0])
+
+    def test_python_example(self):
+        out = subprocess.run([sys.executable, EXAMPLE, f"127.0.0.1:{self.server.grpc_port}", "--token", ADMIN, "--csv", CSV],
+                             env=dict(os.environ, PYTHONPATH=GEN), capture_output=True, text=True, timeout=180)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertIn("setpoints", out.stdout)
+
+
+class KilledDuringUpload(unittest.TestCase):
+    def test_kill9_during_a_streamed_upload_stores_nothing(self):
+        s = grpc_server()
+        try:
+            channel = grpc.insecure_channel(f"127.0.0.1:{s.grpc_port}")
+            stub = rpc.SkillLibraryStub(channel)
+            sent_some, hold = threading.Event(), threading.Event()
+
+            def parts():
+                yield pb.UploadDemoRequest(header=pb.UploadHeader(format="archive", name="cut", size=64 << 20))
+                for _ in range(8):
+                    yield pb.UploadDemoRequest(chunk=b"\0" * (1 << 20))
+                sent_some.set()
+                hold.wait(30)  # the rest never comes: the server is killed meanwhile
+
+            errors = []
+            t = threading.Thread(target=lambda: errors.append(self._call(stub, parts)))
+            t.start()
+            self.assertTrue(sent_some.wait(30))
+            uploads = os.path.join(s.data_dir, "uploads")
+            for _ in range(250):  # until the server has written what came (bounded)
+                if any(os.path.getsize(os.path.join(uploads, f)) >= 8 << 20 for f in os.listdir(uploads)):
+                    break
+                time.sleep(0.02)
+            self.assertTrue(os.listdir(uploads), "a partial upload on disk before the kill")
+            os.kill(s.proc.pid, signal.SIGKILL)
+            s.proc.wait(timeout=15)
+            hold.set()
+            t.join(30)
+            self.assertEqual(errors and errors[0], grpc.StatusCode.UNAVAILABLE)
+            s.start()
+            self.assertEqual(s.request("GET", "/v1/demos").json()["demos"], [])
+            self.assertEqual(os.listdir(uploads), [], "the partial upload is removed at start")
+            self.assertEqual(os.listdir(os.path.join(s.data_dir, "recordings")), [])
+            channel.close()
+        finally:
+            s.stop()
+            shutil.rmtree(s.work, ignore_errors=True)
+
+    @staticmethod
+    def _call(stub, parts):
+        try:
+            stub.UploadDemo(parts(), timeout=60)
+            return grpc.StatusCode.OK
+        except grpc.RpcError as e:
+            return e.code()
+
+
+if __name__ == "__main__":
+    try:
+        unittest.main(argv=[sys.argv[0], "-v"])
+    finally:
+        shutil.rmtree(GEN, ignore_errors=True)
