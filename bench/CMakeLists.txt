@@ -32,3 +32,8 @@ mimic_warnings(bench_hands)
 add_executable(bench_sim sim_bench.cpp)
 target_link_libraries(bench_sim PRIVATE mimic_sim mimic_synth mimic_features benchmark::benchmark)
 mimic_warnings(bench_sim)
+
+# grpc_load: the gRPC face's load generator and pacing probe (bench/grpc_bench.sh).
+add_executable(grpc_load grpc_load.cpp)
+target_link_libraries(grpc_load PRIVATE mimic_grpc_proto CLI11::CLI11 Threads::Threads)
+mimic_warnings(grpc_load)

@@ -1,9 +1,12 @@
 # Sourced by the load benchmarks: starts mimicd from $build on 127.0.0.1 (a free port, a scratch
 # data folder, stopped and removed at exit), learns the example skill as bench/pick, and writes
 # $work/targets: 512 trajectory requests (4 s at 100 Hz) for random start/goal pairs.
-# Sets work, pid, url.
+# Sets work, pid, url; with BENCH_GRPC=1 the gRPC face listens too (its port in $work/grpc-port).
 work=$(mktemp -d)
-"$build/server/mimicd" --port 0 --data-dir "$work/data" --port-file "$work/port" --threads "${MIMIC_THREADS:-2}" >"$work/log" 2>&1 &
+# BENCH_GRPC=1: the gRPC face too, its port in $work/grpc-port.
+grpc_args=()
+[[ -n ${BENCH_GRPC:-} ]] && grpc_args=(--grpc-port 0 --grpc-port-file "$work/grpc-port")
+"$build/server/mimicd" --port 0 --data-dir "$work/data" --port-file "$work/port" --threads "${MIMIC_THREADS:-2}" "${grpc_args[@]}" >"$work/log" 2>&1 &
 pid=$!
 trap 'kill $pid 2>/dev/null; wait $pid 2>/dev/null; rm -rf "$work"' EXIT
 for _ in $(seq 100); do [[ -s $work/port ]] && break; sleep 0.1; done
