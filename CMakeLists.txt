@@ -67,6 +67,7 @@ add_subdirectory(core)
 add_subdirectory(learn)
 add_subdirectory(storage)
 add_subdirectory(sim)
+add_subdirectory(schema)
 add_subdirectory(server)
 add_subdirectory(client)
 

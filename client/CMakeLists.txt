@@ -24,9 +24,10 @@ add_executable(mimic
   commands/ops_commands.cpp
   commands/completion.cpp
   commands/execute.cpp
+  commands/grpc_trajectory.cpp
   commands/admin.cpp)
 find_package(LibArchive REQUIRED)  # a folder of frames is uploaded as a tar
 target_link_libraries(mimic PRIVATE mimic_features mimic_hands mimic_imageio mimic_extract mimic_synth mimic_sim mimic_http_client mimic_storage
-                                    mimic_recording LibArchive::LibArchive CLI11::CLI11)
+                                    mimic_recording mimic_grpc_proto LibArchive::LibArchive CLI11::CLI11)
 mimic_export_headers(mimic client)
 mimic_warnings(mimic)

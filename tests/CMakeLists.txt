@@ -195,9 +195,9 @@ endif()
 
 # The gRPC face from Python (code generated in the test from schema/proto): every RPC and its bad
 # input, auth, health and reflection, the same doubles as REST, kill -9 during a streamed upload;
-# and examples/06_grpc_client.py.
+# mimic execute over grpc://; and examples/06_grpc_client.py.
 add_test(NAME grpc.python_contract
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/grpc/test_grpc.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/schema/proto
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/grpc/test_grpc.py $<TARGET_FILE:mimicd> $<TARGET_FILE:mimic> ${MIMIC_ROOT}/schema/proto
     ${MIMIC_ROOT}/examples/pick-and-place.csv ${MIMIC_ROOT}/examples/06_grpc_client.py)
 set_tests_properties(grpc.python_contract PROPERTIES TIMEOUT 600)
 

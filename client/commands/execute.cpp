@@ -10,6 +10,7 @@
 #include "client/commands/commands.hpp"
 #include "client/output.hpp"
 #include "client/commands/rollout_options.hpp"
+#include "client/commands/grpc_trajectory.hpp"
 #include "client/commands/server_options.hpp"
 #include "client/demo_overlay.hpp"
 #include "client/files.hpp"
@@ -43,8 +44,10 @@ Trajectory fetch(const Options& o, const ServerOptions& server) {
   const SkillRef r = parse_skill_ref(o.ref, true);
   parse_point(o.rollout.start, "--start");
   parse_point(o.rollout.goal, "--goal");
+  if (is_grpc_url(server.url)) return stream_trajectory(server, r, o.rollout);  // the setpoints streamed over gRPC
   HttpClient c = server.client();
-  const std::string target = r.trajectory_query(o.rollout.start, o.rollout.goal, "json") + rollout_query(o.rollout);
+  // Every double as served (precision=full): the run is the same whichever face it came through.
+  const std::string target = r.trajectory_query(o.rollout.start, o.rollout.goal, "json") + rollout_query(o.rollout) + "&precision=full";
   return trajectory_from_json(HttpClient::expect_ok(c.request("GET", target)).json());
 }
 
@@ -61,7 +64,7 @@ void add_execute(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "execute", "Execute a trajectory on the simulated Panda (Bullet, Cartesian impedance control) and report");
   auto server = add_server_options(cmd);
-  cmd->add_option("skill", o->ref, "LIB/SKILL, LIB/SKILL:N or LIB/SKILL@alias (fetched from mimicd)");
+  cmd->add_option("skill", o->ref, "LIB/SKILL, LIB/SKILL:N or LIB/SKILL@alias (fetched from mimicd; --server grpc://HOST:PORT streams it over gRPC)");
   add_rollout_options(cmd, o->rollout, PointsNeeded::with_a_skill);
   cmd->add_option("--trajectory", o->trajectory_file, "A trajectory file (.json or .csv) instead of a skill")
       ->check(CLI::ExistingFile);

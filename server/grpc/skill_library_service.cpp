@@ -353,6 +353,10 @@ grpc::Status SkillLibraryService::StreamTrajectory(Ctx* c, const v1::StreamTraje
     sp.set_index(static_cast<std::int64_t>(i));
     sp.set_version(served.prepared.version);
     sp.set_last(i + 1 == samples.size());
+    if (sp.last()) {
+      sp.set_reached_goal(served.trajectory.reached_goal);
+      sp.set_goal_distance(served.trajectory.goal_distance);
+    }
     sp.set_sent_unix_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
     if (!writer->Write(sp)) return grpc::Status(grpc::StatusCode::CANCELLED, "the client went away");
   }

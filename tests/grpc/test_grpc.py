@@ -4,7 +4,8 @@ here from schema/proto by protoc and grpc_python_plugin): every RPC of mimic.v1.
 bad input with its status and the field named in the status details, auth and scopes, the health
 service and reflection, the REST and gRPC faces giving the same doubles for the same query, and a
 kill -9 during a streamed upload storing nothing. Then the Python example of examples/ runs.
-Usage: test_grpc.py MIMICD PROTO_DIR EXAMPLE_CSV EXAMPLE_PY"""
+`mimic execute --server grpc://...` gives the report it gives over HTTP.
+Usage: test_grpc.py MIMICD MIMIC PROTO_DIR EXAMPLE_CSV EXAMPLE_PY"""
 import json
 import os
 import shutil
@@ -19,7 +20,7 @@ import unittest
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "api"))
 from mimicd_harness import Server  # noqa: E402
 
-MIMICD, PROTO_DIR, CSV, EXAMPLE = sys.argv[1:5]
+MIMICD, MIMIC, PROTO_DIR, CSV, EXAMPLE = sys.argv[1:6]
 GEN = tempfile.mkdtemp(prefix="mimic-grpc-gen-")
 subprocess.run(["protoc", f"--proto_path={PROTO_DIR}", f"--python_out={GEN}", f"--grpc_out={GEN}",
                 "--plugin=protoc-gen-grpc=/usr/bin/grpc_python_plugin",
@@ -263,6 +264,33 @@ class Grpc(unittest.TestCase):
                              env=dict(os.environ, PYTHONPATH=GEN), capture_output=True, text=True, timeout=180)
         self.assertEqual(out.returncode, 0, out.stderr)
         self.assertIn("setpoints", out.stdout)
+
+
+    def test_mimic_execute_streams_the_setpoints_over_grpc(self):
+        with open(CSV, "rb") as f:
+            data = f.read()
+        self.api.CreateLibrary(pb.CreateLibraryRequest(name="sim"))
+        up = self.upload(data, format="csv", learn="sim/reach", reuse=False)
+        self.watch(self.watch(up.job.id)[-1].next_job)
+        reports = {}
+        for scheme, port in (("grpc", self.server.grpc_port), ("http", self.server.port)):
+            out = os.path.join(self.server.work, f"{scheme}.json")
+            r = subprocess.run([MIMIC, "execute", "sim/reach", "--start", "0.4,-0.3,0.2", "--goal", "0.5,0.2,0.3", "--dt", "0.002",
+                                "--scene", "none", "--server", f"{scheme}://127.0.0.1:{port}", "--token", ADMIN, "--report", out],
+                               capture_output=True, text=True, timeout=300)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(out) as f:
+                reports[scheme] = {k: v for k, v in json.load(f).items() if "wall" not in k and "real_time" not in k}
+        self.assertEqual(reports["grpc"], reports["http"])
+        self.assertIn("position_rms_mm", reports["grpc"])
+        # Refusals: one line naming the field, exit 4; no server, exit 5.
+        bad = subprocess.run([MIMIC, "execute", "sim/none", "--start", "0.4,-0.3,0.2", "--goal", "0.5,0.2,0.3",
+                              "--server", f"grpc://127.0.0.1:{self.server.grpc_port}"], capture_output=True, text=True, timeout=60)
+        self.assertEqual(bad.returncode, 4, bad.stderr)
+        self.assertEqual(len(bad.stderr.strip().splitlines()), 1, bad.stderr)
+        gone = subprocess.run([MIMIC, "execute", "sim/reach", "--start", "0.4,-0.3,0.2", "--goal", "0.5,0.2,0.3",
+                               "--server", "grpc://127.0.0.1:1"], capture_output=True, text=True, timeout=120)
+        self.assertEqual(gone.returncode, 5, gone.stderr)
 
 
 class KilledDuringUpload(unittest.TestCase):
