@@ -269,13 +269,13 @@ class Grpc(unittest.TestCase):
     def test_mimic_execute_streams_the_setpoints_over_grpc(self):
         with open(CSV, "rb") as f:
             data = f.read()
-        self.api.CreateLibrary(pb.CreateLibraryRequest(name="sim"))
-        up = self.upload(data, format="csv", learn="sim/reach", reuse=False)
+        self.api.CreateLibrary(pb.CreateLibraryRequest(name="panda"))
+        up = self.upload(data, format="csv", learn="panda/reach", reuse=False)
         self.watch(self.watch(up.job.id)[-1].next_job)
         reports = {}
         for scheme, port in (("grpc", self.server.grpc_port), ("http", self.server.port)):
             out = os.path.join(self.server.work, f"{scheme}.json")
-            r = subprocess.run([MIMIC, "execute", "sim/reach", "--start", "0.4,-0.3,0.2", "--goal", "0.5,0.2,0.3", "--dt", "0.002",
+            r = subprocess.run([MIMIC, "execute", "panda/reach", "--start", "0.4,-0.3,0.2", "--goal", "0.5,0.2,0.3", "--dt", "0.002",
                                 "--scene", "none", "--server", f"{scheme}://127.0.0.1:{port}", "--token", ADMIN, "--report", out],
                                capture_output=True, text=True, timeout=300)
             self.assertEqual(r.returncode, 0, r.stderr)
@@ -284,11 +284,11 @@ class Grpc(unittest.TestCase):
         self.assertEqual(reports["grpc"], reports["http"])
         self.assertIn("position_rms_mm", reports["grpc"])
         # Refusals: one line naming the field, exit 4; no server, exit 5.
-        bad = subprocess.run([MIMIC, "execute", "sim/none", "--start", "0.4,-0.3,0.2", "--goal", "0.5,0.2,0.3",
+        bad = subprocess.run([MIMIC, "execute", "panda/none", "--start", "0.4,-0.3,0.2", "--goal", "0.5,0.2,0.3",
                               "--server", f"grpc://127.0.0.1:{self.server.grpc_port}"], capture_output=True, text=True, timeout=60)
         self.assertEqual(bad.returncode, 4, bad.stderr)
         self.assertEqual(len(bad.stderr.strip().splitlines()), 1, bad.stderr)
-        gone = subprocess.run([MIMIC, "execute", "sim/reach", "--start", "0.4,-0.3,0.2", "--goal", "0.5,0.2,0.3",
+        gone = subprocess.run([MIMIC, "execute", "panda/reach", "--start", "0.4,-0.3,0.2", "--goal", "0.5,0.2,0.3",
                                "--server", "grpc://127.0.0.1:1"], capture_output=True, text=True, timeout=120)
         self.assertEqual(gone.returncode, 5, gone.stderr)
 
