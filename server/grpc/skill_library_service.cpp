@@ -114,6 +114,17 @@ grpc::Status SkillLibraryService::call(const Ctx* ctx, verb method, const char* 
   return answer(app_.handle(b.request), out);
 }
 
+grpc::Status SkillLibraryService::document(const Ctx* ctx, const char* path, const google::protobuf::Message& in,
+                                           v1::Document* out, const std::map<std::string, std::string>& query) {
+  Bridged b = rest_request(*ctx, verb::get, path, in);
+  if (b.refused) return *b.refused;
+  b.request.query.insert(query.begin(), query.end());
+  const Response reply = app_.handle(b.request);
+  if (grpc::Status s = grpc_status(reply); !s.ok()) return s;
+  out->set_json(reply.body);
+  return grpc::Status::OK;
+}
+
 // --- libraries ---------------------------------------------------------------------------------
 
 grpc::Status SkillLibraryService::CreateLibrary(Ctx* c, const v1::CreateLibraryRequest* in, v1::Library* out) {
@@ -129,12 +140,7 @@ grpc::Status SkillLibraryService::DeleteLibrary(Ctx* c, const v1::LibraryRef* in
   return call(c, verb::delete_, "/v1/libraries/{lib}", *in, nullptr);
 }
 grpc::Status SkillLibraryService::ExportLibrary(Ctx* c, const v1::LibraryRef* in, v1::Document* out) {
-  Bridged b = rest_request(*c, verb::get, "/v1/libraries/{lib}/export", *in);
-  if (b.refused) return *b.refused;
-  const Response reply = app_.handle(b.request);
-  if (grpc::Status s = grpc_status(reply); !s.ok()) return s;
-  out->set_json(reply.body);
-  return grpc::Status::OK;
+  return document(c, "/v1/libraries/{lib}/export", *in, out, {});
 }
 grpc::Status SkillLibraryService::ImportLibrary(Ctx* c, const v1::Document* in, v1::Library* out) {
   Json body;
@@ -201,13 +207,7 @@ grpc::Status SkillLibraryService::DeleteDemo(Ctx* c, const v1::DemoRef* in, v1::
   return call(c, verb::delete_, "/v1/demos/{id}", *in, nullptr);
 }
 grpc::Status SkillLibraryService::GetDemoTrack(Ctx* c, const v1::DemoRef* in, v1::Document* out) {
-  Bridged b = rest_request(*c, verb::get, "/v1/demos/{id}/track", *in);
-  if (b.refused) return *b.refused;
-  b.request.query["format"] = "json";
-  const Response reply = app_.handle(b.request);
-  if (grpc::Status s = grpc_status(reply); !s.ok()) return s;
-  out->set_json(reply.body);
-  return grpc::Status::OK;
+  return document(c, "/v1/demos/{id}/track", *in, out, {{"format", "json"}});
 }
 
 // --- jobs --------------------------------------------------------------------------------------

@@ -3,6 +3,8 @@
 // route the HTTP API runs), the trajectory calls through prepare_trajectory / roll_out (no JSON
 // on the hot path), and the three streams (docs/grpc.md).
 #include <atomic>
+#include <map>
+#include <string>
 
 #include "mimic/v1/skill_library.grpc.pb.h"
 #include "server/app.hpp"
@@ -49,6 +51,9 @@ class SkillLibraryService final : public v1::SkillLibrary::Service {
   // A unary call as the HTTP route at `path` (a template) answers it.
   grpc::Status call(const Ctx* ctx, http::verb method, const char* path, const google::protobuf::Message& in,
                     google::protobuf::Message* out, const std::optional<Json>& body = std::nullopt);
+  // A GET whose JSON reply is carried whole, as a Document (an export, a track).
+  grpc::Status document(const Ctx* ctx, const char* path, const google::protobuf::Message& in, v1::Document* out,
+                        const std::map<std::string, std::string>& query);
   App& app_;
   std::atomic<bool> stopping_{false};
 };
