@@ -193,13 +193,17 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   set_tests_properties(e2e.paper_experiment PROPERTIES TIMEOUT 900)
 endif()
 
-# The gRPC face from Python (code generated in the test from schema/proto): every RPC and its bad
+# The gRPC face from Python (code generated in the test from schema/proto) and from C++
+# (grpc/cpp_contract.cpp): every RPC and its bad
 # input, auth, health and reflection, the same doubles as REST, kill -9 during a streamed upload;
 # mimic execute over grpc://; and examples/06_grpc_client.py.
-add_test(NAME grpc.python_contract
+add_executable(grpc_cpp_contract grpc/cpp_contract.cpp)
+target_link_libraries(grpc_cpp_contract PRIVATE mimic_grpc_proto)
+mimic_warnings(grpc_cpp_contract)
+add_test(NAME grpc.contract
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/grpc/test_grpc.py $<TARGET_FILE:mimicd> $<TARGET_FILE:mimic> ${MIMIC_ROOT}/schema/proto
-    ${MIMIC_ROOT}/examples/pick-and-place.csv ${MIMIC_ROOT}/examples/06_grpc_client.py)
-set_tests_properties(grpc.python_contract PROPERTIES TIMEOUT 600)
+    ${MIMIC_ROOT}/examples/pick-and-place.csv ${MIMIC_ROOT}/examples/06_grpc_client.py $<TARGET_FILE:grpc_cpp_contract>)
+set_tests_properties(grpc.contract PROPERTIES TIMEOUT 600)
 
 # The web face in Debian's headless Chromium (tests/web/browser_test.mjs, playwright-core from
 # MIMIC_TEST_TOOLS_DIR): upload, jobs, versions, the explorer against the API, an alias, a 401,

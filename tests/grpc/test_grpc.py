@@ -4,8 +4,9 @@ here from schema/proto by protoc and grpc_python_plugin): every RPC of mimic.v1.
 bad input with its status and the field named in the status details, auth and scopes, the health
 service and reflection, the REST and gRPC faces giving the same doubles for the same query, and a
 kill -9 during a streamed upload storing nothing. Then the Python example of examples/ runs.
-`mimic execute --server grpc://...` gives the report it gives over HTTP.
-Usage: test_grpc.py MIMICD MIMIC PROTO_DIR EXAMPLE_CSV EXAMPLE_PY"""
+`mimic execute --server grpc://...` gives the report it gives over HTTP, and the C++ client of
+cpp_contract.cpp calls every RPC too.
+Usage: test_grpc.py MIMICD MIMIC PROTO_DIR EXAMPLE_CSV EXAMPLE_PY CPP_CONTRACT"""
 import json
 import os
 import shutil
@@ -20,7 +21,7 @@ import unittest
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "api"))
 from mimicd_harness import Server  # noqa: E402
 
-MIMICD, MIMIC, PROTO_DIR, CSV, EXAMPLE = sys.argv[1:6]
+MIMICD, MIMIC, PROTO_DIR, CSV, EXAMPLE, CPP_CONTRACT = sys.argv[1:7]
 GEN = tempfile.mkdtemp(prefix="mimic-grpc-gen-")
 subprocess.run(["protoc", f"--proto_path={PROTO_DIR}", f"--python_out={GEN}", f"--grpc_out={GEN}",
                 "--plugin=protoc-gen-grpc=/usr/bin/grpc_python_plugin",
@@ -258,6 +259,11 @@ class Grpc(unittest.TestCase):
         replies = list(reflect(iter([b"\x3a\x00"]), timeout=10))
         self.assertIn(name, replies[0])
         self.assertIn(b"grpc.health.v1.Health", replies[0])
+
+    def test_cpp_client_calls_every_rpc(self):
+        out = subprocess.run([CPP_CONTRACT, f"127.0.0.1:{self.server.grpc_port}", ADMIN, CSV], capture_output=True, text=True, timeout=300)
+        self.assertEqual(out.returncode, 0, out.stdout + out.stderr)
+        self.assertIn("all checks passed", out.stdout)
 
     def test_python_example(self):
         out = subprocess.run([sys.executable, EXAMPLE, f"127.0.0.1:{self.server.grpc_port}", "--token", ADMIN, "--csv", CSV],
