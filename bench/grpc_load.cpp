@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "mimic/v1/skill_library.grpc.pb.h"
+#include "schema/proto_values.hpp"
 
 namespace v1 = mimic::v1;
 using Clock = std::chrono::steady_clock;
@@ -26,14 +27,6 @@ double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
-}
-
-v1::Vec3 vec(double x, double y, double z) {
-  v1::Vec3 v;
-  v.set_x(x);
-  v.set_y(y);
-  v.set_z(z);
-  return v;
 }
 
 std::int64_t unix_ns() {
@@ -74,8 +67,8 @@ int main(int argc, char** argv) {
         req.set_dt(0.01);
         v1::Trajectory traj;
         while (Clock::now() < end) {
-          *req.mutable_start() = vec(0.37 + u(rng), -0.34 + u(rng), 0.22 + u(rng));
-          *req.mutable_goal() = vec(0.51 + u(rng), 0.11 + u(rng), 0.31 + u(rng));
+          *req.mutable_start() = v1::make_vec3(0.37 + u(rng), -0.34 + u(rng), 0.22 + u(rng));
+          *req.mutable_goal() = v1::make_vec3(0.51 + u(rng), 0.11 + u(rng), 0.31 + u(rng));
           grpc::ClientContext ctx;
           const auto t0 = Clock::now();
           const grpc::Status s = stub->GetTrajectory(&ctx, req, &traj);
@@ -97,8 +90,8 @@ int main(int argc, char** argv) {
   auto* t = req.mutable_trajectory();
   t->set_lib(lib);
   t->set_skill(skill);
-  *t->mutable_start() = vec(0.37, -0.34, 0.22);
-  *t->mutable_goal() = vec(0.51, 0.11, 0.31);
+  *t->mutable_start() = v1::make_vec3(0.37, -0.34, 0.22);
+  *t->mutable_goal() = v1::make_vec3(0.51, 0.11, 0.31);
   t->set_duration(seconds);
   t->set_dt(0.001);
   t->set_continue_past_tau(false);

@@ -19,4 +19,5 @@ add_custom_command(OUTPUT ${GEN_SOURCES} ${GEN_HEADERS}
 add_library(mimic_grpc_proto ${GEN_SOURCES})
 target_include_directories(mimic_grpc_proto SYSTEM PUBLIC ${GEN})
 target_link_libraries(mimic_grpc_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
+mimic_export_headers(mimic_grpc_proto schema)  # proto_values.hpp
 

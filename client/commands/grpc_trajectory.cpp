@@ -6,26 +6,13 @@
 #include "client/commands/commands.hpp"
 #include "core/error.hpp"
 #include "mimic/v1/skill_library.grpc.pb.h"
+#include "schema/proto_values.hpp"
 
 namespace mimic::cli {
 namespace {
 
-v1::Vec3 vec(const Vec3& p) {
-  v1::Vec3 v;
-  v.set_x(p.x());
-  v.set_y(p.y());
-  v.set_z(p.z());
-  return v;
-}
-
-v1::Quaternion quat(const Quat& q) {
-  v1::Quaternion v;
-  v.set_w(q.w());
-  v.set_x(q.x());
-  v.set_y(q.y());
-  v.set_z(q.z());
-  return v;
-}
+v1::Vec3 vec(const Vec3& p) { return v1::make_vec3(p.x(), p.y(), p.z()); }
+v1::Quaternion quat(const Quat& q) { return v1::make_quaternion(q.w(), q.x(), q.y(), q.z()); }
 
 // The failure's one line: the status, its message, and the field the server named.
 std::string describe(const grpc::Status& s) {

@@ -55,6 +55,7 @@ Request trajectory_request(const grpc::ServerContext& ctx, const v1::TrajectoryR
   return r;
 }
 
+// In place (the hot path of GetTrajectory: no temporary messages).
 void set(v1::Vec3* out, const Vec3& v) {
   out->set_x(v.x());
   out->set_y(v.y());

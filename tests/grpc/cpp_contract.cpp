@@ -14,6 +14,7 @@
 #include <string>
 
 #include "mimic/v1/skill_library.grpc.pb.h"
+#include "schema/proto_values.hpp"
 
 namespace v1 = mimic::v1;
 
@@ -47,14 +48,6 @@ void refused(const grpc::Status& s, grpc::StatusCode code, const std::string& fi
   const bool has = details.ParseFromString(s.error_details()) && details.details_size() == 1 && details.details(0).UnpackTo(&problem);
   check(s.error_code() == code && has && problem.field() == field && !problem.message().empty(),
         what + ": " + std::to_string(s.error_code()) + " '" + s.error_message() + "' field '" + problem.field() + "'");
-}
-
-v1::Vec3 vec(double x, double y, double z) {
-  v1::Vec3 v;
-  v.set_x(x);
-  v.set_y(y);
-  v.set_z(z);
-  return v;
 }
 
 // WatchJob until the job ends; its last state.
@@ -202,8 +195,8 @@ int main(int argc, char** argv) {
   traj_req.set_lib("cpp");
   traj_req.set_skill("reach");
   traj_req.set_alias("stable");
-  *traj_req.mutable_start() = vec(0.37, -0.34, 0.22);
-  *traj_req.mutable_goal() = vec(0.51, 0.11, 0.31);
+  *traj_req.mutable_start() = v1::make_vec3(0.37, -0.34, 0.22);
+  *traj_req.mutable_goal() = v1::make_vec3(0.51, 0.11, 0.31);
   v1::Trajectory traj;
   check(api.stub->GetTrajectory(api.ctx("GetTrajectory").get(), traj_req, &traj).ok() && traj.version() == 1 && traj.t_size() > 100,
         "GetTrajectory");
