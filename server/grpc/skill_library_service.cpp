@@ -160,7 +160,7 @@ grpc::Status SkillLibraryService::UploadDemo(Ctx* c, grpc::ServerReader<v1::Uplo
   v1::UploadDemoRequest part;
   if (!reader->Read(&part) || !part.has_header())
     return grpc_status(http::status::bad_request, "missing_field", "the first message must be the header (format, name, learn, params)", "header");
-  const v1::UploadHeader& h = part.header();
+  const v1::UploadHeader h = part.header();  // a copy: `part` is read into again below
   Request r;
   r.method = verb::post;
   r.path = "/v1/demos";
