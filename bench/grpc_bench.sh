@@ -6,7 +6,7 @@
 set -euo pipefail
 build=${1:-build/release}
 seconds=${2:-10}
-threads=${3:-4}
+threads=${3:-8}
 paced=${4:-60}
 BENCH_GRPC=1 source "$(dirname "$0")/bench_server.sh"
 for _ in $(seq 100); do [[ -s $work/grpc-port ]] && break; sleep 0.1; done

@@ -322,17 +322,24 @@ grpc::Status SkillLibraryService::GetTrajectory(Ctx* c, const v1::TrajectoryRequ
   out->set_reached_goal(traj.reached_goal);
   out->set_goal_distance(traj.goal_distance);
   const int n = static_cast<int>(traj.size());
-  for (auto* column : {out->mutable_t(), out->mutable_gripper()}) column->Reserve(n);
+  out->mutable_t()->Reserve(n);
+  out->mutable_gripper()->Reserve(n);
   for (auto* column : {out->mutable_position(), out->mutable_velocity(), out->mutable_acceleration(), out->mutable_angular_velocity()})
-    column->Reserve(n);
-  out->mutable_orientation()->Reserve(n);
+    column->Reserve(3 * n);
+  out->mutable_orientation()->Reserve(4 * n);
+  const auto add3 = [](google::protobuf::RepeatedField<double>* column, const Vec3& v) {
+    column->AddAlreadyReserved(v.x());
+    column->AddAlreadyReserved(v.y());
+    column->AddAlreadyReserved(v.z());
+  };
   for (const TrajectorySample& s : traj.samples) {
     out->add_t(s.t);
-    set(out->add_position(), s.position);
-    set(out->add_velocity(), s.velocity);
-    set(out->add_acceleration(), s.acceleration);
-    set(out->add_orientation(), s.orientation);
-    set(out->add_angular_velocity(), s.angular_velocity);
+    add3(out->mutable_position(), s.position);
+    add3(out->mutable_velocity(), s.velocity);
+    add3(out->mutable_acceleration(), s.acceleration);
+    for (const double q : {s.orientation.w(), s.orientation.x(), s.orientation.y(), s.orientation.z()})
+      out->mutable_orientation()->AddAlreadyReserved(q);
+    add3(out->mutable_angular_velocity(), s.angular_velocity);
     out->add_gripper(s.gripper);
   }
   return grpc::Status::OK;

@@ -208,7 +208,7 @@ int main(int argc, char** argv) {
     v1::Setpoint sp;
     int n = 0;
     bool same = true;
-    while (reader->Read(&sp)) same = same && sp.t() == traj.t(n) && sp.position().x() == traj.position(n).x(), ++n;
+    while (reader->Read(&sp)) same = same && sp.t() == traj.t(n) && sp.position().x() == traj.position(3 * n), ++n;
     check(reader->Finish().ok() && n == traj.t_size() && same && sp.last(), "StreamTrajectory: GetTrajectory's samples");
   }
   traj_req.mutable_goal()->set_z(1e6);

@@ -200,9 +200,12 @@ class Grpc(unittest.TestCase):
         rest = self.server.request("GET", "/v1/libraries/arm/skills/reach/trajectory?version=2&precision=full&dt=0.005&start="
                                    + ",".join(map(repr, START)) + "&goal=" + ",".join(map(repr, GOAL))).json()
         self.assertEqual(list(t.t), rest["t"])
-        self.assertEqual([[p.x, p.y, p.z] for p in t.position], rest["position"])
-        self.assertEqual([[q.w, q.x, q.y, q.z] for q in t.orientation], rest["orientation"])
-        self.assertEqual([[p.x, p.y, p.z] for p in t.velocity], rest["velocity"])
+        rows = lambda column, k: [list(column[i:i + k]) for i in range(0, len(column), k)]  # noqa: E731
+        self.assertEqual(rows(t.position, 3), rest["position"])
+        self.assertEqual(rows(t.orientation, 4), rest["orientation"])
+        self.assertEqual(rows(t.velocity, 3), rest["velocity"])
+        self.assertEqual(rows(t.acceleration, 3), rest["acceleration"])
+        self.assertEqual(rows(t.angular_velocity, 3), rest["angular_velocity"])
         self.assertEqual(list(t.gripper), rest["gripper"])
         self.assertEqual((t.version, t.reached_goal, t.goal_distance), (2, rest["reached_goal"], rest["goal_distance"]))
         self.assertEqual(api.GetTrajectory(pb.TrajectoryRequest(lib="arm", skill="reach", alias="stable", start=vec(START), goal=vec(GOAL))).version, 1)
