@@ -160,10 +160,12 @@ async function tests(browser, base, call) {
 
   // Upload through the page and follow the jobs to the new version.
   await goto(page, base, '#/upload');
+  check(!(await page.isVisible('#upload-progress')), 'no progress bar before an upload');
   await page.setInputFiles('#upload-file', path.join(work, 'demo.zip'));
   await page.fill('#upload-library', 'web');
   await page.fill('#upload-skill', 'from-video');
   await page.click('#upload-submit');
+  await page.waitForSelector('#upload-progress', { state: 'visible' });
   await page.waitForSelector('#upload-version-link', { timeout: 240000 });
   const versionHref = await page.getAttribute('#upload-version-link', 'href');
   check(/#\/skills\/web\/from-video\/versions\/1$/.test(versionHref), `the upload became a version: ${versionHref}`);
