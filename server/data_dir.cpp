@@ -14,6 +14,7 @@
 #include <limits>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -91,6 +92,14 @@ DataDir::DataDir(std::string root, std::string recordings)
 
 DataDir::~DataDir() {
   if (lock_fd_ >= 0) ::close(lock_fd_);  // releases the flock
+}
+
+std::string read_stored_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("the stored file " + path + " cannot be read");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 std::uint64_t DataDir::free_space() const {

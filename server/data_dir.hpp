@@ -47,6 +47,9 @@ class DataDir {
   std::size_t partial_removed_ = 0;
 };
 
+// The whole of a file the data folder holds (a recording, a cached frame); throws naming it.
+std::string read_stored_file(const std::string& path);
+
 // Hex SHA-256 of a file, read in chunks (never whole in memory).
 std::string sha256_file(const std::string& path);
 std::string sha256_hex(std::string_view data);

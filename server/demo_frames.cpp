@@ -26,13 +26,6 @@ std::string frame_file(const std::string& dir, std::size_t n) {
   return dir + name;
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void write_file(const std::string& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
@@ -119,7 +112,7 @@ std::string DemoFrames::cached(const std::string& sha256, const std::string& for
 DemoFrames::Frame DemoFrames::render(const std::string& sha256, const std::string& format, std::size_t n,
                                      const HandTrack& track, int jpeg_width, bool draw) {
   const std::string dir = cached(sha256, format);
-  const Json meta = Json::parse(read_file(dir + "/meta.json"));
+  const Json meta = Json::parse(read_stored_file(dir + "/meta.json"));
   const std::size_t frames = meta.at("frames");
   if (n >= frames)
     throw ApiError(http::status::not_found, "frame_not_found",
@@ -139,7 +132,7 @@ DemoFrames::Frame DemoFrames::render(const std::string& sha256, const std::strin
   }
   if (jpeg_width <= 0) return out;
 
-  RgbImage image = hands::decode_image(read_file(frame_file(dir, n)));
+  RgbImage image = hands::decode_image(read_stored_file(frame_file(dir, n)));
   char caption[96];
   std::snprintf(caption, sizeof caption, "frame %zu  t %.2f s", n, out.t);
   std::string text = caption;

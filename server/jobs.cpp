@@ -20,13 +20,6 @@ std::string error_doc(const std::string& code, const std::string& message, const
   return dump_json(error_json(code, message, field));
 }
 
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("the stored recording " + path + " cannot be read");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 Json demonstration_report(const Demonstration& d, const char* source) {
   return {{"source", source},
@@ -104,7 +97,7 @@ void run_extract(const storage::Claimant& by, const storage::JobRow& job, storag
     } else if (demo.format == "json") {
       Json j;
       try {
-        j = Json::parse(read_all(path));
+        j = Json::parse(read_stored_file(path));
       } catch (const Json::exception& e) {  // parse_error, or out_of_range (1e400)
         throw InputError("body", std::string("is not valid JSON: ") + e.what());
       }
