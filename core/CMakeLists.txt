@@ -5,6 +5,7 @@ add_library(mimic_core
   hand_track.cpp
   learn_params.cpp
   json_reader.cpp
+  json_text.cpp
   json_params.cpp
   json_skill.cpp
   json_hand_track.cpp

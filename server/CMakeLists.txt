@@ -28,11 +28,14 @@ add_library(mimic_server
   demo_frames.cpp
   http_server.cpp
   job_runner.cpp
+  job_work.cpp
+  job_worker.cpp
   jobs.cpp
   metrics.cpp
   process_metrics.cpp
   negotiation.cpp
   query.cpp
+  request_policy.cpp
   router.cpp
   routes_demos.cpp
   routes_library.cpp

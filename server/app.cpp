@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/json_text.hpp"
 #include "server/negotiation.hpp"
 #include "server/upload_query.hpp"
 #include "storage/skill_store.hpp"
@@ -50,13 +52,40 @@ Response current_failure(const Request& request) {
 }
 
 App::App(ServerConfig config, DataDir& data, storage::SkillStore& store, JobRunner& jobs)
-    : config_(std::move(config)), data_(data), store_(store), jobs_(jobs), demo_frames_(data), auth_(store, config_.token) {
+    : config_(std::move(config)),
+      data_(data),
+      store_(store),
+      jobs_(jobs),
+      demo_frames_(data),
+      auth_(store, config_.token),
+      origin_policy_(OriginPolicy::from(config_.allowed_hosts, config_.allowed_origins)) {
   add_ops_routes(router_, *this);
   add_token_routes(router_, *this);
   add_demo_routes(router_, *this);
   add_library_routes(router_, *this);
   add_trajectory_routes(router_, *this);
   add_web_routes(router_, *this);
+}
+
+int App::client_share() const {
+  return config_.max_connections_per_client > 0 ? config_.max_connections_per_client : std::max(1, config_.max_connections / 4);
+}
+
+bool App::admit_client(const std::string& address) {
+  std::lock_guard lock(clients_mutex_);
+  int& open = clients_[address];
+  if (open >= client_share()) {
+    if (open == 0) clients_.erase(address);
+    return false;
+  }
+  ++open;
+  return true;
+}
+
+void App::leave_client(const std::string& address) {
+  std::lock_guard lock(clients_mutex_);
+  const auto it = clients_.find(address);
+  if (it != clients_.end() && --it->second <= 0) clients_.erase(it);
 }
 
 void require_name(const std::string& v, const std::string& field) {
@@ -70,14 +99,26 @@ void require_name(const std::string& v, const std::string& field) {
 
 Json json_body(const Request& r) {
   const std::string type = r.header(http::field::content_type);
-  if (!type.empty() && type.rfind("application/json", 0) != 0)
+  // A body must say it is JSON: a browser sends text/plain, or no type, across sites without
+  // asking first (CORS's "simple" requests); application/json it may not.
+  if ((!r.body.empty() || !type.empty()) && type.rfind("application/json", 0) != 0)
     throw ApiError(http::status::unsupported_media_type, "unsupported_media_type",
-                   "the request body must be application/json, got " + type, "Content-Type");
+                   "the request body must be application/json, got " + (type.empty() ? std::string("no Content-Type") : type),
+                   "Content-Type");
+  if (r.body.empty()) return Json::object();
   try {
-    return r.body.empty() ? Json::object() : Json::parse(r.body);
-  } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number past double's range (1e400)
-    throw ApiError(http::status::bad_request, "invalid_json", std::string("the body is not valid JSON: ") + e.what(), "body");
+    return parse_json_text(r.body, "body");  // nesting limited: a deep document would overflow a stack when written out
+  } catch (const InputError& e) {
+    throw ApiError(http::status::bad_request, "invalid_json", "the body " + e.reason(), "body");
   }
+}
+
+std::int64_t positive_id(const Json& v, const std::string& field) {
+  const bool fits = v.is_number_unsigned() ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT64_MAX)
+                                           : v.is_number_integer() && v.get<std::int64_t>() >= 1;
+  if (!fits || (v.is_number_unsigned() && v.get<std::uint64_t>() == 0))
+    throw ApiError(http::status::bad_request, "invalid_field", field + " must be an integer from 1 to " + std::to_string(INT64_MAX), field);
+  return v.get<std::int64_t>();
 }
 
 std::string text_field(const Json& body, const std::string& key, const std::string& fallback, std::size_t max) {

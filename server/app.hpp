@@ -4,6 +4,9 @@
 // bytes. Tests drive it through the real server on 127.0.0.1.
 #include <atomic>
 #include <memory>
+#include <mutex>
+#include <string>
+#include <unordered_map>
 
 #include "server/auth.hpp"
 #include "server/config.hpp"
@@ -11,6 +14,7 @@
 #include "server/demo_frames.hpp"
 #include "server/job_runner.hpp"
 #include "server/metrics.hpp"
+#include "server/request_policy.hpp"
 #include "server/skill_model_cache.hpp"
 #include "server/router.hpp"
 #include "storage/skill_store.hpp"
@@ -45,6 +49,12 @@ class App {
   // 429 when the job queue is full (uploads and learn requests). Throws ApiError.
   void require_job_capacity();
   std::atomic<int>& connections() { return connections_; }
+  // One address's share of the connection cap: false (and nothing counted) when `address` holds
+  // its share already (config.max_connections_per_client, else a quarter of the cap).
+  bool admit_client(const std::string& address);
+  void leave_client(const std::string& address);
+  int client_share() const;
+  const OriginPolicy& origin_policy() const { return origin_policy_; }
   void set_draining(bool v) { draining_ = v; }
   bool draining() const { return draining_; }
 
@@ -61,6 +71,9 @@ class App {
   std::atomic<bool> draining_{false};
   std::atomic<int> uploads_in_flight_{0};
   std::atomic<int> connections_{0};
+  std::mutex clients_mutex_;
+  std::unordered_map<std::string, int> clients_;  // open connections by remote address
+  OriginPolicy origin_policy_;
 };
 
 // The reply for the exception being handled (call inside a catch block): each failure type to its
@@ -79,6 +92,9 @@ void add_web_routes(Router& r, App& app);
 void require_name(const std::string& value, const std::string& field);
 // A JSON request body, or 400/415.
 Json json_body(const Request& r);
+// An id or version number given in a JSON body: an integer from 1 to 2^63 - 1, else 400 naming
+// `field` (a larger one must not wrap to a negative number on its way to the store).
+std::int64_t positive_id(const Json& value, const std::string& field);
 // body[key] as a string of at most `max` bytes, `fallback` when absent; 400 naming the key otherwise.
 std::string text_field(const Json& body, const std::string& key, const std::string& fallback, std::size_t max);
 

@@ -67,6 +67,7 @@ std::string sha256_file(const std::string& path) {
 DataDir::DataDir(std::string root, std::string recordings)
     : root_(std::move(root)), recordings_(recordings.empty() ? root_ + "/recordings" : std::move(recordings)) {
   fs::create_directories(root_ + "/uploads");
+  fs::create_directories(ros_home());
   fs::create_directories(recordings_);
   const std::string lock = root_ + "/mimicd.lock";
   lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);

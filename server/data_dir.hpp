@@ -37,6 +37,8 @@ class DataDir {
   // Colour frames of recordings cached as small JPEGs for the web face (server/demo_frames.hpp):
   // derived data, rebuilt when missing, so it stays with this instance.
   std::string frames_cache_dir() const { return root_ + "/cache/frames"; }
+  // ROS_HOME for the .bag reader (rosbag_storage's plugin cache), created: derived data too.
+  std::string ros_home() const { return root_ + "/cache/ros"; }
   std::size_t partial_uploads_removed() const { return partial_removed_; }
   // Bytes an unprivileged writer may still put in the data folder's file system.
   std::uint64_t free_space() const;

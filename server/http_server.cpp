@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "server/query.hpp"
+#include "server/request_policy.hpp"
 #include "server/upload_sink.hpp"
 
 namespace mimic::server {
@@ -24,24 +25,40 @@ using tcp = net::ip::tcp;
 
 namespace {
 
+// The remote address, an IPv4 client seen through an IPv6 socket as itself.
+std::string address_of(const tcp::socket& socket) {
+  beast::error_code ec;
+  auto address = socket.remote_endpoint(ec).address();
+  if (ec) return "unknown";
+  if (address.is_v6() && address.to_v6().is_v4_mapped()) address = net::ip::make_address_v4(net::ip::v4_mapped, address.to_v6());
+  return address.to_string();
+}
+
 class Session : public std::enable_shared_from_this<Session> {
  public:
-  Session(tcp::socket socket, App& app) : stream_(std::move(socket)), app_(app) { ++app_.connections(); }
+  Session(tcp::socket socket, App& app) : stream_(std::move(socket)), app_(app), client_(address_of(stream_.socket())) {
+    ++app_.connections();
+  }
   ~Session() {
     if (upload_slot_) app_.end_upload();
+    if (admitted_) app_.leave_client(client_);
     --app_.connections();
   }
 
   void start() {
-    if (app_.connections() > app_.config().max_connections) {
+    const bool over_cap = app_.connections() > app_.config().max_connections;
+    // One address may hold only its share of the cap: idle sockets from one client cannot lock the others out.
+    admitted_ = !over_cap && app_.admit_client(client_);
+    if (!admitted_) {
       // Over the cap (idle or slow clients holding the others): say so and close.
       keep_alive_ = false;
       auto self = shared_from_this();
-      return net::dispatch(stream_.get_executor(), [self] {
-        self->reply(error_response(http::status::service_unavailable, "too_many_connections",
-                                   "the server has " + std::to_string(self->app_.config().max_connections) +
-                                       " connections open; try again shortly"),
-                    true);
+      const std::string why = over_cap ? "the server has " + std::to_string(app_.config().max_connections) + " connections open"
+                                       : "this address has " + std::to_string(app_.client_share()) +
+                                             " connections open, its share of the " +
+                                             std::to_string(app_.config().max_connections) + " the server takes";
+      return net::dispatch(stream_.get_executor(), [self, why] {
+        self->reply(error_response(http::status::service_unavailable, "too_many_connections", why + "; try again shortly"), true);
       });
     }
     net::dispatch(stream_.get_executor(), beast::bind_front_handler(&Session::read_header, shared_from_this()));
@@ -79,11 +96,15 @@ class Session : public std::enable_shared_from_this<Session> {
     req_.method = h.method();
     method_known_ = true;
     req_.headers = h.base();
+    // A body whose length cannot be known is never read: the connection closes (no smuggling).
+    if (auto unframed = check_framing(h)) return reply(*unframed, true);
     try {
       parse_target(std::string_view(h.target().data(), h.target().size()), req_);
     } catch (const ApiError& e) {
       return reply(error_response(e.status(), e.code(), e.what(), e.field()), true);
     }
+    // A write from another site's page, or to a name rebound to this machine: refused before its body.
+    if (auto foreign = check_origin(req_, app_.origin_policy())) return reply(*foreign, true);
     if (app_.is_upload(req_)) {
       if (auto denied = app_.check_auth(req_)) return reply(*denied, true);  // before reading a byte of body
       const auto length = header_->content_length();  // none when chunked
@@ -259,6 +280,8 @@ class Session : public std::enable_shared_from_this<Session> {
   Request req_;
   bool keep_alive_ = true;
   bool method_known_ = false;  // the request line has been read
+  std::string client_;         // the remote address
+  bool admitted_ = false;      // counted in the client's share
 };
 
 }  // namespace

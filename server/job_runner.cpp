@@ -22,8 +22,9 @@ std::string instance_id() {
 
 }  // namespace
 
-JobRunner::JobRunner(storage::SkillStore& store, DataDir& data, int workers, std::string models_dir, double lease_seconds)
-    : store_(store), data_(data), claimant_{instance_id(), lease_seconds}, hand_models_(std::move(models_dir)) {
+JobRunner::JobRunner(storage::SkillStore& store, DataDir& data, int workers, JobSettings settings, double lease_seconds,
+                     std::int64_t max_attempts)
+    : store_(store), data_(data), claimant_{instance_id(), lease_seconds, max_attempts}, executor_(std::move(settings)) {
   for (int i = 0; i < workers; ++i) threads_.emplace_back([this] { work(); });
   heartbeat_ = std::thread([this] { renew_leases(); });
 }
@@ -98,10 +99,10 @@ void JobRunner::work() {
     const bool extract = job->kind == storage::JobKind::extract;
     try {
       if (extract) {
-        run_extract(claimant_, *job, store_, data_, hand_models_);
+        run_extract(claimant_, *job, store_, data_, executor_);
         notify();  // extraction may have queued a learn job
       } else {
-        run_learn(claimant_, *job, store_);
+        run_learn(claimant_, *job, store_, executor_);
       }
     } catch (const storage::Conflict& e) {
       // Its lease ran out (this instance stalled) and another instance holds the job now.

@@ -1,8 +1,8 @@
 #pragma once
 // A pool of job workers. Jobs live in the store (SQLite): a worker claims the oldest queued job,
-// runs it and records the result, so a crash loses nothing: at start-up interrupted jobs are put
-// back in the queue and run again. HTTP threads never run jobs, so trajectory requests are not
-// blocked by them.
+// runs it (in a worker process of its own, server/job_worker.hpp) and records the result, so a
+// crash loses nothing: at start-up interrupted jobs are put back in the queue and run again, up to
+// an attempt cap. HTTP threads never run jobs, so trajectory requests are not blocked by them.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -12,6 +12,7 @@
 
 #include "server/data_dir.hpp"
 #include "server/metrics.hpp"
+#include "server/job_worker.hpp"
 #include "server/jobs.hpp"
 #include "storage/skill_store.hpp"
 
@@ -20,8 +21,10 @@ namespace mimic::server {
 class JobRunner {
  public:
   // Jobs are claimed under a lease of `lease_seconds` (renewed every third of it while they run),
-  // in the name of this process: its host, pid and a random number.
-  JobRunner(storage::SkillStore& store, DataDir& data, int workers, std::string models_dir, double lease_seconds = 30);
+  // in the name of this process: its host, pid and a random number; a job started `max_attempts`
+  // times without finishing is failed. `settings` says how jobs run (their worker process).
+  JobRunner(storage::SkillStore& store, DataDir& data, int workers, JobSettings settings, double lease_seconds = 30,
+            std::int64_t max_attempts = 3);
   ~JobRunner();  // stop()
   // Wakes a worker (a job was queued).
   void notify();
@@ -39,7 +42,7 @@ class JobRunner {
   storage::SkillStore& store_;
   DataDir& data_;
   storage::Claimant claimant_;
-  HandModelsProvider hand_models_;
+  JobExecutor executor_;
   std::mutex mutex_;
   std::condition_variable wake_;
   std::atomic<bool> stopping_{false};

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <boost/asio/signal_set.hpp>
 #include <csignal>
+#include <cstdint>
+#include <stdlib.h>
 #include <optional>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +15,7 @@
 #include "server/app.hpp"
 #include "server/grpc/grpc_face.hpp"
 #include "server/http_server.hpp"
+#include "server/job_worker.hpp"
 #include "storage/open_store.hpp"
 
 using namespace mimic::server;
@@ -30,6 +33,8 @@ void write_port_file(const std::string& path, int port) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A job's worker process (server/job_worker.hpp): mimicd starts itself so, for every job.
+  if (argc == 2 && std::string(argv[1]) == "--job-worker") return serve_job_worker();
   ServerConfig config;
   CLI::App cli{"mimicd: the Mimic skill server"};
   cli.set_version_flag("--version", "mimicd " + mimic::build_info().version);
@@ -53,7 +58,14 @@ int main(int argc, char** argv) {
   cli.add_option("--max-connections", config.max_connections, "Open connections; more are answered 503")->envname("MIMIC_MAX_CONNECTIONS")->check(CLI::Range(1, 1 << 20))->capture_default_str();
   cli.add_option("--max-uploads", config.max_uploads, "Uploads streaming at once; more are answered 429")->envname("MIMIC_MAX_UPLOADS")->check(CLI::Range(1, 1024))->capture_default_str();
   cli.add_option("--max-queued-jobs", config.max_queued_jobs, "Waiting jobs; more uploads or learn requests are answered 429")->envname("MIMIC_MAX_QUEUED_JOBS")->check(CLI::Range(1, 1 << 20))->capture_default_str();
-  cli.add_option("--min-free-space", config.min_free_space, "Bytes an upload must leave free in the data folder, else 507")->envname("MIMIC_MIN_FREE_SPACE")->capture_default_str();
+  cli.add_option("--min-free-space", config.min_free_space, "Bytes an upload, or a job unpacking an archive, must leave free in the data folder, else 507 (or the job fails)")->envname("MIMIC_MIN_FREE_SPACE")->capture_default_str();
+  cli.add_option("--max-connections-per-client", config.max_connections_per_client, "Open connections from one address; more are answered 503; 0: a quarter of --max-connections")->envname("MIMIC_MAX_CONNECTIONS_PER_CLIENT")->check(CLI::Range(0, 1 << 20))->capture_default_str();
+  cli.add_option("--max-batch-samples", config.max_batch_samples, "Samples in all the trajectories of one POST .../trajectories")->envname("MIMIC_MAX_BATCH_SAMPLES")->check(CLI::Range(1, 1 << 30))->capture_default_str();
+  cli.add_option("--worker-memory", config.worker_memory, "Bytes of address space a job's worker process may use")->envname("MIMIC_WORKER_MEMORY")->check(CLI::Range(std::uint64_t{64} << 20, std::uint64_t{1} << 46))->capture_default_str();
+  cli.add_option("--worker-cpu", config.worker_cpu_seconds, "Seconds of CPU time a job's worker process may use")->envname("MIMIC_WORKER_CPU")->check(CLI::Range(1, 1 << 24))->capture_default_str();
+  cli.add_option("--max-job-attempts", config.max_job_attempts, "Times a job is started (its worker killed, or the server dying, before it finished) before it is failed")->envname("MIMIC_MAX_JOB_ATTEMPTS")->check(CLI::Range(1, 1 << 20))->capture_default_str();
+  cli.add_option("--allowed-hosts", config.allowed_hosts, "Host names writes may be sent to, besides IP addresses, localhost and this machine's name ('*': any); comma-separated")->envname("MIMIC_ALLOWED_HOSTS")->delimiter(',');
+  cli.add_option("--allowed-origins", config.allowed_origins, "Web origins (scheme://host:port) whose pages may write, besides this server's own ('*': any); comma-separated")->envname("MIMIC_ALLOWED_ORIGINS")->delimiter(',');
   cli.add_option("--port-file", config.port_file, "Write the bound port to this file once listening");
   cli.add_option("--grpc-port", config.grpc_port, "The gRPC face (mimic.v1.SkillLibrary, health, reflection) on this port of --address; 0 picks a free one; off unless given")
       ->envname("MIMIC_GRPC_PORT")->check(CLI::Range(-1, 65535));
@@ -72,8 +84,12 @@ int main(int argc, char** argv) {
   // Past a file-size limit (RLIMIT_FSIZE) a write fails with EFBIG, answered 507, instead of
   // the signal ending the server.
   std::signal(SIGXFSZ, SIG_IGN);
+  std::signal(SIGPIPE, SIG_IGN);  // a job worker that died: its pipe's write fails (EPIPE) instead
   try {
     DataDir data(config.data_dir, config.recordings_dir);
+    // rosbag_storage's plugin loader writes a cache under $ROS_HOME (else ~/.ros): inside the data
+    // folder, as everything mimicd writes. Set before any thread starts, inherited by the workers.
+    ::setenv("ROS_HOME", std::filesystem::absolute(data.ros_home()).c_str(), 1);
     const auto opened = mimic::storage::open_store(config.database, data.database_path(), config.threads + config.job_workers + 2);
     mimic::storage::SkillStore& store = *opened;
     const int requeued = store.requeue_interrupted();
@@ -81,7 +97,13 @@ int main(int argc, char** argv) {
     if (!std::filesystem::exists(config.models_dir + "/palm_detection_full.tflite"))
       std::fprintf(stderr, "mimicd: no MediaPipe Hands models in %s: RGB-D recordings cannot be extracted "
                    "(run scripts/fetch_models, or pass --models-dir)\n", config.models_dir.c_str());
-    JobRunner jobs(store, data, config.job_workers, config.models_dir, config.job_lease);
+    JobSettings job_settings;
+    job_settings.executable = "/proc/self/exe";  // this very binary, even once an upgrade replaced the file
+    job_settings.models_dir = config.models_dir;
+    job_settings.keep_free_bytes = config.min_free_space;
+    job_settings.limits.address_space = config.worker_memory;
+    job_settings.limits.cpu_seconds = static_cast<std::uint64_t>(config.worker_cpu_seconds);
+    JobRunner jobs(store, data, config.job_workers, job_settings, config.job_lease, config.max_job_attempts);
     App app(config, data, store, jobs);
     HttpServer server(app);
     const std::uint16_t port = server.listen(config.address, config.port);

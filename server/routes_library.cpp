@@ -246,9 +246,9 @@ void add_library_routes(Router& router, App& app) {
   router.add(http::verb::post, "/v1/libraries/{lib}/skills/{skill}/versions", [&app, &store](Request& r) {
     const std::string lib = lib_of(r), skill = skill_of(r);
     const Json body = json_body(r);
-    if (!body.is_object() || !body.contains("demo") || !body["demo"].is_number_integer())
+    if (!body.is_object() || !body.contains("demo"))
       throw ApiError(http::status::bad_request, "invalid_field", "demo (an integer demo id) is required", "demo");
-    const std::int64_t demo_id = body["demo"].get<std::int64_t>();
+    const std::int64_t demo_id = positive_id(body["demo"], "demo");
     const LearnParams params = learn_params_from_json(body.value("params", Json::object()));
     store.library(lib);
     const storage::DemoRow demo = store.demo(demo_id);
@@ -311,9 +311,9 @@ void add_library_routes(Router& router, App& app) {
     const std::string lib = lib_of(r), skill = skill_of(r), alias = r.param("alias");
     require_name(alias, "alias");
     const Json body = json_body(r);
-    if (!body.is_object() || !body.contains("version") || !body["version"].is_number_integer())
+    if (!body.is_object() || !body.contains("version"))
       throw ApiError(http::status::bad_request, "invalid_field", "version (an integer) is required", "version");
-    store.set_alias(lib, skill, alias, body["version"].get<std::int64_t>());
+    store.set_alias(lib, skill, alias, positive_id(body["version"], "version"));
     return json_response(http::status::ok, {{"alias", alias}, {"version", store.resolve_alias(lib, skill, alias)}});
   });
   router.add(http::verb::get, "/v1/libraries/{lib}/skills/{skill}/aliases/{alias}", [&store](Request& r) {

@@ -44,11 +44,16 @@ Resolved resolve(App& app, const std::string& lib, const std::string& skill, std
   return {n, digest, std::move(model)};
 }
 
-// The samples a request asks for, checked against the server's limit before any work.
-void check_size(const App& app, const RolloutRequest& req, const SkillModel& model) {
+// The most samples a request may produce (the rollout may run up to (1 + max_overtime) x duration).
+double samples_asked(const RolloutRequest& req, const SkillModel& model) {
   const double tau = req.duration.value_or(model.skill().tau);
   const double span = req.continue_past_tau ? tau * (1 + req.max_overtime) : tau;
-  if (span / req.dt + 1 > static_cast<double>(app.config().max_trajectory_samples))
+  return span / req.dt + 1;
+}
+
+// The samples a request asks for, checked against the server's limit before any work.
+void check_size(const App& app, const RolloutRequest& req, const SkillModel& model) {
+  if (samples_asked(req, model) > static_cast<double>(app.config().max_trajectory_samples))
     throw ApiError(http::status::bad_request, "too_many_samples",
                    "duration / dt asks for more than " + std::to_string(app.config().max_trajectory_samples) +
                        " samples (the rollout may run up to (1 + max_overtime) x duration); raise dt",
@@ -246,6 +251,16 @@ void add_trajectory_routes(Router& router, App& app) {
     const Resolved skill = resolve(app, r.param("lib"), r.param("skill"), version, alias);
     std::vector<RolloutRequest> requests;
     for (std::size_t i = 0; i < list.size(); ++i) requests.push_back(request_from_json(list[i], "requests[" + std::to_string(i) + "]"));
+    // The whole batch within its budget before any rollout (docs/api.md#limits): each pair's limit
+    // alone let 100 pairs ask for 10 million samples, a 2.4 GB reply.
+    double samples = 0;
+    for (const RolloutRequest& req : requests)
+      if (const double n = samples_asked(req, *skill.model); n > 0 && n < 1e15) samples += n;  // else its own check names it
+    if (samples > static_cast<double>(app.config().max_batch_samples))
+      throw ApiError(http::status::unprocessable_entity, "too_many_samples",
+                     "the batch asks for up to " + std::to_string(static_cast<std::uint64_t>(samples)) + " samples in all, more than the " +
+                         std::to_string(app.config().max_batch_samples) + " one batch may have: send fewer pairs, or raise dt",
+                     "requests");
     std::string out = "{\"version\":" + std::to_string(skill.version) + ",\"digest\":\"" + skill.digest + "\",\"trajectories\":[";
     std::string one;
     for (std::size_t i = 0; i < requests.size(); ++i) {

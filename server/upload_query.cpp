@@ -1,5 +1,6 @@
 #include "server/upload_query.hpp"
 
+#include <cctype>
 #include <set>
 
 #include "core/json_codec.hpp"
@@ -32,10 +33,39 @@ Json params_from_query(const Request& r, const std::set<std::string>& reserved) 
   return j;
 }
 
-std::string format_of(const Request& r) {
-  if (auto f = QueryReader(r).text("format")) return *f;
+// The media types each format may be sent as (besides application/octet-stream).
+bool type_fits(const std::string& format, const std::string& type) {
+  if (type == "application/octet-stream") return true;
+  if (format == "csv") return type == "text/csv";
+  if (format == "json") return type == "application/json";
+  if (format == "bag") return type == "application/x-rosbag" || type == "application/x-bag";
+  for (const char* t : {"application/zip", "application/x-tar", "application/gzip", "application/x-gzip",
+                        "application/x-xz", "application/zstd", "application/x-zstd"})
+    if (type == t) return format == "archive";
+  return false;
+}
+
+std::string media_type(const Request& r) {
   std::string type = r.header(http::field::content_type);
   type = type.substr(0, type.find(';'));
+  while (!type.empty() && type.back() == ' ') type.pop_back();
+  for (char& c : type) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return type;
+}
+
+std::string format_of(const Request& r) {
+  std::string type = media_type(r);
+  if (auto f = QueryReader(r).text("format")) {
+    // The body is declared as what it is: a page on another site may send text/plain (or no
+    // type) without asking the browser first, never these (docs/reliability.md#hostile-input).
+    if (is_supported_format(*f) && !type_fits(*f, type))
+      throw ApiError(http::status::unsupported_media_type, "unsupported_media_type",
+                     "a " + *f + " upload is sent as " + (*f == "csv" ? "text/csv" : *f == "json" ? "application/json"
+                                                           : *f == "bag" ? "application/x-rosbag" : "application/zip (or x-tar, gzip, ...)") +
+                         " or application/octet-stream, not " + (type.empty() ? std::string("without a Content-Type") : type),
+                     "Content-Type");
+    return *f;
+  }
   if (type == "text/csv") return "csv";
   if (type == "application/json") return "json";
   // Archives of RGB-D frames (zip, tar, tar.gz, tar.xz, tar.zst).

@@ -51,9 +51,19 @@ add_executable(write_derived_images tools/write_derived_images.cpp)
 target_link_libraries(write_derived_images PRIVATE mimic_testimages ${OpenCV_LIBS})
 target_include_directories(write_derived_images SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 find_package(LibArchive REQUIRED)
-mimic_test(test_recording LINKS mimic_recording LibArchive::LibArchive SOURCES unit/recording/archive_extract_test.cpp
+# rosbag files with their chunks compressed (and edited) on the way, for the recording tests and
+# the bag fuzzer (tests/support/bag_chunks.hpp).
+add_library(mimic_testbags support/bag_chunks.cpp)
+mimic_export_headers(mimic_testbags tests/support)
+find_library(MIMIC_BZ2 bz2 REQUIRED)
+find_library(MIMIC_ROSLZ4 roslz4 REQUIRED)
+target_link_libraries(mimic_testbags PRIVATE ${MIMIC_BZ2} ${MIMIC_ROSLZ4})
+mimic_warnings(mimic_testbags)
+mimic_test(test_recording LINKS mimic_recording mimic_testbags LibArchive::LibArchive SOURCES unit/recording/archive_extract_test.cpp
   unit/recording/depth_align_test.cpp unit/recording/frame_pairing_test.cpp unit/recording/read_ahead_test.cpp
-  unit/recording/recording_kind_test.cpp)
+  unit/recording/recording_kind_test.cpp unit/recording/bag_structure_test.cpp unit/recording/frame_folder_test.cpp)
+mimic_test(test_imageio LINKS mimic_imageio SOURCES unit/imageio/image_header_test.cpp)
+target_compile_definitions(test_recording PRIVATE MIMIC_BAG_SEEDS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/bag")
 # A PostgreSQL for the tests that need one (tests/support/postgres.sh), started once and stopped
 # by its pid; its URL in postgres/url.
 set(MIMIC_TEST_POSTGRES ${CMAKE_CURRENT_BINARY_DIR}/postgres)
@@ -66,7 +76,7 @@ mimic_test(test_storage LINKS mimic_storage SOURCES unit/storage/storage_test.cp
   PROPERTIES ${MIMIC_POSTGRES_TEST_PROPERTIES})
 mimic_test(test_server LINKS mimic_server SOURCES unit/server/server_query_test.cpp unit/server/server_router_test.cpp
   unit/server/server_caching_test.cpp unit/server/server_negotiation_test.cpp unit/server/jobs_test.cpp
-  unit/server/data_dir_test.cpp)
+  unit/server/data_dir_test.cpp unit/server/job_worker_test.cpp unit/server/job_work_test.cpp unit/server/request_policy_test.cpp)
 
 # The layers are held by the build: probes that include a header of a layer above their library
 # must fail to compile (tests/layers/check_layers.sh builds them; they are not part of `all`).
@@ -240,6 +250,11 @@ set_tests_properties(reliability.kill9_loop PROPERTIES TIMEOUT 1200)
 add_test(NAME reliability.disk_full
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_disk_full.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(reliability.disk_full PROPERTIES TIMEOUT 300)
+# Issue 35's attacks against one server in one run (tests/reliability/hostile_files.py makes them).
+add_test(NAME reliability.hostile_input
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_hostile_input.py $<TARGET_FILE:mimicd>
+    ${MIMIC_ROOT}/examples/pick-and-place.csv ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/bag/plain.bag ${MIMIC_ROOT}/schema/proto)
+set_tests_properties(reliability.hostile_input PROPERTIES TIMEOUT 600)
 # PostgreSQL restarted under load and made read-only (a cluster of its own: it restarts it).
 add_test(NAME reliability.postgres_restart
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_postgres_restart.py $<TARGET_FILE:mimicd>

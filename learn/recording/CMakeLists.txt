@@ -16,12 +16,13 @@ mimic_export_headers(mimic_recording learn/recording)
 # rosbag_storage from Debian, found by hand: its CMake config needs catkin's python and omits
 # libraries, and its pkg-config file needs a missing pluginlib.pc (docs/libraries.md).
 find_path(ROSBAG_INCLUDE_DIR rosbag/bag.h REQUIRED)
-foreach(lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
+# roslz4 and bz2: the chunk check decompresses chunks as rosbag_storage will (bag_structure.hpp).
+foreach(lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge roslz4 bz2)
   find_library(ROS_${lib} ${lib} REQUIRED)
   list(APPEND ROSBAG_LIBRARIES ${ROS_${lib}})
 endforeach()
 target_link_libraries(mimic_recording PUBLIC mimic_core
-  PRIVATE LibArchive::LibArchive ${OpenCV_LIBS} ${ROSBAG_LIBRARIES})
+  PRIVATE mimic_imageio LibArchive::LibArchive ${OpenCV_LIBS} ${ROSBAG_LIBRARIES})
 target_include_directories(mimic_recording SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${ROSBAG_INCLUDE_DIR}
   /usr/include/pluginlib /usr/include/class_loader /usr/include/rcutils /usr/include/rcpputils /usr/include/ament_index_cpp)
 mimic_warnings(mimic_recording)

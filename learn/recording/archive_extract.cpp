@@ -2,7 +2,10 @@
 
 #include <archive.h>
 #include <archive_entry.h>
+#include <sys/statvfs.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -37,6 +40,30 @@ fs::path safe_relative(const std::string& name) {
   return out;
 }
 
+// Bytes an unprivileged writer may still put on the file system of `dir` (none known: no limit).
+std::uint64_t free_bytes(const fs::path& dir) {
+  struct statvfs info {};
+  if (::statvfs(dir.c_str(), &info) != 0) return UINT64_MAX;
+  return static_cast<std::uint64_t>(info.f_bavail) * info.f_frsize;
+}
+
+void keep_free(const fs::path& dir, const ArchiveLimits& limits) {
+  if (limits.keep_free_bytes == 0) return;
+  if (free_bytes(dir) < limits.keep_free_bytes)
+    refuse("the archive unpacks to more than the disk can hold while keeping " +
+           std::to_string(limits.keep_free_bytes >> 20) + " MiB free (--min-free-space); nothing was kept");
+}
+
+// Why an extracted file could not be written, without the machine's paths: the errno of the
+// failed call, or a name the archive gives twice (a file and a folder of one name).
+[[noreturn]] void cannot_write(const std::string& name, int err) {
+  if (err == ENOSPC || err == EDQUOT) refuse("the disk the archive is unpacked to is full; nothing was kept");
+  if (err == EFBIG) refuse("archive entry '" + name + "' is larger than a file extraction may write");
+  if (err == EEXIST || err == EISDIR || err == ENOTDIR)
+    refuse("archive entry '" + name + "' clashes with another entry of the same name (a file and a folder)");
+  refuse("archive entry '" + name + "' cannot be written: " + std::strerror(err));
+}
+
 struct ArchiveCloser {
   void operator()(archive* a) const { archive_read_free(a); }
 };
@@ -59,8 +86,9 @@ std::uint64_t extract_archive(const std::string& path, const std::string& dest, 
   const fs::path root(dest);
   fs::create_directories(root.parent_path());
   if (!fs::create_directory(root)) refuse("extraction folder exists already");
-  std::uint64_t entries = 0, files = 0, total = 0;
+  std::uint64_t entries = 0, files = 0, total = 0, since_check = 0;
   try {
+    keep_free(root, limits);
     archive_entry* entry = nullptr;
     std::vector<char> buffer(1 << 16);
     for (;;) {
@@ -75,7 +103,9 @@ std::uint64_t extract_archive(const std::string& path, const std::string& dest, 
         refuse("archive entry '" + name + "' is a link; links are not accepted");
       const fs::path rel = safe_relative(name);
       if (type == AE_IFDIR) {
-        if (!rel.empty()) fs::create_directories(root / rel);
+        std::error_code made;
+        if (!rel.empty()) fs::create_directories(root / rel, made);
+        if (made) cannot_write(name, made.value() == EEXIST ? ENOTDIR : made.value());
         continue;
       }
       if (type != AE_IFREG) refuse("archive entry '" + name + "' is not a regular file");
@@ -83,9 +113,13 @@ std::uint64_t extract_archive(const std::string& path, const std::string& dest, 
       if (archive_entry_size_is_set(entry) && static_cast<std::uint64_t>(archive_entry_size(entry)) > limits.max_entry_bytes)
         refuse("archive entry '" + name + "' is larger than " + std::to_string(limits.max_entry_bytes >> 20) + " MiB");
       const fs::path out_path = root / rel;
-      fs::create_directories(out_path.parent_path());
+      std::error_code made;
+      fs::create_directories(out_path.parent_path(), made);
+      if (made) cannot_write(name, made.value());
+      if (fs::is_directory(out_path, made)) cannot_write(name, EISDIR);  // a file of the same name is replaced
+      errno = 0;
       std::ofstream out(out_path, std::ios::binary | std::ios::trunc);
-      if (!out) refuse("cannot write an extracted file (disk full?)");
+      if (!out) cannot_write(name, errno ? errno : EIO);
       // Count decompressed bytes as they come: the declared size of a zip bomb is a lie.
       std::uint64_t written = 0;
       for (;;) {
@@ -97,9 +131,17 @@ std::uint64_t extract_archive(const std::string& path, const std::string& dest, 
           refuse("archive entry '" + name + "' expands beyond " + std::to_string(limits.max_entry_bytes >> 20) + " MiB");
         if (total > limits.max_total_bytes)
           refuse("archive expands beyond " + std::to_string(limits.max_total_bytes >> 20) + " MiB in all");
-        out.write(buffer.data(), got);
+        errno = 0;
+        if (!out.write(buffer.data(), got)) cannot_write(name, errno ? errno : EIO);
+        since_check += static_cast<std::uint64_t>(got);
+        if (since_check >= limits.free_space_check_bytes) {
+          if (!out.flush()) cannot_write(name, errno ? errno : EIO);
+          keep_free(root, limits);
+          since_check = 0;
+        }
       }
-      if (!out.flush()) refuse("cannot write an extracted file (disk full?)");
+      errno = 0;
+      if (!out.flush()) cannot_write(name, errno ? errno : EIO);
       ++files;
     }
   } catch (...) {

@@ -1,7 +1,8 @@
 #pragma once
 // Unpacks a folder-of-frames archive (zip, tar, tar.gz, tar.xz, tar.zst; detected from the
 // bytes, not the name) into a folder with libarchive, refusing what a hostile upload would use:
-// links, absolute or ".." paths, and zip bombs (caps on entries, entry size and total size).
+// links, absolute or ".." paths, and zip bombs (caps on entries, entry size and total size, and
+// the free space the disk must keep).
 // Frames are then read one by one from that folder: a recording is never held in memory.
 #include <cstdint>
 #include <string>
@@ -12,6 +13,11 @@ struct ArchiveLimits {
   std::uint64_t max_entries = 200'000;
   std::uint64_t max_entry_bytes = 256ull << 20;  // one decompressed file
   std::uint64_t max_total_bytes = 16ull << 30;   // all decompressed files
+  // The free space the destination's file system must keep while files are written (the server's
+  // --min-free-space): unpacking stops, refused, before it would eat into it. Checked before the
+  // first file and then every `free_space_check_bytes` written.
+  std::uint64_t keep_free_bytes = 0;
+  std::uint64_t free_space_check_bytes = 4ull << 20;
 };
 
 // Extracts regular files (and folders) of `archive` under `dest` (created; must not exist).

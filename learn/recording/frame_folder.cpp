@@ -16,6 +16,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
+#include "core/json_text.hpp"
+#include "learn/imageio/image_header.hpp"
 #include "learn/recording/recording.hpp"
 #include "learn/recording/frame_pairing.hpp"
 #include "learn/recording/recording_config.hpp"
@@ -27,12 +29,9 @@ namespace {
 [[noreturn]] void refuse(const std::string& why) { throw InputError("recording", why); }
 
 nlohmann::json read_json(const fs::path& p, const std::string& name) {
-  std::ifstream in(p);
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range (1e400)
-    throw InputError(name, std::string("is not valid JSON: ") + e.what());
-  }
+  std::ifstream in(p, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_json_text(text, name);  // nesting limited (core/json_text.hpp)
 }
 
 // The folder holding the recording: `dir` itself, or the single folder an archive wrapped it in.
@@ -47,7 +46,20 @@ fs::path recording_root(fs::path dir) {
   return dir;
 }
 
-RgbImage decode_color(const fs::path& p) {
+using FrameSize = std::optional<std::pair<int, int>>;
+
+// A frame's declared size, before its decoder allocates: within the absolute cap, and the size
+// the recording's intrinsics (or its first frame) give when known (learn/imageio/image_header.hpp).
+void check_declared_size(const fs::path& p, const char* what, FrameSize expected) {
+  try {
+    hands::check_image_size(p.string(), what, expected);
+  } catch (const InputError& e) {
+    refuse(std::string(what) + " " + p.filename().string() + " " + e.reason());
+  }
+}
+
+RgbImage decode_color(const fs::path& p, FrameSize expected) {
+  check_declared_size(p, "color frame", expected);
   const cv::Mat bgr = cv::imread(p.string(), cv::IMREAD_COLOR);
   if (bgr.empty()) refuse("color frame " + p.filename().string() + " cannot be decoded");
   cv::Mat rgb;
@@ -58,7 +70,8 @@ RgbImage decode_color(const fs::path& p) {
   return out;
 }
 
-DepthImage decode_depth(const fs::path& p) {
+DepthImage decode_depth(const fs::path& p, FrameSize expected) {
+  check_declared_size(p, "depth frame", expected);
   // IMREAD_UNCHANGED keeps 16-bit PNGs bit-exact (IMREAD_COLOR would drop them to 8 bits).
   const cv::Mat m = cv::imread(p.string(), cv::IMREAD_UNCHANGED);
   if (m.empty()) refuse("depth frame " + p.filename().string() + " cannot be decoded");
@@ -90,8 +103,11 @@ class FolderSource final : public FrameSource {
     const auto& f = frames_[next_];
     frame.index = next_++;
     frame.t = f.t - frames_.front().t;
-    frame.color = decode_color(f.color);
-    frame.depth = decode_depth(f.depth);
+    // The first frame's size holds for the others when the intrinsics give none.
+    const FrameSize size = expected_size_ ? expected_size_ : first_size_;
+    frame.color = decode_color(f.color, size);
+    frame.depth = decode_depth(f.depth, size);
+    if (!first_size_) first_size_ = std::make_pair(frame.color.width, frame.color.height);
     if (auto* fov = std::get_if<FovCamera>(&info_.camera.intrinsics); fov && fov->width == 0)
       fov->width = frame.color.width, fov->height = frame.color.height;
     if (frame.color.width != frame.depth.width || frame.color.height != frame.depth.height)
@@ -108,6 +124,7 @@ class FolderSource final : public FrameSource {
  private:
   std::vector<FramePaths> frames_;
   std::optional<std::pair<int, int>> expected_size_;
+  FrameSize first_size_;
   std::size_t next_ = 0;
 };
 

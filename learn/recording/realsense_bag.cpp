@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "core/error.hpp"
+#include "learn/imageio/image_header.hpp"
 #include "learn/recording/depth_align.hpp"
 #include "learn/recording/frame_pairing.hpp"
 #include "learn/recording/recording_kind.hpp"
@@ -87,6 +88,12 @@ PinholeCamera read_camera_info(const std::vector<std::uint8_t>& d) {
   for (double& v : K) v = c.get<double>();
   cam.fx = K[0], cam.cx = K[2], cam.fy = K[4], cam.cy = K[5];
   if (!(cam.fx > 0 && cam.fy > 0) || cam.width < 1 || cam.height < 1) refuse("camera_info without usable intrinsics");
+  const hands::ImageSizeCap cap;
+  if (cam.width > cap.max_side || cam.height > cap.max_side ||
+      static_cast<std::uint64_t>(cam.width) * static_cast<std::uint64_t>(cam.height) > cap.max_pixels)
+    refuse("camera_info declares " + std::to_string(cam.width) + "x" + std::to_string(cam.height) +
+           " pixels, more than a frame may have (" + std::to_string(cap.max_pixels) + " pixels, " +
+           std::to_string(cap.max_side) + " a side)");
   if (D.size() >= 5) cam.distortion = {D[0], D[1], D[2], D[3], D[4], model == "Inverse Brown Conrady"};
   if (!cam.distortion.is_zero() && model != "Brown Conrady" && model != "Inverse Brown Conrady" && model != "plumb_bob")
     refuse("unsupported distortion model '" + model + "'");

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <thread>
 
+#include "core/error.hpp"
+#include "core/json_text.hpp"
 #include "server/grpc/rest_bridge.hpp"
 #include "server/trajectory_query.hpp"
 #include "server/upload_sink.hpp"
@@ -146,9 +148,11 @@ grpc::Status SkillLibraryService::ExportLibrary(Ctx* c, const v1::LibraryRef* in
 grpc::Status SkillLibraryService::ImportLibrary(Ctx* c, const v1::Document* in, v1::Library* out) {
   Json body;
   try {
-    body = Json::parse(in->json());
-  } catch (const Json::exception& e) {
-    return grpc_status(http::status::bad_request, "invalid_json", std::string("the document is not valid JSON: ") + e.what(), "json");
+    // Nesting limited before the parse: the bridge writes the document out again (a recursive
+    // dump), and 200,000 levels overflowed this thread's stack.
+    body = parse_json_text(in->json(), "json");
+  } catch (const InputError& e) {
+    return grpc_status(http::status::bad_request, "invalid_json", "the document " + e.reason(), "json");
   }
   v1::Empty none;
   return call(c, verb::post, "/v1/libraries/import", none, out, body);

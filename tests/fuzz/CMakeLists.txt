@@ -31,7 +31,7 @@ endfunction()
 
 mimic_fuzzer(archive mimic_extract)
 mimic_fuzzer(layout mimic_extract ${OpenCV_LIBS})
-mimic_fuzzer(bag mimic_extract)
+mimic_fuzzer(bag mimic_extract mimic_testbags)
 mimic_fuzzer(trajectory mimic_features)
 mimic_fuzzer(tflite mimic_tflite)
 mimic_fuzzer(api mimic_server)

@@ -27,7 +27,7 @@ constexpr const char* kToken = "fuzz-token";
 struct World {
   DataDir data{(mimic::fuzz::scratch() / "data").string()};
   mimic::storage::SqliteStore store{data.database_path(), 4};
-  JobRunner jobs{store, data, 1, ""};
+  JobRunner jobs{store, data, 1, JobSettings{}};  // jobs in this process: the fuzzer has no worker binary
   App app{[] {
             ServerConfig c;
             c.token = kToken;

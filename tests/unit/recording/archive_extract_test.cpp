@@ -80,5 +80,22 @@ TEST(ArchiveExtract, RefusesPathsOutsideTheFolder) {
   EXPECT_NE(refusal(write_tar("abs.tar.gz", {{"/tmp/x", "1"}}), {}).find("absolute"), std::string::npos);
 }
 
+TEST(ArchiveExtract, StopsBeforeEatingIntoTheFreeSpaceKept) {
+  // Issue 35, finding 5: unpacking ignored --min-free-space and filled the data folder's disk.
+  const auto tar = write_tar("big.tar.gz", {{"a", std::string(3 << 20, '\0')}});
+  ArchiveLimits keep;
+  keep.keep_free_bytes = UINT64_MAX / 2;  // more than any disk has: the first check refuses
+  EXPECT_NE(refusal(tar, keep).find("MiB free (--min-free-space)"), std::string::npos);
+  keep.keep_free_bytes = 1;  // any disk with a byte left
+  EXPECT_EQ(refusal(tar, keep), "");
+}
+
+TEST(ArchiveExtract, ANameClashIsNamedAsSuchNotAsAFullDisk) {
+  const std::string why = refusal(write_tar("clash.tar.gz", {{"rec/color", "a file"}, {"rec/color/000000.png", "x"}}), {});
+  EXPECT_NE(why.find("'rec/color/000000.png' clashes with another entry"), std::string::npos) << why;
+  const std::string other_way = refusal(write_tar("clash2.tar.gz", {{"rec/color/000000.png", "x"}, {"rec/color", "a file"}}), {});
+  EXPECT_NE(other_way.find("'rec/color' clashes with another entry"), std::string::npos) << other_way;
+}
+
 }  // namespace
 }  // namespace mimic::recording

@@ -1,5 +1,6 @@
 // The job workers below the socket: run_extract and run_learn on a SQLite store and a data folder
-// in a temporary directory, claimed the way JobRunner's workers claim them (no HTTP, no threads).
+// in a temporary directory, claimed the way JobRunner's workers claim them (no HTTP, no threads,
+// the work done in this process).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -78,9 +79,9 @@ class Jobs : public ::testing::Test {
     const auto job = store_->claim_job(worker_);
     EXPECT_TRUE(job);
     if (job->kind == storage::JobKind::extract)
-      run_extract(worker_, *job, *store_, *data_, models_);
+      run_extract(worker_, *job, *store_, *data_, executor_);
     else
-      run_learn(worker_, *job, *store_);
+      run_learn(worker_, *job, *store_, executor_);
     return store_->job(job->id);
   }
   static Json error_of(const storage::JobRow& job) { return Json::parse(job.error.value_or("{}")); }
@@ -89,7 +90,12 @@ class Jobs : public ::testing::Test {
   fs::path root_;
   std::unique_ptr<DataDir> data_;
   std::unique_ptr<storage::SqliteStore> store_;
-  HandModelsProvider models_{"no-models-needed"};  // CSV and JSON recordings run no network
+  // In this process (the worker process is tested through mimicd); CSV and JSON run no network.
+  JobExecutor executor_{[] {
+    JobSettings s;
+    s.models_dir = "no-models-needed";
+    return s;
+  }()};
 };
 
 }  // namespace
