@@ -42,7 +42,7 @@ class Session : public std::enable_shared_from_this<Session> {
   ~Session() {
     if (upload_slot_) app_.end_upload();
     if (admitted_) app_.leave_client(client_);
-    --app_.connections();
+    if (counted_) --app_.connections();
   }
 
   void start() {
@@ -50,8 +50,12 @@ class Session : public std::enable_shared_from_this<Session> {
     // One address may hold only its share of the cap: idle sockets from one client cannot lock the others out.
     admitted_ = !over_cap && app_.admit_client(client_);
     if (!admitted_) {
-      // Over the cap (idle or slow clients holding the others): say so and close.
+      // Over the cap (idle or slow clients holding the others): say so and close, at once and
+      // uncounted (no lingering read: a flood of refused connections must not hold the cap).
       keep_alive_ = false;
+      refused_ = true;
+      counted_ = false;
+      --app_.connections();
       auto self = shared_from_this();
       const std::string why = over_cap ? "the server has " + std::to_string(app_.config().max_connections) + " connections open"
                                        : "this address has " + std::to_string(app_.client_share()) +
@@ -248,6 +252,10 @@ class Session : public std::enable_shared_from_this<Session> {
   void close() {
     drop_upload();
     beast::error_code ec;
+    if (refused_) {
+      stream_.socket().close(ec);
+      return;
+    }
     stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
     drain(0);
   }
@@ -282,6 +290,8 @@ class Session : public std::enable_shared_from_this<Session> {
   bool method_known_ = false;  // the request line has been read
   std::string client_;         // the remote address
   bool admitted_ = false;      // counted in the client's share
+  bool refused_ = false;       // over the connection cap: one reply, then closed
+  bool counted_ = true;        // in App::connections()
 };
 
 }  // namespace
