@@ -298,10 +298,10 @@ JobOutcome do_job(const JobInput& in, HandModelsProvider& models, const JobProgr
     throw InputError("format", "recordings in format '" + in.format + "' cannot be read by this build");
   } catch (const ExtractionError& e) {
     // The report says what was found (frames, hands, depth) next to why it is not enough.
-    out.error = error_json("unusable_recording", without_paths(e.reason(), in), e.field());
+    out.error = error_json("unusable_recording", without_paths(e.what(), in), e.field());
     out.error["report"] = e.report().to_json();
   } catch (const InputError& e) {
-    out.error = error_json(input_code, without_paths(e.reason(), in), e.field());
+    out.error = error_json(input_code, without_paths(e.what(), in), e.field());
   } catch (const std::bad_alloc&) {
     out.error = job_error(input_code, std::string(learning ? "learning from this demo" : "reading this recording") +
                                           " needs more memory than a job may use (mimicd --worker-memory)");

@@ -152,6 +152,13 @@ Child spawn(const JobSettings& s) {
   // without this one limit (docs/reliability.md#hostile-input).
   limits.push_back({RLIMIT_AS, {s.limits.address_space, s.limits.address_space}});
 #endif
+  // Never above what mimicd itself was given (a quota, ulimit): a worker cannot raise a hard limit.
+  for (Limit& l : limits) {
+    rlimit own{};
+    if (::getrlimit(l.resource, &own) != 0 || own.rlim_max == RLIM_INFINITY) continue;
+    l.value.rlim_max = std::min(l.value.rlim_max, own.rlim_max);
+    l.value.rlim_cur = std::min(l.value.rlim_cur, l.value.rlim_max);
+  }
   const std::string executable = s.executable;
 
   int to_child[2], from_child[2];  // [0]: the child's end of to_child, the parent's of from_child
@@ -177,7 +184,11 @@ Child spawn(const JobSettings& s) {
     if (::syscall(SYS_close_range, kAnswerFd + 1, ~0U, 0) != 0)
       for (int fd = kAnswerFd + 1; fd < 65536; ++fd) ::close(fd);
     for (const Limit& l : limits)
-      if (::setrlimit(l.resource, &l.value) != 0) ::_exit(126);
+      if (::setrlimit(l.resource, &l.value) != 0) {
+        static const char kWhy[] = "mimicd: a job worker could not take its resource limits\n";
+        (void)!::write(2, kWhy, sizeof kWhy - 1);
+        ::_exit(126);
+      }
     sigset_t none;
     ::sigemptyset(&none);
     ::sigprocmask(SIG_SETMASK, &none, nullptr);

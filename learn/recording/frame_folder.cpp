@@ -50,11 +50,12 @@ using FrameSize = std::optional<std::pair<int, int>>;
 
 // A frame's declared size, before its decoder allocates: within the absolute cap, and the size
 // the recording's intrinsics (or its first frame) give when known (learn/imageio/image_header.hpp).
-void check_declared_size(const fs::path& p, const char* what, FrameSize expected) {
+void check_declared_size(const fs::path& p, const char* what, FrameSize expected, const char* hint = "") {
   try {
     hands::check_image_size(p.string(), what, expected);
   } catch (const InputError& e) {
-    refuse(std::string(what) + " " + p.filename().string() + " " + e.reason());
+    const bool other_size = e.reason().find("but the recording's frames are") != std::string::npos;
+    refuse(std::string(what) + " " + p.filename().string() + " " + e.reason() + (other_size ? hint : ""));
   }
 }
 
@@ -71,7 +72,7 @@ RgbImage decode_color(const fs::path& p, FrameSize expected) {
 }
 
 DepthImage decode_depth(const fs::path& p, FrameSize expected) {
-  check_declared_size(p, "depth frame", expected);
+  check_declared_size(p, "depth frame", expected, " (depth must be aligned to color)");
   // IMREAD_UNCHANGED keeps 16-bit PNGs bit-exact (IMREAD_COLOR would drop them to 8 bits).
   const cv::Mat m = cv::imread(p.string(), cv::IMREAD_UNCHANGED);
   if (m.empty()) refuse("depth frame " + p.filename().string() + " cannot be decoded");

@@ -173,6 +173,9 @@ grpc::Status SkillLibraryService::UploadDemo(Ctx* c, grpc::ServerReader<v1::Uplo
   if (!h.learn().empty()) r.query["learn"] = h.learn();
   if (h.has_reuse()) r.query["reuse"] = h.reuse() ? "true" : "false";
   for (const auto& [key, value] : h.params()) r.query[key] = value;
+  // Bytes of the header's format: the stream's declared type (the HTTP face's rule that a write
+  // declares its type stops browsers; a gRPC client is none).
+  r.headers.set(http::field::content_type, "application/octet-stream");
   set_auth(*c, r);
   if (h.format().empty())
     return grpc_status(http::status::bad_request, "missing_field", "format (csv, json, archive or bag) is required: a stream has no Content-Type", "format");

@@ -478,7 +478,7 @@ class Api(ServerTestCase):
 
     def test_upload_errors_and_content_addressing(self):
         self.call("POST", "/v1/demos", CSV, 415)  # no format, no Content-Type
-        self.call("POST", "/v1/demos?format=bag", CSV, 415)
+        self.call("POST", "/v1/demos?format=bag", CSV, 415, content_type="application/x-rosbag")
         self.call("POST", "/v1/demos", CSV, 415, content_type="application/zip")
         # A declared CSV or JSON whose bytes are an archive or a bag: refused before any job, with
         # the media type to send it as (the zip once failed later, "unknown column 'PK...'").
@@ -492,28 +492,28 @@ class Api(ServerTestCase):
             self.assertEqual((err["code"], err["field"]), ("unsupported_format", "body"))
             self.assertIn(media, err["detail"])
         self.assertEqual(len(self.call("GET", "/v1/jobs?limit=1000", status=200).json()["jobs"]), before)
-        self.call("POST", "/v1/demos?format=csv", b"", 400)
-        self.call("POST", "/v1/demos?format=csv&learn=nolib/skill", CSV, 404)
-        self.call("POST", "/v1/demos?format=csv&learn=noslash", CSV, 400)
-        self.call("POST", "/v1/demos?format=csv&bases=10", CSV, 400)  # params without learn=
+        self.call("POST", "/v1/demos?format=csv", b"", 400, content_type="text/csv")
+        self.call("POST", "/v1/demos?format=csv&learn=nolib/skill", CSV, 404, content_type="text/csv")
+        self.call("POST", "/v1/demos?format=csv&learn=noslash", CSV, 400, content_type="text/csv")
+        self.call("POST", "/v1/demos?format=csv&bases=10", CSV, 400, content_type="text/csv")  # params without learn=
         self.server.request("POST", "/v1/libraries", {"name": "uplib"})
-        err = self.call("POST", "/v1/demos?format=csv&learn=uplib/s&bases=1", CSV, 422).json()
+        err = self.call("POST", "/v1/demos?format=csv&learn=uplib/s&bases=1", CSV, 422, content_type="text/csv").json()
         self.assertEqual(err["field"], "bases")  # as the query names it
-        first = self.call("POST", "/v1/demos?format=csv&name=twice", CSV, 202).json()
+        first = self.call("POST", "/v1/demos?format=csv&name=twice", CSV, 202, content_type="text/csv").json()
         # The same upload again (a retry): the same demo and job, 200, nothing queued.
-        again = self.call("POST", "/v1/demos?format=csv&name=twice", CSV, 200).json()
+        again = self.call("POST", "/v1/demos?format=csv&name=twice", CSV, 200, content_type="text/csv").json()
         self.assertEqual((again["demo"]["id"], again["job"]["id"], again["reused"]), (first["demo"]["id"], first["job"]["id"], True))
         self.assertTrue(again["recording"]["already_stored"])
         # Asked otherwise, or another name: a new demo of the same stored recording.
-        fresh = self.call("POST", "/v1/demos?format=csv&name=twice&reuse=false", CSV, 202).json()
-        other = self.call("POST", "/v1/demos?format=csv&name=thrice", CSV, 202).json()
+        fresh = self.call("POST", "/v1/demos?format=csv&name=twice&reuse=false", CSV, 202, content_type="text/csv").json()
+        other = self.call("POST", "/v1/demos?format=csv&name=thrice", CSV, 202, content_type="text/csv").json()
         self.assertEqual(len({first["demo"]["id"], fresh["demo"]["id"], other["demo"]["id"]}), 3)
         self.assertEqual(first["recording"]["sha256"], other["recording"]["sha256"])
         # With a learn target: the same target and parameters reuse, others do not.
-        taught = self.call("POST", "/v1/demos?format=csv&name=t&learn=uplib/s&bases=12", CSV, 202).json()
-        self.assertEqual(self.call("POST", "/v1/demos?format=csv&name=t&learn=uplib/s&bases=12", CSV, 200).json()["demo"]["id"],
+        taught = self.call("POST", "/v1/demos?format=csv&name=t&learn=uplib/s&bases=12", CSV, 202, content_type="text/csv").json()
+        self.assertEqual(self.call("POST", "/v1/demos?format=csv&name=t&learn=uplib/s&bases=12", CSV, 200, content_type="text/csv").json()["demo"]["id"],
                          taught["demo"]["id"])
-        self.assertNotEqual(self.call("POST", "/v1/demos?format=csv&name=t&learn=uplib/s&bases=13", CSV, 202).json()["demo"]["id"],
+        self.assertNotEqual(self.call("POST", "/v1/demos?format=csv&name=t&learn=uplib/s&bases=13", CSV, 202, content_type="text/csv").json()["demo"]["id"],
                             taught["demo"]["id"])
         # A chunked upload is taken as one with a Content-Length: the same recording, stored once.
         chunks = [CSV[i:i + 700] for i in range(0, len(CSV), 700)]
@@ -539,7 +539,7 @@ class Api(ServerTestCase):
         self.assertEqual(len([f for f in os.listdir(rec_dir) if f.startswith(first["recording"]["sha256"])]), 1)
         self.assertEqual(os.listdir(os.path.join(self.server.data_dir, "uploads")), [])
         # A malformed recording: the job and the demo fail with the line at fault.
-        bad = self.call("POST", "/v1/demos?format=csv", b"t,x,y,z\n0,0.1,0.2,0.3\n0.1,0.1,oops,0.3\n", 202).json()
+        bad = self.call("POST", "/v1/demos?format=csv", b"t,x,y,z\n0,0.1,0.2,0.3\n0.1,0.1,oops,0.3\n", 202, content_type="text/csv").json()
         job = self.server.wait_job(bad["job"]["id"])
         self.assertEqual(job["state"], "failed")
         self.assertIn("line 3", job["error"]["message"])
@@ -558,8 +558,8 @@ class Api(ServerTestCase):
         # Bytes that are not UTF-8, echoed in an error or given as a name, never break a reply.
         err = self.call("GET", "/v1/libraries/uplib/skills/s/trajectory?start=%FF%FE,1,2&goal=1,1,1", status=400).json()
         self.assertEqual(err["field"], "start")
-        self.call("POST", "/v1/demos?format=csv&name=%C3%28", CSV, 400)
-        junk = self.call("POST", "/v1/demos?format=csv", bytes(range(256)) * 8, 202).json()
+        self.call("POST", "/v1/demos?format=csv&name=%C3%28", CSV, 400, content_type="text/csv")
+        junk = self.call("POST", "/v1/demos?format=csv", bytes(range(256)) * 8, 202, content_type="text/csv").json()
         self.assertEqual(self.server.wait_job(junk["job"]["id"])["state"], "failed")
         self.call("GET", f"/v1/demos/{junk['demo']['id']}", status=200)
         # A JSON demonstration document uploads too.
@@ -697,7 +697,7 @@ class Lifecycle(unittest.TestCase):
     def test_restart_runs_pending_and_interrupted_jobs(self):
         s = Server(MIMICD).start()
         s.request("POST", "/v1/libraries", {"name": "lib"})
-        up = s.request("POST", "/v1/demos?format=csv&learn=lib/skill", CSV).json()
+        up = s.request("POST", "/v1/demos?format=csv&learn=lib/skill", CSV, content_type="text/csv").json()
         s.wait_job(up["job"]["id"])
         self.assertEqual(s.stop(), 0)
         # As if the server had died mid-job: the extract job running, a learn job still queued.
@@ -742,7 +742,7 @@ class Lifecycle(unittest.TestCase):
     def test_upload_limit_and_partial_uploads(self):
         s = Server(MIMICD, args=["--upload-limit", "1000"]).start()
         try:
-            r = s.request("POST", "/v1/demos?format=csv", CSV)
+            r = s.request("POST", "/v1/demos?format=csv", CSV, content_type="text/csv")
             self.assertEqual(r.status, 413)
             self.assertEqual(r.json()["code"], "too_large")
             self.assertEqual(os.listdir(os.path.join(s.data_dir, "uploads")), [])
@@ -774,12 +774,12 @@ class Lifecycle(unittest.TestCase):
             self.assertIn(flag, p.stderr)
         s = Server(MIMICD, env={"MIMIC_UPLOAD_LIMIT": "1000"}).start()
         try:
-            self.assertEqual(s.request("POST", "/v1/demos?format=csv", CSV).status, 413)
+            self.assertEqual(s.request("POST", "/v1/demos?format=csv", CSV, content_type="text/csv").status, 413)
         finally:
             s.stop()
         s = Server(MIMICD, data_dir=s.data_dir, env={"MIMIC_UPLOAD_LIMIT": "1000"}, args=["--upload-limit", "100000000"]).start()
         try:
-            self.assertEqual(s.request("POST", "/v1/demos?format=csv", CSV).status, 202)
+            self.assertEqual(s.request("POST", "/v1/demos?format=csv", CSV, content_type="text/csv").status, 202)
         finally:
             s.stop()
             shutil.rmtree(s.data_dir, ignore_errors=True)
@@ -804,7 +804,7 @@ class Lifecycle(unittest.TestCase):
             self.assertEqual(r.status, 401)
             self.assertEqual(r.json()["field"], "Authorization")
             self.assertEqual(s.request("POST", "/v1/libraries", {"name": "x"}, headers={"Authorization": "Bearer wrong"}).status, 401)
-            self.assertEqual(s.request("POST", "/v1/demos?format=csv", CSV).status, 401)
+            self.assertEqual(s.request("POST", "/v1/demos?format=csv", CSV, content_type="text/csv").status, 401)
             self.assertEqual(s.request("POST", "/v1/libraries", {"name": "x"}, headers={"Authorization": "Bearer s3cret"}).status, 201)
             # The scheme is case-insensitive; the token is not, and nothing but the token counts.
             self.assertEqual(s.request("POST", "/v1/libraries", {"name": "y"}, headers={"Authorization": "bearer s3cret"}).status, 201)

@@ -57,7 +57,7 @@ class Instances(unittest.TestCase):
         jobs = []
         for i in range(9):
             s = self.servers[i % 3]
-            r = s.request("POST", f"/v1/demos?format=csv&learn=lab/pick&name=demo{i}", csv)
+            r = s.request("POST", f"/v1/demos?format=csv&learn=lab/pick&name=demo{i}", csv, content_type="text/csv")
             self.assertEqual(r.status, 202, repr(r))
             jobs.append(r.json()["job"]["id"])
         learn_jobs = []

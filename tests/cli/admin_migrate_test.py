@@ -51,7 +51,7 @@ class AdminMigrate(unittest.TestCase):
         try:
             self.assertEqual(s.request("POST", "/v1/libraries", {"name": "lab"}).status, 201)
             for i in range(2):
-                up = s.request("POST", f"/v1/demos?format=csv&learn=lab/pick&name=d{i}", csv).json()
+                up = s.request("POST", f"/v1/demos?format=csv&learn=lab/pick&name=d{i}", csv, content_type="text/csv").json()
                 s.wait_job(s.wait_job(up["job"]["id"])["next_job"])
             self.assertEqual(s.request("PUT", "/v1/libraries/lab/skills/pick/aliases/stable", {"version": 1}).status, 200)
         finally:

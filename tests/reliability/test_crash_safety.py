@@ -91,7 +91,7 @@ class Client:
         """3 MB sent in 64 KiB pieces, 10 ms apart: a kill is likely to land mid-body."""
         body = demo_csv(f"slow-{rng.random()}") + (b"#" * 1023 + b"\n") * 3072
         with socket.create_connection(("127.0.0.1", server.port), timeout=30) as s:
-            s.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: x\r\nContent-Type: text/csv\r\n"
+            s.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: text/csv\r\n"
                       b"Connection: close\r\nContent-Length: " + str(len(body)).encode() + b"\r\n\r\n")
             for i in range(0, len(body), 65536):
                 s.sendall(body[i:i + 65536])

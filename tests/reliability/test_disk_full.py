@@ -33,7 +33,7 @@ def padded_csv(size):
 
 def open_upload(port, length):
     s = socket.create_connection(("127.0.0.1", port), timeout=30)
-    s.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: x\r\nContent-Type: text/csv\r\nConnection: close\r\n"
+    s.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: text/csv\r\nConnection: close\r\n"
               b"Content-Length: " + str(length).encode() + b"\r\n\r\n")
     return s
 

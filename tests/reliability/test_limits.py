@@ -75,7 +75,7 @@ class Limits(ServerTestCase):
 
     def test_slow_upload_body_is_cut_off(self):
         with self.connect() as sock:
-            sock.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: x\r\nContent-Type: text/csv\r\n"
+            sock.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: text/csv\r\n"
                          b"Authorization: Bearer " + TOKEN.encode() + b"\r\nContent-Length: 100000\r\n\r\n")
             start, reply = time.time(), b""
             sock.settimeout(0.05)
@@ -96,7 +96,7 @@ class Limits(ServerTestCase):
 
     def test_stalled_json_body_is_cut_off(self):
         with self.connect() as sock:
-            sock.sendall(b"POST /v1/libraries HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+            sock.sendall(b"POST /v1/libraries HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
                          b"Authorization: Bearer " + TOKEN.encode() + b"\r\nContent-Length: 50\r\n\r\n{\"na")
             start = time.time()
             reply = read_reply(sock, 8)
@@ -105,11 +105,11 @@ class Limits(ServerTestCase):
 
     def test_oversized_header_and_body(self):
         with self.connect() as sock:
-            sock.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\nX-Big: " + b"a" * 20000 + b"\r\n\r\n")
+            sock.sendall(b"GET /healthz HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Big: " + b"a" * 20000 + b"\r\n\r\n")
             reply = read_reply(sock, 5)
         self.assertTrue(reply.startswith(b"HTTP/1.1 431"), reply[:200])
         with self.connect() as sock:
-            sock.sendall(b"POST /v1/libraries/import HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+            sock.sendall(b"POST /v1/libraries/import HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
                          b"Authorization: Bearer " + TOKEN.encode() + b"\r\nContent-Length: " +
                          str(100 << 20).encode() + b"\r\n\r\n")
             reply = read_reply(sock, 5)
@@ -130,7 +130,7 @@ class Limits(ServerTestCase):
                                             ("name=x", "application/octet-stream", 415, "format"),
                                             ("format=pdf", "text/csv", 415, "format")]:
             with self.connect() as sock:
-                sock.sendall(f"POST /v1/demos?{query} HTTP/1.1\r\nHost: x\r\nAuthorization: Bearer {TOKEN}\r\n"
+                sock.sendall(f"POST /v1/demos?{query} HTTP/1.1\r\nHost: 127.0.0.1\r\nAuthorization: Bearer {TOKEN}\r\n"
                              f"Content-Type: {ctype}\r\nContent-Length: {50 << 20}\r\n\r\n".encode())
                 start = time.time()
                 reply = read_reply(sock, 5)
@@ -148,7 +148,7 @@ class Limits(ServerTestCase):
                 held.append(self.connect())
             time.sleep(0.2)
             with self.connect() as extra:
-                extra.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n")
+                extra.sendall(b"GET /healthz HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")
                 reply = read_reply(extra, 3)
             self.assertTrue(reply.startswith(b"HTTP/1.1 503"), reply[:200])
             self.assertIn(b"too_many_connections", reply)
@@ -169,7 +169,7 @@ class Limits(ServerTestCase):
         try:
             for _ in range(2):
                 s = self.connect()
-                s.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: x\r\nContent-Type: text/csv\r\n"
+                s.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: text/csv\r\n"
                           b"Authorization: Bearer " + TOKEN.encode() + b"\r\nContent-Length: 100000\r\n\r\n# ")
                 holders.append(s)
             time.sleep(0.3)
@@ -222,6 +222,8 @@ class Limits(ServerTestCase):
     # --- hostile values ---------------------------------------------------------------------------
 
     def test_path_traversal(self):
+        outside = os.path.join(os.path.dirname(self.server.data_dir), "x")
+        was_there = os.path.exists(outside)  # a shared temporary folder may hold one already
         for path in ["/v1/libraries/..%2F..%2Fetc", "/v1/libraries/../../etc/passwd", "/v1/libraries/%2e%2e",
                      "/v1/libraries/lab/skills/..%2Fpick", "/v1/demos/..%2F1", "/v1/demos/1%2F..%2F..%2Fmimic.db",
                      "/v1/libraries/lab%00/skills", "/../mimic.db"]:
@@ -238,7 +240,7 @@ class Limits(ServerTestCase):
         self.error(r, 400, field="learn")
         r = self.call("PUT", "/v1/libraries/lab/skills/pick/aliases/..", {"version": 1}, headers=AUTH)
         self.error(r, 400)
-        self.assertFalse(os.path.exists(os.path.join(os.path.dirname(self.server.data_dir), "x")))
+        self.assertEqual(os.path.exists(outside), was_there)
 
     def test_nan_inf_and_huge_numbers(self):
         cases = [("start=nan,0,0&goal=0.5,0.1,0.3", "start"), ("start=0.4,-0.2,0.2&goal=inf,0,0", "goal"),
@@ -301,7 +303,7 @@ class ChunkedUploadLimit(ServerTestCase):
 
     def test_a_chunked_upload_past_the_limit_is_refused_and_dropped(self):
         with socket.create_connection(("127.0.0.1", self.server.port), timeout=10) as sock:
-            sock.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: x\r\nContent-Type: text/csv\r\n"
+            sock.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: text/csv\r\n"
                          b"Transfer-Encoding: chunked\r\n\r\n")
             try:
                 for _ in range(8):  # 8 KiB in 1 KiB chunks
@@ -317,7 +319,7 @@ class ChunkedUploadLimit(ServerTestCase):
         # Within the limit, chunked: taken.
         body = CSV[:4000]
         with socket.create_connection(("127.0.0.1", self.server.port), timeout=10) as sock:
-            sock.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: x\r\nContent-Type: text/csv\r\n"
+            sock.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: text/csv\r\n"
                          b"Transfer-Encoding: chunked\r\nConnection: close\r\n\r\n" + b"%x\r\n" % len(body) + body +
                          b"\r\n0\r\n\r\n")
             reply = read_reply(sock, 5)
@@ -334,7 +336,7 @@ class ChunkedUploadLimit(ServerTestCase):
         try:
             s.start()
             with socket.create_connection(("127.0.0.1", s.port), timeout=10) as sock:
-                sock.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: x\r\nContent-Type: text/csv\r\n"
+                sock.sendall(b"POST /v1/demos?format=csv HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: text/csv\r\n"
                              b"Transfer-Encoding: chunked\r\n\r\n")
                 try:
                     for _ in range(96):  # 6 MB in 64 KiB chunks
