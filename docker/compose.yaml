@@ -17,6 +17,8 @@ services:
     image: mimic:latest
     ports:
       - "127.0.0.1:8080:8080"
+    environment:
+      MIMIC_ALLOWED_HOSTS: server  # writes addressed to this name (docs/reliability.md#hostile-input)
     volumes:
       - mimic-data:/data
     healthcheck:
@@ -65,6 +67,7 @@ services:
     environment:
       MIMIC_DATABASE: postgresql://mimic:mimic-example@db:5432/mimic
       MIMIC_RECORDINGS_DIR: /recordings
+      MIMIC_ALLOWED_HOSTS: balancer  # nginx passes the Host its clients used
     volumes:
       - mimic-recordings:/recordings
     depends_on:

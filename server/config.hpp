@@ -35,7 +35,7 @@ struct ServerConfig {
   // Hostile input (docs/reliability.md#hostile-input): jobs run in worker processes under limits.
   std::uint64_t worker_memory = 1ull << 30;  // MIMIC_WORKER_MEMORY, bytes: a job's address space
   int worker_cpu_seconds = 3600;         // MIMIC_WORKER_CPU: a job's CPU time
-  int max_job_attempts = 3;              // MIMIC_MAX_JOB_ATTEMPTS: starts of a job before it is failed
+  int max_job_attempts = 3;              // MIMIC_MAX_JOB_ATTEMPTS: times a job's worker may be killed before the job fails
   // Writes (POST, PUT, PATCH, DELETE) name this server in Host, and come from its own pages when
   // they carry an Origin: more names and origins may be allowed ("*": any).
   std::vector<std::string> allowed_hosts;    // MIMIC_ALLOWED_HOSTS

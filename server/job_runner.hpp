@@ -1,8 +1,7 @@
 #pragma once
 // A pool of job workers. Jobs live in the store (SQLite): a worker claims the oldest queued job,
 // runs it (in a worker process of its own, server/job_worker.hpp) and records the result, so a
-// crash loses nothing: at start-up interrupted jobs are put back in the queue and run again, up to
-// an attempt cap. HTTP threads never run jobs, so trajectory requests are not blocked by them.
+// crash loses nothing: at start-up interrupted jobs are put back in the queue and run again. HTTP threads never run jobs, so trajectory requests are not blocked by them.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -21,8 +20,8 @@ namespace mimic::server {
 class JobRunner {
  public:
   // Jobs are claimed under a lease of `lease_seconds` (renewed every third of it while they run),
-  // in the name of this process: its host, pid and a random number; a job started `max_attempts`
-  // times without finishing is failed. `settings` says how jobs run (their worker process).
+  // in the name of this process: its host, pid and a random number; a job whose worker is killed
+  // `max_attempts` times is failed. `settings` says how jobs run (their worker process).
   JobRunner(storage::SkillStore& store, DataDir& data, int workers, JobSettings settings, double lease_seconds = 30,
             std::int64_t max_attempts = 3);
   ~JobRunner();  // stop()
@@ -33,6 +32,7 @@ class JobRunner {
   int active() const { return active_.load(); }
   const storage::Claimant& claimant() const { return claimant_; }
   const JobMetrics& metrics() const { return metrics_; }
+  std::uint64_t peak_worker_rss() const { return executor_.peak_worker_rss(); }
 
  private:
   void work();

@@ -276,7 +276,11 @@ JobOutcome JobExecutor::run_in_worker(const JobInput& input, const JobProgress& 
   if (timed_out) ::kill(child.pid, SIGKILL);
   ::close(child.from);
   int status = 0;
-  while (::waitpid(child.pid, &status, 0) < 0 && errno == EINTR) {
+  rusage usage{};
+  while (::wait4(child.pid, &status, 0, &usage) < 0 && errno == EINTR) {
+  }
+  const auto rss = static_cast<std::uint64_t>(usage.ru_maxrss) * 1024;  // ru_maxrss counts KiB
+  for (auto seen = peak_rss_.load(); rss > seen && !peak_rss_.compare_exchange_weak(seen, rss);) {
   }
   if (answered) return out;
   out = JobOutcome{};

@@ -10,6 +10,7 @@
 // {code, message, field}}. Its stdout goes to stderr, so a library's chatter cannot corrupt
 // the answer; its stderr is mimicd's log. A worker that dies with mimicd's job thread (it is
 // killed too: PR_SET_PDEATHSIG) leaves nothing but its job's scratch folder, which mimicd removes.
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -44,11 +45,14 @@ class JobExecutor {
   // (`interrupted`) or ran past twice its CPU limit in wall time (killed). Never throws.
   JobOutcome run(const JobInput& input, const JobProgress& progress);
   const JobSettings& settings() const { return settings_; }
+  // The largest peak resident memory (bytes) any worker of this executor reached.
+  std::uint64_t peak_worker_rss() const { return peak_rss_.load(); }
 
  private:
   JobOutcome run_in_worker(const JobInput& input, const JobProgress& progress);
   JobSettings settings_;
   HandModelsProvider models_;  // for jobs run in this process
+  std::atomic<std::uint64_t> peak_rss_{0};
 };
 
 // mimicd --job-worker: one job from stdin, its progress and outcome on file descriptor 3.

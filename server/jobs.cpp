@@ -44,7 +44,7 @@ void recording_failures(const storage::Claimant& by, storage::SkillStore& store,
 }
 
 // A job's outcome that is not a success: the job runs again later when its worker was killed from
-// outside (the store's attempt cap ends that), else it fails with the outcome's error.
+// outside (until the store's cap, --max-job-attempts, fails it), else it fails with the outcome's error.
 bool record_failure(const storage::Claimant& by, const storage::JobRow& job, storage::SkillStore& store, const JobOutcome& out) {
   if (out.ok) return false;
   if (out.interrupted) store.retry_job(by, job.id);

@@ -24,6 +24,9 @@ void add_ops_routes(Router& router, App& app) {
     const BuildInfo& build = build_info();
     extra += "# HELP mimic_build_info The running build (always 1).\n# TYPE mimic_build_info gauge\n";
     extra += "mimic_build_info{version=\"" + build.version + "\",build_type=\"" + build.build_type + "\"} 1\n";
+    extra += "# HELP mimic_job_worker_peak_rss_bytes The largest peak resident memory of a job's worker process since start.\n"
+             "# TYPE mimic_job_worker_peak_rss_bytes gauge\n";
+    extra += "mimic_job_worker_peak_rss_bytes " + std::to_string(app.jobs().peak_worker_rss()) + "\n";
     extra += app.jobs().metrics().render() + process_metrics();
     return Response{http::status::ok, "text/plain; version=0.0.4", app.metrics().render(extra), {}};
   });

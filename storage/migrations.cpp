@@ -123,6 +123,10 @@ CREATE TABLE tokens (
     R"sql(
 ALTER TABLE versions ADD COLUMN archived INTEGER NOT NULL DEFAULT 0;
 )sql",
+    // 7: how often a job's worker was killed before it finished (storage/skill_store.hpp: retry_job).
+    R"sql(
+ALTER TABLE jobs ADD COLUMN worker_kills INTEGER NOT NULL DEFAULT 0;
+)sql",
 };
 
 #undef MIMIC_NOW

@@ -220,25 +220,12 @@ bool PgStore::recording_in_use(const std::string& sha256) {
 std::optional<JobRow> PgStore::claim_job(const Claimant& by) {
   auto c = connection();
   PgTransaction tx(*c);
-  // Started max_attempts times and never finished: failed, with its demo, instead of claimed.
-  auto given_up = c->query(std::string("UPDATE jobs SET state = 'failed', lease_owner = NULL, lease_until = NULL, error = ") +
-                               rows::kGivenUpError + ", updated_at = " + kNow + " WHERE id IN (SELECT id FROM jobs WHERE (state = 'queued' OR "
-                               "(state = 'running' AND lease_until < " + kNow + ")) AND attempts >= $1 FOR UPDATE SKIP LOCKED) "
-                               "RETURNING kind, demo_id, error",
-                           {by.max_attempts});
-  for (int i = 0; i < given_up.size(); ++i)
-    if (given_up.text(i, 0) == "extract")
-      c->query("UPDATE demos SET status = 'failed', error = $1, updated_at = " + kNow + " WHERE id = $2",
-               {given_up.text(i, 2), given_up.integer(i, 1)});
   auto r = c->query("UPDATE jobs SET state = 'running', attempts = attempts + 1, lease_owner = $1, lease_until = " +
                         pg::lease_until(2) + ", updated_at = " + kNow +
                         " WHERE id = (SELECT id FROM jobs WHERE state = 'queued' OR (state = 'running' AND lease_until < " +
                         kNow + ") ORDER BY id LIMIT 1 FOR UPDATE SKIP LOCKED) RETURNING " + rows::kJobColumns,
                     {by.id, seconds(by.lease_seconds)});
-  if (r.empty()) {
-    tx.commit();  // the jobs given up on above stay failed
-    return std::nullopt;
-  }
+  if (r.empty()) return std::nullopt;
   JobRow job = pg::job(r, 0);
   if (job.kind == JobKind::extract)
     c->query("UPDATE demos SET status = 'running', updated_at = " + kNow + " WHERE id = $1", {job.demo_id});
@@ -246,15 +233,25 @@ std::optional<JobRow> PgStore::claim_job(const Claimant& by) {
   return job;
 }
 
-void PgStore::retry_job(const Claimant& by, std::int64_t job_id) {
+bool PgStore::retry_job(const Claimant& by, std::int64_t job_id) {
   auto c = connection();
   PgTransaction tx(*c);
   const JobRow job = load_job(*c, job_id);  // NotFound
   require_lease(*c, job_id, by);
-  c->query("UPDATE jobs SET state = 'queued', lease_owner = NULL, lease_until = NULL, updated_at = " + kNow + " WHERE id = $1", {job_id});
-  if (job.kind == JobKind::extract)
-    c->query("UPDATE demos SET status = 'queued', updated_at = " + kNow + " WHERE id = $1", {job.demo_id});
+  auto r = c->query(std::string("UPDATE jobs SET worker_kills = worker_kills + 1, lease_owner = NULL, lease_until = NULL, "
+                                "state = CASE WHEN worker_kills + 1 >= $1 THEN 'failed' ELSE 'queued' END, "
+                                "error = CASE WHEN worker_kills + 1 >= $1 THEN ") + rows::kGivenUpError +
+                        " ELSE error END, updated_at = " + kNow + " WHERE id = $2 RETURNING state, error",
+                    {by.max_attempts, job_id});
+  const bool again = r.text(0, 0) == "queued";
+  if (job.kind == JobKind::extract) {
+    if (again)
+      c->query("UPDATE demos SET status = 'queued', updated_at = " + kNow + " WHERE id = $1", {job.demo_id});
+    else
+      c->query("UPDATE demos SET status = 'failed', error = $1, updated_at = " + kNow + " WHERE id = $2", {r.text(0, 1), job.demo_id});
+  }
   tx.commit();
+  return again;
 }
 
 int PgStore::renew_leases(const Claimant& by) {

@@ -12,12 +12,12 @@ inline constexpr const char* kJobColumns =
 inline constexpr const char* kVersionColumns =
     "library, skill, number, demo_id, params, params_digest, skill_json, digest, quality, lineage, "
     "created_at, description, tags, archived";
-// The error a job gets when it has been started Claimant::max_attempts times without finishing:
-// an SQL expression over the job's row, the same text in both backends.
+// The error of a job whose worker was killed Claimant::max_attempts times: an SQL expression
+// over the job's row as retry_job updates it, the same text in both backends.
 inline constexpr const char* kGivenUpError =
     "'{\"code\":\"' || CASE kind WHEN 'extract' THEN 'unusable_recording' ELSE 'learning_failed' END || "
-    "'\",\"message\":\"the job was started ' || attempts || ' times and never finished (its worker, or the "
-    "server, died each time); it is not run again\",\"field\":null}'";
+    "'\",\"message\":\"the job''s worker was killed ' || (worker_kills + 1) || ' times before it finished (out of "
+    "memory, or from outside); it is not run again\",\"field\":null}'";
 inline constexpr const char* kTokenColumns = "id, name, scope, secret_sha256, created_at, revoked_at";
 
 }  // namespace mimic::storage::rows

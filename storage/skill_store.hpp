@@ -37,7 +37,7 @@ class StoreError : public std::runtime_error {
 };
 
 // Who runs a job: an instance's id (unique per process start), the lease it takes, and how many
-// times a job may be started before it is failed instead (docs/reliability.md#hostile-input).
+// times a job's worker may be killed before the job is failed (docs/reliability.md#hostile-input).
 struct Claimant {
   std::string id;
   double lease_seconds = 30;
@@ -73,13 +73,15 @@ class SkillStore {
   // Jobs. A running job is leased: `by` (an instance) holds it until now + lease_seconds, and
   // renews the lease while it works. claim_job takes the oldest job that is queued, or running
   // under a lease that has run out (its instance died: counted as another attempt), and marks it
-  // running under `by` (nullopt: none). A job started by.max_attempts times already (each time
-  // its worker was killed, or the server died, before it finished) is failed instead, its demo
-  // too, never run again: a recording that takes its reader down cannot do so forever.
+  // running under `by` (nullopt: none).
   virtual std::optional<JobRow> claim_job(const Claimant& by) = 0;
-  // The job goes back to the queue (its worker was killed from outside: not the job's fault, as
-  // far as anyone can tell), its demo too; only while `by` holds it (else Conflict).
-  virtual void retry_job(const Claimant& by, std::int64_t job_id) = 0;
+  // The job's worker was killed from outside (SIGKILL: the kernel's OOM killer, an operator):
+  // the job goes back to the queue, its demo too, and true is returned; unless its worker has
+  // now been killed by.max_attempts times: then it is failed with its demo (an error saying so)
+  // and false returned, so a job that takes its worker down cannot do so forever. Only while
+  // `by` holds it (else Conflict). A server that dies while a job runs is not counted: the job
+  // ran in a worker of its own, so its death was none of the job's doing (requeue_interrupted).
+  virtual bool retry_job(const Claimant& by, std::int64_t job_id) = 0;
   // Extends the lease of every job `by` runs; returns how many it holds.
   virtual int renew_leases(const Claimant& by) = 0;
   virtual JobRow job(std::int64_t id) = 0;

@@ -236,32 +236,12 @@ bool SqliteStore::recording_in_use(const std::string& sha256) {
 std::optional<JobRow> SqliteStore::claim_job(const Claimant& by) {
   auto db = connection();
   Transaction tx(*db);
-  {
-    // Started max_attempts times and never finished: failed, with its demo, instead of claimed.
-    auto given_up = db->prepare(std::string("UPDATE jobs SET state = 'failed', lease_owner = NULL, lease_until = NULL, error = ") +
-                                rows::kGivenUpError + ", updated_at = " + kNow + " WHERE (state = 'queued' OR (state = 'running' AND "
-                                "lease_until < " + kNow + ")) AND attempts >= ?1 RETURNING kind, demo_id, error");
-    given_up.bind(1, by.max_attempts);
-    std::vector<std::pair<std::int64_t, std::string>> demos;
-    while (given_up.step())
-      if (given_up.text(0) == "extract") demos.emplace_back(given_up.integer(1), given_up.text(2));
-    given_up.reset();
-    for (const auto& [demo, error] : demos)
-      db->prepare(std::string("UPDATE demos SET status = 'failed', error = ?, updated_at = ") + kNow + " WHERE id = ?")
-          .bind(1, error)
-          .bind(2, demo)
-          .run();
-  }
   auto st = db->prepare(std::string("UPDATE jobs SET state = 'running', attempts = attempts + 1, lease_owner = ?1, "
                                     "lease_until = strftime('%Y-%m-%dT%H:%M:%fZ', 'now', ?2), updated_at = ") +
                         kNow + " WHERE id = (SELECT id FROM jobs WHERE state = 'queued' OR (state = 'running' AND lease_until < " +
                         kNow + ") ORDER BY id LIMIT 1) RETURNING " + rows::kJobColumns);
   st.bind(1, by.id).bind(2, lease_modifier(by));
-  if (!st.step()) {
-    st.reset();
-    tx.commit();  // the jobs given up on above stay failed
-    return std::nullopt;
-  }
+  if (!st.step()) return std::nullopt;
   JobRow job = rows::job(st);
   st.reset();
   if (job.kind == JobKind::extract)
@@ -272,18 +252,29 @@ std::optional<JobRow> SqliteStore::claim_job(const Claimant& by) {
   return job;
 }
 
-void SqliteStore::retry_job(const Claimant& by, std::int64_t job_id) {
+bool SqliteStore::retry_job(const Claimant& by, std::int64_t job_id) {
   auto db = connection();
   Transaction tx(*db);
   const JobRow job = load_job(*db, job_id);
   require_lease(*db, job_id, by);
-  db->prepare(std::string("UPDATE jobs SET state = 'queued', lease_owner = NULL, lease_until = NULL, updated_at = ") + kNow +
-              " WHERE id = ?")
-      .bind(1, job_id)
-      .run();
-  if (job.kind == JobKind::extract)
-    db->prepare(std::string("UPDATE demos SET status = 'queued', updated_at = ") + kNow + " WHERE id = ?").bind(1, job.demo_id).run();
+  auto st = db->prepare(std::string("UPDATE jobs SET worker_kills = worker_kills + 1, lease_owner = NULL, lease_until = NULL, "
+                                    "state = CASE WHEN worker_kills + 1 >= ?1 THEN 'failed' ELSE 'queued' END, "
+                                    "error = CASE WHEN worker_kills + 1 >= ?1 THEN ") + rows::kGivenUpError +
+                        " ELSE error END, updated_at = " + kNow + " WHERE id = ?2 RETURNING state, error");
+  st.bind(1, by.max_attempts).bind(2, job_id);
+  st.step();
+  const bool again = st.text(0) == "queued";
+  const std::optional<std::string> error = again ? std::nullopt : std::optional(st.text(1));
+  st.reset();
+  if (job.kind == JobKind::extract) {
+    auto demo = db->prepare(std::string("UPDATE demos SET status = ?, error = ?, updated_at = ") + kNow + " WHERE id = ?");
+    demo.bind(1, again ? "queued" : "failed");
+    if (error) demo.bind(2, *error);
+    else demo.bind_null(2);
+    demo.bind(3, job.demo_id).run();
+  }
   tx.commit();
+  return again;
 }
 
 int SqliteStore::renew_leases(const Claimant& by) {

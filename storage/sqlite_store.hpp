@@ -26,7 +26,7 @@ class SqliteStore final : public SkillStore {
   bool recording_in_use(const std::string& sha256) override;
 
   std::optional<JobRow> claim_job(const Claimant& by) override;
-  void retry_job(const Claimant& by, std::int64_t job_id) override;
+  bool retry_job(const Claimant& by, std::int64_t job_id) override;
   int renew_leases(const Claimant& by) override;
   JobRow job(std::int64_t id) override;
   std::vector<JobRow> jobs(const JobFilter& filter, std::int64_t limit, std::int64_t after_id) override;

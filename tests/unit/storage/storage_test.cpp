@@ -651,9 +651,10 @@ TEST(PostgresStorage, ResolutionsStayCurrentWhenTheListeningConnectionIsCut) {
   EXPECT_EQ(resolved_soon(a, "stable", 1), 1);
 }
 
-// A job whose worker is killed every time it runs (or that takes the server down with it) is not
-// run forever: started max_attempts times, it is failed, its demo too, and never claimed again.
-TEST_P(Storage, AJobStartedMaxAttemptsTimesIsFailedInsteadOfClaimedAgain) {
+// A job whose worker is killed every time it runs (as a recording that takes its reader's memory
+// would have it, were the worker not capped) is not run forever: killed max_attempts times, it is
+// failed, its demo too, and never claimed again.
+TEST_P(Storage, AJobWhoseWorkerIsKilledMaxAttemptsTimesIsFailed) {
   SkillStore& s = store();
   const auto created = s.create_demo(recording("crashes"), "hostile", std::nullopt);
   const auto other = s.create_demo(recording("fine"), "fine", std::nullopt);
@@ -663,38 +664,38 @@ TEST_P(Storage, AJobStartedMaxAttemptsTimesIsFailedInsteadOfClaimedAgain) {
     ASSERT_TRUE(job) << attempt;
     EXPECT_EQ(job->id, created.job.id);
     EXPECT_EQ(job->attempts, attempt);
-    s.retry_job(capped, job->id);  // its worker was killed
-    EXPECT_EQ(s.job(job->id).state, Status::queued);
-    EXPECT_EQ(s.demo(created.demo.id).status, Status::queued);
+    const bool again = s.retry_job(capped, job->id);  // its worker was killed
+    EXPECT_EQ(again, attempt < 3);
+    EXPECT_EQ(s.job(job->id).state, again ? Status::queued : Status::failed);
+    EXPECT_EQ(s.demo(created.demo.id).status, again ? Status::queued : Status::failed);
   }
   const auto next = s.claim_job(capped);
   ASSERT_TRUE(next);
-  EXPECT_EQ(next->id, other.job.id);  // the hostile one is skipped: failed
+  EXPECT_EQ(next->id, other.job.id);  // the hostile one is never claimed again
   const JobRow given_up = s.job(created.job.id);
-  EXPECT_EQ(given_up.state, Status::failed);
-  EXPECT_EQ(given_up.attempts, 3);
   const std::string error = given_up.error.value_or("");
   EXPECT_NE(error.find(R"("code":"unusable_recording")"), std::string::npos) << error;
-  EXPECT_NE(error.find("started 3 times"), std::string::npos) << error;
-  const DemoRow demo = s.demo(created.demo.id);
-  EXPECT_EQ(demo.status, Status::failed);
-  EXPECT_EQ(demo.error.value_or(""), error);
+  EXPECT_NE(error.find("worker was killed 3 times"), std::string::npos) << error;
+  EXPECT_EQ(s.demo(created.demo.id).error.value_or(""), error);
   EXPECT_THROW(s.retry_job(kWorker, next->id), Conflict);  // only its holder may put it back
+  EXPECT_FALSE(s.claim_job(capped));
 }
 
-// Finding 1 of issue 35: a recording that killed the server at every start. After each restart
-// the interrupted job is requeued, and the third start fails it instead of running it again.
-TEST_P(Storage, AJobInterruptedByEveryRestartEndsFailedAtTheCap) {
-  if (GetParam() == "postgresql") GTEST_SKIP() << "PostgreSQL requeues on lease expiry: the test above covers the cap";
+// The server dying while a job runs is not counted against the job: it ran in a worker of its own
+// (server/job_worker.hpp), so the death was not its doing; however often, it runs again.
+TEST_P(Storage, AJobInterruptedByRestartsRunsAgainWhateverTheCount) {
+  if (GetParam() == "postgresql") GTEST_SKIP() << "PostgreSQL requeues on lease expiry (tested above with a lease)";
   SkillStore& s = store();
-  const auto created = s.create_demo(recording("restarts"), "hostile", LearnTarget{"lib", "skill", "{}"});
+  const auto created = s.create_demo(recording("restarts"), "demo", std::nullopt);
   const Claimant server{"server", 30, 3};
-  for (int start = 1; start <= 3; ++start) {
-    ASSERT_TRUE(s.claim_job(server)) << start;
-    EXPECT_EQ(s.requeue_interrupted(), 1);  // the server died; the next start requeues it
+  for (int start = 1; start <= 5; ++start) {
+    const auto job = s.claim_job(server);
+    ASSERT_TRUE(job) << start;
+    EXPECT_EQ(job->attempts, start);
+    EXPECT_EQ(s.requeue_interrupted(), 1);  // killed with the server; the next start requeues it
   }
-  EXPECT_FALSE(s.claim_job(server));
-  EXPECT_EQ(s.job(created.job.id).state, Status::failed);
-  EXPECT_EQ(s.demo(created.demo.id).status, Status::failed);
-  EXPECT_EQ(s.job_counts()["running"], 0);
+  const auto job = s.claim_job(server);
+  ASSERT_TRUE(job);
+  EXPECT_FALSE(s.finish_extraction(server, job->id, "demonstration", "{}", "{}"));
+  EXPECT_EQ(s.demo(created.demo.id).status, Status::done);
 }
