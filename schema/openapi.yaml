@@ -968,6 +968,7 @@ paths:
       operationId: getTrajectories
       tags: [trajectories]
       summary: Trajectories for a batch of start/goal pairs from one version
+      description: At most --max-batch-samples samples in all (1,000,000 by default), counted before any rollout; past it a 422 too_many_samples naming the field requests.
       requestBody:
         required: true
         content:
