@@ -96,9 +96,11 @@ def cases():
         lambda r: f"{r.status}, {len(r.body) / MB:.0f} MB")(s.request("POST", "/v1/libraries/lab/skills/pick/trajectories", batch(10, 66)))
     yield "tar.zst of 3 x 250 MiB zeros (finding 5)", lambda s: upload(s, tar_zst_of_zeros(3, 250 << 20), "archive", "application/zstd")
     yield "CSV of 10 M rows, 250 MB (finding 6)", lambda s: upload(s, hf.csv_rows(10_000_000), "csv", "text/csv")
-    yield "CSV at the cap: 500,000 rows, learned", lambda s: upload(s, hf.csv_rows(500_000), "csv", "text/csv", "&learn=lab/long")
-    yield "JSON demonstration at the cap: 500,000 samples, learned", lambda s: upload(
-        s, json_demonstration(500_000), "json", "application/json", "&learn=lab/longjson")
+    yield "CSV at the cap: 100,000 rows, learned", lambda s: upload(s, hf.csv_rows(100_000), "csv", "text/csv", "&learn=lab/long")
+    yield "JSON demonstration at the cap: 100,000 samples, learned", lambda s: upload(
+        s, json_demonstration(100_000), "json", "application/json", "&learn=lab/longjson")
+    yield "JSON demonstration of 90 MB, 500,000 samples (finding 6)", lambda s: upload(
+        s, json_demonstration(500_000), "json", "application/json")
     if os.path.isdir(REAL):
         yield "a real recording (task_1, 40 frames, MediaPipe), learned", lambda s: upload(
             s, zip_folder(REAL), "archive", "application/zip", "&learn=lab/real")

@@ -35,7 +35,9 @@ class HandModelsProvider {
 // export carry, values a trajectory cannot serve): positions within 10 m of the base (the
 // trajectory requests' own bound), at most an hour, and a bounded number of samples.
 struct DemoLimits {
-  std::size_t max_samples = 500'000;  // 8 minutes at 1 kHz
+  // Learning reproduces a demo at its own rate, at most RolloutRequest::max_samples samples (a
+  // longer one fails there, later and less clearly): 100 s at 1 kHz, 55 minutes at 30 Hz.
+  std::size_t max_samples = 100'000;
   double max_duration = 3600;         // seconds: the longest trajectory a request may ask for
   std::uint64_t max_json_bytes = 128ull << 20;  // a JSON recording, parsed whole
 };

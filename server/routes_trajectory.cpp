@@ -272,11 +272,13 @@ void add_trajectory_routes(Router& router, App& app) {
       }
       write_trajectory_json(traj, one, precision);
       one.pop_back();  // the newline
+      if (i == 0 && traj.size() > 0)  // the reply's size from its first trajectory's: one allocation, not doublings
+        out.reserve(static_cast<std::size_t>(static_cast<double>(one.size()) / static_cast<double>(traj.size()) * samples * 1.02) + 4096);
       if (i) out += ',';
       out += one;
     }
     out += "]}\n";
-    return Response{http::status::ok, "application/json", out, {}};
+    return Response{http::status::ok, "application/json", std::move(out), {}};
   });
 }
 

@@ -195,10 +195,10 @@ class HostileInput(unittest.TestCase):
     # --- 6: CSV demos of more rows than a demonstration may have ---------------------------------------
 
     def test_06_a_demo_of_too_many_rows_is_refused_before_it_is_parsed(self):
-        big = hf.csv_rows(600000)
+        big = hf.csv_rows(600000)  # 12 MB
         started = time.time()
         error = self.failed_with(self.upload(big, "csv", "text/csv", "long"), "has 600000 samples",
-                                 "a demonstration may have at most 500000")
+                                 "a demonstration may have at most 100000")
         self.assertEqual(error["field"], "demo")
         self.assertLess(time.time() - started, 60)
 
