@@ -192,6 +192,7 @@ Child spawn(const JobSettings& s) {
     sigset_t none;
     ::sigemptyset(&none);
     ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    ::setpgid(0, 0);  // a terminal's Ctrl-C stops mimicd, which lets its jobs finish: not the workers
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // dies with the job thread that waits for it
     if (::getppid() != parent) ::_exit(125);
     ::execve(executable.c_str(), argv.data(), envp.data());
@@ -289,9 +290,12 @@ JobOutcome JobExecutor::run_in_worker(const JobInput& input, const JobProgress& 
   } else if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU) {
     out.error = job_error(input_code, what + " used more than the " + std::to_string(settings_.limits.cpu_seconds) +
                                           " s of CPU time a job may use (mimicd --worker-cpu); nothing was stored from it");
-  } else if (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) {
-    out.interrupted = true;  // not the job's doing, as far as anyone can tell
-    out.error = job_error(failed_code, "the job's worker was killed from outside (out of memory?)");
+  } else if (WIFSIGNALED(status) && (WTERMSIG(status) == SIGKILL || WTERMSIG(status) == SIGTERM ||
+                                      WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGHUP)) {
+    // Sent from outside (the OOM killer, a service manager stopping the lot, an operator): not
+    // the job's doing, as far as anyone can tell.
+    out.interrupted = true;
+    out.error = job_error(failed_code, "the job's worker was killed from outside (" + signal_name(WTERMSIG(status)) + ")");
   } else if (WIFSIGNALED(status)) {
     out.error = job_error(input_code, what + " crashed its reader (" + signal_name(WTERMSIG(status)) +
                                           "): the file is malformed or hostile; nothing was stored from it");

@@ -66,9 +66,21 @@ TEST(JobWorker, AWorkerThatCrashesFailsItsJobNamingTheSignal) {
 }
 
 TEST(JobWorker, AWorkerKilledFromOutsideLeavesItsJobToRunAgain) {
-  const JobOutcome out = shell("kill -KILL $$").run(extraction(), {});
-  EXPECT_FALSE(out.ok);
-  EXPECT_TRUE(out.interrupted);
+  for (const char* signal : {"KILL", "TERM"}) {  // the OOM killer; a service manager stopping everything
+    const JobOutcome out = shell(std::string("kill -") + signal + " $$").run(extraction(), {});
+    EXPECT_FALSE(out.ok);
+    EXPECT_TRUE(out.interrupted) << signal;
+    EXPECT_NE(message_of(out).find(std::string("killed from outside (SIG") + signal + ")"), std::string::npos) << message_of(out);
+  }
+}
+
+TEST(JobWorker, AWorkerIsInAProcessGroupOfItsOwn) {
+  // A terminal's Ctrl-C reaches mimicd's group, which lets running jobs finish; not its workers.
+  const JobOutcome out =
+      shell(R"sh(printf '{"error":{"code":"x","message":"%s","field":null}}\n' "$(cut -d" " -f5 /proc/$$/stat)" >&3)sh")
+          .run(extraction(), {});
+  EXPECT_NE(message_of(out), std::to_string(::getpgrp()));
+  EXPECT_FALSE(message_of(out).empty());
 }
 
 TEST(JobWorker, AWorkerPastItsCpuTimeIsStoppedAndItsJobFailed) {
