@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <new>
 
 #include "core/error.hpp"
 #include "core/json_text.hpp"
@@ -13,6 +14,10 @@
 #include "storage/skill_store.hpp"
 
 namespace mimic::server {
+namespace {
+constexpr const char* kInternal = "an internal error (the server's log has the details)";
+}  // namespace
+
 Response current_failure(const Request& request) {
   try {
     throw;
@@ -43,11 +48,16 @@ Response current_failure(const Request& request) {
     }
     std::fprintf(stderr, "mimicd: %s %s: %s\n", std::string(http::to_string(request.method)).c_str(),
                  request.path.c_str(), e.what());
-    return error_response(http::status::internal_server_error, "internal", e.what());
+    return error_response(http::status::internal_server_error, "internal", kInternal);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "mimicd: %s %s: out of memory\n", std::string(http::to_string(request.method)).c_str(),
+                 request.path.c_str());
+    return error_response(http::status::service_unavailable, "out_of_memory", "the server has no memory for this request now; try again");
   } catch (const std::exception& e) {
+    // The log has it whole; the reply names no path, library or type of the machine (docs/reliability.md#hostile-input).
     std::fprintf(stderr, "mimicd: %s %s: %s\n", std::string(http::to_string(request.method)).c_str(),
                  request.path.c_str(), e.what());
-    return error_response(http::status::internal_server_error, "internal", e.what());
+    return error_response(http::status::internal_server_error, "internal", kInternal);
   }
 }
 
@@ -56,7 +66,7 @@ App::App(ServerConfig config, DataDir& data, storage::SkillStore& store, JobRunn
       data_(data),
       store_(store),
       jobs_(jobs),
-      demo_frames_(data),
+      demo_frames_(data, [this](const std::string& recording, const std::string& folder) { build_frames(recording, folder); }),
       auth_(store, config_.token),
       origin_policy_(OriginPolicy::from(config_.allowed_hosts, config_.allowed_origins)) {
   add_ops_routes(router_, *this);
@@ -65,6 +75,22 @@ App::App(ServerConfig config, DataDir& data, storage::SkillStore& store, JobRunn
   add_library_routes(router_, *this);
   add_trajectory_routes(router_, *this);
   add_web_routes(router_, *this);
+}
+
+// A recording's frame cache is decoded in a worker process, as an extraction is: the frames route
+// answers a reader's failure (or a worker's death) as the job would, 422 naming it.
+void App::build_frames(const std::string& recording, const std::string& folder) {
+  const ScratchFolder scratch(data_.scratch_dir(), "frames");
+  JobInput input;
+  input.kind = "frames";
+  input.recording = recording;
+  input.scratch = scratch.path();
+  input.frames_dir = folder;
+  const JobOutcome out = jobs_.executor().run(input, {});
+  if (!out.ok) {
+    const std::string field = out.error.contains("field") && out.error["field"].is_string() ? out.error["field"].get<std::string>() : "recording";
+    throw InputError(field, out.error.value("message", "the recording's frames cannot be read"));
+  }
 }
 
 int App::client_share() const {

@@ -59,6 +59,7 @@ class App {
   bool draining() const { return draining_; }
 
  private:
+  void build_frames(const std::string& recording, const std::string& folder);
   ServerConfig config_;
   DataDir& data_;
   storage::SkillStore& store_;

@@ -79,6 +79,18 @@ const HandSample* sample_at(const HandTrack& track, double t, double half_period
 
 }  // namespace
 
+void write_frame_cache(const std::string& recording, const std::string& scratch, const std::string& folder) {
+  const auto source = recording::open_recording(recording, scratch);
+  recording::RgbdFrame frame;
+  Json times = Json::array();
+  while (source->next(frame)) {
+    write_file(frame_file(folder, times.size()), hands::encode_jpeg(hands::scaled_to_width(frame.color, DemoFrames::kCachedWidth), kJpegQuality));
+    times.push_back(frame.t);
+  }
+  const Json meta = {{"frames", times.size()}, {"t", times}, {"camera", camera_json(source->info().camera)}};
+  write_file(folder + "/meta.json", meta.dump());
+}
+
 std::string DemoFrames::cached(const std::string& sha256, const std::string& format) {
   const std::string dir = data_.frames_cache_dir() + "/" + sha256;
   if (fs::exists(dir + "/meta.json")) return dir;
@@ -90,17 +102,19 @@ std::string DemoFrames::cached(const std::string& sha256, const std::string& for
   fs::remove_all(building, ec);
   fs::create_directories(building);
   try {
-    const auto source = recording::open_recording(data_.recording_path(sha256, format), data_.scratch_dir());
-    recording::RgbdFrame frame;
-    Json times = Json::array();
-    while (source->next(frame)) {
-      write_file(frame_file(building, times.size()), hands::encode_jpeg(hands::scaled_to_width(frame.color, kCachedWidth), kJpegQuality));
-      times.push_back(frame.t);
-    }
-    const Json meta = {{"frames", times.size()}, {"t", times}, {"camera", camera_json(source->info().camera)}};
-    write_file(building + "/meta.json", meta.dump());
+    const std::string recording = data_.recording_path(sha256, format);
+    if (build_) build_(recording, building);
+    else write_frame_cache(recording, data_.scratch_dir(), building);
+    if (!fs::exists(building + "/meta.json")) throw std::runtime_error("the frame cache was not built");
     fs::rename(building, dir, ec);
     if (ec && !fs::exists(dir + "/meta.json")) throw std::runtime_error("cannot store the cached frames: " + ec.message());
+  } catch (const InputError& e) {
+    fs::remove_all(building, ec);
+    // The reader may name the file it was given: not the machine's paths in a reply.
+    std::string why = e.reason();
+    for (const std::string& path : {data_.recording_path(sha256, format), data_.scratch_dir()})
+      for (auto at = why.find(path); at != std::string::npos; at = why.find(path)) why.replace(at, path.size(), "the recording");
+    throw InputError(e.field(), why);
   } catch (...) {
     fs::remove_all(building, ec);
     throw;

@@ -5,9 +5,12 @@
 // cache/frames/<sha256>/, with the frames' times and the camera (meta.json); each request then
 // scales one cached frame and draws the demo's own track on it: the 21 landmarks of the sample at
 // that frame's time, projected through the recording's camera. So the picture shows where the 3D
-// hand that was learned from lies in the image, not a second run of the detector.
+// hand that was learned from lies in the image, not a second run of the detector. mimicd builds
+// the cache in a job worker process (server/job_worker.hpp): the decoders run where a crash or a
+// runaway allocation costs that request alone.
 #include <cstddef>
 #include <array>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -17,10 +20,17 @@
 
 namespace mimic::server {
 
+// Decodes every colour frame of `recording` (unpacked under `scratch` if an archive) into
+// `folder` (which exists): the cached JPEGs and meta.json. Throws InputError for a recording that
+// cannot be read.
+void write_frame_cache(const std::string& recording, const std::string& scratch, const std::string& folder);
+
 class DemoFrames {
  public:
   static constexpr int kCachedWidth = 640;
-  explicit DemoFrames(DataDir& data) : data_(data) {}
+  // What builds a recording's cache into a folder: write_frame_cache in this process unless given.
+  using Builder = std::function<void(const std::string& recording, const std::string& folder)>;
+  explicit DemoFrames(DataDir& data, Builder build = {}) : data_(data), build_(std::move(build)) {}
 
   struct Frame {
     std::string jpeg;         // empty unless asked for
@@ -44,6 +54,7 @@ class DemoFrames {
   // The cache folder of a recording, built first when missing (one build at a time).
   std::string cached(const std::string& sha256, const std::string& format);
   DataDir& data_;
+  Builder build_;
   std::mutex building_;
 };
 

@@ -33,6 +33,8 @@ class JobRunner {
   const storage::Claimant& claimant() const { return claimant_; }
   const JobMetrics& metrics() const { return metrics_; }
   std::uint64_t peak_worker_rss() const { return executor_.peak_worker_rss(); }
+  // Runs work on a user's bytes outside the job queue the way jobs run (a recording's frame cache).
+  JobExecutor& executor() { return executor_; }
 
  private:
   void work();

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <new>
+#include <random>
 #include <utility>
 
 #include "core/csv.hpp"
@@ -20,6 +21,7 @@
 #include "learn/recording/open_recording.hpp"
 #include "server/api.hpp"
 #include "server/data_dir.hpp"
+#include "server/demo_frames.hpp"
 
 namespace mimic::server {
 namespace fs = std::filesystem;
@@ -35,7 +37,8 @@ nlohmann::json job_error(const std::string& code, const std::string& message) { 
 Json JobInput::header() const {
   return {{"kind", kind},         {"params", params},         {"format", format},
           {"recording", recording}, {"scratch", scratch},     {"models_dir", models_dir},
-          {"keep_free_bytes", keep_free_bytes}, {"content_kind", content_kind}, {"content_bytes", content.size()}};
+          {"keep_free_bytes", keep_free_bytes}, {"frames_dir", frames_dir}, {"content_kind", content_kind},
+          {"content_bytes", content.size()}};
 }
 
 JobInput JobInput::from_header(const Json& j) {
@@ -47,8 +50,20 @@ JobInput JobInput::from_header(const Json& j) {
   in.scratch = j.at("scratch").get<std::string>();
   in.models_dir = j.at("models_dir").get<std::string>();
   in.keep_free_bytes = j.at("keep_free_bytes").get<std::uint64_t>();
+  in.frames_dir = j.at("frames_dir").get<std::string>();
   in.content_kind = j.at("content_kind").get<std::string>();
   return in;
+}
+
+ScratchFolder::ScratchFolder(const std::string& scratch, const std::string& name) {
+  thread_local std::mt19937_64 rng{std::random_device{}()};
+  path_ = scratch + "/" + name + "-" + std::to_string(rng());
+  fs::create_directories(path_);
+}
+
+ScratchFolder::~ScratchFolder() {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
 }
 
 namespace {
@@ -293,6 +308,13 @@ JobOutcome do_job(const JobInput& in, HandModelsProvider& models, const JobProgr
   JobOutcome out;
   try {
     if (learning) return learn(in);
+    if (in.kind == "frames") {
+      write_frame_cache(in.recording, in.scratch, in.frames_dir);
+      JobOutcome done;
+      done.ok = true;
+      done.kind = "frames";
+      return done;
+    }
     if (in.format == "csv") return extract_csv(in, limits);
     if (in.format == "json") return extract_json(in, limits);
     if (in.format == "archive" || in.format == "bag") return extract_recording(in, models, progress, limits);

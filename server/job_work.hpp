@@ -43,7 +43,7 @@ struct DemoLimits {
 };
 
 struct JobInput {
-  std::string kind;                 // "extract" or "learn"
+  std::string kind;                 // "extract", "learn", or "frames" (a recording's frame cache, server/demo_frames.hpp)
   std::string params = "{}";        // the learning parameters (JSON)
   // extract:
   std::string format;               // csv, json, archive, bag
@@ -51,6 +51,7 @@ struct JobInput {
   std::string scratch;              // a folder of this job's own, for unpacked archives
   std::string models_dir;
   std::uint64_t keep_free_bytes = 0;  // --min-free-space, held while archives unpack
+  std::string frames_dir;           // frames: the folder to write the cache into
   // learn:
   std::string content_kind;         // "hand_track" or "demonstration"
   std::string content;              // the demo's content (JSON)
@@ -69,6 +70,20 @@ struct JobOutcome {
   // The worker was killed from outside (SIGKILL: the kernel's OOM killer, an operator): nothing
   // says the job is at fault, so it may run again (within the attempt cap, storage/skill_store.hpp).
   bool interrupted = false;
+};
+
+// A folder of a job's own under the scratch space, removed with everything in it when the job
+// ends, however its worker ended.
+class ScratchFolder {
+ public:
+  ScratchFolder(const std::string& scratch, const std::string& name);
+  ~ScratchFolder();
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
 };
 
 // Called as extraction proceeds: frames done of total.

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <random>
 
 #include "core/error.hpp"
 #include "core/json_codec.hpp"
@@ -52,27 +51,6 @@ bool record_failure(const storage::Claimant& by, const storage::JobRow& job, sto
   return true;
 }
 
-// A folder of the job's own under the scratch space, removed with everything in it when the job
-// ends, however its worker ended.
-class ScratchFolder {
- public:
-  ScratchFolder(const std::string& scratch, std::int64_t job_id) {
-    thread_local std::mt19937_64 rng{std::random_device{}()};
-    path_ = scratch + "/job-" + std::to_string(job_id) + "-" + std::to_string(rng());
-    fs::create_directories(path_);
-  }
-  ~ScratchFolder() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  ScratchFolder(const ScratchFolder&) = delete;
-  ScratchFolder& operator=(const ScratchFolder&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
 }  // namespace
 
 bool is_supported_format(const std::string& format) { return format == "csv" || format == "json" || format == "archive" || format == "bag"; }
@@ -81,7 +59,7 @@ void run_extract(const storage::Claimant& by, const storage::JobRow& job, storag
                  JobExecutor& executor) {
   recording_failures(by, store, job.id, "unusable_recording", "extraction_failed", [&] {
     const storage::DemoRow demo = store.demo(job.demo_id);
-    const ScratchFolder scratch(data.scratch_dir(), job.id);
+    const ScratchFolder scratch(data.scratch_dir(), "job-" + std::to_string(job.id));
     JobInput input;
     input.kind = "extract";
     input.format = demo.format;
