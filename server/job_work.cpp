@@ -69,7 +69,6 @@ ScratchFolder::~ScratchFolder() {
 namespace {
 
 constexpr double kMaxCoordinate = RolloutRequest::kMaxCoordinate;  // metres, as trajectory requests
-static_assert(DemoLimits{}.max_samples == RolloutRequest{}.max_samples, "a demo the learner can reproduce");
 
 void replace_all(std::string& s, const std::string& what, const std::string& with) {
   if (what.empty()) return;

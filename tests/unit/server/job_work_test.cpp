@@ -7,6 +7,7 @@
 #include <fstream>
 #include <unistd.h>
 
+#include "learn/dmp/rollout.hpp"
 #include "server/job_work.hpp"
 
 using namespace mimic::server;
@@ -111,4 +112,9 @@ TEST_F(JobWork, ErrorsNameTheProblemNotTheMachine) {
   const std::string message = out.error["message"];
   EXPECT_EQ(message.find(dir_.string()), std::string::npos) << message;
   EXPECT_EQ(message.find("recording.archive"), std::string::npos) << message;
+}
+
+TEST(DemoLimitsOf, TheSampleCapIsWhatLearningCanReproduce) {
+  // A longer demo would extract, then fail at learning with a rollout limit's message.
+  EXPECT_EQ(DemoLimits{}.max_samples, mimic::RolloutRequest{}.max_samples);
 }
