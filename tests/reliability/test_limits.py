@@ -27,8 +27,10 @@ GOOD_QUERY = "start=0.4,-0.2,0.2&goal=0.5,0.1,0.3"
 
 class Limits(ServerTestCase):
     MIMICD = MIMICD
-    server_args = ("--token", TOKEN, "--request-timeout", "2", "--max-connections", "24", "--max-uploads", "2",
-                   "--max-queued-jobs", "3")
+    # Every client here is 127.0.0.1: its share is the whole cap (one address's share:
+    # test_hostile_input.py).
+    server_args = ("--token", TOKEN, "--request-timeout", "2", "--max-connections", "24", "--max-connections-per-client", "24",
+                   "--max-uploads", "2", "--max-queued-jobs", "3")
 
     @classmethod
     def setUpClass(cls):
