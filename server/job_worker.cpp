@@ -30,6 +30,19 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr int kAnswerFd = 3;
 
+// GCC says so with __SANITIZE_ADDRESS__, clang with __has_feature.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 // To the worker's stdin, a socket: a worker gone before it read its job is EPIPE, never SIGPIPE.
 bool send_all(int fd, const std::string& s) {
   const char* p = s.data();
@@ -147,11 +160,9 @@ Child spawn(const JobSettings& s) {
       {RLIMIT_NOFILE, {s.limits.open_files, s.limits.open_files}},
       {RLIMIT_CORE, {0, 0}},  // a crash must not leave a core dump of a job's size on the disk
   };
-#if !defined(__SANITIZE_ADDRESS__)
   // AddressSanitizer reserves terabytes of shadow address space: the sanitized build's workers run
   // without this one limit (docs/reliability.md#hostile-input).
-  limits.push_back({RLIMIT_AS, {s.limits.address_space, s.limits.address_space}});
-#endif
+  if (!kAddressSanitizer) limits.push_back({RLIMIT_AS, {s.limits.address_space, s.limits.address_space}});
   // Never above what mimicd itself was given (a quota, ulimit): a worker cannot raise a hard limit.
   for (Limit& l : limits) {
     rlimit own{};

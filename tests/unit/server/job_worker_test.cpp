@@ -115,9 +115,13 @@ TEST(JobWorker, TheWorkerRunsUnderItsLimitsWithNoneOfOurDescriptors) {
   ::close(ours);
   // ulimit -v and -f count KiB and 512-byte blocks; ls sees 0, 1, 2, 3 and its own directory.
 #if defined(__SANITIZE_ADDRESS__)
-  const std::string address_space = "unlimited";
+  const bool sanitized = true;
+#elif defined(__has_feature)
+  const bool sanitized = __has_feature(address_sanitizer);
 #else
-  const std::string address_space = std::to_string((512ull << 20) / 1024);
+  const bool sanitized = false;
 #endif
+  // The sanitized build's workers have no address-space limit (AddressSanitizer's shadow memory).
+  const std::string address_space = sanitized ? "unlimited" : std::to_string((512ull << 20) / 1024);
   EXPECT_EQ(message_of(out), address_space + " " + std::to_string((64ull << 20) / 512) + " 100 0 5");
 }
