@@ -3,14 +3,21 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <new>
 
 #include "core/error.hpp"
+#include "core/json_text.hpp"
 #include "server/negotiation.hpp"
 #include "server/upload_query.hpp"
 #include "storage/skill_store.hpp"
 
 namespace mimic::server {
+namespace {
+constexpr const char* kInternal = "an internal error (the server's log has the details)";
+}  // namespace
+
 Response current_failure(const Request& request) {
   try {
     throw;
@@ -41,22 +48,70 @@ Response current_failure(const Request& request) {
     }
     std::fprintf(stderr, "mimicd: %s %s: %s\n", std::string(http::to_string(request.method)).c_str(),
                  request.path.c_str(), e.what());
-    return error_response(http::status::internal_server_error, "internal", e.what());
+    return error_response(http::status::internal_server_error, "internal", kInternal);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "mimicd: %s %s: out of memory\n", std::string(http::to_string(request.method)).c_str(),
+                 request.path.c_str());
+    return error_response(http::status::service_unavailable, "out_of_memory", "the server has no memory for this request now; try again");
   } catch (const std::exception& e) {
+    // The log has it whole; the reply names no path, library or type of the machine (docs/reliability.md#hostile-input).
     std::fprintf(stderr, "mimicd: %s %s: %s\n", std::string(http::to_string(request.method)).c_str(),
                  request.path.c_str(), e.what());
-    return error_response(http::status::internal_server_error, "internal", e.what());
+    return error_response(http::status::internal_server_error, "internal", kInternal);
   }
 }
 
 App::App(ServerConfig config, DataDir& data, storage::SkillStore& store, JobRunner& jobs)
-    : config_(std::move(config)), data_(data), store_(store), jobs_(jobs), demo_frames_(data), auth_(store, config_.token) {
+    : config_(std::move(config)),
+      data_(data),
+      store_(store),
+      jobs_(jobs),
+      demo_frames_(data, [this](const std::string& recording, const std::string& folder) { build_frames(recording, folder); }),
+      auth_(store, config_.token),
+      origin_policy_(OriginPolicy::from(config_.allowed_hosts, config_.allowed_origins)) {
   add_ops_routes(router_, *this);
   add_token_routes(router_, *this);
   add_demo_routes(router_, *this);
   add_library_routes(router_, *this);
   add_trajectory_routes(router_, *this);
   add_web_routes(router_, *this);
+}
+
+// A recording's frame cache is decoded in a worker process, as an extraction is: the frames route
+// answers a reader's failure (or a worker's death) as the job would, 422 naming it.
+void App::build_frames(const std::string& recording, const std::string& folder) {
+  const ScratchFolder scratch(data_.scratch_dir(), "frames");
+  JobInput input;
+  input.kind = "frames";
+  input.recording = recording;
+  input.scratch = scratch.path();
+  input.frames_dir = folder;
+  const JobOutcome out = jobs_.executor().run(input, {});
+  if (!out.ok) {
+    const std::string field = out.error.contains("field") && out.error["field"].is_string() ? out.error["field"].get<std::string>() : "recording";
+    throw InputError(field, out.error.value("message", "the recording's frames cannot be read"));
+  }
+}
+
+int App::client_share() const {
+  return config_.max_connections_per_client > 0 ? config_.max_connections_per_client : std::max(1, config_.max_connections / 4);
+}
+
+bool App::admit_client(const std::string& address) {
+  std::lock_guard lock(clients_mutex_);
+  int& open = clients_[address];
+  if (open >= client_share()) {
+    if (open == 0) clients_.erase(address);
+    return false;
+  }
+  ++open;
+  return true;
+}
+
+void App::leave_client(const std::string& address) {
+  std::lock_guard lock(clients_mutex_);
+  const auto it = clients_.find(address);
+  if (it != clients_.end() && --it->second <= 0) clients_.erase(it);
 }
 
 void require_name(const std::string& v, const std::string& field) {
@@ -70,14 +125,26 @@ void require_name(const std::string& v, const std::string& field) {
 
 Json json_body(const Request& r) {
   const std::string type = r.header(http::field::content_type);
-  if (!type.empty() && type.rfind("application/json", 0) != 0)
+  // A body must say it is JSON: a browser sends text/plain, or no type, across sites without
+  // asking first (CORS's "simple" requests); application/json it may not.
+  if ((!r.body.empty() || !type.empty()) && type.rfind("application/json", 0) != 0)
     throw ApiError(http::status::unsupported_media_type, "unsupported_media_type",
-                   "the request body must be application/json, got " + type, "Content-Type");
+                   "the request body must be application/json, got " + (type.empty() ? std::string("no Content-Type") : type),
+                   "Content-Type");
+  if (r.body.empty()) return Json::object();
   try {
-    return r.body.empty() ? Json::object() : Json::parse(r.body);
-  } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number past double's range (1e400)
-    throw ApiError(http::status::bad_request, "invalid_json", std::string("the body is not valid JSON: ") + e.what(), "body");
+    return parse_json_text(r.body, "body");  // nesting limited: a deep document would overflow a stack when written out
+  } catch (const InputError& e) {
+    throw ApiError(http::status::bad_request, "invalid_json", "the body " + e.reason(), "body");
   }
+}
+
+std::int64_t positive_id(const Json& v, const std::string& field) {
+  const bool fits = v.is_number_unsigned() ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT64_MAX)
+                                           : v.is_number_integer() && v.get<std::int64_t>() >= 1;
+  if (!fits || (v.is_number_unsigned() && v.get<std::uint64_t>() == 0))
+    throw ApiError(http::status::bad_request, "invalid_field", field + " must be an integer from 1 to " + std::to_string(INT64_MAX), field);
+  return v.get<std::int64_t>();
 }
 
 std::string text_field(const Json& body, const std::string& key, const std::string& fallback, std::size_t max) {

@@ -233,6 +233,27 @@ std::optional<JobRow> PgStore::claim_job(const Claimant& by) {
   return job;
 }
 
+bool PgStore::retry_job(const Claimant& by, std::int64_t job_id) {
+  auto c = connection();
+  PgTransaction tx(*c);
+  const JobRow job = load_job(*c, job_id);  // NotFound
+  require_lease(*c, job_id, by);
+  auto r = c->query(std::string("UPDATE jobs SET worker_kills = worker_kills + 1, lease_owner = NULL, lease_until = NULL, "
+                                "state = CASE WHEN worker_kills + 1 >= $1 THEN 'failed' ELSE 'queued' END, "
+                                "error = CASE WHEN worker_kills + 1 >= $1 THEN ") + rows::kGivenUpError +
+                        " ELSE error END, updated_at = " + kNow + " WHERE id = $2 RETURNING state, error",
+                    {by.max_attempts, job_id});
+  const bool again = r.text(0, 0) == "queued";
+  if (job.kind == JobKind::extract) {
+    if (again)
+      c->query("UPDATE demos SET status = 'queued', updated_at = " + kNow + " WHERE id = $1", {job.demo_id});
+    else
+      c->query("UPDATE demos SET status = 'failed', error = $1, updated_at = " + kNow + " WHERE id = $2", {r.text(0, 1), job.demo_id});
+  }
+  tx.commit();
+  return again;
+}
+
 int PgStore::renew_leases(const Claimant& by) {
   auto c = connection();
   return static_cast<int>(c->query("UPDATE jobs SET lease_until = " + pg::lease_until(1) +

@@ -36,10 +36,12 @@ class StoreError : public std::runtime_error {
   Kind kind_;
 };
 
-// Who runs a job: an instance's id (unique per process start) and the lease it takes.
+// Who runs a job: an instance's id (unique per process start), the lease it takes, and how many
+// times a job's worker may be killed before the job is failed (docs/reliability.md#hostile-input).
 struct Claimant {
   std::string id;
   double lease_seconds = 30;
+  std::int64_t max_attempts = 3;
 };
 
 struct LearnTarget {
@@ -73,6 +75,13 @@ class SkillStore {
   // under a lease that has run out (its instance died: counted as another attempt), and marks it
   // running under `by` (nullopt: none).
   virtual std::optional<JobRow> claim_job(const Claimant& by) = 0;
+  // The job's worker was killed from outside (SIGKILL: the kernel's OOM killer, an operator):
+  // the job goes back to the queue, its demo too, and true is returned; unless its worker has
+  // now been killed by.max_attempts times: then it is failed with its demo (an error saying so)
+  // and false returned, so a job that takes its worker down cannot do so forever. Only while
+  // `by` holds it (else Conflict). A server that dies while a job runs is not counted: the job
+  // ran in a worker of its own, so its death was none of the job's doing (requeue_interrupted).
+  virtual bool retry_job(const Claimant& by, std::int64_t job_id) = 0;
   // Extends the lease of every job `by` runs; returns how many it holds.
   virtual int renew_leases(const Claimant& by) = 0;
   virtual JobRow job(std::int64_t id) = 0;

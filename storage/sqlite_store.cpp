@@ -252,6 +252,31 @@ std::optional<JobRow> SqliteStore::claim_job(const Claimant& by) {
   return job;
 }
 
+bool SqliteStore::retry_job(const Claimant& by, std::int64_t job_id) {
+  auto db = connection();
+  Transaction tx(*db);
+  const JobRow job = load_job(*db, job_id);
+  require_lease(*db, job_id, by);
+  auto st = db->prepare(std::string("UPDATE jobs SET worker_kills = worker_kills + 1, lease_owner = NULL, lease_until = NULL, "
+                                    "state = CASE WHEN worker_kills + 1 >= ?1 THEN 'failed' ELSE 'queued' END, "
+                                    "error = CASE WHEN worker_kills + 1 >= ?1 THEN ") + rows::kGivenUpError +
+                        " ELSE error END, updated_at = " + kNow + " WHERE id = ?2 RETURNING state, error");
+  st.bind(1, by.max_attempts).bind(2, job_id);
+  st.step();
+  const bool again = st.text(0) == "queued";
+  const std::optional<std::string> error = again ? std::nullopt : std::optional(st.text(1));
+  st.reset();
+  if (job.kind == JobKind::extract) {
+    auto demo = db->prepare(std::string("UPDATE demos SET status = ?, error = ?, updated_at = ") + kNow + " WHERE id = ?");
+    demo.bind(1, again ? "queued" : "failed");
+    if (error) demo.bind(2, *error);
+    else demo.bind_null(2);
+    demo.bind(3, job.demo_id).run();
+  }
+  tx.commit();
+  return again;
+}
+
 int SqliteStore::renew_leases(const Claimant& by) {
   auto db = connection();
   db->prepare("UPDATE jobs SET lease_until = strftime('%Y-%m-%dT%H:%M:%fZ', 'now', ?1) WHERE state = 'running' AND lease_owner = ?2")
