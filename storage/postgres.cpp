@@ -3,6 +3,8 @@
 #include <poll.h>
 
 #include <charconv>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 namespace mimic::storage {
@@ -38,30 +40,6 @@ std::string one_line(std::string msg) {
 
 PgError::PgError(const std::string& sqlstate, const std::string& what)
     : StoreError(kind_of(sqlstate), what), sqlstate_(sqlstate) {}
-
-std::int64_t PgRows::affected() const {
-  const char* n = PQcmdTuples(result_.get());
-  return *n ? std::stoll(n) : 0;
-}
-
-std::int64_t PgRows::integer(int row, int col) const {
-  const char* v = PQgetvalue(result_.get(), row, col);
-  std::int64_t out = 0;
-  const auto end = v + std::char_traits<char>::length(v);
-  if (std::from_chars(v, end, out).ec != std::errc())
-    throw PgError("XX000", std::string("not an integer in a result: '") + v + "'");
-  return out;
-}
-
-std::optional<std::string> PgRows::optional_text(int row, int col) const {
-  if (is_null(row, col)) return std::nullopt;
-  return text(row, col);
-}
-
-std::optional<std::int64_t> PgRows::optional_integer(int row, int col) const {
-  if (is_null(row, col)) return std::nullopt;
-  return integer(row, col);
-}
 
 PgConnection::PgConnection(const std::string& url, std::initializer_list<std::pair<const char*, const char*>> options) {
   // The URL as libpq's "dbname" (expanded), then the options, which override what it says.
@@ -131,13 +109,25 @@ PGresult* PgConnection::run_once_more_if_dropped(std::string_view sql, Run run, 
 
 // Every statement is prepared on its connection the first time it runs there (PostgreSQL then
 // parses and plans it once per session, as SQLite's prepare_cached does), under a name of its own.
-PgRows PgConnection::query(std::string_view sql, std::initializer_list<PgArg> args) {
+SqlRows PgConnection::query(std::string_view sql, std::initializer_list<SqlArg> args) {
+  std::vector<std::string> texts;  // the values as text (PostgreSQL casts them to the columns' types)
   std::vector<const char*> values;
-  values.reserve(args.size());
-  for (const PgArg& a : args) values.push_back(a.text ? a.text->c_str() : nullptr);
+  texts.reserve(args.size());
+  for (const SqlArg& a : args) {
+    std::visit([&](const auto& v) {
+      using T = std::decay_t<decltype(v)>;
+      if constexpr (std::is_same_v<T, std::monostate>) texts.emplace_back();
+      else if constexpr (std::is_same_v<T, std::string_view>) texts.emplace_back(v);
+      else {
+        char buffer[32];
+        texts.emplace_back(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr);
+      }
+    }, a.value);
+    values.push_back(std::holds_alternative<std::monostate>(a.value) ? nullptr : texts.back().c_str());
+  }
   const int n = static_cast<int>(values.size());
   const std::string statement(sql);
-  return PgRows(run_once_more_if_dropped(sql, [&]() -> PGresult* {
+  PGresult* r = run_once_more_if_dropped(sql, [&]() -> PGresult* {
     auto it = prepared_.find(statement);
     if (it == prepared_.end()) {
       std::string name = "mimic_" + std::to_string(prepared_.size());
@@ -147,8 +137,22 @@ PgRows PgConnection::query(std::string_view sql, std::initializer_list<PgArg> ar
       it = prepared_.emplace(statement, std::move(name)).first;
     }
     return PQexecPrepared(conn_, it->second.c_str(), n, values.data(), nullptr, nullptr, 0);
-  }, "query"));
+  }, "query");
+  const int rows = PQntuples(r), columns = PQnfields(r);
+  std::vector<std::optional<std::string>> cells;
+  cells.reserve(static_cast<std::size_t>(rows) * static_cast<std::size_t>(columns));
+  for (int i = 0; i < rows; ++i)
+    for (int c = 0; c < columns; ++c)
+      cells.push_back(PQgetisnull(r, i, c) ? std::nullopt
+                                           : std::optional<std::string>(std::in_place, PQgetvalue(r, i, c),
+                                                                        static_cast<std::size_t>(PQgetlength(r, i, c))));
+  const char* affected = PQcmdTuples(r);
+  SqlRows out(columns, std::move(cells), *affected ? std::stoll(affected) : 0);
+  PQclear(r);
+  return out;
 }
+
+void PgConnection::refuse(const std::string& message) const { throw PgError("XX000", message); }
 
 void PgConnection::exec(const char* sql) {
   PQclear(run_once_more_if_dropped(sql, [&] { return PQexec(conn_, sql); }, "exec"));
@@ -186,21 +190,6 @@ int PgConnection::wait_for_notifications(int timeout_ms) {
     ++n;
   }
   return n;
-}
-
-PgTransaction::PgTransaction(PgConnection& c) : c_(c) { c_.exec("BEGIN"); }
-
-PgTransaction::~PgTransaction() {
-  if (done_) return;
-  try {
-    c_.exec("ROLLBACK");
-  } catch (...) {  // a dropped connection rolls back by itself
-  }
-}
-
-void PgTransaction::commit() {
-  c_.exec("COMMIT");
-  done_ = true;
 }
 
 }  // namespace mimic::storage

@@ -16,20 +16,7 @@ PgResolutions::~PgResolutions() {
   listener_.join();  // its waits are bounded: 250 ms, a connect 5 s
 }
 
-std::string PgResolutions::key(const std::string& library, const std::string& skill, std::optional<std::int64_t> n,
-                               const std::optional<std::string>& alias) {
-  // Names hold no NUL (the API refuses them), so NUL separates the parts unambiguously.
-  std::string k = library;
-  k += '\0';
-  k += skill;
-  k += '\0';
-  if (n) k += std::to_string(*n);
-  k += '\0';
-  if (alias) k += '@' + *alias;  // '@' tells an alias from none
-  return k;
-}
-
-PgResolutions::Lookup PgResolutions::find(const std::string& key) {
+ResolutionCache::Lookup PgResolutions::find(const std::string& key) {
   std::lock_guard lock(mutex_);
   const auto it = listening_ ? answers_.find(key) : answers_.end();
   if (it != answers_.end()) return {it->second, generation_};

@@ -14,32 +14,25 @@
 #include <thread>
 #include <unordered_map>
 
-#include "storage/skill_store.hpp"
+#include "storage/sql_store.hpp"
 
 namespace mimic::storage {
 
-class PgResolutions {
+class PgResolutions final : public ResolutionCache {
  public:
   // Starts listening on a connection of its own (in the background: a database that is down now
   // only means nothing is kept until it answers).
   explicit PgResolutions(std::string url);
-  ~PgResolutions();
+  ~PgResolutions() override;
   PgResolutions(const PgResolutions&) = delete;
   PgResolutions& operator=(const PgResolutions&) = delete;
 
-  struct Lookup {
-    std::optional<SkillStore::ResolvedVersion> hit;
-    std::uint64_t generation;  // pass to remember(): an answer read before a change is not kept
-  };
-  Lookup find(const std::string& key);
-  void remember(std::uint64_t generation, const std::string& key, const SkillStore::ResolvedVersion& v);
+  Lookup find(const std::string& key) override;
+  void remember(std::uint64_t generation, const std::string& key, const SkillStore::ResolvedVersion& v) override;
   // After this instance changed what resolves to what (its own notification comes later).
-  void forget_all();
+  void forget_all() override;
   // True while the listening connection is up (answers are being kept).
   bool listening();
-
-  static std::string key(const std::string& library, const std::string& skill, std::optional<std::int64_t> n,
-                         const std::optional<std::string>& alias);
 
  private:
   void listen();

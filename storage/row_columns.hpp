@@ -1,23 +1,91 @@
 #pragma once
-// The columns every backend selects for a demo, a job, a version and a token, in the order its row
-// reader takes them: one list, so the backends read the same rows.
+// The columns the store selects for each kind of row, beside the fields they fill in that order:
+// read_row() reads any of them from a result, so there is one row reader, not one per row kind
+// and backend. A static_assert holds each column list and its fields to the same length.
+#include <string_view>
+#include <tuple>
+
+#include "storage/records.hpp"
+#include "storage/sql.hpp"
+
 namespace mimic::storage::rows {
 
 inline constexpr const char* kDemoColumns =
     "id, name, recording_sha256, format, status, frames_done, frames_total, report, error, "
     "content_kind, content, created_at, updated_at";
+inline constexpr auto kDemoFields =
+    std::tuple(&DemoRow::id, &DemoRow::name, &DemoRow::recording_sha256, &DemoRow::format, &DemoRow::status,
+               &DemoRow::frames_done, &DemoRow::frames_total, &DemoRow::report, &DemoRow::error, &DemoRow::content_kind,
+               &DemoRow::content, &DemoRow::created_at, &DemoRow::updated_at);
+
 inline constexpr const char* kJobColumns =
     "id, kind, demo_id, state, library, skill, params, result_version, error, attempts, created_at, "
     "updated_at, next_job, lease_owner, lease_until";
+inline constexpr auto kJobFields = std::tuple(
+    &JobRow::id, &JobRow::kind, &JobRow::demo_id, &JobRow::state, &JobRow::library, &JobRow::skill, &JobRow::params,
+    &JobRow::result_version, &JobRow::error, &JobRow::attempts, &JobRow::created_at, &JobRow::updated_at,
+    &JobRow::next_job, &JobRow::lease_owner, &JobRow::lease_until);
+
 inline constexpr const char* kVersionColumns =
     "library, skill, number, demo_id, params, params_digest, skill_json, digest, quality, lineage, "
     "created_at, description, tags, archived";
-// The error of a job whose worker was killed Claimant::max_attempts times: an SQL expression
-// over the job's row as retry_job updates it, the same text in both backends.
+inline constexpr auto kVersionFields = std::tuple(
+    &VersionRow::library, &VersionRow::skill, &VersionRow::number, &VersionRow::demo_id, &VersionRow::params,
+    &VersionRow::params_digest, &VersionRow::skill_json, &VersionRow::digest, &VersionRow::quality, &VersionRow::lineage,
+    &VersionRow::created_at, &VersionRow::description, &VersionRow::tags, &VersionRow::archived);
+
+inline constexpr const char* kLibraryColumns = "name, description, created_at";
+inline constexpr auto kLibraryFields = std::tuple(&LibraryRow::name, &LibraryRow::description, &LibraryRow::created_at);
+
+inline constexpr const char* kTokenColumns = "id, name, scope, secret_sha256, created_at, revoked_at";
+inline constexpr auto kTokenFields = std::tuple(&TokenRow::id, &TokenRow::name, &TokenRow::scope, &TokenRow::secret_sha256,
+                                                &TokenRow::created_at, &TokenRow::revoked_at);
+
+constexpr std::size_t count_columns(std::string_view list) {
+  std::size_t n = 1;
+  for (char c : list) n += c == ',';
+  return n;
+}
+static_assert(count_columns(kDemoColumns) == std::tuple_size_v<decltype(kDemoFields)>);
+static_assert(count_columns(kJobColumns) == std::tuple_size_v<decltype(kJobFields)>);
+static_assert(count_columns(kVersionColumns) == std::tuple_size_v<decltype(kVersionFields)>);
+static_assert(count_columns(kLibraryColumns) == std::tuple_size_v<decltype(kLibraryFields)>);
+static_assert(count_columns(kTokenColumns) == std::tuple_size_v<decltype(kTokenFields)>);
+
+// One value into a field of its type.
+inline void read_value(const SqlRows& r, int row, int col, std::int64_t& out) { out = r.integer(row, col); }
+inline void read_value(const SqlRows& r, int row, int col, std::string& out) { out = r.text(row, col); }
+inline void read_value(const SqlRows& r, int row, int col, std::optional<std::string>& out) { out = r.optional_text(row, col); }
+inline void read_value(const SqlRows& r, int row, int col, std::optional<std::int64_t>& out) { out = r.optional_integer(row, col); }
+inline void read_value(const SqlRows& r, int row, int col, bool& out) { out = r.integer(row, col) != 0; }
+inline void read_value(const SqlRows& r, int row, int col, Status& out) { out = parse_status(r.text(row, col)); }
+inline void read_value(const SqlRows& r, int row, int col, JobKind& out) {
+  out = r.text(row, col) == "extract" ? JobKind::extract : JobKind::learn;
+}
+
+// Row `row` of a result whose columns are `fields`' list (from its first column).
+template <class Row, class... Field>
+Row read_row(const SqlRows& r, int row, const std::tuple<Field Row::*...>& fields) {
+  Row out;
+  int col = 0;
+  std::apply([&](auto... field) { (read_value(r, row, col++, out.*field), ...); }, fields);
+  return out;
+}
+
+// Every row of such a result.
+template <class Row, class... Field>
+std::vector<Row> read_rows(const SqlRows& r, const std::tuple<Field Row::*...>& fields) {
+  std::vector<Row> out;
+  out.reserve(static_cast<std::size_t>(r.size()));
+  for (int i = 0; i < r.size(); ++i) out.push_back(read_row(r, i, fields));
+  return out;
+}
+
+// The error of a job whose worker was killed Claimant::max_attempts times: an SQL expression over
+// the job's row as retry_job updates it.
 inline constexpr const char* kGivenUpError =
     "'{\"code\":\"' || CASE kind WHEN 'extract' THEN 'unusable_recording' ELSE 'learning_failed' END || "
     "'\",\"message\":\"the job''s worker was killed ' || (worker_kills + 1) || ' times before it finished (out of "
     "memory, or from outside); it is not run again\",\"field\":null}'";
-inline constexpr const char* kTokenColumns = "id, name, scope, secret_sha256, created_at, revoked_at";
 
 }  // namespace mimic::storage::rows

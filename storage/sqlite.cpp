@@ -1,5 +1,9 @@
 #include "storage/sqlite.hpp"
 
+#include <cstdlib>
+#include <type_traits>
+#include <variant>
+
 namespace mimic::storage {
 
 void throw_sqlite(sqlite3* db, int rc, const char* what) {
@@ -21,16 +25,49 @@ Statement::~Statement() {
   }
 }
 
-Statement Database::prepare_cached(const std::string& sql) {
-  auto it = cache_.find(sql);
-  if (it == cache_.end()) {
-    sqlite3_stmt* stmt = nullptr;
-    const int rc = sqlite3_prepare_v3(db_, sql.data(), static_cast<int>(sql.size()), SQLITE_PREPARE_PERSISTENT, &stmt, nullptr);
-    if (rc != SQLITE_OK) throw_sqlite(db_, rc, "prepare");
-    it = cache_.emplace(sql, stmt).first;
+Database::Compiled& Database::compiled(std::string_view sql) {
+  const std::string key(sql);
+  if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+  sqlite3_stmt* stmt = nullptr;
+  const int rc = sqlite3_prepare_v3(db_, sql.data(), static_cast<int>(sql.size()), SQLITE_PREPARE_PERSISTENT, &stmt, nullptr);
+  if (rc != SQLITE_OK) throw_sqlite(db_, rc, "prepare");
+  const int n = sqlite3_bind_parameter_count(stmt);
+  Compiled c{stmt, std::vector<int>(static_cast<std::size_t>(n), 0)};
+  for (int i = 1; i <= n; ++i) {
+    const char* name = sqlite3_bind_parameter_name(stmt, i);
+    const int k = name && name[0] == '$' ? std::atoi(name + 1) : 0;
+    if (k < 1 || k > n || c.index[static_cast<std::size_t>(k - 1)] != 0) {
+      sqlite3_finalize(stmt);
+      throw SqliteError(SQLITE_MISUSE, "prepare: parameters are $1..$" + std::to_string(n) + ", not " +
+                                           (name ? name : "?") + ": " + key);
+    }
+    c.index[static_cast<std::size_t>(k - 1)] = i;
   }
-  return Statement(db_, it->second);
+  return cache_.emplace(key, c).first->second;
 }
+
+SqlRows Database::query(std::string_view sql, std::initializer_list<SqlArg> args) {
+  Compiled& c = compiled(sql);
+  if (args.size() != c.index.size())
+    throw SqliteError(SQLITE_MISUSE, "query: " + std::to_string(args.size()) + " values for " +
+                                         std::to_string(c.index.size()) + " parameters: " + std::string(sql));
+  Statement st(db_, c.stmt);  // reset when done
+  int k = 0;
+  for (const SqlArg& a : args) {
+    const int i = c.index[static_cast<std::size_t>(k++)];
+    std::visit([&](const auto& v) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::monostate>) st.bind_null(i);
+      else st.bind(i, v);
+    }, a.value);
+  }
+  const int columns = sqlite3_column_count(c.stmt);
+  std::vector<std::optional<std::string>> cells;
+  while (st.step())
+    for (int col = 0; col < columns; ++col) cells.push_back(st.optional_text(col));
+  return SqlRows(columns, std::move(cells), sqlite3_stmt_readonly(c.stmt) ? 0 : sqlite3_changes(db_));
+}
+
+void Database::refuse(const std::string& message) const { throw SqliteError(SQLITE_ERROR, message); }
 
 Statement& Statement::bind(int i, std::int64_t v) {
   if (const int rc = sqlite3_bind_int64(stmt_, i, v); rc != SQLITE_OK) throw_sqlite(db_, rc, "bind");
@@ -100,7 +137,7 @@ Database::Database(const std::string& path) {
 }
 
 Database::~Database() {
-  for (auto& [sql, stmt] : cache_) sqlite3_finalize(stmt);
+  for (auto& [sql, c] : cache_) sqlite3_finalize(c.stmt);
   sqlite3_close_v2(db_);
 }
 
@@ -112,22 +149,6 @@ void Database::exec(const char* sql) {
     sqlite3_free(err);
     throw SqliteError(sqlite3_extended_errcode(db_), msg);
   }
-}
-
-Transaction::Transaction(Database& db) : db_(db) { db_.exec("BEGIN IMMEDIATE"); }
-
-Transaction::~Transaction() {
-  if (!done_) {
-    try {
-      db_.exec("ROLLBACK");
-    } catch (...) {  // nothing to do: the connection rolls back on its own when it can't
-    }
-  }
-}
-
-void Transaction::commit() {
-  db_.exec("COMMIT");
-  done_ = true;
 }
 
 }  // namespace mimic::storage

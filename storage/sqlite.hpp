@@ -1,7 +1,7 @@
 #pragma once
-// A thin RAII layer over the SQLite C API: connections, prepared statements with typed binds
-// (the only way values reach SQL: no statement is ever built from user input), and
-// transactions that roll back unless committed.
+// A thin RAII layer over the SQLite C API: a connection (a SqlConnection, storage/sql.hpp) and
+// prepared statements with typed binds (the only way values reach SQL: no statement is ever
+// built from user input).
 #include <sqlite3.h>
 
 #include <cstdint>
@@ -10,8 +10,10 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <vector>
 
 #include "storage/skill_store.hpp"
+#include "storage/sql.hpp"
 
 namespace mimic::storage {
 
@@ -75,38 +77,31 @@ class Statement {
   bool owned_ = true;
 };
 
-class Database {
+class Database final : public SqlConnection {
  public:
   explicit Database(const std::string& path);
-  ~Database();
+  ~Database() override;
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;
 
   sqlite3* handle() const { return db_; }
-  void exec(const char* sql);  // trusted, constant SQL only (migrations, pragmas)
+  void exec(const char* sql) override;  // trusted, constant SQL only (migrations, pragmas)
   Statement prepare(std::string_view sql) { return Statement(db_, sql); }
-  // For statements on hot paths: compiled once per connection and kept. The same SQL must not be
-  // in use twice at once on one connection.
-  Statement prepare_cached(const std::string& sql);
+  // $1..$n are SQLite's named parameters "$1".."$n", bound by name: each statement is compiled
+  // once per connection and kept.
+  SqlRows query(std::string_view sql, std::initializer_list<SqlArg> args = {}) override;
+  [[noreturn]] void refuse(const std::string& message) const override;
   std::int64_t last_insert_id() const { return sqlite3_last_insert_rowid(db_); }
   int changes() const { return sqlite3_changes(db_); }
 
  private:
+  struct Compiled {
+    sqlite3_stmt* stmt;
+    std::vector<int> index;  // of $k in the statement, at k - 1
+  };
+  Compiled& compiled(std::string_view sql);
   sqlite3* db_ = nullptr;
-  std::unordered_map<std::string, sqlite3_stmt*> cache_;
-};
-
-// BEGIN IMMEDIATE (takes the write lock up front, so busy_timeout applies) ... COMMIT; rolls
-// back in the destructor when commit() was not reached.
-class Transaction {
- public:
-  explicit Transaction(Database& db);
-  ~Transaction();
-  void commit();
-
- private:
-  Database& db_;
-  bool done_ = false;
+  std::unordered_map<std::string, Compiled> cache_;
 };
 
 [[noreturn]] void throw_sqlite(sqlite3* db, int rc, const char* what);

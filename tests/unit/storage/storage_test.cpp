@@ -606,7 +606,7 @@ TEST(PostgresStorage, ADroppedConnectionRunsItsNextReadAgainButNotAWrite) {
   EXPECT_EQ(c.query("SELECT 1 + 1").integer(0, 0), 2);
   terminate();
   {
-    PgTransaction tx(c);
+    SqlTransaction tx(c);
     c.query("INSERT INTO t VALUES (1)");
     tx.commit();
   }

@@ -1,20 +1,17 @@
-// PgStore: libraries, skills, versions, aliases, tags, export and import (the SQLite backend's
-// storage/sqlite_store_library.cpp in PostgreSQL's dialect).
+// SqlStore: libraries, skills, versions, aliases, tags, export and import.
 #include "storage/library_rules.hpp"
-#include "storage/postgres_store.hpp"
-#include "storage/postgres_store_internal.hpp"
+#include "storage/sql_store.hpp"
+#include "storage/sql_store_internal.hpp"
 
 namespace mimic::storage {
 namespace {
 
-void require_library(PgConnection& c, const std::string& name) {
+void require_library(SqlConnection& c, const std::string& name) {
   if (c.query("SELECT 1 FROM libraries WHERE name = $1", {name}).empty())
     throw NotFound("library '" + name + "' does not exist");
 }
 
-LibraryRow library_row(const PgRows& r, int i) { return {r.text(i, 0), r.text(i, 1), r.text(i, 2)}; }
-
-SkillRow load_skill(PgConnection& c, const std::string& lib, const std::string& name) {
+SkillRow load_skill(SqlConnection& c, const std::string& lib, const std::string& name) {
   auto r = c.query(
       "SELECT s.description, s.created_at, COALESCE(MAX(v.number), 0), COUNT(v.number), s.default_alias "
       "FROM skills s LEFT JOIN versions v ON v.library = s.library AND v.skill = s.name "
@@ -36,88 +33,95 @@ SkillRow load_skill(PgConnection& c, const std::string& lib, const std::string& 
   return s;
 }
 
-std::vector<VersionRow> versions_of(const PgRows& r) {
-  std::vector<VersionRow> out;
-  for (int i = 0; i < r.size(); ++i) out.push_back(pg::version(r, i));
-  return out;
-}
-
 // Something of LIB/SKILL was not found: says whether it is the library, the skill, or `what`.
-[[noreturn]] void missing(PgConnection& c, const std::string& lib, const std::string& skill, const std::string& what) {
+[[noreturn]] void missing(SqlConnection& c, const std::string& lib, const std::string& skill, const std::string& what) {
   require_library(c, lib);
   load_skill(c, lib, skill);
   throw NotFound("skill '" + lib + "/" + skill + "' " + what);
 }
 
+// What a resolution is kept under. Names hold no NUL (the API refuses them), so NUL separates the
+// parts unambiguously; '@' tells an alias from none.
+std::string resolution_key(const std::string& library, const std::string& skill, std::optional<std::int64_t> n,
+                           const std::optional<std::string>& alias) {
+  std::string k = library;
+  k += '\0';
+  k += skill;
+  k += '\0';
+  if (n) k += std::to_string(*n);
+  k += '\0';
+  if (alias) k += '@' + *alias;
+  return k;
+}
+
 }  // namespace
 
-LibraryRow PgStore::create_library(const std::string& name, const std::string& description) {
+LibraryRow SqlStore::create_library(const std::string& name, const std::string& description) {
   auto c = connection();
   // ON CONFLICT: two instances creating one library at once; one creates it, the other is told.
-  auto r = c->query("INSERT INTO libraries (name, description) VALUES ($1, $2) ON CONFLICT DO NOTHING "
-                    "RETURNING name, description, created_at",
+  auto r = c->query(std::string("INSERT INTO libraries (name, description) VALUES ($1, $2) ON CONFLICT DO NOTHING "
+                                "RETURNING ") + rows::kLibraryColumns,
                     {name, description});
   if (r.empty()) throw Conflict("library '" + name + "' already exists");
-  return library_row(r, 0);
+  return rows::read_row(r, 0, rows::kLibraryFields);
 }
 
-std::vector<LibraryRow> PgStore::libraries(const Page& page, const std::string& prefix) {
+std::vector<LibraryRow> SqlStore::libraries(const Page& page, const std::string& prefix) {
   auto c = connection();
-  // starts_with, not LIKE: '%' and '_' in a name are data.
-  auto r = c->query("SELECT name, description, created_at FROM libraries WHERE name > $1 AND starts_with(name, $2) "
-                    "ORDER BY name LIMIT $3",
-                    {page.after, prefix, pg::limit_of(page.limit)});
-  std::vector<LibraryRow> out;
-  for (int i = 0; i < r.size(); ++i) out.push_back(library_row(r, i));
-  return out;
+  // The prefix by substr, not LIKE: '%' and '_' in a name are data.
+  auto r = c->query(std::string("SELECT ") + rows::kLibraryColumns +
+                        " FROM libraries WHERE name > $1 AND substr(name, 1, length(CAST($2 AS TEXT))) = $2 "
+                        "ORDER BY name LIMIT $3",
+                    {page.after, prefix, rows::limit_of(page.limit)});
+  return rows::read_rows(r, rows::kLibraryFields);
 }
 
-LibraryRow PgStore::library(const std::string& name) {
+LibraryRow SqlStore::library(const std::string& name) {
   auto c = connection();
-  auto r = c->query("SELECT name, description, created_at FROM libraries WHERE name = $1", {name});
+  auto r = c->query(std::string("SELECT ") + rows::kLibraryColumns + " FROM libraries WHERE name = $1", {name});
   if (r.empty()) throw NotFound("library '" + name + "' does not exist");
-  return library_row(r, 0);
+  return rows::read_row(r, 0, rows::kLibraryFields);
 }
 
-void PgStore::delete_library(const std::string& name) {
+void SqlStore::delete_library(const std::string& name) {
   const auto forget = changing_resolutions();
   auto c = connection();
   if (c->query("DELETE FROM libraries WHERE name = $1", {name}).affected() == 0)  // cascades
     throw NotFound("library '" + name + "' does not exist");
 }
 
-std::vector<SkillRow> PgStore::skills(const std::string& library, const Page& page,
-                                      const std::optional<std::pair<std::string, std::string>>& tag) {
+std::vector<SkillRow> SqlStore::skills(const std::string& library, const Page& page,
+                                       const std::optional<std::pair<std::string, std::string>>& tag) {
   auto c = connection();
-  PgTransaction tx(*c);  // one snapshot for the names and their rows
+  SqlTransaction tx(*c, d_.begin_snapshot);  // one snapshot for the names and their rows
   require_library(*c, library);
   auto r = c->query(
-      "SELECT name FROM skills s WHERE library = $1 AND name > $2 AND ($3::text IS NULL OR EXISTS (SELECT 1 FROM tags t "
-      "WHERE t.library = s.library AND t.skill = s.name AND t.key = $3 AND t.value = $4)) ORDER BY name LIMIT $5",
-      {library, page.after, tag ? PgArg(tag->first) : PgArg(std::nullopt), tag ? PgArg(tag->second) : PgArg(std::nullopt),
-       pg::limit_of(page.limit)});
+      "SELECT name FROM skills s WHERE library = $1 AND name > $2 AND (CAST($3 AS TEXT) IS NULL OR EXISTS (SELECT 1 "
+      "FROM tags t WHERE t.library = s.library AND t.skill = s.name AND t.key = $3 AND t.value = $4)) ORDER BY name LIMIT $5",
+      {library, page.after, tag ? SqlArg(tag->first) : SqlArg(std::nullopt), tag ? SqlArg(tag->second) : SqlArg(std::nullopt),
+       rows::limit_of(page.limit)});
   std::vector<SkillRow> out;
   for (int i = 0; i < r.size(); ++i) out.push_back(load_skill(*c, library, r.text(i, 0)));
   tx.commit();
   return out;
 }
 
-SkillRow PgStore::skill(const std::string& library, const std::string& name) {
+SkillRow SqlStore::skill(const std::string& library, const std::string& name) {
   auto c = connection();
-  PgTransaction tx(*c);
+  SqlTransaction tx(*c, d_.begin_snapshot);
   require_library(*c, library);
   SkillRow s = load_skill(*c, library, name);
   tx.commit();
   return s;
 }
 
-void PgStore::update_skill(const std::string& library, const std::string& name, const SkillUpdate& update) {
+void SqlStore::update_skill(const std::string& library, const std::string& name, const SkillUpdate& update) {
   const auto forget = changing_resolutions();
   const auto& [description, tags, default_alias] = update;
   auto c = connection();
-  PgTransaction tx(*c);
+  SqlTransaction tx(*c, d_.begin_write);
   require_library(*c, library);
-  if (c->query("SELECT 1 FROM skills WHERE library = $1 AND name = $2 FOR UPDATE", {library, name}).empty())
+  if (c->query(std::string("SELECT 1 FROM skills WHERE library = $1 AND name = $2") + d_.lock_rows, {library, name}).empty())
     throw NotFound("skill '" + library + "/" + name + "' does not exist");
   const SkillRow current = load_skill(*c, library, name);
   if (description)
@@ -135,61 +139,65 @@ void PgStore::update_skill(const std::string& library, const std::string& name, 
   tx.commit();
 }
 
-std::vector<VersionRow> PgStore::versions(const std::string& library, const std::string& skill, const Page& page) {
+std::vector<VersionRow> SqlStore::versions(const std::string& library, const std::string& skill, const Page& page) {
   auto c = connection();
-  PgTransaction tx(*c);
+  SqlTransaction tx(*c, d_.begin_snapshot);
   require_library(*c, library);
   load_skill(*c, library, skill);
   const std::int64_t after = page.after.empty() ? 0 : static_cast<std::int64_t>(std::stoll(page.after));
   auto r = c->query(std::string("SELECT ") + rows::kVersionColumns +
                         " FROM versions WHERE library = $1 AND skill = $2 AND number > $3 ORDER BY number LIMIT $4",
-                    {library, skill, after, pg::limit_of(page.limit)});
+                    {library, skill, after, rows::limit_of(page.limit)});
   tx.commit();
-  return versions_of(r);
+  return rows::read_rows(r, rows::kVersionFields);
 }
 
-VersionRow PgStore::version(const std::string& library, const std::string& skill, std::int64_t n) {
+VersionRow SqlStore::version(const std::string& library, const std::string& skill, std::int64_t n) {
   auto c = connection();
   auto r = c->query(std::string("SELECT ") + rows::kVersionColumns +
                         " FROM versions WHERE library = $1 AND skill = $2 AND number = $3",
                     {library, skill, n});
-  if (!r.empty()) return pg::version(r, 0);
+  if (!r.empty()) return rows::version(r, 0);
   missing(*c, library, skill, "has no version " + std::to_string(n));
 }
 
-std::int64_t PgStore::latest_version(const std::string& library, const std::string& skill) {
+std::int64_t SqlStore::latest_version(const std::string& library, const std::string& skill) {
   auto c = connection();
   auto r = c->query("SELECT MAX(number) FROM versions WHERE library = $1 AND skill = $2", {library, skill});
   if (!r.is_null(0, 0)) return r.integer(0, 0);
   missing(*c, library, skill, "has no version yet");
 }
 
-std::string PgStore::version_digest(const std::string& library, const std::string& skill, std::int64_t n) {
+std::string SqlStore::version_digest(const std::string& library, const std::string& skill, std::int64_t n) {
   auto c = connection();
   auto r = c->query("SELECT digest FROM versions WHERE library = $1 AND skill = $2 AND number = $3", {library, skill, n});
   if (!r.empty()) return r.text(0, 0);
   missing(*c, library, skill, "has no version " + std::to_string(n));
 }
 
-SkillStore::ResolvedVersion PgStore::resolve_version(const std::string& library, const std::string& skill,
-                                                     std::optional<std::int64_t> n,
-                                                     const std::optional<std::string>& alias) {
-  const std::string key = PgResolutions::key(library, skill, n, alias);
-  const auto cached = resolutions_->find(key);
-  if (cached.hit) return *cached.hit;
+SkillStore::ResolvedVersion SqlStore::resolve_version(const std::string& library, const std::string& skill,
+                                                      std::optional<std::int64_t> n,
+                                                      const std::optional<std::string>& alias) {
+  std::string key;
+  ResolutionCache::Lookup cached{std::nullopt, 0};
+  if (resolutions_) {
+    key = resolution_key(library, skill, n, alias);
+    cached = resolutions_->find(key);
+    if (cached.hit) return *cached.hit;
+  }
   {
     auto c = connection();
     // One round trip: the version asked for, else the alias's, else the default alias's, else the latest.
     auto r = c->query(
-        "SELECT number, digest FROM versions WHERE library = $1 AND skill = $2 AND number = COALESCE($3::bigint, "
-        "(SELECT version FROM aliases WHERE library = $1 AND skill = $2 AND alias = COALESCE($4::text, "
+        "SELECT number, digest FROM versions WHERE library = $1 AND skill = $2 AND number = COALESCE(CAST($3 AS BIGINT), "
+        "(SELECT version FROM aliases WHERE library = $1 AND skill = $2 AND alias = COALESCE(CAST($4 AS TEXT), "
         "(SELECT default_alias FROM skills WHERE library = $1 AND name = $2))), "
-        "CASE WHEN $4::text IS NULL AND (SELECT default_alias FROM skills WHERE library = $1 AND name = $2) IS NULL "
+        "CASE WHEN CAST($4 AS TEXT) IS NULL AND (SELECT default_alias FROM skills WHERE library = $1 AND name = $2) IS NULL "
         "THEN (SELECT MAX(number) FROM versions WHERE library = $1 AND skill = $2 AND archived = 0) END)",
         {library, skill, n, alias});
     if (!r.empty()) {
       const ResolvedVersion found{r.integer(0, 0), r.text(0, 1)};
-      resolutions_->remember(cached.generation, key, found);
+      if (resolutions_) resolutions_->remember(cached.generation, key, found);
       return found;
     }
   }
@@ -201,56 +209,58 @@ SkillStore::ResolvedVersion PgStore::resolve_version(const std::string& library,
   throw NotFound("skill '" + library + "/" + skill + "' has no such version");
 }
 
-void PgStore::update_version(const std::string& library, const std::string& skill, std::int64_t n,
-                             const std::optional<std::string>& description, const std::optional<std::string>& tags_json) {
+void SqlStore::update_version(const std::string& library, const std::string& skill, std::int64_t n,
+                              const std::optional<std::string>& description, const std::optional<std::string>& tags_json) {
   auto c = connection();
-  auto r = c->query("UPDATE versions SET description = COALESCE($1::text, description), tags = COALESCE($2::text, tags) "
-                    "WHERE library = $3 AND skill = $4 AND number = $5",
+  auto r = c->query("UPDATE versions SET description = COALESCE(CAST($1 AS TEXT), description), "
+                    "tags = COALESCE(CAST($2 AS TEXT), tags) WHERE library = $3 AND skill = $4 AND number = $5",
                     {description, tags_json, library, skill, n});
   if (r.affected() == 0) missing(*c, library, skill, "has no version " + std::to_string(n));
 }
 
-std::optional<VersionRow> PgStore::find_version(const std::string& library, const std::string& skill,
-                                                std::int64_t demo_id, const std::string& params_digest) {
+std::optional<VersionRow> SqlStore::find_version(const std::string& library, const std::string& skill,
+                                                 std::int64_t demo_id, const std::string& params_digest) {
   auto c = connection();
   auto r = c->query(std::string("SELECT ") + rows::kVersionColumns +
                         " FROM versions WHERE library = $1 AND skill = $2 AND demo_id = $3 AND params_digest = $4",
                     {library, skill, demo_id, params_digest});
   if (r.empty()) return std::nullopt;
-  return pg::version(r, 0);
+  return rows::version(r, 0);
 }
 
-std::int64_t PgStore::resolve_alias(const std::string& library, const std::string& skill, const std::string& alias) {
+std::int64_t SqlStore::resolve_alias(const std::string& library, const std::string& skill, const std::string& alias) {
   auto c = connection();
   auto r = c->query("SELECT version FROM aliases WHERE library = $1 AND skill = $2 AND alias = $3", {library, skill, alias});
   if (!r.empty()) return r.integer(0, 0);
   missing(*c, library, skill, "has no alias '" + alias + "'");
 }
 
-void PgStore::set_alias(const std::string& library, const std::string& skill, const std::string& alias,
-                        std::int64_t version) {
+void SqlStore::set_alias(const std::string& library, const std::string& skill, const std::string& alias,
+                         std::int64_t version) {
   const auto forget = changing_resolutions();
   auto c = connection();
-  PgTransaction tx(*c);
+  SqlTransaction tx(*c, d_.begin_write);
   require_library(*c, library);
   load_skill(*c, library, skill);
   // The version's row locked: an archiving of it waits for this move, or this move for it.
-  auto v = c->query("SELECT archived FROM versions WHERE library = $1 AND skill = $2 AND number = $3 FOR UPDATE",
+  auto v = c->query(std::string("SELECT archived FROM versions WHERE library = $1 AND skill = $2 AND number = $3") + d_.lock_rows,
                     {library, skill, version});
   if (v.empty()) throw NotFound("skill '" + library + "/" + skill + "' has no version " + std::to_string(version));
   if (v.integer(0, 0) != 0) throw Conflict(archived_version(library, skill, version));
   // One statement: concurrent moves of one alias serialize on its row, the last one wins whole.
   c->query("INSERT INTO aliases (library, skill, alias, version) VALUES ($1, $2, $3, $4) "
-           "ON CONFLICT (library, skill, alias) DO UPDATE SET version = EXCLUDED.version",
+           "ON CONFLICT (library, skill, alias) DO UPDATE SET version = excluded.version",
            {library, skill, alias, version});
   tx.commit();
 }
 
-void PgStore::set_archived(const std::string& library, const std::string& skill, std::int64_t n, bool archived) {
+void SqlStore::set_archived(const std::string& library, const std::string& skill, std::int64_t n, bool archived) {
   const auto forget = changing_resolutions();
   auto c = connection();
-  PgTransaction tx(*c);
-  if (c->query("SELECT 1 FROM versions WHERE library = $1 AND skill = $2 AND number = $3 FOR UPDATE", {library, skill, n}).empty())
+  SqlTransaction tx(*c, d_.begin_write);
+  if (c->query(std::string("SELECT 1 FROM versions WHERE library = $1 AND skill = $2 AND number = $3") + d_.lock_rows,
+               {library, skill, n})
+          .empty())
     missing(*c, library, skill, "has no version " + std::to_string(n));
   if (archived) {
     auto al = c->query("SELECT alias FROM aliases WHERE library = $1 AND skill = $2 AND version = $3 ORDER BY alias LIMIT 1",
@@ -262,13 +272,13 @@ void PgStore::set_archived(const std::string& library, const std::string& skill,
   tx.commit();
 }
 
-void PgStore::delete_skill(const std::string& library, const std::string& skill) {
+void SqlStore::delete_skill(const std::string& library, const std::string& skill) {
   const auto forget = changing_resolutions();
   auto c = connection();
-  PgTransaction tx(*c);
+  SqlTransaction tx(*c, d_.begin_write);
   load_skill(*c, library, skill);
   // The skill's row locked: a learn job finishing now waits (and then finds no skill) or went first.
-  c->query("SELECT 1 FROM skills WHERE library = $1 AND name = $2 FOR UPDATE", {library, skill});
+  c->query(std::string("SELECT 1 FROM skills WHERE library = $1 AND name = $2") + d_.lock_rows, {library, skill});
   auto jobs = c->query("SELECT id FROM jobs WHERE library = $1 AND skill = $2 AND state IN ('queued', 'running') LIMIT 1",
                        {library, skill});
   if (!jobs.empty()) throw Conflict(skill_being_learned(library, skill, jobs.integer(0, 0)));
@@ -276,11 +286,11 @@ void PgStore::delete_skill(const std::string& library, const std::string& skill)
   tx.commit();
 }
 
-void PgStore::delete_alias(const std::string& library, const std::string& skill, const std::string& alias) {
+void SqlStore::delete_alias(const std::string& library, const std::string& skill, const std::string& alias) {
   const auto forget = changing_resolutions();
   auto c = connection();
-  PgTransaction tx(*c);
-  if (!c->query("SELECT 1 FROM skills WHERE library = $1 AND name = $2 AND default_alias = $3 FOR UPDATE",
+  SqlTransaction tx(*c, d_.begin_write);
+  if (!c->query(std::string("SELECT 1 FROM skills WHERE library = $1 AND name = $2 AND default_alias = $3") + d_.lock_rows,
                 {library, skill, alias})
            .empty())
     throw Conflict("alias '" + alias + "' is the default of skill '" + library + "/" + skill +
@@ -290,30 +300,29 @@ void PgStore::delete_alias(const std::string& library, const std::string& skill,
   tx.commit();
 }
 
-SkillStore::LibraryExport PgStore::export_library(const std::string& name) {
+SkillStore::LibraryExport SqlStore::export_library(const std::string& name) {
   auto c = connection();
-  PgTransaction tx(*c);
-  c->exec("SET TRANSACTION ISOLATION LEVEL REPEATABLE READ");  // one consistent snapshot
+  SqlTransaction tx(*c, d_.begin_snapshot);
   LibraryExport out;
-  auto lib = c->query("SELECT name, description, created_at FROM libraries WHERE name = $1", {name});
+  auto lib = c->query(std::string("SELECT ") + rows::kLibraryColumns + " FROM libraries WHERE name = $1", {name});
   if (lib.empty()) throw NotFound("library '" + name + "' does not exist");
-  out.library = library_row(lib, 0);
+  out.library = rows::read_row(lib, 0, rows::kLibraryFields);
   auto names = c->query("SELECT name FROM skills WHERE library = $1 ORDER BY name", {name});
   for (int i = 0; i < names.size(); ++i) {
     const std::string s = names.text(i, 0);
     auto vs = c->query(std::string("SELECT ") + rows::kVersionColumns +
                            " FROM versions WHERE library = $1 AND skill = $2 ORDER BY number",
                        {name, s});
-    out.skills.push_back({load_skill(*c, name, s), versions_of(vs)});
+    out.skills.push_back({load_skill(*c, name, s), rows::read_rows(vs, rows::kVersionFields)});
   }
   tx.commit();
   return out;
 }
 
-void PgStore::import_library(const LibraryExport& doc) {
+void SqlStore::import_library(const LibraryExport& doc) {
   const auto forget = changing_resolutions();
   auto c = connection();
-  PgTransaction tx(*c);
+  SqlTransaction tx(*c, d_.begin_write);
   const std::string& lib = doc.library.name;
   if (c->query("INSERT INTO libraries (name, description, created_at) VALUES ($1, $2, $3) ON CONFLICT DO NOTHING "
                "RETURNING name",
