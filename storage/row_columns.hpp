@@ -1,5 +1,5 @@
 #pragma once
-// The columns the store selects for each kind of row, beside the fields they fill in that order:
+// The columns the store selects for each kind of row, with the fields they fill in that order:
 // read_row() reads any of them from a result, so there is one row reader, not one per row kind
 // and backend. A static_assert holds each column list and its fields to the same length.
 #include <string_view>
@@ -10,47 +10,54 @@
 
 namespace mimic::storage::rows {
 
-inline constexpr const char* kDemoColumns =
-    "id, name, recording_sha256, format, status, frames_done, frames_total, report, error, "
-    "content_kind, content, created_at, updated_at";
-inline constexpr auto kDemoFields =
-    std::tuple(&DemoRow::id, &DemoRow::name, &DemoRow::recording_sha256, &DemoRow::format, &DemoRow::status,
-               &DemoRow::frames_done, &DemoRow::frames_total, &DemoRow::report, &DemoRow::error, &DemoRow::content_kind,
-               &DemoRow::content, &DemoRow::created_at, &DemoRow::updated_at);
-
-inline constexpr const char* kJobColumns =
-    "id, kind, demo_id, state, library, skill, params, result_version, error, attempts, created_at, "
-    "updated_at, next_job, lease_owner, lease_until";
-inline constexpr auto kJobFields = std::tuple(
-    &JobRow::id, &JobRow::kind, &JobRow::demo_id, &JobRow::state, &JobRow::library, &JobRow::skill, &JobRow::params,
-    &JobRow::result_version, &JobRow::error, &JobRow::attempts, &JobRow::created_at, &JobRow::updated_at,
-    &JobRow::next_job, &JobRow::lease_owner, &JobRow::lease_until);
-
-inline constexpr const char* kVersionColumns =
-    "library, skill, number, demo_id, params, params_digest, skill_json, digest, quality, lineage, "
-    "created_at, description, tags, archived";
-inline constexpr auto kVersionFields = std::tuple(
-    &VersionRow::library, &VersionRow::skill, &VersionRow::number, &VersionRow::demo_id, &VersionRow::params,
-    &VersionRow::params_digest, &VersionRow::skill_json, &VersionRow::digest, &VersionRow::quality, &VersionRow::lineage,
-    &VersionRow::created_at, &VersionRow::description, &VersionRow::tags, &VersionRow::archived);
-
-inline constexpr const char* kLibraryColumns = "name, description, created_at";
-inline constexpr auto kLibraryFields = std::tuple(&LibraryRow::name, &LibraryRow::description, &LibraryRow::created_at);
-
-inline constexpr const char* kTokenColumns = "id, name, scope, secret_sha256, created_at, revoked_at";
-inline constexpr auto kTokenFields = std::tuple(&TokenRow::id, &TokenRow::name, &TokenRow::scope, &TokenRow::secret_sha256,
-                                                &TokenRow::created_at, &TokenRow::revoked_at);
+// A row kind: the columns selected (SQL), the fields they fill, in that order.
+template <class Row, class... Field>
+struct Table {
+  const char* columns;
+  std::tuple<Field Row::*...> fields;
+};
 
 constexpr std::size_t count_columns(std::string_view list) {
   std::size_t n = 1;
   for (char c : list) n += c == ',';
   return n;
 }
-static_assert(count_columns(kDemoColumns) == std::tuple_size_v<decltype(kDemoFields)>);
-static_assert(count_columns(kJobColumns) == std::tuple_size_v<decltype(kJobFields)>);
-static_assert(count_columns(kVersionColumns) == std::tuple_size_v<decltype(kVersionFields)>);
-static_assert(count_columns(kLibraryColumns) == std::tuple_size_v<decltype(kLibraryFields)>);
-static_assert(count_columns(kTokenColumns) == std::tuple_size_v<decltype(kTokenFields)>);
+
+inline constexpr Table kDemo{
+    "id, name, recording_sha256, format, status, frames_done, frames_total, report, error, content_kind, content, "
+    "created_at, updated_at",
+    std::tuple(&DemoRow::id, &DemoRow::name, &DemoRow::recording_sha256, &DemoRow::format, &DemoRow::status,
+               &DemoRow::frames_done, &DemoRow::frames_total, &DemoRow::report, &DemoRow::error, &DemoRow::content_kind,
+               &DemoRow::content, &DemoRow::created_at, &DemoRow::updated_at)};
+
+inline constexpr Table kJob{"id, kind, demo_id, state, library, skill, params, result_version, error, attempts, "
+                            "created_at, updated_at, next_job, lease_owner, lease_until",
+                            std::tuple(&JobRow::id, &JobRow::kind, &JobRow::demo_id, &JobRow::state, &JobRow::library,
+                                       &JobRow::skill, &JobRow::params, &JobRow::result_version, &JobRow::error,
+                                       &JobRow::attempts, &JobRow::created_at, &JobRow::updated_at, &JobRow::next_job,
+                                       &JobRow::lease_owner, &JobRow::lease_until)};
+
+inline constexpr Table kVersion{
+    "library, skill, number, demo_id, params, params_digest, skill_json, digest, quality, lineage, created_at, "
+    "description, tags, archived",
+    std::tuple(&VersionRow::library, &VersionRow::skill, &VersionRow::number, &VersionRow::demo_id, &VersionRow::params,
+               &VersionRow::params_digest, &VersionRow::skill_json, &VersionRow::digest, &VersionRow::quality,
+               &VersionRow::lineage, &VersionRow::created_at, &VersionRow::description, &VersionRow::tags,
+               &VersionRow::archived)};
+
+inline constexpr Table kLibrary{"name, description, created_at",
+                                std::tuple(&LibraryRow::name, &LibraryRow::description, &LibraryRow::created_at)};
+
+inline constexpr Table kToken{"id, name, scope, secret_sha256, created_at, revoked_at",
+                              std::tuple(&TokenRow::id, &TokenRow::name, &TokenRow::scope, &TokenRow::secret_sha256,
+                                         &TokenRow::created_at, &TokenRow::revoked_at)};
+
+template <class Row, class... Field>
+constexpr bool columns_match_fields(const Table<Row, Field...>& t) {
+  return count_columns(t.columns) == sizeof...(Field);
+}
+static_assert(columns_match_fields(kDemo) && columns_match_fields(kJob) && columns_match_fields(kVersion) &&
+              columns_match_fields(kLibrary) && columns_match_fields(kToken));
 
 // One value into a field of its type.
 inline void read_value(const SqlRows& r, int row, int col, std::int64_t& out) { out = r.integer(row, col); }
@@ -63,21 +70,21 @@ inline void read_value(const SqlRows& r, int row, int col, JobKind& out) {
   out = r.text(row, col) == "extract" ? JobKind::extract : JobKind::learn;
 }
 
-// Row `row` of a result whose columns are `fields`' list (from its first column).
+// Row `row` of a result whose columns are the table's (from its first column).
 template <class Row, class... Field>
-Row read_row(const SqlRows& r, int row, const std::tuple<Field Row::*...>& fields) {
+Row read_row(const SqlRows& r, int row, const Table<Row, Field...>& table) {
   Row out;
   int col = 0;
-  std::apply([&](auto... field) { (read_value(r, row, col++, out.*field), ...); }, fields);
+  std::apply([&](auto... field) { (read_value(r, row, col++, out.*field), ...); }, table.fields);
   return out;
 }
 
 // Every row of such a result.
 template <class Row, class... Field>
-std::vector<Row> read_rows(const SqlRows& r, const std::tuple<Field Row::*...>& fields) {
+std::vector<Row> read_rows(const SqlRows& r, const Table<Row, Field...>& table) {
   std::vector<Row> out;
   out.reserve(static_cast<std::size_t>(r.size()));
-  for (int i = 0; i < r.size(); ++i) out.push_back(read_row(r, i, fields));
+  for (int i = 0; i < r.size(); ++i) out.push_back(read_row(r, i, table));
   return out;
 }
 

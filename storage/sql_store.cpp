@@ -30,13 +30,13 @@ const char* to_string(JobKind k) { return k == JobKind::extract ? "extract" : "l
 namespace {
 
 JobRow load_job(SqlConnection& c, std::int64_t id) {
-  auto r = c.query(std::string("SELECT ") + rows::kJobColumns + " FROM jobs WHERE id = $1", {id});
+  auto r = c.query(std::string("SELECT ") + rows::kJob.columns + " FROM jobs WHERE id = $1", {id});
   if (r.empty()) throw NotFound("job " + std::to_string(id) + " does not exist");
   return rows::job(r, 0);
 }
 
 DemoRow load_demo(SqlConnection& c, std::int64_t id) {
-  auto r = c.query(std::string("SELECT ") + rows::kDemoColumns + " FROM demos WHERE id = $1", {id});
+  auto r = c.query(std::string("SELECT ") + rows::kDemo.columns + " FROM demos WHERE id = $1", {id});
   if (r.empty()) throw NotFound("demo " + std::to_string(id) + " does not exist");
   return rows::demo(r, 0);
 }
@@ -53,7 +53,7 @@ void require_lease(SqlConnection& c, const SqlDialect& d, std::int64_t job_id, c
 
 JobRow insert_learn_job(SqlConnection& c, std::int64_t demo_id, const LearnTarget& t) {
   auto r = c.query(std::string("INSERT INTO jobs (kind, demo_id, state, library, skill, params) VALUES "
-                               "('learn', $1, 'queued', $2, $3, $4) RETURNING ") + rows::kJobColumns,
+                               "('learn', $1, 'queued', $2, $3, $4) RETURNING ") + rows::kJob.columns,
                    {demo_id, t.library, t.skill, t.params});
   return rows::job(r, 0);
 }
@@ -105,12 +105,12 @@ SkillStore::CreatedDemo SqlStore::create_demo(const RecordingRow& rec, const std
   c->query("INSERT INTO recordings (sha256, size, format) VALUES ($1, $2, $3) ON CONFLICT (sha256) DO NOTHING",
            {rec.sha256, rec.size, rec.format});
   auto d = c->query(std::string("INSERT INTO demos (name, recording_sha256, format, status) VALUES ($1, $2, $3, 'queued') "
-                                "RETURNING ") + rows::kDemoColumns,
+                                "RETURNING ") + rows::kDemo.columns,
                     {name, rec.sha256, rec.format});
   CreatedDemo out;
   out.demo = rows::demo(d, 0);
   auto j = c->query(std::string("INSERT INTO jobs (kind, demo_id, state, library, skill, params) VALUES "
-                                "('extract', $1, 'queued', $2, $3, $4) RETURNING ") + rows::kJobColumns,
+                                "('extract', $1, 'queued', $2, $3, $4) RETURNING ") + rows::kJob.columns,
                     {out.demo.id, learn_field(learn, &LearnTarget::library), learn_field(learn, &LearnTarget::skill),
                      learn_field(learn, &LearnTarget::params)});
   out.job = rows::job(j, 0);
@@ -140,9 +140,9 @@ std::optional<SkillStore::CreatedDemo> SqlStore::find_upload(const RecordingRow&
 
 std::vector<DemoRow> SqlStore::demos(std::int64_t limit, std::int64_t after_id) {
   auto c = connection();
-  auto r = c->query(std::string("SELECT ") + rows::kDemoColumns + " FROM demos WHERE id > $1 ORDER BY id LIMIT $2",
+  auto r = c->query(std::string("SELECT ") + rows::kDemo.columns + " FROM demos WHERE id > $1 ORDER BY id LIMIT $2",
                     {after_id, rows::limit_of(limit)});
-  return rows::read_rows(r, rows::kDemoFields);
+  return rows::read_rows(r, rows::kDemo);
 }
 
 void SqlStore::delete_demo(std::int64_t id) {
@@ -170,7 +170,7 @@ std::optional<JobRow> SqlStore::claim_job(const Claimant& by) {
   auto r = c->query(std::string("UPDATE jobs SET state = 'running', attempts = attempts + 1, lease_owner = $1, lease_until = ") +
                         d_.now_plus_seconds(2) + ", updated_at = " + d_.now +
                         " WHERE id = (SELECT id FROM jobs WHERE state = 'queued' OR (state = 'running' AND lease_until < " +
-                        d_.now + ") ORDER BY id LIMIT 1" + d_.skip_locked + ") RETURNING " + rows::kJobColumns,
+                        d_.now + ") ORDER BY id LIMIT 1" + d_.skip_locked + ") RETURNING " + rows::kJob.columns,
                     {by.id, by.lease_seconds});
   if (r.empty()) return std::nullopt;
   JobRow job = rows::job(r, 0);
@@ -214,14 +214,14 @@ JobRow SqlStore::job(std::int64_t id) {
 std::vector<JobRow> SqlStore::jobs(const JobFilter& filter, std::int64_t limit, std::int64_t after_id) {
   auto c = connection();
   // Every filter a bound parameter; NULL matches all.
-  auto r = c->query(std::string("SELECT ") + rows::kJobColumns +
+  auto r = c->query(std::string("SELECT ") + rows::kJob.columns +
                         " FROM jobs WHERE id > $1 AND (CAST($2 AS TEXT) IS NULL OR state = $2)"
                         " AND (CAST($3 AS TEXT) IS NULL OR kind = $3) AND (CAST($4 AS BIGINT) IS NULL OR demo_id = $4)"
                         " ORDER BY id LIMIT $5",
                     {after_id, filter.state ? SqlArg(to_string(*filter.state)) : SqlArg(std::nullopt),
                      filter.kind ? SqlArg(to_string(*filter.kind)) : SqlArg(std::nullopt), filter.demo_id,
                      rows::limit_of(limit)});
-  return rows::read_rows(r, rows::kJobFields);
+  return rows::read_rows(r, rows::kJob);
 }
 
 JobRow SqlStore::enqueue_learn(std::int64_t demo_id, const LearnTarget& target) {
@@ -276,7 +276,7 @@ JobRow SqlStore::cancel_job(std::int64_t job_id, const std::string& error_json) 
   const JobRow job = load_job(*c, job_id);  // NotFound
   // Only while queued: the same row claim_job updates, in one statement, so one of them wins.
   auto r = c->query(std::string("UPDATE jobs SET state = 'failed', error = $1, updated_at = ") + d_.now +
-                        " WHERE id = $2 AND state = 'queued' RETURNING " + rows::kJobColumns,
+                        " WHERE id = $2 AND state = 'queued' RETURNING " + rows::kJob.columns,
                     {error_json, job_id});
   if (r.empty())
     throw Conflict("job " + std::to_string(job_id) + " is " + to_string(job.state) +
@@ -318,7 +318,7 @@ VersionRow SqlStore::finish_learning(const Claimant& by, std::int64_t job_id, co
   c->query(std::string("UPDATE jobs SET state = 'done', result_version = $1, error = NULL, lease_until = NULL, updated_at = ") +
                d_.now + " WHERE id = $2",
            {number, job_id});
-  auto r = c->query(std::string("SELECT ") + rows::kVersionColumns +
+  auto r = c->query(std::string("SELECT ") + rows::kVersion.columns +
                         " FROM versions WHERE library = $1 AND skill = $2 AND number = $3",
                     {lib, skill, number});
   VersionRow out = rows::version(r, 0);

@@ -27,11 +27,11 @@ struct SqlDialect {
     const char* name;     // text that sorts and compares bytewise (listings page alike)
   } types;
   std::vector<std::vector<const char*>> migrations;
-  // Where the schema version is kept: run first in the migrating transaction, read, and set
-  // (the number follows the text).
-  const char* version_prologue;
+  // Where the schema version is kept: read, and set (the number follows the text); the
+  // prologue runs first in the migrating transaction.
   const char* version_read;
   const char* version_set;
+  const char* version_prologue = "";
 
   // Now, as SQL, in the text form every timestamp has (ISO 8601, UTC, milliseconds) ({now} in the
   // schema), and now + the seconds parameter $n holds, in the same form.
@@ -40,16 +40,16 @@ struct SqlDialect {
   // BEGIN for a transaction that writes, and for one that only reads but reads one snapshot.
   const char* begin_write;
   const char* begin_snapshot;
-  // After a SELECT of rows the transaction goes on to change: "" where a write transaction holds
-  // the whole database; " FOR UPDATE" where rows are locked one by one.
-  const char* lock_rows;
-  // After the SELECT that picks the job to claim: instances polling one queue skip each other's.
-  const char* skip_locked;
-  // Whether several servers share the database: then a running job is its holder's until its
-  // lease runs out; else (SQLite: one server per data folder) a job running at start was interrupted.
-  bool shared;
   const char* token_order;     // the order tokens were issued in
   const char* database_bytes;  // SQL: the database's size in bytes
+  // After a SELECT of rows the transaction goes on to change: " FOR UPDATE" where rows are locked
+  // one by one; none where a write transaction holds the whole database.
+  const char* lock_rows = "";
+  // After the SELECT that picks the job to claim: instances polling one queue skip each other's.
+  const char* skip_locked = "";
+  // Whether several servers share the database: then a running job is its holder's until its
+  // lease runs out; else (SQLite: one server per data folder) a job running at start was interrupted.
+  bool shared = false;
 };
 
 // Answers resolve_version gave, kept between calls until what they resolve to may have changed

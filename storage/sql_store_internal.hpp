@@ -26,9 +26,9 @@ class SqlStore::Lease {
 
 namespace rows {
 
-inline DemoRow demo(const SqlRows& r, int i) { return read_row(r, i, kDemoFields); }
-inline JobRow job(const SqlRows& r, int i) { return read_row(r, i, kJobFields); }
-inline VersionRow version(const SqlRows& r, int i) { return read_row(r, i, kVersionFields); }
+inline DemoRow demo(const SqlRows& r, int i) { return read_row(r, i, kDemo); }
+inline JobRow job(const SqlRows& r, int i) { return read_row(r, i, kJob); }
+inline VersionRow version(const SqlRows& r, int i) { return read_row(r, i, kVersion); }
 
 // A listing's limit as a parameter: -1 (all) as the largest LIMIT both dialects take.
 inline std::int64_t limit_of(std::int64_t limit) { return limit < 0 ? INT64_MAX : limit; }

@@ -60,27 +60,27 @@ LibraryRow SqlStore::create_library(const std::string& name, const std::string& 
   auto c = connection();
   // ON CONFLICT: two instances creating one library at once; one creates it, the other is told.
   auto r = c->query(std::string("INSERT INTO libraries (name, description) VALUES ($1, $2) ON CONFLICT DO NOTHING "
-                                "RETURNING ") + rows::kLibraryColumns,
+                                "RETURNING ") + rows::kLibrary.columns,
                     {name, description});
   if (r.empty()) throw Conflict("library '" + name + "' already exists");
-  return rows::read_row(r, 0, rows::kLibraryFields);
+  return rows::read_row(r, 0, rows::kLibrary);
 }
 
 std::vector<LibraryRow> SqlStore::libraries(const Page& page, const std::string& prefix) {
   auto c = connection();
   // The prefix by substr, not LIKE: '%' and '_' in a name are data.
-  auto r = c->query(std::string("SELECT ") + rows::kLibraryColumns +
+  auto r = c->query(std::string("SELECT ") + rows::kLibrary.columns +
                         " FROM libraries WHERE name > $1 AND substr(name, 1, length(CAST($2 AS TEXT))) = $2 "
                         "ORDER BY name LIMIT $3",
                     {page.after, prefix, rows::limit_of(page.limit)});
-  return rows::read_rows(r, rows::kLibraryFields);
+  return rows::read_rows(r, rows::kLibrary);
 }
 
 LibraryRow SqlStore::library(const std::string& name) {
   auto c = connection();
-  auto r = c->query(std::string("SELECT ") + rows::kLibraryColumns + " FROM libraries WHERE name = $1", {name});
+  auto r = c->query(std::string("SELECT ") + rows::kLibrary.columns + " FROM libraries WHERE name = $1", {name});
   if (r.empty()) throw NotFound("library '" + name + "' does not exist");
-  return rows::read_row(r, 0, rows::kLibraryFields);
+  return rows::read_row(r, 0, rows::kLibrary);
 }
 
 void SqlStore::delete_library(const std::string& name) {
@@ -145,16 +145,16 @@ std::vector<VersionRow> SqlStore::versions(const std::string& library, const std
   require_library(*c, library);
   load_skill(*c, library, skill);
   const std::int64_t after = page.after.empty() ? 0 : static_cast<std::int64_t>(std::stoll(page.after));
-  auto r = c->query(std::string("SELECT ") + rows::kVersionColumns +
+  auto r = c->query(std::string("SELECT ") + rows::kVersion.columns +
                         " FROM versions WHERE library = $1 AND skill = $2 AND number > $3 ORDER BY number LIMIT $4",
                     {library, skill, after, rows::limit_of(page.limit)});
   tx.commit();
-  return rows::read_rows(r, rows::kVersionFields);
+  return rows::read_rows(r, rows::kVersion);
 }
 
 VersionRow SqlStore::version(const std::string& library, const std::string& skill, std::int64_t n) {
   auto c = connection();
-  auto r = c->query(std::string("SELECT ") + rows::kVersionColumns +
+  auto r = c->query(std::string("SELECT ") + rows::kVersion.columns +
                         " FROM versions WHERE library = $1 AND skill = $2 AND number = $3",
                     {library, skill, n});
   if (!r.empty()) return rows::version(r, 0);
@@ -221,7 +221,7 @@ void SqlStore::update_version(const std::string& library, const std::string& ski
 std::optional<VersionRow> SqlStore::find_version(const std::string& library, const std::string& skill,
                                                  std::int64_t demo_id, const std::string& params_digest) {
   auto c = connection();
-  auto r = c->query(std::string("SELECT ") + rows::kVersionColumns +
+  auto r = c->query(std::string("SELECT ") + rows::kVersion.columns +
                         " FROM versions WHERE library = $1 AND skill = $2 AND demo_id = $3 AND params_digest = $4",
                     {library, skill, demo_id, params_digest});
   if (r.empty()) return std::nullopt;
@@ -304,16 +304,16 @@ SkillStore::LibraryExport SqlStore::export_library(const std::string& name) {
   auto c = connection();
   SqlTransaction tx(*c, d_.begin_snapshot);
   LibraryExport out;
-  auto lib = c->query(std::string("SELECT ") + rows::kLibraryColumns + " FROM libraries WHERE name = $1", {name});
+  auto lib = c->query(std::string("SELECT ") + rows::kLibrary.columns + " FROM libraries WHERE name = $1", {name});
   if (lib.empty()) throw NotFound("library '" + name + "' does not exist");
-  out.library = rows::read_row(lib, 0, rows::kLibraryFields);
+  out.library = rows::read_row(lib, 0, rows::kLibrary);
   auto names = c->query("SELECT name FROM skills WHERE library = $1 ORDER BY name", {name});
   for (int i = 0; i < names.size(); ++i) {
     const std::string s = names.text(i, 0);
-    auto vs = c->query(std::string("SELECT ") + rows::kVersionColumns +
+    auto vs = c->query(std::string("SELECT ") + rows::kVersion.columns +
                            " FROM versions WHERE library = $1 AND skill = $2 ORDER BY number",
                        {name, s});
-    out.skills.push_back({load_skill(*c, name, s), rows::read_rows(vs, rows::kVersionFields)});
+    out.skills.push_back({load_skill(*c, name, s), rows::read_rows(vs, rows::kVersion)});
   }
   tx.commit();
   return out;

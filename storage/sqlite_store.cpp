@@ -11,7 +11,6 @@ const SqlDialect kSqlite{
     .types = {.id = "INTEGER PRIMARY KEY AUTOINCREMENT", .integer = "INTEGER", .name = "TEXT"},
     .migrations = {{schema::kLibrary}, {schema::kDefaultAlias}, {schema::kVersionNotes}, {schema::kLeases},
                    {schema::kTokens}, {schema::kArchived}, {schema::kWorkerKills}},
-    .version_prologue = "",
     .version_read = "PRAGMA user_version",
     .version_set = "PRAGMA user_version = ",
     .now = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')",
@@ -19,13 +18,10 @@ const SqlDialect kSqlite{
       return "strftime('%Y-%m-%dT%H:%M:%fZ', 'now', printf('+%.3f seconds', $" + std::to_string(n) + "))";
     },
     // IMMEDIATE: the write lock taken up front, so busy_timeout applies (a deferred transaction
-    // that reads first and then writes may fail at once instead); it holds the whole database, so
-    // no row needs locking.
+    // that reads first and then writes may fail at once instead). It holds the whole database, so
+    // no row is locked on its own; and one server has the data folder, so none shares the database.
     .begin_write = "BEGIN IMMEDIATE",
     .begin_snapshot = "BEGIN",
-    .lock_rows = "",
-    .skip_locked = "",
-    .shared = false,
     .token_order = "rowid",
     .database_bytes = "SELECT page_count * page_size FROM pragma_page_count(), pragma_page_size()",
 };
