@@ -136,6 +136,24 @@ TEST(SqliteStorage, MigratesAndRefusesANewerDatabase) {
   }
 }
 
+// Both dialects write parameters $1..$n (storage/sql.hpp); SQLite binds each by its number, so
+// the order they appear in does not matter, and any other form is refused before it runs.
+TEST(SqliteStorage, ParametersAreBoundByTheirNumber) {
+  TempDir dir;
+  Database db(dir.db());
+  const SqlRows r = db.query("SELECT $2, $1, $2 || $1, $3 IS NULL, $4 * 2", {7, "x", std::nullopt, 0.25});
+  ASSERT_EQ(r.size(), 1);
+  EXPECT_EQ(r.text(0, 0), "x");
+  EXPECT_EQ(r.integer(0, 1), 7);
+  EXPECT_EQ(r.text(0, 2), "x7");
+  EXPECT_EQ(r.integer(0, 3), 1);
+  EXPECT_EQ(r.text(0, 4), "0.5");
+  EXPECT_THROW(db.query("SELECT ?", {1}), SqliteError);         // not $n
+  EXPECT_THROW(db.query("SELECT $1, $3", {1, 2}), SqliteError);  // a number missing
+  EXPECT_THROW(db.query("SELECT $1, $2", {1}), SqliteError);     // a value missing
+  EXPECT_THROW(r.integer(0, 0), StoreError);                     // "x" is no integer
+}
+
 TEST_P(Storage, DemoJobLifecycleAndRequeue) {
   SkillStore& s = store();
   auto created = s.create_demo(recording("aa"), "first", std::nullopt);
