@@ -108,7 +108,7 @@ PGresult* PgConnection::run_once_more_if_dropped(std::string_view sql, Run run, 
 }
 
 // Every statement is prepared on its connection the first time it runs there (PostgreSQL then
-// parses and plans it once per session, as SQLite's prepare_cached does), under a name of its own.
+// parses and plans it once per session, as Database::query does for SQLite), under a name of its own.
 SqlRows PgConnection::query(std::string_view sql, std::initializer_list<SqlArg> args) {
   std::vector<std::string> texts;  // the values as text (PostgreSQL casts them to the columns' types)
   std::vector<const char*> values;

@@ -66,11 +66,11 @@ const SqlDialect kPostgres{
 PgStore::PgStore(const std::string& url, int connections)
     : SqlStore(kPostgres, [url] { return std::make_unique<PgConnection>(url); }, connections) {
   auto resolutions = std::make_unique<PgResolutions>(url);  // after the migration that adds its triggers
-  resolutions_ = resolutions.get();
+  listener_ = resolutions.get();
   keep_resolutions(std::move(resolutions));
 }
 
-bool PgStore::hears_changes() { return resolutions_->listening(); }
+bool PgStore::hears_changes() { return listener_->listening(); }
 
 int latest_postgres_schema_version() { return static_cast<int>(kPostgres.migrations.size()); }
 

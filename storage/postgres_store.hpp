@@ -21,7 +21,7 @@ class PgStore final : public SqlStore {
   bool hears_changes();
 
  private:
-  PgResolutions* resolutions_;  // owned by SqlStore
+  PgResolutions* listener_;  // what SqlStore keeps its resolutions in
 };
 
 // The schema version a database this build creates is at (its table schema_version).

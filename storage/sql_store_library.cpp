@@ -1,5 +1,4 @@
 // SqlStore: libraries, skills, versions, aliases, tags, export and import.
-#include "storage/library_rules.hpp"
 #include "storage/sql_store.hpp"
 #include "storage/sql_store_internal.hpp"
 
@@ -31,6 +30,21 @@ SkillRow load_skill(SqlConnection& c, const std::string& lib, const std::string&
   auto tg = c.query("SELECT key, value FROM tags WHERE library = $1 AND skill = $2 ORDER BY key", {lib, name});
   for (int i = 0; i < tg.size(); ++i) s.tags[tg.text(i, 0)] = tg.text(i, 1);
   return s;
+}
+
+// The refusals of the library's rules.
+std::string archived_version(const std::string& lib, const std::string& skill, std::int64_t n) {
+  return "version " + std::to_string(n) + " of '" + lib + "/" + skill + "' is archived: no alias may point at it (unarchive it first)";
+}
+
+std::string aliased_version(const std::string& lib, const std::string& skill, std::int64_t n, const std::string& alias) {
+  return "alias '" + alias + "' of '" + lib + "/" + skill + "' points at version " + std::to_string(n) +
+         ": move or delete it before archiving the version";
+}
+
+std::string skill_being_learned(const std::string& lib, const std::string& skill, std::int64_t job) {
+  return "job " + std::to_string(job) + " is learning a version of '" + lib + "/" + skill +
+         "': cancel it or let it finish before deleting the skill";
 }
 
 // Something of LIB/SKILL was not found: says whether it is the library, the skill, or `what`.
