@@ -18,14 +18,14 @@
 namespace mimic::storage {
 
 struct SqlDialect {
-  // The schema's words for what the shared migration steps write as {id}, {integer} and {name}
-  // (storage/migrations.hpp), and the dialect's own history of migrations: version i is made by
-  // migrations[i - 1], a list of steps.
+  // The schema's words for what the shared migration steps (storage/migrations.hpp) write as
+  // {id}, {integer} and {name}.
   struct Types {
     const char* id;       // an integer key the database assigns
     const char* integer;  // 64-bit
     const char* name;     // text that sorts and compares bytewise (listings page alike)
   } types;
+  // The dialect's own history of schema versions: version i is made by the steps migrations[i - 1].
   std::vector<std::vector<const char*>> migrations;
   // Where the schema version is kept: read, and set (the number follows the text); the
   // prologue runs first in the migrating transaction.
