@@ -21,7 +21,7 @@ const SqlDialect kSqlite{
     // that reads first and then writes may fail at once instead). It holds the whole database, so
     // no row is locked on its own; and one server has the data folder, so none shares the database.
     .begin_write = "BEGIN IMMEDIATE",
-    .begin_snapshot = "BEGIN",  // deferred: in WAL mode the snapshot of its first read, and no lock
+    .begin_snapshot = "BEGIN",  // deferred: in WAL mode the snapshot of its first read, blocking no writer
     .token_order = "rowid",
     .database_bytes = "SELECT page_count * page_size FROM pragma_page_count(), pragma_page_size()",
 };
