@@ -7,6 +7,12 @@ mimic_export_headers(bench_dmp tests/support)
 target_link_libraries(bench_dmp PRIVATE mimic_features benchmark::benchmark)
 mimic_warnings(bench_dmp)
 
+# bench_plan: a trajectory within the Panda's limits (plan/, robot/), the server's hot path.
+add_executable(bench_plan plan_bench.cpp)
+target_link_libraries(bench_plan PRIVATE mimic_plan benchmark::benchmark)
+target_compile_definitions(bench_plan PRIVATE MIMIC_EXAMPLE_CSV="${MIMIC_ROOT}/examples/pick-and-place.csv")
+mimic_warnings(bench_plan)
+
 # http_load: the loopback load generator used by bench/trajectory_load.sh.
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)

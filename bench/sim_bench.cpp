@@ -17,6 +17,7 @@ namespace {
 
 using namespace mimic;
 using namespace mimic::sim;
+using namespace mimic::robot;
 
 JointVector ready() {
   constexpr double pi = std::numbers::pi;

@@ -124,10 +124,11 @@ class Writer {
     begin_ = p_ = scratch.get();
   }
   ~Writer() { out_.assign(begin_, static_cast<std::size_t>(p_ - begin_)); }
-  void text(const char* s) {
-    const std::size_t n = std::strlen(s);
-    std::memcpy(p_, s, n);
-    p_ += n;
+  void text(const char* s) { text(std::string_view(s)); }
+  void text(std::string_view s) {
+    if (s.empty()) return;  // (an empty view's data() may be null, which memcpy must not get)
+    std::memcpy(p_, s.data(), s.size());
+    p_ += s.size();
   }
   void ch(char c) { *p_++ = c; }
   void number(double v, NumberFormat f) { p_ = put_number(p_, v, f); }
@@ -162,13 +163,14 @@ void append_number(std::string& out, double v, NumberFormat f) {
   out.append(buf, put_number(buf, v, f));
 }
 
-void write_trajectory_json(const Trajectory& t, std::string& out, NumberFormat f) {
+void write_trajectory_json(const Trajectory& t, std::string& out, NumberFormat f, std::string_view members) {
   constexpr std::size_t kPerSample = 18 * (kMaxNumberChars + 1) + 16;
-  Writer w(out, 512 + t.samples.size() * kPerSample);
+  Writer w(out, 512 + members.size() + t.samples.size() * kPerSample);
   w.text("{\"kind\":\"trajectory\",\"schema_version\":1,\"reached_goal\":");
   w.text(t.reached_goal ? "true" : "false");
   w.text(",\"goal_distance\":");
   w.number(t.goal_distance, NumberFormat::full());
+  w.text(members);
   column(w, "t", t, 1, f, [](const TrajectorySample& s, int) { return s.t; });
   column(w, "position", t, 3, f, [](const TrajectorySample& s, int c) { return s.position[c]; });
   column(w, "velocity", t, 3, f, [](const TrajectorySample& s, int c) { return s.velocity[c]; });

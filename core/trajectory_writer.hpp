@@ -5,6 +5,7 @@
 // double) or with a fixed number of decimals (trailing zeros dropped): 9 decimals resolve a
 // nanometre, a nano-radian and a nanosecond, and take a fraction of the time and space.
 #include <string>
+#include <string_view>
 
 #include "core/trajectory.hpp"
 
@@ -16,7 +17,9 @@ struct NumberFormat {
   static NumberFormat fixed(int d) { return {d}; }
 };
 
-void write_trajectory_json(const Trajectory& t, std::string& out, NumberFormat f = NumberFormat::full());
+// `members`: more of the document's members, written after goal_distance (",\"limits\":...").
+void write_trajectory_json(const Trajectory& t, std::string& out, NumberFormat f = NumberFormat::full(),
+                           std::string_view members = {});
 void write_trajectory_csv(const Trajectory& t, std::string& out, NumberFormat f = NumberFormat::full());
 // One number, appended (exposed for tests).
 void append_number(std::string& out, double v, NumberFormat f);

@@ -936,11 +936,17 @@ paths:
         - {name: max_overtime, in: query, description: "Settling past tau, in units of tau.", schema: {type: number, minimum: 0, maximum: 2, default: 0.1}}
         - {name: start_time, in: query, description: "Seconds into the movement where the rollout begins (ROS dmp's t_0): the phase, forcing and gripper schedule start there, from start and start_velocity (the robot's state then); sample times run from it. Below the duration.", schema: {type: number, minimum: 0, maximum: 3600, default: 0}}
         - {name: segment, in: query, description: "Seconds of trajectory from start_time (ROS dmp's seg_length); default to the end.", schema: {type: number, minimum: 0.0001, maximum: 3600}}
-        - {name: format, in: query, schema: {enum: [json, csv, msgpack, svg]}, description: "Or the Accept header. svg: the paper's Fig. 5, X, Y, Z, yaw, pitch, roll and gripper over time beside the demonstration the version learned from, and its thumb-index distance."}
+        - {name: format, in: query, schema: {enum: [json, csv, msgpack, svg]}, description: "Or the Accept header. svg: the paper's Fig. 5, X, Y, Z, yaw, pitch, roll and gripper over time beside the demonstration the version learned from, and its thumb-index distance (not with space=joint)."}
         - name: precision
           in: query
           schema: {oneOf: [{const: full}, {type: integer, minimum: 0, maximum: 15}], default: 9}
           description: "Decimals of every number in JSON and CSV (trailing zeros dropped); 9 resolves a nanometre. full: the shortest form that reads back to the same double."
+        - name: limits
+          in: query
+          schema: {enum: [panda, none], default: panda}
+          description: "panda: the trajectory is within the Panda's limits (joint position, velocity, acceleration, jerk, torque, torque rate; the tool's Cartesian velocity, acceleration and jerk; reach along the path), time-scaled where the duration asked for would break one, and the reply says how (time_scaling, feasibility). none: the raw DMP rollout, unchecked (robots Mimic does not describe). docs/robot.md."
+        - {name: time_scaling, in: query, schema: {enum: ["on", "off"], default: "on"}, description: "off: a trajectory past a rate limit is not slowed but refused, 422 limit_exceeded naming the limit, its peak and the factor that would fit."}
+        - {name: space, in: query, schema: {enum: [cartesian, joint], default: cartesian}, description: "joint: the arm's joint positions, velocities and accelerations along the trajectory, shaped as a ROS JointTrajectory (joint_trajectory.schema.json; json, csv or msgpack); 422 unreachable naming the first time out of reach."}
       responses:
         "200":
           description: The trajectory.
@@ -948,10 +954,13 @@ paths:
             X-Mimic-Skill-Version: {schema: {type: integer}}
             X-Mimic-Skill-Digest: {schema: {type: string}}
             X-Mimic-Goal-Distance: {description: "Metres from the last position to the goal.", schema: {type: string}}
+            X-Mimic-Time-Scale: {description: "Within the robot's limits: how much slower than asked the trajectory runs (1: as asked).", schema: {type: string}}
+            X-Mimic-Binding-Limit: {description: "The limit that set the time scale, when it is above 1.", schema: {type: string}}
+            X-Mimic-Within-Limits: {description: "true when the trajectory is within every limit of the robot.", schema: {type: string}}
             ETag: {$ref: "#/components/headers/ETag"}
             Cache-Control: {$ref: "#/components/headers/CacheControl"}
           content:
-            application/json: {schema: {$ref: "trajectory.schema.json"}}
+            application/json: {schema: {oneOf: [{$ref: "trajectory.schema.json"}, {$ref: "joint_trajectory.schema.json"}]}}
             text/csv: {schema: {type: string}}
             application/msgpack: {schema: {type: string, contentEncoding: binary}}
             image/svg+xml: {schema: {type: string}}
@@ -980,6 +989,8 @@ paths:
                 version: {type: integer, minimum: 1}
                 alias: {type: string}
                 precision: {oneOf: [{const: full}, {type: integer, minimum: 0, maximum: 15}], default: 9}
+                limits: {enum: [panda, none], default: panda, description: "As the GET route's limits, for every request."}
+                time_scaling: {enum: ["on", "off"], default: "on", description: "As the GET route's time_scaling, for every request."}
       responses:
         "200":
           description: One trajectory per request, in order.

@@ -46,7 +46,7 @@ add_library(mimic_server
   ${OPENAPI_CPP}
   ${WEB_ASSETS_CPP})
 mimic_export_headers(mimic_server server)
-target_link_libraries(mimic_server PUBLIC mimic_features mimic_extract mimic_storage mimic_imageio Boost::headers OpenSSL::Crypto Threads::Threads)
+target_link_libraries(mimic_server PUBLIC mimic_features mimic_plan mimic_extract mimic_storage mimic_imageio Boost::headers OpenSSL::Crypto Threads::Threads)
 mimic_warnings(mimic_server)
 
 add_subdirectory(grpc)

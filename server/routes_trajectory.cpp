@@ -11,6 +11,8 @@
 #include "core/trajectory_writer.hpp"
 #include "learn/dmp/rollout.hpp"
 #include "learn/features/demonstration_from.hpp"
+#include "plan/joint_trajectory.hpp"
+#include "plan/limits_json.hpp"
 #include "server/app.hpp"
 #include "server/caching.hpp"
 #include "server/negotiation.hpp"
@@ -108,10 +110,25 @@ RolloutRequest request_from_json(const Json& j, const std::string& path) {
   return req;
 }
 
-Trajectory run(const App& app, const SkillModel& model, RolloutRequest req) {
+// The rollout within the robot's limits; a refusal as the 422 that names the limit and its peak
+// (limit_exceeded) or the first time the path is out of reach (unreachable).
+plan::PlannedTrajectory run(const App& app, const SkillModel& model, RolloutRequest req, const plan::PlanOptions& options) {
   req.max_samples = app.config().max_trajectory_samples;
   check_size(app, req, model);
-  return rollout(model, req);
+  try {
+    return plan::plan_trajectory(model, req, served_robot(), options);
+  } catch (const robot::LimitError& e) {
+    throw ApiError(http::status::unprocessable_entity,
+                   e.kind() == robot::LimitError::Kind::unreachable ? "unreachable" : "limit_exceeded", e.what(), e.field());
+  }
+}
+
+plan::PlanOptions plan_options_of(const QueryReader& q) {
+  try {
+    return plan::plan_options(q.text("limits"), q.text("time_scaling"), served_robot());
+  } catch (const InputError& e) {
+    throw ApiError(http::status::bad_request, "invalid_parameter", e.reason(), e.field());
+  }
 }
 
 // precision=full (every double exactly) or a number of decimals, 0 to 15 (default 9: nm, nrad).
@@ -122,7 +139,12 @@ NumberFormat precision_of(const QueryReader& q) {
   return NumberFormat::fixed(static_cast<int>(*q.integer("precision", 0, 15)));
 }
 
-std::string format_of(const Request& r) {
+std::string format_of(const Request& r, bool joint_space) {
+  if (joint_space) {  // joint positions: JSON (and its msgpack) or CSV; no figure
+    const auto f = QueryReader(r).text("format");
+    if (f && *f != "json" && *f != "csv" && *f != "msgpack")
+      throw ApiError(http::status::bad_request, "invalid_parameter", "with space=joint, format must be json, csv or msgpack", "format");
+  }
   if (auto f = QueryReader(r).text("format")) {
     if (*f != "json" && *f != "csv" && *f != "msgpack" && *f != "svg")
       throw ApiError(http::status::bad_request, "invalid_parameter", "format must be json, csv, msgpack or svg", "format");
@@ -139,8 +161,7 @@ std::string format_of(const Request& r) {
 // demonstration the version learned from (as it learned it: a hand track mean-filtered with the
 // version's window, with its thumb-index distance), on the trajectory's time axis by phase.
 // Without a demo (an imported version) the trajectory alone.
-std::string trajectory_figure(App& app, const Request& r, const Resolved& skill, const RolloutRequest& req,
-                              const Trajectory& traj) {
+std::string trajectory_figure(App& app, const Request& r, const Resolved& skill, double duration, const Trajectory& traj) {
   const storage::VersionRow row = app.store().version(r.param("lib"), r.param("skill"), skill.version);
   std::optional<DemoOverlay> demo;
   if (row.demo_id) {
@@ -152,7 +173,7 @@ std::string trajectory_figure(App& app, const Request& r, const Resolved& skill,
       } else {
         demo = demo_overlay(demonstration_from_json(content));
       }
-      fit_to_duration(*demo, req.duration.value_or(skill.model->skill().tau), "demo");
+      fit_to_duration(*demo, duration, "demo");
     }
   }
   const std::string title = r.param("lib") + "/" + r.param("skill") + " version " + std::to_string(skill.version);
@@ -160,52 +181,92 @@ std::string trajectory_figure(App& app, const Request& r, const Resolved& skill,
                        demo ? &*demo : nullptr);
 }
 
+bool joint_space_of(const QueryReader& q) {
+  const auto space = q.text("space");
+  if (space && *space != "cartesian" && *space != "joint")
+    throw ApiError(http::status::bad_request, "invalid_parameter", "space must be cartesian (the default) or joint", "space");
+  return space && *space == "joint";
+}
+
 }  // namespace
+
+const robot::Robot& served_robot() { return robot::Robot::panda(); }
 
 PreparedTrajectory prepare_trajectory(App& app, const Request& r) {
   QueryReader q(r);
   const RolloutRequest req = request_from_query(r);
+  const plan::PlanOptions plan = plan_options_of(q);
+  const bool joint_space = joint_space_of(q);
   const Resolved skill = resolve(app, r.param("lib"), r.param("skill"), q.integer("version", 1, INT64_MAX), q.text("alias"));
   for (const auto& [key, value] : r.query) {
     static const std::set<std::string> known = {"start", "goal", "start_velocity", "start_orientation", "goal_orientation", "duration", "tau", "dt",
                                                 "goal_tolerance", "continue_past_tau", "max_overtime", "start_time", "segment",
-                                                "format", "version", "alias", "precision"};
+                                                "format", "version", "alias", "precision", "limits", "time_scaling", "space"};
     if (!known.count(key))
       throw ApiError(http::status::bad_request, "invalid_parameter", "unknown query parameter '" + key + "'", key);
   }
-  return {req, skill.version, skill.digest, skill.model};
+  return {req, plan, joint_space, skill.version, skill.digest, skill.model};
 }
 
-Trajectory roll_out(const App& app, const PreparedTrajectory& p) { return run(app, *p.model, p.request); }
+plan::PlannedTrajectory roll_out(const App& app, const PreparedTrajectory& p) { return run(app, *p.model, p.request, p.plan); }
 
 void add_trajectory_routes(Router& router, App& app) {
   router.add(http::verb::get, "/v1/libraries/{lib}/skills/{skill}/trajectory", [&app](Request& r) {
     QueryReader q(r);
-    const std::string format = format_of(r);
+    const std::string format = format_of(r, joint_space_of(q));
     const PreparedTrajectory prepared = prepare_trajectory(app, r);
     const Resolved skill{prepared.version, prepared.digest, prepared.model};
-    const RolloutRequest& req = prepared.request;
     const NumberFormat precision = precision_of(q);
     // The same build, digest, format and query give the same bytes: a matching If-None-Match
     // needs no rollout.
     const std::string etag = entity_tag({build_info().version, skill.digest, format, canonical_query(r)});
     const bool by_accept = !q.has("format");
     if (auto unchanged = not_modified(r, etag, by_accept)) return *unchanged;
-    const Trajectory traj = roll_out(app, prepared);
+    const plan::PlannedTrajectory planned = roll_out(app, prepared);
+    const Trajectory& traj = planned.limited.trajectory;
     Response res;
     set_cache_headers(res, etag, by_accept);
-    if (format == "csv") {
+    std::string members;
+    plan::append_limits_members(members, served_robot(), planned);
+    if (prepared.joint_space) {
+      plan::JointTrajectory joints;
+      try {
+        joints = plan::joint_trajectory(served_robot(), planned);
+      } catch (const robot::LimitError& e) {
+        throw ApiError(http::status::unprocessable_entity, "unreachable", e.what(), e.field());
+      }
+      if (format == "csv") {
+        res.content_type = "text/csv";
+        plan::write_joint_trajectory_csv(joints, res.body, precision);
+      } else {
+        plan::write_joint_trajectory_json(joints, members, res.body, precision);
+        if (format == "msgpack") {
+          res.content_type = "application/msgpack";
+          const auto bytes = Json::to_msgpack(Json::parse(res.body));
+          res.body.assign(bytes.begin(), bytes.end());
+        }
+      }
+    } else if (format == "csv") {
       res.content_type = "text/csv";
       write_trajectory_csv(traj, res.body, precision);
     } else if (format == "msgpack") {
       res.content_type = "application/msgpack";
-      const auto bytes = Json::to_msgpack(to_json(traj));
+      Json doc = to_json(traj);
+      doc.update(Json::parse("{" + members.substr(1) + "}"));
+      const auto bytes = Json::to_msgpack(doc);
       res.body.assign(bytes.begin(), bytes.end());
     } else if (format == "svg") {
       res.content_type = "image/svg+xml";
-      res.body = trajectory_figure(app, r, skill, req, traj);
+      res.body = trajectory_figure(app, r, skill, planned.requested_duration * planned.limited.scale.factor, traj);
     } else {
-      write_trajectory_json(traj, res.body, precision);
+      write_trajectory_json(traj, res.body, precision, members);
+    }
+    if (planned.limits_applied) {  // CSV has no other place for them
+      std::string factor;
+      append_number(factor, planned.limited.scale.factor, NumberFormat::fixed(6));
+      res.headers["X-Mimic-Time-Scale"] = factor;
+      if (planned.limited.scale.binding) res.headers["X-Mimic-Binding-Limit"] = robot::limit_name(*planned.limited.scale.binding);
+      res.headers["X-Mimic-Within-Limits"] = planned.limited.feasibility.within_limits() ? "true" : "false";
     }
     res.headers["X-Mimic-Skill-Version"] = std::to_string(skill.version);
     res.headers["X-Mimic-Skill-Digest"] = skill.digest;
@@ -243,19 +304,35 @@ void add_trajectory_routes(Router& router, App& app) {
       else
         throw ApiError(http::status::bad_request, "invalid_field", "precision must be \"full\" or 0 to 15 decimals", "precision");
     }
+    plan::PlanOptions options;
+    try {
+      const auto text_field = [&](const char* name) -> std::optional<std::string> {
+        if (!body.contains(name)) return std::nullopt;
+        if (!body[name].is_string()) throw InputError(name, "must be a string");
+        return body[name].get<std::string>();
+      };
+      options = plan::plan_options(text_field("limits"), text_field("time_scaling"), served_robot());
+    } catch (const InputError& e) {
+      throw ApiError(http::status::bad_request, "invalid_field", e.reason(), e.field());
+    }
     const Resolved skill = resolve(app, r.param("lib"), r.param("skill"), version, alias);
     std::vector<RolloutRequest> requests;
     for (std::size_t i = 0; i < list.size(); ++i) requests.push_back(request_from_json(list[i], "requests[" + std::to_string(i) + "]"));
     std::string out = "{\"version\":" + std::to_string(skill.version) + ",\"digest\":\"" + skill.digest + "\",\"trajectories\":[";
-    std::string one;
+    std::string one, members;
     for (std::size_t i = 0; i < requests.size(); ++i) {
-      Trajectory traj;
+      plan::PlannedTrajectory planned;
+      const std::string at = "requests[" + std::to_string(i) + "]";
       try {
-        traj = run(app, *skill.model, requests[i]);
+        planned = run(app, *skill.model, requests[i], options);
       } catch (const InputError& e) {
-        throw InputError("requests[" + std::to_string(i) + "]." + e.field(), e.reason());
+        throw InputError(at + "." + e.field(), e.reason());
+      } catch (const ApiError& e) {
+        throw ApiError(e.status(), e.code(), at + ": " + e.what(), e.field().empty() ? at : at + "." + e.field());
       }
-      write_trajectory_json(traj, one, precision);
+      members.clear();
+      plan::append_limits_members(members, served_robot(), planned);
+      write_trajectory_json(planned.limited.trajectory, one, precision, members);
       one.pop_back();  // the newline
       if (i) out += ',';
       out += one;

@@ -5,10 +5,12 @@
 #include <limits>
 
 #include "core/error.hpp"
-#include "sim/inverse_kinematics.hpp"
+#include "robot/limited_trajectory.hpp"
+#include "robot/path_ik.hpp"
 #include "sim/trajectory_target.hpp"
 
 namespace mimic::sim {
+using namespace mimic::robot;  // the model, the description, the inverse kinematics (robot/)
 
 namespace {
 constexpr double kFingerOpen = 0.04;  // m per finger
@@ -18,14 +20,19 @@ ExecutionReport execute(const Trajectory& trajectory, const std::optional<Scene>
                         std::vector<ExecutionSample>* log) {
   if (trajectory.samples.empty()) throw InputError("trajectory", "has no samples");
   const auto wall_start = std::chrono::steady_clock::now();
-  const ArmModel& model = ArmModel::panda();
+  const robot::Robot& robot = robot::Robot::panda();
+  const ArmModel& model = robot.model;
   ExecutionReport report;
 
   const TrajectoryPoint first = trajectory_point(trajectory, trajectory.samples.front().t);
   Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
   start.translation() = first.target.position;
   start.linear() = first.target.orientation.toRotationMatrix();
-  const auto ik = solve_ik_best(model, start);
+  // Where the limit check assumed the arm starts (robot/path_ik.hpp: the start from which the
+  // whole path keeps inside the joint ranges, found as the check finds it).
+  const robot::LimitOptions check;
+  const auto path = path_start(robot, trajectory, check_stride(trajectory, check.check_spacing), robot.limits.joint_position_margin);
+  const std::optional<IkSolution> ik = path ? std::optional<IkSolution>(path->start) : std::nullopt;
   if (!ik) {
     const Eigen::Vector3d p = first.target.position;
     throw InputError("trajectory", "its first pose (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " +
@@ -33,7 +40,7 @@ ExecutionReport execute(const Trajectory& trajectory, const std::optional<Scene>
   }
   report.start_q = ik->q;
 
-  PandaSim sim(panda_description(), options.sim);
+  PandaSim sim(robot.description, options.sim);
   std::optional<int> payload;
   if (scene) {
     for (const SceneObject& o : scene->objects) {
@@ -47,7 +54,9 @@ ExecutionReport execute(const Trajectory& trajectory, const std::optional<Scene>
 
   ArmData data;
   ImpedanceController controller(model, options.control);
-  controller.reset(ik->q, gravity_torques(model, data, ik->q));
+  const JointVector hold = gravity_torques(model, data, ik->q);
+  controller.reset(ik->q, hold);
+  ReflexMonitor reflexes(robot, hold);
 
   const double dt = options.sim.time_step;
   const double t0 = trajectory.samples.front().t, t1 = trajectory.samples.back().t;
@@ -65,6 +74,12 @@ ExecutionReport execute(const Trajectory& trajectory, const std::optional<Scene>
     const JointVector q = sim.q(), qd = sim.qd();
     const JointVector& tau = controller.update(q, qd, point.target);
     const ControlStatus& status = controller.status();
+    if (options.reflexes) {
+      if (auto r = reflexes.check(t - t0, q, qd, status.twist, point.target, tau, dt)) {
+        report.reflex = std::move(r);
+        break;  // the robot stops here: no torque applied, no more ticks
+      }
+    }
     sim.apply_arm_torque(tau);
     sim.set_gripper_target(point.gripper_closed ? 0.0 : kFingerOpen, options.gripper_force);
 
@@ -112,7 +127,7 @@ ExecutionReport execute(const Trajectory& trajectory, const std::optional<Scene>
   report.simulated_time = sim.time();
   if (payload) {
     report.payload_final = sim.object_pose(*payload).translation();
-    report.success = scene->goal.contains(report.payload_final);
+    report.success = !report.reflex && scene->goal.contains(report.payload_final);
   }
   if (!scene) report.min_obstacle_distance = std::numeric_limits<double>::infinity();
   report.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -11,6 +11,7 @@
 #include "core/trajectory.hpp"
 #include "sim/impedance_controller.hpp"
 #include "sim/panda_sim.hpp"
+#include "sim/reflexes.hpp"
 #include "sim/scene.hpp"
 
 namespace mimic::sim {
@@ -22,6 +23,7 @@ struct ExecutionOptions {
   double hold = 1.5;             // s holding the last pose after it ends
   double gripper_force = 20;     // N per finger
   double log_interval = 0.01;    // s between log rows
+  bool reflexes = true;          // stop where a Panda would (sim/reflexes.hpp)
 };
 
 // One row of the run's log (desired and measured TCP, in the served gripper frame's angles).
@@ -43,16 +45,18 @@ struct ExecutionReport {
   double final_position_error = 0;                  // m, at the end of the hold
   double min_obstacle_distance = 0;                 // m (negative: contact)
   double joint_limit_margin = 0;                    // rad, smallest while following
-  double saturation_time = 0;                       // s with a torque or rate limit clipping
+  double saturation_time = 0;                       // s with a torque or rate limit clipping (limit_torque)
   double duration = 0;                              // s of trajectory followed
   double simulated_time = 0, wall_time = 0;         // s
   bool has_task = false;
   bool success = false;                             // the payload ends inside the goal region
+  std::optional<Reflex> reflex;                     // the reflex that stopped the run (then no success)
   Eigen::Vector3d payload_final = Eigen::Vector3d::Zero();
   JointVector start_q = JointVector::Zero();
 };
 
-// Throws InputError when the trajectory is empty or starts out of the robot's reach.
+// Throws InputError when the trajectory is empty or starts out of the robot's reach. A reflex
+// stops the run where it trips (ExecutionReport::reflex).
 ExecutionReport execute(const Trajectory& trajectory, const std::optional<Scene>& scene, const ExecutionOptions& options,
                         std::vector<ExecutionSample>* log = nullptr);
 

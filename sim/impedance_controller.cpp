@@ -74,6 +74,7 @@ const JointVector& ImpedanceController::update(const JointVector& q, const Joint
   }
   tau_ = tau;
   status_.tool = x;
+  status_.twist = velocity;
   status_.position_error = error.head<3>();
   status_.orientation_error = current.angularDistance(target.orientation);
   return tau_;

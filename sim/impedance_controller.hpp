@@ -7,13 +7,23 @@
 // consistent nullspace projector (the damped-pseudoinverse one leaks: 23 mm measured);
 // tau_posture = k_n (q_n - q) - 2 sqrt(k_n) qd. The paper's law, exactly:
 //   tau = J^T (-K e - D xd) + C qd + G   (damping on the absolute velocity, no feed-forward, no
-// posture term), selectable to show what it costs. Under either law the command is then limited
-// to the robot's torque and torque-rate (1000 Nm/s) limits, as a Panda itself enforces.
+// posture term), selectable to show what it costs. The command is not clipped to the robot's
+// torque and torque-rate limits by default: a Panda stops with a reflex instead (sim/reflexes.hpp);
+// limit_torque clips it as libfranka's limit_rate option does.
 #include <Eigen/Geometry>
 
-#include "sim/arm_model.hpp"
+#include "robot/arm_model.hpp"
 
 namespace mimic::sim {
+
+using robot::ArmData;
+using robot::ArmModel;
+using robot::Jacobian;
+using robot::JointMatrix;
+using robot::JointVector;
+using robot::kArmDof;
+using robot::Matrix6;
+using robot::Vector6;
 
 enum class ImpedanceLaw {
   tracking,  // -D (xd - xd_des) + Lambda xdd_des
@@ -25,7 +35,7 @@ struct ImpedanceOptions {
   double rotational_stiffness = 40;      // Nm/rad (effective K/2 per rad: |vec(Q_e)| = sin(theta/2))
   double nullspace_stiffness = 10;       // Nm/rad (tracking law only)
   ImpedanceLaw law = ImpedanceLaw::tracking;
-  bool limit_torque = true;
+  bool limit_torque = false;       // clip to the torque and torque-rate limits (libfranka's limit_rate)
   double max_torque_rate = 1000;  // Nm/s
   double dt = 0.001;
 };
@@ -43,6 +53,7 @@ struct ControlStatus {
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  // measured TCP pose
   Eigen::Vector3d position_error = Eigen::Vector3d::Zero();  // p - p_des
   double orientation_error = 0;                              // rad, angle between Q and Q_des
+  Vector6 twist = Vector6::Zero();                           // measured tool velocity J qd (linear, angular)
   bool saturated = false;                                    // a torque or rate limit clipped the command
 };
 

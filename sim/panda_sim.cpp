@@ -18,6 +18,7 @@
 #include <vector>
 
 namespace mimic::sim {
+using namespace mimic::robot;  // the model, the description, the inverse kinematics (robot/)
 
 namespace {
 

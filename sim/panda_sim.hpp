@@ -8,10 +8,15 @@
 #include <memory>
 #include <string>
 
-#include "sim/arm_model.hpp"
-#include "sim/robot_description.hpp"
+#include "robot/arm_model.hpp"
+#include "robot/robot_description.hpp"
 
 namespace mimic::sim {
+
+// The robot's description and model (robot/), by their names here.
+using robot::RobotDescription;
+using robot::JointVector;
+using robot::kArmDof;
 
 struct SimOptions {
   double time_step = 0.001;     // s

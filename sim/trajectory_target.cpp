@@ -1,21 +1,8 @@
 #include "sim/trajectory_target.hpp"
 
 #include <algorithm>
-#include <numbers>
 
 namespace mimic::sim {
-
-namespace {
-// R_tcp = R_gripper * Ry(-pi/2) Rx(pi) (the header says why).
-const Eigen::Quaterniond kTcpInGripper =
-    Eigen::Quaterniond(Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitY())) *
-    Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()));
-}  // namespace
-
-Eigen::Quaterniond tcp_from_gripper(const Eigen::Quaterniond& gripper) { return (gripper * kTcpInGripper).normalized(); }
-Eigen::Quaterniond gripper_from_tcp(const Eigen::Quaterniond& tcp) {
-  return (tcp * kTcpInGripper.conjugate()).normalized();
-}
 
 TrajectoryPoint trajectory_point(const Trajectory& trajectory, double t) {
   const auto& s = trajectory.samples;
@@ -40,7 +27,12 @@ TrajectoryPoint trajectory_point(const Trajectory& trajectory, double t) {
   p.target.acceleration = (1 - u) * a.acceleration + u * b.acceleration;
   p.target.orientation = tcp_from_gripper(a.orientation.slerp(u, b.orientation));
   p.target.angular_velocity = (1 - u) * a.angular_velocity + u * b.angular_velocity;
-  p.target.angular_acceleration = (b.angular_velocity - a.angular_velocity) / h;
+  const auto k = static_cast<std::size_t>(after - s.begin()) - 1;
+  const auto alpha = [&](std::size_t i) {
+    const std::size_t lo = i == 0 ? 0 : i - 1, hi = std::min(i + 1, s.size() - 1);
+    return Eigen::Vector3d((s[hi].angular_velocity - s[lo].angular_velocity) / (s[hi].t - s[lo].t));
+  };
+  p.target.angular_acceleration = (1 - u) * alpha(k) + u * alpha(k + 1);
   p.gripper_closed = a.gripper > 0.5;
   return p;
 }

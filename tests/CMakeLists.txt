@@ -71,7 +71,8 @@ mimic_test(test_server LINKS mimic_server SOURCES unit/server/server_query_test.
 # The layers are held by the build: probes that include a header of a layer above their library
 # must fail to compile (tests/layers/check_layers.sh builds them; they are not part of `all`).
 foreach(probe own_header:mimic_dmp core_includes_learn:mimic_core learn_includes_storage:mimic_features
-              storage_includes_server:mimic_storage sim_includes_server:mimic_sim)
+              storage_includes_server:mimic_storage sim_includes_server:mimic_sim
+              robot_includes_sim:mimic_robot robot_includes_server:mimic_robot server_includes_sim:mimic_server)
   string(REPLACE ":" ";" probe ${probe})
   list(GET probe 0 name)
   list(GET probe 1 lib)
@@ -174,6 +175,8 @@ add_test(NAME recording.real_demonstrations
     $<TARGET_FILE:mimicd> ${MIMIC_TESTDATA_DIR}/real)
 set_tests_properties(recording.real_demonstrations PROPERTIES TIMEOUT 900)
 
+# The robot library: its limits, the joint path of a Cartesian path, the limit check, time scaling.
+mimic_test(test_robot LINKS mimic_robot SOURCES unit/robot/robot_test.cpp)
 # The simulator: the arm model against the DH table, finite differences and Bullet's dynamics.
 mimic_test(test_sim LINKS mimic_sim SOURCES unit/sim/sim_model_test.cpp unit/sim/sim_control_test.cpp)
 # mimic execute as a user runs it: the paper's task from a synthesized video on the simulated Panda.

@@ -14,8 +14,10 @@
 #include "client/commands/server_options.hpp"
 #include "client/demo_overlay.hpp"
 #include "client/files.hpp"
+#include "client/limits_summary.hpp"
 #include "core/error.hpp"
 #include "core/json_codec.hpp"
+#include "plan/limits_json.hpp"
 #include "sim/execution.hpp"
 #include "sim/execution_output.hpp"
 #include "sim/scene.hpp"
@@ -31,24 +33,36 @@ struct Options {
   RolloutOptions rollout;  // with a skill: the trajectory's query, as `mimic trajectory` sends it
 };
 
-Trajectory fetch(const Options& o, const ServerOptions& server) {
+struct Fetched {
+  Trajectory trajectory;
+  Json time_scaling;  // as served (null for a file)
+};
+
+Fetched fetch(const Options& o, const ServerOptions& server) {
   if (!o.trajectory_file.empty()) {
     if (!o.ref.empty()) throw InputError("--trajectory", "give a skill or a trajectory file, not both");
     if (!o.rollout.start.empty() || !o.rollout.goal.empty() || !rollout_query(o.rollout).empty())
       throw InputError("--trajectory", "is executed as it is: the rollout options (--start, --goal, --tau, ...) are for a skill");
-    if (o.trajectory_file.ends_with(".csv")) return trajectory_from_csv(read_file(o.trajectory_file));
-    return trajectory_from_json(read_json_file(o.trajectory_file, "--trajectory"));
+    if (o.trajectory_file.ends_with(".csv")) return {trajectory_from_csv(read_file(o.trajectory_file)), nullptr};
+    const Json doc = read_json_file(o.trajectory_file, "--trajectory");
+    return {trajectory_from_json(doc), doc.value("time_scaling", Json(nullptr))};
   }
   if (o.ref.empty()) throw InputError("skill", "give LIB/SKILL with --start and --goal, or --trajectory FILE");
   if (o.rollout.start.empty() || o.rollout.goal.empty()) throw InputError("--start", "a skill needs --start and --goal");
   const SkillRef r = parse_skill_ref(o.ref, true);
   parse_point(o.rollout.start, "--start");
   parse_point(o.rollout.goal, "--goal");
-  if (is_grpc_url(server.url)) return stream_trajectory(server, r, o.rollout);  // the setpoints streamed over gRPC
+  if (is_grpc_url(server.url)) {  // the setpoints streamed over gRPC
+    StreamedTrajectory streamed = stream_trajectory(server, r, o.rollout);
+    Json scaling = {{"factor", streamed.time_scale}};
+    scaling["binding_limit"] = streamed.binding_limit.empty() ? Json(nullptr) : Json(streamed.binding_limit);
+    return {std::move(streamed.trajectory), scaling};
+  }
   HttpClient c = server.client();
   // Every double as served (precision=full): the run is the same whichever face it came through.
   const std::string target = r.trajectory_query(o.rollout.start, o.rollout.goal, "json") + rollout_query(o.rollout) + "&precision=full";
-  return trajectory_from_json(HttpClient::expect_ok(c.request("GET", target)).json());
+  const Json doc = HttpClient::expect_ok(c.request("GET", target)).json();
+  return {trajectory_from_json(doc), doc.value("time_scaling", Json(nullptr))};
 }
 
 std::optional<sim::Scene> load_scene(const Options& o, const Trajectory& t) {
@@ -96,7 +110,8 @@ void add_execute(CLI::App& app) {
   cmd->add_option("--report", o->report_file, "Write the report as JSON");
   cmd->callback([o, server] {
     o->run.control.law = o->law == "paper" ? sim::ImpedanceLaw::paper : sim::ImpedanceLaw::tracking;
-    const Trajectory trajectory = fetch(*o, *server);
+    const Fetched fetched = fetch(*o, *server);
+    const Trajectory& trajectory = fetched.trajectory;
     if (!o->demo_file.empty() && o->plot_file.empty()) throw InputError("--demo", "is drawn in the plot: give --plot too");
     std::optional<DemoOverlay> demo;  // read before the run, so a bad file costs nothing
     if (!o->demo_file.empty()) demo = load_demo_overlay(o->demo_file, trajectory.samples.back().t);
@@ -104,7 +119,27 @@ void add_execute(CLI::App& app) {
     if (!o->write_scene.empty() && scene) write_file_atomically(o->write_scene, sim::scene_to_json(*scene).dump(1) + "\n");
     std::vector<sim::ExecutionSample> log;
     const sim::ExecutionReport r = sim::execute(trajectory, scene, o->run, &log);
-    const Json report = sim::execution_report_json(r);
+    Json report = sim::execution_report_json(r);
+    // The executed trajectory against the robot's limits (as a reply's feasibility), and how the
+    // server scaled it.
+    const robot::Robot& robot = robot::Robot::panda();
+    const robot::Assessment assessed = robot::assess_trajectory(robot, trajectory);
+    plan::PlannedTrajectory as_run;
+    as_run.limited.feasibility = assessed.feasibility;
+    as_run.limited.start_q = assessed.start_q;
+    as_run.requested_duration = trajectory.samples.back().t - trajectory.samples.front().t;
+    Json limits = plan::limits_json(robot, as_run);
+    report["feasibility"] = limits["feasibility"];
+    if (assessed.unreachable_at) report["feasibility"]["unreachable_at"] = *assessed.unreachable_at;
+    if (!fetched.time_scaling.is_null()) report["time_scaling"] = fetched.time_scaling;
+    limits.erase("time_scaling");
+    if (!fetched.time_scaling.is_null()) limits["time_scaling"] = fetched.time_scaling;
+    const auto stopped = [&] {
+      char buf[320];
+      std::snprintf(buf, sizeof buf, "stopped by a reflex: %s at t = %.3f s (%s)", r.reflex->name.c_str(), r.reflex->t,
+                    r.reflex->detail.c_str());
+      return ExitStatus{kExitTaskFailed, buf};
+    };
     if (!o->log_file.empty()) write_file_atomically(o->log_file, sim::execution_log_csv(log));
     if (!o->plot_file.empty()) {
       write_file_atomically(o->plot_file, sim::execution_plot_svg(log, o->ref.empty() ? o->trajectory_file : o->ref,
@@ -113,6 +148,7 @@ void add_execute(CLI::App& app) {
     if (!o->report_file.empty()) write_file_atomically(o->report_file, report.dump(1) + "\n");
     if (json_output()) {
       print_json(report);
+      if (r.reflex) throw stopped();
       if (r.has_task && !r.success) throw ExitStatus{kExitTaskFailed, "task failed: the payload did not end inside the goal region"};
       return;
     }
@@ -122,10 +158,13 @@ void add_execute(CLI::App& app) {
     char obstacles[64] = "none";
     if (std::isfinite(r.min_obstacle_distance))
       std::snprintf(obstacles, sizeof obstacles, "%.1f mm closest", r.min_obstacle_distance * 1e3);
-    std::printf("limits: joint margin %.3f rad, torque saturated %.3f s; obstacles: %s\n", r.joint_limit_margin,
+    std::printf("executed: joint margin %.3f rad, torque saturated %.3f s; obstacles: %s\n", r.joint_limit_margin,
                 r.saturation_time, obstacles);
+    std::printf("%s\n", limits_summary(limits).c_str());
+    if (r.reflex) std::printf("reflex: %s at t = %.3f s (%s)\n", r.reflex->name.c_str(), r.reflex->t, r.reflex->detail.c_str());
     std::printf("simulated %.2f s in %.2f s (%.0fx real time)\n", r.simulated_time, r.wall_time,
                 r.wall_time > 0 ? r.simulated_time / r.wall_time : 0.0);
+    if (r.reflex) throw stopped();
     if (r.has_task) {
       std::printf("task: %s (payload at %.3f, %.3f, %.3f)\n", r.success ? "success" : "FAILED", r.payload_final.x(),
                   r.payload_final.y(), r.payload_final.z());

@@ -27,7 +27,7 @@ std::string describe(const grpc::Status& s) {
 
 }  // namespace
 
-Trajectory stream_trajectory(const ServerOptions& server, const SkillRef& skill, const RolloutOptions& o) {
+StreamedTrajectory stream_trajectory(const ServerOptions& server, const SkillRef& skill, const RolloutOptions& o) {
   const std::string target = server.url.substr(std::string("grpc://").size());
   if (target.empty() || target.find('/') != std::string::npos)
     throw InputError("--server", "a gRPC server is grpc://HOST:PORT");
@@ -49,14 +49,22 @@ Trajectory stream_trajectory(const ServerOptions& server, const SkillRef& skill,
   if (o.start_time) t.set_start_time(*o.start_time);
   if (o.segment) t.set_segment(*o.segment);
   if (o.stop_at_tau) t.set_continue_past_tau(false);
+  if (!o.limits.empty()) t.set_limits(o.limits);
+  if (!o.time_scaling.empty()) t.set_time_scaling(o.time_scaling);
+  if (!o.space.empty() && o.space != "cartesian") throw InputError("--space", "the gRPC stream serves Cartesian setpoints");
   auto stub = v1::SkillLibrary::NewStub(grpc::CreateChannel(target, grpc::InsecureChannelCredentials()));
   grpc::ClientContext ctx;
   if (!server.token.empty()) ctx.AddMetadata("authorization", "Bearer " + server.token);
   ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(60));
   auto reader = stub->StreamTrajectory(&ctx, req);
-  Trajectory traj;
+  StreamedTrajectory out;
+  Trajectory& traj = out.trajectory;
   v1::Setpoint sp;
   while (reader->Read(&sp)) {
+    if (sp.index() == 0) {
+      out.time_scale = sp.time_scale();
+      out.binding_limit = sp.binding_limit();
+    }
     TrajectorySample s;
     s.t = sp.t();
     s.position = {sp.position().x(), sp.position().y(), sp.position().z()};
@@ -74,7 +82,7 @@ Trajectory stream_trajectory(const ServerOptions& server, const SkillRef& skill,
   if (traj.samples.empty() || !sp.last()) throw ExitStatus{kExitServerRefused, server.url + ": the stream ended before its last setpoint"};
   traj.reached_goal = sp.reached_goal();
   traj.goal_distance = sp.goal_distance();
-  return traj;
+  return out;
 }
 
 }  // namespace mimic::cli

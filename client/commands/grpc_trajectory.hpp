@@ -12,7 +12,13 @@ namespace mimic::cli {
 
 inline bool is_grpc_url(const std::string& url) { return url.starts_with("grpc://"); }
 
+struct StreamedTrajectory {
+  Trajectory trajectory;
+  double time_scale = 1;      // the first setpoint's: how much slower than asked (robot limits)
+  std::string binding_limit;  // the limit that set it ("" when none did)
+};
+
 // Throws ExitStatus (4: the server refused, naming the field; 5: no server) like the HTTP calls.
-Trajectory stream_trajectory(const ServerOptions& server, const SkillRef& skill, const RolloutOptions& rollout);
+StreamedTrajectory stream_trajectory(const ServerOptions& server, const SkillRef& skill, const RolloutOptions& rollout);
 
 }  // namespace mimic::cli

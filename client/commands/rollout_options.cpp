@@ -1,9 +1,11 @@
 #include "client/commands/rollout_options.hpp"
 
+#include <algorithm>
 #include <charconv>
 
 #include "client/cli_values.hpp"
 #include "client/http/http_client.hpp"
+#include "core/error.hpp"
 
 namespace mimic::cli {
 namespace {
@@ -14,7 +16,7 @@ std::string query_number(double v) {
 }
 }  // namespace
 
-void add_rollout_options(CLI::App* cmd, RolloutOptions& o, PointsNeeded needed) {
+void add_rollout_options(CLI::App* cmd, RolloutOptions& o, PointsNeeded needed, bool with_space) {
   const bool with_a_skill = needed == PointsNeeded::with_a_skill;
   auto* start = cmd->add_option("--start", o.start, with_a_skill ? "Start position x,y,z (m), with a skill" : "Start position x,y,z (m)");
   if (!with_a_skill) start->required();
@@ -34,6 +36,25 @@ void add_rollout_options(CLI::App* cmd, RolloutOptions& o, PointsNeeded needed) 
   cmd->add_option("--start-time", o.start_time,
                   "Begin this many seconds into the movement, from --start (ROS dmp's t_0: replanning mid-motion)");
   cmd->add_option("--segment", o.segment, "Only this many seconds of trajectory from the start time (ROS dmp's seg_length)");
+  cmd->add_option("--limits", o.limits, "panda: within the Panda's limits, time-scaled where needed (the default); none: the raw DMP")
+      ->check(CLI::IsMember({"panda", "none"}));
+  cmd->add_option("--time-scaling", o.time_scaling, "on (the default) or off: refuse a trajectory past a limit instead of slowing it")
+      ->check(CLI::IsMember({"on", "off"}));
+  if (with_space)
+    cmd->add_option("--space", o.space, "cartesian (the default) or joint: joint positions, velocities, accelerations (ROS JointTrajectory)")
+        ->check(CLI::IsMember({"cartesian", "joint"}));
+}
+
+plan::PlanOptions plan_options(const RolloutOptions& o) {
+  try {
+    return plan::plan_options(o.limits.empty() ? std::nullopt : std::optional<std::string>(o.limits),
+                              o.time_scaling.empty() ? std::nullopt : std::optional<std::string>(o.time_scaling),
+                              robot::Robot::panda());
+  } catch (const InputError& e) {
+    std::string option = "--" + e.field();
+    std::replace(option.begin(), option.end(), '_', '-');
+    throw InputError(option, e.reason());
+  }
 }
 
 RolloutRequest rollout_request(const RolloutOptions& o) {
@@ -71,6 +92,9 @@ std::string rollout_query(const RolloutOptions& o) {
   number("start_time", o.start_time);
   number("segment", o.segment);
   if (o.stop_at_tau) q += "&continue_past_tau=false";
+  text("limits", o.limits);
+  text("time_scaling", o.time_scaling);
+  text("space", o.space);
   return q;
 }
 

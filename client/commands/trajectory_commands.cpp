@@ -6,6 +6,9 @@
 #include "client/commands/server_calls.hpp"
 #include "client/commands/server_options.hpp"
 #include "client/files.hpp"
+#include "client/limits_summary.hpp"
+
+#include <cstdio>
 #include "core/error.hpp"
 
 namespace mimic::cli {
@@ -22,7 +25,7 @@ void add_trajectory(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("trajectory", "Fetch a trajectory of LIB/SKILL[:N|@alias] from mimicd");
   auto server = add_server_options(cmd);
   cmd->add_option("skill", o->ref, "LIB/SKILL, LIB/SKILL:N or LIB/SKILL@alias")->required();
-  add_rollout_options(cmd, o->rollout, PointsNeeded::start_and_goal);
+  add_rollout_options(cmd, o->rollout, PointsNeeded::start_and_goal, true);
   cmd->add_option("-o,--output", o->output, "File to write (.json, .csv, .svg); default stdout");
   cmd->add_option("--format", o->format, "json, csv, msgpack or svg (default from the file name, else json)");
   cmd->callback([o, server] {
@@ -30,7 +33,18 @@ void add_trajectory(CLI::App& app) {
     const SkillRef r = parse_skill_ref(o->ref, true);
     const std::string format = !o->format.empty() ? o->format : format_from_name(o->output, "json");
     const std::string target = r.trajectory_query(o->rollout.start, o->rollout.goal, format) + rollout_query(o->rollout);
-    write_output(o->output, HttpClient::expect_ok(c.request("GET", target)).body);
+    const HttpReply reply = HttpClient::expect_ok(c.request("GET", target));
+    write_output(o->output, reply.body);
+    // The limits in one line on stderr (a JSON reply holds them; a CSV's headers say the scaling).
+    if (format == "json") {
+      std::fprintf(stderr, "%s\n", limits_summary(reply.json()).c_str());
+    } else if (const auto scale = reply.headers.find("x-mimic-time-scale"); scale != reply.headers.end()) {
+      const auto binding = reply.headers.find("x-mimic-binding-limit");
+      const auto within = reply.headers.find("x-mimic-within-limits");
+      std::fprintf(stderr, "limits: %s; time scale %s%s\n",
+                   within != reply.headers.end() && within->second == "true" ? "within every limit" : "PAST A LIMIT",
+                   scale->second.c_str(), binding != reply.headers.end() ? (" (" + binding->second + ")").c_str() : "");
+    }
   });
 }
 

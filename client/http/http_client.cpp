@@ -2,6 +2,7 @@
 
 #include <curl/curl.h>
 
+#include <cctype>
 #include <cstdio>
 #include <memory>
 
@@ -101,6 +102,12 @@ HttpReply perform(Handle& h, const std::string& url, const std::string& server, 
   const char* type = nullptr;
   curl_easy_getinfo(h.easy, CURLINFO_CONTENT_TYPE, &type);
   if (type) r.content_type = type;
+  // The final response's headers (X-Mimic-Time-Scale and the like).
+  for (curl_header* prev = nullptr; (prev = curl_easy_nextheader(h.easy, CURLH_HEADER, -1, prev));) {
+    std::string name = prev->name;
+    for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    r.headers[name] = prev->value;
+  }
   return r;
 }
 

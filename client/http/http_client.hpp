@@ -5,6 +5,7 @@
 // the server refused (ServerError, with its status) or could not be reached (ConnectionError).
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -15,6 +16,7 @@ struct HttpReply {
   int status = 0;
   std::string content_type;
   std::string body;
+  std::map<std::string, std::string> headers;  // names in lower case
   nlohmann::json json() const;
 };
 

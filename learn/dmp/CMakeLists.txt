@@ -7,6 +7,7 @@ add_library(mimic_dmp
   step_map.cpp
   spatial_scaling.cpp
   euler_angles.cpp
+  orientation_spline.cpp
   rollout.cpp
   learn_skill.cpp)
 mimic_export_headers(mimic_dmp learn/dmp)

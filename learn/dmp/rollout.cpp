@@ -261,6 +261,14 @@ const TrajectorySample& Rollout::next() {
   return out_;
 }
 
+RolloutRequest time_scaled(const RolloutRequest& request, double factor, double skill_tau) {
+  RolloutRequest r = request;
+  r.duration = factor * request.duration.value_or(skill_tau);
+  r.start_time = factor * request.start_time;
+  if (request.segment) r.segment = factor * *request.segment;
+  return r;
+}
+
 void rollout_into(const SkillModel& model, const RolloutRequest& request, Trajectory& out) {
   Rollout r(model);
   r.reset(request);

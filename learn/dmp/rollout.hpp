@@ -115,6 +115,12 @@ class Rollout {
   TrajectorySample out_;
 };
 
+// The same movement `factor` times slower (factor >= 1; time scaling, robot/limited_trajectory.hpp):
+// factor times the duration, and the start time and segment with it, so the phase they name is
+// the same. The rollout is then the request's path at t / factor (a DMP is invariant to tau),
+// except from a moving start (start_velocity), whose speed stays what the robot has.
+RolloutRequest time_scaled(const RolloutRequest& request, double factor, double skill_tau);
+
 // Convenience: rolls out into `out`, reusing its capacity.
 void rollout_into(const SkillModel& model, const RolloutRequest& request, Trajectory& out);
 Trajectory rollout(const SkillModel& model, const RolloutRequest& request);

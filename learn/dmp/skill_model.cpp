@@ -1,11 +1,9 @@
 #include "learn/dmp/skill_model.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
 #include "core/rotation.hpp"
-#include "learn/dmp/finite_difference.hpp"
 
 namespace mimic {
 namespace {
@@ -20,12 +18,20 @@ void check_consistent(const Skill& s) {
   if (!(s.tau > 0)) throw InputError("tau", "must be positive");
 }
 
+// The profile's spline, its quaternions made hemisphere-continuous first.
+OrientationSpline continuous_profile(const Skill& s) {
+  std::vector<Quat> q = s.profile;
+  make_hemisphere_continuous(q);
+  return OrientationSpline(s.profile_u, q);
+}
+
 }  // namespace
 
 SkillModel::SkillModel(Skill skill)
     : skill_((check_consistent(skill), std::move(skill))),
       basis_(skill_.params.bases, skill_.params.alpha_s),
-      damping_(skill_.params.damping_or_default()) {
+      damping_(skill_.params.damping_or_default()),
+      profile_(continuous_profile(skill_)) {
   const int b = basis_.size();
   std::vector<double> g(static_cast<std::size_t>(b)), dg(static_cast<std::size_t>(b));
   const int nodes = static_cast<int>(kTableSpan * kNodesPerUnit) + 1;
@@ -47,33 +53,6 @@ SkillModel::SkillModel(Skill skill)
       node[static_cast<std::size_t>(kForcingChannels + c)] = dv * ds_du;
     }
   }
-
-  // Orientation profile: geodesic between the demo's samples, with the angular velocity from
-  // five-point differences of the samples, interpolated linearly.
-  profile_q_ = skill_.profile;
-  make_hemisphere_continuous(profile_q_);
-  const auto& u = skill_.profile_u;
-  const std::size_t n = profile_q_.size();
-  profile_w_.assign(n, Vec3::Zero());
-  profile_step_.resize(n - 1);
-  profile_inv_du_.resize(n - 1);
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    profile_step_[i] = quat_log(profile_q_[i].conjugate() * profile_q_[i + 1]);
-    profile_inv_du_[i] = 1 / (u[i + 1] - u[i]);
-  }
-  profile_cell_scale_ = kProfileCells / (u.back() - u.front());
-  if (n >= 3) {
-    profile_w_ = angular_velocities(Differentiator(u), profile_q_);
-  } else {
-    profile_w_[0] = profile_w_[1] = rotation_between(profile_q_[0], profile_q_[1]) / (u[1] - u[0]);
-  }
-  cell_segment_.resize(kProfileCells);
-  std::size_t seg = 0;
-  for (int c = 0; c < kProfileCells; ++c) {
-    const double uc = u.front() + (u.back() - u.front()) * c / kProfileCells;
-    while (seg + 2 < n && u[seg + 1] <= uc) ++seg;
-    cell_segment_[static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(seg);
-  }
 }
 
 const Eigen::Matrix<double, 3, Eigen::Dynamic>& SkillModel::weights(int channel) const {
@@ -90,28 +69,6 @@ void SkillModel::forcing_exact(double u, Forcing& out) const {
     for (int i = 0; i < basis_.size(); ++i) v += w(c % 3, i) * g[static_cast<std::size_t>(i)];
     out[static_cast<std::size_t>(c)] = v;
   }
-}
-
-void SkillModel::profile(double u, Quat& q, Vec3& omega_u) const {
-  const auto& us = skill_.profile_u;
-  const std::size_t n = profile_q_.size();
-  if (!(u > us.front())) {
-    q = profile_q_.front();
-    omega_u.setZero();
-    return;
-  }
-  if (!(u < us.back())) {
-    q = profile_q_.back();
-    omega_u.setZero();
-    return;
-  }
-  const auto cell = std::min(static_cast<std::size_t>((u - us.front()) * profile_cell_scale_),
-                             static_cast<std::size_t>(kProfileCells - 1));
-  std::size_t k = cell_segment_[cell];
-  while (k + 2 < n && us[k + 1] <= u) ++k;
-  const double f = (u - us[k]) * profile_inv_du_[k];
-  q = profile_q_[k] * quat_exp(f * profile_step_[k]);
-  omega_u = (1 - f) * profile_w_[k] + f * profile_w_[k + 1];
 }
 
 }  // namespace mimic

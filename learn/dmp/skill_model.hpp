@@ -12,6 +12,7 @@
 
 #include "core/skill.hpp"
 #include "learn/dmp/basis.hpp"
+#include "learn/dmp/orientation_spline.hpp"
 
 namespace mimic {
 
@@ -23,7 +24,6 @@ class SkillModel {
  public:
   static constexpr double kTableSpan = 3.0;  // u covered by the table (rollouts may run past tau)
   static constexpr int kNodesPerUnit = 512;
-  static constexpr int kProfileCells = 1024;  // uniform grid over u to find a profile segment
 
   explicit SkillModel(Skill skill);
 
@@ -39,8 +39,10 @@ class SkillModel {
   void forcing_exact(double u, Forcing& out) const;
 
   // The demo's orientation at phase time u (clamped to [0, 1]) and its angular velocity
-  // d(rotation)/du in the world frame (radians per unit of u).
-  void profile(double u, Quat& q, Vec3& omega_u) const;
+  // d(rotation)/du in the world frame (radians per unit of u): a C2 spline through the demo's
+  // samples (learn/dmp/orientation_spline.hpp), so angular velocity and acceleration are continuous.
+  void profile(double u, Quat& q, Vec3& omega_u) const { profile_.evaluate(u, q, omega_u); }
+  const OrientationSpline& profile_spline() const { return profile_; }
 
   // orientation=euler: the demo's first and last hand angles (yaw, pitch, roll); zero otherwise.
   const Vec3& euler_start() const { return skill_.euler_start; }
@@ -54,15 +56,7 @@ class SkillModel {
   double damping_;
   // Per node: 6 values then 6 derivatives d/du.
   std::vector<std::array<double, 2 * kForcingChannels>> table_;
-  // Orientation profile: samples (hemisphere-continuous), the rotation vector / 2 from each
-  // sample to the next, the angular velocity d/du at each sample, and per grid cell the segment
-  // where the cell starts.
-  std::vector<Quat> profile_q_;
-  std::vector<Vec3> profile_step_;
-  std::vector<Vec3> profile_w_;
-  std::vector<double> profile_inv_du_;  // 1 / (u[k+1] - u[k]): no division per lookup
-  double profile_cell_scale_ = 1;       // kProfileCells / (u.back() - u.front())
-  std::vector<std::uint32_t> cell_segment_;
+  OrientationSpline profile_;  // through the demo's orientation samples (hemisphere-continuous)
 };
 
 // Inline, with the channel count fixed at compile time: called twice per rollout sub-step.

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "server/grpc/rest_bridge.hpp"
+#include "plan/limits_json.hpp"
 #include "server/trajectory_query.hpp"
 #include "server/upload_sink.hpp"
 
@@ -51,6 +52,8 @@ Request trajectory_request(const grpc::ServerContext& ctx, const v1::TrajectoryR
   if (t.has_max_overtime()) q["max_overtime"] = number(t.max_overtime());
   if (t.has_start_time()) q["start_time"] = number(t.start_time());
   if (t.has_segment()) q["segment"] = number(t.segment());
+  if (t.has_limits()) q["limits"] = t.limits();
+  if (t.has_time_scaling()) q["time_scaling"] = t.time_scaling();
   set_auth(ctx, r);
   return r;
 }
@@ -81,8 +84,9 @@ void fill(v1::Setpoint& sp, const TrajectorySample& s) {
 // The trajectory a request asks for, as the HTTP route computes it; or the status refusing it.
 struct Served {
   PreparedTrajectory prepared;
-  Trajectory trajectory;
+  plan::PlannedTrajectory planned;
   std::optional<grpc::Status> refused;
+  const Trajectory& trajectory() const { return planned.limited.trajectory; }
 };
 Served serve(App& app, const grpc::ServerContext& ctx, const v1::TrajectoryRequest& t, const char* method_name) {
   const auto started = std::chrono::steady_clock::now();
@@ -95,7 +99,7 @@ Served serve(App& app, const grpc::ServerContext& ctx, const v1::TrajectoryReque
   } else {
     try {
       out.prepared = prepare_trajectory(app, r);
-      out.trajectory = roll_out(app, out.prepared);
+      out.planned = roll_out(app, out.prepared);
     } catch (...) {
       const Response failure = current_failure(r);
       status = static_cast<int>(failure.status);
@@ -316,11 +320,20 @@ grpc::Status SkillLibraryService::DeleteAlias(Ctx* c, const v1::AliasRef* in, v1
 grpc::Status SkillLibraryService::GetTrajectory(Ctx* c, const v1::TrajectoryRequest* in, v1::Trajectory* out) {
   Served served = serve(app_, *c, *in, "/mimic.v1.SkillLibrary/GetTrajectory");
   if (served.refused) return *served.refused;
-  const Trajectory& traj = served.trajectory;
+  const Trajectory& traj = served.trajectory();
   out->set_version(served.prepared.version);
   out->set_digest(served.prepared.digest);
   out->set_reached_goal(traj.reached_goal);
   out->set_goal_distance(traj.goal_distance);
+  const plan::PlannedTrajectory& planned = served.planned;
+  out->set_time_scale(planned.limited.scale.factor);
+  if (planned.limited.scale.binding) out->set_binding_limit(robot::limit_name(*planned.limited.scale.binding));
+  out->set_within_limits(!planned.limits_applied || planned.limited.feasibility.within_limits());
+  std::string members;
+  plan::append_limits_members(members, served_robot(), planned);
+  members[0] = '{';
+  members += '}';
+  out->set_limits_json(members);
   const int n = static_cast<int>(traj.size());
   out->mutable_t()->Reserve(n);
   out->mutable_gripper()->Reserve(n);
@@ -348,7 +361,7 @@ grpc::Status SkillLibraryService::GetTrajectory(Ctx* c, const v1::TrajectoryRequ
 grpc::Status SkillLibraryService::StreamTrajectory(Ctx* c, const v1::StreamTrajectoryRequest* in, grpc::ServerWriter<v1::Setpoint>* writer) {
   Served served = serve(app_, *c, in->trajectory(), "/mimic.v1.SkillLibrary/StreamTrajectory");
   if (served.refused) return *served.refused;
-  const auto& samples = served.trajectory.samples;
+  const auto& samples = served.trajectory().samples;
   const auto start = std::chrono::steady_clock::now();
   v1::Setpoint sp;
   for (std::size_t i = 0; i < samples.size(); ++i) {
@@ -361,9 +374,16 @@ grpc::Status SkillLibraryService::StreamTrajectory(Ctx* c, const v1::StreamTraje
     sp.set_index(static_cast<std::int64_t>(i));
     sp.set_version(served.prepared.version);
     sp.set_last(i + 1 == samples.size());
+    if (i == 0) {
+      sp.set_time_scale(served.planned.limited.scale.factor);
+      if (served.planned.limited.scale.binding) sp.set_binding_limit(robot::limit_name(*served.planned.limited.scale.binding));
+    } else if (i == 1) {
+      sp.clear_time_scale();
+      sp.clear_binding_limit();
+    }
     if (sp.last()) {
-      sp.set_reached_goal(served.trajectory.reached_goal);
-      sp.set_goal_distance(served.trajectory.goal_distance);
+      sp.set_reached_goal(served.trajectory().reached_goal);
+      sp.set_goal_distance(served.trajectory().goal_distance);
     }
     sp.set_sent_unix_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
     if (!writer->Write(sp)) return grpc::Status(grpc::StatusCode::CANCELLED, "the client went away");

@@ -311,10 +311,20 @@ class Api(ServerTestCase):
         moving = self.call("GET", base + "&start_velocity=0.1,0,-0.05", status=200).json()
         self.assertEqual(moving["velocity"][0], [0.1, 0, -0.05])
         self.assertEqual(self.call("GET", base + "&start_velocity=30,0,0", status=422).json()["field"], "start_velocity")
-        # ...and a start time and segment (t_0, seg_length): samples timed from it, that long.
-        window = self.call("GET", base + "&start_time=1.5&segment=0.5&dt=0.01", status=200).json()
+        # ...and a start time and segment (t_0, seg_length): samples timed from it, that long (the
+        # raw DMP: limits=none). Within the Panda's limits a window from rest mid-movement is slowed
+        # by the factor it needs, start time and segment with it (the same phase).
+        window = self.call("GET", base + "&start_time=1.5&segment=0.5&dt=0.01&limits=none", status=200).json()
         self.assertEqual((window["t"][0], len(window["t"])), (1.5, 51))
         self.assertAlmostEqual(window["t"][-1], 2.0, places=9)
+        self.assertEqual(window["limits"], "none")
+        self.assertNotIn("feasibility", window)
+        limited = self.call("GET", base + "&start_time=1.5&segment=0.5&dt=0.01", status=200).json()
+        factor = limited["time_scaling"]["factor"]
+        self.assertGreaterEqual(factor, 1)
+        self.assertAlmostEqual(limited["t"][0], 1.5 * factor, delta=0.011)
+        self.assertGreaterEqual(limited["t"][-1] - limited["t"][0], 0.5 - 1e-9)  # never shorter than asked
+        self.assertTrue(limited["feasibility"]["within_limits"])
         self.assertEqual(self.call("GET", base + "&start_time=99", status=422).json()["field"], "start_time")
         self.assertEqual(self.call("GET", base + "&segment=0", status=400).json()["field"], "segment")
         mp = self.call("GET", base + "&format=msgpack", status=200)
@@ -326,7 +336,10 @@ class Api(ServerTestCase):
         doc = on_time.json()
         version = self.call("GET", "/v1/libraries/paper/skills/sponge-to-box/versions/2?include_skill=true", status=200).json()
         tau = version["skill_document"]["tau"]
-        self.assertLessEqual(doc["t"][-1], 1.05 * tau)  # settling is cut at 1.1 tau anyway
+        # (Settling is cut at 1.1 tau anyway; the eased ends, robot limits, add their own seconds.)
+        eased = doc["time_scaling"]["eased_start"] + doc["time_scaling"]["eased_end"]
+        self.assertEqual(doc["time_scaling"]["factor"], 1)
+        self.assertLessEqual(doc["t"][-1], 1.05 * tau + eased)
         self.assertLessEqual(doc["goal_distance"], 1e-3)
         self.assertTrue(doc["reached_goal"])
         self.assertAlmostEqual(float(on_time.headers["x-mimic-goal-distance"]), doc["goal_distance"], delta=1e-9)
@@ -334,7 +347,7 @@ class Api(ServerTestCase):
         self.assertEqual(version["skill_document"]["params"]["formulation"], "scaled")
         self.assertNotIn("filtered_reproduction_rmse", version["skill_document"]["quality"])
         creep = self.call("GET", base + "&goal_tolerance=0.000001&max_overtime=0.05", status=200).json()
-        self.assertLessEqual(creep["t"][-1], 1.05 * tau + 1e-9)
+        self.assertLessEqual(creep["t"][-1], 1.05 * tau + eased + 1e-9)
         # Numbers: 9 decimals by default, exact doubles with precision=full, fewer on request.
         default = self.call("GET", base, status=200).json()
         full = self.call("GET", base + "&precision=full", status=200).json()
@@ -384,7 +397,11 @@ class Api(ServerTestCase):
                                                   "segment": 0.2}]}
         moving, window = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/trajectories", knobs, 200).json()["trajectories"]
         self.assertEqual((moving["velocity"][0], moving["t"][-1] >= 5), ([0.1, 0, -0.05], True))
-        self.assertEqual((window["t"][0], len(window["t"])), (1, 21))
+        # (A window from rest: its start eased, the factor applied to its start time and length.)
+        scaling = window["time_scaling"]
+        self.assertAlmostEqual(window["t"][0], scaling["factor"], delta=1e-9)
+        self.assertEqual(len(window["t"]), round((0.2 * scaling["factor"] + scaling["eased_start"]) / 0.01) + 1)
+        self.assertEqual(scaling["eased_end"], 0)  # a segment is not the movement's end
         self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/trajectories", {"requests": []}, 400)
         err = self.call("POST", "/v1/libraries/paper/skills/sponge-to-box/trajectories",
                         {"requests": [{"start": [0, 0, 0]}]}, 422).json()
@@ -395,6 +412,99 @@ class Api(ServerTestCase):
         self.call("GET", f"/v1/demos/{demo}", status=200)
         self.call("DELETE", "/v1/libraries/paper/skills/sponge-to-box/aliases/stable", status=204)
         self.call("DELETE", "/v1/libraries/paper/skills/sponge-to-box/aliases/stable", status=404)
+
+    def test_trajectories_within_the_robots_limits(self):
+        """Every trajectory within the Panda's limits by default, time-scaled where the duration
+        asked for breaks one, the reply saying how; time_scaling=off refuses naming the limit and
+        its peak; limits=none serves the raw DMP; space=joint a ROS-shaped joint trajectory; out
+        of reach a 422 naming the first unreachable time (docs/robot.md)."""
+        self.learned_skill("limits", "pick")
+        path = "/v1/libraries/limits/skills/pick/trajectory"
+        start, goal = PAIRS[0]
+        base = f"{path}?start={q(start)}&goal={q(goal)}"
+        # As asked: within every limit, the peaks and margins of each in the reply.
+        doc = self.call("GET", base, status=200).json()
+        self.assertEqual(doc["limits"], "panda")
+        self.assertEqual(doc["time_scaling"]["factor"], 1)
+        self.assertIsNone(doc["time_scaling"]["binding_limit"])
+        f = doc["feasibility"]
+        self.assertTrue(f["within_limits"] and f["joints_checked"])
+        self.assertEqual(len(f["start_q"]), 7)
+        self.assertEqual(len(f["peaks"]), 12)
+        for name, p in f["peaks"].items():
+            self.assertTrue(p["within"], name)
+            if name != "joint_position":
+                self.assertAlmostEqual(p["margin"], p["limit"] - p["peak"], delta=1e-4 * p["limit"])
+        self.assertEqual(f["peaks"]["rotational_velocity"]["limit"], 2.5)
+        self.assertEqual(f["peaks"]["joint_torque_rate"]["limit"], 1000)
+        self.assertGreaterEqual(f["peaks"]["joint_position"]["margin"], f["peaks"]["joint_position"]["required_margin"])
+        # The movement starts and ends at rest (the eased ends).
+        self.assertEqual(doc["velocity"][0], [0, 0, 0])
+        self.assertEqual(doc["acceleration"][0], [0, 0, 0])
+        self.assertEqual(doc["velocity"][-1], [0, 0, 0])
+        # Asked for in 0.8 s: too fast; served slower by the least factor that fits, never shorter.
+        fast = self.call("GET", base + "&duration=0.8", status=200)
+        d = fast.json()
+        s = d["time_scaling"]
+        self.assertGreater(s["factor"], 1.2)
+        self.assertIn(s["binding_limit"], f["peaks"])
+        self.assertAlmostEqual(s["duration"], 0.8 * s["factor"], delta=1e-4)
+        self.assertGreaterEqual(d["t"][-1] - d["t"][0], s["duration"] - 1e-9)
+        self.assertTrue(d["feasibility"]["within_limits"])
+        binding = d["feasibility"]["peaks"][s["binding_limit"]]
+        self.assertGreater(binding["peak"] / binding["limit"], 0.9)  # the factor is the least that fits
+        self.assertAlmostEqual(float(fast.headers["x-mimic-time-scale"]), s["factor"], delta=1e-5)
+        self.assertEqual(fast.headers["x-mimic-binding-limit"], s["binding_limit"])
+        self.assertEqual(fast.headers["x-mimic-within-limits"], "true")
+        # time_scaling=off: refused, naming the limit and its peak.
+        off = self.call("GET", base + "&duration=0.8&time_scaling=off", status=422).json()
+        self.assertEqual((off["code"], off["field"]), ("limit_exceeded", "duration"))
+        self.assertIn("peaks at", off["detail"])
+        self.assertTrue(any(name in off["detail"] for name in f["peaks"]), off["detail"])
+        # limits=none: the raw DMP, as fast as asked.
+        raw = self.call("GET", base + "&duration=0.8&limits=none", status=200).json()
+        self.assertEqual(raw["limits"], "none")
+        self.assertNotIn("time_scaling", raw)
+        self.assertLessEqual(raw["t"][-1], 0.8 * 1.1 + 1e-9)
+        self.assertEqual(self.call("GET", base + "&limits=ur5", status=400).json()["field"], "limits")
+        self.assertEqual(self.call("GET", base + "&time_scaling=maybe", status=400).json()["field"], "time_scaling")
+        self.assertEqual(self.call("GET", base + "&limits=none&time_scaling=off", status=400).json()["field"], "time_scaling")
+        # Out of reach: 422 naming the first unreachable time.
+        far = self.call("GET", f"{path}?start={q(start)}&goal=1.4,0,0.3", status=422).json()
+        self.assertEqual((far["code"], far["field"]), ("unreachable", "goal"))
+        self.assertRegex(far["detail"], r"at t = \d+\.\d{3} s")
+        self.assertEqual(self.call("GET", f"{path}?start=1.5,0,0.3&goal={q(goal)}", status=422).json()["code"], "unreachable")
+        # space=joint: a ROS JointTrajectory (joint names, points with time_from_start).
+        joint = self.call("GET", base + "&space=joint&dt=0.01", status=200).json()
+        self.assertEqual(joint["kind"], "joint_trajectory")
+        self.assertEqual(joint["joint_names"], [f"panda_joint{i}" for i in range(1, 8)])
+        self.assertEqual(len(joint["points"]), len(doc["t"]))
+        self.assertEqual(len(joint["gripper"]), len(doc["t"]))
+        p0, p1 = joint["points"][0], joint["points"][1]
+        self.assertEqual(p0["time_from_start"], {"sec": 0, "nanosec": 0})
+        self.assertEqual(p1["time_from_start"], {"sec": 0, "nanosec": 10000000})
+        for a, b in zip(p0["positions"], f["start_q"]):
+            self.assertAlmostEqual(a, b, delta=1e-5)
+        self.assertEqual(joint["time_scaling"], doc["time_scaling"])
+        csv = self.call("GET", base + "&space=joint&format=csv", status=200).body.decode().splitlines()
+        self.assertEqual(csv[0].split(",")[:2] + csv[0].split(",")[-2:], ["t", "q1", "qdd7", "gripper"])
+        self.assertEqual(len(csv) - 1, len(doc["t"]))
+        self.assertEqual(self.call("GET", base + "&space=joint&format=svg", status=400).json()["field"], "format")
+        self.assertEqual(self.call("GET", base + "&space=polar", status=400).json()["field"], "space")
+        far_joint = self.call("GET", f"{path}?start={q(start)}&goal=1.4,0,0.3&space=joint&limits=none", status=422).json()
+        self.assertEqual(far_joint["code"], "unreachable")
+        # The batch: the same limits, per request, its failures naming the request.
+        batch = self.call("POST", "/v1/libraries/limits/skills/pick/trajectories",
+                          {"requests": [{"start": list(start), "goal": list(goal)},
+                                        {"start": list(start), "goal": list(goal), "duration": 0.8}]}, 200).json()
+        self.assertEqual(batch["trajectories"][0]["time_scaling"]["factor"], 1)
+        self.assertAlmostEqual(batch["trajectories"][1]["time_scaling"]["factor"], s["factor"], delta=1e-9)
+        refused = self.call("POST", "/v1/libraries/limits/skills/pick/trajectories",
+                            {"requests": [{"start": list(start), "goal": list(goal), "duration": 0.8}], "time_scaling": "off"}, 422).json()
+        self.assertEqual((refused["code"], refused["field"]), ("limit_exceeded", "requests[0].duration"))
+        raw_batch = self.call("POST", "/v1/libraries/limits/skills/pick/trajectories",
+                              {"requests": [{"start": list(start), "goal": list(goal)}], "limits": "none"}, 200).json()
+        self.assertEqual(raw_batch["trajectories"][0]["limits"], "none")
 
     def test_etags_not_modified_and_head(self):
         demo, _ = self.learned_skill("cache", "skill")

@@ -103,7 +103,7 @@ json_has() {
   && json_has "$work/j" trajectory samples duration goal_distance reached_goal && pass || fail "rollout --json: $(cat "$work/j")"
 "$mimic" --json execute --trajectory "$work/tj.csv" --scene none >"$work/j" 2>/dev/null && json_has "$work/j" position_rms_mm \
   && pass || fail "execute --json: $(cat "$work/j")"
-"$mimic" rollout "$work/skill.json" --start 0.37,-0.34,0.22 --start-time 0.5 --segment 0.2 -o "$work/window.csv" 2>/dev/null \
+"$mimic" rollout "$work/skill.json" --start 0.37,-0.34,0.22 --start-time 0.5 --segment 0.2 --limits none -o "$work/window.csv" 2>/dev/null \
   && [[ $(sed -n 2p "$work/window.csv" | cut -d, -f1) == 0.5 && $(wc -l <"$work/window.csv") -eq 22 ]] \
   && pass || fail "rollout --start-time --segment: $(head -3 "$work/window.csv")"
 "$mimic" synth random "$work/synth.zip" --duration 1 --json >"$work/j" 2>/dev/null && json_has "$work/j" recording frames fps \

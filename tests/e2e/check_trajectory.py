@@ -36,7 +36,12 @@ if worst > 0.01:
     problems.append(f"orientation differs from the demo's by up to {worst:.3f} deg")
 if switches(new) != switches(own) or len(switches(new)) != 2:
     problems.append(f"grasp timing {switches(new)} vs the demo's {switches(own)}")
-# Settling stops at 1.1 tau whatever happens: on time means within the tolerance well before.
+# Settling stops at 1.1 tau whatever happens: on time means within the tolerance well before;
+# within the Panda's limits as asked (not time-scaled), the eased ends adding their seconds.
+scaling = new.get("time_scaling", {})
+if scaling.get("factor", 1) != 1 or not new.get("feasibility", {}).get("within_limits", True):
+    problems.append(f"not within the robot's limits as asked: {scaling}")
+tau += scaling.get("eased_start", 0) + scaling.get("eased_end", 0)
 if new["t"][-1] > 1.05 * tau or not new["reached_goal"]:
     problems.append(f"lasts {new['t'][-1]:.2f} s for tau {tau:.2f} s, reached_goal {new['reached_goal']} "
                     f"(on time: within tolerance by 1.05 tau)")

@@ -12,7 +12,8 @@ else
   echo "FAIL the control probe does not compile:"; echo "$out" | tail -5; fail=1
 fi
 for probe in core_includes_learn:learn/dmp/rollout.hpp learn_includes_storage:storage/skill_store.hpp \
-             storage_includes_server:server/app.hpp sim_includes_server:server/app.hpp; do
+             storage_includes_server:server/app.hpp sim_includes_server:server/app.hpp \
+             robot_includes_sim:sim/panda_sim.hpp robot_includes_server:server/app.hpp server_includes_sim:sim/panda_sim.hpp; do
   name=${probe%%:*} header=${probe#*:}
   # The header must exist, or the probe would fail for having nothing to find.
   if [[ ! -f $root/$header ]]; then echo "FAIL $name: $header is not in the tree (update the probe)"; fail=1; continue; fi

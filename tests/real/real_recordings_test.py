@@ -130,7 +130,8 @@ with tempfile.TemporaryDirectory() as work:
                   f"frame 20 as a JPEG with the hand drawn ({picture.status}, {len(picture.body)} bytes)")
             learn = server.wait_job(job["next_job"], timeout=300)
             check(learn["state"] == "done", f"learn job done: {learn}")
-            t = server.request("GET", "/v1/libraries/real/skills/pick-toy/trajectory?start=0.45,-0.15,0.95&goal=0.40,0.20,1.05")
+            # (In the camera robot's frame, beyond a Panda's reach: the raw DMP, limits=none.)
+            t = server.request("GET", "/v1/libraries/real/skills/pick-toy/trajectory?start=0.45,-0.15,0.95&goal=0.40,0.20,1.05&limits=none")
             check(t.status == 200, f"trajectory served: {t.status} {t.body[:200]}")
             if t.status == 200:
                 grip = t.json()["gripper"]

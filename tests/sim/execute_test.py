@@ -87,7 +87,12 @@ with tempfile.TemporaryDirectory(prefix="mimic-execute-") as tmp:
         check(r.returncode == 0, f"pair {i}: roll out ({r.stderr.strip()[:200]})")
         if r.returncode == 0:
             doc, tau = json.loads(traj.read_text()), json.loads(skill.read_text())["tau"]
-            # Settling is cut at 1.1 tau anyway: on time means at the goal well before.
+            # Settling is cut at 1.1 tau anyway: on time means at the goal well before (and within
+            # the Panda's limits as asked: not time-scaled; the eased ends add their seconds).
+            scaling = doc["time_scaling"]
+            check(scaling["factor"] == 1 and doc["feasibility"]["within_limits"],
+                  f"pair {i}: within the Panda's limits as asked ({scaling})")
+            tau += scaling["eased_start"] + scaling["eased_end"]
             check(doc["reached_goal"] and doc["t"][-1] <= 1.05 * tau,
                   f"pair {i}: at the goal after {doc['t'][-1]:.2f} s <= 1.05 tau ({1.05 * tau:.2f} s; reached {doc['reached_goal']})")
         files = {k: tmp / f"pair{i}.{k}" for k in ("csv", "svg", "report.json", "scene.json")}

@@ -8,10 +8,11 @@
 
 #include "core/error.hpp"
 #include "sim/execution.hpp"
-#include "sim/inverse_kinematics.hpp"
+#include "robot/inverse_kinematics.hpp"
 #include "sim/trajectory_target.hpp"
 
 namespace mimic::sim {
+using namespace mimic::robot;
 namespace {
 
 constexpr double pi = std::numbers::pi;
@@ -145,10 +146,14 @@ TEST(Control, TrackingLawFollowsAFastMoveFarBetterThanThePapersLaw) {
   EXPECT_LT(tracking.final_position_error, 0.003);
 }
 
-TEST(Control, CommandsStayWithinTheTorqueAndTorqueRateLimits) {
+TEST(Control, LimitTorqueClipsToTheTorqueAndTorqueRateLimits) {
+  // libfranka's limit_rate, on request: by default a command past a limit trips a reflex instead
+  // (sim/reflexes.hpp), as on a Panda.
   const ArmModel& m = ArmModel::panda();
   ArmData d;
   ImpedanceOptions o;
+  EXPECT_FALSE(o.limit_torque);
+  o.limit_torque = true;
   o.translational_stiffness = 3000;
   ImpedanceController c(m, o);
   const JointVector q = ready();

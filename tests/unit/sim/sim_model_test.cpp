@@ -8,10 +8,11 @@
 #include <numbers>
 #include <random>
 
-#include "sim/arm_model.hpp"
+#include "robot/arm_model.hpp"
 #include "sim/panda_sim.hpp"
 
 namespace mimic::sim {
+using namespace mimic::robot;
 namespace {
 
 constexpr double pi = std::numbers::pi;

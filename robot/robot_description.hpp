@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-namespace mimic::sim {
+namespace mimic::robot {
 
 struct Inertial {
   double mass = 0;
@@ -56,8 +56,8 @@ struct RobotDescription {
 // Throws std::runtime_error naming the element and the reason (mesh geometry, a loop, ...).
 RobotDescription parse_urdf(const std::string& xml);
 
-// The Panda of sim/panda.urdf, compiled into the binary (one description wherever mimic runs).
+// The Panda of robot/panda.urdf, compiled into the binary (one description wherever mimic runs).
 const std::string& panda_urdf();
 const RobotDescription& panda_description();
 
-}  // namespace mimic::sim
+}  // namespace mimic::robot

@@ -1,10 +1,10 @@
-#include "sim/arm_model.hpp"
+#include "robot/arm_model.hpp"
 
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace mimic::sim {
+namespace mimic::robot {
 
 namespace {
 
@@ -182,4 +182,4 @@ JointMatrix mass_matrix(const ArmModel& m, ArmData& d, const JointVector& q) {
   return 0.5 * (mm + mm.transpose());
 }
 
-}  // namespace mimic::sim
+}  // namespace mimic::robot

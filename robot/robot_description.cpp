@@ -1,4 +1,4 @@
-#include "sim/robot_description.hpp"
+#include "robot/robot_description.hpp"
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
@@ -6,7 +6,7 @@
 #include <functional>
 #include <stdexcept>
 
-namespace mimic::sim {
+namespace mimic::robot {
 
 namespace {
 
@@ -142,4 +142,4 @@ const RobotDescription& panda_description() {
   return d;
 }
 
-}  // namespace mimic::sim
+}  // namespace mimic::robot

@@ -1,9 +1,9 @@
-#include "sim/inverse_kinematics.hpp"
+#include "robot/inverse_kinematics.hpp"
 
 #include <algorithm>
 #include <random>
 
-namespace mimic::sim {
+namespace mimic::robot {
 
 double joint_limit_margin(const ArmModel& m, const JointVector& q) {
   return std::min((q - m.lower).minCoeff(), (m.upper - q).minCoeff());
@@ -54,4 +54,4 @@ std::optional<IkSolution> solve_ik_best(const ArmModel& m, const Eigen::Isometry
   return best;
 }
 
-}  // namespace mimic::sim
+}  // namespace mimic::robot

@@ -13,9 +13,9 @@
 #include <array>
 #include <string_view>
 
-#include "sim/robot_description.hpp"
+#include "robot/robot_description.hpp"
 
-namespace mimic::sim {
+namespace mimic::robot {
 
 inline constexpr int kArmDof = 7;
 using JointVector = Eigen::Matrix<double, kArmDof, 1>;
@@ -65,4 +65,4 @@ JointVector gravity_torques(const ArmModel& m, ArmData& d, const JointVector& q,
 JointVector coriolis_torques(const ArmModel& m, ArmData& d, const JointVector& q, const JointVector& qd);
 JointMatrix mass_matrix(const ArmModel& m, ArmData& d, const JointVector& q);
 
-}  // namespace mimic::sim
+}  // namespace mimic::robot

@@ -9,7 +9,7 @@
        fingers prismatic at z_hand 0.0584, 0..0.04 m each, pads 17.5 x 15.2 x 18.5 mm;
      - limits: Franka's joint limit table (position, velocity, torque).
      Collision shapes are simple on purpose: a <cylinder> is simulated as a capsule of that radius
-     whose straight part has the cylinder's length (sim/robot_description.hpp). -->
+     whose straight part has the cylinder's length (robot/robot_description.hpp). -->
 <robot name="panda">
   <link name="panda_link0">
     <collision>

@@ -4,9 +4,9 @@
 #include <optional>
 #include <vector>
 
-#include "sim/arm_model.hpp"
+#include "robot/arm_model.hpp"
 
-namespace mimic::sim {
+namespace mimic::robot {
 
 struct IkSolution {
   JointVector q;
@@ -24,4 +24,4 @@ std::optional<IkSolution> solve_ik_best(const ArmModel& m, const Eigen::Isometry
 
 double joint_limit_margin(const ArmModel& m, const JointVector& q);
 
-}  // namespace mimic::sim
+}  // namespace mimic::robot

@@ -1,0 +1,104 @@
+#include "plan/limits_json.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace mimic::plan {
+namespace {
+
+void number(std::string& out, double v) {
+  if (!std::isfinite(v)) {
+    out += "null";
+    return;
+  }
+  char buf[32];
+  out.append(buf, static_cast<std::size_t>(std::snprintf(buf, sizeof buf, "%.6g", v)));
+}
+
+}  // namespace
+
+void append_limits_members(std::string& out, const robot::Robot& robot, const PlannedTrajectory& planned) {
+  using robot::Limit;
+  if (!planned.limits_applied) {
+    out += ",\"limits\":\"none\"";
+    return;
+  }
+  const robot::LimitedTrajectory& l = planned.limited;
+  out += ",\"limits\":\"";
+  out += robot.name;
+  out += "\",\"time_scaling\":{\"factor\":";
+  number(out, l.scale.factor);
+  out += ",\"binding_limit\":";
+  if (l.scale.binding) {
+    out += '"';
+    out += robot::limit_name(*l.scale.binding);
+    out += '"';
+  } else {
+    out += "null";
+  }
+  out += ",\"requested_duration\":";
+  number(out, planned.requested_duration);
+  out += ",\"duration\":";
+  number(out, planned.requested_duration * l.scale.factor);
+  out += ",\"eased_start\":";
+  number(out, l.eased.start);
+  out += ",\"eased_end\":";
+  number(out, l.eased.end);
+  const robot::Feasibility& f = l.feasibility;
+  out += "},\"feasibility\":{\"within_limits\":";
+  out += f.within_limits() ? "true" : "false";
+  out += ",\"joints_checked\":";
+  out += f.joints_checked ? "true" : "false";
+  if (f.joints_checked) {
+    out += ",\"start_q\":[";
+    for (int i = 0; i < robot::kArmDof; ++i) {
+      if (i) out += ',';
+      number(out, l.start_q[i]);
+    }
+    out += ']';
+  }
+  out += ",\"peaks\":{";
+  bool first = true;
+  for (int i = 0; i < robot::kLimitCount; ++i) {
+    const auto limit = static_cast<Limit>(i);
+    if (robot::is_joint_limit(limit) && !f.joints_checked) continue;
+    const robot::LimitPeak& p = f[limit];
+    if (!first) out += ',';
+    first = false;
+    out += '"';
+    out += robot::limit_name(limit);
+    out += "\":{\"peak\":";
+    number(out, p.peak);
+    out += ",\"limit\":";
+    number(out, p.limit);
+    out += ",\"margin\":";
+    number(out, p.margin);
+    if (limit == Limit::joint_position) {
+      out += ",\"required_margin\":";
+      number(out, f.joint_position_margin);
+    }
+    out += ",\"unit\":\"";
+    out += robot::limit_unit(limit);
+    out += "\",\"t\":";
+    number(out, p.t);
+    out += ",\"within\":";
+    out += f.within(limit) ? "true" : "false";
+    if (p.joint >= 0) {
+      out += ",\"joint\":\"";
+      out += robot.limits.joint_names[static_cast<std::size_t>(p.joint)];
+      out += '"';
+    }
+    out += '}';
+  }
+  out += "}}";
+}
+
+nlohmann::json limits_json(const robot::Robot& robot, const PlannedTrajectory& planned) {
+  std::string members;
+  append_limits_members(members, robot, planned);
+  members[0] = '{';  // the leading comma
+  members += '}';
+  return nlohmann::json::parse(members);
+}
+
+}  // namespace mimic::plan

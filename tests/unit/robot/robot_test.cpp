@@ -1,0 +1,238 @@
+// The robot library: the Panda's limits in one place, another robot from its files, the joint
+// path of a Cartesian path, the limit check's scaling laws, and time scaling or refusal.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "robot/limited_trajectory.hpp"
+#include "robot/path_ik.hpp"
+#include "robot/robot.hpp"
+#include "robot/tool_frame.hpp"
+
+namespace mimic::robot {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+const Robot& panda() { return Robot::panda(); }
+
+// The gripper-frame orientation of a TCP pointing down, turned `yaw` about the vertical.
+Quat pointing_down(double yaw = 0) {
+  return gripper_from_tcp(Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())) * Quat(Eigen::AngleAxisd(pi, Vec3::UnitX())));
+}
+
+// A minimum-jerk move a -> b of `duration` turning `yaw` about the vertical, sampled every dt,
+// `factor` times slower (the same path).
+Trajectory move(const Vec3& a, const Vec3& b, double yaw, double duration, double dt, double factor = 1) {
+  Trajectory t;
+  const double T = duration * factor;
+  const int n = static_cast<int>(std::lround(T / dt));
+  for (int i = 0; i <= n; ++i) {
+    const double u = static_cast<double>(i) / n;
+    const double s = u * u * u * (10 - 15 * u + 6 * u * u);
+    const double ds = (30 * u * u - 60 * u * u * u + 30 * u * u * u * u) / T;
+    const double dds = (60 * u - 180 * u * u + 120 * u * u * u) / (T * T);
+    TrajectorySample x;
+    x.t = i * dt;
+    x.position = a + s * (b - a);
+    x.velocity = ds * (b - a);
+    x.acceleration = dds * (b - a);
+    x.orientation = pointing_down(s * yaw);
+    x.angular_velocity = Vec3(0, 0, ds * yaw);
+    t.samples.push_back(x);
+  }
+  return t;
+}
+
+TEST(RobotLimits, ThePandasNumbersInOnePlace) {
+  const RobotLimits& l = panda().limits;
+  EXPECT_EQ(panda().name, "panda");
+  const JointVector velocity = (JointVector() << 2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61).finished();
+  const JointVector acceleration = (JointVector() << 15, 7.5, 10, 12.5, 15, 20, 20).finished();
+  const JointVector jerk = (JointVector() << 7500, 3750, 5000, 6250, 7500, 10000, 10000).finished();
+  const JointVector torque = (JointVector() << 87, 87, 87, 87, 12, 12, 12).finished();
+  EXPECT_EQ(l.velocity, velocity);
+  EXPECT_EQ(l.acceleration, acceleration);
+  EXPECT_EQ(l.jerk, jerk);
+  EXPECT_EQ(l.torque, torque);
+  EXPECT_EQ(l.torque_rate, JointVector::Constant(1000));
+  EXPECT_EQ(l.lower[3], -3.0718);
+  EXPECT_EQ(l.upper[5], 3.7525);
+  EXPECT_EQ(l.translation.velocity, 1.7);
+  EXPECT_EQ(l.translation.acceleration, 13.0);
+  EXPECT_EQ(l.translation.jerk, 6500.0);
+  EXPECT_EQ(l.rotation.velocity, 2.5);
+  EXPECT_EQ(l.rotation.acceleration, 25.0);
+  EXPECT_EQ(l.rotation.jerk, 12500.0);
+  EXPECT_EQ(l.joint_names[0], "panda_joint1");
+  EXPECT_EQ(l.control_period, 0.001);
+}
+
+TEST(RobotLimits, AnotherRobotIsAnotherFile) {
+  // The same arm with half the Cartesian speed: a data file, no code.
+  nlohmann::json j = nlohmann::json::parse(panda_limits_json());
+  j["robot"] = "slow_panda";
+  j["cartesian"]["translation"]["velocity"] = 0.85;
+  const Robot slow = Robot::load(panda_urdf(), j.dump());
+  EXPECT_EQ(slow.name, "slow_panda");
+  EXPECT_EQ(slow.limits.translation.velocity, 0.85);
+  EXPECT_EQ(slow.limits.velocity, panda().limits.velocity);
+  // What the file gets wrong is named.
+  j["joints"]["names"][3] = "elbow";
+  try {
+    Robot::load(panda_urdf(), j.dump());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "joints.names[3]");
+    EXPECT_NE(std::string(e.what()).find("panda_joint4"), std::string::npos);
+  }
+  j = nlohmann::json::parse(panda_limits_json());
+  j["cartesian"]["rotation"]["jerk"] = -1;
+  try {
+    Robot::load(panda_urdf(), j.dump());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "cartesian.rotation.jerk");
+  }
+}
+
+TEST(PathIk, FollowsThePathOnOneBranchHoldingTheStartPosture) {
+  const Trajectory t = move({0.45, -0.25, 0.25}, {0.5, 0.2, 0.35}, 0.8, 2.0, 0.001);
+  Eigen::Isometry3d first = Eigen::Isometry3d::Identity();
+  first.translation() = t.samples.front().position;
+  first.linear() = tcp_from_gripper(t.samples.front().orientation).toRotationMatrix();
+  const auto start = start_configuration(panda(), first);
+  ASSERT_TRUE(start);
+  EXPECT_GT(start->limit_margin, 0.3);
+  const JointPath path = joint_path(panda(), t, start->q);
+  ASSERT_FALSE(path.unreachable_at);
+  ASSERT_EQ(path.q.size(), t.samples.size());
+  ArmData d;
+  double largest_step = 0;
+  for (std::size_t k = 0; k < path.q.size(); ++k) {
+    const Eigen::Isometry3d& x = forward_kinematics(panda().model, d, path.q[k]);
+    EXPECT_LT((x.translation() - t.samples[k].position).norm(), 2e-6) << k;
+    const Quat q_tool(x.linear());
+    EXPECT_LT(q_tool.angularDistance(tcp_from_gripper(t.samples[k].orientation)), 2e-5) << k;
+    if (k) largest_step = std::max(largest_step, (path.q[k] - path.q[k - 1]).cwiseAbs().maxCoeff());
+  }
+  // No branch flip: at 1 kHz no joint moves more than its top speed allows in a millisecond.
+  EXPECT_LT(largest_step, 2.61e-3);
+  // Every 10th sample solved gives the same path there.
+  const JointPath coarse = joint_path(panda(), t, start->q, 10);
+  ASSERT_EQ(coarse.q.size(), (t.samples.size() - 1) / 10 + 1);
+  for (std::size_t k = 0; k < coarse.q.size(); ++k) EXPECT_LT((coarse.q[k] - path.q[10 * k]).norm(), 1e-4) << k;
+}
+
+TEST(PathIk, NamesTheFirstTimeOutOfReach) {
+  // Straight out along x to 1.2 m: the arm's reach ends on the way.
+  const Trajectory t = move({0.5, 0, 0.3}, {1.2, 0, 0.3}, 0, 2.0, 0.01);
+  const auto start = start_configuration(panda(), [&] {
+    Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+    x.translation() = t.samples.front().position;
+    x.linear() = tcp_from_gripper(t.samples.front().orientation).toRotationMatrix();
+    return x;
+  }());
+  ASSERT_TRUE(start);
+  const JointPath path = joint_path(panda(), t, start->q);
+  ASSERT_TRUE(path.unreachable_at);
+  EXPECT_GT(*path.unreachable_at, 0.3);
+  EXPECT_LT(*path.unreachable_at, 2.0);
+  EXPECT_EQ(path.q.size(), static_cast<std::size_t>(std::lround(*path.unreachable_at / 0.01)));
+}
+
+TEST(LimitCheck, PeaksScaleWithThePowersOfTheFactor) {
+  // The peaks of a move at factor 2, from the profile at factor 1, equal those of the move
+  // made twice as slow and measured.
+  const Trajectory fast = move({0.4, -0.3, 0.3}, {0.5, 0.25, 0.25}, 1.2, 1.0, 0.002);
+  const Trajectory slow = move({0.4, -0.3, 0.3}, {0.5, 0.25, 0.25}, 1.2, 1.0, 0.002, 2.0);
+  LimitOptions o;
+  const Assessment a = assess_trajectory(panda(), fast, o), b = assess_trajectory(panda(), slow, o);
+  ASSERT_FALSE(a.unreachable_at);
+  ASSERT_TRUE(b.feasibility.joints_checked);
+  JointPath path_fast = joint_path(panda(), fast, a.start_q, 5);
+  const Feasibility predicted = RateProfile(panda(), fast, &path_fast).at(2.0);
+  for (int i = 0; i < kLimitCount; ++i) {
+    const auto l = static_cast<Limit>(i);
+    const double tolerance = l == Limit::joint_position ? 1e-3 / std::abs(b.feasibility[l].peak)
+                             : l == Limit::joint_jerk ? 0.15  // triple differences of a 10 ms grid
+                             : l == Limit::joint_torque_rate ? 0.05
+                                                             : 0.01;
+    EXPECT_NEAR(predicted[l].peak, b.feasibility[l].peak, tolerance * std::max(1e-3, std::abs(b.feasibility[l].peak))) << limit_name(l);
+  }
+  EXPECT_NEAR(predicted[Limit::translational_velocity].peak, a.feasibility[Limit::translational_velocity].peak / 2, 1e-9);
+  EXPECT_NEAR(predicted[Limit::translational_acceleration].peak, a.feasibility[Limit::translational_acceleration].peak / 4, 1e-9);
+}
+
+TEST(LimitedTrajectory, TooFastIsMadeSlowerByTheLeastFactorThatFits) {
+  // 0.6 m and 1.5 rad in 0.3 s: about 3.8 m/s and 9 rad/s at the peak.
+  const auto make = [](double factor, Trajectory& out) { out = move({0.4, -0.3, 0.3}, {0.5, 0.25, 0.25}, 1.5, 0.3, 0.001, factor); };
+  const LimitedTrajectory l = limit_trajectory(panda(), make);
+  EXPECT_GT(l.scale.factor, 2);
+  ASSERT_TRUE(l.scale.binding);
+  EXPECT_TRUE(l.feasibility.within_limits());
+  // Slower by the factor, and the eased ends' seconds.
+  EXPECT_GT(l.eased.start, 0);
+  EXPECT_GT(l.eased.end, 0);
+  EXPECT_NEAR(l.trajectory.samples.back().t, 0.3 * l.scale.factor + l.eased.start + l.eased.end, 2e-3);
+  // It binds: the binding limit is near its fraction of the limit, not far below it.
+  const double ratio = l.feasibility.ratio(*l.scale.binding);
+  EXPECT_GT(ratio, 0.9 * panda().limits.limit_fraction) << limit_name(*l.scale.binding);
+  EXPECT_LE(ratio, 1.0);
+  // A slower move within every limit is served as asked.
+  const auto gentle = [](double factor, Trajectory& out) { out = move({0.4, -0.3, 0.3}, {0.5, 0.25, 0.25}, 0.5, 3.0, 0.01, factor); };
+  const LimitedTrajectory g = limit_trajectory(panda(), gentle);
+  EXPECT_EQ(g.scale.factor, 1);
+  EXPECT_FALSE(g.scale.binding);
+  EXPECT_TRUE(g.feasibility.within_limits());
+}
+
+TEST(LimitedTrajectory, TimeScalingOffRefusesNamingTheLimitAndItsPeak) {
+  const auto make = [](double factor, Trajectory& out) { out = move({0.4, -0.3, 0.3}, {0.5, 0.25, 0.25}, 0, 0.3, 0.001, factor); };
+  LimitOptions o;
+  o.time_scaling = false;
+  try {
+    limit_trajectory(panda(), make, o);
+    FAIL();
+  } catch (const LimitError& e) {
+    EXPECT_EQ(e.kind(), LimitError::Kind::limit);
+    EXPECT_EQ(e.field(), "duration");
+    ASSERT_TRUE(e.limit());
+    const std::string what = e.what();
+    EXPECT_NE(what.find(limit_name(*e.limit())), std::string::npos) << what;
+    EXPECT_NE(what.find("peaks at"), std::string::npos) << what;
+    EXPECT_NE(what.find("time_scaling=off"), std::string::npos) << what;
+  }
+}
+
+TEST(LimitedTrajectory, AJointPastItsRangeIsRefusedWhateverTheTiming) {
+  // Turning the hand 2.5 turns about the vertical: joint 7 runs out of range.
+  const auto make = [](double factor, Trajectory& out) { out = move({0.5, 0, 0.3}, {0.5, 0.05, 0.3}, 5 * pi, 20.0, 0.01, factor); };
+  try {
+    limit_trajectory(panda(), make);
+    FAIL();
+  } catch (const LimitError& e) {
+    EXPECT_EQ(e.kind(), LimitError::Kind::limit) << e.what();
+    ASSERT_TRUE(e.limit());
+    EXPECT_EQ(*e.limit(), Limit::joint_position);
+    EXPECT_NE(std::string(e.what()).find("panda_joint"), std::string::npos) << e.what();
+  }
+}
+
+TEST(LimitedTrajectory, OutOfReachNamesTheFirstUnreachableTime) {
+  const auto make = [](double factor, Trajectory& out) { out = move({0.5, 0, 0.3}, {1.2, 0, 0.3}, 0, 4.0, 0.01, factor); };
+  try {
+    limit_trajectory(panda(), make);
+    FAIL();
+  } catch (const LimitError& e) {
+    EXPECT_EQ(e.kind(), LimitError::Kind::unreachable);
+    EXPECT_EQ(e.field(), "goal");
+    EXPECT_GT(e.t(), 0.5);
+    EXPECT_NE(std::string(e.what()).find("t = "), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace mimic::robot
