@@ -48,6 +48,7 @@ ExecutionReport execute(const Trajectory& trajectory, const std::optional<Scene>
       if (o.name == scene->payload) payload = id;
     }
     report.has_task = payload.has_value();
+    report.held_task = scene->held;
   }
   sim.set_arm_state(ik->q, JointVector::Zero());
   sim.set_finger_position(first.gripper_closed ? 0.0 : kFingerOpen);

@@ -49,6 +49,7 @@ struct ExecutionReport {
   double duration = 0;                              // s of trajectory followed
   double simulated_time = 0, wall_time = 0;         // s
   bool has_task = false;
+  bool held_task = false;                           // the task ends holding the payload (Scene::held)
   bool success = false;                             // the payload ends inside the goal region
   std::optional<Reflex> reflex;                     // the reflex that stopped the run (then no success)
   Eigen::Vector3d payload_final = Eigen::Vector3d::Zero();

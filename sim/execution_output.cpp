@@ -60,6 +60,7 @@ nlohmann::json execution_report_json(const ExecutionReport& r) {
                          : nlohmann::json(nullptr);
   if (r.has_task) {
     j["task"] = {{"success", r.success},
+                 {"held", r.held_task},
                  {"payload_final", {r.payload_final.x(), r.payload_final.y(), r.payload_final.z()}}};
   }
   return j;

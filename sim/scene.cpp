@@ -47,7 +47,7 @@ Scene paper_scene(const Trajectory& trajectory) {
     else if (close < s.size() && open == s.size() && s[i].gripper < 0.5) open = i;
   }
   if (close == s.size()) throw InputError("trajectory", "the gripper never closes: the paper scene has nothing to pick");
-  if (open == s.size()) throw InputError("trajectory", "the gripper never opens after closing: nothing is placed");
+  const bool held = open == s.size();  // it ends holding the sponge: the task is to carry it there
 
   Scene scene;
   scene.objects.push_back(box("table", pose({0.45, 0, -0.025}, 0), {1.3, 1.5, 0.05}));
@@ -61,7 +61,7 @@ Scene paper_scene(const Trajectory& trajectory) {
   // (the DMP's pull toward a new goal), and a finger landing on the sponge would push it off;
   // drift after that only slides it between the open fingers, on a stand wide enough to keep it.
   Eigen::Vector3d grasp = s[close].position;
-  for (std::size_t i = close; i < open && s[i].t <= s[close].t + 1.0; ++i) grasp.z() = std::min(grasp.z(), s[i].position.z());
+  for (std::size_t i = close; i < std::min(open, s.size()) && s[i].t <= s[close].t + 1.0; ++i) grasp.z() = std::min(grasp.z(), s[i].position.z());
   const Eigen::Matrix3d tcp = tcp_from_gripper(s[close].orientation).toRotationMatrix();
   const double sponge_yaw = std::atan2(tcp(1, 0), tcp(0, 0));
   const Eigen::Vector3d sponge_size(0.09, 0.06, 0.04);
@@ -88,6 +88,25 @@ Scene paper_scene(const Trajectory& trajectory) {
   else
     sponge.pose.translation().z() = 0.5 * sponge_size.z();
   scene.objects.push_back(sponge);
+
+  // Held at the end: the goal is around the TCP's last position (the sponge between the pads,
+  // centred on the TCP), and the cup sits midway under the carry.
+  if (held) {
+    const Eigen::Vector3d end = s.back().position;
+    const Eigen::Vector3d half(0.05, 0.05, 0.05);
+    scene.held = true;
+    scene.goal.pose = pose(end - Eigen::Vector3d(0, 0, half.z()), 0);
+    scene.goal.half_extents = half;
+    const Eigen::Vector3d mid = 0.5 * (grasp + end);
+    SceneObject cup;
+    cup.name = "cup";
+    cup.shape = SceneObject::Shape::cylinder;
+    cup.pose = pose({mid.x(), mid.y(), 0.06}, 0);
+    cup.half_extents = Eigen::Vector3d(0.04, 0.04, 0.06);
+    // Only where the carry passes well above it (a demo that ends holding may end low).
+    if (std::min(grasp.z(), end.z()) > 0.12 + 0.06) scene.objects.push_back(cup);
+    return scene;
+  }
 
   // The box where the gripper opens; its x axis points away from the robot's base.
   const Eigen::Vector3d release = s[open].position;
@@ -157,6 +176,7 @@ Scene scene_from_json(const nlohmann::json& j) {
     scene.objects.push_back(out);
   }
   scene.payload = string(member(j, "payload", ""), "payload");
+  if (j.contains("held")) scene.held = boolean(j["held"], "held");
   bool found = false;
   for (const auto& o : scene.objects) found |= o.name == scene.payload && o.mass > 0;
   if (!found) throw InputError("payload", "must name an object of the scene with a mass");
@@ -189,6 +209,7 @@ nlohmann::json scene_to_json(const Scene& s) {
           {"schema_version", 1},
           {"objects", objects},
           {"payload", s.payload},
+          {"held", s.held},
           {"goal",
            {{"position", vec3_json(s.goal.pose.translation())},
             {"orientation", quat_json(Quat(s.goal.pose.linear()))},

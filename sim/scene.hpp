@@ -21,6 +21,7 @@ struct Scene {
   std::vector<SceneObject> objects;
   std::string payload;  // the object the task moves (not an obstacle)
   GoalRegion goal;      // where it must end
+  bool held = false;    // the task ends with the payload in the gripper (the goal is around it)
 };
 
 // The paper's task for a TCP trajectory (positions in the robot's base frame, table top z = 0):

@@ -166,8 +166,8 @@ void add_execute(CLI::App& app) {
                 r.wall_time > 0 ? r.simulated_time / r.wall_time : 0.0);
     if (r.reflex) throw stopped();
     if (r.has_task) {
-      std::printf("task: %s (payload at %.3f, %.3f, %.3f)\n", r.success ? "success" : "FAILED", r.payload_final.x(),
-                  r.payload_final.y(), r.payload_final.z());
+      std::printf("task: %s (payload at %.3f, %.3f, %.3f%s)\n", r.success ? "success" : "FAILED", r.payload_final.x(),
+                  r.payload_final.y(), r.payload_final.z(), r.held_task ? ", to be held at the goal" : "");
       if (!r.success) throw ExitStatus{kExitTaskFailed, "task failed: the payload did not end inside the goal region"};
     }
   });

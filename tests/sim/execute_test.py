@@ -152,13 +152,17 @@ with tempfile.TemporaryDirectory(prefix="mimic-execute-") as tmp:
         check(r2.returncode == 0 and abs(again["position_rms_mm"] - rep["position_rms_mm"]) < 0.5
               and again["task"]["success"] == rep["task"]["success"], f"pair {i}: the written scene reproduces the run")
 
-    # The paper's law (damping on the absolute velocity, no feed-forward) tracks worse.
+    # The paper's law (damping on the absolute velocity, no feed-forward) tracks worse; with no
+    # posture term its nullspace drifts, and a Panda's reflex may stop it (exit 3, the report
+    # naming the reflex) where the tracking law runs through.
     traj = tmp / "pair0.json"
     r = run("execute", "--trajectory", traj, "--law", "paper", "--scene", "none", "--report", tmp / "paper_law.json")
-    if r.returncode == 0 and 0 in reports:
+    if r.returncode in (0, 3) and 0 in reports:
         p = json.loads((tmp / "paper_law.json").read_text())
         check(p["position_max_mm"] > reports[0]["position_max_mm"] and "task" not in p,
               f"--law paper lags more: max {p['position_max_mm']:.2f} vs {reports[0]['position_max_mm']:.2f} mm")
+        check((r.returncode == 0) == (p["reflex"] is None) and (r.returncode == 0 or "stopped by a reflex: " + p["reflex"]["name"] in r.stderr),
+              f"--law paper: a reflex stops it with exit 3, naming it ({r.returncode}, {p['reflex']})")
     else:
         check(False, f"--law paper runs ({r.stderr.strip()[:200]})")
 
