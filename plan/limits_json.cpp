@@ -101,4 +101,27 @@ nlohmann::json limits_json(const robot::Robot& robot, const PlannedTrajectory& p
   return nlohmann::json::parse(members);
 }
 
+nlohmann::json robot_json(const robot::Robot& robot) {
+  const robot::RobotLimits& l = robot.limits;
+  const auto joints = [](const robot::JointVector& v) { return std::vector<double>(v.data(), v.data() + robot::kArmDof); };
+  const auto cartesian = [](const robot::CartesianLimits& c) {
+    return nlohmann::json{{"velocity", c.velocity}, {"acceleration", c.acceleration}, {"jerk", c.jerk}};
+  };
+  return {{"kind", "robot"},
+          {"schema_version", 1},
+          {"name", robot.name},
+          {"joint_names", l.joint_names},
+          {"joints",
+           {{"lower", joints(l.lower)},
+            {"upper", joints(l.upper)},
+            {"velocity", joints(l.velocity)},
+            {"acceleration", joints(l.acceleration)},
+            {"jerk", joints(l.jerk)},
+            {"torque", joints(l.torque)},
+            {"torque_rate", joints(l.torque_rate)}}},
+          {"cartesian", {{"translation", cartesian(l.translation)}, {"rotation", cartesian(l.rotation)}}},
+          {"control_period", l.control_period},
+          {"planning", {{"joint_position_margin", l.joint_position_margin}, {"limit_fraction", l.limit_fraction}}}};
+}
+
 }  // namespace mimic::plan

@@ -19,4 +19,7 @@ void append_limits_members(std::string& out, const robot::Robot& robot, const Pl
 // The same as a JSON object of those members.
 nlohmann::json limits_json(const robot::Robot& robot, const PlannedTrajectory& planned);
 
+// The robot and every limit it is held to (GET /v1/robot, schema/robot.schema.json).
+nlohmann::json robot_json(const robot::Robot& robot);
+
 }  // namespace mimic::plan

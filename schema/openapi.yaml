@@ -347,6 +347,16 @@ paths:
           content: {text/plain: {schema: {type: string}, example: "mimic_jobs{state=\"queued\"} 0\n"}}
         "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
+  /v1/robot:
+    get:
+      operationId: getRobot
+      tags: [trajectories]
+      summary: The robot whose limits every trajectory is held to (limits=panda, the default), with every limit
+      responses:
+        "200":
+          description: The robot.
+          content:
+            application/json: {schema: {$ref: "robot.schema.json"}}
   /v1/version:
     get:
       operationId: getBuildVersion

@@ -211,6 +211,8 @@ PreparedTrajectory prepare_trajectory(App& app, const Request& r) {
 plan::PlannedTrajectory roll_out(const App& app, const PreparedTrajectory& p) { return run(app, *p.model, p.request, p.plan); }
 
 void add_trajectory_routes(Router& router, App& app) {
+  // The robot whose limits every trajectory is held to (docs/robot.md).
+  router.add(http::verb::get, "/v1/robot", [](Request&) { return json_response(http::status::ok, plan::robot_json(served_robot())); });
   router.add(http::verb::get, "/v1/libraries/{lib}/skills/{skill}/trajectory", [&app](Request& r) {
     QueryReader q(r);
     const std::string format = format_of(r, joint_space_of(q));

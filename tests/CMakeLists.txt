@@ -177,6 +177,8 @@ set_tests_properties(recording.real_demonstrations PROPERTIES TIMEOUT 900)
 
 # The robot library: its limits, the joint path of a Cartesian path, the limit check, time scaling.
 mimic_test(test_robot LINKS mimic_robot SOURCES unit/robot/robot_test.cpp)
+# Trajectories within limits, randomized (random skills x start/goal pairs x durations), checked at 1 kHz.
+mimic_test(test_plan LINKS mimic_plan SOURCES unit/plan/plan_property_test.cpp)
 # The simulator: the arm model against the DH table, finite differences and Bullet's dynamics.
 mimic_test(test_sim LINKS mimic_sim SOURCES unit/sim/sim_model_test.cpp unit/sim/sim_control_test.cpp unit/sim/sim_reflex_test.cpp)
 # mimic execute as a user runs it: the paper's task from a synthesized video on the simulated Panda.

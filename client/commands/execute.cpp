@@ -1,6 +1,7 @@
 // mimic execute: a trajectory (from mimicd, or a file) on the simulated Panda in Bullet, under
 // Cartesian impedance control, in the paper's scene or a scene file; reports tracking and the task.
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -33,6 +34,14 @@ struct Options {
   RolloutOptions rollout;  // with a skill: the trajectory's query, as `mimic trajectory` sends it
 };
 
+// How much slower than asked a served trajectory runs, as every face says it (the factor and the
+// limit that set it; null: unscaled or not from mimicd).
+Json scaling_of(const Json& doc) {
+  if (!doc.contains("time_scaling")) return nullptr;
+  const Json& s = doc["time_scaling"];
+  return {{"factor", s.value("factor", 1.0)}, {"binding_limit", s.value("binding_limit", Json(nullptr))}};
+}
+
 struct Fetched {
   Trajectory trajectory;
   Json time_scaling;  // as served (null for a file)
@@ -45,7 +54,7 @@ Fetched fetch(const Options& o, const ServerOptions& server) {
       throw InputError("--trajectory", "is executed as it is: the rollout options (--start, --goal, --tau, ...) are for a skill");
     if (o.trajectory_file.ends_with(".csv")) return {trajectory_from_csv(read_file(o.trajectory_file)), nullptr};
     const Json doc = read_json_file(o.trajectory_file, "--trajectory");
-    return {trajectory_from_json(doc), doc.value("time_scaling", Json(nullptr))};
+    return {trajectory_from_json(doc), scaling_of(doc)};
   }
   if (o.ref.empty()) throw InputError("skill", "give LIB/SKILL with --start and --goal, or --trajectory FILE");
   if (o.rollout.start.empty() || o.rollout.goal.empty()) throw InputError("--start", "a skill needs --start and --goal");
@@ -62,7 +71,7 @@ Fetched fetch(const Options& o, const ServerOptions& server) {
   // Every double as served (precision=full): the run is the same whichever face it came through.
   const std::string target = r.trajectory_query(o.rollout.start, o.rollout.goal, "json") + rollout_query(o.rollout) + "&precision=full";
   const Json doc = HttpClient::expect_ok(c.request("GET", target)).json();
-  return {trajectory_from_json(doc), doc.value("time_scaling", Json(nullptr))};
+  return {trajectory_from_json(doc), scaling_of(doc)};
 }
 
 std::optional<sim::Scene> load_scene(const Options& o, const Trajectory& t) {
@@ -103,6 +112,10 @@ void add_execute(CLI::App& app) {
   cmd->add_option("--solver-iterations", o->run.sim.solver_iterations, "Bullet constraint solver iterations")
       ->check(CLI::Range(1, 500))
       ->capture_default_str();
+  cmd->add_flag("--no-reflexes", [o](std::int64_t) { o->run.reflexes = false; },
+                "Run on where a Panda's reflexes would stop it (to study a trajectory past the robot's limits)");
+  cmd->add_flag("--limit-torque", o->run.control.limit_torque,
+                "Clip the command at the torque and torque-rate limits (libfranka's limit_rate) instead of a reflex");
   cmd->add_option("--log", o->log_file, "Write the run as CSV (100 Hz)");
   cmd->add_option("--plot", o->plot_file, "Write desired vs actual X, Y, Z, yaw, pitch, roll, gripper as SVG");
   cmd->add_option("--demo", o->demo_file, "With --plot: the demonstration beside it (track .json, or .csv), as the paper's Fig. 5")

@@ -1,8 +1,10 @@
 // The trajectory explorer: a start and goal (and orientations) for one version, the paper's
 // Fig. 5 panels (x, y, z, yaw, pitch, roll, gripper over time; the demonstration against the
-// generated trajectory), a 3D view of both paths, downloads, and the same query as curl and mimic.
+// generated trajectory), the robot's limits (the tool's speeds and accelerations against them,
+// samples past a limit marked, every limit's peak and margin), a 3D view of both paths,
+// downloads, and the same query as curl and mimic.
 import { api, enc, skillPath, token } from './api.js';
-import { append, code, download, h, num } from './dom.js';
+import { append, code, download, h, num, table } from './dom.js';
 import { current } from './app.js';
 import { COLORS, linePlot } from './plot.js';
 import { pathView } from './view3d.js';
@@ -32,7 +34,7 @@ function unwrap(series) {
   return out;
 }
 
-const FIELDS = ['start', 'goal', 'start_orientation', 'goal_orientation', 'duration', 'dt'];
+const FIELDS = ['start', 'goal', 'start_orientation', 'goal_orientation', 'duration', 'dt', 'limits'];
 
 function parseList(text, n) {
   const parts = text.split(',').map(s => Number(s.trim()));
@@ -70,6 +72,42 @@ function panels(traj, demo) {
     panel('Gripper', '1 closed', traj.gripper, demo ? demo.grip : [], 'plot-gripper', true));
 }
 
+// |v| of each sample's vector, and the rate of a column by central differences.
+const norm = v => Math.hypot(...v);
+function rate(t, column) {
+  return column.map((_, i) => {
+    const a = Math.max(0, i - 1), b = Math.min(column.length - 1, i + 1);
+    return b > a ? norm(column[b].map((x, k) => x - column[a][k])) / (t[b] - t[a]) : 0;
+  });
+}
+
+// The tool's speeds and accelerations against the robot's limits (dashed lines), the samples
+// past a limit drawn again in red, and the reply's table of every limit's peak and margin.
+function limitsSection(traj, robot) {
+  const t = traj.t, tr = robot.cartesian.translation, rot = robot.cartesian.rotation;
+  const panel = (title, unit, y, limit, id) => {
+    const over = y.map(v => (v > limit ? v : NaN));
+    return linePlot({ title, yLabel: unit, id, height: 150, hlines: [{ y: limit, label: `limit ${limit} ${unit}`, color: '#b42318' }],
+      series: [{ name: 'generated', x: t, y, color: COLORS.generated },
+        over.some(Number.isFinite) ? { name: 'past the limit', x: t, y: over, color: '#b42318', width: 3 } : null].filter(Boolean) });
+  };
+  const f = traj.feasibility, s = traj.time_scaling;
+  const summary = traj.limits === 'none' ? `limits=none: the raw DMP, not held to the ${robot.name}'s limits.`
+    : `${f.within_limits ? 'Within every limit' : 'PAST A LIMIT'} of the ${robot.name}` +
+      (s.factor > 1 ? `; time-scaled ${num(s.factor, 3)}x by ${s.binding_limit} (${num(s.requested_duration, 2)} s asked, ${num(s.duration, 2)} s served).` : '; as asked.');
+  const peaks = f ? Object.entries(f.peaks).map(([name, p]) => ({ name, ...p })) : [];
+  return h('div', { id: 'explore-limits' },
+    h('p', { id: 'limits-summary', class: f && !f.within_limits ? 'error' : '' }, summary),
+    h('div', { class: 'panels' },
+      panel('Tool speed', 'm/s', traj.velocity.map(norm), tr.velocity, 'plot-speed'),
+      panel('Tool acceleration', 'm/s^2', traj.acceleration.map(norm), tr.acceleration, 'plot-acceleration'),
+      panel('Angular speed', 'rad/s', traj.angular_velocity.map(norm), rot.velocity, 'plot-angular-speed'),
+      panel('Angular acceleration', 'rad/s^2', rate(t, traj.angular_velocity), rot.acceleration, 'plot-angular-acceleration')),
+    peaks.length ? table([['limit', p => p.name], ['peak', p => `${num(p.peak, 4)} ${p.unit}`], ['limit', p => `${num(p.limit, 4)} ${p.unit}`],
+      ['margin', p => num(p.margin, 4)], ['joint', p => p.joint || ''], ['at', p => `${num(p.t, 3)} s`],
+      ['', p => (p.within ? 'within' : h('strong', { class: 'error' }, 'PAST'))]], peaks, { id: 'limits-table' }) : null);
+}
+
 export async function explorePage(lib, skill, n, queryText, gen) {
   const version = await api(`${skillPath(lib, skill)}/versions/${n}?include_skill=true`);
   const doc = version.skill_document;
@@ -81,9 +119,10 @@ export async function explorePage(lib, skill, n, queryText, gen) {
     goal_orientation: given.get('goal_orientation') || '',
     duration: given.get('duration') || '',
     dt: given.get('dt') || '0.01',
+    limits: given.get('limits') || '',
   };
   const inputs = Object.fromEntries(FIELDS.map(f => [f, h('input', { id: `q-${f}`, name: f, value: initial[f],
-    placeholder: { start: 'x,y,z', goal: 'x,y,z', start_orientation: 'w,x,y,z (optional)', goal_orientation: 'w,x,y,z (optional)', duration: `${num(doc.tau, 2)} s (the demo's)`, dt: '0.01' }[f] })]));
+    placeholder: { start: 'x,y,z', goal: 'x,y,z', start_orientation: 'w,x,y,z (optional)', goal_orientation: 'w,x,y,z (optional)', duration: `${num(doc.tau, 2)} s (the demo's)`, dt: '0.01', limits: 'panda (or none: the raw DMP)' }[f] })]));
   const out = h('div', { id: 'explore-result' });
   const form = h('form', { id: 'explore-form', onsubmit: e => {
     e.preventDefault();
@@ -109,12 +148,14 @@ export async function explorePage(lib, skill, n, queryText, gen) {
     query.set(f, v);
   }
   const path = `${skillPath(lib, skill)}/trajectory?${query}`;
-  const [traj, demoContent] = await Promise.all([
+  const [traj, demoContent, robot] = await Promise.all([
     api(`${path}&format=json`),
-    version.demo ? api(`/v1/demos/${version.demo}/track?format=json`).catch(() => null) : null]);
+    version.demo ? api(`/v1/demos/${version.demo}/track?format=json`).catch(() => null) : null,
+    api('/v1/robot')]);
   if (!current(gen)) return section;
   const duration = traj.t[traj.t.length - 1] - traj.t[0];
-  const demo = demoContent ? demoSeries(demoContent, Number(initial.duration) || doc.tau) : null;
+  const served = traj.time_scaling ? traj.time_scaling.duration : Number(initial.duration) || doc.tau;
+  const demo = demoContent ? demoSeries(demoContent, served) : null;
   const url = `${location.origin}${path}`;
   const auth = token() ? ' -H "Authorization: Bearer $MIMIC_TOKEN"' : '';
   const flags = FIELDS.filter(f => query.has(f)).map(f => ` --${f.replace('_', '-')} ${query.get(f)}`).join('');
@@ -129,6 +170,8 @@ export async function explorePage(lib, skill, n, queryText, gen) {
       } }, 'Download CSV')),
     h('h2', {}, 'Fig. 5: demonstration and generated'),
     panels(traj, demo),
+    h('h2', {}, `Limits of the ${robot.name}`),
+    limitsSection(traj, robot),
     h('h2', {}, 'Paths in 3D'),
     pathView([demo ? { name: 'demonstration', points: demo.pos, color: COLORS.demo } : null,
       { name: 'generated', points: traj.position, color: COLORS.generated }].filter(Boolean), { id: 'explore-3d' }),

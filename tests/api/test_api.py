@@ -418,6 +418,8 @@ class Api(ServerTestCase):
         asked for breaks one, the reply saying how; time_scaling=off refuses naming the limit and
         its peak; limits=none serves the raw DMP; space=joint a ROS-shaped joint trajectory; out
         of reach a 422 naming the first unreachable time (docs/robot.md)."""
+        robot = self.call("GET", "/v1/robot", status=200).json()
+        self.assertEqual((robot["name"], robot["joints"]["velocity"][4], robot["cartesian"]["rotation"]["velocity"]), ("panda", 2.61, 2.5))
         self.learned_skill("limits", "pick")
         path = "/v1/libraries/limits/skills/pick/trajectory"
         start, goal = PAIRS[0]

@@ -139,6 +139,7 @@ class GeneratedClientCallsEveryRoute(ServerTestCase):
         self.assertEqual(self.expect(api.getAlias(lib="gen", skill="reach", alias="stable"), 200)["version"], 1)
         one = self.expect(api.getTrajectory(lib="gen", skill="reach", start="0.4,-0.3,0.2", goal="0.5,0.2,0.3",
                                             alias="stable", format="json"), 200)
+        self.assertEqual(self.expect(api.getRobot(), 200)["name"], "panda")
         batch = self.expect(api.getTrajectories(lib="gen", skill="reach", body={"requests": [
             {"start": [0.4, -0.3, 0.2], "goal": [0.5, 0.2, 0.3]}], "alias": "stable"}), 200)
         self.assertEqual(batch["trajectories"][0]["t"], one["t"])

@@ -259,12 +259,21 @@ class Client(unittest.TestCase):
         with open(os.path.join(self.work, "fig5.svg")) as f:
             self.assertIn("<svg", f.read(200))
         self.refused(4, "(field start)", "trajectory", "newlib/pick", "--start", "0,0", "--goal", GOAL)
-        # mimic execute fetches with the same rollout options: a 1.5 s trajectory ends at tau.
+        # mimic execute fetches with the same rollout options: a 1.5 s trajectory ends at tau (the
+        # raw DMP: limits none); within the Panda's limits, the server slows it and says so.
         report = os.path.join(self.work, "run.json")
+        self.ok("execute", "newlib/pick:1", "--start", START, "--goal", GOAL, "--tau", "1.5", "--stop-at-tau",
+                "--limits", "none", "--scene", "none", "--report", report, "--no-reflexes")
+        with open(report) as f:
+            self.assertAlmostEqual(json.load(f)["duration_s"], 1.5, places=6)
         self.ok("execute", "newlib/pick:1", "--start", START, "--goal", GOAL, "--tau", "1.5", "--stop-at-tau",
                 "--scene", "none", "--report", report)
         with open(report) as f:
-            self.assertAlmostEqual(json.load(f)["duration_s"], 1.5, places=6)
+            run = json.load(f)
+        self.assertGreater(run["time_scaling"]["factor"], 1)
+        self.assertGreater(run["duration_s"], 1.5 * run["time_scaling"]["factor"] - 1e-6)
+        self.assertTrue(run["feasibility"]["within_limits"])
+        self.assertIsNone(run["reflex"])
         self.refused(1, "are for a skill", "execute", "--trajectory", os.path.join(self.work, "fig5.svg"), "--tau", "2",
                      server="")
 

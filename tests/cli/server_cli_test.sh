@@ -89,10 +89,11 @@ curl -sf -XPOST "$URL_a/v1/libraries" -H 'Content-Type: application/json' -d '{"
 # The end-of-trajectory options are mimic rollout's (one set, client/commands/rollout_options):
 # with a 1 um tolerance the rollout settles past tau (it is not that close at tau), for at most
 # --max-overtime; --stop-at-tau ends it at tau exactly. Each result needs its option to arrive.
-"$mimic" trajectory paper/sponge-to-box:2 --start 0.37,-0.34,0.22 --goal 0.51,0.11,0.31 --tau 2 --dt 0.01 --goal-tolerance 0.000001 --max-overtime 0.05 "${S[@]}" \
+# (The raw DMP, --limits none: within the Panda's limits a 2 s movement is slowed.)
+"$mimic" trajectory paper/sponge-to-box:2 --start 0.37,-0.34,0.22 --goal 0.51,0.11,0.31 --tau 2 --dt 0.01 --goal-tolerance 0.000001 --max-overtime 0.05 --limits none "${S[@]}" \
   | /usr/bin/python3 -c "import json,sys; d=json.load(sys.stdin); sys.exit(0 if 2.01 < d['t'][-1] <= 2.1 + 1e-9 else 1)" \
   && pass || fail "trajectory --tau --goal-tolerance --max-overtime sent (settles past tau, bounded)"
-"$mimic" trajectory paper/sponge-to-box:2 --start 0.37,-0.34,0.22 --goal 0.51,0.11,0.31 --tau 2 --dt 0.01 --goal-tolerance 0.000001 --stop-at-tau "${S[@]}" \
+"$mimic" trajectory paper/sponge-to-box:2 --start 0.37,-0.34,0.22 --goal 0.51,0.11,0.31 --tau 2 --dt 0.01 --goal-tolerance 0.000001 --stop-at-tau --limits none "${S[@]}" \
   | /usr/bin/python3 -c "import json,sys; d=json.load(sys.stdin); sys.exit(0 if abs(d['t'][-1] - 2) < 1e-9 else 1)" \
   && pass || fail "trajectory --stop-at-tau sent (ends at tau)"
 expect_error "bad max-overtime" "max_overtime" trajectory paper/sponge-to-box:2 --start 0.37,-0.34,0.22 --goal 0.51,0.11,0.31 --max-overtime 9 "${S[@]}"

@@ -216,6 +216,17 @@ async function tests(browser, base, call) {
   const csvText = fs.readFileSync(await download.path(), 'utf8');
   check(csvText.split('\n').filter(Boolean).length === traj.t.length + 1, 'the CSV download has every sample');
   await shoot(page, 'desktop-explore');
+  // The robot's limits on the plots: the tool's speed against the served limit, every limit's
+  // peak in the table; the raw DMP asked for too fast (limits=none) drawn past the limit, marked.
+  const robot = await call('GET', '/v1/robot');
+  const speed = await page.$eval('#plot-speed line[data-hline]', l => l.dataset.hline);
+  check(speed === `limit ${robot.cartesian.translation.velocity} m/s`, `the tool speed's plot draws the robot's limit (${speed})`);
+  check(await page.locator('#limits-table tbody tr').count() === Object.keys(traj.feasibility.peaks).length &&
+        !(await page.locator('#limits-table strong.error').count()), 'the limits table lists every limit, none past');
+  await goto(page, base, `#/skills/web/from-video/versions/1/explore?${q}&duration=0.6&limits=none`);
+  await page.waitForSelector('#limits-summary');
+  check(await page.locator('#explore-limits path[data-series="past the limit"]').count() > 0 &&
+        (await page.locator('#limits-summary').textContent()).includes('limits=none'), 'the raw DMP past a limit is marked where it is');
 
   // An alias set from the skill page.
   await goto(page, base, '#/skills/perf/many');
