@@ -1,5 +1,7 @@
 #include "plan/limited_rollout.hpp"
 
+#include <cstdio>
+
 namespace mimic::plan {
 
 PlanOptions plan_options(const std::optional<std::string>& limits, const std::optional<std::string>& time_scaling,
@@ -17,6 +19,76 @@ PlanOptions plan_options(const std::optional<std::string>& limits, const std::op
   return o;
 }
 
+namespace {
+
+// A moving start (replanning) continues the robot's motion, and a segment is not the end of one.
+robot::LimitOptions check_options(const RolloutRequest& request, const PlanOptions& options) {
+  robot::LimitOptions check = options.check;
+  check.ease.in = check.ease.in && (!request.start_velocity || request.start_velocity->isZero());
+  check.ease.out = check.ease.out && !request.segment;
+  return check;
+}
+
+}  // namespace
+
+PlanOutcome outcome_of(const PlannedTrajectory& planned) {
+  PlanOutcome o;
+  o.planned.limited.feasibility = planned.limited.feasibility;
+  o.planned.limited.scale = planned.limited.scale;
+  o.planned.limited.eased = planned.limited.eased;
+  o.planned.limited.start_q = planned.limited.start_q;
+  o.planned.requested_duration = planned.requested_duration;
+  o.planned.limits_applied = planned.limits_applied;
+  return o;
+}
+
+PlannedTrajectory replan(const SkillModel& model, const RolloutRequest& request, const PlanOptions& options,
+                         const PlanOutcome& outcome) {
+  if (outcome.refused_message) {
+    throw robot::LimitError(outcome.unreachable ? robot::LimitError::Kind::unreachable : robot::LimitError::Kind::limit,
+                            *outcome.refused_field, *outcome.refused_message, std::nullopt, 0);
+  }
+  PlannedTrajectory out = outcome.planned;
+  const double factor = out.limited.scale.factor;
+  rollout_into(model, factor == 1 ? request : time_scaled(request, factor, model.skill().tau), out.limited.trajectory);
+  if (out.limits_applied) robot::ease_ends(out.limited.trajectory, check_options(request, options).ease);
+  return out;
+}
+
+std::string plan_key(const RolloutRequest& r, const PlanOptions& o) {
+  std::string k;
+  char buf[64];
+  const auto num = [&](double v) {
+    k.append(buf, static_cast<std::size_t>(std::snprintf(buf, sizeof buf, "%.17g,", v)));
+  };
+  const auto vec = [&](const std::optional<Vec3>& v) {
+    if (v) num(v->x()), num(v->y()), num(v->z());
+    k += ';';
+  };
+  const auto quat = [&](const std::optional<Quat>& q) {
+    if (q) num(q->w()), num(q->x()), num(q->y()), num(q->z());
+    k += ';';
+  };
+  vec(r.start);
+  vec(r.goal);
+  vec(r.start_velocity);
+  quat(r.start_orientation);
+  quat(r.goal_orientation);
+  num(r.duration.value_or(-1));
+  num(r.dt);
+  num(r.goal_tolerance);
+  num(r.continue_past_tau);
+  num(r.max_overtime);
+  num(r.start_time);
+  num(r.segment.value_or(-1));
+  num(r.max_substep);
+  num(static_cast<double>(r.max_samples));
+  num(o.limits);
+  num(o.check.time_scaling);
+  num(o.check.joint_check);
+  return k;
+}
+
 PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest& request, const robot::Robot& robot,
                                   const PlanOptions& options) {
   PlannedTrajectory out;
@@ -26,10 +98,7 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
     rollout_into(model, request, out.limited.trajectory);
     return out;
   }
-  robot::LimitOptions check = options.check;
-  // A moving start (replanning) continues the robot's motion, and a segment is not the end of one.
-  check.ease.in = check.ease.in && (!request.start_velocity || request.start_velocity->isZero());
-  check.ease.out = check.ease.out && !request.segment;
+  const robot::LimitOptions check = check_options(request, options);
   out.limited = robot::limit_trajectory(
       robot,
       [&](double factor, Trajectory& t) {

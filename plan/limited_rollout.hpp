@@ -31,4 +31,19 @@ struct PlannedTrajectory {
 PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest& request, const robot::Robot& robot,
                                   const PlanOptions& options);
 
+// What planning decided for a request, without the trajectory: enough to make the same
+// trajectory again with one rollout (no inverse kinematics, no limit check), since planning is
+// deterministic. A server keeps these for requests it has planned (server/routes_trajectory.cpp).
+struct PlanOutcome {
+  PlannedTrajectory planned;  // its limited.trajectory left empty
+  std::optional<std::string> refused_field, refused_message;  // a refusal (robot::LimitError)
+  bool unreachable = false;
+};
+PlanOutcome outcome_of(const PlannedTrajectory& planned);
+// The trajectory of a known outcome: the rollout at its factor, eased as planning eased it.
+PlannedTrajectory replan(const SkillModel& model, const RolloutRequest& request, const PlanOptions& options,
+                         const PlanOutcome& outcome);
+// The text that identifies a request's plan (every field that shapes it), for such a memo.
+std::string plan_key(const RolloutRequest& request, const PlanOptions& options);
+
 }  // namespace mimic::plan

@@ -1,5 +1,6 @@
 #include "robot/arm_model.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -95,12 +96,25 @@ const ArmModel& ArmModel::panda() {
 }
 
 const Eigen::Isometry3d& forward_kinematics(const ArmModel& m, ArmData& d, const JointVector& q) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
   for (int i = 0; i < kArmDof; ++i) {
-    t = t * m.bodies[i].joint_origin * Eigen::AngleAxisd(q[i], m.bodies[i].axis);
-    d.frames[i] = t;
+    const ArmBody& b = m.bodies[i];
+    p += r * b.joint_origin.translation();
+    const Eigen::Matrix3d ro = r * b.joint_origin.linear();
+    if (b.axis == Eigen::Vector3d::UnitZ()) {  // (every Panda joint) R Rz(q): two columns turned
+      const double c = std::cos(q[i]), s = std::sin(q[i]);
+      r.col(0) = c * ro.col(0) + s * ro.col(1);
+      r.col(1) = c * ro.col(1) - s * ro.col(0);
+      r.col(2) = ro.col(2);
+    } else {
+      r = ro * Eigen::AngleAxisd(q[i], b.axis).toRotationMatrix();
+    }
+    d.frames[i].linear() = r;
+    d.frames[i].translation() = p;
+    d.frames[i].makeAffine();
   }
-  d.tool = t * m.tool_in_last;
+  d.tool = d.frames[kArmDof - 1] * m.tool_in_last;
   return d.tool;
 }
 
@@ -119,8 +133,18 @@ namespace {
 // Each body's rotation relative to its parent at q: computed once per configuration, shared by
 // the several Newton-Euler passes a control tick makes (the mass matrix alone takes seven).
 void set_configuration(const ArmModel& m, ArmData& d, const JointVector& q) {
-  for (int i = 0; i < kArmDof; ++i)
-    d.rotation[i] = m.bodies[i].joint_origin.linear() * Eigen::AngleAxisd(q[i], m.bodies[i].axis).toRotationMatrix();
+  for (int i = 0; i < kArmDof; ++i) {
+    const ArmBody& b = m.bodies[i];
+    if (b.axis == Eigen::Vector3d::UnitZ()) {
+      const Eigen::Matrix3d& o = b.joint_origin.linear();
+      const double c = std::cos(q[i]), s = std::sin(q[i]);
+      d.rotation[i].col(0) = c * o.col(0) + s * o.col(1);
+      d.rotation[i].col(1) = c * o.col(1) - s * o.col(0);
+      d.rotation[i].col(2) = o.col(2);
+    } else {
+      d.rotation[i] = b.joint_origin.linear() * Eigen::AngleAxisd(q[i], b.axis).toRotationMatrix();
+    }
+  }
 }
 
 JointVector newton_euler(const ArmModel& m, ArmData& d, const JointVector& qd, const JointVector& qdd, double g) {
@@ -164,6 +188,13 @@ JointVector inverse_dynamics(const ArmModel& m, ArmData& d, const JointVector& q
                              const JointVector& qdd, double g) {
   set_configuration(m, d, q);
   return newton_euler(m, d, qd, qdd, g);
+}
+
+void split_inverse_dynamics(const ArmModel& m, ArmData& d, const JointVector& q, const JointVector& qd, const JointVector& qdd,
+                            JointVector& gravity, JointVector& motion, double g) {
+  set_configuration(m, d, q);
+  gravity = newton_euler(m, d, JointVector::Zero(), JointVector::Zero(), g);
+  motion = newton_euler(m, d, qd, qdd, 0.0);
 }
 
 JointVector gravity_torques(const ArmModel& m, ArmData& d, const JointVector& q, double g) {

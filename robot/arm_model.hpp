@@ -62,6 +62,10 @@ const Jacobian& tool_jacobian(const ArmModel& m, ArmData& d);
 JointVector inverse_dynamics(const ArmModel& m, ArmData& d, const JointVector& q, const JointVector& qd,
                              const JointVector& qdd, double g = 9.81);
 JointVector gravity_torques(const ArmModel& m, ArmData& d, const JointVector& q, double g = 9.81);
+// inverse_dynamics split into its gravity part G(q) and its motion part M qdd + C qd, one
+// configuration shared (the limit check scales the second alone).
+void split_inverse_dynamics(const ArmModel& m, ArmData& d, const JointVector& q, const JointVector& qd, const JointVector& qdd,
+                            JointVector& gravity, JointVector& motion, double g = 9.81);
 JointVector coriolis_torques(const ArmModel& m, ArmData& d, const JointVector& q, const JointVector& qd);
 JointMatrix mass_matrix(const ArmModel& m, ArmData& d, const JointVector& q);
 

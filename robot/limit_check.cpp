@@ -173,8 +173,7 @@ RateProfile::RateProfile(const Robot& robot, const Trajectory& trajectory, const
       add(Limit::joint_velocity, 1, i, std::abs(qd[k][i]), t_[k]);
       add(Limit::joint_acceleration, 2, i, std::abs(qdd[k][i]), t_[k]);
     }
-    gravity_[k] = gravity_torques(robot.model, d, q);
-    dynamic_[k] = inverse_dynamics(robot.model, d, q, qd[k], qdd[k], 0.0);
+    split_inverse_dynamics(robot.model, d, q, qd[k], qdd[k], gravity_[k], dynamic_[k]);
   }
   gravity_rate_.resize(m);
   dynamic_rate_.resize(m);
@@ -222,6 +221,7 @@ Feasibility RateProfile::at(double factor) const {
   }
   if (!joints_) return f;
   f[Limit::joint_position] = position_;
+  f[Limit::joint_position].t *= factor;
   const double f2 = factor * factor, f3 = f2 * factor;
   for (std::size_t k = 0; k < t_.size(); ++k)
     for (int i = 0; i < kArmDof; ++i) {

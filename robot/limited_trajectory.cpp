@@ -83,7 +83,7 @@ LimitedTrajectory limit_trajectory(const Robot& robot, const TrajectoryMaker& ma
   }
   double factor = least->factor;
   const std::optional<Limit> binding = least->binding;
-  for (int attempt = 0; attempt < 4; ++attempt) {
+  for (int attempt = 0; attempt < 8; ++attempt) {
     if (factor > options.max_factor) {
       char remedy[200];
       std::snprintf(remedy, sizeof remedy, ": it would need %.3gx the duration, more than the %.3gx allowed (a path near a singularity?)",
@@ -97,9 +97,11 @@ LimitedTrajectory limit_trajectory(const Robot& robot, const TrajectoryMaker& ma
     out.scale = {factor, binding};
     const std::optional<TimeScale> more = slower.profile->least_factor();
     if (out.feasibility.within_limits() || !more) return out;
-    // Within limit_fraction already, or a hair over it: a little slower still (at most 4 tries).
+    // Within limit_fraction already, or a hair over it: a little slower still. The square of the
+    // factor asked for, since a rate near the eased ends falls only as 1 / factor (the ease's own
+    // time does not scale); up to 8 tries.
     if (more->factor <= 1) return out;
-    factor *= more->factor;
+    factor *= more->factor * more->factor;
   }
   if (out.feasibility.within_limits()) return out;
   refuse(robot, out.feasibility, out.feasibility.worst(), ": time scaling did not converge");

@@ -20,7 +20,11 @@ namespace mimic::robot {
 struct LimitOptions {
   bool time_scaling = true;    // false: a trajectory past a rate limit is refused, not slowed
   bool joint_check = true;     // false: the Cartesian limits only (no inverse kinematics)
-  double check_spacing = 0.01; // s between the samples of the joint path solved (at most dt apart)
+  // s between the samples of the joint path solved; 0: every sample served. What a robot executes
+  // is the served samples (its controller interpolates between them), so they are what is
+  // checked: a coarser grid misses the peaks of a spline's kinks between its points (a joint's
+  // acceleration under-read by up to a fifth on a 10 ms grid of a 1 kHz trajectory).
+  double check_spacing = 0;
   double max_factor = 100;     // a path that needs more is refused (a near-singular path)
   // The ends: eased from and to rest (robot/ease.hpp) where the trajectory starts at rest and is
   // a whole movement (ease.in / ease.out false: a moving start, a segment of a movement), and

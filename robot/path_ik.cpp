@@ -1,7 +1,9 @@
 #include "robot/path_ik.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "robot/tool_frame.hpp"
@@ -11,9 +13,22 @@
 namespace mimic::robot {
 namespace {
 
-constexpr double kPositionTolerance = 1e-6;     // m
+// Newton stops within these of the pose. Along a path the tolerance shrinks with the samples'
+// spacing h: a joint path's accelerations are its second differences, whose noise is about
+// 4 x error / h^2, kept under 1e-3 of a Panda's smallest acceleration limit (7.5 rad/s^2).
+constexpr double kPositionTolerance = 1e-6;     // m, a single pose
 constexpr double kOrientationTolerance = 1e-5;  // rad
+struct Tolerance {
+  double position = kPositionTolerance, orientation = kOrientationTolerance;
+};
+Tolerance along_path(double h) {
+  const double t = std::clamp(1e-3 * h * h, 1e-11, kPositionTolerance);
+  return {t, std::clamp(2 * t, 1e-10, kOrientationTolerance)};
+}
 constexpr double kMaxStep = 0.2;                // rad per Newton step: the linearization stays honest
+// s: along a path the nullspace drifts back toward the start posture with this time constant, as
+// the impedance controller's nullspace spring (10 Nm/rad on ~1 kg m^2) pulls it.
+constexpr double kPostureTimeConstant = 0.25;
 constexpr double kMinManipulability = 1e-4;     // sqrt(det(J J^T)) below this: at a singularity
 
 const JointVector kReady = (JointVector() << 0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398).finished();
@@ -31,32 +46,40 @@ Vector6 pose_error(const Pose& target, const Eigen::Isometry3d& x) {
   return e;
 }
 
-// Newton toward `target`, the nullspace pulled toward `posture`. Returns the iterations taken,
-// or -1 when it does not converge in `max_iterations`.
+// Newton toward `target`, the nullspace pulled toward `posture`: by `posture_gain` of the way in
+// the first step only, when given (along a path: a first-order pull, as the controller's
+// nullspace spring pulls), else fully at every step until the posture too has converged (a single
+// pose: the configuration nearest the posture). Returns the iterations taken, or -1 when it does
+// not converge in `max_iterations`.
 int solve(const ArmModel& m, ArmData& d, const Pose& target, const JointVector& posture, JointVector& q, int max_iterations,
-          double& manipulability) {
+          double& manipulability, const Tolerance& tol = {}, std::optional<double> posture_gain = std::nullopt) {
+  double last_null = std::numeric_limits<double>::infinity();
   for (int it = 0; it <= max_iterations; ++it) {
     const Eigen::Isometry3d& x = forward_kinematics(m, d, q);
     const Vector6 e = pose_error(target, x);
     const Jacobian& j = tool_jacobian(m, d);
-    const Matrix6 jjt = j * j.transpose();
-    const Eigen::LDLT<Matrix6> ldlt(jjt);
-    const bool converged = e.head<3>().norm() < kPositionTolerance && e.tail<3>().norm() < kOrientationTolerance;
-    if (converged && it > 0) {
-      manipulability = std::sqrt(std::max(0.0, ldlt.vectorD().prod()));
+    const Eigen::LLT<Matrix6> ldlt(j * j.transpose());  // (J J^T is positive definite off a singularity)
+    const bool on_pose = e.head<3>().norm() < tol.position && e.tail<3>().norm() < tol.orientation;
+    if (on_pose && it > 0 && (posture_gain || last_null < 10 * tol.orientation)) {
+      manipulability = ldlt.info() == Eigen::Success ? ldlt.matrixLLT().diagonal().prod() : 0.0;
       return it;
     }
     if (it == max_iterations) break;
     // The pose's step and the posture's (in the nullspace, at most kMaxStep), each limited on its
     // own: a posture far away must not shrink the step that keeps the tool on the pose.
     JointVector task = j.transpose() * ldlt.solve(e);
-    const JointVector z = posture - q;
-    JointVector null = z - j.transpose() * ldlt.solve(j * z);
-    const double largest_task = task.cwiseAbs().maxCoeff(), largest_null = null.cwiseAbs().maxCoeff();
-    if (!std::isfinite(largest_task) || !std::isfinite(largest_null)) return -1;
+    const double largest_task = task.cwiseAbs().maxCoeff();
+    if (!std::isfinite(largest_task)) return -1;
     if (largest_task > kMaxStep) task *= kMaxStep / largest_task;
+    q += task;
+    if (posture_gain && it > 0) continue;
+    const JointVector z = (posture_gain ? *posture_gain : 1.0) * (posture - q);
+    JointVector null = z - j.transpose() * ldlt.solve(j * z);
+    const double largest_null = null.cwiseAbs().maxCoeff();
+    if (!std::isfinite(largest_null)) return -1;
     if (largest_null > kMaxStep) null *= kMaxStep / largest_null;
-    q += task + null;
+    last_null = largest_null;
+    q += null;
   }
   return -1;
 }
@@ -170,15 +193,18 @@ JointPath joint_path(const Robot& robot, const Trajectory& trajectory, const Joi
   path.manipulability.reserve(n);
   ArmData d;
   JointVector q = start, previous = start;
+  const double h = s.size() > 1 ? (s[1].t - s[0].t) * static_cast<double>(stride) : 1.0;
+  const Tolerance tol = along_path(h);
+  const double gain = 1 - std::exp(-h / kPostureTimeConstant);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = std::min(k * stride, s.size() - 1);
     // From the last two solutions' straight continuation: a step or two per sample.
     JointVector guess = k >= 2 ? JointVector(2 * q - previous) : q;
     double manipulability = 0;
-    int iterations = solve(robot.model, d, pose_of(s[i]), start, guess, 20, manipulability);
+    int iterations = solve(robot.model, d, pose_of(s[i]), start, guess, 20, manipulability, tol, gain);
     if (iterations < 0 && k >= 2) {  // a poor continuation: from the last solution itself
       guess = q;
-      iterations = solve(robot.model, d, pose_of(s[i]), start, guess, 40, manipulability);
+      iterations = solve(robot.model, d, pose_of(s[i]), start, guess, 40, manipulability, tol, gain);
     }
     if (iterations < 0 || manipulability < kMinManipulability) {
       path.unreachable_at = s[i].t;

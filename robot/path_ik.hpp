@@ -2,10 +2,11 @@
 // Inverse kinematics along a Cartesian path: the joint path a Cartesian impedance controller
 // takes when it follows the path, checked for reach.
 //
-// The controller of sim/ (and of Franka's examples) holds its start posture in the nullspace, so
-// at rest on the path the arm sits at the configuration closest to that posture among those that
-// put the tool on the pose. Each sample is solved so, by Newton steps from the one before
-// (q += J+ e + (I - J+ J)(q_start - q)): the path stays on the branch it starts on, and a sample
+// The controller of sim/ (and of Franka's examples) holds its start posture in the nullspace with
+// a weak spring: along the path the arm's self-motion drifts back toward that posture. Each sample
+// is solved by Newton steps from the one before (q += J+ e, the first step also pulling the
+// nullspace a little toward q_start: a first-order pull with the spring's time constant, 0.25 s):
+// the path stays on the branch it starts on, and a sample
 // it cannot reach within a few steps (out of reach, or through a singularity where the branch
 // would have to flip) is the first unreachable time. Joint limits are not enforced here: the
 // controller does not enforce them either; the limit check reports how close the path comes.

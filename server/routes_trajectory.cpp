@@ -1,5 +1,6 @@
 // Trajectories for new start/goal poses: GET one, POST a batch.
 #include <charconv>
+#include <cstdlib>
 #include <limits>
 #include <set>
 
@@ -16,6 +17,7 @@
 #include "server/app.hpp"
 #include "server/caching.hpp"
 #include "server/negotiation.hpp"
+#include "server/plan_memo.hpp"
 #include "server/query.hpp"
 #include "server/trajectory_query.hpp"
 
@@ -110,14 +112,37 @@ RolloutRequest request_from_json(const Json& j, const std::string& path) {
   return req;
 }
 
+// The plans of the requests served lately (what a robot cell asks again costs one rollout); set
+// MIMIC_PLAN_MEMO=0 to plan every request afresh (bench/trajectory_load.sh measures both).
+PlanMemo& plan_memo() {
+  static PlanMemo memo([] {
+    const char* v = std::getenv("MIMIC_PLAN_MEMO");
+    return v && std::string(v) == "0" ? std::size_t{0} : std::size_t{8192};
+  }());
+  return memo;
+}
+
 // The rollout within the robot's limits; a refusal as the 422 that names the limit and its peak
 // (limit_exceeded) or the first time the path is out of reach (unreachable).
-plan::PlannedTrajectory run(const App& app, const SkillModel& model, RolloutRequest req, const plan::PlanOptions& options) {
+plan::PlannedTrajectory run(const App& app, const SkillModel& model, RolloutRequest req, const plan::PlanOptions& options,
+                            const std::string& digest) {
   req.max_samples = app.config().max_trajectory_samples;
   check_size(app, req, model);
+  const std::string key = digest + "|" + plan::plan_key(req, options);
   try {
-    return plan::plan_trajectory(model, req, served_robot(), options);
+    if (options.limits)
+      if (const auto known = plan_memo().find(key)) return plan::replan(model, req, options, *known);
+    plan::PlannedTrajectory planned = plan::plan_trajectory(model, req, served_robot(), options);
+    if (options.limits) plan_memo().keep(key, plan::outcome_of(planned));
+    return planned;
   } catch (const robot::LimitError& e) {
+    if (options.limits) {
+      plan::PlanOutcome refused;
+      refused.refused_field = e.field();
+      refused.refused_message = e.reason();
+      refused.unreachable = e.kind() == robot::LimitError::Kind::unreachable;
+      plan_memo().keep(key, refused);
+    }
     throw ApiError(http::status::unprocessable_entity,
                    e.kind() == robot::LimitError::Kind::unreachable ? "unreachable" : "limit_exceeded", e.what(), e.field());
   }
@@ -208,7 +233,7 @@ PreparedTrajectory prepare_trajectory(App& app, const Request& r) {
   return {req, plan, joint_space, skill.version, skill.digest, skill.model};
 }
 
-plan::PlannedTrajectory roll_out(const App& app, const PreparedTrajectory& p) { return run(app, *p.model, p.request, p.plan); }
+plan::PlannedTrajectory roll_out(const App& app, const PreparedTrajectory& p) { return run(app, *p.model, p.request, p.plan, p.digest); }
 
 void add_trajectory_routes(Router& router, App& app) {
   // The robot whose limits every trajectory is held to (docs/robot.md).
@@ -326,7 +351,7 @@ void add_trajectory_routes(Router& router, App& app) {
       plan::PlannedTrajectory planned;
       const std::string at = "requests[" + std::to_string(i) + "]";
       try {
-        planned = run(app, *skill.model, requests[i], options);
+        planned = run(app, *skill.model, requests[i], options, skill.digest);
       } catch (const InputError& e) {
         throw InputError(at + "." + e.field(), e.reason());
       } catch (const ApiError& e) {

@@ -458,6 +458,8 @@ class Api(ServerTestCase):
         self.assertAlmostEqual(float(fast.headers["x-mimic-time-scale"]), s["factor"], delta=1e-5)
         self.assertEqual(fast.headers["x-mimic-binding-limit"], s["binding_limit"])
         self.assertEqual(fast.headers["x-mimic-within-limits"], "true")
+        # Asked again: the same bytes (the plan is remembered, not computed again).
+        self.assertEqual(self.call("GET", base + "&duration=0.8", status=200).body, fast.body)
         # time_scaling=off: refused, naming the limit and its peak.
         off = self.call("GET", base + "&duration=0.8&time_scaling=off", status=422).json()
         self.assertEqual((off["code"], off["field"]), ("limit_exceeded", "duration"))

@@ -33,7 +33,8 @@ const robot::Robot& panda() { return robot::Robot::panda(); }
 Demonstration random_demo(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0, 1);
   const auto in = [&](double lo, double hi) { return lo + (hi - lo) * u(rng); };
-  const double duration = in(1.5, 5), rate = std::vector<double>{10, 15, 30}[rng() % 3];
+  // (At least 31 samples: the default 30 basis functions need them.)
+  const double rate = std::vector<double>{10, 15, 30}[rng() % 3], duration = in(std::max(1.5, 31 / rate), 5);
   const Vec3 from(in(0.3, 0.6), in(-0.35, -0.1), in(0.15, 0.3)), to(in(0.3, 0.6), in(0.1, 0.35), in(0.15, 0.3));
   const double lift = in(0, 0.15), yaw0 = in(-60, 60) * deg, yaw1 = in(-60, 60) * deg;
   const double pitch = in(-25, 25) * deg, roll = in(-20, 20) * deg, close = in(0.15, 0.35), open = in(0.6, 0.9);
@@ -57,12 +58,14 @@ Demonstration random_demo(std::mt19937& rng) {
 // The reference: every limit at every sample of a 1 kHz trajectory, by differences of what it
 // serves and of its joint path solved at every sample; the worst ratio to its limit and which.
 struct Worst {
-  double ratio = 0;
+  double ratio = 0, t = 0;
   std::string what;
+  double now = 0;  // the time of the sample being seen
   void see(double value, double limit, const std::string& name) {
     if (value / limit > ratio) {
       ratio = value / limit;
       what = name;
+      t = now;
     }
   }
 };
@@ -74,6 +77,7 @@ Worst reference_check(const Trajectory& tr, const JointVector& start_q) {
   const double dt = s[1].t - s[0].t;
   Worst w;
   for (std::size_t k = 0; k < n; ++k) {
+    w.now = s[k].t;
     w.see(s[k].velocity.norm(), l.translation.velocity, "translational_velocity");
     w.see(s[k].angular_velocity.norm(), l.rotation.velocity, "rotational_velocity");
     w.see(s[k].acceleration.norm(), l.translation.acceleration, "translational_acceleration");
@@ -101,6 +105,7 @@ Worst reference_check(const Trajectory& tr, const JointVector& start_q) {
     qdd[k] = (path.q[k + 1] - 2 * path.q[k] + path.q[k - 1]) / (dt * dt);
   }
   for (std::size_t k = 0; k < n; ++k) {
+    w.now = s[k].t;
     for (int i = 0; i < robot::kArmDof; ++i) {
       const double inside = std::min(path.q[k][i] - l.lower[i], l.upper[i] - path.q[k][i]);
       if (inside < 0) w.see(1 + 1e3 * -inside, 1, "joint_position of joint " + std::to_string(i + 1));
@@ -119,6 +124,7 @@ Worst reference_check(const Trajectory& tr, const JointVector& start_q) {
   const std::size_t h = 10;
   for (std::size_t k = 1 + h; k + 1 + h < n; ++k)
     for (int i = 0; i < robot::kArmDof; ++i) {
+      w.now = s[k].t;
       const std::string j = " of joint " + std::to_string(i + 1);
       w.see(std::abs(qdd[k + h][i] - qdd[k - h][i]) / (2 * h * dt), l.jerk[i], "joint_jerk" + j);
       w.see(std::abs(tau[k + h][i] - tau[k - h][i]) / (2 * h * dt), l.torque_rate[i], "joint_torque_rate" + j);
@@ -155,7 +161,8 @@ TEST(PlanProperty, EveryTrajectoryServedIsWithinEveryLimitAt1kHzContinuousAndNev
         EXPECT_TRUE(p.limited.feasibility.within_limits());
         const Worst w = reference_check(t, p.limited.start_q);
         EXPECT_LE(w.ratio, 1.0) << "skill " << skill_case << " pair " << pair << ": " << w.what << " at " << w.ratio
-                                << " of its limit (factor " << p.limited.scale.factor << ")";
+                                << " of its limit at t = " << w.t << " of " << t.samples.back().t
+                                << " s (factor " << p.limited.scale.factor << ")";
         if (w.ratio > worst) {
           worst = w.ratio;
           worst_what = w.what;
@@ -163,7 +170,12 @@ TEST(PlanProperty, EveryTrajectoryServedIsWithinEveryLimitAt1kHzContinuousAndNev
         // At any dt: the same request at a coarse random spacing is as continuous.
         RolloutRequest coarse = r;
         coarse.dt = 0.004 + 0.03 * u(rng);
-        const Trajectory c = plan_trajectory(model, coarse, panda(), PlanOptions{}).limited.trajectory;
+        Trajectory c;
+        try {
+          c = plan_trajectory(model, coarse, panda(), PlanOptions{}).limited.trajectory;
+        } catch (const robot::LimitError& e) {
+          ADD_FAILURE() << "served at 1 kHz, refused at dt " << coarse.dt << ": " << e.what();
+        }
         for (std::size_t k = 1; k < c.samples.size(); ++k) {
           const double h = c.samples[k].t - c.samples[k - 1].t;
           EXPECT_LE((c.samples[k].angular_velocity - c.samples[k - 1].angular_velocity).norm() / h,

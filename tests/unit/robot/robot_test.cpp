@@ -120,10 +120,11 @@ TEST(PathIk, FollowsThePathOnOneBranchHoldingTheStartPosture) {
   }
   // No branch flip: at 1 kHz no joint moves more than its top speed allows in a millisecond.
   EXPECT_LT(largest_step, 2.61e-3);
-  // Every 10th sample solved gives the same path there.
+  // Every 10th sample solved gives the same path there (to the discretization of the nullspace's
+  // first-order pull toward the start posture).
   const JointPath coarse = joint_path(panda(), t, start->q, 10);
   ASSERT_EQ(coarse.q.size(), (t.samples.size() - 1) / 10 + 1);
-  for (std::size_t k = 0; k < coarse.q.size(); ++k) EXPECT_LT((coarse.q[k] - path.q[10 * k]).norm(), 1e-4) << k;
+  for (std::size_t k = 0; k < coarse.q.size(); ++k) EXPECT_LT((coarse.q[k] - path.q[10 * k]).norm(), 1e-3) << k;
 }
 
 TEST(PathIk, NamesTheFirstTimeOutOfReach) {
@@ -144,23 +145,24 @@ TEST(PathIk, NamesTheFirstTimeOutOfReach) {
 }
 
 TEST(LimitCheck, PeaksScaleWithThePowersOfTheFactor) {
-  // The peaks of a move at factor 2, from the profile at factor 1, equal those of the move
-  // made twice as slow and measured.
+  // The peaks of a move at factor 2, from its profile at factor 1, equal those measured on the
+  // same path (the same poses and joint path) run twice as slow: velocities / 2, accelerations
+  // / 4, jerks / 8, torques G + (M qdd + C qd) / 4.
   const Trajectory fast = move({0.4, -0.3, 0.3}, {0.5, 0.25, 0.25}, 1.2, 1.0, 0.002);
-  const Trajectory slow = move({0.4, -0.3, 0.3}, {0.5, 0.25, 0.25}, 1.2, 1.0, 0.002, 2.0);
-  LimitOptions o;
-  const Assessment a = assess_trajectory(panda(), fast, o), b = assess_trajectory(panda(), slow, o);
+  const Trajectory slow = move({0.4, -0.3, 0.3}, {0.5, 0.25, 0.25}, 1.2, 1.0, 0.004, 2.0);
+  ASSERT_EQ(fast.samples.size(), slow.samples.size());
+  const Assessment a = assess_trajectory(panda(), fast);
   ASSERT_FALSE(a.unreachable_at);
-  ASSERT_TRUE(b.feasibility.joints_checked);
-  JointPath path_fast = joint_path(panda(), fast, a.start_q, 5);
+  const JointPath path_fast = joint_path(panda(), fast, a.start_q);
+  JointPath path_slow = path_fast;
+  for (double& t : path_slow.t) t *= 2;
   const Feasibility predicted = RateProfile(panda(), fast, &path_fast).at(2.0);
+  const Feasibility measured = RateProfile(panda(), slow, &path_slow).at(1.0);
+  ASSERT_TRUE(predicted.joints_checked && measured.joints_checked);
   for (int i = 0; i < kLimitCount; ++i) {
     const auto l = static_cast<Limit>(i);
-    const double tolerance = l == Limit::joint_position ? 1e-3 / std::abs(b.feasibility[l].peak)
-                             : l == Limit::joint_jerk ? 0.15  // triple differences of a 10 ms grid
-                             : l == Limit::joint_torque_rate ? 0.05
-                                                             : 0.01;
-    EXPECT_NEAR(predicted[l].peak, b.feasibility[l].peak, tolerance * std::max(1e-3, std::abs(b.feasibility[l].peak))) << limit_name(l);
+    EXPECT_NEAR(predicted[l].peak, measured[l].peak, 1e-6 * std::max(1.0, std::abs(measured[l].peak))) << limit_name(l);
+    EXPECT_NEAR(predicted[l].t, measured[l].t, 1e-9) << limit_name(l);
   }
   EXPECT_NEAR(predicted[Limit::translational_velocity].peak, a.feasibility[Limit::translational_velocity].peak / 2, 1e-9);
   EXPECT_NEAR(predicted[Limit::translational_acceleration].peak, a.feasibility[Limit::translational_acceleration].peak / 4, 1e-9);
