@@ -2,14 +2,16 @@
 //
 //   04_simulate examples/pick-and-place.csv
 //
-// The trajectory from a rollout is what a robot executes. sim::execute() moves the arm to its
-// start (inverse kinematics), follows it at 1 kHz under Cartesian impedance control in Bullet,
-// drives the gripper from the trajectory's gripper channel, and reports tracking and the task.
+// The trajectory a robot executes is a rollout made within its limits (plan::plan_trajectory:
+// eased ends, time-scaled where needed; what mimicd serves). sim::execute() moves the arm to its
+// start, follows it at 1 kHz under Cartesian impedance control in Bullet, drives the gripper
+// from the trajectory's gripper channel, stops with a reflex where a Panda would, and reports
+// tracking and the task.
 #include <cstdio>
 #include <fstream>
 
-#include "learn/dmp/rollout.hpp"
 #include "learn/features/learn_from.hpp"
+#include "plan/limited_rollout.hpp"
 #include "core/demonstration_csv.hpp"
 #include "sim/execution.hpp"
 #include "sim/scene.hpp"
@@ -30,7 +32,11 @@ int main(int argc, char** argv) {
   // Place it 5 cm further to the robot's right than the demonstration did.
   mimic::RolloutRequest request;
   request.goal = skill.goal + mimic::Vec3(0.0, -0.05, 0.0);
-  const mimic::Trajectory traj = mimic::rollout(model, request);
+  const mimic::plan::PlannedTrajectory planned =
+      mimic::plan::plan_trajectory(model, request, mimic::robot::Robot::panda(), mimic::plan::PlanOptions{});
+  const mimic::Trajectory& traj = planned.limited.trajectory;
+  std::printf("within the Panda's limits: %s, time scale %.2f\n", planned.limited.feasibility.within_limits() ? "yes" : "no",
+              planned.limited.scale.factor);
 
   // The paper's task, built around the trajectory: a sponge where the gripper closes, a cup
   // under the carry, a sloped box where it opens. Success: the sponge ends inside the box.
@@ -43,6 +49,7 @@ int main(int argc, char** argv) {
               r.position_max * 1e3, r.orientation_rms * 57.29577951308232);
   std::printf("final position error %.2f mm; closest to an obstacle %.1f mm\n", r.final_position_error * 1e3,
               r.min_obstacle_distance * 1e3);
+  if (r.reflex) std::printf("reflex: %s at t = %.3f s (%s)\n", r.reflex->name.c_str(), r.reflex->t, r.reflex->detail.c_str());
   std::printf("task: %s (sponge at %.3f, %.3f, %.3f)\n", r.success ? "success" : "FAILED", r.payload_final.x(),
               r.payload_final.y(), r.payload_final.z());
   return r.success ? 0 : 1;

@@ -11,7 +11,7 @@ endfunction()
 mimic_example(01_learn_and_rollout mimic_features)
 mimic_example(02_find_hands mimic_hands mimic_imageio)
 mimic_example(03_extract_track mimic_extract)
-mimic_example(04_simulate mimic_features mimic_sim)
+mimic_example(04_simulate mimic_features mimic_plan mimic_sim)
 
 if(BUILD_TESTING)
   # PASS_REGULAR_EXPRESSION overrides the exit status, so each regex names the success line the

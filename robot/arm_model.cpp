@@ -197,6 +197,18 @@ void split_inverse_dynamics(const ArmModel& m, ArmData& d, const JointVector& q,
   motion = newton_euler(m, d, qd, qdd, 0.0);
 }
 
+Vector6 tool_bias_acceleration(const ArmModel& m, ArmData& d, const JointVector& q, const JointVector& qd) {
+  set_configuration(m, d, q);
+  newton_euler(m, d, qd, JointVector::Zero(), 0.0);  // the bodies' accelerations at qdd = 0
+  const int last = kArmDof - 1;
+  const Eigen::Vector3d r = m.tool_in_last.translation(), w = d.omega[last], wd = d.omega_dot[last];
+  const Eigen::Vector3d a = d.accel[last] + wd.cross(r) + w.cross(w.cross(r));
+  const Eigen::Matrix3d& world = d.frames[last].linear();
+  Vector6 out;
+  out << world * a, world * wd;
+  return out;
+}
+
 JointVector gravity_torques(const ArmModel& m, ArmData& d, const JointVector& q, double g) {
   return inverse_dynamics(m, d, q, JointVector::Zero(), JointVector::Zero(), g);
 }

@@ -58,6 +58,10 @@ const Eigen::Isometry3d& forward_kinematics(const ArmModel& m, ArmData& d, const
 // The tool's 6x7 Jacobian in the base frame, at the configuration of the last forward_kinematics.
 const Jacobian& tool_jacobian(const ArmModel& m, ArmData& d);
 
+// J'(q, qd) qd: the tool's acceleration (linear, angular; base frame) when qdd = 0, so that
+// xdd = J qdd + J' qd. Needs the last forward_kinematics to have been at q.
+Vector6 tool_bias_acceleration(const ArmModel& m, ArmData& d, const JointVector& q, const JointVector& qd);
+
 // tau = M(q) qdd + C(q, qd) qd + G(q), gravity along -z of the base with `g` m/s^2.
 JointVector inverse_dynamics(const ArmModel& m, ArmData& d, const JointVector& q, const JointVector& qd,
                              const JointVector& qdd, double g = 9.81);

@@ -1,5 +1,6 @@
 #include "sim/execution.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -51,7 +52,18 @@ ExecutionReport execute(const Trajectory& trajectory, const std::optional<Scene>
     report.held_task = scene->held;
   }
   sim.set_arm_state(ik->q, JointVector::Zero());
-  sim.set_finger_position(first.gripper_closed ? 0.0 : kFingerOpen);
+  // Closed from the start (a demonstration that begins holding its object): the fingers start on
+  // the payload between them (its extent along the TCP's y, the closing axis), not through it.
+  double closed = 0.0;
+  if (first.gripper_closed && payload) {
+    const SceneObject& o = *std::find_if(scene->objects.begin(), scene->objects.end(),
+                                         [&](const SceneObject& x) { return x.name == scene->payload; });
+    const Eigen::Vector3d closing = first.target.orientation * Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d local = o.pose.linear().transpose() * closing;
+    if ((o.pose.translation() - first.target.position).norm() < 0.05)
+      closed = std::min(kFingerOpen, std::abs(local.dot(o.half_extents.cwiseProduct(local.cwiseSign()))));
+  }
+  sim.set_finger_position(first.gripper_closed ? closed : kFingerOpen);
 
   ArmData data;
   ImpedanceController controller(model, options.control);

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace mimic::sim {
 
@@ -46,7 +47,10 @@ const JointVector& ImpedanceController::update(const JointVector& q, const Joint
   if (options_.law == ImpedanceLaw::paper) {
     force = -stiffness.cwiseProduct(error) - damping.cwiseProduct(velocity);
   } else {
-    force = -stiffness.cwiseProduct(error) - damping.cwiseProduct(velocity - desired_velocity) + lambda * desired_acceleration;
+    // The feed-forward of the acceleration the arm must add to what its motion gives already
+    // (xdd = J qdd + J' qd): without -J' qd a fast move lags by its centripetal acceleration.
+    const Vector6 bias = tool_bias_acceleration(model_, data_, q, qd);
+    force = -stiffness.cwiseProduct(error) - damping.cwiseProduct(velocity - desired_velocity) + lambda * (desired_acceleration - bias);
   }
 
   // The paper's law is tau = J^T F + C qdot + G and nothing more; the tracking law also holds the
@@ -62,6 +66,11 @@ const JointVector& ImpedanceController::update(const JointVector& q, const Joint
   // The joint torque and torque-rate limits are the robot's, under either law (a Panda refuses
   // commands beyond them), not part of the control law.
   JointVector tau = j.transpose() * force + null + c + g;
+  // libfranka filters what the callback returns before it is sent (and checked by the robot).
+  if (options_.cutoff_frequency < 1000) {
+    const double gain = options_.dt / (options_.dt + 1 / (2 * std::numbers::pi * options_.cutoff_frequency));
+    tau = gain * tau + (1 - gain) * tau_;
+  }
   status_.saturated = false;
   if (options_.limit_torque) {
     const double step = options_.max_torque_rate * options_.dt;

@@ -1,7 +1,7 @@
 #pragma once
 // Cartesian impedance control at 1 kHz, the law of Franka's example controllers with the
 // trajectory terms a tracking task needs (docs/simulator.md, "Controller"):
-//   tau = J^T (-K e - D (xd - xd_des) + Lambda xdd_des) + N^T tau_posture + C qd + G
+//   tau = J^T (-K e - D (xd - xd_des) + Lambda (xdd_des - J' qd)) + N^T tau_posture + C qd + G
 // e: position error and quaternion orientation error (e_o = -R vec(Q^-1 Q_des)); Lambda the
 // operational-space inertia (J M^-1 J^T)^-1; N^T = I - J^T Lambda J M^-1 the dynamically
 // consistent nullspace projector (the damped-pseudoinverse one leaks: 23 mm measured);
@@ -26,7 +26,7 @@ using robot::Matrix6;
 using robot::Vector6;
 
 enum class ImpedanceLaw {
-  tracking,  // -D (xd - xd_des) + Lambda xdd_des
+  tracking,  // -D (xd - xd_des) + Lambda (xdd_des - J' qd)
   paper,     // -D xd, no feed-forward, no nullspace posture term (the paper's, exactly)
 };
 
@@ -36,6 +36,9 @@ struct ImpedanceOptions {
   double nullspace_stiffness = 10;       // Nm/rad (tracking law only)
   ImpedanceLaw law = ImpedanceLaw::tracking;
   bool limit_torque = false;       // clip to the torque and torque-rate limits (libfranka's limit_rate)
+  // libfranka's first-order low-pass on the commanded torque (robot.control's cutoff_frequency,
+  // kDefaultCutoffFrequency = 100 Hz); 1000 or more: none.
+  double cutoff_frequency = 100;
   double max_torque_rate = 1000;  // Nm/s
   double dt = 0.001;
 };

@@ -60,8 +60,16 @@ Scene paper_scene(const Trajectory& trajectory) {
   // fingertips come down past its top: a generalized trajectory drifts sideways on its way down
   // (the DMP's pull toward a new goal), and a finger landing on the sponge would push it off;
   // drift after that only slides it between the open fingers, on a stand wide enough to keep it.
+  // Closed from the first sample (a demonstration that begins holding its object): the sponge is
+  // between the pads there, held from the start, on no stand.
+  const bool held_from_start = close == 0;
   Eigen::Vector3d grasp = s[close].position;
-  for (std::size_t i = close; i < std::min(open, s.size()) && s[i].t <= s[close].t + 1.0; ++i) grasp.z() = std::min(grasp.z(), s[i].position.z());
+  for (std::size_t i = close; !held_from_start && i < std::min(open, s.size()) && s[i].t <= s[close].t + 1.0; ++i)
+    grasp.z() = std::min(grasp.z(), s[i].position.z());
+  // ...and as low as the open fingers come in the second before the close (a movement eased onto
+  // the grasp, or one that overshoots it, dips there): its stand must be under their tips.
+  for (std::size_t i = close; !held_from_start && i-- > 0 && s[i].t >= s[close].t - 1.0;)
+    grasp.z() = std::min(grasp.z(), s[i].position.z());
   const Eigen::Matrix3d tcp = tcp_from_gripper(s[close].orientation).toRotationMatrix();
   const double sponge_yaw = std::atan2(tcp(1, 0), tcp(0, 0));
   const Eigen::Vector3d sponge_size(0.09, 0.06, 0.04);
@@ -82,7 +90,9 @@ Scene paper_scene(const Trajectory& trajectory) {
   sponge.obstacle = false;
   scene.payload = sponge.name;
   const double stand_height = sponge_top - sponge_size.z();
-  if (stand_height > 0.002)
+  if (held_from_start)
+    ;  // in the gripper already: no stand under it (the arm may start by lowering it)
+  else if (stand_height > 0.002)
     scene.objects.push_back(box("stand", pose({sponge_centre.x(), sponge_centre.y(), 0.5 * stand_height}, sponge_yaw),
                                 {0.16, 0.14, stand_height}));
   else

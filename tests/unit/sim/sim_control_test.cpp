@@ -181,6 +181,7 @@ TEST(Control, PapersLawIsExactlyJTransposeForcePlusCoriolisAndGravity) {
   ImpedanceOptions o;
   o.law = ImpedanceLaw::paper;
   o.limit_torque = false;  // the robot's limits, checked separately
+  o.cutoff_frequency = 1000;  // (libfranka's command filter off: the law itself)
   ImpedanceController paper(m, o);
   const JointVector q = ready() + (JointVector() << 0.1, -0.05, 0.08, 0.1, -0.1, 0.05, 0.2).finished();
   const JointVector qd = (JointVector() << 0.2, -0.1, 0.15, 0.05, -0.2, 0.1, 0.3).finished();

@@ -87,6 +87,27 @@ TEST(ArmModel, JacobianEqualsFiniteDifferences) {
   }
 }
 
+TEST(ArmModel, BiasAccelerationIsJacobianRateTimesVelocity) {
+  // J' qd = d/dt (J(q + t qd)) qd at t = 0, by central differences.
+  const ArmModel& m = ArmModel::panda();
+  ArmData d, e;
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> speed(-1.5, 1.5);
+  const double h = 1e-6;
+  for (int k = 0; k < 30; ++k) {
+    const JointVector q = random_q(rng, m);
+    JointVector qd;
+    for (int i = 0; i < kArmDof; ++i) qd[i] = speed(rng);
+    forward_kinematics(m, d, q);
+    const Vector6 bias = tool_bias_acceleration(m, d, q, qd);
+    forward_kinematics(m, e, q + h * qd);
+    const Jacobian jp = tool_jacobian(m, e);
+    forward_kinematics(m, e, q - h * qd);
+    const Jacobian jm = tool_jacobian(m, e);
+    EXPECT_LT((bias - (jp - jm) / (2 * h) * qd).norm(), 1e-6) << k;
+  }
+}
+
 TEST(ArmModel, MassMatrixIsSymmetricPositiveDefinite) {
   const ArmModel& m = ArmModel::panda();
   ArmData d;
