@@ -328,7 +328,7 @@ grpc::Status SkillLibraryService::GetTrajectory(Ctx* c, const v1::TrajectoryRequ
   const plan::PlannedTrajectory& planned = served.planned;
   out->set_time_scale(planned.limited.scale.factor);
   if (planned.limited.scale.binding) out->set_binding_limit(robot::limit_name(*planned.limited.scale.binding));
-  out->set_within_limits(!planned.limits_applied || planned.limited.feasibility.within_limits());
+  out->set_within_limits(planned.limits_applied && planned.limited.feasibility.within_limits());  // (unchecked: false)
   std::string members;
   plan::append_limits_members(members, served_robot(), planned);
   members[0] = '{';

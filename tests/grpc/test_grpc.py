@@ -224,6 +224,21 @@ class Grpc(unittest.TestCase):
         sent = (paced[-1].sent_unix_ns - paced[0].sent_unix_ns) / 1e9
         self.assertAlmostEqual(sent, paced[-1].t - paced[0].t, delta=0.05, msg="paced at the trajectory's dt")
         self.refused(I, "goal", api.StreamTrajectory, pb.StreamTrajectoryRequest(trajectory=pb.TrajectoryRequest(lib="arm", skill="reach", start=vec(START))))
+        # Within the Panda's limits as the HTTP face serves it: the time scale, the limit that set
+        # it and the reply's limits members; too fast is slowed (the stream's first setpoint says
+        # how much), time_scaling=off refused naming the limit, limits=none the raw DMP.
+        self.assertEqual((t.time_scale, t.binding_limit, t.within_limits), (1.0, "", True))
+        self.assertEqual(json.loads(t.limits_json)["feasibility"], rest["feasibility"])
+        quick = pb.TrajectoryRequest(lib="arm", skill="reach", start=vec(START), goal=vec(GOAL), duration=0.6)
+        q = api.GetTrajectory(quick)
+        self.assertTrue(q.time_scale > 1 and q.binding_limit and q.within_limits, (q.time_scale, q.binding_limit))
+        first = next(iter(api.StreamTrajectory(pb.StreamTrajectoryRequest(trajectory=quick))))
+        self.assertEqual((first.time_scale, first.binding_limit), (q.time_scale, q.binding_limit))
+        self.refused(I, "duration", api.GetTrajectory, pb.TrajectoryRequest(lib="arm", skill="reach", start=vec(START), goal=vec(GOAL),
+                                                                            duration=0.6, time_scaling="off"))
+        raw = api.GetTrajectory(pb.TrajectoryRequest(lib="arm", skill="reach", start=vec(START), goal=vec(GOAL), duration=0.6, limits="none"))
+        self.assertEqual((raw.within_limits, json.loads(raw.limits_json)["limits"]), (False, "none"))
+        self.assertLess(raw.t[-1], q.t[-1])
         # Export, import elsewhere, then the deletes.
         doc = json.loads(api.ExportLibrary(pb.LibraryRef(lib="arm")).json)
         self.assertEqual(doc["kind"], "library_export")
