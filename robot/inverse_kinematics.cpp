@@ -32,20 +32,26 @@ std::optional<IkSolution> solve_ik(const ArmModel& m, const Eigen::Isometry3d& t
   return std::nullopt;
 }
 
-std::optional<IkSolution> solve_ik_best(const ArmModel& m, const Eigen::Isometry3d& target,
-                                        const std::vector<JointVector>& seeds) {
-  std::vector<JointVector> all = seeds;
-  // The ready pose, and a fixed spread (deterministic: the same start every run).
-  all.push_back((JointVector() << 0, -0.785, 0, -2.356, 0, 1.571, 0.785).finished());
+std::vector<JointVector> spread_seeds(const ArmModel& m, int count) {
+  std::vector<JointVector> seeds;
   std::mt19937 rng(12345);
-  for (int k = 0; k < 24; ++k) {
+  for (int k = 0; k < count; ++k) {
     JointVector q;
     for (int i = 0; i < kArmDof; ++i) {
       const double mid = 0.5 * (m.lower[i] + m.upper[i]), half = 0.5 * (m.upper[i] - m.lower[i]);
       q[i] = mid + 0.8 * half * std::uniform_real_distribution<double>(-1, 1)(rng);
     }
-    all.push_back(q);
+    seeds.push_back(q);
   }
+  return seeds;
+}
+
+std::optional<IkSolution> solve_ik_best(const ArmModel& m, const Eigen::Isometry3d& target,
+                                        const std::vector<JointVector>& seeds) {
+  std::vector<JointVector> all = seeds;
+  // The ready pose, and a fixed spread (deterministic: the same start every run).
+  all.push_back((JointVector() << 0, -0.785, 0, -2.356, 0, 1.571, 0.785).finished());
+  for (const JointVector& q : spread_seeds(m, 24)) all.push_back(q);
   std::optional<IkSolution> best;
   for (const JointVector& seed : all) {
     auto s = solve_ik(m, target, seed);

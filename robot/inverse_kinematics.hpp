@@ -24,4 +24,7 @@ std::optional<IkSolution> solve_ik_best(const ArmModel& m, const Eigen::Isometry
 
 double joint_limit_margin(const ArmModel& m, const JointVector& q);
 
+// `count` seeds spread over the joint ranges (the middle 80 % of each), the same every run.
+std::vector<JointVector> spread_seeds(const ArmModel& m, int count);
+
 }  // namespace mimic::robot

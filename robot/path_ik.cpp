@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <random>
 
 #include "robot/tool_frame.hpp"
 
@@ -123,15 +122,7 @@ std::vector<JointVector> start_seeds(const ArmModel& m) {
       q[6] = q7;
       seeds.push_back(q);
     }
-  std::mt19937 rng(12345);
-  for (int k = 0; k < 12; ++k) {
-    JointVector q;
-    for (int i = 0; i < kArmDof; ++i) {
-      const double mid = 0.5 * (m.lower[i] + m.upper[i]), half = 0.5 * (m.upper[i] - m.lower[i]);
-      q[i] = mid + 0.8 * half * std::uniform_real_distribution<double>(-1, 1)(rng);
-    }
-    seeds.push_back(q);
-  }
+  for (const JointVector& q : spread_seeds(m, 12)) seeds.push_back(q);
   return seeds;
 }
 

@@ -31,6 +31,17 @@ SceneObject box(std::string name, const Eigen::Isometry3d& at, const Eigen::Vect
   return o;
 }
 
+// The cup (8 cm across, 12 cm high) midway between two points, on the table, under the carry.
+SceneObject cup_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d mid = 0.5 * (a + b);
+  SceneObject cup;
+  cup.name = "cup";
+  cup.shape = SceneObject::Shape::cylinder;
+  cup.pose = pose({mid.x(), mid.y(), 0.06}, 0);
+  cup.half_extents = Eigen::Vector3d(0.04, 0.04, 0.06);
+  return cup;
+}
+
 }  // namespace
 
 bool GoalRegion::contains(const Eigen::Vector3d& p) const {
@@ -107,14 +118,8 @@ Scene paper_scene(const Trajectory& trajectory) {
     scene.held = true;
     scene.goal.pose = pose(end - Eigen::Vector3d(0, 0, half.z()), 0);
     scene.goal.half_extents = half;
-    const Eigen::Vector3d mid = 0.5 * (grasp + end);
-    SceneObject cup;
-    cup.name = "cup";
-    cup.shape = SceneObject::Shape::cylinder;
-    cup.pose = pose({mid.x(), mid.y(), 0.06}, 0);
-    cup.half_extents = Eigen::Vector3d(0.04, 0.04, 0.06);
-    // Only where the carry passes well above it (a demo that ends holding may end low).
-    if (std::min(grasp.z(), end.z()) > 0.12 + 0.06) scene.objects.push_back(cup);
+    // The cup only where the carry passes well above it (a demo that ends holding may end low).
+    if (std::min(grasp.z(), end.z()) > 0.12 + 0.06) scene.objects.push_back(cup_between(grasp, end));
     return scene;
   }
 
@@ -140,14 +145,7 @@ Scene paper_scene(const Trajectory& trajectory) {
   scene.goal.pose = frame;
   scene.goal.half_extents = Eigen::Vector3d(0.5 * inside.x(), 0.5 * inside.y(), 0.5 * height);
 
-  // The cup midway between the two, on the table, under the carry.
-  const Eigen::Vector3d mid = 0.5 * (grasp + release);
-  SceneObject cup;
-  cup.name = "cup";
-  cup.shape = SceneObject::Shape::cylinder;
-  cup.pose = pose({mid.x(), mid.y(), 0.06}, 0);
-  cup.half_extents = Eigen::Vector3d(0.04, 0.04, 0.06);
-  scene.objects.push_back(cup);
+  scene.objects.push_back(cup_between(grasp, release));
   return scene;
 }
 
