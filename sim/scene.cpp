@@ -31,6 +31,17 @@ SceneObject box(std::string name, const Eigen::Isometry3d& at, const Eigen::Vect
   return o;
 }
 
+// The cup (8 cm across, 12 cm high) midway between two points, on the table, under the carry.
+SceneObject cup_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d mid = 0.5 * (a + b);
+  SceneObject cup;
+  cup.name = "cup";
+  cup.shape = SceneObject::Shape::cylinder;
+  cup.pose = pose({mid.x(), mid.y(), 0.06}, 0);
+  cup.half_extents = Eigen::Vector3d(0.04, 0.04, 0.06);
+  return cup;
+}
+
 }  // namespace
 
 bool GoalRegion::contains(const Eigen::Vector3d& p) const {
@@ -47,7 +58,7 @@ Scene paper_scene(const Trajectory& trajectory) {
     else if (close < s.size() && open == s.size() && s[i].gripper < 0.5) open = i;
   }
   if (close == s.size()) throw InputError("trajectory", "the gripper never closes: the paper scene has nothing to pick");
-  if (open == s.size()) throw InputError("trajectory", "the gripper never opens after closing: nothing is placed");
+  const bool held = open == s.size();  // it ends holding the sponge: the task is to carry it there
 
   Scene scene;
   scene.objects.push_back(box("table", pose({0.45, 0, -0.025}, 0), {1.3, 1.5, 0.05}));
@@ -60,8 +71,16 @@ Scene paper_scene(const Trajectory& trajectory) {
   // fingertips come down past its top: a generalized trajectory drifts sideways on its way down
   // (the DMP's pull toward a new goal), and a finger landing on the sponge would push it off;
   // drift after that only slides it between the open fingers, on a stand wide enough to keep it.
+  // Closed from the first sample (a demonstration that begins holding its object): the sponge is
+  // between the pads there, held from the start, on no stand.
+  const bool held_from_start = close == 0;
   Eigen::Vector3d grasp = s[close].position;
-  for (std::size_t i = close; i < open && s[i].t <= s[close].t + 1.0; ++i) grasp.z() = std::min(grasp.z(), s[i].position.z());
+  for (std::size_t i = close; !held_from_start && i < std::min(open, s.size()) && s[i].t <= s[close].t + 1.0; ++i)
+    grasp.z() = std::min(grasp.z(), s[i].position.z());
+  // ...and as low as the open fingers come in the second before the close (a movement eased onto
+  // the grasp, or one that overshoots it, dips there): its stand must be under their tips.
+  for (std::size_t i = close; !held_from_start && i-- > 0 && s[i].t >= s[close].t - 1.0;)
+    grasp.z() = std::min(grasp.z(), s[i].position.z());
   const Eigen::Matrix3d tcp = tcp_from_gripper(s[close].orientation).toRotationMatrix();
   const double sponge_yaw = std::atan2(tcp(1, 0), tcp(0, 0));
   const Eigen::Vector3d sponge_size(0.09, 0.06, 0.04);
@@ -82,12 +101,27 @@ Scene paper_scene(const Trajectory& trajectory) {
   sponge.obstacle = false;
   scene.payload = sponge.name;
   const double stand_height = sponge_top - sponge_size.z();
-  if (stand_height > 0.002)
+  if (held_from_start)
+    ;  // in the gripper already: no stand under it (the arm may start by lowering it)
+  else if (stand_height > 0.002)
     scene.objects.push_back(box("stand", pose({sponge_centre.x(), sponge_centre.y(), 0.5 * stand_height}, sponge_yaw),
                                 {0.16, 0.14, stand_height}));
   else
     sponge.pose.translation().z() = 0.5 * sponge_size.z();
   scene.objects.push_back(sponge);
+
+  // Held at the end: the goal is around the TCP's last position (the sponge between the pads,
+  // centred on the TCP), and the cup sits midway under the carry.
+  if (held) {
+    const Eigen::Vector3d end = s.back().position;
+    const Eigen::Vector3d half(0.05, 0.05, 0.05);
+    scene.held = true;
+    scene.goal.pose = pose(end - Eigen::Vector3d(0, 0, half.z()), 0);
+    scene.goal.half_extents = half;
+    // The cup only where the carry passes well above it (a demo that ends holding may end low).
+    if (std::min(grasp.z(), end.z()) > 0.12 + 0.06) scene.objects.push_back(cup_between(grasp, end));
+    return scene;
+  }
 
   // The box where the gripper opens; its x axis points away from the robot's base.
   const Eigen::Vector3d release = s[open].position;
@@ -111,14 +145,7 @@ Scene paper_scene(const Trajectory& trajectory) {
   scene.goal.pose = frame;
   scene.goal.half_extents = Eigen::Vector3d(0.5 * inside.x(), 0.5 * inside.y(), 0.5 * height);
 
-  // The cup midway between the two, on the table, under the carry.
-  const Eigen::Vector3d mid = 0.5 * (grasp + release);
-  SceneObject cup;
-  cup.name = "cup";
-  cup.shape = SceneObject::Shape::cylinder;
-  cup.pose = pose({mid.x(), mid.y(), 0.06}, 0);
-  cup.half_extents = Eigen::Vector3d(0.04, 0.04, 0.06);
-  scene.objects.push_back(cup);
+  scene.objects.push_back(cup_between(grasp, release));
   return scene;
 }
 
@@ -157,6 +184,7 @@ Scene scene_from_json(const nlohmann::json& j) {
     scene.objects.push_back(out);
   }
   scene.payload = string(member(j, "payload", ""), "payload");
+  if (j.contains("held")) scene.held = boolean(j["held"], "held");
   bool found = false;
   for (const auto& o : scene.objects) found |= o.name == scene.payload && o.mass > 0;
   if (!found) throw InputError("payload", "must name an object of the scene with a mass");
@@ -189,6 +217,7 @@ nlohmann::json scene_to_json(const Scene& s) {
           {"schema_version", 1},
           {"objects", objects},
           {"payload", s.payload},
+          {"held", s.held},
           {"goal",
            {{"position", vec3_json(s.goal.pose.translation())},
             {"orientation", quat_json(Quat(s.goal.pose.linear()))},

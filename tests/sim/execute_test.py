@@ -87,7 +87,12 @@ with tempfile.TemporaryDirectory(prefix="mimic-execute-") as tmp:
         check(r.returncode == 0, f"pair {i}: roll out ({r.stderr.strip()[:200]})")
         if r.returncode == 0:
             doc, tau = json.loads(traj.read_text()), json.loads(skill.read_text())["tau"]
-            # Settling is cut at 1.1 tau anyway: on time means at the goal well before.
+            # Settling is cut at 1.1 tau anyway: on time means at the goal well before (and within
+            # the Panda's limits as asked: not time-scaled; the eased ends add their seconds).
+            scaling = doc["time_scaling"]
+            check(scaling["factor"] == 1 and doc["feasibility"]["within_limits"],
+                  f"pair {i}: within the Panda's limits as asked ({scaling})")
+            tau += scaling["eased_start"] + scaling["eased_end"]
             check(doc["reached_goal"] and doc["t"][-1] <= 1.05 * tau,
                   f"pair {i}: at the goal after {doc['t'][-1]:.2f} s <= 1.05 tau ({1.05 * tau:.2f} s; reached {doc['reached_goal']})")
         files = {k: tmp / f"pair{i}.{k}" for k in ("csv", "svg", "report.json", "scene.json")}
@@ -147,13 +152,17 @@ with tempfile.TemporaryDirectory(prefix="mimic-execute-") as tmp:
         check(r2.returncode == 0 and abs(again["position_rms_mm"] - rep["position_rms_mm"]) < 0.5
               and again["task"]["success"] == rep["task"]["success"], f"pair {i}: the written scene reproduces the run")
 
-    # The paper's law (damping on the absolute velocity, no feed-forward) tracks worse.
+    # The paper's law (damping on the absolute velocity, no feed-forward) tracks worse; with no
+    # posture term its nullspace drifts, and a Panda's reflex may stop it (exit 3, the report
+    # naming the reflex) where the tracking law runs through.
     traj = tmp / "pair0.json"
     r = run("execute", "--trajectory", traj, "--law", "paper", "--scene", "none", "--report", tmp / "paper_law.json")
-    if r.returncode == 0 and 0 in reports:
+    if r.returncode in (0, 3) and 0 in reports:
         p = json.loads((tmp / "paper_law.json").read_text())
         check(p["position_max_mm"] > reports[0]["position_max_mm"] and "task" not in p,
               f"--law paper lags more: max {p['position_max_mm']:.2f} vs {reports[0]['position_max_mm']:.2f} mm")
+        check((r.returncode == 0) == (p["reflex"] is None) and (r.returncode == 0 or "stopped by a reflex: " + p["reflex"]["name"] in r.stderr),
+              f"--law paper: a reflex stops it with exit 3, naming it ({r.returncode}, {p['reflex']})")
     else:
         check(False, f"--law paper runs ({r.stderr.strip()[:200]})")
 

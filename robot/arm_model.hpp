@@ -13,9 +13,9 @@
 #include <array>
 #include <string_view>
 
-#include "sim/robot_description.hpp"
+#include "robot/robot_description.hpp"
 
-namespace mimic::sim {
+namespace mimic::robot {
 
 inline constexpr int kArmDof = 7;
 using JointVector = Eigen::Matrix<double, kArmDof, 1>;
@@ -58,11 +58,19 @@ const Eigen::Isometry3d& forward_kinematics(const ArmModel& m, ArmData& d, const
 // The tool's 6x7 Jacobian in the base frame, at the configuration of the last forward_kinematics.
 const Jacobian& tool_jacobian(const ArmModel& m, ArmData& d);
 
+// J'(q, qd) qd: the tool's acceleration (linear, angular; base frame) when qdd = 0, so that
+// xdd = J qdd + J' qd. Needs the last forward_kinematics to have been at q.
+Vector6 tool_bias_acceleration(const ArmModel& m, ArmData& d, const JointVector& q, const JointVector& qd);
+
 // tau = M(q) qdd + C(q, qd) qd + G(q), gravity along -z of the base with `g` m/s^2.
 JointVector inverse_dynamics(const ArmModel& m, ArmData& d, const JointVector& q, const JointVector& qd,
                              const JointVector& qdd, double g = 9.81);
 JointVector gravity_torques(const ArmModel& m, ArmData& d, const JointVector& q, double g = 9.81);
+// inverse_dynamics split into its gravity part G(q) and its motion part M qdd + C qd, one
+// configuration shared (the limit check scales the second alone).
+void split_inverse_dynamics(const ArmModel& m, ArmData& d, const JointVector& q, const JointVector& qd, const JointVector& qdd,
+                            JointVector& gravity, JointVector& motion, double g = 9.81);
 JointVector coriolis_torques(const ArmModel& m, ArmData& d, const JointVector& q, const JointVector& qd);
 JointMatrix mass_matrix(const ArmModel& m, ArmData& d, const JointVector& q);
 
-}  // namespace mimic::sim
+}  // namespace mimic::robot
