@@ -6,6 +6,7 @@
 #include "learn/features/gap_filling.hpp"
 #include "learn/features/hand_features.hpp"
 #include "learn/features/mean_filter.hpp"
+#include "learn/features/palm_fit.hpp"
 #include "learn/recording/read_ahead.hpp"
 #include "learn/features/track_plausibility.hpp"
 
@@ -45,10 +46,23 @@ struct FrameRecord {
 };
 
 // The sample of one frame's fitted hand, in the base frame, before the track-level checks.
-HandSample frame_sample(const FrameRecord& r, const HandFit& fit, const CameraModel& camera, const ExtractionOptions& o) {
+HandSample frame_sample(const FrameRecord& r, const HandFit& fit, const CameraModel& camera, const ExtractionOptions& o,
+                        const std::optional<PalmPose>& palm, const PalmPoints& shape) {
   HandJoints joints;
   for (int i = 0; i < 21; ++i) joints[i] = camera.base_from_optical(fit.joints[i]);
   HandSample s = hand_sample(r.t, joints, o.orientation_feature);
+  // The palm feature from the rigid palm fitted through the camera (palm_fit.hpp); without world
+  // landmarks (2D landmarks given by the recording), from the joints lifted by depth.
+  if (palm && o.orientation_feature == OrientationFeature::palm) {
+    const PalmPoints x = palm->points(shape);
+    if (const auto q = palm_orientation(camera.base_from_optical(x[kPalmWrist]), camera.base_from_optical(x[kPalmIndexMcp]),
+                                        camera.base_from_optical(x[kPalmPinkyMcp]))) {
+      s.hand = *q;
+      s.euler = euler_from_quat(*q);
+    } else {
+      s.valid = false;
+    }
+  }
   s.wrist = camera.base_from_optical(fit.visible_wrist);
   s.landmarks = joints;
   s.landmarks_agreed = fit.agreed;
@@ -64,6 +78,24 @@ HandSample frame_sample(const FrameRecord& r, const HandFit& fit, const CameraMo
     s.thumb_index = (tip(landmark::thumb_tip, r.thumb_tip_depth) - tip(landmark::index_tip, r.index_tip_depth)).norm();
   }
   return s;
+}
+
+// The palm's evidence in one frame: its image landmarks, MediaPipe's metric palm, the depth of
+// each joint (the skin the camera sees plus how deep the joint lies below it), and where the
+// placement by depth put the metric palm.
+PalmObservation palm_observation(const HandObservation& hand, const SkinDepths& skin, const HandFit& fit) {
+  PalmObservation p;
+  Vec3 centroid = Vec3::Zero();
+  for (std::size_t k = 0; k < kPalmLandmarks.size(); ++k) {
+    const int i = kPalmLandmarks[k];
+    p.px[k] = hand.px[i];
+    p.world[k] = (*hand.world)[i];
+    centroid += p.world[k] / static_cast<double>(kPalmLandmarks.size());
+    if (skin[i]) p.depth[k] = *skin[i] + below_skin(i);
+  }
+  p.centre = fit.origin + fit.scale * centroid;
+  p.scale = fit.scale;
+  return p;
 }
 
 // RMS second difference of the wrist over triples of consecutive samples observed in `raw`
@@ -199,14 +231,23 @@ ExtractionResult extract_hand_track(recording::FrameSource& input, hands::HandLa
     std::nth_element(scales.begin(), scales.begin() + static_cast<long>(scales.size() / 2), scales.end());
     expected_scale = scales[scales.size() / 2];
   }
+  std::vector<std::optional<HandFit>> fits;
+  std::vector<std::optional<PalmObservation>> palms;
+  for (const FrameRecord& r : frames) {
+    fits.push_back(r.hand ? fit_hand(*r.hand, r.skin, camera, o.fit, expected_scale) : std::nullopt);
+    palms.push_back(fits.back() && r.hand->world ? std::optional(palm_observation(*r.hand, r.skin, *fits.back()))
+                                                  : std::nullopt);
+  }
+  const PalmTrack palm = fit_palm_track(palms, camera);
   long agreed_sum = 0;
   report.landmarks_agreed_min = 21;
-  for (const FrameRecord& r : frames) {
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const FrameRecord& r = frames[i];
     HandSample gap;
     gap.t = r.t;
     gap.gap = r.hand ? GapReason::no_depth : GapReason::no_hand;
-    const auto fit = r.hand ? fit_hand(*r.hand, r.skin, camera, o.fit, expected_scale) : std::nullopt;
-    HandSample s = fit ? frame_sample(r, *fit, camera, o) : gap;
+    const auto& fit = fits[i];
+    HandSample s = fit ? frame_sample(r, *fit, camera, o, palm.poses[i], palm.shape) : gap;
     if (fit && !s.valid) s = gap;  // a degenerate palm plane
     if (s.valid) {
       ++report.frames_with_depth;

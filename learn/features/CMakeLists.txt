@@ -5,6 +5,7 @@ add_library(mimic_features
   depth_lookup.cpp
   hand_features.cpp
   hand_fit.cpp
+  palm_fit.cpp
   grasp_schedule.cpp
   track_plausibility.cpp
   gap_filling.cpp

@@ -17,8 +17,12 @@ EulerYpr paper_orientation(const Landmarks3D& p) {
 }
 
 std::optional<Quat> palm_orientation(const Landmarks3D& p) {
-  const Vec3 forward = 0.5 * (p[index_mcp] + p[pinky_mcp]) - p[wrist];
-  const Vec3 lateral = p[index_mcp] - p[pinky_mcp];
+  return palm_orientation(p[wrist], p[index_mcp], p[pinky_mcp]);
+}
+
+std::optional<Quat> palm_orientation(const Vec3& w, const Vec3& index, const Vec3& pinky) {
+  const Vec3 forward = 0.5 * (index + pinky) - w;
+  const Vec3 lateral = index - pinky;
   const Vec3 normal = forward.cross(lateral);
   if (forward.norm() < 1e-9 || lateral.norm() < 1e-9 ||
       normal.norm() < 1e-6 * forward.norm() * lateral.norm())

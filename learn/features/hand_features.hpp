@@ -30,6 +30,7 @@ EulerYpr paper_orientation(const Landmarks3D& p);
 // thumb for a right hand). Identity for a right hand lying palm down, fingers along +x, the
 // pose in which the paper's formula also gives zero angles. Nullopt when the plane degenerates.
 std::optional<Quat> palm_orientation(const Landmarks3D& p);
+std::optional<Quat> palm_orientation(const Vec3& wrist, const Vec3& index_mcp, const Vec3& pinky_mcp);
 
 double thumb_index_distance(const Landmarks3D& p);
 

@@ -109,6 +109,7 @@ std::optional<HandFit> place(const std::array<Vec3, kLandmarks>& w, const std::a
     fit.joints[i] = on_hand ? Vec3(ray[i] * (*skin[i] + below_skin(i))) : shaped;
   }
   fit.scale = s;
+  fit.origin = Vec3(xy.x(), xy.y(), depth);
   fit.agreed = g.count;
   fit.visible_wrist = ray[0] * (fit.joints[0].z() - below_skin(0));
   return fit;

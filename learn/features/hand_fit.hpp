@@ -49,6 +49,7 @@ SkinDepths skin_depths(const HandObservation& hand, const DepthImageView& depth,
 struct HandFit {
   std::array<Vec3, 21> joints;  // joint centres, camera optical frame (x right, y down, z forward)
   Vec3 visible_wrist;           // the skin over the wrist joint, optical frame
+  Vec3 origin = Vec3::Zero();   // where the metric shape's origin was placed, optical frame
   double scale = 1;             // image size at the fitted depth / MediaPipe's metric size
   int agreed = 0;               // landmarks whose depth agreed with the fit
 };
