@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -29,6 +30,11 @@ GapReason parse_gap_reason(const std::string& s, const std::string& field) {
   for (GapReason r : kGapReasons)
     if (s == to_string(r)) return r;
   throw InputError(field, "must be one of none, no_hand, no_depth, too_fast, not_hand_shaped, got '" + s + "'");
+}
+
+double HandSample::grasp_signal(GraspMeasure measure) const {
+  if (measure == GraspMeasure::closure) return hand_opening.value_or(std::numeric_limits<double>::quiet_NaN());
+  return thumb_index;
 }
 
 void unwrap_euler(HandTrack& track) {

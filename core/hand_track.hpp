@@ -24,22 +24,31 @@ struct HandSample {
   Vec3 wrist = Vec3::Zero();  // metres, base frame: the skin over the wrist the camera sees
   Quat hand = Quat::Identity();     // the orientation: the one fact the next two are read from
   EulerYpr euler;                   // of `hand` (the paper's Fig. 3 a-c), unwrapped over time
-  double thumb_index = 0;           // |thumb tip - index tip|, metres, by the track's grasp_measure
+  double thumb_index = 0;           // |thumb tip - index tip|, metres (shape: metric; else by depth)
+  // The four fingers' opening, 1 - mean joint flexion / 90 deg, in MediaPipe's metric hand
+  // (hand_features.hpp); none without world landmarks.
+  std::optional<double> hand_opening;
   bool grasp = false;               // the grasp schedule's flag (threshold, hysteresis, dwell)
   bool valid = false;               // false: no hand observed in this frame (a gap)
   bool interpolated = false;        // true: filled in across a short gap
+  // true: observed, but its hand turned faster than a hand can from the frames around it, so its
+  // orientation was filled in from theirs (an orientation gap; docs/hand-3d.md).
+  bool orientation_interpolated = false;
   GapReason gap = GapReason::none;  // on gaps and interpolated samples: why nothing was observed
   std::optional<HandJoints> landmarks;  // joint centres, base frame (tracks from before v2: none)
   int landmarks_agreed = 0;         // landmarks whose depth agreed with the fitted hand
   double hand_scale = 1;            // image size at the fitted depth / MediaPipe's metric size
 
   Quat gripper() const { return gripper_from_hand(hand); }  // the paper's q_d = q_h q_y(pi/2)
+  // The value the grasp schedule reads for `measure`: the opening for closure (NaN without one),
+  // else the thumb-index distance.
+  double grasp_signal(GraspMeasure measure) const;
 };
 
 struct HandTrack {
   std::vector<HandSample> samples;
   OrientationFeature orientation_feature = OrientationFeature::paper;  // how `hand` was computed
-  GraspMeasure grasp_measure = GraspMeasure::depth;                    // how thumb_index was measured
+  GraspMeasure grasp_measure = GraspMeasure::depth;  // what the grasp schedule read (grasp_signal)
   double grasp_threshold = 0.10;              // closes below (resolved when chosen automatically)
   double grasp_release_threshold = 0.10;      // reopens above
   bool grasp_threshold_auto = false;          // the thresholds came from this demonstration

@@ -43,6 +43,8 @@ Json to_json(const HandTrack& track) {
         {"interpolated", s.interpolated},
     };
     if (s.interpolated) js["gap"] = to_string(s.gap);
+    if (s.orientation_interpolated) js["orientation_interpolated"] = true;
+    if (s.hand_opening) js["hand_opening"] = *s.hand_opening;
     if (s.landmarks) {
       Json points = Json::array();
       for (const Vec3& p : *s.landmarks) points.push_back(vec3_json(p));
@@ -91,6 +93,8 @@ HandTrack hand_track_from_json(const Json& j) {
     if (auto it = js.find("interpolated"); it != js.end())
       s.interpolated = boolean(*it, join(p, "interpolated"));
     if (auto it = js.find("gap"); it != js.end()) s.gap = parse_gap_reason(string(*it, join(p, "gap")), join(p, "gap"));
+    if (auto it = js.find("orientation_interpolated"); it != js.end())
+      s.orientation_interpolated = boolean(*it, join(p, "orientation_interpolated"));
     if (s.valid || s.interpolated) {
       s.wrist = vec3(member(js, "wrist", p), join(p, "wrist"));
       s.hand = quat_wxyz(member(js, "hand", p), join(p, "hand"));
@@ -115,6 +119,7 @@ HandTrack hand_track_from_json(const Json& j) {
         s.euler = euler_from_quat(s.hand);
       }
       s.thumb_index = number(member(js, "thumb_index", p), join(p, "thumb_index"));
+      if (auto it = js.find("hand_opening"); it != js.end()) s.hand_opening = number(*it, join(p, "hand_opening"));
       s.grasp = boolean(member(js, "grasp", p), join(p, "grasp"));
       if (auto it = js.find("landmarks"); it != js.end()) {
         const std::string lp = join(p, "landmarks");

@@ -17,9 +17,10 @@ Json to_json(const LearnParams& p) {
       {"ridge_lambda", p.ridge_lambda},
       {"integrator", to_string(p.integrator)},
       {"grasp_threshold", p.grasp_threshold ? Json(*p.grasp_threshold) : Json("auto")},
-      {"grasp_measure", to_string(p.grasp_measure)},
+      {"grasp_measure", to_string(p.grasp_measure_or_default())},
       {"grasp_dwell", p.grasp_dwell},
       {"max_hand_speed", p.max_hand_speed},
+      {"max_hand_angular_speed", p.max_hand_angular_speed},
       {"orientation", to_string(p.orientation)},
       {"max_gap", p.max_gap},
   };
@@ -46,12 +47,14 @@ LearnParams learn_params_from_json(const Json& j, const LearnParams& base, const
     else if (key == "filter_window") p.filter_window = value.is_null() ? std::nullopt : std::optional(static_cast<int>(integer(value, f)));
     else if (key == "grasp_threshold") {
       if (value.is_string() && value.get<std::string>() != "auto")
-        throw InputError(f, "must be a number of metres or \"auto\", got '" + value.get<std::string>() + "'");
+        throw InputError(f, "must be a number (the grasp measure's unit) or \"auto\", got '" + value.get<std::string>() + "'");
       p.grasp_threshold = value.is_string() ? std::nullopt : std::optional(number(value, f));
     }
-    else if (key == "grasp_measure") p.grasp_measure = parse_grasp_measure(string(value, f), f);
+    else if (key == "grasp_measure")
+      p.grasp_measure = value.is_null() ? std::nullopt : std::optional(parse_grasp_measure(string(value, f), f));
     else if (key == "grasp_dwell") p.grasp_dwell = number(value, f);
     else if (key == "max_hand_speed") p.max_hand_speed = number(value, f);
+    else if (key == "max_hand_angular_speed") p.max_hand_angular_speed = number(value, f);
     else if (key == "grasp_release_threshold")
       p.grasp_release_threshold = value.is_null() ? std::nullopt : std::optional(number(value, f));
     else if (key == "orientation") p.orientation = parse_orientation_mode(string(value, f), f);

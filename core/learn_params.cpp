@@ -46,10 +46,10 @@ int LearnParams::track_filter_window(double frame_period) const {
 }
 
 bool is_learn_param(const std::string& key) {
-  static const std::array<const char*, 17> names = {
+  static const std::array<const char*, 18> names = {
       "bases", "stiffness", "damping", "alpha_s", "formulation", "regression", "ridge_lambda",
       "integrator", "filter_window", "grasp_threshold", "grasp_release_threshold", "grasp_measure",
-      "grasp_dwell", "max_hand_speed", "orientation", "orientation_feature", "max_gap"};
+      "grasp_dwell", "max_hand_speed", "max_hand_angular_speed", "orientation", "orientation_feature", "max_gap"};
   for (const char* n : names)
     if (key == n) return true;
   return false;
@@ -57,6 +57,10 @@ bool is_learn_param(const std::string& key) {
 
 double LearnParams::damping_or_default() const {
   return damping ? *damping : 2.0 * std::sqrt(stiffness);
+}
+
+GraspMeasure LearnParams::grasp_measure_or_default() const {
+  return grasp_measure.value_or(grasp_threshold ? GraspMeasure::shape : GraspMeasure::closure);
 }
 
 void LearnParams::validate() const {
@@ -76,6 +80,7 @@ void LearnParams::validate() const {
   }
   require_range("grasp_dwell", grasp_dwell, 0, 10);
   require_range("max_hand_speed", max_hand_speed, 0, 100, true);
+  require_range("max_hand_angular_speed", max_hand_angular_speed, 0, 1000, true);
   require_range("max_gap", max_gap, 0, 60);
 }
 
@@ -93,7 +98,9 @@ const char* to_string(OrientationFeature v) {
   return v == OrientationFeature::paper ? "paper" : "palm";
 }
 
-const char* to_string(GraspMeasure v) { return v == GraspMeasure::shape ? "shape" : "depth"; }
+const char* to_string(GraspMeasure v) {
+  return v == GraspMeasure::closure ? "closure" : v == GraspMeasure::shape ? "shape" : "depth";
+}
 
 Formulation parse_formulation(const std::string& s, const std::string& field) {
   return parse_enum(s, field, std::array{Formulation::scaled, Formulation::modified, Formulation::original});
@@ -111,7 +118,7 @@ OrientationFeature parse_orientation_feature(const std::string& s, const std::st
   return parse_enum(s, field, std::array{OrientationFeature::paper, OrientationFeature::palm});
 }
 GraspMeasure parse_grasp_measure(const std::string& s, const std::string& field) {
-  return parse_enum(s, field, std::array{GraspMeasure::shape, GraspMeasure::depth});
+  return parse_enum(s, field, std::array{GraspMeasure::closure, GraspMeasure::shape, GraspMeasure::depth});
 }
 
 }  // namespace mimic

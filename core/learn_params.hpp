@@ -28,9 +28,12 @@ enum class OrientationMode { replay, dmp, euler };
 // in a pinch, where thumb and index tips meet (docs/hand-3d.md);
 // palm (default): the frame of the palm plane through wrist, index MCP and pinky MCP.
 enum class OrientationFeature { paper, palm };
-// shape: thumb tip to index tip in MediaPipe's metric hand shape (depth-independent);
-// depth: between the two tips lifted by the depth image at their pixels (the paper's).
-enum class GraspMeasure { shape, depth };
+// closure (default): the whole hand's closure, the four fingers' mean joint flexion in MediaPipe's
+// metric hand, read as an opening 1 - flexion / 90 deg (a pinch and a power grasp both read;
+// docs/grasp.md); shape: thumb tip to index tip in MediaPipe's metric hand shape (metres,
+// depth-independent); depth: between the two tips lifted by the depth image at their pixels (the
+// paper's).
+enum class GraspMeasure { closure, shape, depth };
 
 struct LearnParams {
   int bases = 30;
@@ -45,13 +48,19 @@ struct LearnParams {
   // paper's k = 10 frames at its 30 fps, that is a third of a second in the track's own frames
   // (3 at 10 Hz, 20 at 60 Hz); none for trajectories (CSV, JSON), which are learned as given.
   std::optional<int> filter_window;
-  // Metres; closed when the thumb-index distance is below. Unset ("auto"): the split between
-  // this demonstration's open and closed distances, with hysteresis (docs/grasp.md).
+  // In the grasp measure's unit (metres for shape and depth, the opening for closure); closed when
+  // the measure is below. Unset ("auto"): the split between this demonstration's open and closed
+  // levels, with hysteresis (docs/grasp.md).
   std::optional<double> grasp_threshold;
   std::optional<double> grasp_release_threshold;  // with a fixed threshold: reopen only above this
-  GraspMeasure grasp_measure = GraspMeasure::shape;
+  // Unset: closure; with a fixed grasp_threshold, shape (a number is the paper's thumb-index
+  // distance in metres).
+  std::optional<GraspMeasure> grasp_measure;
   double grasp_dwell = 0.3;        // seconds: a close or release held for less is ignored
   double max_hand_speed = 3.0;     // m/s: a frame whose wrist would move faster is a gap
+  // rad/s: a frame whose hand would turn faster is an orientation gap (docs/hand-3d.md: the
+  // forearm's whole turn, about 180 deg, as fast as a person turns a hand that carries something).
+  double max_hand_angular_speed = 10.0;
   OrientationMode orientation = OrientationMode::replay;
   // Unset: palm when extracting; when learning from a track, the feature it was extracted with.
   std::optional<OrientationFeature> orientation_feature;
@@ -61,6 +70,7 @@ struct LearnParams {
   static constexpr OrientationFeature kDefaultOrientationFeature = OrientationFeature::palm;
 
   double damping_or_default() const;
+  GraspMeasure grasp_measure_or_default() const;
   // `frame_period`: the track's, in seconds (frame_period(track)).
   int track_filter_window(double frame_period) const;
   int trajectory_filter_window() const { return filter_window.value_or(1); }

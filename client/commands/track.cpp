@@ -24,29 +24,31 @@ namespace {
 
 struct TrackOptions {
   std::string recording, output, plot, models_dir, hand, orientation_feature = "palm", grasp_threshold = "auto",
-      grasp_measure = "shape";
+      grasp_measure;  // empty: closure, or shape with a fixed threshold
   bool report = false;
   int model_complexity = 1, threads = 1;
   std::optional<int> filter_window;  // unset: a third of a second in the recording's frames
-  double max_gap = 0.5, grasp_dwell = 0.3, max_hand_speed = 3.0;
+  double max_gap = 0.5, grasp_dwell = 0.3, max_hand_speed = 3.0, max_hand_angular_speed = 10.0;
 };
 
 void print_summary(const QualityReport& r) {
   std::fprintf(stderr,
                "%s: %zu frames, hand in %zu, depth in %zu, kept %zu (too fast %zu, not hand-shaped %zu); "
-               "landmarks agreed %.1f of 21; longest gap %.3f s; jitter %.2f -> %.2f mm; grasp %s below %.3f m, "
-               "%zu close(s); %.2f s\n",
+               "landmarks agreed %.1f of 21; longest gap %.3f s; jitter %.2f -> %.2f mm; turn median %.1f -> %.1f deg, "
+               "max %.1f -> %.1f deg (%zu orientation gap(s)); grasp (%s) %s below %.3f, %zu close(s); %.2f s\n",
                r.layout.c_str(), r.frames_total, r.frames_with_hand, r.frames_with_depth, r.frames_kept,
                r.rejected_too_fast, r.rejected_not_hand_shaped, r.landmarks_agreed_mean, r.longest_gap,
-               r.jitter_raw_mm, r.jitter_filtered_mm, r.grasp_threshold_auto ? "auto" : "fixed", r.grasp_close_below,
-               r.grasp_closes, r.duration);
+               r.jitter_raw_mm, r.jitter_filtered_mm, r.turn_raw_deg.median, r.turn_filtered_deg.median,
+               r.turn_raw_deg.max, r.turn_filtered_deg.max, r.orientation_gaps, r.grasp_measure.c_str(),
+               r.grasp_threshold_auto ? "auto" : "fixed", r.grasp_close_below, r.grasp_closes, r.duration);
 }
 
 // The track's options through the learning parameters' own parser and bounds (the same names
 // and checks as `mimic learn` and the server), reported with the flag's name.
 LearnParams track_params(const TrackOptions& o) {
-  Json j = {{"orientation_feature", o.orientation_feature}, {"grasp_measure", o.grasp_measure}, {"grasp_dwell", o.grasp_dwell},
-            {"max_hand_speed", o.max_hand_speed}, {"max_gap", o.max_gap}};
+  Json j = {{"orientation_feature", o.orientation_feature}, {"grasp_dwell", o.grasp_dwell},
+            {"max_hand_speed", o.max_hand_speed}, {"max_hand_angular_speed", o.max_hand_angular_speed}, {"max_gap", o.max_gap}};
+  if (!o.grasp_measure.empty()) j["grasp_measure"] = o.grasp_measure;
   const auto threshold = parse_grasp_threshold(o.grasp_threshold, "--grasp-threshold");
   j["grasp_threshold"] = threshold ? Json(*threshold) : Json("auto");
   if (o.filter_window) j["filter_window"] = *o.filter_window;
@@ -109,10 +111,15 @@ void add_track(CLI::App& app) {
   cmd->add_option("--filter-window", o->filter_window,
                   "Mean filter window k in frames (1: raw; default: a third of a second, the paper's 10 at 30 fps)");
   cmd->add_option("--grasp-threshold", o->grasp_threshold,
-                  "Thumb-index distance (m) below which the hand grasps, or auto (from this demonstration)")->capture_default_str();
-  cmd->add_option("--grasp-measure", o->grasp_measure, "shape (MediaPipe's metric hand) or depth (the paper's)")->capture_default_str();
+                  "The grasp measure's value below which the hand grasps (m of thumb-index distance; the opening "
+                  "with --grasp-measure closure), or auto (from this demonstration)")->capture_default_str();
+  cmd->add_option("--grasp-measure", o->grasp_measure,
+                  "closure (the whole hand's; default), shape (thumb-index in MediaPipe's metric hand; default with a "
+                  "fixed --grasp-threshold) or depth (thumb-index by depth, the paper's)");
   cmd->add_option("--grasp-dwell", o->grasp_dwell, "A close or release held shorter (s) is ignored")->capture_default_str();
   cmd->add_option("--max-hand-speed", o->max_hand_speed, "A frame whose wrist moves faster (m/s) is a gap")->capture_default_str();
+  cmd->add_option("--max-hand-angular-speed", o->max_hand_angular_speed,
+                  "A frame whose hand turns faster (rad/s) has its orientation filled in from its neighbours'")->capture_default_str();
   cmd->add_option("--max-gap", o->max_gap, "Longest gap (s) filled by interpolation")->capture_default_str();
   cmd->add_option("--orientation-feature", o->orientation_feature, "palm or paper (in a pinch, paper's formula is ill-conditioned)")->capture_default_str();
   cmd->add_option("--models-dir", o->models_dir, "MediaPipe Hands models (MIMIC_MODELS_DIR)")->capture_default_str();

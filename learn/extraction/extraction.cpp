@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "learn/features/gap_filling.hpp"
 #include "learn/features/hand_features.hpp"
@@ -68,7 +69,13 @@ HandSample frame_sample(const FrameRecord& r, const HandFit& fit, const CameraMo
   s.landmarks_agreed = fit.agreed;
   s.hand_scale = fit.scale;
   const HandObservation& obs = *r.hand;
-  if (o.grasp_measure == GraspMeasure::shape && obs.world) {
+  // The whole hand's closure (docs/grasp.md): the mean of two readings of the same fingers whose
+  // errors differ, MediaPipe's metric hand (a finger hidden behind the held object is guessed,
+  // often straighter than it is) and the 3D hand placed by depth (a hidden finger sits where the
+  // object's surface in front of it is: more curled). The thumb-index distance in MediaPipe's
+  // metric hand (the shape measure); with the depth measure, or without world landmarks, by depth.
+  if (obs.world) s.hand_opening = 0.5 * (hand_opening(*obs.world) + hand_opening(joints));
+  if (o.grasp_measure != GraspMeasure::depth && obs.world) {
     s.thumb_index = ((*obs.world)[landmark::thumb_tip] - (*obs.world)[landmark::index_tip]).norm();
   } else {
     // The paper's: each tip where the depth image puts it (the fitted joint where it has none).
@@ -111,16 +118,29 @@ double jitter_mm(const HandTrack& t, const HandTrack& raw) {
   return n ? std::sqrt(sum / static_cast<double>(n)) * 1000 : 0;
 }
 
+// The hand's rotation between consecutive samples both observed in `raw` (degrees).
+QualityReport::TurnStats turn_deg(const HandTrack& t, const HandTrack& raw) {
+  std::vector<double> turns;
+  for (std::size_t i = 1; i < t.samples.size(); ++i)
+    if (raw.samples[i - 1].valid && raw.samples[i].valid)
+      turns.push_back(angular_distance(t.samples[i - 1].hand, t.samples[i].hand) * 180 / std::numbers::pi);
+  if (turns.empty()) return {};
+  std::sort(turns.begin(), turns.end());
+  const std::size_t n = turns.size();
+  return {n % 2 ? turns[n / 2] : 0.5 * (turns[n / 2 - 1] + turns[n / 2]), turns.back()};
+}
+
 }  // namespace
 
 ExtractionOptions ExtractionOptions::from(const LearnParams& p) {
   ExtractionOptions o;
   o.orientation_feature = p.orientation_feature.value_or(LearnParams::kDefaultOrientationFeature);
-  o.grasp_measure = p.grasp_measure;
+  o.grasp_measure = p.grasp_measure_or_default();
   o.grasp = GraspOptions::from(p);
   o.filter_window = p.filter_window;
   o.max_gap = p.max_gap;
   o.max_hand_speed = p.max_hand_speed;
+  o.max_hand_angular_speed = p.max_hand_angular_speed;
   return o;
 }
 
@@ -135,6 +155,11 @@ nlohmann::json QualityReport::to_json() const {
           {"palm_detector_runs", palm_detector_runs},
           {"longest_gap", longest_gap},
           {"jitter_mm", {{"raw", jitter_raw_mm}, {"filtered", jitter_filtered_mm}}},
+          {"orientation_jitter_deg", {{"raw", {{"median", turn_raw_deg.median}, {"max", turn_raw_deg.max}}},
+                                      {"filtered", {{"median", turn_filtered_deg.median}, {"max", turn_filtered_deg.max}}}}},
+          {"orientation_gaps", orientation_gaps},
+          {"palm_fit", {{"pixel_sigma", palm_pixel_sigma}, {"depth_sigma_mm", palm_depth_sigma_mm},
+                        {"shape_sigma_mm", palm_shape_sigma_mm}}},
           {"grasp", {{"measure", grasp_measure},
                      {"threshold", grasp_threshold_auto ? nlohmann::json("auto") : nlohmann::json(grasp_close_below)},
                      {"close_below", grasp_close_below},
@@ -167,7 +192,8 @@ ExtractionResult extract_hand_track(recording::FrameSource& input, hands::HandLa
 
   HandTrack track;
   track.orientation_feature = o.orientation_feature;
-  // The shape measure needs MediaPipe's world landmarks; 2D landmarks given by a recording have none.
+  // The closure and shape measures need MediaPipe's world landmarks; 2D landmarks given by a
+  // recording have none.
   track.grasp_measure = given ? GraspMeasure::depth : o.grasp_measure;
 
   // Pass 1, frame by frame: the followed hand (nearest the previous one in 3D) and its depths.
@@ -239,6 +265,11 @@ ExtractionResult extract_hand_track(recording::FrameSource& input, hands::HandLa
                                                   : std::nullopt);
   }
   const PalmTrack palm = fit_palm_track(palms, camera);
+  if (std::any_of(palm.poses.begin(), palm.poses.end(), [](const auto& p) { return p.has_value(); })) {
+    report.palm_pixel_sigma = palm.noise.pixel;
+    report.palm_depth_sigma_mm = palm.noise.depth * 1000;
+    report.palm_shape_sigma_mm = palm.noise.shape * 1000;
+  }
   long agreed_sum = 0;
   report.landmarks_agreed_min = 21;
   for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -260,9 +291,14 @@ ExtractionResult extract_hand_track(recording::FrameSource& input, hands::HandLa
   else report.landmarks_agreed_mean = static_cast<double>(agreed_sum) / static_cast<double>(report.frames_with_depth);
 
   if (report.frames_total == 0) throw ExtractionError("the recording has no frames", report);
-  const PlausibilityReport rejected = reject_implausible(track, {o.max_hand_speed, o.max_gap});
+  PlausibilityOptions plausible;
+  plausible.max_speed = o.max_hand_speed;
+  plausible.max_angular_speed = o.max_hand_angular_speed;
+  plausible.max_gap = o.max_gap;
+  const PlausibilityReport rejected = reject_implausible(track, plausible);
   report.rejected_too_fast = rejected.too_fast;
   report.rejected_not_hand_shaped = rejected.not_hand_shaped;
+  report.orientation_gaps = rejected.turned_too_fast;
   for (const auto& s : track.samples) report.frames_kept += s.valid;
   if (report.frames_kept < 2)
     throw ExtractionError("no usable hand: a hand with depth is seen in " + std::to_string(report.frames_kept) + " of " +
@@ -286,6 +322,8 @@ ExtractionResult extract_hand_track(recording::FrameSource& input, hands::HandLa
     track = smooth_track(track, k);
   report.jitter_raw_mm = jitter_mm(raw, raw);
   report.jitter_filtered_mm = jitter_mm(track, raw);
+  report.turn_raw_deg = turn_deg(raw, raw);
+  report.turn_filtered_deg = turn_deg(track, raw);
   report.duration = track.samples.back().t - track.samples.front().t;
   return {std::move(track), report, raw};
 }

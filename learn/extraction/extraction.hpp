@@ -24,13 +24,14 @@ namespace mimic {
 
 struct ExtractionOptions {
   OrientationFeature orientation_feature = LearnParams::kDefaultOrientationFeature;
-  GraspMeasure grasp_measure = GraspMeasure::shape;
+  GraspMeasure grasp_measure = GraspMeasure::closure;
   GraspOptions grasp;
   // The mean filter's window in frames; 1 keeps the raw features; unset: a third of a second in
   // the recording's frames (the paper's k = 10 at 30 fps; LearnParams::filter_window).
   std::optional<int> filter_window;
   double max_gap = 0.5;    // seconds
   double max_hand_speed = 3.0;  // m/s
+  double max_hand_angular_speed = 10.0;  // rad/s
   HandFitOptions fit;
   // The depth measure of the grasp: fingertips sit on depth edges, so a low percentile prefers
   // the nearer (hand) cluster.
@@ -47,6 +48,7 @@ struct QualityReport {
   std::size_t frames_kept = 0;        // and the frame was plausible
   std::size_t rejected_too_fast = 0;
   std::size_t rejected_not_hand_shaped = 0;
+  std::size_t orientation_gaps = 0;   // frames kept whose hand turned too fast: orientation filled in
   double landmarks_agreed_mean = 0;   // over frames with depth, of 21
   int landmarks_agreed_min = 0;
   std::size_t palm_detector_runs = 0;
@@ -55,6 +57,14 @@ struct QualityReport {
   // and after the mean filter (equal with filter_window 1).
   double jitter_raw_mm = 0;
   double jitter_filtered_mm = 0;
+  // The hand's rotation between consecutive kept frames (degrees), median and largest, over the
+  // same pairs before and after the mean filter (docs/hand-3d.md, "The quality report").
+  struct TurnStats {
+    double median = 0, max = 0;
+  };
+  TurnStats turn_raw_deg, turn_filtered_deg;
+  // The palm fit's measured scatters (palm_fit.hpp): how much the orientation leaned on each evidence.
+  double palm_pixel_sigma = 0, palm_depth_sigma_mm = 0, palm_shape_sigma_mm = 0;
   std::string grasp_measure;
   double grasp_close_below = 0, grasp_open_above = 0;
   bool grasp_threshold_auto = false;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 #include "core/error.hpp"
 
@@ -21,9 +22,8 @@ constexpr double kTurn = 2 * std::numbers::pi;
 // angles (the paper's feature, eq. 6), so the angles are interpolated and the hand read from them;
 // a palm track's hand is interpolated on the sphere and the angles read from it, each taking the
 // whole turn nearest the interpolated angle so the track stays unwrapped.
-void interpolate(const HandSample& a, const HandSample& b, HandSample& s, OrientationFeature feature) {
+void interpolate_orientation(const HandSample& a, const HandSample& b, HandSample& s, OrientationFeature feature) {
   const double w = (s.t - a.t) / (b.t - a.t);
-  s.wrist = (1 - w) * a.wrist + w * b.wrist;
   auto lerp_angle = [w](double x, double y) {
     double d = y - x;
     d -= kTurn * std::round(d / kTurn);
@@ -38,7 +38,14 @@ void interpolate(const HandSample& a, const HandSample& b, HandSample& s, Orient
     s.hand = slerp(a.hand, b.hand, w);
     s.euler = euler_near(s.hand, lerped);
   }
+}
+
+void interpolate(const HandSample& a, const HandSample& b, HandSample& s, OrientationFeature feature) {
+  const double w = (s.t - a.t) / (b.t - a.t);
+  s.wrist = (1 - w) * a.wrist + w * b.wrist;
+  interpolate_orientation(a, b, s, feature);
   s.thumb_index = (1 - w) * a.thumb_index + w * b.thumb_index;
+  if (a.hand_opening && b.hand_opening) s.hand_opening = (1 - w) * *a.hand_opening + w * *b.hand_opening;
   if (a.landmarks && b.landmarks) {
     s.landmarks.emplace();
     for (std::size_t i = 0; i < s.landmarks->size(); ++i) (*s.landmarks)[i] = (1 - w) * (*a.landmarks)[i] + w * (*b.landmarks)[i];
@@ -46,6 +53,27 @@ void interpolate(const HandSample& a, const HandSample& b, HandSample& s, Orient
   s.hand_scale = (1 - w) * a.hand_scale + w * b.hand_scale;
   s.grasp = a.grasp;
   s.interpolated = true;
+}
+
+// Orientation gaps: observed frames whose hand turned too fast take the orientation of the kept
+// ones around them (before the position gaps are filled from their neighbours); at either end of
+// the track, the nearest kept one's.
+void fill_orientation_gaps(HandTrack& track) {
+  auto& v = track.samples;
+  auto kept = [&](std::size_t i) { return v[i].valid && !v[i].orientation_interpolated; };
+  std::optional<std::size_t> prev;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!v[i].valid) continue;
+    if (kept(i)) {
+      prev = i;
+      continue;
+    }
+    std::optional<std::size_t> next;
+    for (std::size_t j = i + 1; j < v.size() && !next; ++j)
+      if (kept(j)) next = j;
+    if (prev && next) interpolate_orientation(v[*prev], v[*next], v[i], track.orientation_feature);
+    else if (prev || next) v[i].hand = v[prev ? *prev : *next].hand, v[i].euler = v[prev ? *prev : *next].euler;
+  }
 }
 
 }  // namespace
@@ -62,6 +90,7 @@ GapReport fill_gaps(HandTrack& track, double max_gap) {
   report.samples_trimmed = first + (v.size() - last);
   v.erase(v.begin() + static_cast<long>(last), v.end());
   v.erase(v.begin(), v.begin() + static_cast<long>(first));
+  fill_orientation_gaps(track);
 
   std::size_t prev = 0;
   for (std::size_t i = 1; i < v.size(); ++i) {

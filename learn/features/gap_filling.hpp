@@ -3,7 +3,10 @@
 // orientation as the track's feature holds it: a paper track's angles linearly, a palm track's
 // hand by slerp, the other read from it; the grasp flag held from before the gap); leading and
 // trailing gaps are trimmed (the demonstration starts when the hand is first seen); a track
-// whose longest gap is longer than `max_gap` seconds is refused with an InputError.
+// whose longest gap is longer than `max_gap` seconds is refused with an InputError. Orientation
+// gaps (observed frames whose hand turned faster than a hand can: orientation_interpolated) take
+// the orientation of the kept frames around them the same way, whatever their length (their
+// position was observed; track_plausibility.hpp keeps the longest consistent chain).
 #include "core/hand_track.hpp"
 
 namespace mimic {

@@ -42,6 +42,10 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
+const GraspLevels& grasp_levels(GraspMeasure measure) {
+  return measure == GraspMeasure::closure ? kOpeningLevels : kDistanceLevels;
+}
+
 void drop_short_runs(std::span<const double> t, std::vector<bool>& closed, double dwell) {
   const std::size_t n = closed.size();
   if (n < 3 || dwell <= 0) return;
@@ -78,19 +82,20 @@ GraspSchedule grasp_schedule(std::span<const double> t, std::span<const double> 
     for (std::size_t i = 0; i < n; ++i)
       if (observed[i] && std::isfinite(distance[i])) seen.push_back(distance[i]);
     const Split s = otsu(seen);
-    if (s.two_classes && s.high_mean - s.low_mean >= kAutoMinSeparation) {
-      // The grasp closes once the hand has closed 35 % of the way from its open level toward its
-      // closed level (kAutoCloseFraction: a hand starts to close when it reaches the object) and
-      // reopens only a fifth of the gap between the levels above that (at most 1 cm): the form of
-      // the fixed thresholds (grasp_threshold, grasp_release_threshold above it).
+    const GraspLevels& l = o.levels;
+    if (s.two_classes && s.high_mean - s.low_mean >= l.min_separation) {
+      // The grasp closes once the hand has closed close_fraction of the way from its open level
+      // toward its closed level and reopens only a fifth of the gap between the levels above that
+      // (at most max_hysteresis): the form of the fixed thresholds (grasp_threshold,
+      // grasp_release_threshold above it).
       const double gap = s.high_mean - s.low_mean;
-      const double split = std::clamp(s.high_mean - kAutoCloseFraction * gap, kAutoThresholdMin, kAutoThresholdMax);
+      const double split = std::clamp(s.high_mean - l.close_fraction * gap, l.threshold_min, l.threshold_max);
       out.close_below = split;
-      out.open_above = split + std::min(0.2 * gap, 0.01);
+      out.open_above = split + std::min(0.2 * gap, l.max_hysteresis);
     } else {
       // One grip throughout: closed or open as a whole.
-      const bool closed = !seen.empty() && median(seen) < kAutoConstantSplit;
-      out.close_below = out.open_above = kAutoConstantSplit;
+      const bool closed = !seen.empty() && median(seen) < l.constant_split;
+      out.close_below = out.open_above = l.constant_split;
       out.closed.assign(n, closed);
       return out;
     }
@@ -108,9 +113,11 @@ GraspSchedule apply_grasp_schedule(HandTrack& track, const GraspOptions& options
   std::unique_ptr<bool[]> observed(new bool[n]);
   for (std::size_t i = 0; i < n; ++i) {
     const HandSample& s = track.samples[i];
-    t[i] = s.t, d[i] = s.thumb_index, observed[i] = s.valid;
+    t[i] = s.t, d[i] = s.grasp_signal(track.grasp_measure), observed[i] = s.valid;
   }
-  GraspSchedule g = grasp_schedule(t, d, std::span<const bool>(observed.get(), n), options);
+  GraspOptions o = options;
+  o.levels = grasp_levels(track.grasp_measure);  // the track's measure decides the unit
+  GraspSchedule g = grasp_schedule(t, d, std::span<const bool>(observed.get(), n), o);
   for (std::size_t i = 0; i < n; ++i) track.samples[i].grasp = g.closed[i];
   track.grasp_threshold = g.close_below;
   track.grasp_release_threshold = g.open_above;

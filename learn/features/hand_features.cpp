@@ -1,6 +1,8 @@
 #include "learn/features/hand_features.hpp"
 
+#include <array>
 #include <cmath>
+#include <numbers>
 
 namespace mimic {
 using namespace landmark;
@@ -35,6 +37,40 @@ std::optional<Quat> palm_orientation(const Vec3& w, const Vec3& index, const Vec
 }
 
 double thumb_index_distance(const Landmarks3D& p) { return (p[thumb_tip] - p[index_tip]).norm(); }
+
+namespace {
+
+// How far from the wrist a chain of bones (metacarpal, three phalanges) reaches with each finger
+// joint flexed by phi: in the finger's plane, the k-th phalanx turned k phi from the metacarpal.
+double reach(const std::array<double, 4>& bone, double phi) {
+  double x = bone[0], y = 0;
+  for (int k = 1; k < 4; ++k) x += bone[k] * std::cos(k * phi), y += bone[k] * std::sin(k * phi);
+  return std::hypot(x, y);
+}
+
+}  // namespace
+
+double hand_opening(const Landmarks3D& p) {
+  constexpr double kRightAngle = std::numbers::pi / 2;
+  double flexion = 0;
+  for (int f = 0; f < 4; ++f) {
+    const int mcp = index_mcp + 4 * f;
+    const std::array<int, 5> chain = {wrist, mcp, mcp + 1, mcp + 2, mcp + 3};
+    std::array<double, 4> bone;
+    for (int k = 0; k < 4; ++k) bone[k] = (p[chain[k + 1]] - p[chain[k]]).norm();
+    const double target = (p[chain[4]] - p[wrist]).norm();
+    // reach() falls monotonically over [0, 90 deg]: bisection (45 halvings: below 1e-13 rad).
+    double lo = 0, hi = kRightAngle;
+    if (target >= reach(bone, lo)) hi = lo;
+    else if (target <= reach(bone, hi)) lo = hi;
+    for (int it = 0; it < 45 && hi - lo > 0; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (reach(bone, mid) > target ? lo : hi) = mid;
+    }
+    flexion += 0.5 * (lo + hi);
+  }
+  return 1 - flexion / 4 / kRightAngle;
+}
 
 bool GraspDetector::update(double d) {
   if (closed_) {

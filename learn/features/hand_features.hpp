@@ -34,6 +34,14 @@ std::optional<Quat> palm_orientation(const Vec3& wrist, const Vec3& index_mcp, c
 
 double thumb_index_distance(const Landmarks3D& p);
 
+// The whole hand's closure, as an opening (docs/grasp.md): for each of the four fingers, the
+// joint flexion phi (its MCP, PIP and DIP flexed alike) that brings its tip, along its own bone
+// lengths, to its measured distance from the wrist; then 1 - mean(phi) / 90 deg. 1 for straight
+// fingers, about 0.6 in a pinch or around an 8 cm object, 0 at 90 deg in every joint. Bone
+// lengths and distances only, so the size of the hand drops out; linear in the joint angles, so
+// halfway through a closing motion reads halfway between its open and closed levels.
+double hand_opening(const Landmarks3D& p);
+
 // Grasp flag with optional hysteresis: closes below `threshold`, reopens above `release`.
 class GraspDetector {
  public:

@@ -22,12 +22,18 @@ void mean_filter_quaternions(std::span<const Quat> in, std::span<Quat> out, int 
   assert(in.size() == out.size() && k >= 1);
   const auto n = static_cast<std::ptrdiff_t>(in.size());
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const Quat& qi = in[static_cast<std::size_t>(i)];
-    Vec3 r = Vec3::Zero();
-    mean_filter_window(i, n, k, [&](std::ptrdiff_t j, double w) {
-      r += w * quat_log(qi.conjugate() * in[static_cast<std::size_t>(j)]);
-    });
-    out[static_cast<std::size_t>(i)] = (qi * quat_exp(r)).normalized();
+    // The weighted mean rotation (Karcher): the rotation m at which the window's rotations,
+    // each seen from m, average to none. Started at the sample, a few steps converge.
+    Quat m = in[static_cast<std::size_t>(i)];
+    for (int step = 0; step < kKarcherSteps; ++step) {
+      Vec3 r = Vec3::Zero();
+      mean_filter_window(i, n, k, [&](std::ptrdiff_t j, double w) {
+        r += w * quat_log(m.conjugate() * in[static_cast<std::size_t>(j)]);
+      });
+      m = (m * quat_exp(r)).normalized();
+      if (r.squaredNorm() < 1e-24) break;
+    }
+    out[static_cast<std::size_t>(i)] = m;
   }
 }
 
@@ -52,6 +58,8 @@ HandTrack smooth_track(const HandTrack& track, int k) {
         [a](HandSample& s, double v) { s.wrist[a] = v; });
   run([](const HandSample& s) { return s.thumb_index; },
       [](HandSample& s, double v) { s.thumb_index = v; });
+  if (std::all_of(track.samples.begin(), track.samples.end(), [](const HandSample& s) { return s.hand_opening.has_value(); }))
+    run([](const HandSample& s) { return *s.hand_opening; }, [](HandSample& s, double v) { s.hand_opening = v; });
   const bool all_landmarks = std::all_of(track.samples.begin(), track.samples.end(),
                                          [](const HandSample& s) { return s.landmarks.has_value(); });
   if (all_landmarks)

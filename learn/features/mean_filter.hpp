@@ -37,14 +37,16 @@ void mean_filter_window(std::ptrdiff_t i, std::ptrdiff_t n, int k, Visit&& visit
 
 void mean_filter(std::span<const double> in, std::span<double> out, int k);
 
-// Filters a gap-free track: the wrist, the thumb-index distance and the orientation. For the
-// paper's orientation feature that is the paper's way, the unwrapped Euler angles (quaternions
-// recomputed from them); for the palm feature, whose Euler angles pass through gimbal lock, each
-// quaternion is averaged in its own tangent space (Euler angles derived from the result).
+// Filters a gap-free track: the wrist, the grasp measures and the orientation. For the palm
+// feature (the default) the orientation is smoothed as rotations: each sample's the weighted mean
+// rotation of its window (Euler angles derived from the result); for the paper's orientation
+// feature the paper's way, its unwrapped Euler angles (its feature; quaternions recomputed).
 // The grasp flag is left to the caller. Returns the track with filter_window = k.
 HandTrack smooth_track(const HandTrack& track, int k);
 
-// Mean filter of unit quaternions in the tangent space of each sample (no Euler singularities).
+// Mean filter of unit quaternions: each output the window's weighted mean rotation (the Karcher
+// mean, found in the rotations' tangent space: no Euler singularities, no unwrapping).
+inline constexpr int kKarcherSteps = 8;
 void mean_filter_quaternions(std::span<const Quat> in, std::span<Quat> out, int k);
 
 }  // namespace mimic

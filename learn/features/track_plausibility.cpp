@@ -41,33 +41,29 @@ PlausibilityReport reject_implausible(HandTrack& track, const PlausibilityOption
     }
   }
 
+  const double lookback = kLookback * std::max(o.max_gap, 0.5);
+  auto valid_indices = [&v] {
+    std::vector<std::size_t> idx;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (v[i].valid) idx.push_back(i);
+    return idx;
+  };
   // Speed: the longest chain of valid frames, each reachable from its predecessor.
-  std::vector<std::size_t> idx;
-  for (std::size_t i = 0; i < v.size(); ++i)
-    if (v[i].valid) idx.push_back(i);
-  const std::size_t n = idx.size();
-  if (n < 2) return report;
-  std::vector<int> length(n, 1);
-  std::vector<long> prev(n, -1);
-  for (std::size_t b = 0; b < n; ++b) {
-    const HandSample& sb = v[idx[b]];
-    for (std::size_t a = b; a-- > 0;) {
-      const HandSample& sa = v[idx[a]];
-      const double dt = sb.t - sa.t;
-      // Far enough back to step over a burst of wrong frames longer than max_gap (the gap check
-      // then reports the hand lost) without searching the whole track from every frame.
-      if (dt > kLookback * std::max(o.max_gap, 0.5) && a + 1 < b) break;
-      if ((sb.wrist - sa.wrist).norm() > o.max_speed * dt) continue;
-      if (length[a] + 1 > length[b]) length[b] = length[a] + 1, prev[b] = static_cast<long>(a);
-    }
-  }
-  std::size_t end = 0;
-  for (std::size_t b = 1; b < n; ++b)
-    if (length[b] > length[end]) end = b;
-  std::vector<bool> keep(n, false);
-  for (long k = static_cast<long>(end); k >= 0; k = prev[static_cast<std::size_t>(k)]) keep[static_cast<std::size_t>(k)] = true;
-  for (std::size_t k = 0; k < n; ++k)
+  std::vector<std::size_t> idx = valid_indices();
+  if (idx.size() < 2) return report;
+  std::vector<bool> keep = longest_reachable_chain(track, idx, lookback, [&](const HandSample& a, const HandSample& b) {
+    return (b.wrist - a.wrist).norm() <= o.max_speed * (b.t - a.t);
+  });
+  for (std::size_t k = 0; k < idx.size(); ++k)
     if (!keep[k]) make_gap(v[idx[k]], GapReason::too_fast), ++report.too_fast;
+
+  // Turning: among the frames kept, the longest chain whose hand turns no faster than a hand can.
+  idx = valid_indices();
+  keep = longest_reachable_chain(track, idx, lookback, [&](const HandSample& a, const HandSample& b) {
+    return angular_distance(a.hand, b.hand) <= o.max_angular_speed * (b.t - a.t);
+  });
+  for (std::size_t k = 0; k < idx.size(); ++k)
+    if (!keep[k]) v[idx[k]].orientation_interpolated = true, ++report.turned_too_fast;
   return report;
 }
 

@@ -45,8 +45,12 @@ std::string track_plot_svg(const HandTrack& raw, const HandTrack& filtered, cons
       angle("pitch [deg]", [](const HandSample& s) { return s.euler.pitch * kDeg; }),
       angle("roll [deg]", [](const HandSample& s) { return s.euler.roll * kDeg; }),
   };
-  PlotPanel distance{"thumb-index distance [m] (" + std::string(to_string(raw.grasp_measure)) + ")",
-                     {series(raw, "raw", "#7f8c8d", true, [](const HandSample& s) { return s.thumb_index; })},
+  const bool closure = raw.grasp_measure == GraspMeasure::closure;
+  PlotPanel distance{closure ? "hand opening (closure: 1 - mean finger flexion / 90 deg)"
+                             : "thumb-index distance [m] (" + std::string(to_string(raw.grasp_measure)) + ")",
+                     {series(raw, "raw", "#7f8c8d", true,
+                             closure ? [](const HandSample& s) { return s.grasp_signal(GraspMeasure::closure); }
+                                     : [](const HandSample& s) { return s.thumb_index; })},
                      std::nullopt};
   distance.series.push_back(level(raw, "closes below", "#1f5fbf", raw.grasp_threshold));
   if (raw.grasp_release_threshold != raw.grasp_threshold)

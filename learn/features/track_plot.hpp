@@ -1,7 +1,7 @@
 #pragma once
 // A hand track as the paper's Fig. 4 draws it: the hand's yaw, pitch and roll over time, raw
-// against mean-filtered, plus the thumb-index distance with the grasp thresholds and the grasp
-// flag (its Fig. 5(e)). `mimic track --plot` writes it.
+// against mean-filtered, plus the grasp measure (the hand's opening, or the thumb-index distance)
+// with the grasp thresholds and the grasp flag (its Fig. 5(e)). `mimic track --plot` writes it.
 #include <string>
 
 #include "core/hand_track.hpp"

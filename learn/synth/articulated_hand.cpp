@@ -75,6 +75,10 @@ const FingerAngles kSpreadFingers[4] = {{8, 4, 4, 2}, {0, 4, 4, 2}, {-8, 4, 4, 2
 const ThumbAngles kSpreadThumb{58, 18, 55, 6, 6};
 const FingerAngles kPinchIndex{0, 40.7, 47.7, 21.0};
 const FingerAngles kPinchOthers[3] = {{0, 30, 40, 18}, {-4, 34, 44, 20}, {-10, 38, 46, 20}};
+// The power grasp: every finger flexed about 30 deg at the MCP, 45 at the PIP, 30 at the DIP (the
+// fingertips 6 cm below the palm), the thumb turned palmarly 75 deg, down the object's near side.
+const FingerAngles kPowerFingers[4] = {{0, 30, 45, 30}, {0, 32, 47, 30}, {-3, 34, 48, 30}, {-8, 36, 48, 28}};
+const ThumbAngles kPowerThumb{65, 75, 55, 10, 10};
 
 // The thumb that brings its tip onto the index tip of the pinch (pads 1.56 cm apart), found once
 // by coordinate descent over the thumb's angles.
@@ -99,11 +103,16 @@ ThumbAngles solve_pinch_thumb() {
 
 }  // namespace
 
-HandPose shaped(const Eigen::Isometry3d& wrist, double closure) {
+HandPose shaped(const Eigen::Isometry3d& wrist, double closure, Grip grip) {
   static const ThumbAngles pinch_thumb = solve_pinch_thumb();
   const double c = std::clamp(closure, 0.0, 1.0);
   HandPose p;
   p.wrist = wrist;
+  if (grip == Grip::power) {
+    for (int f = 0; f < 4; ++f) p.fingers[f] = blend(kSpreadFingers[f], kPowerFingers[f], c);
+    p.thumb = blend(kSpreadThumb, kPowerThumb, c);
+    return p;
+  }
   p.fingers[0] = blend(kSpreadFingers[0], kPinchIndex, c);
   for (int f = 1; f < 4; ++f) p.fingers[f] = blend(kSpreadFingers[f], kPinchOthers[f - 1], c);
   p.thumb = blend(kSpreadThumb, pinch_thumb, c);

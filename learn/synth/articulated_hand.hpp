@@ -23,9 +23,13 @@ struct HandPose {
   ThumbAngles thumb;
 };
 
-// Named poses: "spread" (open, thumb out: thumb-index 11 cm), "pinch" (thumb and index pads
-// touching), blended by `closure` in [0, 1] (0 spread, 1 pinch).
-HandPose shaped(const Eigen::Isometry3d& wrist, double closure);
+// The grasp a script closes the hand into: a pinch (thumb and index pads touching) or a power
+// grasp (the four fingers wrapped around a large object, about 7 cm across, the thumb opposed
+// down its other side: thumb-index 9.5 cm, 1.4 cm less than the open hand's).
+enum class Grip { pinch, power };
+// Named poses: "spread" (open, thumb out: thumb-index 11 cm) and the grip, blended by `closure`
+// in [0, 1] (0 spread, 1 the grip), each joint angle linearly.
+HandPose shaped(const Eigen::Isometry3d& wrist, double closure, Grip grip = Grip::pinch);
 
 struct Cone {  // a round cone between two points (metres, base frame)
   Eigen::Vector3d a, b;

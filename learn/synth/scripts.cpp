@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 
 namespace mimic::synth {
@@ -10,7 +11,7 @@ double rad(double d) { return d * std::numbers::pi / 180; }
 double min_jerk(double s) { return s * s * s * (10 - 15 * s + 6 * s * s); }
 }  // namespace
 
-std::vector<ScriptFrame> sample_script(const std::vector<Keyframe>& keys, double fps) {
+std::vector<ScriptFrame> sample_script(const std::vector<Keyframe>& keys, double fps, Grip grip) {
   std::vector<ScriptFrame> out;
   if (keys.empty()) return out;
   const double end = keys.back().t;
@@ -30,7 +31,7 @@ std::vector<ScriptFrame> sample_script(const std::vector<Keyframe>& keys, double
                       Eigen::AngleAxisd(rad(lerp(a.roll, b.roll)), Eigen::Vector3d::UnitX()))
                          .toRotationMatrix();
     const double closure = lerp(a.closure, b.closure);
-    out.push_back({t, shaped(wrist, closure), closure});
+    out.push_back({t, shaped(wrist, closure, grip), closure});
   }
   return out;
 }
@@ -111,6 +112,46 @@ std::vector<std::vector<SceneBox>> paper_scene(const std::vector<ScriptFrame>& f
       yaw = 0;
     }
     out[i].push_back(box(at, yaw, 0, sponge_half, yellow));
+  }
+  return out;
+}
+
+std::vector<Keyframe> power_keyframes() {
+  // The box's centre 9 cm ahead of the wrist and 7 cm below it (kPowerHold): the palm rests on
+  // its top, the fingertips reach down its far side, the thumb down its near side.
+  return {
+      {0.0, {0.33, -0.13, 0.24}, 0, 5, 0, 0},     // above the box, open
+      {1.2, {0.35, -0.12, 0.115}, 0, 0, 0, 0},    // down onto it
+      {1.5, {0.35, -0.12, 0.115}, 0, 0, 0, 1},    // wrap (0.3 s)
+      {2.5, {0.37, 0.00, 0.22}, 10, 0, 0, 1},     // lift
+      {3.6, {0.38, 0.14, 0.115}, 25, 0, 0, 1},    // carry to the side, set it down
+      {3.9, {0.38, 0.14, 0.115}, 25, 0, 0, 0},    // let go (0.3 s)
+      {4.8, {0.37, 0.14, 0.24}, 25, 5, 0, 0},     // rise
+  };
+}
+
+std::vector<std::vector<SceneBox>> power_scene(const std::vector<ScriptFrame>& frames) {
+  const Eigen::Vector3d hold(0.09, 0, -0.07), half(0.035, 0.035, 0.045), colour = Eigen::Vector3d(70, 110, 200) / 255;
+  const auto in_hand = [&](const ScriptFrame& f) {
+    SceneBox b;
+    b.pose = f.pose.wrist * Eigen::Translation3d(hold);
+    b.half = half;
+    b.colour = colour;
+    return b;
+  };
+  std::vector<std::vector<SceneBox>> out(frames.size());
+  std::size_t pick = frames.size();
+  for (std::size_t i = 0; i < frames.size() && pick == frames.size(); ++i)
+    if (frames[i].grasp()) pick = i;
+  if (pick == frames.size()) return out;
+  std::optional<SceneBox> set_down;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    if (i < pick) out[i].push_back(in_hand(frames[pick]));  // where the hand will take it
+    else if (frames[i].grasp() && !set_down) out[i].push_back(in_hand(frames[i]));
+    else {
+      if (!set_down) set_down = in_hand(frames[i - 1]);
+      out[i].push_back(*set_down);
+    }
   }
   return out;
 }

@@ -12,16 +12,19 @@ struct Keyframe {
   double t;                 // seconds
   Eigen::Vector3d wrist;    // metres, base frame (table z = 0)
   double yaw, pitch, roll;  // degrees: R = Rz(yaw) Ry(pitch) Rx(roll) of the hand frame
-  double closure;           // 0 spread, 1 pinch
+  double closure;           // 0 spread, 1 the script's grip
 };
 
 struct ScriptFrame {
   double t;
   HandPose pose;
   double closure;
+  // The true grasp: the hand holds the object from halfway through its closing motion (closure
+  // 0.5, every joint halfway) until halfway through its opening (ground_truth.json "grasp").
+  bool grasp() const { return closure >= 0.5; }
 };
 
-std::vector<ScriptFrame> sample_script(const std::vector<Keyframe>& keys, double fps);
+std::vector<ScriptFrame> sample_script(const std::vector<Keyframe>& keys, double fps, Grip grip = Grip::pinch);
 
 // The paper's demonstration (camera 1 m above the table): from right above a sponge lying at
 // 40 deg yaw, down to it, pinch, carry it over a cup, place it into a box sloped at 50 deg pitch,
@@ -34,5 +37,13 @@ std::vector<std::vector<SceneBox>> paper_scene(const std::vector<ScriptFrame>& f
 
 // Random smooth motions within the camera's view, poses and grasps, from a seed.
 std::vector<Keyframe> random_keyframes(unsigned seed, double duration);
+
+// A power grasp (sample it with Grip::power): the open hand comes down over a box 7 cm across and
+// 9 cm tall, wraps its fingers around it in 0.3 s (the thumb-index distance changes by 1.4 cm),
+// lifts and carries it 26 cm to the side turning 25 deg, sets it down, lets go and rises.
+std::vector<Keyframe> power_keyframes();
+// Its object: the box on the table under the open hand, in the hand while it holds it (closure
+// >= 0.5), where it was set down after.
+std::vector<std::vector<SceneBox>> power_scene(const std::vector<ScriptFrame>& frames);
 
 }  // namespace mimic::synth

@@ -116,7 +116,7 @@ std::size_t write_synth_recording(const std::vector<ScriptFrame>& frames, const 
       }
     }
     const double thumb_index = (g.landmarks[4] - g.landmarks[8]).norm();
-    const bool grasp = thumb_index < 0.10;
+    const bool grasp = frames[i].grasp();
     const Eigen::Quaterniond q(pose.wrist.linear());
     nlohmann::json lm = nlohmann::json::array();
     for (const auto& p : g.landmarks) lm.push_back(vec(p));

@@ -13,7 +13,15 @@ TEST(LearnParams, DefaultsFollowThePaperOrSayWhyNot) {
   EXPECT_FALSE(p.orientation_feature.has_value());  // palm when extracting, the track's when learning
   EXPECT_EQ(p.regression, Regression::position);
   EXPECT_FALSE(p.grasp_threshold.has_value());  // auto: real open hands read under the paper's 0.10 m
-  EXPECT_EQ(p.grasp_measure, GraspMeasure::shape);
+  // The whole hand's closure, a pinch and a power grasp alike; a fixed threshold (a number of
+  // metres, the paper's rule) reads the thumb-index distance in the metric hand.
+  EXPECT_EQ(p.grasp_measure_or_default(), GraspMeasure::closure);
+  LearnParams fixed;
+  fixed.grasp_threshold = 0.10;
+  EXPECT_EQ(fixed.grasp_measure_or_default(), GraspMeasure::shape);
+  fixed.grasp_measure = GraspMeasure::closure;
+  EXPECT_EQ(fixed.grasp_measure_or_default(), GraspMeasure::closure);
+  EXPECT_DOUBLE_EQ(p.max_hand_angular_speed, 10.0);  // docs/hand-3d.md: the forearm's turn as fast as a person turns a hand
   EXPECT_DOUBLE_EQ(p.grasp_dwell, 0.3);
   EXPECT_DOUBLE_EQ(p.max_hand_speed, 3.0);
   EXPECT_EQ(p.formulation, Formulation::scaled);
@@ -66,6 +74,7 @@ TEST(LearnParams, BoundsNameTheField) {
   EXPECT_EQ(field_of([](LearnParams& p) { p.grasp_release_threshold = 0.12; }), "grasp_release_threshold");
   EXPECT_EQ(field_of([](LearnParams& p) { p.grasp_dwell = -0.1; }), "grasp_dwell");
   EXPECT_EQ(field_of([](LearnParams& p) { p.max_hand_speed = 0; }), "max_hand_speed");
+  EXPECT_EQ(field_of([](LearnParams& p) { p.max_hand_angular_speed = 0; }), "max_hand_angular_speed");
   EXPECT_EQ(field_of([](LearnParams& p) { p.max_gap = -1; }), "max_gap");
 }
 

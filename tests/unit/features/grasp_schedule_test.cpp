@@ -62,7 +62,7 @@ TEST(GraspSchedule, AutoSplitsARealHandsLevelsThatThePapersThresholdCannot) {
   const GraspSchedule g = grasp_schedule(s.t, s.d, s.seen(), {});
   EXPECT_TRUE(g.automatic);
   // 35 % of the way down from the open level, the release a fifth of the gap above it.
-  EXPECT_NEAR(g.close_below, 0.075 - kAutoCloseFraction * 0.035, 1e-12);
+  EXPECT_NEAR(g.close_below, 0.075 - kDistanceLevels.close_fraction * 0.035, 1e-12);
   EXPECT_NEAR(g.open_above, g.close_below + 0.2 * 0.035, 1e-12);
   EXPECT_EQ(flags(g), pattern({{8, '0'}, {20, '1'}, {8, '0'}}));
   const GraspSchedule paper = grasp_schedule(s.t, s.d, s.seen(), {0.10, std::nullopt, 0.3});
@@ -129,7 +129,7 @@ TEST(GraspSchedule, UnobservedSamplesDoNotChooseTheThreshold) {
   Signal s = signal(steps({{10, 0.09}, {10, 0.04}, {10, 0.0}}));
   for (std::size_t i = 20; i < 30; ++i) s.observed[i] = false;  // interpolated zeros
   const GraspSchedule g = grasp_schedule(s.t, s.d, s.seen(), {});
-  EXPECT_NEAR(g.close_below, 0.09 - kAutoCloseFraction * 0.05, 1e-12);
+  EXPECT_NEAR(g.close_below, 0.09 - kDistanceLevels.close_fraction * 0.05, 1e-12);
 }
 
 TEST(GraspSchedule, AppliedToATrackSetsFlagsAndThresholds) {
