@@ -28,7 +28,8 @@ mimic_test(test_dmp LINKS mimic_dmp SOURCES unit/dmp/dmp_test.cpp unit/dmp/euler
 mimic_test(test_rollout_allocation LINKS mimic_dmp SOURCES unit/dmp/rollout_allocation_test.cpp)
 mimic_test(test_features LINKS mimic_features SOURCES unit/features/depth_lookup_test.cpp unit/features/hand_features_test.cpp unit/features/mean_filter_test.cpp
   unit/features/gap_filling_test.cpp unit/features/demonstration_test.cpp unit/features/grasp_schedule_test.cpp
-  unit/features/hand_fit_test.cpp unit/features/track_plot_test.cpp)
+  unit/features/hand_fit_test.cpp unit/features/track_plot_test.cpp unit/features/palm_fit_test.cpp
+  unit/features/track_plausibility_test.cpp)
 mimic_test(test_tflite LINKS mimic_tflite mimic_hands SOURCES unit/tflite/tflite_ops_test.cpp
   unit/tflite/tflite_gemm_test.cpp unit/tflite/tflite_models_test.cpp)
 add_library(mimic_testimages support/derived_images.cpp)

@@ -9,6 +9,7 @@
 #include "learn/features/mean_filter.hpp"
 #include "learn/features/palm_fit.hpp"
 #include "learn/recording/read_ahead.hpp"
+#include "learn/features/track_jitter.hpp"
 #include "learn/features/track_plausibility.hpp"
 
 namespace mimic {
@@ -105,31 +106,6 @@ PalmObservation palm_observation(const HandObservation& hand, const SkinDepths& 
   return p;
 }
 
-// RMS second difference of the wrist over triples of consecutive samples observed in `raw`
-// (the same triples before and after filtering, so the two figures compare).
-double jitter_mm(const HandTrack& t, const HandTrack& raw) {
-  double sum = 0;
-  std::size_t n = 0;
-  for (std::size_t i = 1; i + 1 < t.samples.size(); ++i) {
-    if (!raw.samples[i - 1].valid || !raw.samples[i].valid || !raw.samples[i + 1].valid) continue;
-    sum += (t.samples[i - 1].wrist - 2 * t.samples[i].wrist + t.samples[i + 1].wrist).squaredNorm();
-    ++n;
-  }
-  return n ? std::sqrt(sum / static_cast<double>(n)) * 1000 : 0;
-}
-
-// The hand's rotation between consecutive samples both observed in `raw` (degrees).
-QualityReport::TurnStats turn_deg(const HandTrack& t, const HandTrack& raw) {
-  std::vector<double> turns;
-  for (std::size_t i = 1; i < t.samples.size(); ++i)
-    if (raw.samples[i - 1].valid && raw.samples[i].valid)
-      turns.push_back(angular_distance(t.samples[i - 1].hand, t.samples[i].hand) * 180 / std::numbers::pi);
-  if (turns.empty()) return {};
-  std::sort(turns.begin(), turns.end());
-  const std::size_t n = turns.size();
-  return {n % 2 ? turns[n / 2] : 0.5 * (turns[n / 2 - 1] + turns[n / 2]), turns.back()};
-}
-
 }  // namespace
 
 ExtractionOptions ExtractionOptions::from(const LearnParams& p) {
@@ -159,7 +135,7 @@ nlohmann::json QualityReport::to_json() const {
                                       {"filtered", {{"median", turn_filtered_deg.median}, {"max", turn_filtered_deg.max}}}}},
           {"orientation_gaps", orientation_gaps},
           {"palm_fit", {{"pixel_sigma", palm_pixel_sigma}, {"depth_sigma_mm", palm_depth_sigma_mm},
-                        {"shape_sigma_mm", palm_shape_sigma_mm}}},
+                        {"shape_sigma_mm", palm_shape_sigma_mm}, {"view_sigma_deg", palm_view_sigma_deg}}},
           {"grasp", {{"measure", grasp_measure},
                      {"threshold", grasp_threshold_auto ? nlohmann::json("auto") : nlohmann::json(grasp_close_below)},
                      {"close_below", grasp_close_below},
@@ -269,6 +245,7 @@ ExtractionResult extract_hand_track(recording::FrameSource& input, hands::HandLa
     report.palm_pixel_sigma = palm.noise.pixel;
     report.palm_depth_sigma_mm = palm.noise.depth * 1000;
     report.palm_shape_sigma_mm = palm.noise.shape * 1000;
+    report.palm_view_sigma_deg = palm.noise.view * 180 / std::numbers::pi;
   }
   long agreed_sum = 0;
   report.landmarks_agreed_min = 21;
@@ -320,10 +297,10 @@ ExtractionResult extract_hand_track(recording::FrameSource& input, hands::HandLa
   const HandTrack raw = track;
   if (const int k = o.filter_window.value_or(default_track_filter_window(frame_period(track))); k > 1)
     track = smooth_track(track, k);
-  report.jitter_raw_mm = jitter_mm(raw, raw);
-  report.jitter_filtered_mm = jitter_mm(track, raw);
-  report.turn_raw_deg = turn_deg(raw, raw);
-  report.turn_filtered_deg = turn_deg(track, raw);
+  report.jitter_raw_mm = wrist_jitter_mm(raw, raw);
+  report.jitter_filtered_mm = wrist_jitter_mm(track, raw);
+  report.turn_raw_deg = turn_stats(raw);
+  report.turn_filtered_deg = turn_stats(track);
   report.duration = track.samples.back().t - track.samples.front().t;
   return {std::move(track), report, raw};
 }

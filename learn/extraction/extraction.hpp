@@ -17,6 +17,7 @@
 #include "core/learn_params.hpp"
 #include "learn/features/grasp_schedule.hpp"
 #include "learn/features/hand_fit.hpp"
+#include "learn/features/track_jitter.hpp"
 #include "learn/hands/hand_landmarker.hpp"
 #include "learn/recording/recording.hpp"
 
@@ -59,12 +60,9 @@ struct QualityReport {
   double jitter_filtered_mm = 0;
   // The hand's rotation between consecutive kept frames (degrees), median and largest, over the
   // same pairs before and after the mean filter (docs/hand-3d.md, "The quality report").
-  struct TurnStats {
-    double median = 0, max = 0;
-  };
   TurnStats turn_raw_deg, turn_filtered_deg;
   // The palm fit's measured scatters (palm_fit.hpp): how much the orientation leaned on each evidence.
-  double palm_pixel_sigma = 0, palm_depth_sigma_mm = 0, palm_shape_sigma_mm = 0;
+  double palm_pixel_sigma = 0, palm_depth_sigma_mm = 0, palm_shape_sigma_mm = 0, palm_view_sigma_deg = 0;
   std::string grasp_measure;
   double grasp_close_below = 0, grasp_open_above = 0;
   bool grasp_threshold_auto = false;

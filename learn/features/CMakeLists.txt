@@ -12,6 +12,7 @@ add_library(mimic_features
   mean_filter.cpp
   demonstration_from.cpp
   learn_from.cpp
+  track_jitter.cpp
   track_plot.cpp)
 mimic_export_headers(mimic_features learn/features)
 target_link_libraries(mimic_features PUBLIC mimic_core mimic_dmp)

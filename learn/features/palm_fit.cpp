@@ -49,7 +49,6 @@ struct Evidence {
   Mat3 prior;
   double anchor;
   const PalmNoise& noise;
-  double prior_sigma;
 };
 
 // Residuals (each over its sigma) and their Jacobian at pose (rot, t, s), for a rotation step
@@ -73,10 +72,23 @@ void linearize(const Evidence& ev, const Mat3& rot, const Vec3& t, double s, Res
     if (d) j.row(2 * kPalm + k) = dx.row(2) / ev.noise.depth;
   }
   const Vec3 phi = log_so3(ev.prior.transpose() * rot);
-  e.segment<3>(3 * kPalm) = phi / ev.prior_sigma;
-  j.block<3, 3>(3 * kPalm, 4) = inverse_right_jacobian(phi) / ev.prior_sigma;
+  e.segment<3>(3 * kPalm) = phi / ev.noise.view;
+  j.block<3, 3>(3 * kPalm, 4) = inverse_right_jacobian(phi) / ev.noise.view;
   e[kResiduals - 1] = (t.z() - ev.anchor) / kAnchorSigma;
   j(kResiduals - 1, 2) = 1 / kAnchorSigma;
+}
+
+// Iteratively reweighted least squares: each landmark's pixel, each depth and MediaPipe's view
+// weighs 1 / (1 + r^2 / c^2) (Cauchy, r its residual in sigmas): a landmark hidden by the held
+// object, a pixel that reads the wall, a view MediaPipe mirrored count less the further off they are.
+Residuals cauchy_weights(const Residuals& e, double c2) {
+  Residuals w = Residuals::Ones();
+  for (int k = 0; k < kPalm; ++k) {
+    w.segment<2>(2 * k).setConstant(1 / (1 + e.segment<2>(2 * k).squaredNorm() / c2));
+    w[2 * kPalm + k] = 1 / (1 + e[2 * kPalm + k] * e[2 * kPalm + k] / c2);
+  }
+  w.segment<3>(3 * kPalm).setConstant(1 / (1 + e.segment<3>(3 * kPalm).squaredNorm() / c2));
+  return w;
 }
 
 Vec3 centroid(const PalmPoints& p) {
@@ -143,14 +155,25 @@ PalmPoints palm_shape(const std::vector<PalmPoints>& palms) {
   return shape;
 }
 
-std::optional<PalmPose> fit_palm(const PalmObservation& obs, const PalmPoints& shape, const CameraModel& camera,
-                                 const PalmNoise& noise, const PalmFitOptions& o) {
+namespace {
+
+// What a frame's fit says about the scatters it was given (variance components, Foerstner): per
+// evidence, the sum of its weighted squared residuals (each over its sigma) and its redundancy,
+// the share of its residuals the fit did not absorb (sum of 1 - its hat matrix diagonal). Their
+// ratio is (sigma_true / sigma_given)^2: a plain scatter of the residuals would be too small,
+// each frame's five depths fitting the hand's tilt and distance.
+struct Components {
+  double pixel_sq = 0, pixel_redundancy = 0, depth_sq = 0, depth_redundancy = 0, view_sq = 0, view_redundancy = 0;
+};
+
+std::optional<PalmPose> fit_palm_detail(const PalmObservation& obs, const PalmPoints& shape, const CameraModel& camera,
+                                        const PalmNoise& noise, const PalmFitOptions& o, Components* components) {
   if (!(obs.centre.z() > 0) || !(obs.scale > 0)) return std::nullopt;
   // MediaPipe's palm as seen along the line of sight to it (the least rotation taking the
   // optical axis onto that line: the crop's axes are the image's), turned onto the shape.
   const Mat3 seen = Quat::FromTwoVectors(Vec3::UnitZ(), obs.centre.normalized()).toRotationMatrix();
   Evidence ev{obs, shape, {}, {}, seen * best_rotation(shape, centred(obs.world)), obs.centre.z(),
-              noise, o.prior_sigma};
+              noise};
   for (int k = 0; k < kPalm; ++k) {
     const auto& p = obs.px[static_cast<std::size_t>(k)];
     const Vec3 r = camera.optical(p.x(), p.y(), 1.0);
@@ -159,21 +182,18 @@ std::optional<PalmPose> fit_palm(const PalmObservation& obs, const PalmPoints& s
     ev.pixel[k] = 0.5 * ((rx - r).head<2>().norm() + (ry - r).head<2>().norm());
     if (!r.allFinite() || !(ev.pixel[k] > 0)) return std::nullopt;
   }
+  const double c2 = o.robust_sigmas * o.robust_sigmas;
+  Residuals e, w;
+  Jacobian j;
+  // Gauss-Newton from MediaPipe's view (one it mirrored is pulled back by the image and the depth,
+  // its own term bounded by the Cauchy loss).
   PalmPose pose;
   pose.rotation = ev.prior;
   pose.centre = obs.centre;
   pose.scale = obs.scale;
-  const double c2 = o.robust_sigmas * o.robust_sigmas;
-  Residuals e, w;
-  Jacobian j;
   for (int it = 0; it < o.iterations; ++it) {
     linearize(ev, pose.rotation, pose.centre, pose.scale, e, j);
-    // Iteratively reweighted least squares, a landmark's weight 1 / (1 + r^2 / c^2) (Cauchy).
-    w.setOnes();
-    for (int k = 0; k < kPalm; ++k) {
-      w.segment<2>(2 * k).setConstant(1 / (1 + e.segment<2>(2 * k).squaredNorm() / c2));
-      w[2 * kPalm + k] = 1 / (1 + e[2 * kPalm + k] * e[2 * kPalm + k] / c2);
-    }
+    w = cauchy_weights(e, c2);
     const Eigen::Matrix<double, kParams, kParams> a = j.transpose() * w.asDiagonal() * j;
     const Params step = a.ldlt().solve(-(j.transpose() * w.cwiseProduct(e)));
     if (!step.allFinite()) return std::nullopt;
@@ -185,7 +205,30 @@ std::optional<PalmPose> fit_palm(const PalmObservation& obs, const PalmPoints& s
   }
   // Re-orthonormalize what the steps accumulated.
   pose.rotation = Quat(pose.rotation).normalized().toRotationMatrix();
+  if (components) {
+    linearize(ev, pose.rotation, pose.centre, pose.scale, e, j);
+    w = cauchy_weights(e, c2);
+    const Eigen::Matrix<double, kParams, kParams> inverse = (j.transpose() * w.asDiagonal() * j).inverse();
+    for (int i = 0; i < 3 * kPalm; ++i) {
+      const bool depth = i >= 2 * kPalm;
+      if (depth && !obs.depth[static_cast<std::size_t>(i - 2 * kPalm)]) continue;
+      const double hat = w[i] * j.row(i) * inverse * j.row(i).transpose();
+      (depth ? components->depth_sq : components->pixel_sq) += w[i] * e[i] * e[i];
+      (depth ? components->depth_redundancy : components->pixel_redundancy) += w[i] - hat;
+    }
+    for (int i = 3 * kPalm; i < 3 * kPalm + 3; ++i) {
+      components->view_sq += w[i] * e[i] * e[i];
+      components->view_redundancy += w[i] - w[i] * j.row(i) * inverse * j.row(i).transpose();
+    }
+  }
   return pose;
+}
+
+}  // namespace
+
+std::optional<PalmPose> fit_palm(const PalmObservation& obs, const PalmPoints& shape, const CameraModel& camera,
+                                 const PalmNoise& noise, const PalmFitOptions& o) {
+  return fit_palm_detail(obs, shape, camera, noise, o, nullptr);
 }
 
 namespace {
@@ -242,39 +285,42 @@ PalmTrack fit_palm_track(const std::vector<std::optional<PalmObservation>>& fram
   // Neutral starts (the result does not depend on them: docs/hand-3d.md). The first rounds
   // measure each evidence's scatter about the last round's fit; the later ones move the shape to
   // where the evidence puts the palm (the median over the frames); the last fits every frame.
-  out.noise = {2.0, 0.01, 0.005};
+  out.noise = {2.0, 0.01, 0.005, o.prior_sigma};
   const int rounds = o.noise_rounds + o.shape_rounds;
   for (int round = 0; round <= rounds; ++round) {
-    std::vector<double> pixels, depths, shapes;
+    Components sum;
+    std::vector<double> shapes;
     std::vector<PalmPoints> evidence;
     for (std::size_t i = 0; i < frames.size(); ++i) {
-      out.poses[i] = frames[i] ? fit_palm(*frames[i], out.shape, camera, out.noise, o) : std::nullopt;
+      Components c;
+      out.poses[i] = frames[i] ? fit_palm_detail(*frames[i], out.shape, camera, out.noise, o, &c) : std::nullopt;
       if (!out.poses[i] || round == rounds) continue;
       const PalmObservation& f = *frames[i];
       if (round >= o.noise_rounds) {
         evidence.push_back(evidence_palm(f, *out.poses[i], out.shape, camera, out.noise, o.robust_sigmas));
         continue;
       }
-      const PalmPoints x = out.poses[i]->points(out.shape);
+      sum.pixel_sq += c.pixel_sq, sum.pixel_redundancy += c.pixel_redundancy;
+      sum.depth_sq += c.depth_sq, sum.depth_redundancy += c.depth_redundancy;
+      sum.view_sq += c.view_sq, sum.view_redundancy += c.view_redundancy;
       const PalmPoints w = centred(f.world);
       const Mat3 align = best_rotation(w, out.shape);
       for (int k = 0; k < kPalm; ++k) {
-        const auto& p = f.px[static_cast<std::size_t>(k)];
-        const Vec3 r = camera.optical(p.x(), p.y(), 1.0);
-        const double pixel = (camera.optical(p.x() + 1, p.y(), 1.0) - r).head<2>().norm();
-        const Eigen::Vector2d off = (x[k].head<2>() / x[k].z() - r.head<2>()) / pixel;
-        pixels.push_back(std::abs(off.x())), pixels.push_back(std::abs(off.y()));
-        if (const auto& d = f.depth[static_cast<std::size_t>(k)]) depths.push_back(std::abs(x[k].z() - *d));
         const Vec3 ds = align * w[k] - out.shape[k];
         for (int a = 0; a < 3; ++a) shapes.push_back(std::abs(ds[a]));
       }
     }
     if (round == rounds) break;
     if (round < o.noise_rounds) {
-      out.noise.pixel = std::max(o.min_pixel_sigma, robust_scale(pixels));
+      if (sum.pixel_redundancy > 0)
+        out.noise.pixel = std::max(o.min_pixel_sigma, out.noise.pixel * std::sqrt(sum.pixel_sq / sum.pixel_redundancy));
       // No depth at any palm landmark: the depth has nothing to say about the tilt.
-      out.noise.depth = depths.empty() ? 1.0 : std::max(o.min_depth_sigma, robust_scale(depths));
+      out.noise.depth = sum.depth_redundancy > 0
+                            ? std::max(o.min_depth_sigma, out.noise.depth * std::sqrt(sum.depth_sq / sum.depth_redundancy))
+                            : 1.0;
       out.noise.shape = std::max(o.min_depth_sigma, robust_scale(shapes));
+      if (sum.view_redundancy > 0)
+        out.noise.view = std::clamp(out.noise.view * std::sqrt(sum.view_sq / sum.view_redundancy), o.min_view_sigma, o.max_view_sigma);
     } else if (!evidence.empty()) {
       PalmPoints next = palm_shape(evidence);
       const double k = rms_size(mediapipe) / rms_size(next);  // the pose's scale carries the size

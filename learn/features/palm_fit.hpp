@@ -43,13 +43,16 @@ struct PalmObservation {
 };
 
 struct PalmFitOptions {
-  double prior_sigma = 0.5;  // rad: MediaPipe's own 3D view picks the tilt's sign, barely its size
+  double prior_sigma = 0.5;   // rad: the start of MediaPipe's view's scatter, then measured
+  // Its bounds: MediaPipe's view is not trusted to better than 2 degrees, and always picks which
+  // of the two mirror tilts a small palm's outline allows (a scatter under 1 rad).
+  double min_view_sigma = 0.035, max_view_sigma = 1.0;
   double robust_sigmas = 3;   // Cauchy scale, in sigmas
   int iterations = 12;        // Gauss-Newton steps per frame
   int noise_rounds = 3;       // re-estimations of the scatters
   int shape_rounds = 3;       // then of the shape
   // Floors of the measured scatters: MediaPipe's 2D landmarks are not better than half a pixel;
-  // a depth camera's depth at 1 m not better than 2 mm.
+  // a depth camera's depth at 1 m not better than a millimetre.
   double min_pixel_sigma = 0.5, min_depth_sigma = 0.001;
 };
 
@@ -64,6 +67,7 @@ struct PalmPose {
 // landmarks (pixels), the depth and MediaPipe's metric palm about the shape (metres).
 struct PalmNoise {
   double pixel = 2, depth = 0.01, shape = 0.005;
+  double view = 0.5;  // rad: MediaPipe's own 3D view of the palm about the fit
 };
 
 struct PalmTrack {

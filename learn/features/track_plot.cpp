@@ -1,9 +1,11 @@
 #include "learn/features/track_plot.hpp"
 
+#include <cstdio>
 #include <limits>
 #include <numbers>
 
 #include "core/svg_plot.hpp"
+#include "learn/features/track_jitter.hpp"
 
 namespace mimic {
 namespace {
@@ -45,6 +47,17 @@ std::string track_plot_svg(const HandTrack& raw, const HandTrack& filtered, cons
       angle("pitch [deg]", [](const HandSample& s) { return s.euler.pitch * kDeg; }),
       angle("roll [deg]", [](const HandSample& s) { return s.euler.roll * kDeg; }),
   };
+  // The orientation's jitter: the hand's rotation from each observed frame to the next.
+  const TurnStats tr = turn_stats(raw), tf = turn_stats(filtered);
+  char label[160];
+  std::snprintf(label, sizeof label, "rotation from the frame before [deg] (median %.1f -> %.1f, max %.1f -> %.1f)", tr.median,
+                tf.median, tr.max, tf.max);
+  auto turns = [&](const HandTrack& track, const char* name, const char* color, bool dashed) {
+    PlotSeries out{name, color, dashed, {}, frame_turns_deg(track)};
+    for (const HandSample& s : track.samples) out.t.push_back(s.t);
+    return out;
+  };
+  panels.push_back({label, {turns(raw, "raw", "#7f8c8d", true), turns(filtered, smoothed.c_str(), "#c0392b", false)}, std::nullopt});
   const bool closure = raw.grasp_measure == GraspMeasure::closure;
   PlotPanel distance{closure ? "hand opening (closure: 1 - mean finger flexion / 90 deg)"
                              : "thumb-index distance [m] (" + std::string(to_string(raw.grasp_measure)) + ")",

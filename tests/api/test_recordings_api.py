@@ -95,7 +95,10 @@ class Recordings(ServerTestCase):
         fig4 = self.call("GET", f"/v1/demos/{demo_id}/track?format=svg", status=200)
         self.assertEqual(fig4.headers["content-type"], "image/svg+xml")
         svg = fig4.body.decode()
-        for label in ("yaw [deg]", "pitch [deg]", "roll [deg]", "mean filter, k = 10", "thumb-index distance", "time [s]"):
+        # The grasp measure by default is the whole hand's closure, shown as the hand's opening;
+        # the hand's rotation from frame to frame is its orientation's jitter.
+        for label in ("yaw [deg]", "pitch [deg]", "roll [deg]", "mean filter, k = 10", "hand opening",
+                      "rotation from the frame before [deg]", "time [s]"):
             self.assertIn(label, svg)
         by_accept = self.call("GET", f"/v1/demos/{demo_id}/track?filter_window=5", headers={"Accept": "image/svg+xml"}, status=200)
         self.assertIn("mean filter, k = 5", by_accept.body.decode())

@@ -1,10 +1,14 @@
 #!/usr/bin/python3
 """Synthesized demonstrations against their exact ground truth (the issue's accuracy targets):
-mimic synth renders the paper's pick-and-place and a random motion, with D435-like depth noise
-and holes and a hand tremor, in several layouts; the real pipeline (mimic track: MediaPipe Hands
-in C++, depth, features, gaps, filter) must find the hand in >= 95 % of frames, put the wrist
-within 1 cm mean and 2 cm max per axis of the camera-visible wrist, orient the palm within 5 deg
-mean, and match the grasp flag except within one frame of a transition. The ground-truth
+mimic synth renders the paper's pick-and-place (a pinch), a whole-hand power grasp and a random
+motion, with D435-like depth noise and holes and a hand tremor, in several layouts; the real
+pipeline (mimic track: MediaPipe Hands in C++, depth, features, gaps, filter) must find the hand
+in >= 95 % of frames, put the wrist within 1 cm mean and 2 cm max per axis of the camera-visible
+wrist, orient the hand within 3 deg mean of its true rotation (after one constant offset, the
+palm frame's axes against the skeleton's), and match the true grasp (ground_truth.json: from
+halfway through each closing to halfway through each opening) except within one frame of a
+transition, with default settings. The power grasp barely moves the thumb-index distance: the
+shape measure misses it where the default, the whole hand's closure, reads it. The ground-truth
 trajectory CSV is a learnable demo.
 usage: synth_test.py MIMIC [--sanitized]
 --sanitized (the ASan/UBSan build, ~10x slower): a short random demo through every layout and the
@@ -46,9 +50,9 @@ def ground_truth(archive):
         return json.load(t.extractfile("ground_truth.json"))
 
 
-def evaluate(name, archive, feature, fps, filter_window):
+def evaluate(name, archive, feature, fps, filter_window, *extra):
     out = archive + f".{feature}.json"
-    r = run("track", archive, "--orientation-feature", feature, "--filter-window", str(filter_window), "-o", out, "--report")
+    r = run("track", archive, "--orientation-feature", feature, "--filter-window", str(filter_window), "-o", out, "--report", *extra)
     check(r.returncode == 0, f"{name}: extraction succeeds")
     if r.returncode:
         return None, None
@@ -92,7 +96,9 @@ with tempfile.TemporaryDirectory() as work:
     check(run("synth", "paper", paper, "--fps", "10", *noise).returncode == 0, "synth paper (zip, Open3D layout)")
     m, _ = evaluate("paper", paper, "palm", 10, 3)
     if m:
-        check(m["orientation_mean_deg"] <= 5, f"paper: palm orientation mean error {m['orientation_mean_deg']:.1f} <= 5 deg")
+        # (orientation_mean_deg, against the palm frame of the true joints 0, 5 and 17 with no
+        # offset, is printed only: the track's palm frame is that of the demonstration's own
+        # rigid palm, a constant rotation away from the skeleton's; docs/hand-3d.md.)
         check(m["orientation_vs_true_rotation_mean_deg"] <= 3,
               f"paper: palm orientation against the true hand rotation {m['orientation_vs_true_rotation_mean_deg']:.1f} <= 3 deg")
         check(m["grasp_transitions"] >= 2, "paper: a pinch and a release")
@@ -120,12 +126,30 @@ with tempfile.TemporaryDirectory() as work:
         print(f"     paper formula on open-hand frames against the true rotation: "
               f"{synth_accuracy.against_truth_deg(open_frames):.1f} deg mean")
 
+    # A whole-hand grasp of a large box: the fingers wrap it, the thumb-index distance changes by
+    # 1.4 cm. The default measure reads it within a frame of the truth; the thumb-index distance
+    # in the metric hand (shape) cannot tell it from one grip throughout.
+    power = os.path.join(work, "power.zip")
+    check(run("synth", "power", power, "--fps", "10", *noise).returncode == 0, "synth power (zip)")
+    m, report = evaluate("power", power, "palm", 10, 1)
+    if m:
+        check(m["orientation_vs_true_rotation_mean_deg"] <= 3,
+              f"power: palm orientation against the true hand rotation {m['orientation_vs_true_rotation_mean_deg']:.1f} <= 3 deg")
+        check(m["grasp_transitions"] == 2 and report["grasp"]["measure"] == "closure" and report["grasp"]["closes"] == 1,
+              f"power: one grasp and one release, read by the hand's closure ({report['grasp']})")
+        frames = ground_truth(power)["frames"]
+        spread = max(f["thumb_index"] for f in frames) - min(f["thumb_index"] for f in frames)
+        check(spread < 0.02, f"power: the true thumb-index distance changes by {spread * 100:.1f} cm (< 2)")
+        out = power + ".shape.json"
+        r = run("track", power, "--grasp-measure", "shape", "--filter-window", "1", "-o", out, "--report")
+        shape = json.loads(r.stdout)["grasp"] if r.returncode == 0 else {}
+        check(shape.get("closes") == 0, f"power by the thumb-index distance: no grasp read ({shape})")
+
     rand = os.path.join(work, "random.tar.gz")
     check(run("synth", "random", rand, "--layout", "tum", "--duration", "6", "--fps", "10", "--seed", "3", *noise).returncode == 0,
           "synth random (tar.gz, TUM layout)")
     m, _ = evaluate("random", rand, "palm", 10, 3)
     if m:
-        check(m["orientation_mean_deg"] <= 5, f"random: palm orientation mean error {m['orientation_mean_deg']:.1f} <= 5 deg")
         check(m["orientation_vs_true_rotation_mean_deg"] <= 3,
               f"random: palm orientation against the true hand rotation {m['orientation_vs_true_rotation_mean_deg']:.1f} <= 3 deg")
 
@@ -151,7 +175,6 @@ with tempfile.TemporaryDirectory() as work:
         m = synth_accuracy.evaluate(track, json.load(open(os.path.join(raw, "ground_truth.json"))))
         print(f"     bag [palm]: {json.dumps(m)}")
         check(all(e <= 1.0 for e in m["wrist_mean_cm"]) and all(e <= 2.0 for e in m["wrist_max_cm"]), "bag: wrist within 1 cm mean, 2 cm max")
-        check(m["orientation_mean_deg"] <= 5, f"bag: palm orientation mean error {m['orientation_mean_deg']:.1f} <= 5 deg")
         check(m["orientation_vs_true_rotation_mean_deg"] <= 3,
               f"bag: palm orientation against the true hand rotation {m['orientation_vs_true_rotation_mean_deg']:.1f} <= 3 deg")
 

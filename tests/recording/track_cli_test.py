@@ -66,7 +66,7 @@ with tempfile.TemporaryDirectory() as work:
     check(report["frames_total"] == 12 and report["frames_with_hand"] == 12, f"report counts: {report}")
     check(report["frames_with_depth"] == 12 and report["frames_kept"] == 12, "a hand with depth kept in every frame despite 5 % holes")
     check(report["landmarks_agreed"]["min"] >= 10, f"most landmarks' depths agree on a hand over a plane: {report['landmarks_agreed']}")
-    check(report["grasp"]["threshold"] == "auto" and report["grasp"]["measure"] == "shape", f"grasp defaults: {report['grasp']}")
+    check(report["grasp"]["threshold"] == "auto" and report["grasp"]["measure"] == "closure", f"grasp defaults: {report['grasp']}")
     track_doc = json.load(open(out))
     first = track_doc["samples"][0]
     check(track_doc["schema_version"] == 2 and len(first["landmarks"]) == 21 and all(len(p) == 3 for p in first["landmarks"]),

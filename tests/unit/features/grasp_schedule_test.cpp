@@ -148,3 +148,61 @@ TEST(GraspSchedule, AppliedToATrackSetsFlagsAndThresholds) {
   EXPECT_FALSE(track.samples[9].grasp);
   EXPECT_TRUE(track.samples[10].grasp);
 }
+
+TEST(GraspSchedule, APowerGraspReadsInTheHandsOpeningNotInTheThumbIndexDistance) {
+  // A whole-hand grasp of a large object: the fingers wrap it (opening 0.93 -> 0.62) while the
+  // thumb and index tips stay 9.5-11 cm apart.
+  HandTrack track;
+  for (int i = 0; i < 40; ++i) {
+    HandSample s;
+    s.t = 0.1 * i;
+    s.valid = true;
+    const bool held = i >= 15 && i < 32;
+    s.hand_opening = (held ? 0.62 : 0.93) + 0.01 * ((i * 7) % 3 - 1);
+    s.thumb_index = (held ? 0.095 : 0.109) + 0.002 * ((i * 5) % 3 - 1);
+    track.samples.push_back(s);
+  }
+  HandTrack by_shape = track;
+  by_shape.grasp_measure = GraspMeasure::shape;
+  apply_grasp_schedule(by_shape, {});
+  for (const HandSample& s : by_shape.samples) EXPECT_FALSE(s.grasp);  // under 2.5 cm apart: "one grip", open
+  track.grasp_measure = GraspMeasure::closure;
+  const GraspSchedule g = apply_grasp_schedule(track, {});
+  EXPECT_EQ(flags(g), pattern({{15, '0'}, {17, '1'}, {8, '0'}}));
+  // The split of the opening's levels, 35 % of the way down from the open one.
+  EXPECT_NEAR(g.close_below, 0.93 - kOpeningLevels.close_fraction * 0.31, 0.01);
+}
+
+TEST(GraspSchedule, OneGripThroughoutOfTheWholeHand) {
+  // Open throughout (a relaxed hand: 0.72) and closed throughout (around a 10 cm object and tighter).
+  for (auto [level, closed] : {std::pair(0.72, false), std::pair(0.55, true)}) {
+    HandTrack track;
+    track.grasp_measure = GraspMeasure::closure;
+    for (int i = 0; i < 20; ++i) {
+      HandSample s;
+      s.t = 0.1 * i;
+      s.valid = true;
+      s.hand_opening = level + 0.02 * ((i * 7) % 3 - 1);
+      track.samples.push_back(s);
+    }
+    const GraspSchedule g = apply_grasp_schedule(track, {});
+    EXPECT_EQ(flags(g), std::string(20, closed ? '1' : '0')) << level;
+    EXPECT_DOUBLE_EQ(g.close_below, kOpeningLevels.constant_split);
+  }
+}
+
+TEST(GraspSchedule, ASampleWithoutAnOpeningHoldsItsState) {
+  HandTrack track;
+  track.grasp_measure = GraspMeasure::closure;
+  for (int i = 0; i < 30; ++i) {
+    HandSample s;
+    s.t = 0.1 * i;
+    s.valid = true;
+    if (i != 20) s.hand_opening = i < 10 ? 0.9 : 0.55;
+    track.samples.push_back(s);
+  }
+  apply_grasp_schedule(track, {});
+  EXPECT_TRUE(track.samples[20].grasp);
+  EXPECT_FALSE(track.samples[9].grasp);
+  EXPECT_TRUE(track.samples[10].grasp);
+}

@@ -130,3 +130,42 @@ TEST(HandFeatures, SampleCarriesTheEulerAnglesOfItsHand) {
   EXPECT_NEAR(s.thumb_index, 0.07, 1e-12);
   EXPECT_EQ(s.wrist, Vec3::Zero());
 }
+
+namespace {
+// A right hand whose four fingers have every joint flexed by `phi` (radians), in the plane of each
+// finger, bones of a real hand's lengths (metres), scaled by `scale`.
+Landmarks3D flexed_hand(double phi, double scale = 1) {
+  Landmarks3D p;
+  for (auto& v : p) v = Vec3::Zero();
+  const double metacarpal[4] = {0.086, 0.090, 0.085, 0.076}, lateral[4] = {0.025, 0.005, -0.015, -0.033};
+  const double phalanx[4][3] = {{0.039, 0.023, 0.020}, {0.044, 0.027, 0.021}, {0.040, 0.025, 0.020}, {0.032, 0.019, 0.018}};
+  for (int f = 0; f < 4; ++f) {
+    const Vec3 mcp(std::sqrt(metacarpal[f] * metacarpal[f] - lateral[f] * lateral[f]), lateral[f], 0);
+    const Vec3 along = mcp.normalized();
+    Vec3 at = mcp;
+    p[landmark::index_mcp + 4 * f] = scale * at;
+    for (int k = 0; k < 3; ++k) {
+      const double a = (k + 1) * phi;
+      at += phalanx[f][k] * (std::cos(a) * along - std::sin(a) * Vec3::UnitZ());
+      p[landmark::index_mcp + 4 * f + k + 1] = scale * at;
+    }
+  }
+  return p;
+}
+}  // namespace
+
+TEST(HandFeatures, HandOpeningReadsTheFingersMeanJointFlexion) {
+  EXPECT_NEAR(hand_opening(flexed_hand(0)), 1, 1e-9);  // straight
+  for (double deg : {10.0, 30.0, 45.0, 70.0}) {
+    const double phi = deg * kPi / 180;
+    EXPECT_NEAR(hand_opening(flexed_hand(phi)), 1 - deg / 90, 1e-9) << deg;  // linear in the joint angles
+    // The hand's size drops out; so do where it is and how it is turned.
+    EXPECT_NEAR(hand_opening(transformed(flexed_hand(phi, 0.8), Quat(Eigen::AngleAxisd(1, Vec3(1, 2, 3).normalized())),
+                                         Vec3(0.4, -0.2, 1.1))),
+                1 - deg / 90, 1e-9);
+  }
+  EXPECT_NEAR(hand_opening(flexed_hand(kPi / 2)), 0, 1e-9);
+  Landmarks3D curled = flexed_hand(0);
+  for (int f = 0; f < 4; ++f) curled[landmark::index_tip + 4 * f] = curled[landmark::wrist];  // tips on the wrist
+  EXPECT_DOUBLE_EQ(hand_opening(curled), 0);  // beyond 90 degrees a joint reads 90
+}

@@ -125,3 +125,39 @@ TEST(MeanFilter, SmoothTrackFiltersUnwrappedAngles) {
     EXPECT_NEAR(angular_distance(f.samples[i].hand, t.samples[i].hand), 0, 1e-9);
   }
 }
+
+TEST(MeanFilter, QuaternionsAverageToTheirMeanRotation) {
+  // Three rotations 60 degrees about three different axes: the window's output is the rotation at
+  // which they average to none (the Karcher mean), not one tangent-space step from the middle one.
+  const std::vector<Quat> in = {quat_x(1.05), quat_y(1.05), quat_z(1.05)};
+  std::vector<Quat> out(3);
+  mean_filter_quaternions(in, out, 3);
+  Vec3 r = Vec3::Zero();
+  for (const Quat& q : in) r += quat_log(out[1].conjugate() * q) / 3;
+  EXPECT_LT(r.norm(), 1e-12);
+  // Symmetric about the diagonal: the mean turns about (1, 1, 1).
+  const Vec3 axis = quat_log(out[1]).normalized();
+  EXPECT_NEAR(axis.dot(Vec3(1, 1, 1).normalized()), 1, 1e-9);
+}
+
+TEST(MeanFilter, SmoothTrackAveragesAPalmTracksRotations) {
+  HandTrack t;
+  t.orientation_feature = OrientationFeature::palm;
+  for (int i = 0; i < 9; ++i) {
+    HandSample s;
+    s.t = i / 10.0;
+    s.valid = true;
+    s.hand = quat_z(0.1 * i) * quat_x(i % 2 ? 0.2 : -0.2);  // a turn with a tremor about x
+    s.euler = euler_from_quat(s.hand);
+    s.hand_opening = i < 4 ? 0.9 : 0.6;
+    t.samples.push_back(s);
+  }
+  const HandTrack f = smooth_track(t, 3);
+  for (std::size_t i = 1; i + 1 < f.samples.size(); ++i) {
+    Vec3 r = Vec3::Zero();
+    for (std::size_t j = i - 1; j <= i + 1; ++j) r += quat_log(f.samples[i].hand.conjugate() * t.samples[j].hand) / 3;
+    EXPECT_LT(r.norm(), 1e-12) << i;
+    EXPECT_LT(angular_distance(quat_from_euler(f.samples[i].euler), f.samples[i].hand), 1e-9) << i;
+  }
+  EXPECT_NEAR(*f.samples[4].hand_opening, (0.9 + 0.6 + 0.6) / 3, 1e-12);  // the opening is filtered too
+}
