@@ -1,6 +1,7 @@
 // Demos: every upload with its status and live progress, and one demo: its quality report, a
 // filmstrip of its frames with the hand drawn, the 3D wrist path, the grasp signal with its
-// thresholds, and raw against filtered angles (the paper's Fig. 4, drawn by the server).
+// thresholds, and raw against filtered angles with the rotation between frames (the paper's
+// Fig. 4, drawn by the server; the report beside it gives the orientation's jitter).
 import { all, api, imageUrl } from './api.js';
 import { append, download, facts, flatten, h, num, table, when } from './dom.js';
 import { current, onLeave } from './app.js';
@@ -101,13 +102,16 @@ function trackPlots(track) {
   const t = track.samples.map(s => s.t);
   const of = f => track.samples.map(s => (s.valid || s.interpolated) ? f(s) : NaN);
   const close = track.grasp_close_below, open = track.grasp_open_above;
-  const hlines = [{ y: close, label: `closes below ${num(close * 100, 1)} cm`, color: COLORS.filtered }];
-  if (Math.abs(open - close) > 1e-9) hlines.push({ y: open, label: `opens above ${num(open * 100, 1)} cm`, color: COLORS.generated });
+  // The grasp measure's signal: the whole hand's opening (closure), else the thumb-index distance.
+  const closure = track.grasp_measure === 'closure';
+  const level = v => (closure ? num(v, 2) : `${num(v * 100, 1)} cm`);
+  const hlines = [{ y: close, label: `closes below ${level(close)}`, color: COLORS.filtered }];
+  if (Math.abs(open - close) > 1e-9) hlines.push({ y: open, label: `opens above ${level(open)}`, color: COLORS.generated });
   return h('div', { class: 'plots' },
     pathView([{ name: 'wrist (observed and filled in)', points: samples.map(s => s.wrist), color: COLORS.generated }], { id: 'wrist-3d' }),
     linePlot({ title: 'Wrist position', yLabel: 'm', id: 'wrist-plot', series: ['x', 'y', 'z'].map((axis, k) => ({ name: axis, x: t, y: of(s => s.wrist[k]), color: ['#d0342c', '#2a9d3c', '#1f5fbf'][k] })) }),
-    linePlot({ title: `Grasp signal (${track.grasp_measure} measure${track.grasp_threshold === 'auto' ? ', threshold chosen from this demonstration' : ''})`, yLabel: 'thumb–index [m]', id: 'grasp-plot', hlines,
-      series: [{ name: 'thumb–index', x: t, y: of(s => s.thumb_index), color: COLORS.demo }] }),
+    linePlot({ title: `Grasp signal (${track.grasp_measure} measure${track.grasp_threshold === 'auto' ? ', threshold chosen from this demonstration' : ''})`, yLabel: closure ? 'hand opening' : 'thumb–index [m]', id: 'grasp-plot', hlines,
+      series: [{ name: closure ? 'hand opening' : 'thumb–index', x: t, y: of(s => (closure ? s.hand_opening ?? NaN : s.thumb_index)), color: COLORS.demo }] }),
     linePlot({ title: 'Grasp flag', yLabel: '1 closed', id: 'grasp-flag-plot', height: 120,
       series: [{ name: 'grasp', x: t, y: of(s => (s.grasp ? 1 : 0)), color: COLORS.filtered, step: true }] }));
 }
@@ -145,7 +149,9 @@ export async function demoPage(id, gen) {
     section.append(h('h2', {}, 'Hand track'), trackPlots(track));
     const fig4 = h('img', { id: 'fig4', alt: 'yaw, pitch and roll raw and filtered, the thumb-index distance and the grasp flag (the paper\'s Fig. 4)', class: 'figure' });
     imageUrl(`/v1/demos/${id}/track?format=svg`, 'image/svg+xml').then(url => { fig4.src = url; });
-    section.append(h('h2', {}, 'Orientation: raw and filtered (Fig. 4)'), fig4);
+    const turn = demo.report?.orientation_jitter_deg;
+    const jitter = turn ? h('p', { id: 'orientation-jitter' }, `Rotation between frames: median ${num(turn.raw.median, 1)}° raw, ${num(turn.filtered.median, 1)}° filtered; largest ${num(turn.raw.max, 1)}° raw, ${num(turn.filtered.max, 1)}° filtered.`) : null;
+    section.append(h('h2', {}, 'Orientation: raw and filtered (Fig. 4)'), ...(jitter ? [jitter] : []), fig4);
   } else if (demo.status === 'done' && demo.content_kind === 'demonstration') {
     const csvLink = h('a', { href: '#', onclick: async e => {
       e.preventDefault();

@@ -6,8 +6,11 @@ than to any algorithm's output (issue: real demonstrations; docs/hand-3d.md):
 - between consecutive kept frames the wrist moves under 2 m/s, unfiltered and filtered;
 - every kept frame's 3D hand is a hand: thumb-index <= 0.20 m, wrist -> index MCP and wrist ->
   pinky MCP within 0.05-0.13 m;
-- the grasp with default settings: task_1 open in frames 0-7 and closed in 14-39 with one
-  transition; task_2 closed from frame 24 to the end;
+- the hand's rotation between consecutive frames, unfiltered: median <= 5 deg, max <= 30 deg (a
+  person carrying a toy turns the hand a few tens of degrees in the whole 4 s); the quality
+  report says the same, and the filter only steadies it;
+- the grasp with default settings (the whole hand's closure): task_1 open in frames 0-7 and
+  closed in 14-39 with one transition; task_2 closed from frame 24 to the end;
 - with --filter-window 1 the quality report's filtered jitter equals the raw one;
 - a skill learned by mimicd from task_1 (a zip with mimic.json, no parameters) gives, for a new
   start and goal, a trajectory whose gripper is open at the start and closed at the end, that
@@ -47,6 +50,21 @@ def max_speed(samples):
     return max(math.dist(a["wrist"], b["wrist"]) / (b["t"] - a["t"]) for a, b in zip(kept, kept[1:]))
 
 
+def turns_deg(samples):
+    """The hand's rotation from each observed sample to the next observed one after it."""
+    out = []
+    for a, b in zip(samples, samples[1:]):
+        if a["valid"] and b["valid"]:
+            d = abs(sum(x * y for x, y in zip(a["hand"], b["hand"])))
+            out.append(math.degrees(2 * math.acos(min(1.0, d))))
+    return out
+
+
+def median(v):
+    v = sorted(v)
+    return v[len(v) // 2] if len(v) % 2 else 0.5 * (v[len(v) // 2 - 1] + v[len(v) // 2])
+
+
 def flags(samples):
     return "".join("1" if s.get("grasp") else "0" for s in samples)
 
@@ -65,6 +83,17 @@ with tempfile.TemporaryDirectory() as work:
         for name, t in (("unfiltered", raw), ("filtered", filtered)):
             v = max_speed(t["samples"])
             check(v < 2.0, f"{task} {name}: the wrist moves under 2 m/s between kept frames (max {v:.2f} m/s)")
+        turns = turns_deg(raw["samples"])
+        check(median(turns) <= 5 and max(turns) <= 30,
+              f"{task}: the hand turns {median(turns):.1f} deg median, {max(turns):.1f} deg at most between frames, unfiltered (<= 5, <= 30)")
+        jitter = report["orientation_jitter_deg"]
+        check(abs(jitter["raw"]["median"] - median(turns)) < 1e-6 and abs(jitter["raw"]["max"] - max(turns)) < 1e-6
+              and jitter["filtered"] == jitter["raw"],
+              f"{task}: the report's orientation jitter is the track's, equal raw and filtered with --filter-window 1 ({jitter})")
+        smooth = turns_deg(filtered["samples"])
+        check(median(smooth) <= median(turns) and max(smooth) <= max(turns),
+              f"{task}: the default filter steadies it ({median(smooth):.1f} deg median, {max(smooth):.1f} max)")
+        check(report["grasp"]["measure"] == "closure", f"{task}: the default grasp measure is the whole hand's closure")
         worst = {"thumb_index": 0.0, "index_mcp": [1.0, 0.0], "pinky_mcp": [1.0, 0.0]}
         shaped = True
         for s in raw["samples"]:
@@ -78,7 +107,7 @@ with tempfile.TemporaryDirectory() as work:
             shaped &= ti <= 0.20 and s["thumb_index"] <= 0.20 and 0.05 <= i5 <= 0.13 and 0.05 <= p17 <= 0.13
         check(shaped, f"{task}: every kept frame's 3D hand is hand-shaped ({json.dumps(worst)})")
         g = flags(raw["samples"])
-        print(f"     {task} grasp: {g} (closes below {raw['grasp_close_below']:.3f} m, reopens above {raw['grasp_open_above']:.3f} m)")
+        print(f"     {task} grasp ({raw['grasp_measure']}): {g} (closes below {raw['grasp_close_below']:.3f}, reopens above {raw['grasp_open_above']:.3f})")
         if task == "task_1":
             transitions = sum(a != b for a, b in zip(g, g[1:]))
             check(g[:8] == "0" * 8 and set(g[14:]) == {"1"} and transitions == 1,

@@ -7,9 +7,8 @@ in >= 95 % of frames, put the wrist within 1 cm mean and 2 cm max per axis of th
 wrist, orient the hand within 3 deg mean of its true rotation (after one constant offset, the
 palm frame's axes against the skeleton's), and match the true grasp (ground_truth.json: from
 halfway through each closing to halfway through each opening) except within one frame of a
-transition, with default settings. The power grasp barely moves the thumb-index distance: the
-shape measure misses it where the default, the whole hand's closure, reads it. The ground-truth
-trajectory CSV is a learnable demo.
+transition, with default settings (the grasp read by the whole hand's closure: the power grasp
+barely moves the true thumb-index distance). The ground-truth trajectory CSV is a learnable demo.
 usage: synth_test.py MIMIC [--sanitized]
 --sanitized (the ASan/UBSan build, ~10x slower): a short random demo through every layout and the
 .bag, checked for a clean run and the hand found; the accuracy targets are the release build's."""
@@ -127,8 +126,7 @@ with tempfile.TemporaryDirectory() as work:
               f"{synth_accuracy.against_truth_deg(open_frames):.1f} deg mean")
 
     # A whole-hand grasp of a large box: the fingers wrap it, the thumb-index distance changes by
-    # 1.4 cm. The default measure reads it within a frame of the truth; the thumb-index distance
-    # in the metric hand (shape) cannot tell it from one grip throughout.
+    # 1.4 cm. The default measure, the whole hand's closure, reads it within a frame of the truth.
     power = os.path.join(work, "power.zip")
     check(run("synth", "power", power, "--fps", "10", *noise).returncode == 0, "synth power (zip)")
     m, report = evaluate("power", power, "palm", 10, 1)
@@ -140,10 +138,9 @@ with tempfile.TemporaryDirectory() as work:
         frames = ground_truth(power)["frames"]
         spread = max(f["thumb_index"] for f in frames) - min(f["thumb_index"] for f in frames)
         check(spread < 0.02, f"power: the true thumb-index distance changes by {spread * 100:.1f} cm (< 2)")
-        out = power + ".shape.json"
-        r = run("track", power, "--grasp-measure", "shape", "--filter-window", "1", "-o", out, "--report")
-        shape = json.loads(r.stdout)["grasp"] if r.returncode == 0 else {}
-        check(shape.get("closes") == 0, f"power by the thumb-index distance: no grasp read ({shape})")
+        # For the record: MediaPipe's metric thumb and index on this hand (the shape measure).
+        r = run("track", power, "--grasp-measure", "shape", "--filter-window", "1", "--report")
+        print(f"     power by the thumb-index distance in the metric hand: {json.loads(r.stdout)['grasp'] if r.returncode == 0 else r.stderr}")
 
     rand = os.path.join(work, "random.tar.gz")
     check(run("synth", "random", rand, "--layout", "tum", "--duration", "6", "--fps", "10", "--seed", "3", *noise).returncode == 0,

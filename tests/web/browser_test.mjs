@@ -186,6 +186,9 @@ async function tests(browser, base, call) {
   check(await page.locator('#filmstrip img').count() === 8, 'the demo shows a filmstrip of 8 frames');
   check(await page.locator('#grasp-plot [data-hline]').count() >= 1, 'the grasp signal is drawn with its threshold');
   check(await page.locator('#wrist-3d').count() === 1, 'the demo shows the 3D wrist path');
+  const turn = (await call('GET', `/v1/demos/${demoId}`)).report.orientation_jitter_deg;
+  check((await page.textContent('#orientation-jitter')).includes(`median ${turn.raw.median.toFixed(1)}° raw, ${turn.filtered.median.toFixed(1)}° filtered`),
+    'beside Fig. 4 the demo gives the report\'s orientation jitter, raw and filtered');
   const frame = await fetch(`${base}/v1/demos/${demoId}/frames/10?width=200`, { headers: { Authorization: `Bearer ${TOKEN}` } });
   check(frame.headers.get('content-type') === 'image/jpeg' && frame.headers.get('x-landmarks-drawn') === 'true', 'a frame with the hand has its landmarks drawn');
   await shoot(page, 'desktop-demo');
