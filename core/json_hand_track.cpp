@@ -120,6 +120,8 @@ HandTrack hand_track_from_json(const Json& j) {
       }
       s.thumb_index = number(member(js, "thumb_index", p), join(p, "thumb_index"));
       if (auto it = js.find("hand_opening"); it != js.end()) s.hand_opening = number(*it, join(p, "hand_opening"));
+      else if (track.grasp_measure == GraspMeasure::closure)
+        throw InputError(join(p, "hand_opening"), "is required in a track whose grasp_measure is closure (it is the measure)");
       s.grasp = boolean(member(js, "grasp", p), join(p, "grasp"));
       if (auto it = js.find("landmarks"); it != js.end()) {
         const std::string lp = join(p, "landmarks");

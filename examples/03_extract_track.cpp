@@ -26,8 +26,8 @@ int main(int argc, char** argv) {
   const auto models = mimic::hands::HandModels::load(argv[1], mimic::hands::ModelComplexity::full);
   const auto landmarker = mimic::make_landmarker(*source, models);
 
-  // Default options: the palm orientation, the grasp from the hand's shape, a mean filter of a
-  // third of a second in this recording's frames.
+  // Default options: the palm orientation (its rigid palm fitted through the camera), the grasp
+  // from the whole hand's closure, a mean filter of a third of a second in this recording's frames.
   const mimic::ExtractionResult r = mimic::extract_hand_track(*source, landmarker.get(), mimic::ExtractionOptions{});
   const mimic::QualityReport& q = r.report;
 
@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
               q.landmarks_agreed_mean, q.landmarks_agreed_min, q.longest_gap);
   std::printf("wrist jitter %.1f mm raw, %.1f mm filtered; grasp (%s) closes %zu time(s)\n", q.jitter_raw_mm,
               q.jitter_filtered_mm, q.grasp_measure.c_str(), q.grasp_closes);
+  std::printf("hand turns between frames: median %.1f deg raw, %.1f filtered; at most %.1f raw, %.1f filtered\n",
+              q.turn_raw_deg.median, q.turn_filtered_deg.median, q.turn_raw_deg.max, q.turn_filtered_deg.max);
   const mimic::HandSample& first = r.track.samples.front();
   std::printf("track: %zu samples over %.2f s, wrist starts at (%.3f, %.3f, %.3f) m in the base frame\n",
               r.track.samples.size(), q.duration, first.wrist.x(), first.wrist.y(), first.wrist.z());

@@ -31,7 +31,7 @@ if(BUILD_TESTING)
   add_test(NAME examples.03_extract_track
     COMMAND example_03_extract_track ${MIMIC_MODELS_DIR} ${MIMIC_TESTDATA_DIR}/real/hrt1-pick-place/task_1)
   set_tests_properties(examples.03_extract_track PROPERTIES TIMEOUT 300
-    PASS_REGULAR_EXPRESSION "open3d recording, 40 frames.*hand in [0-9]+/40 frames.*grasp \\(shape\\) closes [1-9].*track: 40 samples"
+    PASS_REGULAR_EXPRESSION "open3d recording, 40 frames.*hand in [0-9]+/40 frames.*grasp \\(closure\\) closes [1-9].*hand turns between frames: median [0-4][.][0-9] deg raw.*track: 40 samples"
     FAIL_REGULAR_EXPRESSION "terminate called")
 
   add_test(NAME examples.04_simulate

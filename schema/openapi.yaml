@@ -91,6 +91,9 @@ components:
         field: {type: [string, "null"]}
         report: {type: object, description: "For a recording without a usable hand: the quality report of what was found."}
     Status: {enum: [queued, running, done, failed]}
+    TurnStats:
+      type: object
+      properties: {median: {type: number}, max: {type: number}}
     Demo:
       type: object
       additionalProperties: false
@@ -110,12 +113,23 @@ components:
           properties: {frames_done: {type: integer}, frames_total: {type: integer}}
         report:
           type: [object, "null"]
-          description: Quality report of the extraction (frames total, frames with a hand, duration, ...).
+          description: Quality report of the extraction (frames total, frames with a hand, duration, ...; docs/hand-3d.md).
           properties:
             source: {type: string}
             frames_total: {type: integer}
             frames_with_hand: {type: integer}
             duration: {type: number}
+            jitter_mm:
+              type: object
+              description: RMS second difference of the wrist over the same triples of kept frames, before and after the mean filter.
+              properties: {raw: {type: number}, filtered: {type: number}}
+            orientation_jitter_deg:
+              type: object
+              description: The hand's rotation between consecutive kept frames (degrees), median and largest, over the same pairs before and after the mean filter.
+              properties:
+                raw: {$ref: "#/components/schemas/TurnStats"}
+                filtered: {$ref: "#/components/schemas/TurnStats"}
+            orientation_gaps: {type: integer, description: "Kept frames whose hand would have turned faster than max_hand_angular_speed: their orientation was filled in."}
         error: {$ref: "#/components/schemas/JobError"}
         content_kind: {enum: [demonstration, hand_track, null]}
         created_at: {type: string}

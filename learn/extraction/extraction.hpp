@@ -3,9 +3,11 @@
 // (docs/hand-3d.md, docs/grasp.md).
 //   per frame: landmarks (MediaPipe Hands, tracking mode; or given in the recording), the hand
 //     nearest the previous one -> the 3D hand fit to the depth of all 21 landmarks (hand_fit)
-//     -> wrist, orientation, thumb-index distance
-//   over the track: implausible frames (too fast, not hand-shaped) become gaps -> gaps filled or
-//     trimmed -> the grasp schedule (auto threshold, hysteresis, dwell) -> mean filter.
+//     -> wrist, the hand's opening, thumb-index distance
+//   over the track: the orientation from the rigid palm fitted to every frame's image, depth and
+//     MediaPipe's view, each weighed by its measured scatter (palm_fit) -> implausible frames (too
+//     fast, not hand-shaped) become gaps, frames turned too fast orientation gaps -> gaps filled
+//     or trimmed -> the grasp schedule (auto threshold, hysteresis, dwell) -> mean filter.
 #include <functional>
 #include <memory>
 #include <optional>

@@ -1,23 +1,25 @@
 #pragma once
 // The hand's orientation from its rigid palm (docs/hand-3d.md, "The orientation: the rigid palm
 // fitted through the camera").
-//   The palm (wrist, thumb base, the four knuckles) is rigid; the fingers are not. Its shape is
-//   the demonstration's own: the median over its frames of MediaPipe's metric palm (world
-//   landmarks), each aligned to the others by rotation (generalized Procrustes). Each frame then
-//   fits that one shape's rotation R, position T and scale s to all the frame's evidence at once:
+//   The palm (the wrist and the four knuckles) is rigid; the fingers are not. Its shape is the
+//   demonstration's own: the median over its frames of MediaPipe's metric palm (world
+//   landmarks), each aligned to the others by rotation (generalized Procrustes), then moved
+//   toward where the frames' pixels and depths put it. Each frame fits that one shape's rotation
+//   R, position T and scale s to all the frame's evidence at once:
 //     sum_k rho(|pixel(T + s R P_k) - px_k|^2 / sigma_px^2)        the palm's 2D landmarks,
 //                                                                   through the camera model
-//   + sum_k rho((T + s R P_k).z - depth_k)^2 / sigma_depth^2)      the depth at each of them
-//   + |log(R0^-1 R)|^2 / sigma_R^2                                  MediaPipe's own 3D view
-//   (rho: Cauchy, for the landmark hidden by the held object or the pixel that reads the wall
-//   behind). R0 is MediaPipe's palm turned to the line of sight it was seen along: the landmark
-//   model sees a crop as if it looked straight at it. The image fixes the rotation about the line
-//   of sight and the perspective; the depth or the palm's foreshortening its tilt, the prior
-//   which of the two mirror tilts a small palm's outline allows.
-//   sigma_px and sigma_depth are not set: each is the scatter of its own evidence about the fit
-//   over this demonstration (a robust scale, re-estimated a few rounds), so a clean depth image
-//   of a large hand steers the tilt, and a noisy one of a small, blurred hand 1.3 m away counts
-//   for little, without a threshold tuned to either.
+//   + sum_k rho(((T + s R P_k).z - depth_k)^2 / sigma_depth^2)     the depth at each of them
+//   + rho(|log(R0^-1 R)|^2 / sigma_view^2)                          MediaPipe's own 3D view
+//   (rho: Cauchy, for the landmark hidden by the held object, the pixel that reads the wall
+//   behind, the view MediaPipe mirrored). R0 is MediaPipe's palm turned to the line of sight it
+//   was seen along: the landmark model sees a crop as if it looked straight at it. The image
+//   fixes the rotation about the line of sight and the perspective; the depth or the palm's
+//   foreshortening its tilt; the view which of the two mirror tilts a small palm's outline allows.
+//   No sigma is set: each is its evidence's scatter about the fit over this demonstration,
+//   measured as a variance component (its weighted squared residuals over its redundancy,
+//   re-estimated a few rounds), so a clean depth image of a large hand steers the tilt and a
+//   noisy one of a small, blurred hand 1.3 m away counts for little, without a weight tuned to
+//   either.
 #include <array>
 #include <optional>
 #include <vector>
@@ -27,7 +29,8 @@
 
 namespace mimic {
 
-// The palm's landmarks: the wrist, the thumb's base (CMC) and the four knuckles (MCP).
+// The palm's landmarks: the wrist and the four knuckles (MCP). Not the thumb's base (CMC, 1):
+// MediaPipe moves it with the thumb (docs/hand-3d.md).
 inline constexpr std::array<int, 5> kPalmLandmarks = {0, 5, 9, 13, 17};
 using PalmPoints = std::array<Vec3, kPalmLandmarks.size()>;
 // Where the palm frame's three landmarks (hand_features.hpp: wrist, index and pinky MCP) sit in it.

@@ -120,6 +120,35 @@ TEST(JsonCodec, HandTrackVersion2CarriesLandmarksGapReasonsAndTheGraspSchedule) 
   EXPECT_EQ(error_field([&] { hand_track_from_json(bad_reason); }), "samples[3].gap");
 }
 
+TEST(JsonCodec, HandTrackCarriesTheHandsOpeningAndOrientationGaps) {
+  HandTrack t;
+  t.grasp_measure = GraspMeasure::closure;
+  t.grasp_threshold_auto = true;
+  t.grasp_threshold = 0.7, t.grasp_release_threshold = 0.73;
+  t.orientation_feature = OrientationFeature::palm;
+  for (int i = 0; i < 3; ++i) {
+    HandSample s;
+    s.t = 0.1 * i;
+    s.valid = true;
+    s.hand_opening = 0.9 - 0.1 * i;
+    s.orientation_interpolated = i == 1;
+    t.samples.push_back(s);
+  }
+  const Json j = to_json(t);
+  EXPECT_EQ(j["grasp_measure"], "closure");
+  EXPECT_EQ(j["samples"][1]["orientation_interpolated"], true);
+  EXPECT_FALSE(j["samples"][0].contains("orientation_interpolated"));  // absent: false
+  EXPECT_DOUBLE_EQ(j["samples"][2]["hand_opening"].get<double>(), 0.7);
+  const HandTrack back = hand_track_from_json(j);
+  EXPECT_EQ(to_json(back).dump(), j.dump());
+  EXPECT_TRUE(back.samples[1].orientation_interpolated);
+  EXPECT_DOUBLE_EQ(back.samples[2].grasp_signal(GraspMeasure::closure), 0.7);
+  // A closure track's measure is its samples' opening: one without it is refused, by name.
+  Json missing = j;
+  missing["samples"][2].erase("hand_opening");
+  EXPECT_EQ(error_field([&] { hand_track_from_json(missing); }), "samples[2].hand_opening");
+}
+
 TEST(JsonCodec, HandTrackVersion1StillReads) {
   const Json v1 = Json::parse(R"({"kind": "hand_track", "schema_version": 1, "orientation_feature": "palm",
     "grasp_threshold": 0.1, "filter_window": 1, "samples": [{"t": 0, "valid": false, "interpolated": false},
