@@ -501,7 +501,7 @@ paths:
       tags: [demos]
       summary: The extracted track (a demonstration or a hand track), as JSON, CSV or the paper's Fig. 4 (SVG)
       parameters:
-        - {name: format, in: query, schema: {enum: [json, csv, svg]}, description: "Or the Accept header. svg: a hand track's yaw, pitch and roll raw against mean-filtered, its thumb-index distance with the grasp thresholds, and the grasp flag (the paper's Fig. 4; 400 for a trajectory demo)."}
+        - {name: format, in: query, schema: {enum: [json, csv, svg]}, description: "Or the Accept header. svg: a hand track's yaw, pitch and roll raw against mean-filtered, its rotation between frames (median and largest, raw and filtered), its grasp measure (the hand's opening, or the thumb-index distance) with the grasp thresholds, and the grasp flag (the paper's Fig. 4; 400 for a trajectory demo)."}
         - {name: filter_window, in: query, schema: {type: integer, minimum: 1, maximum: 301}, description: "With format=svg: the mean filter's window in frames; default a third of a second of the track's frames, as learning uses."}
       responses:
         "200":
