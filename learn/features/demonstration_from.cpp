@@ -1,5 +1,6 @@
 #include "learn/features/demonstration_from.hpp"
 
+#include <algorithm>
 #include <vector>
 
 #include "core/error.hpp"
@@ -7,6 +8,29 @@
 #include "learn/features/mean_filter.hpp"
 
 namespace mimic {
+
+namespace {
+
+// The grasp measure a track is learned with: its own, unless the params ask for another it
+// carries. A closure track carries the thumb-index distance in the metric hand too, so a fixed
+// grasp_threshold (a number of metres: the paper's rule on that distance) reads it; a shape track
+// whose samples all have their opening can be read by closure. Anything else needs the recording
+// extracted again, and is refused rather than read in the wrong unit.
+GraspMeasure measure_to_learn(const HandTrack& track, const LearnParams& p) {
+  const GraspMeasure own = track.grasp_measure;
+  if (!p.grasp_measure) return p.grasp_threshold && own == GraspMeasure::closure ? GraspMeasure::shape : own;
+  const GraspMeasure asked = *p.grasp_measure;
+  if (asked == own) return own;
+  const bool opening = std::all_of(track.samples.begin(), track.samples.end(),
+                                   [](const HandSample& s) { return !s.valid || s.hand_opening.has_value(); });
+  if ((asked == GraspMeasure::shape && own == GraspMeasure::closure) || (asked == GraspMeasure::closure && opening))
+    return asked;
+  throw InputError("grasp_measure", std::string("the track was extracted with grasp_measure=") + to_string(own) +
+                                        " and does not carry " + to_string(asked) +
+                                        "; extract it again, or leave grasp_measure unset to learn with the track's");
+}
+
+}  // namespace
 
 HandTrack track_as_learned(HandTrack track, const LearnParams& params, GapReport* gaps) {
   // The track says how its orientation was computed; only an explicit other choice is refused.
@@ -22,6 +46,7 @@ HandTrack track_as_learned(HandTrack track, const LearnParams& params, GapReport
   // distance across a pinch would move the transition by about a seventh of the window. Its
   // dwell time keeps a frame the landmarker gets wrong (a pinch seen open) from opening the
   // gripper mid-carry.
+  track.grasp_measure = measure_to_learn(track, params);
   apply_grasp_schedule(track, GraspOptions::from(params));
   if (const int k = params.track_filter_window(frame_period(track)); track.filter_window <= 1 && k > 1)
     track = smooth_track(track, k);

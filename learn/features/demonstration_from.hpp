@@ -10,8 +10,10 @@ namespace mimic {
 
 // A track that is still raw (filter_window 1) is smoothed with params.track_filter_window() at
 // its frame period; a track that extraction already smoothed is not filtered twice. An orientation_feature set in the
-// params must be the track's. The grasp flag is recomputed from the
-// thumb-index distance with the params' grasp schedule (threshold or auto, dwell).
+// params must be the track's. The grasp flag is recomputed from the track's grasp measure with
+// the params' grasp schedule (threshold or auto, dwell): a grasp_measure set in the params must
+// be one the track carries (a closure track carries the thumb-index distance in the metric hand,
+// which a fixed grasp_threshold in metres reads), else InputError.
 Demonstration demonstration_from_track(HandTrack track, const LearnParams& params,
                                        GapReport* gaps = nullptr);
 // The same track as a HandTrack (gaps filled, grasp re-thresholded, smoothed), for plots beside

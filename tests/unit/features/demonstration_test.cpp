@@ -51,6 +51,30 @@ TEST(Demonstration, GraspThresholdComesFromTheParams) {
   for (double g : d.grip) EXPECT_EQ(g, 0.0);
 }
 
+TEST(Demonstration, AClosureTrackIsLearnedByItsOpeningOrByTheDistanceAFixedThresholdAsksFor) {
+  HandTrack t = track_of_demo();
+  t.grasp_measure = GraspMeasure::closure;
+  const Demonstration truth = fixtures::smooth_demo();
+  for (std::size_t i = 0; i < t.samples.size(); ++i) t.samples[i].hand_opening = truth.grip[i] > 0.5 ? 0.6 : 0.9;
+  for (HandSample& s : t.samples) s.thumb_index = 0.08;  // a power grasp: the tips barely move
+  const Demonstration by_opening = demonstration_from_track(t, {});
+  for (std::size_t i = 0; i < by_opening.size(); ++i) EXPECT_EQ(by_opening.grip[i], truth.grip[i]) << i;
+  // The paper's 10 cm is a thumb-index distance: read on the track's metric distance, all closed,
+  // not on the opening (where 0.10 would never close).
+  LearnParams paper;
+  paper.grasp_threshold = 0.10;
+  for (double g : demonstration_from_track(t, paper).grip) EXPECT_EQ(g, 1.0);
+  // A measure the track does not carry is refused, by name.
+  LearnParams depth;
+  depth.grasp_measure = GraspMeasure::depth;
+  try {
+    demonstration_from_track(t, depth);
+    ADD_FAILURE() << "a closure track learned by depth";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "grasp_measure");
+  }
+}
+
 TEST(Demonstration, ASingleFrameGraspGlitchIsIgnoredButTransitionsStay) {
   HandTrack t = track_of_demo();
   const Demonstration truth = fixtures::smooth_demo();
