@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "learn/features/gap_filling.hpp"
 #include "learn/features/hand_features.hpp"
 #include "learn/features/mean_filter.hpp"
+#include "learn/features/palm_fit.hpp"
 #include "learn/recording/read_ahead.hpp"
+#include "learn/features/track_jitter.hpp"
 #include "learn/features/track_plausibility.hpp"
 
 namespace mimic {
@@ -45,16 +48,35 @@ struct FrameRecord {
 };
 
 // The sample of one frame's fitted hand, in the base frame, before the track-level checks.
-HandSample frame_sample(const FrameRecord& r, const HandFit& fit, const CameraModel& camera, const ExtractionOptions& o) {
+HandSample frame_sample(const FrameRecord& r, const HandFit& fit, const CameraModel& camera, const ExtractionOptions& o,
+                        const std::optional<PalmPose>& palm, const PalmPoints& shape) {
   HandJoints joints;
   for (int i = 0; i < 21; ++i) joints[i] = camera.base_from_optical(fit.joints[i]);
   HandSample s = hand_sample(r.t, joints, o.orientation_feature);
+  // The palm feature from the rigid palm fitted through the camera (palm_fit.hpp); without world
+  // landmarks (2D landmarks given by the recording), from the joints lifted by depth.
+  if (palm && o.orientation_feature == OrientationFeature::palm) {
+    const PalmPoints x = palm->points(shape);
+    if (const auto q = palm_orientation(camera.base_from_optical(x[kPalmWrist]), camera.base_from_optical(x[kPalmIndexMcp]),
+                                        camera.base_from_optical(x[kPalmPinkyMcp]))) {
+      s.hand = *q;
+      s.euler = euler_from_quat(*q);
+    } else {
+      s.valid = false;
+    }
+  }
   s.wrist = camera.base_from_optical(fit.visible_wrist);
   s.landmarks = joints;
   s.landmarks_agreed = fit.agreed;
   s.hand_scale = fit.scale;
   const HandObservation& obs = *r.hand;
-  if (o.grasp_measure == GraspMeasure::shape && obs.world) {
+  // The whole hand's closure (docs/grasp.md): the mean of two readings of the same fingers whose
+  // errors differ, MediaPipe's metric hand (a finger hidden behind the held object is guessed,
+  // often straighter than it is) and the 3D hand placed by depth (a hidden finger sits where the
+  // object's surface in front of it is: more curled). The thumb-index distance in MediaPipe's
+  // metric hand (the shape measure); with the depth measure, or without world landmarks, by depth.
+  if (obs.world) s.hand_opening = 0.5 * (hand_opening(*obs.world) + hand_opening(joints));
+  if (o.grasp_measure != GraspMeasure::depth && obs.world) {
     s.thumb_index = ((*obs.world)[landmark::thumb_tip] - (*obs.world)[landmark::index_tip]).norm();
   } else {
     // The paper's: each tip where the depth image puts it (the fitted joint where it has none).
@@ -66,17 +88,22 @@ HandSample frame_sample(const FrameRecord& r, const HandFit& fit, const CameraMo
   return s;
 }
 
-// RMS second difference of the wrist over triples of consecutive samples observed in `raw`
-// (the same triples before and after filtering, so the two figures compare).
-double jitter_mm(const HandTrack& t, const HandTrack& raw) {
-  double sum = 0;
-  std::size_t n = 0;
-  for (std::size_t i = 1; i + 1 < t.samples.size(); ++i) {
-    if (!raw.samples[i - 1].valid || !raw.samples[i].valid || !raw.samples[i + 1].valid) continue;
-    sum += (t.samples[i - 1].wrist - 2 * t.samples[i].wrist + t.samples[i + 1].wrist).squaredNorm();
-    ++n;
+// The palm's evidence in one frame: its image landmarks, MediaPipe's metric palm, the depth of
+// each joint (the skin the camera sees plus how deep the joint lies below it), and where the
+// placement by depth put the metric palm.
+PalmObservation palm_observation(const HandObservation& hand, const SkinDepths& skin, const HandFit& fit) {
+  PalmObservation p;
+  Vec3 centroid = Vec3::Zero();
+  for (std::size_t k = 0; k < kPalmLandmarks.size(); ++k) {
+    const int i = kPalmLandmarks[k];
+    p.px[k] = hand.px[i];
+    p.world[k] = (*hand.world)[i];
+    centroid += p.world[k] / static_cast<double>(kPalmLandmarks.size());
+    if (skin[i]) p.depth[k] = *skin[i] + below_skin(i);
   }
-  return n ? std::sqrt(sum / static_cast<double>(n)) * 1000 : 0;
+  p.centre = fit.origin + fit.scale * centroid;
+  p.scale = fit.scale;
+  return p;
 }
 
 }  // namespace
@@ -84,11 +111,12 @@ double jitter_mm(const HandTrack& t, const HandTrack& raw) {
 ExtractionOptions ExtractionOptions::from(const LearnParams& p) {
   ExtractionOptions o;
   o.orientation_feature = p.orientation_feature.value_or(LearnParams::kDefaultOrientationFeature);
-  o.grasp_measure = p.grasp_measure;
+  o.grasp_measure = p.grasp_measure_or_default();
   o.grasp = GraspOptions::from(p);
   o.filter_window = p.filter_window;
   o.max_gap = p.max_gap;
   o.max_hand_speed = p.max_hand_speed;
+  o.max_hand_angular_speed = p.max_hand_angular_speed;
   return o;
 }
 
@@ -103,6 +131,11 @@ nlohmann::json QualityReport::to_json() const {
           {"palm_detector_runs", palm_detector_runs},
           {"longest_gap", longest_gap},
           {"jitter_mm", {{"raw", jitter_raw_mm}, {"filtered", jitter_filtered_mm}}},
+          {"orientation_jitter_deg", {{"raw", {{"median", turn_raw_deg.median}, {"max", turn_raw_deg.max}}},
+                                      {"filtered", {{"median", turn_filtered_deg.median}, {"max", turn_filtered_deg.max}}}}},
+          {"orientation_gaps", orientation_gaps},
+          {"palm_fit", {{"pixel_sigma", palm_pixel_sigma}, {"depth_sigma_mm", palm_depth_sigma_mm},
+                        {"shape_sigma_mm", palm_shape_sigma_mm}, {"view_sigma_deg", palm_view_sigma_deg}}},
           {"grasp", {{"measure", grasp_measure},
                      {"threshold", grasp_threshold_auto ? nlohmann::json("auto") : nlohmann::json(grasp_close_below)},
                      {"close_below", grasp_close_below},
@@ -135,7 +168,8 @@ ExtractionResult extract_hand_track(recording::FrameSource& input, hands::HandLa
 
   HandTrack track;
   track.orientation_feature = o.orientation_feature;
-  // The shape measure needs MediaPipe's world landmarks; 2D landmarks given by a recording have none.
+  // The closure and shape measures need MediaPipe's world landmarks; 2D landmarks given by a
+  // recording have none.
   track.grasp_measure = given ? GraspMeasure::depth : o.grasp_measure;
 
   // Pass 1, frame by frame: the followed hand (nearest the previous one in 3D) and its depths.
@@ -199,14 +233,29 @@ ExtractionResult extract_hand_track(recording::FrameSource& input, hands::HandLa
     std::nth_element(scales.begin(), scales.begin() + static_cast<long>(scales.size() / 2), scales.end());
     expected_scale = scales[scales.size() / 2];
   }
+  std::vector<std::optional<HandFit>> fits;
+  std::vector<std::optional<PalmObservation>> palms;
+  for (const FrameRecord& r : frames) {
+    fits.push_back(r.hand ? fit_hand(*r.hand, r.skin, camera, o.fit, expected_scale) : std::nullopt);
+    palms.push_back(fits.back() && r.hand->world ? std::optional(palm_observation(*r.hand, r.skin, *fits.back()))
+                                                  : std::nullopt);
+  }
+  const PalmTrack palm = fit_palm_track(palms, camera);
+  if (std::any_of(palm.poses.begin(), palm.poses.end(), [](const auto& p) { return p.has_value(); })) {
+    report.palm_pixel_sigma = palm.noise.pixel;
+    report.palm_depth_sigma_mm = palm.noise.depth * 1000;
+    report.palm_shape_sigma_mm = palm.noise.shape * 1000;
+    report.palm_view_sigma_deg = palm.noise.view * 180 / std::numbers::pi;
+  }
   long agreed_sum = 0;
   report.landmarks_agreed_min = 21;
-  for (const FrameRecord& r : frames) {
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const FrameRecord& r = frames[i];
     HandSample gap;
     gap.t = r.t;
     gap.gap = r.hand ? GapReason::no_depth : GapReason::no_hand;
-    const auto fit = r.hand ? fit_hand(*r.hand, r.skin, camera, o.fit, expected_scale) : std::nullopt;
-    HandSample s = fit ? frame_sample(r, *fit, camera, o) : gap;
+    const auto& fit = fits[i];
+    HandSample s = fit ? frame_sample(r, *fit, camera, o, palm.poses[i], palm.shape) : gap;
     if (fit && !s.valid) s = gap;  // a degenerate palm plane
     if (s.valid) {
       ++report.frames_with_depth;
@@ -219,9 +268,14 @@ ExtractionResult extract_hand_track(recording::FrameSource& input, hands::HandLa
   else report.landmarks_agreed_mean = static_cast<double>(agreed_sum) / static_cast<double>(report.frames_with_depth);
 
   if (report.frames_total == 0) throw ExtractionError("the recording has no frames", report);
-  const PlausibilityReport rejected = reject_implausible(track, {o.max_hand_speed, o.max_gap});
+  PlausibilityOptions plausible;
+  plausible.max_speed = o.max_hand_speed;
+  plausible.max_angular_speed = o.max_hand_angular_speed;
+  plausible.max_gap = o.max_gap;
+  const PlausibilityReport rejected = reject_implausible(track, plausible);
   report.rejected_too_fast = rejected.too_fast;
   report.rejected_not_hand_shaped = rejected.not_hand_shaped;
+  report.orientation_gaps = rejected.turned_too_fast;
   for (const auto& s : track.samples) report.frames_kept += s.valid;
   if (report.frames_kept < 2)
     throw ExtractionError("no usable hand: a hand with depth is seen in " + std::to_string(report.frames_kept) + " of " +
@@ -243,8 +297,10 @@ ExtractionResult extract_hand_track(recording::FrameSource& input, hands::HandLa
   const HandTrack raw = track;
   if (const int k = o.filter_window.value_or(default_track_filter_window(frame_period(track))); k > 1)
     track = smooth_track(track, k);
-  report.jitter_raw_mm = jitter_mm(raw, raw);
-  report.jitter_filtered_mm = jitter_mm(track, raw);
+  report.jitter_raw_mm = wrist_jitter_mm(raw, raw);
+  report.jitter_filtered_mm = wrist_jitter_mm(track, raw);
+  report.turn_raw_deg = turn_stats(raw);
+  report.turn_filtered_deg = turn_stats(track);
   report.duration = track.samples.back().t - track.samples.front().t;
   return {std::move(track), report, raw};
 }

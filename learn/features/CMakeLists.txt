@@ -5,12 +5,14 @@ add_library(mimic_features
   depth_lookup.cpp
   hand_features.cpp
   hand_fit.cpp
+  palm_fit.cpp
   grasp_schedule.cpp
   track_plausibility.cpp
   gap_filling.cpp
   mean_filter.cpp
   demonstration_from.cpp
   learn_from.cpp
+  track_jitter.cpp
   track_plot.cpp)
 mimic_export_headers(mimic_features learn/features)
 target_link_libraries(mimic_features PUBLIC mimic_core mimic_dmp)
