@@ -9,6 +9,7 @@
 
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "core/rotation.hpp"
 
 namespace mimic {
 namespace {
@@ -86,7 +87,10 @@ Demonstration read_demonstration_csv(std::istream& in) {
     if (!demo.t.empty() && !(v[T] > demo.t.back()))
       throw InputError(at_line(line_no), "time " + std::string(fields[static_cast<std::size_t>(index[T])]) +
                                              " does not increase");
-    Quat q = Quat::Identity();
+    // Without orientation columns the gripper is held as a flat hand's (q_d = q_y(pi/2)): pointing
+    // down, the Panda's ready pose (robot/tool_frame.hpp). The identity would point it along +x, a
+    // pose no joint path keeps within the Panda's ranges over much of the table (docs/cli.md).
+    Quat q = gripper_from_hand(Quat::Identity());
     if (index[QW] >= 0) {
       q = Quat(v[QW], v[QX], v[QY], v[QZ]);
       if (std::abs(q.norm() - 1) > 1e-2)

@@ -370,7 +370,10 @@ paths:
         "200":
           description: The robot.
           content:
-            application/json: {schema: {$ref: "robot.schema.json"}}
+            application/json:
+              schema: {$ref: "robot.schema.json"}
+              example: {"cartesian": {"rotation": {"acceleration": 25.0, "jerk": 12500.0, "velocity": 2.5}, "translation": {"acceleration": 13.0, "jerk": 6500.0, "velocity": 1.7}}, "control_period": 0.001, "joint_names": ["panda_joint1", "panda_joint2", "panda_joint3", "panda_joint4", "panda_joint5", "panda_joint6", "panda_joint7"], "joints": {"acceleration": [15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0], "jerk": [7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0], "lower": [-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973], "torque": [87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0], "torque_rate": [1000.0, 1000.0, 1000.0, 1000.0, 1000.0, 1000.0, 1000.0], "upper": [2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973], "velocity": [2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61]}, "kind": "robot", "name": "panda", "planning": {"joint_position_margin": 0.05, "limit_fraction": 0.98}, "schema_version": 1}
+        "401": {$ref: "#/components/responses/Error"}
   /v1/version:
     get:
       operationId: getBuildVersion

@@ -376,8 +376,8 @@ void add_trajectory_routes(Router& router, App& app) {
       plan::append_limits_members(members, served_robot(), planned);
       write_trajectory_json(planned.limited.trajectory, one, precision, members);
       one.pop_back();  // the newline
-      if (i == 0 && traj.size() > 0)  // the reply's size from its first trajectory's: one allocation, not doublings
-        out.reserve(static_cast<std::size_t>(static_cast<double>(one.size()) / static_cast<double>(traj.size()) * samples * 1.02) + 4096);
+      if (i == 0 && planned.limited.trajectory.size() > 0)  // the reply's size from its first trajectory's: one allocation, not doublings
+        out.reserve(static_cast<std::size_t>(static_cast<double>(one.size()) / static_cast<double>(planned.limited.trajectory.size()) * samples * 1.02) + 4096);
       if (i) out += ',';
       out += one;
     }

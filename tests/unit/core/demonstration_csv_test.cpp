@@ -29,6 +29,15 @@ TEST(TrajectoryCsv, LayoutsByColumnCount) {
   EXPECT_EQ(d.grip[0], 1);
 }
 
+TEST(TrajectoryCsv, WithoutAQuaternionTheGripperPointsDown) {
+  // A flat hand's gripper: its approach (x) straight down, its fingers' closing line (y) along y.
+  const Demonstration d = demonstration_from_csv("t,x,y,z\n0,0.4,0,0.2\n1,0.5,0,0.2\n");
+  for (const Quat& q : d.orientation) {
+    EXPECT_TRUE((q * Vec3::UnitX()).isApprox(-Vec3::UnitZ(), 1e-12));
+    EXPECT_TRUE((q * Vec3::UnitY()).isApprox(Vec3::UnitY(), 1e-12));
+  }
+}
+
 TEST(TrajectoryCsv, HeaderCommentsBlankLinesAndCrlf) {
   const Demonstration d = demonstration_from_csv(
       "# recorded by hand\r\ngrip, t, x, y, z\r\n\r\n1, 0.0, 0.1, 0.2, 0.3\r\n0, 0.1, 0.1, 0.2, 0.4\r\n");
