@@ -16,6 +16,9 @@ struct Table {
   const char* columns;
   std::tuple<Field Row::*...> fields;
 };
+// Spelled out: clang before 17 deduces no aggregate's arguments (P1816), GCC does.
+template <class Row, class... Field>
+Table(const char*, std::tuple<Field Row::*...>) -> Table<Row, Field...>;
 
 constexpr std::size_t count_columns(std::string_view list) {
   std::size_t n = 1;
