@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 #include <Eigen/Dense>
 
@@ -166,6 +168,53 @@ struct Components {
   double pixel_sq = 0, pixel_redundancy = 0, depth_sq = 0, depth_redundancy = 0, view_sq = 0, view_redundancy = 0;
 };
 
+// The Cauchy loss of the residuals, grouped as cauchy_weights() weighs them: what the fit minimizes.
+double robust_cost(const Residuals& e, double c2) {
+  double cost = 0;
+  for (int k = 0; k < kPalm; ++k) {
+    cost += c2 * std::log1p(e.segment<2>(2 * k).squaredNorm() / c2);
+    cost += c2 * std::log1p(e[2 * kPalm + k] * e[2 * kPalm + k] / c2);
+  }
+  cost += c2 * std::log1p(e.segment<3>(3 * kPalm).squaredNorm() / c2);
+  return cost + e[kResiduals - 1] * e[kResiduals - 1];
+}
+
+// The rotation whose palm normal is `rotation`'s reflected about the line of sight to the palm
+// (the other pose a planar palm's image admits), turned there by the least rotation.
+Mat3 mirrored_tilt(const Mat3& rotation, const PalmPoints& shape, const Vec3& centre) {
+  Eigen::Matrix<double, 3, kPalm> m;
+  for (int k = 0; k < kPalm; ++k) m.col(k) = shape[k];
+  const Eigen::JacobiSVD<Eigen::Matrix<double, 3, kPalm>> svd(m, Eigen::ComputeFullU);
+  const Vec3 n = rotation * svd.matrixU().col(2), v = centre.normalized();
+  const Vec3 reflected = 2 * n.dot(v) * v - n;
+  return Quat::FromTwoVectors(n, reflected).toRotationMatrix() * rotation;
+}
+
+// Iteratively reweighted Gauss-Newton from `start`; the pose and its robust cost.
+std::optional<std::pair<PalmPose, double>> gauss_newton(const Evidence& ev, const Mat3& start, const PalmFitOptions& o,
+                                                        double c2) {
+  PalmPose pose;
+  pose.rotation = start;
+  pose.centre = ev.obs.centre;
+  pose.scale = ev.obs.scale;
+  Residuals e, w;
+  Jacobian j;
+  for (int it = 0; it < o.iterations; ++it) {
+    linearize(ev, pose.rotation, pose.centre, pose.scale, e, j);
+    w = cauchy_weights(e, c2);
+    const Eigen::Matrix<double, kParams, kParams> a = j.transpose() * w.asDiagonal() * j;
+    const Params step = a.ldlt().solve(-(j.transpose() * w.cwiseProduct(e)));
+    if (!step.allFinite()) return std::nullopt;
+    pose.centre += step.head<3>();
+    pose.scale *= std::exp(std::clamp(step[3], -0.5, 0.5));
+    pose.rotation = pose.rotation * exp_so3(step.tail<3>());
+    if (!(pose.centre.z() > 0)) return std::nullopt;
+    if (step.norm() < 1e-10) break;
+  }
+  linearize(ev, pose.rotation, pose.centre, pose.scale, e, j);
+  return std::pair{pose, robust_cost(e, c2)};
+}
+
 std::optional<PalmPose> fit_palm_detail(const PalmObservation& obs, const PalmPoints& shape, const CameraModel& camera,
                                         const PalmNoise& noise, const PalmFitOptions& o, Components* components) {
   if (!(obs.centre.z() > 0) || !(obs.scale > 0)) return std::nullopt;
@@ -185,24 +234,17 @@ std::optional<PalmPose> fit_palm_detail(const PalmObservation& obs, const PalmPo
   const double c2 = o.robust_sigmas * o.robust_sigmas;
   Residuals e, w;
   Jacobian j;
-  // Gauss-Newton from MediaPipe's view (one it mirrored is pulled back by the image and the depth,
-  // its own term bounded by the Cauchy loss).
+  // Gauss-Newton from MediaPipe's view and from that view's mirror image, the palm tilted the other
+  // way about the line of sight: a near-planar palm seen in an image has two poses that fit it
+  // almost equally (the planar pose ambiguity), and a single start ends in whichever basin it began
+  // in. The lower robust cost wins: the depth and the image decide, not the start.
   PalmPose pose;
-  pose.rotation = ev.prior;
-  pose.centre = obs.centre;
-  pose.scale = obs.scale;
-  for (int it = 0; it < o.iterations; ++it) {
-    linearize(ev, pose.rotation, pose.centre, pose.scale, e, j);
-    w = cauchy_weights(e, c2);
-    const Eigen::Matrix<double, kParams, kParams> a = j.transpose() * w.asDiagonal() * j;
-    const Params step = a.ldlt().solve(-(j.transpose() * w.cwiseProduct(e)));
-    if (!step.allFinite()) return std::nullopt;
-    pose.centre += step.head<3>();
-    pose.scale *= std::exp(std::clamp(step[3], -0.5, 0.5));
-    pose.rotation = pose.rotation * exp_so3(step.tail<3>());
-    if (!(pose.centre.z() > 0)) return std::nullopt;
-    if (step.norm() < 1e-10) break;
+  double best = std::numeric_limits<double>::infinity();
+  for (const Mat3& start : {ev.prior, mirrored_tilt(ev.prior, shape, obs.centre)}) {
+    const auto fitted = gauss_newton(ev, start, o, c2);
+    if (fitted && fitted->second < best) best = fitted->second, pose = fitted->first;
   }
+  if (!std::isfinite(best)) return std::nullopt;
   // Re-orthonormalize what the steps accumulated.
   pose.rotation = Quat(pose.rotation).normalized().toRotationMatrix();
   if (components) {

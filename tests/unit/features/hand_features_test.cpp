@@ -155,7 +155,9 @@ Landmarks3D flexed_hand(double phi, double scale = 1) {
 }  // namespace
 
 TEST(HandFeatures, HandOpeningReadsTheFingersMeanJointFlexion) {
-  EXPECT_NEAR(hand_opening(flexed_hand(0)), 1, 1e-9);  // straight
+  // Straight: a finger's reach is flat in its flexion there (L - c phi^2), so a rounding of the
+  // lengths (1e-16) moves the flexion found by sqrt of it, ~1e-8: the tolerance is that, not 1e-9.
+  EXPECT_NEAR(hand_opening(flexed_hand(0)), 1, 1e-7);
   for (double deg : {10.0, 30.0, 45.0, 70.0}) {
     const double phi = deg * kPi / 180;
     EXPECT_NEAR(hand_opening(flexed_hand(phi)), 1 - deg / 90, 1e-9) << deg;  // linear in the joint angles
