@@ -37,6 +37,7 @@ PlanOutcome outcome_of(const PlannedTrajectory& planned) {
   o.planned.limited.scale = planned.limited.scale;
   o.planned.limited.eased = planned.limited.eased;
   o.planned.limited.start_q = planned.limited.start_q;
+  o.planned.limited.turned_about_approach = planned.limited.turned_about_approach;
   o.planned.requested_duration = planned.requested_duration;
   o.planned.limits_applied = planned.limits_applied;
   return o;
@@ -52,6 +53,7 @@ PlannedTrajectory replan(const SkillModel& model, const RolloutRequest& request,
   const double factor = out.limited.scale.factor;
   rollout_into(model, factor == 1 ? request : time_scaled(request, factor, model.skill().tau), out.limited.trajectory);
   if (out.limits_applied) robot::ease_ends(out.limited.trajectory, check_options(request, options).ease);
+  if (out.limited.turned_about_approach) robot::turn_about_approach(out.limited.trajectory);
   return out;
 }
 

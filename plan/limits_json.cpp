@@ -55,7 +55,8 @@ void append_limits_members(std::string& out, const robot::Robot& robot, const Pl
       if (i) out += ',';
       number(out, l.start_q[i]);
     }
-    out += ']';
+    out += "],\"turned_about_approach\":";
+    out += l.turned_about_approach ? "true" : "false";
   }
   out += ",\"peaks\":{";
   bool first = true;

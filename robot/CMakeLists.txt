@@ -17,6 +17,7 @@ add_library(mimic_robot
   arm_model.cpp
   inverse_kinematics.cpp
   path_ik.cpp
+  grasp_symmetry.cpp
   ease.cpp
   limit_check.cpp
   limited_trajectory.cpp)

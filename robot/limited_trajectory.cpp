@@ -19,15 +19,17 @@ struct Checked {
 };
 
 // The joint path (with the arm's start) and the rates of `t`; throws LimitError when a pose is
-// out of reach.
-Checked check(const Robot& robot, const Trajectory& t, const LimitOptions& o, JointVector& start_q) {
+// out of reach. `known`: its start, already found (the gripper symmetry's choice).
+Checked check(const Robot& robot, const Trajectory& t, const LimitOptions& o, JointVector& start_q,
+              std::optional<PathStart> known = std::nullopt) {
   Checked c;
   if (!o.joint_check) {
     c.profile.emplace(robot, t, nullptr, o.ease.in, o.ease.out);
     return c;
   }
   const TrajectorySample& first = t.samples.front();
-  auto start = path_start(robot, t, check_stride(t, o.check_spacing), robot.limits.joint_position_margin);
+  auto start = known ? std::move(known)
+                     : path_start(robot, t, check_stride(t, o.check_spacing), robot.limits.joint_position_margin);
   if (!start)
     throw LimitError(LimitError::Kind::unreachable, "start",
                      "the first pose, at t = " + seconds(first.t) + ", is out of the robot's reach", std::nullopt, first.t);
@@ -68,7 +70,18 @@ LimitedTrajectory limit_trajectory(const Robot& robot, const TrajectoryMaker& ma
     out.eased = ease_ends(out.trajectory, options.ease);
   };
   make_eased(1.0);
-  Checked c = check(robot, out.trajectory, options, out.start_q);
+  // The gripper's symmetry, chosen once for the movement (a slower rollout is the same path).
+  std::optional<PathStart> known;
+  if (options.joint_check && options.gripper_symmetry) {
+    auto chosen = symmetric_path_start(robot, out.trajectory, check_stride(out.trajectory, options.check_spacing),
+                                       robot.limits.joint_position_margin);
+    if (chosen) {
+      out.turned_about_approach = chosen->turned;
+      if (chosen->turned) turn_about_approach(out.trajectory);
+      known = std::move(chosen->start);
+    }
+  }
+  Checked c = check(robot, out.trajectory, options, out.start_q, std::move(known));
   out.feasibility = c.profile->at(1.0);
   if (!out.feasibility.within(Limit::joint_position))
     refuse(robot, out.feasibility, Limit::joint_position, ": no timing cures a pose the arm cannot take");
@@ -91,6 +104,7 @@ LimitedTrajectory limit_trajectory(const Robot& robot, const TrajectoryMaker& ma
       refuse(robot, out.feasibility, *binding, remedy);
     }
     make_eased(factor);
+    if (out.turned_about_approach) turn_about_approach(out.trajectory);
     // The slower trajectory checked as it is served (its samples fall elsewhere on the path).
     Checked slower = check(robot, out.trajectory, options, out.start_q);
     out.feasibility = slower.profile->at(1.0);

@@ -13,6 +13,7 @@
 
 #include "core/error.hpp"
 #include "robot/ease.hpp"
+#include "robot/grasp_symmetry.hpp"
 #include "robot/limit_check.hpp"
 
 namespace mimic::robot {
@@ -26,6 +27,9 @@ struct LimitOptions {
   // acceleration under-read by up to a fifth on a 10 ms grid of a 1 kHz trajectory).
   double check_spacing = 0;
   double max_factor = 100;     // a path that needs more is refused (a near-singular path)
+  // A parallel-jaw gripper's symmetry: the orientation turned by pi about the approach may be
+  // served where the made one leaves a joint's range (robot/grasp_symmetry.hpp).
+  bool gripper_symmetry = true;
   // The ends: eased from and to rest (robot/ease.hpp) where the trajectory starts at rest and is
   // a whole movement (ease.in / ease.out false: a moving start, a segment of a movement), and
   // the steps from and to rest counted against the limits likewise.
@@ -38,6 +42,9 @@ struct LimitedTrajectory {
   TimeScale scale;          // how much slower than asked it was made (1: as asked)
   Eased eased;              // s the eased ends added
   JointVector start_q = JointVector::Zero();  // where the arm starts (the joint path's first sample)
+  // The orientation served is the made one turned by pi about the approach (robot/grasp_symmetry.hpp):
+  // the made one leaves a joint's range, the turned one fits better. The same for every sample.
+  bool turned_about_approach = false;
 };
 
 // Refused: a limit the trajectory would break (and time scaling cannot or may not cure), or a
