@@ -196,5 +196,36 @@ TEST(PlanProperty, EveryTrajectoryServedIsWithinEveryLimitAt1kHzContinuousAndNev
   EXPECT_GE(scaled, cases / 4);  // the fast half must mostly need slowing: the scaling is exercised
 }
 
+TEST(PlanProperty, AServedTurnAboutTheApproachIsReplayedByThePlansMemo) {
+  // A demonstration whose hand turns past joint 7's reach (yaw -1.2 to -2.6 rad about pointing
+  // down): served turned by pi about the approach (robot/grasp_symmetry.hpp), within every limit;
+  // the server's memo (outcome_of, replan) makes the same trajectory again, turn included, from
+  // one rollout.
+  Demonstration d;
+  for (int i = 0; i <= 40; ++i) {
+    const double t = 0.1 * i, s = t / 4.0, mj = s * s * s * (10 - 15 * s + 6 * s * s);
+    d.t.push_back(t);
+    d.position.push_back(Vec3(0.45, 0.0, 0.3) + mj * Vec3(0.05, 0.1, -0.05));
+    d.orientation.push_back(gripper_from_hand(quat_from_euler({-1.2 - 1.4 * mj, 0, 0})));
+    d.grip.push_back(s > 0.3 && s < 0.7 ? 1 : 0);
+  }
+  const SkillModel model(learn_skill(d, LearnParams{}));
+  RolloutRequest r;
+  r.dt = 0.001;
+  const PlannedTrajectory p = plan_trajectory(model, r, panda(), PlanOptions{});
+  EXPECT_TRUE(p.limited.turned_about_approach);
+  EXPECT_TRUE(p.limited.feasibility.within_limits());
+  const Worst w = reference_check(p.limited.trajectory, p.limited.start_q);
+  EXPECT_LE(w.ratio, 1.0) << w.what << " at t = " << w.t;
+  const PlannedTrajectory again = replan(model, r, PlanOptions{}, outcome_of(p));
+  EXPECT_TRUE(again.limited.turned_about_approach);
+  ASSERT_EQ(again.limited.trajectory.samples.size(), p.limited.trajectory.samples.size());
+  for (std::size_t k = 0; k < p.limited.trajectory.samples.size(); ++k) {
+    const TrajectorySample &a = p.limited.trajectory.samples[k], &b = again.limited.trajectory.samples[k];
+    EXPECT_LT(a.orientation.angularDistance(b.orientation), 1e-12) << k;
+    EXPECT_LT((a.position - b.position).norm(), 1e-12) << k;
+  }
+}
+
 }  // namespace
 }  // namespace mimic::plan

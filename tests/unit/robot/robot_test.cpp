@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "robot/grasp_symmetry.hpp"
 #include "robot/limited_trajectory.hpp"
 #include "robot/path_ik.hpp"
 #include "robot/robot.hpp"
@@ -221,6 +222,79 @@ TEST(LimitedTrajectory, AJointPastItsRangeIsRefusedWhateverTheTiming) {
     EXPECT_EQ(*e.limit(), Limit::joint_position);
     EXPECT_NE(std::string(e.what()).find("panda_joint"), std::string::npos) << e.what();
   }
+}
+
+TEST(GraspSymmetry, TurnsTheToolByPiAboutItsApproachAndNothingElse) {
+  const Trajectory made = move({0.4, -0.3, 0.3}, {0.5, 0.25, 0.25}, 1.2, 1.0, 0.01);
+  Trajectory turned = made;
+  turn_about_approach(turned);
+  for (std::size_t k = 0; k < made.samples.size(); ++k) {
+    const TrajectorySample &a = made.samples[k], &b = turned.samples[k];
+    const Eigen::Matrix3d ra = tcp_from_gripper(a.orientation).toRotationMatrix(), rb = tcp_from_gripper(b.orientation).toRotationMatrix();
+    EXPECT_LT((rb.col(2) - ra.col(2)).norm(), 1e-12) << k;  // the same approach
+    EXPECT_LT((rb.col(0) + ra.col(0)).norm(), 1e-12) << k;  // the fingers' axis reversed
+    EXPECT_LT((rb.col(1) + ra.col(1)).norm(), 1e-12) << k;
+    EXPECT_EQ(a.position, b.position);
+    EXPECT_EQ(a.angular_velocity, b.angular_velocity);
+    EXPECT_EQ(a.gripper, b.gripper);
+  }
+  // Twice is the identity (the same rotation).
+  turn_about_approach(turned);
+  for (std::size_t k = 0; k < made.samples.size(); ++k)
+    EXPECT_LT(turned.samples[k].orientation.angularDistance(made.samples[k].orientation), 1e-12) << k;
+}
+
+TEST(LimitedTrajectory, AWristPastJoint7sRangeIsServedTurnedByPiAboutTheApproach) {
+  // The tool pointing down and turning from yaw -1.2 to -2.6 about the vertical: joint 7 would
+  // pass its range (it turns against the yaw from the ready pose's 0.785 rad), whichever start
+  // the path tries; the same grasp turned by pi (yaw 1.9 to 0.5) fits.
+  const auto made = [](double factor, Trajectory& out) {
+    out = move({0.45, 0.0, 0.3}, {0.5, 0.1, 0.25}, -1.4, 2.0, 0.01, factor);
+    for (TrajectorySample& s : out.samples) s.orientation = gripper_from_tcp(Quat(Eigen::AngleAxisd(-1.2, Vec3::UnitZ())) * tcp_from_gripper(s.orientation));
+  };
+  LimitOptions direct;
+  direct.gripper_symmetry = false;
+  try {
+    limit_trajectory(panda(), made, direct);
+    FAIL() << "the demonstrated orientation fits: the test no longer tests the symmetry";
+  } catch (const LimitError& e) {
+    ASSERT_TRUE(e.limit()) << e.what();
+    EXPECT_EQ(*e.limit(), Limit::joint_position);
+    EXPECT_NE(std::string(e.what()).find("panda_joint7"), std::string::npos) << e.what();
+  }
+  const LimitedTrajectory l = limit_trajectory(panda(), made);
+  EXPECT_TRUE(l.turned_about_approach);
+  EXPECT_TRUE(l.feasibility.within_limits());
+  EXPECT_GE(l.feasibility[Limit::joint_position].margin, panda().limits.joint_position_margin);
+  // What is served is what the robot does: every sample turned (one choice, no flip mid-way),
+  // and the arm's start puts the tool on the served first pose.
+  Trajectory expected;
+  made(l.scale.factor, expected);
+  ease_ends(expected, {});
+  ASSERT_EQ(expected.samples.size(), l.trajectory.samples.size());
+  for (std::size_t k = 0; k < expected.samples.size(); ++k) {
+    EXPECT_LT(l.trajectory.samples[k].orientation.angularDistance(turned_about_approach(expected.samples[k].orientation)), 1e-9) << k;
+    EXPECT_LT((l.trajectory.samples[k].position - expected.samples[k].position).norm(), 1e-12) << k;
+  }
+  ArmData d;
+  const Eigen::Isometry3d& x = forward_kinematics(panda().model, d, l.start_q);
+  EXPECT_LT(Quat(x.linear()).angularDistance(tcp_from_gripper(l.trajectory.samples.front().orientation)), 1e-4);
+  EXPECT_LT((x.translation() - l.trajectory.samples.front().position).norm(), 1e-5);
+  // The served trajectory as it is keeps the margin (a checker finds the same path).
+  const Assessment a = assess_trajectory(panda(), l.trajectory);
+  EXPECT_FALSE(a.unreachable_at);
+  EXPECT_TRUE(a.feasibility.within(Limit::joint_position));
+}
+
+TEST(LimitedTrajectory, AnOrientationWithinTheRangesIsServedAsMade) {
+  const auto gentle = [](double factor, Trajectory& out) { out = move({0.4, -0.3, 0.3}, {0.5, 0.25, 0.25}, 0.5, 3.0, 0.01, factor); };
+  const LimitedTrajectory g = limit_trajectory(panda(), gentle);
+  EXPECT_FALSE(g.turned_about_approach);
+  Trajectory made;
+  gentle(1, made);
+  ease_ends(made, {});
+  for (std::size_t k = 0; k < made.samples.size(); ++k)
+    EXPECT_LT(g.trajectory.samples[k].orientation.angularDistance(made.samples[k].orientation), 1e-12) << k;
 }
 
 TEST(LimitedTrajectory, OutOfReachNamesTheFirstUnreachableTime) {
