@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/error.hpp"
@@ -64,6 +65,23 @@ ExecutionReport execute(const Trajectory& trajectory, const std::optional<Scene>
       closed = std::min(kFingerOpen, std::abs(local.dot(o.half_extents.cwiseProduct(local.cwiseSign()))));
   }
   sim.set_finger_position(first.gripper_closed ? closed : kFingerOpen);
+  // The run starts with the arm at rest on its start (a robot is brought there first). An
+  // obstacle the arm would start inside is a scene the robot cannot be in: the contact's first
+  // impulse would fling the arm past its speed limits at once, a reflex before the trajectory
+  // begins that says nothing of the trajectory. Refused, naming the object.
+  if (scene) {
+    for (std::size_t i = 0; i < scene->objects.size(); ++i) {
+      const SceneObject& o = scene->objects[i];
+      if (!o.obstacle) continue;
+      const double d = sim.distance_to_object(static_cast<int>(i));
+      if (d < 0) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "the arm at the trajectory's start is %.1f mm inside the %s: move the object or the start",
+                      -d * 1e3, o.name.c_str());
+        throw InputError("scene", buf);
+      }
+    }
+  }
 
   ArmData data;
   ImpedanceController controller(model, options.control);

@@ -366,8 +366,20 @@ void PandaSim::step() {
 }
 
 double PandaSim::distance_to_obstacles() const {
-  const World& w = *w_;
   double best = std::numeric_limits<double>::infinity();
+  for (std::size_t o = 0; o < w_->objects.size(); ++o)
+    if (w_->obstacle[o]) best = std::min(best, distance_below(static_cast<int>(o), best));
+  return best;
+}
+
+double PandaSim::distance_to_object(int id) const {
+  return distance_below(id, std::numeric_limits<double>::infinity());
+}
+
+// The robot's distance to object `id`, where it is below `bound` (else at least bound).
+double PandaSim::distance_below(int id, double bound) const {
+  const World& w = *w_;
+  double best = bound;
   const auto aabb_gap = [](const btVector3& a0, const btVector3& a1, const btVector3& b0, const btVector3& b1) {
     double g2 = 0;
     for (int i = 0; i < 3; ++i) {
@@ -376,23 +388,21 @@ double PandaSim::distance_to_obstacles() const {
     }
     return std::sqrt(g2);
   };
-  for (std::size_t o = 0; o < w.objects.size(); ++o) {
-    if (!w.obstacle[o]) continue;
-    const btRigidBody& obj = *w.objects[o];
-    const auto* shape = static_cast<const btConvexShape*>(obj.getCollisionShape());
-    btVector3 o0, o1;
-    shape->getAabb(obj.getWorldTransform(), o0, o1);
-    for (const auto& piece : w.robot_pieces) {
-      const btTransform a = piece.object->getWorldTransform() * piece.local;
-      btVector3 p0, p1;
-      piece.shape->getAabb(a, p0, p1);
-      if (aabb_gap(p0, p1, o0, o1) >= best) continue;  // cannot be closer than what we have
-      btGjkEpaSolver2::sResults result;
-      // Signed (negative: penetration) between the shapes' cores; their margins (a capsule's
-      // radius, a box's rounding) lie outside the cores.
-      if (btGjkEpaSolver2::SignedDistance(piece.shape, a, shape, obj.getWorldTransform(), btVector3(1, 0, 0), result))
-        best = std::min(best, static_cast<double>(result.distance - piece.shape->getMargin() - shape->getMargin()));
-    }
+  const std::size_t o = static_cast<std::size_t>(id);
+  const btRigidBody& obj = *w.objects[o];
+  const auto* shape = static_cast<const btConvexShape*>(obj.getCollisionShape());
+  btVector3 o0, o1;
+  shape->getAabb(obj.getWorldTransform(), o0, o1);
+  for (const auto& piece : w.robot_pieces) {
+    const btTransform a = piece.object->getWorldTransform() * piece.local;
+    btVector3 p0, p1;
+    piece.shape->getAabb(a, p0, p1);
+    if (aabb_gap(p0, p1, o0, o1) >= best) continue;  // cannot be closer than what we have
+    btGjkEpaSolver2::sResults result;
+    // Signed (negative: penetration) between the shapes' cores; their margins (a capsule's
+    // radius, a box's rounding) lie outside the cores.
+    if (btGjkEpaSolver2::SignedDistance(piece.shape, a, shape, obj.getWorldTransform(), btVector3(1, 0, 0), result))
+      best = std::min(best, static_cast<double>(result.distance - piece.shape->getMargin() - shape->getMargin()));
   }
   return best;
 }

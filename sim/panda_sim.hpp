@@ -66,8 +66,11 @@ class PandaSim {
   // Smallest distance between the robot's collision shapes and any obstacle object, m
   // (negative when penetrating); +inf without obstacles.
   double distance_to_obstacles() const;
+  // The same for one object (obstacle or not).
+  double distance_to_object(int id) const;
 
  private:
+  double distance_below(int id, double bound) const;
   struct World;
   std::unique_ptr<World> w_;
   SimOptions options_;

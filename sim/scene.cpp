@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
@@ -82,6 +83,18 @@ Scene paper_scene(const Trajectory& trajectory) {
   for (std::size_t i = close; !held_from_start && i-- > 0 && s[i].t >= s[close].t - 1.0;)
     grasp.z() = std::min(grasp.z(), s[i].position.z());
   const Eigen::Matrix3d tcp = tcp_from_gripper(s[close].orientation).toRotationMatrix();
+  // The sponge lies on a stand (or the table) beneath it: a gripper whose approach (the TCP's z)
+  // points up at the close comes from below, its hand under the sponge, where the stand is. No
+  // placement of this scene lets the arm through: refused, rather than a run stopped by a reflex
+  // when the arm meets the stand.
+  if (tcp(2, 2) > 0) {
+    char buf[220];
+    std::snprintf(buf, sizeof buf,
+                  "the gripper approaches the sponge from below where it closes (t = %.3f s: its approach points up, z %.2f): "
+                  "the paper scene's sponge lies on a stand and is picked from above",
+                  s[close].t, tcp(2, 2));
+    throw InputError("trajectory", buf);
+  }
   const double sponge_yaw = std::atan2(tcp(1, 0), tcp(0, 0));
   const Eigen::Vector3d sponge_size(0.09, 0.06, 0.04);
   constexpr double fingertip_below_tcp = 0.0097;  // pad bottom, z_hand 0.1131 vs TCP 0.1034

@@ -1,11 +1,13 @@
 // The simulator stops like the robot (sim/reflexes.hpp): each reflex by its own signal, a run
 // that breaks a limit stopped with the reflex's name and time instead of clipped and run on, one
-// within the limits run to its end; and a task that ends holding its object.
+// within the limits run to its end, none before it starts (an arm placed inside an obstacle is
+// refused); and a task that ends holding its object, never one grasped from under its stand.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
+#include "core/error.hpp"
 #include "robot/tool_frame.hpp"
 #include "sim/execution.hpp"
 #include "sim/reflexes.hpp"
@@ -135,6 +137,53 @@ TEST(Scene, ATrajectoryThatEndsHoldingSucceedsWithTheSpongeHeldAtTheGoal) {
   EXPECT_FALSE(r.reflex) << r.reflex->name << " " << r.reflex->detail;
   EXPECT_TRUE(r.has_task && r.held_task);
   EXPECT_TRUE(r.success) << r.payload_final.transpose();
+}
+
+TEST(Reflexes, NoneBeforeTheStartAnArmPlacedInsideAnObstacleIsRefusedNamingIt) {
+  // A block where the hand starts: the contact would fling the arm past its joint speeds at the
+  // first tick. Refused before the run, naming the object; the same block clear of the arm runs.
+  const Trajectory calm = move({0.45, -0.3, 0.3}, {0.45, 0.0, 0.3}, 1.5);
+  Scene scene;
+  SceneObject block;
+  block.name = "block";
+  block.pose.translation() = Eigen::Vector3d(0.45, -0.3, 0.36);
+  block.half_extents = Eigen::Vector3d(0.05, 0.05, 0.05);
+  scene.objects.push_back(block);
+  ExecutionOptions o;
+  o.hold = 0.2;
+  try {
+    execute(calm, scene, o);
+    FAIL() << "ran with the hand inside the block";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "scene");
+    EXPECT_NE(std::string(e.what()).find("inside the block"), std::string::npos) << e.what();
+  }
+  scene.objects.front().pose.translation() = Eigen::Vector3d(0.45, 0.4, 0.05);
+  const ExecutionReport r = execute(calm, scene, o);
+  EXPECT_FALSE(r.reflex) << r.reflex->name << " " << r.reflex->detail;
+  EXPECT_GT(r.min_obstacle_distance, 0);
+}
+
+TEST(Scene, AGraspFromBelowIsRefusedByThePaperScene) {
+  // The TCP's approach pointing up where the gripper closes: its hand is under the sponge, where
+  // the sponge's stand is. The scene says so instead of a run that meets the stand.
+  Trajectory t = move({0.45, -0.25, 0.20}, {0.45, 0.20, 0.30}, 2.0);
+  const Eigen::Quaterniond up = robot::gripper_from_tcp(Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY())));
+  for (std::size_t i = 0; i < t.samples.size(); ++i) {
+    t.samples[i].orientation = up;
+    t.samples[i].gripper = i > 500 ? 1 : 0;
+  }
+  try {
+    paper_scene(t);
+    FAIL() << "a scene for a grasp from below";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "trajectory");
+    EXPECT_NE(std::string(e.what()).find("from below"), std::string::npos) << e.what();
+  }
+  // Pointing down, the same trajectory gets its scene.
+  const Eigen::Quaterniond down = robot::gripper_from_tcp(Eigen::Quaterniond(Eigen::AngleAxisd(pi - 0.3, Eigen::Vector3d::UnitX())));
+  for (auto& s : t.samples) s.orientation = down;
+  EXPECT_NO_THROW(paper_scene(t));
 }
 
 }  // namespace
