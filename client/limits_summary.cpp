@@ -44,6 +44,7 @@ std::string limits_summary(const nlohmann::json& d) {
                   p.contains("joint") ? p["joint"].get<std::string>().c_str() : "?");
     out += buf;
   }
+  if (f.value("turned_about_approach", false)) out += "; the tool turned by pi about its approach (the same grasp; the skill's own leaves a joint's range)";
   return out;
 }
 
