@@ -16,6 +16,9 @@ using namespace mimic::robot;  // the model, the description, the inverse kinema
 
 namespace {
 constexpr double kFingerOpen = 0.04;  // m per finger
+// m: within this of an obstacle the arm is in contact (Bullet's contact breaking threshold is
+// larger; a millimetre is inside any gap the run's log shows between contacts).
+constexpr double kTouching = 0.001;
 }  // namespace
 
 ExecutionReport execute(const Trajectory& trajectory, const std::optional<Scene>& scene, const ExecutionOptions& options,
@@ -107,6 +110,14 @@ ExecutionReport execute(const Trajectory& trajectory, const std::optional<Scene>
     const ControlStatus& status = controller.status();
     if (options.reflexes) {
       if (auto r = reflexes.check(t - t0, q, qd, status.twist, point.target, tau, dt)) {
+        // A reflex where the arm meets an object (an obstacle, or the payload it does not hold):
+        // the contact is its cause, and the report says so.
+        for (std::size_t i = 0; scene && i < scene->objects.size(); ++i) {
+          const SceneObject& o = scene->objects[i];
+          const bool held = o.name == scene->payload && point.gripper_closed;
+          if ((o.obstacle || (o.mass > 0 && !held)) && sim.distance_to_object(static_cast<int>(i)) <= kTouching)
+            r->detail += "; the arm touching the " + o.name;
+        }
         report.reflex = std::move(r);
         break;  // the robot stops here: no torque applied, no more ticks
       }

@@ -164,6 +164,24 @@ TEST(Reflexes, NoneBeforeTheStartAnArmPlacedInsideAnObstacleIsRefusedNamingIt) {
   EXPECT_GT(r.min_obstacle_distance, 0);
 }
 
+TEST(Reflexes, AReflexWhereTheArmMeetsAnObstacleNamesIt) {
+  // A post in the hand's way: the run stops where the contact trips a reflex, and says which
+  // object the arm touches.
+  const Trajectory calm = move({0.45, -0.3, 0.3}, {0.45, 0.3, 0.3}, 1.5);
+  Scene scene;
+  SceneObject post;
+  post.name = "post";
+  post.pose.translation() = Eigen::Vector3d(0.45, 0.0, 0.3);
+  post.half_extents = Eigen::Vector3d(0.03, 0.03, 0.3);
+  scene.objects.push_back(post);
+  ExecutionOptions o;
+  o.hold = 0.2;
+  const ExecutionReport r = execute(calm, scene, o);
+  ASSERT_TRUE(r.reflex);
+  EXPECT_NE(r.reflex->detail.find("the arm touching the post"), std::string::npos) << r.reflex->name << " " << r.reflex->detail;
+  EXPECT_GT(r.reflex->t, 0.3);
+}
+
 TEST(Scene, AGraspFromBelowIsRefusedByThePaperScene) {
   // The TCP's approach pointing up where the gripper closes: its hand is under the sponge, where
   // the sponge's stand is. The scene says so instead of a run that meets the stand.
