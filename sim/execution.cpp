@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/error.hpp"
@@ -15,6 +16,9 @@ using namespace mimic::robot;  // the model, the description, the inverse kinema
 
 namespace {
 constexpr double kFingerOpen = 0.04;  // m per finger
+// m: within this of an obstacle the arm is in contact (Bullet's contact breaking threshold is
+// larger; a millimetre is inside any gap the run's log shows between contacts).
+constexpr double kTouching = 0.001;
 }  // namespace
 
 ExecutionReport execute(const Trajectory& trajectory, const std::optional<Scene>& scene, const ExecutionOptions& options,
@@ -64,6 +68,23 @@ ExecutionReport execute(const Trajectory& trajectory, const std::optional<Scene>
       closed = std::min(kFingerOpen, std::abs(local.dot(o.half_extents.cwiseProduct(local.cwiseSign()))));
   }
   sim.set_finger_position(first.gripper_closed ? closed : kFingerOpen);
+  // The run starts with the arm at rest on its start (a robot is brought there first). An
+  // obstacle the arm would start inside is a scene the robot cannot be in: the contact's first
+  // impulse would fling the arm past its speed limits at once, a reflex before the trajectory
+  // begins that says nothing of the trajectory. Refused, naming the object.
+  if (scene) {
+    for (std::size_t i = 0; i < scene->objects.size(); ++i) {
+      const SceneObject& o = scene->objects[i];
+      if (!o.obstacle) continue;
+      const double d = sim.distance_to_object(static_cast<int>(i));
+      if (d < 0) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "the arm at the trajectory's start is %.1f mm inside the %s: move the object or the start",
+                      -d * 1e3, o.name.c_str());
+        throw InputError("scene", buf);
+      }
+    }
+  }
 
   ArmData data;
   ImpedanceController controller(model, options.control);
@@ -89,6 +110,14 @@ ExecutionReport execute(const Trajectory& trajectory, const std::optional<Scene>
     const ControlStatus& status = controller.status();
     if (options.reflexes) {
       if (auto r = reflexes.check(t - t0, q, qd, status.twist, point.target, tau, dt)) {
+        // A reflex where the arm meets an object (an obstacle, or the payload it does not hold):
+        // the contact is its cause, and the report says so.
+        for (std::size_t i = 0; scene && i < scene->objects.size(); ++i) {
+          const SceneObject& o = scene->objects[i];
+          const bool held = o.name == scene->payload && point.gripper_closed;
+          if ((o.obstacle || (o.mass > 0 && !held)) && sim.distance_to_object(static_cast<int>(i)) <= kTouching)
+            r->detail += "; the arm touching the " + o.name;
+        }
         report.reflex = std::move(r);
         break;  // the robot stops here: no torque applied, no more ticks
       }
