@@ -130,6 +130,7 @@ components:
                 raw: {$ref: "#/components/schemas/TurnStats"}
                 filtered: {$ref: "#/components/schemas/TurnStats"}
             orientation_gaps: {type: integer, description: "Kept frames whose hand would have turned faster than max_hand_angular_speed: their orientation was filled in."}
+            palm_turned: {type: boolean, description: "The palm frame was turned by pi about the hand's forward axis so that the back of the hand faces away from where the fingers bend (a left hand, or one MediaPipe labelled as its mirror image)."}
         error: {$ref: "#/components/schemas/JobError"}
         content_kind: {enum: [demonstration, hand_track, null]}
         created_at: {type: string}

@@ -37,9 +37,10 @@ Database::Compiled& Database::compiled(std::string_view sql) {
     const char* name = sqlite3_bind_parameter_name(stmt, i);
     const int k = name && name[0] == '$' ? std::atoi(name + 1) : 0;
     if (k < 1 || k > n || c.index[static_cast<std::size_t>(k - 1)] != 0) {
+      // The message first: `name` is the statement's, freed with it.
+      std::string message = "prepare: parameters are $1..$" + std::to_string(n) + ", not " + (name ? name : "?") + ": " + key;
       sqlite3_finalize(stmt);
-      throw SqliteError(SQLITE_MISUSE, "prepare: parameters are $1..$" + std::to_string(n) + ", not " +
-                                           (name ? name : "?") + ": " + key);
+      throw SqliteError(SQLITE_MISUSE, message);
     }
     c.index[static_cast<std::size_t>(k - 1)] = i;
   }

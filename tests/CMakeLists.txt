@@ -29,7 +29,7 @@ mimic_test(test_rollout_allocation LINKS mimic_dmp SOURCES unit/dmp/rollout_allo
 mimic_test(test_features LINKS mimic_features SOURCES unit/features/depth_lookup_test.cpp unit/features/hand_features_test.cpp unit/features/mean_filter_test.cpp
   unit/features/gap_filling_test.cpp unit/features/demonstration_test.cpp unit/features/grasp_schedule_test.cpp
   unit/features/hand_fit_test.cpp unit/features/track_plot_test.cpp unit/features/palm_fit_test.cpp
-  unit/features/track_plausibility_test.cpp)
+  unit/features/track_plausibility_test.cpp unit/features/palm_side_test.cpp)
 mimic_test(test_tflite LINKS mimic_tflite mimic_hands SOURCES unit/tflite/tflite_ops_test.cpp
   unit/tflite/tflite_gemm_test.cpp unit/tflite/tflite_models_test.cpp)
 add_library(mimic_testimages support/derived_images.cpp)
@@ -167,9 +167,15 @@ add_test(NAME api.three_instances_postgresql
     ${MIMIC_ROOT}/examples/pick-and-place.csv $<TARGET_FILE:make_test_recording> ${MIMIC_TESTDATA_DIR}/hands)
 set_tests_properties(api.three_instances_postgresql PROPERTIES TIMEOUT 600 ${MIMIC_POSTGRES_TEST_PROPERTIES})
 # Synthesized recordings with exact ground truth: the extraction's accuracy targets.
-# Under a sanitizer (about 10x slower) a short run through every layout stands in for it.
+# Under a sanitizer (about 10x slower) a short run through every layout stands in for it, and the
+# long loops run fewer rounds of the same code (the unsanitized build runs them whole).
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   set(MIMIC_SYNTH_MODE --sanitized)
+  set(MIMIC_REAL_PAIRS --pairs 2)
+  set(MIMIC_KILL9_ROUNDS 15)
+else()
+  set(MIMIC_REAL_PAIRS --pairs 10)
+  set(MIMIC_KILL9_ROUNDS 50)
 endif()
 add_test(NAME recording.synth_accuracy
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recording/synth_test.py $<TARGET_FILE:mimic> ${MIMIC_SYNTH_MODE})
@@ -202,7 +208,7 @@ set_tests_properties(sim.execute_paper_task PROPERTIES TIMEOUT 900)
 # served within every limit at 1 kHz and executed without a reflex, the toy held at the goal; the
 # raw DMP stopped by a reflex (tests/robot/real_skills_test.py).
 add_test(NAME robot.real_skills_within_limits
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/robot/real_skills_test.py $<TARGET_FILE:mimic> ${MIMIC_TESTDATA_DIR}/real)
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/robot/real_skills_test.py $<TARGET_FILE:mimic> ${MIMIC_TESTDATA_DIR}/real ${MIMIC_REAL_PAIRS})
 set_tests_properties(robot.real_skills_within_limits PROPERTIES TIMEOUT 900)
 
 # The paper's experiment end to end (tests/e2e/run.sh, the script the containers run too): curl
@@ -258,7 +264,7 @@ add_test(NAME reliability.limits_and_abuse
 set_tests_properties(reliability.limits_and_abuse PROPERTIES TIMEOUT 300)
 add_test(NAME reliability.kill9_loop
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_crash_safety.py $<TARGET_FILE:mimicd>
-    $<TARGET_FILE:make_test_recording> ${MIMIC_TESTDATA_DIR}/hands)
+    $<TARGET_FILE:make_test_recording> ${MIMIC_TESTDATA_DIR}/hands ${MIMIC_KILL9_ROUNDS})
 set_tests_properties(reliability.kill9_loop PROPERTIES TIMEOUT 1200)
 add_test(NAME reliability.disk_full
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_disk_full.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)

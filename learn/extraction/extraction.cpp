@@ -8,6 +8,7 @@
 #include "learn/features/hand_features.hpp"
 #include "learn/features/mean_filter.hpp"
 #include "learn/features/palm_fit.hpp"
+#include "learn/features/palm_side.hpp"
 #include "learn/recording/read_ahead.hpp"
 #include "learn/features/track_jitter.hpp"
 #include "learn/features/track_plausibility.hpp"
@@ -134,6 +135,7 @@ nlohmann::json QualityReport::to_json() const {
           {"orientation_jitter_deg", {{"raw", {{"median", turn_raw_deg.median}, {"max", turn_raw_deg.max}}},
                                       {"filtered", {{"median", turn_filtered_deg.median}, {"max", turn_filtered_deg.max}}}}},
           {"orientation_gaps", orientation_gaps},
+          {"palm_turned", palm_turned},
           {"palm_fit", {{"pixel_sigma", palm_pixel_sigma}, {"depth_sigma_mm", palm_depth_sigma_mm},
                         {"shape_sigma_mm", palm_shape_sigma_mm}, {"view_sigma_deg", palm_view_sigma_deg}}},
           {"grasp", {{"measure", grasp_measure},
@@ -264,6 +266,9 @@ ExtractionResult extract_hand_track(recording::FrameSource& input, hands::HandLa
     }
     track.samples.push_back(s);
   }
+  // The back of the hand away from where the fingers bend (a left hand, or one MediaPipe read as
+  // its mirror image, has the palm frame's z out of the palm): before any check compares turns.
+  if (o.orientation_feature == OrientationFeature::palm) report.palm_turned = face_back_of_hand_away_from_fingers(track);
   if (report.frames_with_depth == 0) report.landmarks_agreed_min = 0;
   else report.landmarks_agreed_mean = static_cast<double>(agreed_sum) / static_cast<double>(report.frames_with_depth);
 

@@ -52,6 +52,7 @@ struct QualityReport {
   std::size_t rejected_too_fast = 0;
   std::size_t rejected_not_hand_shaped = 0;
   std::size_t orientation_gaps = 0;   // frames kept whose hand turned too fast: orientation filled in
+  bool palm_turned = false;           // the palm frame turned to face the fingers (palm_side.hpp)
   double landmarks_agreed_mean = 0;   // over frames with depth, of 21
   int landmarks_agreed_min = 0;
   std::size_t palm_detector_runs = 0;

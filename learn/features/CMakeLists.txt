@@ -6,6 +6,7 @@ add_library(mimic_features
   hand_features.cpp
   hand_fit.cpp
   palm_fit.cpp
+  palm_side.cpp
   grasp_schedule.cpp
   track_plausibility.cpp
   gap_filling.cpp

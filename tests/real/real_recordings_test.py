@@ -65,6 +65,12 @@ def median(v):
     return v[len(v) // 2] if len(v) % 2 else 0.5 * (v[len(v) // 2 - 1] + v[len(v) // 2])
 
 
+def approach_z(q):
+    """The z of the gripper's x axis (its approach) for the quaternion (w, x, y, z)."""
+    w, x, y, z = q
+    return 2 * (x * z - w * y)
+
+
 def flags(samples):
     return "".join("1" if s.get("grasp") else "0" for s in samples)
 
@@ -106,6 +112,10 @@ with tempfile.TemporaryDirectory() as work:
                 worst[key] = [min(worst[key][0], d), max(worst[key][1], d)]
             shaped &= ti <= 0.20 and s["thumb_index"] <= 0.20 and 0.05 <= i5 <= 0.13 and 0.05 <= p17 <= 0.13
         check(shaped, f"{task}: every kept frame's 3D hand is hand-shaped ({json.dumps(worst)})")
+        # Both grasp the toy from above (the recordings' README): the gripper's approach (its x axis,
+        # the palm's facing) points down in every kept frame, whichever way MediaPipe labelled the hand.
+        down = [approach_z(s["gripper"]) for s in raw["samples"] if s["valid"]]
+        check(max(down) < -0.3, f"{task}: the gripper approaches from above in every kept frame (approach z at most {max(down):.2f} < -0.3)")
         g = flags(raw["samples"])
         print(f"     {task} grasp ({raw['grasp_measure']}): {g} (closes below {raw['grasp_close_below']:.3f}, reopens above {raw['grasp_open_above']:.3f})")
         if task == "task_1":
