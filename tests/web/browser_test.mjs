@@ -329,8 +329,14 @@ async function tests(browser, base, call) {
         const h1 = document.querySelector('#view > section h1');
         return Boolean(h1) && document.title === `${h1.textContent} · Mimic` || document.getElementById('view').textContent.slice(0, 80);
       });
-      await eventually(`${label} ${name}: every image drawn`, () => page.evaluate(() => [...document.images].filter(i => !i.complete).map(i => i.alt)),
-        pending => pending.length === 0);
+      // A lazy image (the filmstrip's) loads once a person scrolls to it: each poll scrolls to the
+      // first one still pending, as they would; then back to the top for the screenshot.
+      await eventually(`${label} ${name}: every image drawn`, () => page.evaluate(() => {
+        const pending = [...document.images].filter(i => !i.complete);
+        pending[0]?.scrollIntoView();
+        return pending.map(i => i.alt);
+      }), pending => pending.length === 0);
+      await page.evaluate(() => window.scrollTo(0, 0));
       await eventually(wide => `${label} ${name}: fits the window (${wide} px over; ${label}-${name}.png)`,
         () => page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth), wide => wide <= 1);
       // No value shown as JavaScript's placeholders for a missing one.
