@@ -228,6 +228,11 @@ add_test(NAME grpc.contract
     ${MIMIC_ROOT}/examples/pick-and-place.csv ${MIMIC_ROOT}/examples/06_grpc_client.py $<TARGET_FILE:grpc_cpp_contract>)
 set_tests_properties(grpc.contract PROPERTIES TIMEOUT 600)
 
+# The web face's modules import only downwards: no circle among server/web/*.js (the router,
+# app.js, imports the pages; they import page.js for the state they share, never the router).
+add_test(NAME web.imports_without_a_circle
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/web/check_imports.py ${MIMIC_ROOT}/server/web)
+
 # The web face in Debian's headless Chromium (tests/web/browser_test.mjs, playwright-core from
 # MIMIC_TEST_TOOLS_DIR): upload, jobs, versions, the explorer against the API, an alias, a 401,
 # every page at 1280x800 and 390x844 (screenshots in the build's web-screenshots/). The page is

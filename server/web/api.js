@@ -19,7 +19,7 @@ export class ApiError extends Error {
   describe() { return `${this.message}${this.field ? ` (${this.field})` : ''} [${this.status} ${this.code}]`; }
 }
 
-// Who shows the token dialog when the server answers 401 or 403 (app.js sets it).
+// Who shows the token dialog when the server answers 401 or 403 (app.js, the router, sets it).
 let onAuthFailure = () => {};
 export function handleAuthFailures(fn) { onAuthFailure = fn; }
 

@@ -1,7 +1,9 @@
 // The web face of mimicd: one page, its views chosen by the URL's #fragment, every fact fetched
-// from the HTTP API (/v1) as any client would (docs/web.md).
+// from the HTTP API (/v1) as any client would (docs/web.md). This is the router: it imports the
+// pages; the state they share with it is page.js, so no page imports this module.
 import { ApiError, handleAuthFailures, setToken, token } from './api.js';
 import { clear, h } from './dom.js';
+import { beginRender, current, markReady, notify } from './page.js';
 import { libraryPage, skillPage } from './library.js';
 import { versionPage, comparePage } from './version.js';
 import { demosPage, demoPage } from './demos.js';
@@ -23,49 +25,9 @@ const routes = [
 ];
 
 const view = () => document.getElementById('view');
-let generation = 0;  // a view still loading when the user moves on must not draw over the next one
-let cleanup = [];
-
-// Views register what to stop (polling timers) when the page changes.
-export function onLeave(fn) { cleanup.push(fn); }
-export function current(gen) { return gen === generation; }
-
-export function notify(message, kind = 'error') {
-  const el = document.getElementById('notice');
-  el.textContent = message;
-  el.className = kind;
-  el.hidden = !message;
-}
-
-// What the page says it has finished (docs/web.md#when-a-page-is-ready; tests/web/ wait for it,
-// bench/ times it): <body data-render> counts the renders begun, <body data-ready> is the route
-// the latest one drew once its fetches (those the view passed to loading()) have settled. It is
-// removed the moment a render begins, so it never speaks of a page no longer shown.
-let loads = [];
-export function loading(promise) { loads.push(promise); return promise; }
-
-async function settled() {
-  for (let seen = 0; seen < loads.length;) {
-    const batch = loads.slice(seen);
-    seen = loads.length;
-    await Promise.allSettled(batch);
-  }
-}
-
-async function markReady(gen, hash) {
-  await settled();
-  if (!current(gen)) return;
-  document.body.dataset.ready = hash;
-  window.mimicReadyAt = performance.now();
-}
 
 async function render() {
-  const gen = ++generation;
-  delete document.body.dataset.ready;
-  document.body.dataset.render = String(gen);
-  loads = [];
-  for (const fn of cleanup.splice(0)) fn();
-  notify('');
+  const gen = beginRender();
   const hash = location.hash || '#/';
   const match = routes.map(([re, page, nav]) => [hash.match(re), page, nav]).find(([m]) => m);
   for (const a of document.querySelectorAll('[data-nav]')) a.classList.toggle('active', match && a.dataset.nav === match[2]);

@@ -4,7 +4,7 @@
 // Fig. 4, drawn by the server; the report beside it gives the orientation's jitter).
 import { all, api, imageUrl } from './api.js';
 import { append, download, facts, flatten, h, num, table, when } from './dom.js';
-import { current, loading, onLeave } from './app.js';
+import { current, loading, onLeave } from './page.js';
 import { COLORS, linePlot } from './plot.js';
 import { pathView } from './view3d.js';
 

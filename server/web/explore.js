@@ -5,7 +5,7 @@
 // downloads, and the same query as curl and mimic.
 import { api, enc, skillPath, token } from './api.js';
 import { append, code, download, h, num, table } from './dom.js';
-import { current } from './app.js';
+import { current } from './page.js';
 import { COLORS, linePlot } from './plot.js';
 import { pathView } from './view3d.js';
 

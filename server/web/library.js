@@ -2,7 +2,7 @@
 // aliases (MLflow's registry view).
 import { all, api, enc, skillPath, token } from './api.js';
 import { append, code, facts, h, num, table, when } from './dom.js';
-import { notify } from './app.js';
+import { notify } from './page.js';
 
 function matches(text, query) {
   return !query || text.toLowerCase().includes(query.toLowerCase());

@@ -2,7 +2,7 @@
 // learn and its parameters; the page then follows the demo and its jobs until the version exists.
 import { api, all, enc, upload } from './api.js';
 import { code, h, when } from './dom.js';
-import { current, notify, onLeave } from './app.js';
+import { current, notify, onLeave } from './page.js';
 
 // The upload's format from the file's name (the server checks it against the bytes).
 export function formatOf(name) {

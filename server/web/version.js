@@ -2,7 +2,7 @@
 // by side.
 import { api, enc, skillPath, token } from './api.js';
 import { code, facts, flatten, h, table, when } from './dom.js';
-import { notify } from './app.js';
+import { notify } from './page.js';
 
 function value(v) {
   if (v === null || v === undefined) return '—';

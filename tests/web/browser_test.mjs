@@ -110,7 +110,7 @@ function watch(page, problems, allowed) {
   page.on('response', r => { if (r.status() >= 400 && !allowed.some(a => String(r.status()) === a)) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
 }
 
-// What the page says it has finished (server/web/app.js, docs/web.md#when-a-page-is-ready):
+// What the page says it has finished (server/web/page.js, docs/web.md#when-a-page-is-ready):
 // <body data-render> counts the renders begun in this document, <body data-ready> is the route
 // the latest one drew once its fetches settled (removed while a render is under way).
 const renders = page => page.evaluate(() => Number(document.body?.dataset.render || 0)).catch(() => 0);
