@@ -281,6 +281,9 @@ set_tests_properties(reliability.postgres_restart PROPERTIES TIMEOUT 300)
 
 add_test(NAME docs.every_path_named_is_in_the_tree
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_paths.py ${MIMIC_ROOT})
+# The README stays short (details in docs/), its links resolve and its map names the tree's folders.
+add_test(NAME docs.readme_short_and_true
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme.py ${MIMIC_ROOT})
 
 # scripts/flake-finder (the repeated runs beside a CPU load, docs/reliability.md) against a test
 # folder of its own: pass rates, logs, -R, the load started and ended, exit statuses.
