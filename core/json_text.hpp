@@ -22,4 +22,10 @@ std::size_t json_depth(std::string_view text, std::size_t stop_after = SIZE_MAX)
 // JSON, or holds a number past double's range (1e400).
 nlohmann::json parse_json_text(std::string_view text, const std::string& field, std::size_t max_depth = kMaxJsonDepth);
 
+// Serializes JSON that may carry bytes from outside (an echoed query value, a demo name):
+// invalid UTF-8 is replaced, never thrown on.
+inline std::string dump_json(const nlohmann::json& j) {
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 }  // namespace mimic

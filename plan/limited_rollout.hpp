@@ -33,7 +33,7 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
 
 // What planning decided for a request, without the trajectory: enough to make the same
 // trajectory again with one rollout (no inverse kinematics, no limit check), since planning is
-// deterministic. A server keeps these for requests it has planned (server/routes_trajectory.cpp).
+// deterministic. A server keeps these for requests it has planned (server/routes/trajectory.cpp).
 struct PlanOutcome {
   PlannedTrajectory planned;  // its limited.trajectory left empty
   std::optional<std::string> refused_field, refused_message;  // a refusal (robot::LimitError)

@@ -57,7 +57,7 @@ if out_path.suffix == ".json":
     sys.exit(0)
 chunks = [text[i:i + 8000] for i in range(0, len(text), 8000)]  # stay below compilers' literal limits
 with open(out_path, "w") as out:
-    out.write('#include "server/openapi_json.hpp"\n#include <string>\n\n')
+    out.write('#include "server/routes/openapi_json.hpp"\n#include <string>\n\n')
     out.write("namespace mimic::server {\nstd::string_view openapi_json() {\n  static const std::string text = std::string()")
     for c in chunks:
         out.write(' +\n    R"mimic_openapi(' + c + ')mimic_openapi"')

@@ -12,10 +12,11 @@
 #include <fstream>
 
 #include "core/build_info.hpp"
-#include "server/app.hpp"
+#include "server/app/app.hpp"
 #include "server/grpc/grpc_face.hpp"
-#include "server/http_server.hpp"
-#include "server/job_worker.hpp"
+#include "server/jobs/job_worker.hpp"
+#include "server/routes/routes.hpp"
+#include "server/transport/http_server.hpp"
 #include "storage/open_store.hpp"
 
 using namespace mimic::server;
@@ -33,7 +34,7 @@ void write_port_file(const std::string& path, int port) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // A job's worker process (server/job_worker.hpp): mimicd starts itself so, for every job.
+  // A job's worker process (server/jobs/job_worker.hpp): mimicd starts itself so, for every job.
   if (argc == 2 && std::string(argv[1]) == "--job-worker") return serve_job_worker();
   ServerConfig config;
   CLI::App cli{"mimicd: the Mimic skill server"};
@@ -105,6 +106,7 @@ int main(int argc, char** argv) {
     job_settings.limits.cpu_seconds = static_cast<std::uint64_t>(config.worker_cpu_seconds);
     JobRunner jobs(store, data, config.job_workers, job_settings, config.job_lease, config.max_job_attempts);
     App app(config, data, store, jobs);
+    add_routes(app);
     HttpServer server(app);
     const std::uint16_t port = server.listen(config.address, config.port);
     // The gRPC face, on its own port (its own threads: gRPC's), over the same App.

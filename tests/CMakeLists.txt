@@ -83,7 +83,12 @@ mimic_test(test_server LINKS mimic_server SOURCES unit/server/server_query_test.
 # must fail to compile (tests/layers/check_layers.sh builds them; they are not part of `all`).
 foreach(probe own_header:mimic_dmp core_includes_learn:mimic_core learn_includes_storage:mimic_features
               storage_includes_server:mimic_storage sim_includes_server:mimic_sim
-              robot_includes_sim:mimic_robot robot_includes_server:mimic_robot server_includes_sim:mimic_server)
+              robot_includes_sim:mimic_robot robot_includes_server:mimic_robot server_includes_sim:mimic_server
+              # server/'s own layers (server/CMakeLists.txt): http, metrics < data < jobs < app < routes, transport < grpc
+              http_includes_app:mimic_server_http metrics_includes_http:mimic_server_metrics data_includes_http:mimic_server_data
+              data_includes_jobs:mimic_server_data jobs_includes_http:mimic_server_jobs jobs_includes_app:mimic_server_jobs
+              app_includes_routes:mimic_server_app app_includes_transport:mimic_server_app transport_includes_routes:mimic_server_transport
+              routes_includes_transport:mimic_server_routes routes_includes_grpc:mimic_server_routes)
   string(REPLACE ":" ";" probe ${probe})
   list(GET probe 0 name)
   list(GET probe 1 lib)

@@ -7,5 +7,5 @@ add_library(mimic_grpc
   rest_bridge.cpp
   skill_library_service.cpp)
 mimic_export_headers(mimic_grpc server/grpc)
-target_link_libraries(mimic_grpc PUBLIC mimic_server mimic_grpc_proto PRIVATE gRPC::grpc++_reflection)
+target_link_libraries(mimic_grpc PUBLIC mimic_server_app mimic_server_routes mimic_grpc_proto PRIVATE gRPC::grpc++_reflection)
 mimic_warnings(mimic_grpc)

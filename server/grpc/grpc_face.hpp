@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "server/app.hpp"
+#include "server/app/app.hpp"
 
 namespace mimic::server {
 

@@ -13,7 +13,7 @@
 #include <google/protobuf/message.h>
 #include <grpcpp/grpcpp.h>
 
-#include "server/api.hpp"
+#include "server/http/api.hpp"
 
 namespace mimic::server {
 

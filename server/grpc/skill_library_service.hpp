@@ -7,7 +7,7 @@
 #include <string>
 
 #include "mimic/v1/skill_library.grpc.pb.h"
-#include "server/app.hpp"
+#include "server/app/app.hpp"
 
 namespace mimic::server {
 

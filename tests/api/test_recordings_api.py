@@ -149,7 +149,9 @@ class Recordings(ServerTestCase):
         self.assertEqual(bare.headers["x-landmarks-drawn"], "false")
         self.assertNotEqual(bare.body, jpeg.body)
         # Bad input names its field; a trajectory demo has no frames.
-        self.assertEqual(self.error(self.call("GET", f"/v1/demos/{demo}/frames/21"), 404)["field"], "n")
+        # Past the end: the data layer's FrameNotFound, answered by the App as this 404.
+        past = self.error(self.call("GET", f"/v1/demos/{demo}/frames/21"), 404, field="n", code="frame_not_found")
+        self.assertIn("(0 to 20)", past["detail"])
         self.assertEqual(self.error(self.call("GET", f"/v1/demos/{demo}/frames/-1"), 404)["field"], "n")
         self.assertEqual(self.error(self.call("GET", f"/v1/demos/{demo}/frames/0?width=5"), 400)["field"], "width")
         self.assertEqual(self.error(self.call("GET", f"/v1/demos/{demo}/frames/0?format=png"), 400)["field"], "format")

@@ -11,10 +11,11 @@
 #include <string>
 #include <thread>
 
-#include "server/app.hpp"
-#include "server/data_dir.hpp"
-#include "server/job_runner.hpp"
-#include "server/query.hpp"
+#include "server/app/app.hpp"
+#include "server/data/data_dir.hpp"
+#include "server/jobs/job_runner.hpp"
+#include "server/http/query.hpp"
+#include "server/routes/routes.hpp"
 #include "storage/sqlite_store.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
@@ -58,6 +59,7 @@ Response call(App& app, http::verb method, const std::string& target, std::strin
 World& world() {
   static World* w = [] {
     auto* world = new World;
+    add_routes(world->app);
     std::string csv = "t,x,y,z,grip\n";
     for (int i = 0; i <= 60; ++i) {
       const double t = i / 20.0;

@@ -12,8 +12,14 @@ else
   echo "FAIL the control probe does not compile:"; echo "$out" | tail -5; fail=1
 fi
 for probe in core_includes_learn:learn/dmp/rollout.hpp learn_includes_storage:storage/skill_store.hpp \
-             storage_includes_server:server/app.hpp sim_includes_server:server/app.hpp \
-             robot_includes_sim:sim/panda_sim.hpp robot_includes_server:server/app.hpp server_includes_sim:sim/panda_sim.hpp; do
+             storage_includes_server:server/app/app.hpp sim_includes_server:server/app/app.hpp \
+             robot_includes_sim:sim/panda_sim.hpp robot_includes_server:server/app/app.hpp server_includes_sim:sim/panda_sim.hpp \
+             http_includes_app:server/app/app.hpp metrics_includes_http:server/http/api.hpp \
+             data_includes_http:server/http/api.hpp data_includes_jobs:server/jobs/jobs.hpp \
+             jobs_includes_http:server/http/api.hpp jobs_includes_app:server/app/app.hpp \
+             app_includes_routes:server/routes/routes.hpp app_includes_transport:server/transport/http_server.hpp \
+             transport_includes_routes:server/routes/routes.hpp routes_includes_transport:server/transport/http_server.hpp \
+             routes_includes_grpc:server/grpc/grpc_face.hpp; do
   name=${probe%%:*} header=${probe#*:}
   # The header must exist, or the probe would fail for having nothing to find.
   if [[ ! -f $root/$header ]]; then echo "FAIL $name: $header is not in the tree (update the probe)"; fail=1; continue; fi

@@ -1,2 +1,2 @@
 // Must not compile: the robot library knows no server.
-#include "server/app.hpp"
+#include "server/app/app.hpp"

@@ -1,2 +1,2 @@
 // Must not compile: sim knows no server.
-#include "server/app.hpp"
+#include "server/app/app.hpp"

@@ -1,2 +1,2 @@
 // Must not compile: storage knows no HTTP.
-#include "server/app.hpp"
+#include "server/app/app.hpp"

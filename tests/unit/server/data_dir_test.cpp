@@ -11,7 +11,7 @@
 #include <sstream>
 #include <thread>
 
-#include "server/data_dir.hpp"
+#include "server/data/data_dir.hpp"
 
 namespace mimic::server {
 namespace {

@@ -1,4 +1,4 @@
-// A job's work below the store (server/job_work.hpp): the budgets a demonstration is held to before
+// A job's work below the store (server/jobs/job_work.hpp): the budgets a demonstration is held to before
 // it is parsed or stored (samples, the size of a JSON recording, coordinates, duration), errors that
 // name the row and the field, and none that names the machine.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <unistd.h>
 
 #include "learn/dmp/rollout.hpp"
-#include "server/job_work.hpp"
+#include "server/jobs/job_work.hpp"
 
 using namespace mimic::server;
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-// JobExecutor's side of the worker protocol (server/job_worker.hpp), with /bin/sh standing in for
+// JobExecutor's side of the worker protocol (server/jobs/job_worker.hpp), with /bin/sh standing in for
 // `mimicd --job-worker`: a worker that crashes, is killed, overruns its CPU time or answers is read
 // as it should be, and the limits and the closed descriptors are those the worker really has.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "server/job_worker.hpp"
+#include "server/jobs/job_worker.hpp"
 
 using namespace mimic::server;
 

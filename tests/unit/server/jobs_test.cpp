@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/json_codec.hpp"
-#include "server/data_dir.hpp"
-#include "server/jobs.hpp"
+#include "server/data/data_dir.hpp"
+#include "server/jobs/jobs.hpp"
 #include "storage/sqlite_store.hpp"
 
 using namespace mimic;

@@ -1,8 +1,8 @@
-// The HTTP face's header rules (server/request_policy.hpp), below the socket: framing by
+// The HTTP face's header rules (server/http/request_policy.hpp), below the socket: framing by
 // Transfer-Encoding (RFC 9112, 6.3), and the Host and Origin of writes.
 #include <gtest/gtest.h>
 
-#include "server/request_policy.hpp"
+#include "server/http/request_policy.hpp"
 
 using namespace mimic::server;
 

@@ -1,7 +1,7 @@
 // HTTP caching below the socket: entity tags, If-None-Match as RFC 9110 reads it, the 304.
 #include <gtest/gtest.h>
 
-#include "server/caching.hpp"
+#include "server/http/caching.hpp"
 
 namespace mimic::server {
 namespace {

@@ -2,7 +2,7 @@
 // range deciding, q=0 as a refusal, 406 naming Accept.
 #include <gtest/gtest.h>
 
-#include "server/negotiation.hpp"
+#include "server/http/negotiation.hpp"
 
 namespace mimic::server {
 namespace {

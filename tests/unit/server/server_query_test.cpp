@@ -4,7 +4,7 @@
 
 #include <functional>
 
-#include "server/query.hpp"
+#include "server/http/query.hpp"
 
 namespace mimic::server {
 namespace {

@@ -3,7 +3,7 @@
 // metrics; error replies as RFC 9457 problem documents.
 #include <gtest/gtest.h>
 
-#include "server/router.hpp"
+#include "server/http/router.hpp"
 
 namespace mimic::server {
 namespace {

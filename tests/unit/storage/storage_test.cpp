@@ -700,7 +700,7 @@ TEST_P(Storage, AJobWhoseWorkerIsKilledMaxAttemptsTimesIsFailed) {
 }
 
 // The server dying while a job runs is not counted against the job: it ran in a worker of its own
-// (server/job_worker.hpp), so the death was not its doing; however often, it runs again.
+// (server/jobs/job_worker.hpp), so the death was not its doing; however often, it runs again.
 TEST_P(Storage, AJobInterruptedByRestartsRunsAgainWhateverTheCount) {
   if (GetParam() == "postgresql") GTEST_SKIP() << "PostgreSQL requeues on lease expiry (tested above with a lease)";
   SkillStore& s = store();

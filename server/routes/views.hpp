@@ -1,0 +1,15 @@
+#pragma once
+// The JSON representations of stored rows, as the API serves them (schema/openapi.yaml).
+#include "server/http/api.hpp"
+#include "storage/records.hpp"
+
+namespace mimic::server {
+
+Json demo_view(const storage::DemoRow& d);
+Json job_view(const storage::JobRow& j);
+Json library_view(const storage::LibraryRow& l);
+Json skill_view(const storage::SkillRow& s);
+// include_skill: the learned skill document itself (weights and all).
+Json version_view(const storage::VersionRow& v, bool include_skill);
+
+}  // namespace mimic::server

@@ -1,0 +1,2 @@
+// Must not compile: the transport hands requests to the App and knows no route.
+#include "server/routes/routes.hpp"
