@@ -83,7 +83,8 @@ add_subdirectory(server)
 add_subdirectory(client)
 
 if(MIMIC_FUZZ)
-  foreach(lib mimic_core mimic_dmp mimic_features mimic_recording mimic_extract mimic_storage mimic_server)
+  foreach(lib mimic_core mimic_dmp mimic_features mimic_recording mimic_extract mimic_storage mimic_server_http
+              mimic_server_metrics mimic_server_data mimic_server_jobs mimic_server_app mimic_server_routes mimic_server_transport)
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
   endforeach()
   set_source_files_properties(learn/tflite/model_file.cpp learn/tflite/model.cpp learn/tflite/memory_plan.cpp DIRECTORY learn/tflite
