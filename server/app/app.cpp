@@ -9,8 +9,8 @@
 
 #include "core/error.hpp"
 #include "core/json_text.hpp"
-#include "server/http/negotiation.hpp"
 #include "server/app/upload_query.hpp"
+#include "server/http/negotiation.hpp"
 #include "storage/skill_store.hpp"
 
 namespace mimic::server {

@@ -13,11 +13,11 @@
 #include "server/app/config.hpp"
 #include "server/data/data_dir.hpp"
 #include "server/data/demo_frames.hpp"
+#include "server/data/skill_model_cache.hpp"
+#include "server/http/request_policy.hpp"
+#include "server/http/router.hpp"
 #include "server/jobs/job_runner.hpp"
 #include "server/metrics/metrics.hpp"
-#include "server/http/request_policy.hpp"
-#include "server/data/skill_model_cache.hpp"
-#include "server/http/router.hpp"
 #include "storage/skill_store.hpp"
 
 namespace mimic::server {

@@ -5,8 +5,8 @@
 
 #include "core/json_codec.hpp"
 #include "server/app/app.hpp"
-#include "server/jobs/jobs.hpp"
 #include "server/http/query.hpp"
+#include "server/jobs/jobs.hpp"
 
 namespace mimic::server {
 namespace {

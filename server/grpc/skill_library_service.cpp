@@ -8,8 +8,8 @@
 #include "core/json_text.hpp"
 #include "server/grpc/rest_bridge.hpp"
 #include "plan/limits_json.hpp"
-#include "server/routes/trajectory_query.hpp"
 #include "server/app/upload_sink.hpp"
+#include "server/routes/trajectory_query.hpp"
 
 namespace mimic::server {
 namespace {

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "server/data/data_dir.hpp"
-#include "server/metrics/metrics.hpp"
 #include "server/jobs/job_worker.hpp"
 #include "server/jobs/jobs.hpp"
+#include "server/metrics/metrics.hpp"
 #include "storage/skill_store.hpp"
 
 namespace mimic::server {

@@ -8,11 +8,11 @@
 #include "learn/features/mean_filter.hpp"
 #include "learn/recording/recording_kind.hpp"
 #include "learn/features/track_plot.hpp"
-#include "server/routes/routes.hpp"
-#include "server/jobs/jobs.hpp"
+#include "server/app/upload_query.hpp"
 #include "server/http/negotiation.hpp"
 #include "server/http/query.hpp"
-#include "server/app/upload_query.hpp"
+#include "server/jobs/jobs.hpp"
+#include "server/routes/routes.hpp"
 #include "server/routes/views.hpp"
 
 namespace mimic::server {

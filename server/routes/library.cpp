@@ -1,10 +1,10 @@
 // Libraries, skills, versions (MLflow-registry semantics), aliases, tags, export and import.
 #include "core/json_codec.hpp"
 #include "core/json_reader.hpp"
-#include "server/routes/routes.hpp"
-#include "server/http/caching.hpp"
 #include "server/data/data_dir.hpp"
+#include "server/http/caching.hpp"
 #include "server/http/query.hpp"
+#include "server/routes/routes.hpp"
 #include "server/routes/views.hpp"
 
 namespace mimic::server {

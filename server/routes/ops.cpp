@@ -1,7 +1,7 @@
 // Operations: liveness, readiness, metrics, the build and the API description.
 #include "core/build_info.hpp"
-#include "server/routes/routes.hpp"
 #include "server/routes/openapi_json.hpp"
+#include "server/routes/routes.hpp"
 
 namespace mimic::server {
 

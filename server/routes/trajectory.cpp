@@ -14,11 +14,11 @@
 #include "learn/features/demonstration_from.hpp"
 #include "plan/joint_trajectory.hpp"
 #include "plan/limits_json.hpp"
-#include "server/routes/routes.hpp"
+#include "server/data/plan_memo.hpp"
 #include "server/http/caching.hpp"
 #include "server/http/negotiation.hpp"
-#include "server/data/plan_memo.hpp"
 #include "server/http/query.hpp"
+#include "server/routes/routes.hpp"
 #include "server/routes/trajectory_query.hpp"
 
 namespace mimic::server {

@@ -1,7 +1,7 @@
 // The web face: the single page at / and its files at /ui/<name> (server/web/, docs/web.md).
 // They hold no data, so they need no token: the page asks for one when the API refuses it.
-#include "server/routes/routes.hpp"
 #include "server/http/caching.hpp"
+#include "server/routes/routes.hpp"
 #include "server/routes/web_assets.hpp"
 
 namespace mimic::server {

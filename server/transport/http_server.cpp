@@ -14,9 +14,9 @@
 #include <limits>
 #include <optional>
 
+#include "server/app/upload_sink.hpp"
 #include "server/http/query.hpp"
 #include "server/http/request_policy.hpp"
-#include "server/app/upload_sink.hpp"
 
 namespace mimic::server {
 namespace beast = boost::beast;

@@ -13,8 +13,8 @@
 
 #include "server/app/app.hpp"
 #include "server/data/data_dir.hpp"
-#include "server/jobs/job_runner.hpp"
 #include "server/http/query.hpp"
+#include "server/jobs/job_runner.hpp"
 #include "server/routes/routes.hpp"
 #include "storage/sqlite_store.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
