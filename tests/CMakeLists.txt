@@ -83,7 +83,12 @@ mimic_test(test_server LINKS mimic_server SOURCES unit/server/server_query_test.
 # must fail to compile (tests/layers/check_layers.sh builds them; they are not part of `all`).
 foreach(probe own_header:mimic_dmp core_includes_learn:mimic_core learn_includes_storage:mimic_features
               storage_includes_server:mimic_storage sim_includes_server:mimic_sim
-              robot_includes_sim:mimic_robot robot_includes_server:mimic_robot server_includes_sim:mimic_server)
+              robot_includes_sim:mimic_robot robot_includes_server:mimic_robot server_includes_sim:mimic_server
+              # server/'s own layers (server/CMakeLists.txt): http, metrics < data < jobs < app < routes, transport < grpc
+              http_includes_app:mimic_server_http metrics_includes_http:mimic_server_metrics data_includes_http:mimic_server_data
+              data_includes_jobs:mimic_server_data jobs_includes_http:mimic_server_jobs jobs_includes_app:mimic_server_jobs
+              app_includes_routes:mimic_server_app app_includes_transport:mimic_server_app transport_includes_routes:mimic_server_transport
+              routes_includes_transport:mimic_server_routes routes_includes_grpc:mimic_server_routes)
   string(REPLACE ":" ";" probe ${probe})
   list(GET probe 0 name)
   list(GET probe 1 lib)
@@ -234,6 +239,11 @@ add_test(NAME grpc.contract
     ${MIMIC_ROOT}/examples/pick-and-place.csv ${MIMIC_ROOT}/examples/06_grpc_client.py $<TARGET_FILE:grpc_cpp_contract>)
 set_tests_properties(grpc.contract PROPERTIES TIMEOUT 600)
 
+# The web face's modules import only downwards: no circle among server/web/*.js (the router,
+# app.js, imports the pages; they import page.js for the state they share, never the router).
+add_test(NAME web.imports_without_a_circle
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/web/check_imports.py ${MIMIC_ROOT}/server/web)
+
 # The web face in Debian's headless Chromium (tests/web/browser_test.mjs, playwright-core from
 # MIMIC_TEST_TOOLS_DIR): upload, jobs, versions, the explorer against the API, an alias, a 401,
 # every page at 1280x800 and 390x844 (screenshots in the build's web-screenshots/). The page is
@@ -282,6 +292,9 @@ set_tests_properties(reliability.postgres_restart PROPERTIES TIMEOUT 300)
 
 add_test(NAME docs.every_path_named_is_in_the_tree
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_paths.py ${MIMIC_ROOT})
+# The README stays short (details in docs/), its links resolve and its map names the tree's folders.
+add_test(NAME docs.readme_short_and_true
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme.py ${MIMIC_ROOT})
 
 # scripts/flake-finder (the repeated runs beside a CPU load, docs/reliability.md) against a test
 # folder of its own: pass rates, logs, -R, the load started and ended, exit statuses.
