@@ -109,8 +109,20 @@ int main(int argc, char** argv) {
     add_routes(app);
     HttpServer server(app);
     const std::uint16_t port = server.listen(config.address, config.port);
-    // The gRPC face, on its own port (its own threads: gRPC's), over the same App.
     std::optional<GrpcFace> grpc_face;
+    // SIGINT and SIGTERM are taken before any port file says where this server is: a stop sent as
+    // soon as one appears (a supervisor, a test) drains and stops, instead of the signal's default
+    // death (exit -15: once seen under the sanitizer's slower start).
+    boost::asio::signal_set signals(server.io(), SIGINT, SIGTERM);
+    signals.async_wait([&](const boost::system::error_code& ec, int sig) {
+      if (ec) return;
+      std::fprintf(stderr, "mimicd: signal %d: finishing running jobs, then stopping\n", sig);
+      app.set_draining(true);
+      if (grpc_face) grpc_face->stop();
+      jobs.stop();  // running jobs finish; queued ones stay queued for the next start
+      server.stop();
+    });
+    // The gRPC face, on its own port (its own threads: gRPC's), over the same App.
     if (config.grpc_port >= 0) {
       grpc_face.emplace(app);
       const int bound = grpc_face->start(config.address, config.grpc_port);
@@ -125,15 +137,6 @@ int main(int argc, char** argv) {
                  host.c_str(), port, config.data_dir.c_str(), mimic::storage::store_kind(config.database).c_str(), requeued,
                  data.partial_uploads_removed());
     write_port_file(config.port_file, port);
-    boost::asio::signal_set signals(server.io(), SIGINT, SIGTERM);
-    signals.async_wait([&](const boost::system::error_code& ec, int sig) {
-      if (ec) return;
-      std::fprintf(stderr, "mimicd: signal %d: finishing running jobs, then stopping\n", sig);
-      app.set_draining(true);
-      if (grpc_face) grpc_face->stop();
-      jobs.stop();  // running jobs finish; queued ones stay queued for the next start
-      server.stop();
-    });
     server.run(config.threads);
     jobs.stop();
     std::fprintf(stderr, "mimicd: stopped\n");

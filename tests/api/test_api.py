@@ -844,6 +844,18 @@ class Lifecycle(unittest.TestCase):
             a.stop()
             shutil.rmtree(a.data_dir, ignore_errors=True)
 
+    def test_a_stop_sent_as_soon_as_the_port_is_known_is_graceful(self):
+        # The signals are taken before the port file is written: a SIGTERM sent the moment it
+        # appears drains and exits 0 (it once met the signal's default death, -15, now and then).
+        s = Server(MIMICD)
+        try:
+            for _ in range(10):
+                s.start()
+                self.assertEqual(s.stop(), 0, s.output()[-500:])
+        finally:
+            s.kill()
+            shutil.rmtree(s.data_dir, ignore_errors=True)
+
     def test_a_newer_database_is_refused(self):
         s = Server(MIMICD).start()
         self.assertEqual(s.stop(), 0)
