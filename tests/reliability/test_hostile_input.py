@@ -266,7 +266,9 @@ class HostileInput(unittest.TestCase):
                     reply = read_reply(s, 5)
                     self.assertTrue(reply.startswith(b"HTTP/1.1 503") and b"its share of the 50" in reply, reply[:300])
                     refused += 1
-            self.assertEqual(refused, 38, "one address held more than its share")
+            # At least 38: a socket of an earlier request that the server has not yet seen close
+            # still counts against this address's 12, so a 39th may be refused too.
+            self.assertGreaterEqual(refused, 38, "one address held more than its share")
             other = socket.socket()
             other.settimeout(10)
             other.bind(("127.0.0.2", 0))  # another client, on the loopback too
