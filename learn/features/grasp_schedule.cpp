@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "learn/features/hand_features.hpp"
@@ -107,17 +108,58 @@ GraspSchedule grasp_schedule(std::span<const double> t, std::span<const double> 
   return out;
 }
 
+void close_where_the_grip_is_made(std::span<const double> t, std::span<const double> measure,
+                                  std::span<const Vec3> wrist, std::vector<bool>& closed) {
+  const std::size_t n = closed.size();
+  if (n < 3 || t.size() != n || measure.size() != n || wrist.size() != n) return;
+  constexpr double kApproachWindow = 0.3;  // s: the hand's way toward the object before the crossing
+  const auto minimum_at = [](double before, double here, double after) {
+    return std::isfinite(before) && std::isfinite(here) && std::isfinite(after) && here <= before && here <= after;
+  };
+  for (std::size_t c = 1; c < n; ++c) {
+    if (!closed[c] || closed[c - 1]) continue;
+    std::size_t end = c;  // the closed run [c, end)
+    while (end < n && closed[end]) ++end;
+    std::size_t from = c;
+    while (from > 0 && t[c] - t[from] < kApproachWindow) --from;
+    const Vec3 way = wrist[c] - wrist[from];
+    const Vec3 toward = way.norm() > 0 ? Vec3(way.normalized()) : Vec3::Zero();
+    // The wrist's velocity toward the object, by central differences (one-sided at the ends).
+    const auto approach = [&](std::size_t k) {
+      const std::size_t a = k > 0 ? k - 1 : k, b = std::min(k + 1, n - 1);
+      return t[b] > t[a] ? toward.dot(wrist[b] - wrist[a]) / (t[b] - t[a]) : 0.0;
+    };
+    std::size_t made = c;
+    for (; made < end; ++made) {
+      if (made + 1 >= n) break;  // the recording ends closing: keep the crossing
+      const bool fingers_stopped = minimum_at(measure[made - 1], measure[made], measure[made + 1]);
+      const double v = approach(made);
+      const bool hand_stopped = toward.isZero() || v <= 0 || (v <= approach(made - 1) && v <= approach(made + 1));
+      if (fingers_stopped || hand_stopped) break;
+    }
+    if (made >= end) made = c;  // the hand never settles while closed: the crossing, as before
+    for (std::size_t k = c; k < made; ++k) closed[k] = false;
+    c = end;
+  }
+}
+
 GraspSchedule apply_grasp_schedule(HandTrack& track, const GraspOptions& options) {
   const std::size_t n = track.samples.size();
   std::vector<double> t(n), d(n);
+  std::vector<Vec3> wrist(n);
   std::unique_ptr<bool[]> observed(new bool[n]);
   for (std::size_t i = 0; i < n; ++i) {
     const HandSample& s = track.samples[i];
     t[i] = s.t, d[i] = s.grasp_signal(track.grasp_measure), observed[i] = s.valid;
+    // A gap not filled in has no wrist: no approach is read across it.
+    wrist[i] = s.valid || s.interpolated ? s.wrist : Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
   }
   GraspOptions o = options;
   o.levels = grasp_levels(track.grasp_measure);  // the track's measure decides the unit
   GraspSchedule g = grasp_schedule(t, d, std::span<const bool>(observed.get(), n), o);
+  // The automatic threshold finds the closing; its end is where the gripper closes. A fixed
+  // threshold is the user's rule (the paper's), followed as it is.
+  if (g.automatic) close_where_the_grip_is_made(t, d, wrist, g.closed);
   for (std::size_t i = 0; i < n; ++i) track.samples[i].grasp = g.closed[i];
   track.grasp_threshold = g.close_below;
   track.grasp_release_threshold = g.open_above;

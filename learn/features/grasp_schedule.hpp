@@ -5,7 +5,8 @@
 // open and closed levels (two classes of the observed values, Otsu's criterion), bounded, with
 // hysteresis above it. Then a close or release held for less than `dwell` seconds is ignored (a
 // blurred frame, a finger hidden by the object); a state at either end of the recording is kept,
-// since the recording cuts it short.
+// since the recording cuts it short. On a track with the automatic threshold, each close then
+// moves to where the hand's grip is made (close_where_the_grip_is_made).
 #include <optional>
 #include <span>
 #include <vector>
@@ -63,6 +64,17 @@ GraspSchedule grasp_schedule(std::span<const double> t, std::span<const double> 
 // grasp_measure, with that measure's levels): sets every sample's grasp flag and the track's
 // thresholds. Used by extraction, and again when a skill is learned with other params.
 GraspSchedule apply_grasp_schedule(HandTrack& track, const GraspOptions& options);
+
+// Each open -> closed transition of `closed` moved later, to where the hand's grip is made
+// (docs/grasp.md, "When the gripper closes"): the threshold is crossed mid-closing, while the hand
+// still closes round the object and sinks onto it; a parallel gripper grips at once, so closing
+// there would have the arm press the held object on into its support. From the crossing on, the
+// first sample at which the fingers stop closing (the measure's local minimum) or the wrist stops
+// approaching the object (its velocity along the approach, the wrist's way over the 0.3 s before
+// the crossing, at a local minimum or no longer toward it) is the first one closed; never past
+// the closed run. Base-frame metres and seconds: the same on any camera and frame rate.
+void close_where_the_grip_is_made(std::span<const double> t, std::span<const double> measure,
+                                  std::span<const Vec3> wrist, std::vector<bool>& closed);
 
 // Runs of one state shorter than `dwell` seconds between two runs of the other take their
 // neighbours' state, shortest first. Exposed for tests.

@@ -31,7 +31,10 @@ std::vector<ScriptFrame> sample_script(const std::vector<Keyframe>& keys, double
                       Eigen::AngleAxisd(rad(lerp(a.roll, b.roll)), Eigen::Vector3d::UnitX()))
                          .toRotationMatrix();
     const double closure = lerp(a.closure, b.closure);
-    out.push_back({t, shaped(wrist, closure, grip), closure});
+    // Closing: held once the segment has ended (the grip made); otherwise (opening, or holding
+    // one grip) held while at least halfway closed.
+    const bool held = b.closure > a.closure ? t >= b.t - 1e-9 && closure >= 0.5 : closure >= 0.5;
+    out.push_back({t, shaped(wrist, closure, grip), closure, held});
   }
   return out;
 }

@@ -19,9 +19,12 @@ struct ScriptFrame {
   double t;
   HandPose pose;
   double closure;
-  // The true grasp: the hand holds the object from halfway through its closing motion (closure
-  // 0.5, every joint halfway) until halfway through its opening (ground_truth.json "grasp").
-  bool grasp() const { return closure >= 0.5; }
+  // The true grasp (ground_truth.json "grasp"; docs/grasp.md, "When the gripper closes"): the
+  // hand holds the object from the end of its closing motion (the grip made: the fingers and the
+  // wrist at rest at the keyframe, as every keyframe's minimum-jerk segments are) until halfway
+  // through its opening (closure 0.5, every joint halfway).
+  bool held = false;
+  bool grasp() const { return held; }
 };
 
 std::vector<ScriptFrame> sample_script(const std::vector<Keyframe>& keys, double fps, Grip grip = Grip::pinch);

@@ -4,7 +4,7 @@
 //   ground_truth.json: per frame t, wrist joint, hand quaternion (w, x, y, z), the 21 joint
 //     centres, the camera-visible wrist point (the wrist pixel back-projected with the rendered
 //     depth), the thumb-index distance, the script's closure and the true grasp flag
-//     (ScriptFrame::grasp: from halfway through the closing motion to halfway through the opening);
+//     (ScriptFrame::grasp: from the end of the closing motion to halfway through the opening);
 //   trajectory.csv: t,x,y,z,qw,qx,qy,qz,grip of the wrist joint (a trajectory demo).
 #include <string>
 

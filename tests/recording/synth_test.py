@@ -6,7 +6,7 @@ pipeline (mimic track: MediaPipe Hands in C++, depth, features, gaps, filter) mu
 in >= 95 % of frames, put the wrist within 1 cm mean and 2 cm max per axis of the camera-visible
 wrist, orient the hand within 3 deg mean of its true rotation (after one constant offset, the
 palm frame's axes against the skeleton's), and match the true grasp (ground_truth.json: from
-halfway through each closing to halfway through each opening) except within one frame of a
+the end of each closing to halfway through each opening) except within one frame of a
 transition, with default settings (the grasp read by the whole hand's closure: the power grasp
 barely moves the true thumb-index distance). The ground-truth trajectory CSV is a learnable demo.
 usage: synth_test.py MIMIC [--sanitized]

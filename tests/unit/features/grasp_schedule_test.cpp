@@ -206,3 +206,74 @@ TEST(GraspSchedule, ASampleWithoutAnOpeningHoldsItsState) {
   EXPECT_FALSE(track.samples[9].grasp);
   EXPECT_TRUE(track.samples[10].grasp);
 }
+
+namespace {
+
+// A closing demonstration at 10 Hz: the hand comes down (its wrist 1 cm lower each frame from
+// frame 5, slowing from frame 10 and at rest from `rest`), its opening falling from 0.9 by 0.04 a
+// frame over frames 10-19 (closed 0.5 from 20), then the hand lifts from frame 25.
+HandTrack closing_hand(int rest) {
+  HandTrack track;
+  track.grasp_measure = GraspMeasure::closure;
+  double z = 0.3, speed = 0;
+  for (int i = 0; i < 40; ++i) {
+    HandSample s;
+    s.t = 0.1 * i;
+    s.valid = true;
+    s.hand_opening = i < 10 ? 0.9 : std::max(0.5, 0.9 - 0.04 * (i - 9));
+    speed = i < 5 ? 0.0 : i < 10 ? 0.01 : i < rest ? 0.01 * (rest - i) / (rest - 9) : i < 25 ? 0.0 : -0.02;
+    z -= speed;
+    s.wrist = Vec3(0.4, 0.0, z);
+    track.samples.push_back(s);
+  }
+  return track;
+}
+
+int first_closed(const HandTrack& track) {
+  for (std::size_t i = 0; i < track.samples.size(); ++i)
+    if (track.samples[i].grasp) return static_cast<int>(i);
+  return -1;
+}
+
+}  // namespace
+
+// The first frame whose opening is under the split: where the threshold is crossed.
+int crossing(const HandTrack& track, double close_below) {
+  for (std::size_t i = 0; i < track.samples.size(); ++i)
+    if (*track.samples[i].hand_opening < close_below) return static_cast<int>(i);
+  return -1;
+}
+
+TEST(GraspSchedule, TheGripperClosesWhereTheHandStopsApproachingNotMidClosing) {
+  // The split (35 % of the way down) is crossed mid-closing; the hand still sinks onto the
+  // object until frame 17: the gripper closes there, and stays closed to the end.
+  HandTrack track = closing_hand(17);
+  const GraspSchedule g = apply_grasp_schedule(track, {});
+  ASSERT_TRUE(g.automatic);
+  const int crossed = crossing(track, g.close_below);
+  ASSERT_GE(crossed, 11);
+  ASSERT_LE(crossed, 15);
+  EXPECT_EQ(first_closed(track), 17);
+  for (int i = 17; i < 40; ++i) EXPECT_TRUE(track.samples[static_cast<std::size_t>(i)].grasp) << i;
+  // A hand at rest while it closes presses nothing: the crossing stands.
+  HandTrack still = closing_hand(17);
+  for (HandSample& s : still.samples) s.wrist = Vec3(0.4, 0.0, 0.2);
+  apply_grasp_schedule(still, {});
+  EXPECT_EQ(first_closed(still), crossed);
+}
+
+TEST(GraspSchedule, TheGripperClosesWhereTheFingersStopClosingIfTheHandStillSinks) {
+  // The fingers are closed (their opening at its least, 0.5) from frame 19; the hand sinks on to
+  // frame 24, carrying what it holds.
+  HandTrack track = closing_hand(24);
+  apply_grasp_schedule(track, {});
+  EXPECT_EQ(first_closed(track), 19);
+}
+
+TEST(GraspSchedule, AFixedThresholdClosesWhereItIsCrossed) {
+  // The user's rule (the paper's form) is followed as it is.
+  HandTrack track = closing_hand(17);
+  apply_grasp_schedule(track, {0.75, std::nullopt, 0.3, kOpeningLevels});
+  EXPECT_EQ(first_closed(track), crossing(track, 0.75));
+  EXPECT_EQ(first_closed(track), 13);
+}
