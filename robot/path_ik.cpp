@@ -111,6 +111,21 @@ double path_margin(const Robot& robot, const JointPath& p) {
   return m;
 }
 
+// The least uniform slowing of the path's joint velocities (1 / lambda) and accelerations
+// (1 / lambda^2) to their limits: what PathStart::rate_factor ranks starts by (limit_check then
+// measures every limit of the chosen one).
+double rate_factor(const Robot& robot, const JointPath& p) {
+  if (p.q.size() < 3) return 1;
+  std::vector<JointVector> qd, qdd;
+  joint_rates(p, qd, qdd);
+  double f = 1;
+  for (std::size_t k = 0; k < qd.size(); ++k) {
+    f = std::max(f, qd[k].cwiseAbs().cwiseQuotient(robot.limits.velocity).maxCoeff());
+    f = std::max(f, std::sqrt(qdd[k].cwiseAbs().cwiseQuotient(robot.limits.acceleration).maxCoeff()));
+  }
+  return f;
+}
+
 // The seeds of the start candidates after the first: the ready pose with the wrist and the
 // shoulder turned, then a fixed spread of the ranges (the same every run).
 std::vector<JointVector> start_seeds(const ArmModel& m) {
@@ -142,33 +157,54 @@ std::optional<PathStart> path_start(const Robot& robot, const Trajectory& trajec
   tool.translation() = target.p;
   tool.linear() = target.r;
   std::optional<PathStart> best;
+  // The first start's path within the margin but slow (near a singularity): every candidate is
+  // tried and the least slowing wins, so that the choice is the same for the slower rollouts of
+  // time scaling and for the simulator, which choose again on what is served.
+  bool slow_first = false;
+  const auto reach = [](const PathStart& p) { return p.path.unreachable_at ? *p.path.unreachable_at : std::numeric_limits<double>::infinity(); };
   const auto consider = [&](const IkSolution& start) {
     PathStart c{start, joint_path(robot, trajectory, start.q, stride), 0};
     c.margin = path_margin(robot, c.path);
-    // Reaching further along the path ranks first, then the margin.
-    const auto reach = [](const PathStart& p) { return p.path.unreachable_at ? *p.path.unreachable_at : std::numeric_limits<double>::infinity(); };
-    if (!best || reach(c) > reach(*best) || (reach(c) == reach(*best) && c.margin > best->margin)) best = std::move(c);
-    return !best->path.unreachable_at && best->margin >= margin;
+    c.rate_factor = rate_factor(robot, c.path);
+    // Reaching further along the path ranks first, then keeping the margin, then the least
+    // slowing (up to kSearchPostureAbove alike, unless the search is for the least), then the margin.
+    const auto slowing = [&](const PathStart& p) { return slow_first ? p.rate_factor : std::max(p.rate_factor, kSearchPostureAbove); };
+    const auto better = [&](const PathStart& a, const PathStart& b) {
+      if (reach(a) != reach(b)) return reach(a) > reach(b);
+      if ((a.margin >= margin) != (b.margin >= margin)) return a.margin >= margin;
+      if (slowing(a) != slowing(b)) return slowing(a) < slowing(b);
+      return a.margin > b.margin;
+    };
+    if (!best || better(c, *best)) best = std::move(c);
+    return !best->path.unreachable_at && best->margin >= margin && best->rate_factor <= (slow_first ? 1.0 : kSearchPostureAbove);
   };
   const auto first_choice = start_configuration(robot, tool);
   if (!first_choice) return std::nullopt;
   if (consider(*first_choice)) return best;
+  slow_first = !best->path.unreachable_at && best->margin >= margin;
   const ArmModel& m = robot.model;
   ArmData d;
   const JointVector middle = 0.5 * (m.lower + m.upper);
   std::vector<JointVector> tried = {first_choice->q};
-  for (const JointVector& seed : start_seeds(m)) {
-    JointVector q = seed;
-    double manipulability = 0;
-    if (solve(m, d, target, middle, q, 100, manipulability) < 0 || manipulability < kMinManipulability) continue;
-    if (joint_limit_margin(m, q) < margin) continue;
-    bool seen = false;
-    for (const JointVector& t : tried) seen |= (t - q).cwiseAbs().maxCoeff() < 0.1;
-    if (seen) continue;
-    tried.push_back(q);
-    const Eigen::Isometry3d& x = forward_kinematics(m, d, q);
-    const Vector6 e = pose_error(target, x);
-    if (consider(IkSolution{q, e.head<3>().norm(), e.tail<3>().norm(), joint_limit_margin(m, q)})) break;
+  // Each seed's solution nearest the middle of the ranges; then, searching for the least slowing,
+  // nearest the seed itself: the redundancy's other elbows and wrists, which the pull toward the
+  // middle folds into one. (A path past a joint's range is the gripper symmetry's to cure.)
+  for (const bool toward_seed : {false, true}) {
+    if (toward_seed && !slow_first) break;
+    for (const JointVector& seed : start_seeds(m)) {
+      JointVector q = seed;
+      double manipulability = 0;
+      if (solve(m, d, target, toward_seed ? seed : middle, q, 100, manipulability) < 0 || manipulability < kMinManipulability)
+        continue;
+      if (joint_limit_margin(m, q) < margin) continue;
+      bool seen = false;
+      for (const JointVector& t : tried) seen |= (t - q).cwiseAbs().maxCoeff() < 0.1;
+      if (seen) continue;
+      tried.push_back(q);
+      const Eigen::Isometry3d& x = forward_kinematics(m, d, q);
+      const Vector6 e = pose_error(target, x);
+      if (consider(IkSolution{q, e.head<3>().norm(), e.tail<3>().norm(), joint_limit_margin(m, q)})) return best;
+    }
   }
   return best;
 }

@@ -40,16 +40,31 @@ JointPath joint_path(const Robot& robot, const Trajectory& trajectory, const Joi
 
 // Where the arm starts for a whole path, and the path from there. The redundancy leaves several
 // start configurations for the first pose (elbow, wrist), and a path with large turns of the
-// tool can keep inside the joint ranges from one and not from another: the start
-// configuration's candidates (start_configuration's first, then Newton from a fixed set of
-// seeds toward the middle of the ranges) are tried in turn until a path stays `margin` inside
-// every joint's range; else the candidate that comes nearest. Deterministic: the simulator
-// starts where the limit check did. nullopt: the first pose is out of reach.
+// tool can keep inside the joint ranges from one and not from another, or pass a singularity
+// from one and not from another: the start configuration's candidates (start_configuration's
+// first, then Newton from a fixed set of seeds toward the middle of the ranges) are tried in turn
+// until a path stays `margin` inside every joint's range and needs no more than
+// kSearchPostureAbove of slowing. When the first start's path keeps the margin but is slower
+// than that, every candidate is tried, the seeds' own postures too (other elbows and wrists),
+// and the least slowing wins (docs/robot.md, "Away from singularities"): so the slower rollouts
+// of time scaling, and the simulator, which choose again on what is served, choose alike.
+// Otherwise the one that reaches furthest, then keeps the margin, then keeps the larger margin.
+// Deterministic: the simulator starts where the limit check did. nullopt: the first pose is out
+// of reach.
 struct PathStart {
   IkSolution start;
   JointPath path;
   double margin = 0;  // rad: the path's least distance to a joint limit (reachable part)
+  // The least uniform slowing that brings the path's joint velocities and accelerations (on its
+  // grid) within their limits. Near a singularity of the arm (the wrist's joints 5 and 7 in line,
+  // joint 6 near 0 or pi) the self-motion races; another start posture passes the same tool path
+  // clear of it.
+  double rate_factor = 1;
 };
+// A path whose joints need more slowing than this is worth a search for a better posture: the
+// other start candidates are tried, and the least slowing wins. (A cost, not a limit: any factor
+// is served if time scaling cures it.)
+inline constexpr double kSearchPostureAbove = 4;
 // The stride that solves the path about every `spacing` seconds (1: every sample).
 std::size_t check_stride(const Trajectory& trajectory, double spacing);
 std::optional<PathStart> path_start(const Robot& robot, const Trajectory& trajectory, std::size_t stride, double margin);
