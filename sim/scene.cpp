@@ -117,8 +117,12 @@ Scene paper_scene(const Trajectory& trajectory) {
   if (held_from_start)
     ;  // in the gripper already: no stand under it (the arm may start by lowering it)
   else if (stand_height > 0.002)
+    // Half as wide as the sponge across the fingers' line: the fingers that close on its sides
+    // pass beside the stand, not onto it, though a gripper tilted about its approach (a hand
+    // that grasps from a slant) brings one fingertip lower than the sponge's bottom. The open
+    // fingers keep the sponge over it across; along the fingers it is as long as before.
     scene.objects.push_back(box("stand", pose({sponge_centre.x(), sponge_centre.y(), 0.5 * stand_height}, sponge_yaw),
-                                {0.16, 0.14, stand_height}));
+                                {0.16, 0.5 * sponge_size.y(), stand_height}));
   else
     sponge.pose.translation().z() = 0.5 * sponge_size.z();
   scene.objects.push_back(sponge);
