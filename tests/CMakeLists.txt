@@ -209,9 +209,9 @@ add_test(NAME sim.execute_paper_task
     ${MIMIC_ROOT}/schema ${MIMIC_SYNTH_MODE})
 set_tests_properties(sim.execute_paper_task PROPERTIES TIMEOUT 900)
 
-# Skills from the real recordings (default settings) for random start/goal pairs: every trajectory
-# served within every limit at 1 kHz and executed without a reflex, the toy held at the goal; the
-# raw DMP stopped by a reflex (tests/robot/real_skills_test.py).
+# Skills from the real recordings (default settings) for random start/goal pairs: every pair served
+# within every limit at 1 kHz and executed without a reflex, 5 mm and 2 deg RMS, the toy held at
+# the goal (issue 34's Done-when); the raw DMP stopped by a reflex (tests/robot/real_skills_test.py).
 add_test(NAME robot.real_skills_within_limits
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/robot/real_skills_test.py $<TARGET_FILE:mimic> ${MIMIC_TESTDATA_DIR}/real ${MIMIC_REAL_PAIRS})
 set_tests_properties(robot.real_skills_within_limits PROPERTIES TIMEOUT 900)
