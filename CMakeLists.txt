@@ -68,7 +68,7 @@ if(MIMIC_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "MIMIC_FUZZ needs clang (libFuzzer); configure with CMAKE_CXX_COMPILER=clang++")
 endif()
 
-# Every include names a path from the repository root (#include "core/rotation.hpp"), resolved
+# Every include names a path from the repository root (#include "core/geometry/rotation.hpp"), resolved
 # only in targets that link the library exporting that folder (cmake/exports.cmake).
 set(MIMIC_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -83,7 +83,9 @@ add_subdirectory(server)
 add_subdirectory(client)
 
 if(MIMIC_FUZZ)
-  foreach(lib mimic_core mimic_dmp mimic_features mimic_recording mimic_extract mimic_storage mimic_server_http
+  foreach(lib mimic_core_geometry mimic_core_values mimic_core_csv mimic_core_json mimic_core_plot mimic_dmp
+              mimic_features_hand mimic_features_track mimic_features mimic_recording mimic_extract mimic_storage_sql
+              mimic_storage_sqlite mimic_storage_postgres mimic_storage mimic_server_http
               mimic_server_metrics mimic_server_data mimic_server_jobs mimic_server_app mimic_server_routes mimic_server_transport)
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
   endforeach()

@@ -10,7 +10,7 @@
 #include <random>
 #include <sstream>
 
-#include "core/demonstration_csv.hpp"
+#include "core/csv/demonstration_csv.hpp"
 #include "learn/dmp/learn_skill.hpp"
 #include "plan/limited_rollout.hpp"
 #include "robot/limit_check.hpp"

@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "core/learn_params.hpp"
-#include "core/rotation.hpp"
+#include "core/geometry/rotation.hpp"
 #include "learn/dmp/learn_skill.hpp"
 #include "learn/dmp/rollout.hpp"
 #include "learn/synth/scripts.hpp"

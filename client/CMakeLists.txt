@@ -1,34 +1,27 @@
-# client: the mimic command line (its HTTP client is client/http).
+# client: the mimic command line (its HTTP client is client/http, its commands client/commands).
+# One library per folder, each exporting only its own headers (cmake/exports.cmake):
+#   http (the HTTP client)   client/ itself (values, files, output, overlays, packing a folder)
+#   http, client  <-  commands (commands.hpp, completion, the rollout's options)
+#   commands  <-  commands/server (the commands that call mimicd)  <-  commands/offline (the
+#   commands that run here: learn, rollout, hands, track, synth, execute, admin)
+# main.cpp composes them into mimic.
 add_subdirectory(http)
 
-add_executable(mimic
-  main.cpp
+find_package(LibArchive REQUIRED)  # a folder of frames is uploaded as a tar
+add_library(mimic_client_support
   cli_values.cpp
   files.cpp
   demo_overlay.cpp
   output.cpp
   limits_summary.cpp
-  pack_folder.cpp
-  commands/learn.cpp
-  commands/rollout.cpp
-  commands/rollout_options.cpp
-  commands/hands.cpp
-  commands/track.cpp
-  commands/synth.cpp
-  commands/server_commands.cpp
-  commands/server_calls.cpp
-  commands/upload.cpp
-  commands/demo_commands.cpp
-  commands/library_commands.cpp
-  commands/trajectory_commands.cpp
-  commands/token_commands.cpp
-  commands/ops_commands.cpp
-  commands/completion.cpp
-  commands/execute.cpp
-  commands/grpc_trajectory.cpp
-  commands/admin.cpp)
-find_package(LibArchive REQUIRED)  # a folder of frames is uploaded as a tar
-target_link_libraries(mimic PRIVATE mimic_features mimic_plan mimic_hands mimic_imageio mimic_extract mimic_synth mimic_sim mimic_http_client mimic_storage
-                                    mimic_recording mimic_grpc_proto LibArchive::LibArchive CLI11::CLI11)
-mimic_export_headers(mimic client)
+  pack_folder.cpp)
+mimic_export_headers(mimic_client_support client)
+target_link_libraries(mimic_client_support PUBLIC mimic_core PRIVATE LibArchive::LibArchive)
+mimic_warnings(mimic_client_support)
+
+add_subdirectory(commands)
+
+add_executable(mimic main.cpp)
+target_link_libraries(mimic PRIVATE mimic_commands mimic_commands_server mimic_commands_offline mimic_http_client
+                                    mimic_client_support CLI11::CLI11)
 mimic_warnings(mimic)

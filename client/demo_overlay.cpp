@@ -1,8 +1,8 @@
 #include "client/demo_overlay.hpp"
 
 #include "client/files.hpp"
-#include "core/json_codec.hpp"
-#include "core/demonstration_csv.hpp"
+#include "core/json/json_codec.hpp"
+#include "core/csv/demonstration_csv.hpp"
 
 namespace mimic::cli {
 

@@ -4,7 +4,7 @@
 // scaled from first to last sample onto the trajectory's duration.
 #include <string>
 
-#include "core/pose_plot.hpp"
+#include "core/plot/pose_plot.hpp"
 
 namespace mimic::cli {
 

@@ -4,7 +4,7 @@
 // gripper should be closed, 0 when open.
 #include <vector>
 
-#include "core/types.hpp"
+#include "core/geometry/types.hpp"
 
 namespace mimic {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/learn_params.hpp"
-#include "core/rotation.hpp"
+#include "core/geometry/rotation.hpp"
 
 namespace mimic {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/learn_params.hpp"
-#include "core/types.hpp"
+#include "core/geometry/types.hpp"
 
 namespace mimic {
 

@@ -3,7 +3,7 @@
 // rollout fills preallocated columns without allocating.
 #include <vector>
 
-#include "core/types.hpp"
+#include "core/geometry/types.hpp"
 
 namespace mimic {
 

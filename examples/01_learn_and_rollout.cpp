@@ -10,7 +10,7 @@
 
 #include "learn/dmp/rollout.hpp"
 #include "learn/features/learn_from.hpp"
-#include "core/demonstration_csv.hpp"
+#include "core/csv/demonstration_csv.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

@@ -12,7 +12,7 @@
 
 #include "learn/features/learn_from.hpp"
 #include "plan/limited_rollout.hpp"
-#include "core/demonstration_csv.hpp"
+#include "core/csv/demonstration_csv.hpp"
 #include "sim/execution.hpp"
 #include "sim/scene.hpp"
 

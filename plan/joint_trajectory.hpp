@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/trajectory_writer.hpp"
+#include "core/csv/trajectory_writer.hpp"
 #include "plan/limited_rollout.hpp"
 
 namespace mimic::plan {

@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
-#include "core/json_reader.hpp"
+#include "core/json/json_reader.hpp"
 
 namespace mimic::robot {
 namespace {

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
-#include "core/append_printf.hpp"
-#include "core/rotation.hpp"
+#include "core/plot/append_printf.hpp"
+#include "core/geometry/rotation.hpp"
 
 namespace mimic::sim {
 

@@ -1,12 +1,12 @@
 #pragma once
 // What `mimic execute` writes: the run's log as CSV, its report as JSON, and the paper's Fig. 5
 // panels (desired vs actual X, Y, Z, yaw, pitch, roll, gripper; with a demonstration, it too,
-// and its thumb-index distance) as one SVG (core/pose_plot.hpp).
+// and its thumb-index distance) as one SVG (core/plot/pose_plot.hpp).
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
-#include "core/pose_plot.hpp"
+#include "core/plot/pose_plot.hpp"
 #include "sim/execution.hpp"
 
 namespace mimic::sim {

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
-#include "core/json_reader.hpp"
+#include "core/json/json_reader.hpp"
 #include "sim/trajectory_target.hpp"
 
 namespace mimic::sim {

@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include "storage/postgres_store.hpp"
-#include "storage/sqlite_store.hpp"
+#include "storage/postgres/postgres_store.hpp"
+#include "storage/sqlite/sqlite_store.hpp"
 
 namespace mimic::storage {
 

@@ -73,9 +73,9 @@ add_test(NAME postgres.stop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/support/pos
 set_tests_properties(postgres.start PROPERTIES FIXTURES_SETUP postgres TIMEOUT 120)
 set_tests_properties(postgres.stop PROPERTIES FIXTURES_CLEANUP postgres)
 set(MIMIC_POSTGRES_TEST_PROPERTIES FIXTURES_REQUIRED postgres ENVIRONMENT MIMIC_TEST_POSTGRES_URL_FILE=${MIMIC_TEST_POSTGRES}/url)
-mimic_test(test_storage LINKS mimic_storage SOURCES unit/storage/storage_test.cpp
+mimic_test(test_storage LINKS mimic_storage mimic_storage_sqlite mimic_storage_postgres SOURCES unit/storage/storage_test.cpp
   PROPERTIES ${MIMIC_POSTGRES_TEST_PROPERTIES})
-mimic_test(test_server LINKS mimic_server SOURCES unit/server/server_query_test.cpp unit/server/server_router_test.cpp
+mimic_test(test_server LINKS mimic_server mimic_storage_sqlite SOURCES unit/server/server_query_test.cpp unit/server/server_router_test.cpp
   unit/server/server_caching_test.cpp unit/server/server_negotiation_test.cpp unit/server/jobs_test.cpp
   unit/server/data_dir_test.cpp unit/server/job_worker_test.cpp unit/server/job_work_test.cpp unit/server/request_policy_test.cpp)
 
@@ -88,7 +88,20 @@ foreach(probe own_header:mimic_dmp core_includes_learn:mimic_core learn_includes
               http_includes_app:mimic_server_http metrics_includes_http:mimic_server_metrics data_includes_http:mimic_server_data
               data_includes_jobs:mimic_server_data jobs_includes_http:mimic_server_jobs jobs_includes_app:mimic_server_jobs
               app_includes_routes:mimic_server_app app_includes_transport:mimic_server_app transport_includes_routes:mimic_server_transport
-              routes_includes_transport:mimic_server_routes routes_includes_grpc:mimic_server_routes)
+              routes_includes_transport:mimic_server_routes routes_includes_grpc:mimic_server_routes
+              # core/'s own layers (core/CMakeLists.txt): geometry < the value types < csv < json; plot
+              own_root_header:mimic_core_values geometry_includes_core:mimic_core_geometry
+              core_values_includes_json:mimic_core_values core_values_includes_plot:mimic_core_values
+              csv_includes_json:mimic_core_csv plot_includes_json:mimic_core_plot
+              # storage/ (storage/CMakeLists.txt): the interface < sql < sqlite, postgres < open_store
+              storage_interface_includes_sql:mimic_storage_interface sql_includes_sqlite:mimic_storage_sql
+              sql_includes_open_store:mimic_storage_sql sqlite_includes_postgres:mimic_storage_sqlite
+              app_includes_sqlite:mimic_server_app
+              # learn/features/ (its CMakeLists.txt): hand, track < learn/features itself
+              features_hand_includes_track:mimic_features_hand features_track_includes_hand:mimic_features_track
+              features_hand_includes_features:mimic_features_hand
+              # client/ (client/CMakeLists.txt): client/ < commands < commands/server < commands/offline
+              client_support_includes_commands:mimic_client_support commands_includes_server:mimic_commands)
   string(REPLACE ":" ";" probe ${probe})
   list(GET probe 0 name)
   list(GET probe 1 lib)

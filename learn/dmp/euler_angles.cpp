@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/rotation.hpp"
+#include "core/geometry/rotation.hpp"
 
 namespace mimic {
 namespace {

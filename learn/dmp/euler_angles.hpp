@@ -3,11 +3,11 @@
 // the paper's conclusion learns yaw, pitch and roll with its modified DMP. The angles are those of
 // the *hand* frame q_h = q_d q_y(-pi/2): the served gripper frame q_d of a flat hand has pitch
 // +90 deg, where Z-Y-X angles are at gimbal lock, while the hand's own angles sit at pitch 0.
-// Angles are Vec3(yaw, pitch, roll) as in core/rotation.hpp (q = q_z q_y q_x).
+// Angles are Vec3(yaw, pitch, roll) as in core/geometry/rotation.hpp (q = q_z q_y q_x).
 #include <span>
 #include <vector>
 
-#include "core/types.hpp"
+#include "core/geometry/types.hpp"
 
 namespace mimic {
 

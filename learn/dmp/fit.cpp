@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
-#include "core/rotation.hpp"
+#include "core/geometry/rotation.hpp"
 #include "learn/dmp/basis.hpp"
 #include "learn/dmp/euler_angles.hpp"
 #include "learn/dmp/step_map.hpp"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/rotation.hpp"
+#include "core/geometry/rotation.hpp"
 #include "learn/dmp/fit.hpp"
 #include "learn/dmp/rollout.hpp"
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/rotation.hpp"
+#include "core/geometry/rotation.hpp"
 
 namespace mimic {
 namespace {

@@ -13,7 +13,7 @@
 #include <span>
 #include <vector>
 
-#include "core/types.hpp"
+#include "core/geometry/types.hpp"
 
 namespace mimic {
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "core/rotation.hpp"
+#include "core/geometry/rotation.hpp"
 #include "learn/dmp/euler_angles.hpp"
 #include "learn/dmp/unit_quat_log.hpp"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "core/rotation.hpp"
+#include "core/geometry/rotation.hpp"
 
 namespace mimic {
 namespace {

@@ -9,7 +9,7 @@
 // map, so the trajectory arrives at tau either way. Where the demo's start->goal vector is short
 // beside its path (a loop, a wipe that comes back), its direction says nothing and a scale by it
 // would blow the path up: T is then the identity and r carries the whole change of goal.
-#include "core/types.hpp"
+#include "core/geometry/types.hpp"
 
 namespace mimic {
 

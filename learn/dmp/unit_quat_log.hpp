@@ -12,7 +12,7 @@
 // Like std::atan2(|v|, w), the result does not depend on the quaternion's length.
 #include <cmath>
 
-#include "core/types.hpp"
+#include "core/geometry/types.hpp"
 
 namespace mimic {
 

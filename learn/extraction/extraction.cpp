@@ -4,14 +4,14 @@
 #include <cmath>
 #include <numbers>
 
-#include "learn/features/gap_filling.hpp"
-#include "learn/features/hand_features.hpp"
-#include "learn/features/mean_filter.hpp"
-#include "learn/features/palm_fit.hpp"
-#include "learn/features/palm_side.hpp"
+#include "learn/features/track/gap_filling.hpp"
+#include "learn/features/hand/hand_features.hpp"
+#include "learn/features/track/mean_filter.hpp"
+#include "learn/features/hand/palm_fit.hpp"
+#include "learn/features/hand/palm_side.hpp"
 #include "learn/recording/read_ahead.hpp"
-#include "learn/features/track_jitter.hpp"
-#include "learn/features/track_plausibility.hpp"
+#include "learn/features/track/track_jitter.hpp"
+#include "learn/features/track/track_plausibility.hpp"
 
 namespace mimic {
 namespace {

@@ -18,8 +18,8 @@
 #include "core/hand_track.hpp"
 #include "core/learn_params.hpp"
 #include "learn/features/grasp_schedule.hpp"
-#include "learn/features/hand_fit.hpp"
-#include "learn/features/track_jitter.hpp"
+#include "learn/features/hand/hand_fit.hpp"
+#include "learn/features/track/track_jitter.hpp"
 #include "learn/hands/hand_landmarker.hpp"
 #include "learn/recording/recording.hpp"
 

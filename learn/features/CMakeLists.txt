@@ -1,20 +1,16 @@
-# learn/features: from a hand's landmarks and depth to a learnable demonstration (the 3D hand,
-# orientation and grasp features, plausibility, gaps, the mean filter) and from there to a skill
-# (learn_from), plus the paper's Fig. 4 of a track.
+# learn/features: from a hand's landmarks and depth to a learnable demonstration and from there to
+# a skill. One library per folder, each exporting only its own headers (cmake/exports.cmake); each
+# uses only those listed before it (docs/conventions.md#layers):
+#   hand (one frame's hand: depth lookup, the 3D fit, the palm, orientation and grasp features)
+#   track (a track over time: plausibility, gaps, the mean filter, jitter, the paper's Fig. 4)
+#   hand, track  <-  learn/features itself (the grasp schedule, demonstration_from, learn_from)
+add_subdirectory(hand)
+add_subdirectory(track)
+
 add_library(mimic_features
-  depth_lookup.cpp
-  hand_features.cpp
-  hand_fit.cpp
-  palm_fit.cpp
-  palm_side.cpp
   grasp_schedule.cpp
-  track_plausibility.cpp
-  gap_filling.cpp
-  mean_filter.cpp
   demonstration_from.cpp
-  learn_from.cpp
-  track_jitter.cpp
-  track_plot.cpp)
+  learn_from.cpp)
 mimic_export_headers(mimic_features learn/features)
-target_link_libraries(mimic_features PUBLIC mimic_core mimic_dmp)
+target_link_libraries(mimic_features PUBLIC mimic_features_hand mimic_features_track mimic_core mimic_dmp)
 mimic_warnings(mimic_features)

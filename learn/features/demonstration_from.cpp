@@ -5,7 +5,7 @@
 
 #include "core/error.hpp"
 #include "learn/features/grasp_schedule.hpp"
-#include "learn/features/mean_filter.hpp"
+#include "learn/features/track/mean_filter.hpp"
 
 namespace mimic {
 

@@ -4,7 +4,7 @@
 #include "core/demonstration.hpp"
 #include "core/hand_track.hpp"
 #include "core/learn_params.hpp"
-#include "learn/features/gap_filling.hpp"
+#include "learn/features/track/gap_filling.hpp"
 
 namespace mimic {
 

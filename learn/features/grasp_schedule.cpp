@@ -4,7 +4,7 @@
 #include <cmath>
 #include <memory>
 
-#include "learn/features/hand_features.hpp"
+#include "learn/features/hand/hand_features.hpp"
 
 namespace mimic {
 namespace {

@@ -69,7 +69,7 @@ void draw_hand(RgbImage& image, const std::array<Eigen::Vector2d, 21>& pixels, b
   // OpenCV's drawing takes integer pixels; 4 fractional bits keep sub-pixel placement.
   constexpr int kShift = 4;
   const auto px = [&](int i) {
-    // The landmark's pixel centre convention is i + 0.5 (core/camera.hpp): OpenCV's is i.
+    // The landmark's pixel centre convention is i + 0.5 (core/geometry/camera.hpp): OpenCV's is i.
     return cv::Point(static_cast<int>(std::lround((pixels[i].x() - 0.5) * (1 << kShift))),
                      static_cast<int>(std::lround((pixels[i].y() - 0.5) * (1 << kShift))));
   };

@@ -6,7 +6,7 @@
 // Pixel coordinates here are librealsense's: pixel i's centre at i.
 #include <Eigen/Geometry>
 
-#include "core/camera.hpp"
+#include "core/geometry/camera.hpp"
 #include "learn/recording/recording.hpp"
 
 namespace mimic::recording {

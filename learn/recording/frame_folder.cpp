@@ -16,7 +16,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
-#include "core/json_text.hpp"
+#include "core/json/json_text.hpp"
 #include "learn/imageio/image_header.hpp"
 #include "learn/recording/recording.hpp"
 #include "learn/recording/frame_pairing.hpp"
@@ -31,7 +31,7 @@ namespace {
 nlohmann::json read_json(const fs::path& p, const std::string& name) {
   std::ifstream in(p, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return parse_json_text(text, name);  // nesting limited (core/json_text.hpp)
+  return parse_json_text(text, name);  // nesting limited (core/json/json_text.hpp)
 }
 
 // The folder holding the recording: `dir` itself, or the single folder an archive wrapped it in.

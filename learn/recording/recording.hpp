@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "core/camera.hpp"
+#include "core/geometry/camera.hpp"
 #include "core/image.hpp"
 
 namespace mimic::recording {

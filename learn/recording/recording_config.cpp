@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/json_reader.hpp"
+#include "core/json/json_reader.hpp"
 
 namespace mimic::recording {
 using namespace json_detail;

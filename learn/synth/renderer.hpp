@@ -3,7 +3,7 @@
 // field (round cones blended into a rounded palm slab and a forearm), Lambert + ambient shading
 // of a skin albedo, a grey table with a soft texture; the depth image is the exact z of the first
 // hit (docs/recordings.md, "Synthesized recordings"). Square pixels: a pinhole camera.
-#include "core/camera.hpp"
+#include "core/geometry/camera.hpp"
 #include "core/image.hpp"
 #include "learn/synth/articulated_hand.hpp"
 

@@ -12,7 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
-#include "core/rotation.hpp"
+#include "core/geometry/rotation.hpp"
 #include "learn/synth/renderer.hpp"
 
 namespace mimic::synth {

@@ -8,7 +8,7 @@
 #include <new>
 
 #include "core/error.hpp"
-#include "core/json_text.hpp"
+#include "core/json/json_text.hpp"
 #include "server/app/upload_query.hpp"
 #include "server/http/negotiation.hpp"
 #include "storage/skill_store.hpp"

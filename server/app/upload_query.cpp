@@ -3,7 +3,7 @@
 #include <cctype>
 #include <set>
 
-#include "core/json_codec.hpp"
+#include "core/json/json_codec.hpp"
 #include "server/app/app.hpp"
 #include "server/http/query.hpp"
 #include "server/jobs/jobs.hpp"

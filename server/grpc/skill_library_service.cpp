@@ -5,7 +5,7 @@
 #include <thread>
 
 #include "core/error.hpp"
-#include "core/json_text.hpp"
+#include "core/json/json_text.hpp"
 #include "server/grpc/rest_bridge.hpp"
 #include "plan/limits_json.hpp"
 #include "server/app/upload_sink.hpp"

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/json_text.hpp"
+#include "core/json/json_text.hpp"
 
 namespace mimic::server {
 

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "core/types.hpp"
+#include "core/geometry/types.hpp"
 #include "server/http/api.hpp"
 
 namespace mimic::server {

@@ -9,11 +9,11 @@
 #include <random>
 #include <utility>
 
-#include "core/csv.hpp"
-#include "core/demonstration_csv.hpp"
+#include "core/csv/csv.hpp"
+#include "core/csv/demonstration_csv.hpp"
 #include "core/error.hpp"
-#include "core/json_codec.hpp"
-#include "core/json_text.hpp"
+#include "core/json/json_codec.hpp"
+#include "core/json/json_text.hpp"
 #include "learn/dmp/fit.hpp"
 #include "learn/dmp/rollout.hpp"
 #include "learn/extraction/extraction.hpp"
@@ -89,7 +89,7 @@ std::string number_text(double v) {
   return std::string(buf, r.ptr);
 }
 
-// The demonstration document of core/json_codec.hpp, written straight from the samples: a
+// The demonstration document of core/json/json_codec.hpp, written straight from the samples: a
 // document tree of a long demonstration would take several times its text.
 std::string demonstration_json_text(const Demonstration& d) {
   std::string out = R"({"kind":"demonstration","schema_version":1,"t":[)";

@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/json_text.hpp"
+#include "core/json/json_text.hpp"
 #include "learn/hands/hand_models.hpp"
 
 namespace mimic::server {

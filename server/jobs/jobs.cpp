@@ -4,8 +4,8 @@
 #include <filesystem>
 
 #include "core/error.hpp"
-#include "core/json_codec.hpp"
-#include "core/json_text.hpp"
+#include "core/json/json_codec.hpp"
+#include "core/json/json_text.hpp"
 
 namespace mimic::server {
 namespace fs = std::filesystem;

@@ -3,11 +3,11 @@
 #include <filesystem>
 #include <set>
 
-#include "core/json_codec.hpp"
-#include "learn/features/gap_filling.hpp"
-#include "learn/features/mean_filter.hpp"
+#include "core/json/json_codec.hpp"
+#include "learn/features/track/gap_filling.hpp"
+#include "learn/features/track/mean_filter.hpp"
 #include "learn/recording/recording_kind.hpp"
-#include "learn/features/track_plot.hpp"
+#include "learn/features/track/track_plot.hpp"
 #include "server/app/upload_query.hpp"
 #include "server/http/negotiation.hpp"
 #include "server/http/query.hpp"

@@ -1,6 +1,6 @@
 // Libraries, skills, versions (MLflow-registry semantics), aliases, tags, export and import.
-#include "core/json_codec.hpp"
-#include "core/json_reader.hpp"
+#include "core/json/json_codec.hpp"
+#include "core/json/json_reader.hpp"
 #include "server/data/data_dir.hpp"
 #include "server/http/caching.hpp"
 #include "server/http/query.hpp"

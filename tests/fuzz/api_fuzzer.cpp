@@ -16,7 +16,7 @@
 #include "server/http/query.hpp"
 #include "server/jobs/job_runner.hpp"
 #include "server/routes/routes.hpp"
-#include "storage/sqlite_store.hpp"
+#include "storage/sqlite/sqlite_store.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 namespace {

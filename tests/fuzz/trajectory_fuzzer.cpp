@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
-#include "core/json_codec.hpp"
-#include "core/demonstration_csv.hpp"
+#include "core/json/json_codec.hpp"
+#include "core/csv/demonstration_csv.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -10,7 +10,7 @@ def quat_angle_deg(a, b):
 
 
 def paper_orientation(p):
-    """The paper's eq. 6 with atan2, roll made right-handed (learn/features/hand_features.cpp): yaw, pitch,
+    """The paper's eq. 6 with atan2, roll made right-handed (learn/features/hand/hand_features.cpp): yaw, pitch,
     roll from the thumb tip (4), index tip (8) and wrist (0)."""
     t, i, w = p[4], p[8], p[0]
     yaw = math.atan2(i[0] - t[0], t[1] - i[1])
@@ -27,7 +27,7 @@ def quat_from_euler(yaw, pitch, roll):
 
 
 def palm_orientation(p):
-    """learn/features/hand_features.cpp's palm frame: x from the wrist to the middle of the index and
+    """learn/features/hand/hand_features.cpp's palm frame: x from the wrist to the middle of the index and
     pinky MCPs, z normal to the palm plane, as a quaternion (w, x, y, z)."""
     sub = lambda a, b: [a[k] - b[k] for k in range(3)]
     cross = lambda a, b: [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]

@@ -3,7 +3,7 @@
 // minimum-jerk transport with a lift, yaw 40 -> 0 deg and pitch 0 -> 50 deg, gripper closed for
 // the middle 60 %. Starts and ends at rest.
 #include "core/demonstration.hpp"
-#include "core/rotation.hpp"
+#include "core/geometry/rotation.hpp"
 
 namespace mimic::fixtures {
 

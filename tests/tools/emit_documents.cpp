@@ -2,7 +2,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "core/json_codec.hpp"
+#include "core/json/json_codec.hpp"
 #include "learn/dmp/learn_skill.hpp"
 #include "learn/dmp/rollout.hpp"
 #include "tests/support/smooth_demo.hpp"

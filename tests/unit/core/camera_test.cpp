@@ -4,7 +4,7 @@
 #include <numbers>
 #include <tuple>
 
-#include "core/camera.hpp"
+#include "core/geometry/camera.hpp"
 
 using namespace mimic;
 

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
-#include "core/demonstration_csv.hpp"
+#include "core/csv/demonstration_csv.hpp"
 
 using namespace mimic;
 

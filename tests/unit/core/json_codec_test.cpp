@@ -4,11 +4,11 @@
 #include <numbers>
 
 #include "core/error.hpp"
-#include "core/json_codec.hpp"
+#include "core/json/json_codec.hpp"
 #include "learn/dmp/learn_skill.hpp"
 #include "learn/dmp/rollout.hpp"
-#include "core/demonstration_csv.hpp"
-#include "core/trajectory_writer.hpp"
+#include "core/csv/demonstration_csv.hpp"
+#include "core/csv/trajectory_writer.hpp"
 #include "tests/support/smooth_demo.hpp"
 
 using namespace mimic;

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
-#include "core/json_codec.hpp"
+#include "core/json/json_codec.hpp"
 
 using namespace mimic;
 

@@ -1,4 +1,4 @@
-// The paper's Fig. 5 (core/pose_plot.hpp): a trajectory beside its demonstration, the hand's
+// The paper's Fig. 5 (core/plot/pose_plot.hpp): a trajectory beside its demonstration, the hand's
 // angles, the gripper and the demonstration's thumb-index distance.
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "core/pose_plot.hpp"
-#include "core/rotation.hpp"
+#include "core/plot/pose_plot.hpp"
+#include "core/geometry/rotation.hpp"
 #include "tests/support/text_count.hpp"
 
 using namespace mimic;

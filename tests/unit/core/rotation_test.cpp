@@ -1,11 +1,11 @@
-// Conventions of core/rotation: pinned against values computed by hand from the paper's formulas.
+// Conventions of core/geometry/rotation: pinned against values computed by hand from the paper's formulas.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <random>
 
-#include "core/rotation.hpp"
+#include "core/geometry/rotation.hpp"
 
 using namespace mimic;
 constexpr double kPi = std::numbers::pi;

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "core/json_codec.hpp"
-#include "core/rotation.hpp"
+#include "core/json/json_codec.hpp"
+#include "core/geometry/rotation.hpp"
 #include "learn/dmp/euler_angles.hpp"
 #include "learn/dmp/learn_skill.hpp"
 #include "learn/dmp/rollout.hpp"

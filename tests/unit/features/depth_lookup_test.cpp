@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "learn/features/depth_lookup.hpp"
+#include "learn/features/hand/depth_lookup.hpp"
 
 using namespace mimic;
 

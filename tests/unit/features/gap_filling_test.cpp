@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
-#include "learn/features/gap_filling.hpp"
+#include "learn/features/track/gap_filling.hpp"
 
 using namespace mimic;
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "learn/features/hand_features.hpp"
+#include "learn/features/hand/hand_features.hpp"
 
 using namespace mimic;
 constexpr double kPi = std::numbers::pi;

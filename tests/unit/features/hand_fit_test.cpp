@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include "learn/features/hand_fit.hpp"
-#include "learn/features/track_plausibility.hpp"
+#include "learn/features/hand/hand_fit.hpp"
+#include "learn/features/track/track_plausibility.hpp"
 
 using namespace mimic;
 

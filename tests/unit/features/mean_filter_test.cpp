@@ -5,8 +5,8 @@
 #include <random>
 #include <vector>
 
-#include "learn/features/gap_filling.hpp"
-#include "learn/features/mean_filter.hpp"
+#include "learn/features/track/gap_filling.hpp"
+#include "learn/features/track/mean_filter.hpp"
 
 using namespace mimic;
 

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <random>
 
-#include "learn/features/palm_fit.hpp"
+#include "learn/features/hand/palm_fit.hpp"
 
 using namespace mimic;
 

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "core/rotation.hpp"
-#include "learn/features/hand_features.hpp"
-#include "learn/features/palm_side.hpp"
+#include "core/geometry/rotation.hpp"
+#include "learn/features/hand/hand_features.hpp"
+#include "learn/features/hand/palm_side.hpp"
 
 using namespace mimic;
 

@@ -5,8 +5,8 @@
 
 #include <numbers>
 
-#include "learn/features/gap_filling.hpp"
-#include "learn/features/track_plausibility.hpp"
+#include "learn/features/track/gap_filling.hpp"
+#include "learn/features/track/track_plausibility.hpp"
 
 using namespace mimic;
 

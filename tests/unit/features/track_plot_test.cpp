@@ -4,8 +4,8 @@
 #include <numbers>
 #include <string>
 
-#include "core/svg_plot.hpp"
-#include "learn/features/track_plot.hpp"
+#include "core/plot/svg_plot.hpp"
+#include "learn/features/track/track_plot.hpp"
 #include "tests/support/text_count.hpp"
 
 using namespace mimic;

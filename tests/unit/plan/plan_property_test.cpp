@@ -15,7 +15,7 @@
 #include <numbers>
 #include <random>
 
-#include "core/rotation.hpp"
+#include "core/geometry/rotation.hpp"
 #include "learn/dmp/learn_skill.hpp"
 #include "plan/limited_rollout.hpp"
 #include "robot/path_ik.hpp"

@@ -11,10 +11,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/json_codec.hpp"
+#include "core/json/json_codec.hpp"
 #include "server/data/data_dir.hpp"
 #include "server/jobs/jobs.hpp"
-#include "storage/sqlite_store.hpp"
+#include "storage/sqlite/sqlite_store.hpp"
 
 using namespace mimic;
 using namespace mimic::server;

@@ -16,9 +16,9 @@
 #include <tuple>
 #include <unistd.h>
 
-#include "storage/migrations.hpp"
-#include "storage/postgres_store.hpp"
-#include "storage/sqlite_store.hpp"
+#include "storage/sql/migrations.hpp"
+#include "storage/postgres/postgres_store.hpp"
+#include "storage/sqlite/sqlite_store.hpp"
 
 using namespace mimic::storage;
 namespace fs = std::filesystem;
@@ -136,7 +136,7 @@ TEST(SqliteStorage, MigratesAndRefusesANewerDatabase) {
   }
 }
 
-// Both dialects write parameters $1..$n (storage/sql.hpp); SQLite binds each by its number, so
+// Both dialects write parameters $1..$n (storage/sql/sql.hpp); SQLite binds each by its number, so
 // the order they appear in does not matter, and any other form is refused before it runs.
 TEST(SqliteStorage, ParametersAreBoundByTheirNumber) {
   TempDir dir;

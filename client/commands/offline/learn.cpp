@@ -1,0 +1,112 @@
+// mimic learn DEMO.csv|TRACK.json [params...] -o skill.json
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include "client/cli_values.hpp"
+#include "client/commands/commands.hpp"
+#include "client/output.hpp"
+#include "client/files.hpp"
+#include "core/error.hpp"
+#include "core/json/json_codec.hpp"
+#include "learn/features/learn_from.hpp"
+#include "core/csv/demonstration_csv.hpp"
+
+namespace mimic::cli {
+namespace {
+
+std::string millimetres(double metres) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", metres * 1000);
+  return buf;
+}
+
+struct LearnOptions {
+  std::string demo, output, params_file;
+  std::map<std::string, std::string> text;    // option name -> value, for string params
+  std::map<std::string, double> numbers;      // for numeric params
+  std::map<std::string, long long> integers;  // for integer params
+};
+
+Skill learn_from_file(const std::string& path, const LearnParams& params) {
+  const std::string content = read_file(path);
+  if (path.ends_with(".json")) {
+    Json j;
+    try {
+      j = Json::parse(content);
+    } catch (const Json::parse_error& e) {
+      throw InputError(path, std::string("is not valid JSON: ") + e.what());
+    }
+    return learn_from_track(hand_track_from_json(j), params);
+  }
+  return learn_from_trajectory(demonstration_from_csv(content), params);
+}
+
+void run(const LearnOptions& o) {
+  Json overrides = Json::object();
+  for (const auto& [k, v] : o.integers) overrides[k] = v;
+  for (const auto& [k, v] : o.numbers) overrides[k] = v;
+  for (const auto& [k, v] : o.text) overrides[k] = v;
+  LearnParams base;
+  if (!o.params_file.empty()) {
+    base = learn_params_from_json(read_json_file(o.params_file, o.params_file), {}, "params");
+  }
+  const LearnParams params = learn_params_from_json(overrides, base, "params");
+  const Skill skill = learn_from_file(o.demo, params);
+  write_file_atomically(o.output, to_json(skill).dump(1) + "\n");
+  const SkillQuality& q = skill.quality;
+  if (json_output())
+    return print_json({{"skill", o.output}, {"demo_samples", skill.demo_samples}, {"tau", skill.tau},
+                       {"quality", to_json(skill)["quality"]}});
+  std::string filtered;
+  if (q.filtered_rmse)
+    filtered = ", " + std::to_string(*skill.params.filter_window) + "-sample mean filtered demo: RMSE " +
+               millimetres(*q.filtered_rmse) + " mm";
+  std::fprintf(stderr, "learned %s: %zu samples over %.3f s, reproduction RMSE %s mm (max %s mm) against the demo as given%s\n",
+               o.output.c_str(), skill.demo_samples, skill.tau, millimetres(q.reproduction_rmse).c_str(),
+               millimetres(q.reproduction_max).c_str(), filtered.c_str());
+}
+
+}  // namespace
+
+void add_learn(CLI::App& app) {
+  auto o = std::make_shared<LearnOptions>();
+  CLI::App* cmd = app.add_subcommand("learn", "Learn a skill from a demonstration (CSV or track JSON)");
+  cmd->add_option("demo", o->demo, "t,x,y,z[,qw,qx,qy,qz][,grip] CSV, or a hand track .json")
+      ->required();
+  cmd->add_option("-o,--output", o->output, "Skill file to write (JSON)")->required();
+  cmd->add_option("--params", o->params_file, "Learning parameters as JSON (options below override)");
+  auto integer = [&](const char* flag, const char* key, const char* help) {
+    cmd->add_option_function<long long>(flag, [o, key](long long v) { o->integers[key] = v; }, help);
+  };
+  auto number = [&](const char* flag, const char* key, const char* help) {
+    cmd->add_option_function<double>(flag, [o, key](double v) { o->numbers[key] = v; }, help);
+  };
+  auto text = [&](const char* flag, const char* key, const char* help) {
+    cmd->add_option_function<std::string>(flag, [o, key](const std::string& v) { o->text[key] = v; }, help);
+  };
+  integer("--bases", "bases", "Number of basis functions (2..500, default 30)");
+  number("--stiffness", "stiffness", "DMP stiffness K (default 156.25)");
+  number("--damping", "damping", "DMP damping D (default critically damped, 2 sqrt(K))");
+  number("--alpha-s", "alpha_s", "Phase decay alpha_s (default ln 100: s(tau) = 0.01)");
+  text("--formulation", "formulation", "scaled (default: arrives at tau), modified (Pastor 2009) or original (Ijspeert 2002)");
+  text("--regression", "regression", "position (default: on the rolled-out positions), ridge (on forcing targets) or lwr (the paper's)");
+  number("--ridge-lambda", "ridge_lambda", "Ridge regularization (default 1e-9; relative to the design's scale with position regression)");
+  text("--integrator", "integrator", "rk4 (default) or euler");
+  integer("--filter-window", "filter_window", "Mean filter window k (1 = off; default 10 for a raw hand track, off for a CSV)");
+  cmd->add_option_function<std::string>(
+      "--grasp-threshold",
+      [o](const std::string& v) {
+        if (const auto d = parse_grasp_threshold(v, "--grasp-threshold")) o->numbers["grasp_threshold"] = *d;
+        else o->text["grasp_threshold"] = v;
+      },
+      "Thumb-index distance that closes the grasp, m, or auto (default: from the demonstration)");
+  number("--grasp-release", "grasp_release_threshold", "With a fixed threshold: the distance that reopens it, m");
+  number("--grasp-dwell", "grasp_dwell", "A close or release held shorter is ignored, s (default 0.3)");
+  text("--orientation", "orientation", "replay (default, the paper), dmp (quaternion DMP) or euler (Euler-angle DMP)");
+  text("--orientation-feature", "orientation_feature", "palm or paper (default: the track's)");
+  number("--max-gap", "max_gap", "Longest gap in a hand track to interpolate, s (default 0.5)");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace mimic::cli

@@ -1,0 +1,2 @@
+// Must not compile: learn/features/track and learn/features/hand are siblings.
+#include "learn/features/hand/hand_features.hpp"

@@ -1,0 +1,2 @@
+// Must not compile: core/geometry is below the value types (core/CMakeLists.txt).
+#include "core/hand_track.hpp"

@@ -1,0 +1,2 @@
+// Must not compile: core/plot uses the value types alone, no codec.
+#include "core/json/json_codec.hpp"
