@@ -5,7 +5,7 @@
 #include <limits>
 #include <memory>
 
-#include "learn/features/hand_features.hpp"
+#include "learn/features/hand/hand_features.hpp"
 
 namespace mimic {
 namespace {
