@@ -7,6 +7,11 @@ mimic_export_headers(bench_dmp tests/support)
 target_link_libraries(bench_dmp PRIVATE mimic_features benchmark::benchmark)
 mimic_warnings(bench_dmp)
 
+# bench_promp: learning one skill from five demonstrations (learn/promp/), and a served spread and via-point.
+add_executable(bench_promp promp_bench.cpp)
+target_link_libraries(bench_promp PRIVATE mimic_promp mimic_synth benchmark::benchmark)
+mimic_warnings(bench_promp)
+
 # bench_plan: a trajectory within the Panda's limits (plan/, robot/), the server's hot path.
 add_executable(bench_plan plan_bench.cpp)
 target_link_libraries(bench_plan PRIVATE mimic_plan benchmark::benchmark)

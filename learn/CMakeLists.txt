@@ -1,11 +1,13 @@
 # learn: from demonstrations to skills, one library per folder. Inside learn, each layer uses
 # only those listed before it (the same order as docs/conventions.md#layers):
+#   dmp (DMPs)  <-  promp (several demonstrations: a distribution over DMPs)
 #   dmp (DMPs)  <-  features (hand tracks -> demonstrations -> skills)
 #   tflite (the model runner)  <-  hands (MediaPipe Hands)
 #   imageio (image files, OpenCV)   recording (RGB-D recordings)
 #   features, hands, recording  <-  extraction (recording -> hand track)
 #   synth (synthesized recordings: core alone)
 add_subdirectory(dmp)
+add_subdirectory(promp)
 add_subdirectory(features)
 add_subdirectory(tflite)
 add_subdirectory(hands)

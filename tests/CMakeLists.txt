@@ -26,6 +26,7 @@ mimic_test(test_dmp LINKS mimic_dmp SOURCES unit/dmp/dmp_test.cpp unit/dmp/euler
   unit/dmp/spatial_scaling_test.cpp unit/dmp/finite_difference_test.cpp unit/dmp/unit_quat_log_test.cpp
   support/generalization.cpp)
 mimic_test(test_rollout_allocation LINKS mimic_dmp SOURCES unit/dmp/rollout_allocation_test.cpp)
+mimic_test(test_promp LINKS mimic_promp mimic_synth SOURCES unit/promp/promp_test.cpp unit/promp/alignment_test.cpp)
 mimic_test(test_features LINKS mimic_features SOURCES unit/features/depth_lookup_test.cpp unit/features/hand_features_test.cpp unit/features/mean_filter_test.cpp
   unit/features/gap_filling_test.cpp unit/features/demonstration_test.cpp unit/features/grasp_schedule_test.cpp
   unit/features/hand_fit_test.cpp unit/features/track_plot_test.cpp unit/features/palm_fit_test.cpp
@@ -82,6 +83,7 @@ mimic_test(test_server LINKS mimic_server SOURCES unit/server/server_query_test.
 # The layers are held by the build: probes that include a header of a layer above their library
 # must fail to compile (tests/layers/check_layers.sh builds them; they are not part of `all`).
 foreach(probe own_header:mimic_dmp core_includes_learn:mimic_core learn_includes_storage:mimic_features
+              promp_includes_features:mimic_promp
               storage_includes_server:mimic_storage sim_includes_server:mimic_sim
               robot_includes_sim:mimic_robot robot_includes_server:mimic_robot server_includes_sim:mimic_server
               # server/'s own layers (server/CMakeLists.txt): http, metrics < data < jobs < app < routes, transport < grpc

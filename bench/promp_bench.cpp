@@ -1,0 +1,50 @@
+// bench_promp: learning one skill from several demonstrations (learn/promp/, docs/promp.md): five
+// synthesized demonstrations of about 4 s at 30 Hz (learn/synth/varied_task.hpp), aligned, fit,
+// their distribution and its quality report; and the parts a served request adds (the spread of a
+// 4 s trajectory at 100 Hz, one via-point). Target: learning <= 50 ms (issue 36).
+#include <benchmark/benchmark.h>
+
+#include "learn/dmp/rollout.hpp"
+#include "learn/promp/promp.hpp"
+#include "learn/promp/served_spread.hpp"
+#include "learn/promp/via_points.hpp"
+#include "learn/synth/varied_task.hpp"
+
+using namespace mimic;
+
+namespace {
+
+const std::vector<Demonstration>& demos() {
+  static const auto d = synth::five_demo_task().demonstrations();
+  return d;
+}
+
+void BM_LearnFromFiveDemos(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(learn_promp(demos(), LearnParams{}));
+}
+BENCHMARK(BM_LearnFromFiveDemos)->Unit(benchmark::kMillisecond);
+
+void BM_AlignFiveDemos(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(align_demonstrations(demos()));
+}
+BENCHMARK(BM_AlignFiveDemos)->Unit(benchmark::kMillisecond);
+
+void BM_ServedSpread(benchmark::State& state) {
+  const Promp p = learn_promp(demos(), LearnParams{});
+  const RolloutRequest r;
+  const Trajectory traj = rollout(SkillModel(p.mean), r);
+  for (auto _ : state) benchmark::DoNotOptimize(served_spread(p, r, traj));
+}
+BENCHMARK(BM_ServedSpread)->Unit(benchmark::kMillisecond);
+
+void BM_ViaPoint(benchmark::State& state) {
+  const Promp p = learn_promp(demos(), LearnParams{});
+  const RolloutRequest r;
+  const ViaPoint v{2.0, Vec3(0.45, 0.0, 0.3), 0};
+  for (auto _ : state) benchmark::DoNotOptimize(condition_on(p, std::span(&v, 1), r));
+}
+BENCHMARK(BM_ViaPoint)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,31 @@
+#pragma once
+// Conditioning the distribution on via-points (docs/promp.md, "Via-points"; Paraschos et al. 2013,
+// eq. 5): the most likely parameters given that the trajectory passes through each point within its
+// sigma,
+//   theta' = mu + Sigma H^T (H Sigma H^T + diag(sigma^2))^-1 (y - H mu),
+// H the rows of the position's linear map at the points' phases (learn/promp/response_table.hpp).
+// A start or goal the request names is one more observation, held exactly (the start parameter,
+// the goal parameter, and for a goal also the position at u = 1): the distribution, not a spatial scaling, then carries the movement there,
+// and its rollout for the same request is the conditioned skill at its own start and goal. A
+// request naming neither lets the start and goal move as much as the demonstrations' did. sigma = 0
+// is exact (the covariance's ridge makes H Sigma H^T invertible). With fewer demonstrations than
+// the observed coordinates plus one, the ridge (in proportion to each parameter's own variance)
+// shapes what the demonstrations do not.
+#include <span>
+
+#include "learn/dmp/rollout.hpp"
+#include "learn/promp/promp.hpp"
+
+namespace mimic {
+
+struct ViaPoint {
+  double t = 0;  // seconds from the movement's start, in (0, duration]
+  Vec3 position = Vec3::Zero();
+  double sigma = 0;  // metres, >= 0
+};
+
+// Throws InputError naming "via" (a time outside the movement, a non-finite value or one beyond
+// 10 m, a negative sigma).
+Skill condition_on(const Promp& promp, std::span<const ViaPoint> points, const RolloutRequest& request);
+
+}  // namespace mimic
