@@ -5,8 +5,9 @@
 // (S_{-i}(t): their sample covariance at t), pooled over the whole movement. A demonstration like
 // the others scores about sqrt(1 + 1/(N - 1)) (its own spread plus the error of the others' mean);
 // one more than kOutlierSpreads of the others' spreads away is an outlier: a rule from the
-// definition, not fitted to recordings. The floor is the camera's noise on a wrist path (docs/hand-3d.md):
-// demonstrations that all agree to within it are not told apart by it.
+// definition, not fitted to recordings. The floor is of the order of a depth camera's noise on a
+// wrist path at a metre (docs/promp.md, "Outliers"): demonstrations that all agree to within it are
+// not told apart by it.
 #include <vector>
 
 #include "learn/promp/time_alignment.hpp"
