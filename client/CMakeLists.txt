@@ -10,6 +10,7 @@ add_executable(mimic
   limits_summary.cpp
   pack_folder.cpp
   commands/learn.cpp
+  commands/learn_together.cpp
   commands/rollout.cpp
   commands/rollout_options.cpp
   commands/hands.cpp
@@ -28,7 +29,7 @@ add_executable(mimic
   commands/grpc_trajectory.cpp
   commands/admin.cpp)
 find_package(LibArchive REQUIRED)  # a folder of frames is uploaded as a tar
-target_link_libraries(mimic PRIVATE mimic_features mimic_plan mimic_hands mimic_imageio mimic_extract mimic_synth mimic_sim mimic_http_client mimic_storage
+target_link_libraries(mimic PRIVATE mimic_features mimic_promp mimic_plan mimic_hands mimic_imageio mimic_extract mimic_synth mimic_sim mimic_http_client mimic_storage
                                     mimic_recording mimic_grpc_proto LibArchive::LibArchive CLI11::CLI11)
 mimic_export_headers(mimic client)
 mimic_warnings(mimic)

@@ -108,6 +108,9 @@ add_test(NAME schema.documents_match_json_schemas
     "d=$(mktemp -d) && $<TARGET_FILE:emit_documents> $d && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_documents.py ${MIMIC_ROOT}/schema $d; rc=$?; rm -rf $d; exit $rc")
 
 # The CLI as a user runs it: outputs, and one-line errors that write nothing.
+# mimic learn with several demonstrations: one skill, its report, outliers named and left out.
+add_test(NAME cli.learn_together
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/learn_together_test.py $<TARGET_FILE:mimic> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 add_test(NAME cli.learn_rollout_and_bad_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:mimic> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 

@@ -1,10 +1,11 @@
-// mimic learn DEMO.csv|TRACK.json [params...] -o skill.json
+// mimic learn DEMO.csv|TRACK.json [more demos...] [params...] -o skill.json
 #include <cstdio>
 #include <iostream>
 #include <map>
 
 #include "client/cli_values.hpp"
 #include "client/commands/commands.hpp"
+#include "client/commands/learn_together.hpp"
 #include "client/output.hpp"
 #include "client/files.hpp"
 #include "core/error.hpp"
@@ -22,7 +23,9 @@ std::string millimetres(double metres) {
 }
 
 struct LearnOptions {
-  std::string demo, output, params_file;
+  std::vector<std::string> demos;
+  std::string output, params_file, report;
+  bool exclude_outliers = false;
   std::map<std::string, std::string> text;    // option name -> value, for string params
   std::map<std::string, double> numbers;      // for numeric params
   std::map<std::string, long long> integers;  // for integer params
@@ -42,6 +45,22 @@ Skill learn_from_file(const std::string& path, const LearnParams& params) {
   return learn_from_trajectory(demonstration_from_csv(content), params);
 }
 
+// Several demonstrations: their distribution's mean (docs/promp.md), the report beside it.
+void run_together(const LearnOptions& o, const LearnParams& params) {
+  const Together t = learn_together(o.demos, params, o.exclude_outliers);
+  write_file_atomically(o.output, to_json(t.skill).dump(1) + "\n");
+  if (!o.report.empty()) write_file_atomically(o.report, t.report.dump(1) + "\n");
+  if (json_output()) return print_json({{"skill", o.output}, {"tau", t.skill.tau}, {"report", t.report}});
+  const Json& q = t.report["quality"];
+  std::fprintf(stderr, "learned %s from %zu demonstrations (%zu used) over %.3f s: spread %s mm at mid-path, leave-one-out RMSE %s mm\n",
+               o.output.c_str(), q["demos"].get<std::size_t>(), q["used"].get<std::size_t>(), t.skill.tau,
+               millimetres(q["spread"]["middle"]["position"].get<double>()).c_str(), millimetres(q["loo_rmse"].get<double>()).c_str());
+  for (const Json& d : q["per_demo"])
+    if (d["outlier"].get<bool>())
+      std::fprintf(stderr, "outlier: demonstration %zu (%s): %s\n", d["index"].get<std::size_t>() + 1,
+                   o.demos[d["index"].get<std::size_t>()].c_str(), d["reason"].get<std::string>().c_str());
+}
+
 void run(const LearnOptions& o) {
   Json overrides = Json::object();
   for (const auto& [k, v] : o.integers) overrides[k] = v;
@@ -52,7 +71,10 @@ void run(const LearnOptions& o) {
     base = learn_params_from_json(read_json_file(o.params_file, o.params_file), {}, "params");
   }
   const LearnParams params = learn_params_from_json(overrides, base, "params");
-  const Skill skill = learn_from_file(o.demo, params);
+  if (o.demos.size() > 1) return run_together(o, params);
+  if (!o.report.empty() || o.exclude_outliers)
+    throw InputError(o.report.empty() ? "--exclude-outliers" : "--report", "needs several demonstrations");
+  const Skill skill = learn_from_file(o.demos.front(), params);
   write_file_atomically(o.output, to_json(skill).dump(1) + "\n");
   const SkillQuality& q = skill.quality;
   if (json_output())
@@ -71,9 +93,11 @@ void run(const LearnOptions& o) {
 
 void add_learn(CLI::App& app) {
   auto o = std::make_shared<LearnOptions>();
-  CLI::App* cmd = app.add_subcommand("learn", "Learn a skill from a demonstration (CSV or track JSON)");
-  cmd->add_option("demo", o->demo, "t,x,y,z[,qw,qx,qy,qz][,grip] CSV, or a hand track .json")
+  CLI::App* cmd = app.add_subcommand("learn", "Learn a skill from a demonstration (CSV or track JSON), or from several");
+  cmd->add_option("demo", o->demos, "t,x,y,z[,qw,qx,qy,qz][,grip] CSV, or a hand track .json; several: one skill from all (docs/promp.md)")
       ->required();
+  cmd->add_option("--report", o->report, "With several demos: write the quality report here (JSON)");
+  cmd->add_flag("--exclude-outliers", o->exclude_outliers, "With several demos: learn without those flagged as outliers");
   cmd->add_option("-o,--output", o->output, "Skill file to write (JSON)")->required();
   cmd->add_option("--params", o->params_file, "Learning parameters as JSON (options below override)");
   auto integer = [&](const char* flag, const char* key, const char* help) {

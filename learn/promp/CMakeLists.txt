@@ -9,7 +9,8 @@ add_library(mimic_promp
   outliers.cpp
   promp.cpp
   served_spread.cpp
-  via_points.cpp)
+  via_points.cpp
+  promp_json.cpp)
 mimic_export_headers(mimic_promp learn/promp)
 target_link_libraries(mimic_promp PUBLIC mimic_dmp)
 mimic_warnings(mimic_promp)
