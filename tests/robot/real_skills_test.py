@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""Skills learned with default settings from the real recordings (testdata/real: task_1, task_2)
-and served for random start/goal pairs in the Panda's workspace, as a user gets them: every
+"""Skills learned with default settings from the real recordings (testdata/real: task_1, task_2,
+and "together": one skill learned from both, the same task shown twice, docs/promp.md) and served for random start/goal pairs in the Panda's workspace, as a user gets them: every
 trajectory served is within every limit of the Panda at 1 kHz (checked here, independently, from
 the served samples and the served joint trajectory), and executes on the simulated Panda with no
 reflex, position RMS <= 5 mm, orientation RMS <= 2 deg, the toy held at the goal (the recordings
@@ -100,11 +100,16 @@ with tempfile.TemporaryDirectory(prefix="mimic-real-limits-") as tmp:
     rng = random.Random(34)
     served = refused = 0
     rows = []
-    for task in ("task_1", "task_2"):
+    tasks = ("task_1", "task_2", "together")
+    for task in tasks:
         track, skill = tmp / f"{task}.track.json", tmp / f"{task}.skill.json"
-        r = run("track", real / "hrt1-pick-place" / task, "-o", track)
-        check(r.returncode == 0, f"{task}: extract the hand track with default settings ({r.stderr.strip()[-200:]})")
-        r = run("learn", track, "-o", skill)
+        if task == "together":
+            tracks = [tmp / f"{t}.track.json" for t in tasks[:2]]
+        else:
+            r = run("track", real / "hrt1-pick-place" / task, "-o", track)
+            check(r.returncode == 0, f"{task}: extract the hand track with default settings ({r.stderr.strip()[-200:]})")
+            tracks = [track]
+        r = run("learn", *tracks, "-o", skill)
         check(r.returncode == 0, f"{task}: learn the skill with default settings ({r.stderr.strip()[-200:]})")
         if r.returncode:
             continue
@@ -167,7 +172,7 @@ with tempfile.TemporaryDirectory(prefix="mimic-real-limits-") as tmp:
     print(f"\n{served} served, {refused} refused of {served + refused} pairs")
     for row in rows:
         print("  " + " | ".join(row))
-    check(served + refused == 2 * pairs, "every pair either served within the limits or refused")
+    check(served + refused == len(tasks) * pairs, "every pair either served within the limits or refused")
 
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
