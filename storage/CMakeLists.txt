@@ -9,6 +9,7 @@ add_library(mimic_storage
   sql_store.cpp
   sql_store_library.cpp
   sql_store_tokens.cpp
+  sql_store_distributions.cpp
   sqlite.cpp
   sqlite_store.cpp
   postgres.cpp

@@ -132,6 +132,20 @@ const char* const kWorkerKills = R"sql(
 ALTER TABLE jobs ADD COLUMN worker_kills {integer} NOT NULL DEFAULT 0;
 )sql";
 
+// A version learned from several demos (docs/promp.md): the demos (a JSON array of ids, in order)
+// and the distribution served with it (JSON, learn/promp/promp_document.hpp).
+const char* const kVersionDistributions = R"sql(
+CREATE TABLE version_distributions (
+  library  {name} NOT NULL,
+  skill    {name} NOT NULL,
+  version  {integer} NOT NULL,
+  demo_ids TEXT NOT NULL,
+  document TEXT NOT NULL,
+  PRIMARY KEY (library, skill, version),
+  FOREIGN KEY (library, skill, version) REFERENCES versions(library, skill, number) ON DELETE CASCADE
+);
+)sql";
+
 }  // namespace schema
 
 namespace {

@@ -16,6 +16,7 @@ extern const char* const kLeases;        // a running job's lease: who holds it 
 extern const char* const kTokens;        // API tokens with scopes, their secrets hashed
 extern const char* const kArchived;      // archived versions
 extern const char* const kWorkerKills;   // how often a job's worker was killed before it finished
+extern const char* const kVersionDistributions;  // a version learned from several demos: its distribution
 }  // namespace schema
 
 // Brings the database to the dialect's latest version; returns it. Throws the connection's own

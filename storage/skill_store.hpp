@@ -155,6 +155,14 @@ class SkillStore {
   };
   virtual ResolvedVersion resolve_version(const std::string& library, const std::string& skill,
                                           std::optional<std::int64_t> n, const std::optional<std::string>& alias) = 0;
+  // A version learned from several demos (docs/promp.md), with its distribution (JSON) and the demos
+  // (a JSON array of ids): the new version, or the identical existing one (the same demo_id and
+  // params_digest, which names the demos). NotFound for a missing library.
+  virtual VersionRow add_distribution_version(const std::string& library, const std::string& skill, const NewVersion& v,
+                                              const std::string& demo_ids_json, const std::string& document) = 0;
+  // A version's distribution (JSON), none for a version learned from one demo.
+  virtual std::optional<std::string> version_distribution(const std::string& library, const std::string& skill,
+                                                          std::int64_t n) = 0;
   // The version an identical (demo, params) already produced, if any.
   virtual std::optional<VersionRow> find_version(const std::string& library, const std::string& skill,
                                                  std::int64_t demo_id, const std::string& params_digest) = 0;

@@ -96,6 +96,11 @@ class SqlStore : public SkillStore {
   void fail_job(const Claimant& by, std::int64_t job_id, const std::string& error_json) override;
   JobRow cancel_job(std::int64_t job_id, const std::string& error_json) override;
   VersionRow finish_learning(const Claimant& by, std::int64_t job_id, const NewVersion& v) override;
+  // storage/sql_store_distributions.cpp
+  VersionRow add_distribution_version(const std::string& library, const std::string& skill, const NewVersion& v,
+                                      const std::string& demo_ids_json, const std::string& document) override;
+  std::optional<std::string> version_distribution(const std::string& library, const std::string& skill,
+                                                  std::int64_t n) override;
   int requeue_interrupted() override;
   std::map<std::string, std::int64_t> job_counts() override;
 

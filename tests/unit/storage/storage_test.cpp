@@ -276,6 +276,27 @@ TEST_P(Storage, VersionsAreNumberedPerSkillAndIdenticalInputReturnsTheExistingOn
   EXPECT_EQ(skill.version_count, 2);
 }
 
+// A version learned from several demos (docs/promp.md): numbered with the others, its distribution
+// stored beside it and gone with it; the same demos and params again return it.
+TEST_P(Storage, AVersionFromSeveralDemosKeepsItsDistribution) {
+  SkillStore& s = store();
+  s.create_library("paper", "");
+  const VersionRow one = learn(s, "paper", "sponge-to-box", "s1", "p1");
+  const VersionRow two = learn(s, "paper", "other", "s2", "p1");
+  const NewVersion v = new_version(*one.demo_id, "p1+demos");
+  const std::string ids = "[" + std::to_string(*one.demo_id) + "," + std::to_string(*two.demo_id) + "]";
+  const VersionRow made = s.add_distribution_version("paper", "sponge-to-box", v, ids, R"({"samples":[]})");
+  EXPECT_EQ(made.number, 2);
+  EXPECT_EQ(s.version_distribution("paper", "sponge-to-box", 2), R"({"samples":[]})");
+  EXPECT_FALSE(s.version_distribution("paper", "sponge-to-box", 1));
+  EXPECT_EQ(s.add_distribution_version("paper", "sponge-to-box", v, ids, "{}").number, 2);
+  EXPECT_EQ(s.versions("paper", "sponge-to-box", {}).size(), 2u);
+  EXPECT_EQ(s.latest_version("paper", "sponge-to-box"), 2);
+  EXPECT_THROW(s.add_distribution_version("nowhere", "x", v, ids, "{}"), NotFound);
+  s.delete_skill("paper", "sponge-to-box");
+  EXPECT_FALSE(s.version_distribution("paper", "sponge-to-box", 2));
+}
+
 TEST_P(Storage, AliasesTagsAndNotFound) {
   SkillStore& s = store();
   s.create_library("lib", "");
