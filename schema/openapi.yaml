@@ -220,9 +220,20 @@ components:
             orientation_rmse_deg: {type: number}
             demo_samples: {type: integer}
             tau: {type: number}
+            distribution: {$ref: "#/components/schemas/DistributionQuality"}
         lineage:
           type: object
-          properties: {demo_id: {type: integer}, demo_name: {type: string}, recording_sha256: {type: string}}
+          properties:
+            demo_id: {type: integer}
+            demo_name: {type: string}
+            recording_sha256: {type: string}
+            demos:
+              type: array
+              description: "A version learned from several demos: every one, in order (demo_id etc. above name the first)."
+              items:
+                type: object
+                required: [demo_id, demo_name, recording_sha256]
+                properties: {demo_id: {type: integer}, demo_name: {type: string}, recording_sha256: {type: string}}
         archived: {type: boolean, description: "Kept and served by number, but never the latest for an unpinned request, and no alias points at it."}
         digest: {type: string, description: "sha256 of the skill document"}
         created_at: {type: string}
@@ -230,12 +241,53 @@ components:
         tags: {type: object, additionalProperties: {type: string}}
         skill_document: {$ref: "skill.schema.json"}
     LearnRequest:
+      oneOf:
+        - type: object
+          additionalProperties: false
+          required: [demo]
+          properties:
+            demo: {type: integer}
+            params: {$ref: "learn_params.schema.json"}
+        - type: object
+          description: "One version from several extracted demos: their distribution (docs/promp.md), learned in the request."
+          additionalProperties: false
+          required: [demos]
+          properties:
+            demos: {type: array, items: {type: integer}, minItems: 2, maxItems: 100}
+            params: {$ref: "learn_params.schema.json"}
+            exclude_outliers: {type: boolean, default: false, description: "Learn without the demos flagged as outliers (they stay in the quality report)."}
+    DistributionQuality:
       type: object
-      additionalProperties: false
-      required: [demo]
+      description: "The quality report of a version learned from several demos (docs/promp.md): metres and radians."
+      required: [demos, used, reference, alignment_cost, spread, loo_rmse, loo_max, per_demo]
       properties:
-        demo: {type: integer}
-        params: {$ref: "learn_params.schema.json"}
+        demos: {type: integer}
+        used: {type: integer}
+        reference: {type: integer, description: "Index (in demos) of the alignment's reference."}
+        alignment_cost: {type: number}
+        spread:
+          type: object
+          properties:
+            start: {type: object, properties: {position: {type: number}, orientation: {type: number}}}
+            middle: {type: object, properties: {position: {type: number}, orientation: {type: number}}}
+            end: {type: object, properties: {position: {type: number}, orientation: {type: number}}}
+        loo_rmse: {type: number}
+        loo_max: {type: number}
+        per_demo:
+          type: array
+          items:
+            type: object
+            required: [index, duration, alignment_cost, outlier_distance, outlier, used, loo_rmse, grasp_differs]
+            properties:
+              index: {type: integer}
+              duration: {type: number}
+              alignment_cost: {type: number}
+              outlier_distance: {type: number, description: "In the other demos' spreads from their mean path; an outlier beyond 3."}
+              outlier: {type: boolean}
+              used: {type: boolean}
+              loo_rmse: {type: number}
+              grasp_differs: {type: boolean}
+              reason: {type: string}
     TrajectoryRequest:
       type: object
       additionalProperties: false
@@ -804,13 +856,19 @@ paths:
     post:
       operationId: learnVersion
       tags: [versions]
-      summary: Learn a new version from a demo (identical demo + params returns the existing version)
+      summary: Learn a new version from a demo, or from several (demos; identical input returns the existing version)
       requestBody:
         required: true
         content: {application/json: {schema: {$ref: "#/components/schemas/LearnRequest"}}}
       responses:
         "200":
           description: An identical version exists.
+          content:
+            application/json:
+              schema: {type: object, required: [version, job], properties: {version: {$ref: "#/components/schemas/Version"}, job: {type: "null"}}}
+        "201":
+          description: Learned from several demos (in the request).
+          headers: {Location: {schema: {type: string}}}
           content:
             application/json:
               schema: {type: object, required: [version, job], properties: {version: {$ref: "#/components/schemas/Version"}, job: {type: "null"}}}
@@ -974,6 +1032,8 @@ paths:
           schema: {enum: [panda, none], default: panda}
           description: "panda: the trajectory is within the Panda's limits (joint position, velocity, acceleration, jerk, torque, torque rate; the tool's Cartesian velocity, acceleration and jerk; reach along the path), time-scaled where the duration asked for would break one, and the reply says how (time_scaling, feasibility). none: the raw DMP rollout, unchecked (robots Mimic does not describe). docs/robot.md."
         - {name: time_scaling, in: query, schema: {enum: ["on", "off"], default: "on"}, description: "off: a trajectory past a rate limit is not slowed but refused, 422 limit_exceeded naming the limit, its peak and the factor that would fit."}
+        - {name: spread, in: query, schema: {enum: ["0", "1", "true", "false"], default: "0"}, description: "1: per-sample standard deviations beside the samples (JSON position_std and orientation_std; CSV columns sx,sy,sz,srx,sry,srz). Only for a version learned from several demos (else 422 naming spread); not with space=joint."}
+        - {name: via, in: query, schema: {type: string}, description: "t,x,y,z[,sigma] (seconds, metres; sigma default 0: exact), several separated by ';' (at most 20): the most likely trajectory of the distribution through them (docs/promp.md). Only for a version learned from several demos (else 422 naming via)."}
         - {name: space, in: query, schema: {enum: [cartesian, joint], default: cartesian}, description: "joint: the arm's joint positions, velocities and accelerations along the trajectory, shaped as a ROS JointTrajectory (joint_trajectory.schema.json; json, csv or msgpack); 422 unreachable naming the first time out of reach."}
       responses:
         "200":

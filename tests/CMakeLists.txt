@@ -165,6 +165,13 @@ add_test(NAME api.generated_client
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_generated_client.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(api.generated_client PROPERTIES TIMEOUT 300)
 # The same two API suites with mimicd on PostgreSQL (a database per server, tests/api/mimicd_harness.py).
+# A version learned from several demos: lineage, spread, via-points, outliers (both backends).
+add_test(NAME api.versions_from_demos
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_versions_from_demos.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+add_test(NAME api.versions_from_demos_postgresql
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_versions_from_demos.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+set_tests_properties(api.versions_from_demos PROPERTIES TIMEOUT 300)
+set_tests_properties(api.versions_from_demos_postgresql PROPERTIES TIMEOUT 300 ${MIMIC_POSTGRES_TEST_PROPERTIES})
 add_test(NAME api.mimicd_http_postgresql
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_api.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 add_test(NAME api.recordings_postgresql

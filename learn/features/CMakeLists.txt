@@ -13,6 +13,7 @@ add_library(mimic_features
   mean_filter.cpp
   demonstration_from.cpp
   learn_from.cpp
+  prepared_demonstration.cpp
   track_jitter.cpp
   track_plot.cpp)
 mimic_export_headers(mimic_features learn/features)

@@ -1,5 +1,7 @@
 #include "learn/promp/promp_json.hpp"
 
+#include "core/error.hpp"
+
 namespace mimic {
 namespace {
 
@@ -38,6 +40,39 @@ Json to_json(const GraspTiming& g) {
   Json changes = Json::array();
   for (const GraspChange& c : g.changes) changes.push_back({{"t", c.t}, {"value", c.value}, {"spread", c.spread}});
   return {{"initial", g.initial}, {"changes", changes}, {"differing", g.differing}};
+}
+
+Json distribution_json(const Promp& p) {
+  Json samples = Json::array();
+  for (const Eigen::VectorXd& s : p.weights.samples) samples.push_back(std::vector<double>(s.data(), s.data() + s.size()));
+  Json orientation = Json::array();
+  for (const Vec3& v : p.orientation_std) orientation.push_back({v.x(), v.y(), v.z()});
+  return {{"samples", samples}, {"profile_u", p.profile_u}, {"orientation_std", orientation},
+          {"grasp", to_json(p.grasp)},  {"used", p.used}, {"quality", to_json(p.quality)}};
+}
+
+Promp promp_from_json(const Json& j, Skill mean) {
+  Promp p;
+  try {
+    std::vector<Eigen::VectorXd> samples;
+    const auto dim = static_cast<std::size_t>(6 + 3 * mean.position_weights.cols());
+    for (const Json& s : j.at("samples")) {
+      const auto v = s.get<std::vector<double>>();
+      if (v.size() != dim) throw InputError("distribution", "a sample has " + std::to_string(v.size()) + " parameters, not " + std::to_string(dim));
+      samples.push_back(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+    }
+    if (samples.size() < 2) throw InputError("distribution", "fewer than 2 samples");
+    p.weights = WeightDistribution::of(std::move(samples));
+    p.profile_u = j.at("profile_u").get<std::vector<double>>();
+    for (const Json& v : j.at("orientation_std")) p.orientation_std.emplace_back(v.at(0), v.at(1), v.at(2));
+    if (p.profile_u.size() != p.orientation_std.size() || p.profile_u.size() < 2)
+      throw InputError("distribution", "profile_u and orientation_std differ in length");
+    p.used = j.at("used").get<std::vector<std::size_t>>();
+  } catch (const Json::exception& e) {
+    throw InputError("distribution", std::string("is not a distribution document: ") + e.what());
+  }
+  p.mean = std::move(mean);
+  return p;
 }
 
 }  // namespace mimic

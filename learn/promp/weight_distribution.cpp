@@ -24,8 +24,14 @@ Skill with_parameters(const Skill& like, const Eigen::VectorXd& theta) {
 }
 
 WeightDistribution WeightDistribution::of(const std::vector<Skill>& fits) {
+  std::vector<Eigen::VectorXd> samples;
+  for (const Skill& s : fits) samples.push_back(parameters_of(s));
+  return of(std::move(samples));
+}
+
+WeightDistribution WeightDistribution::of(std::vector<Eigen::VectorXd> samples) {
   WeightDistribution d;
-  for (const Skill& s : fits) d.samples.push_back(parameters_of(s));
+  d.samples = std::move(samples);
   const auto n = static_cast<Eigen::Index>(d.samples.size());
   d.mean = Eigen::VectorXd::Zero(d.samples.front().size());
   for (const auto& s : d.samples) d.mean += s;

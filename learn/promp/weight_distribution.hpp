@@ -27,6 +27,7 @@ struct WeightDistribution {
   Eigen::VectorXd ridge;  // per parameter
 
   static WeightDistribution of(const std::vector<Skill>& fits);
+  static WeightDistribution of(std::vector<Eigen::VectorXd> samples);  // at least one, all of one size
   Eigen::MatrixXd covariance() const;  // S + diag(ridge)
   Eigen::Index dimension() const { return mean.size(); }
 };

@@ -26,10 +26,12 @@ add_library(mimic_server_routes
   ops.cpp
   tokens.cpp
   trajectory.cpp
+  versions_from_demos.cpp
+  served_distribution.cpp
   web.cpp
   views.cpp
   ${OPENAPI_CPP}
   ${WEB_ASSETS_CPP})
 mimic_export_headers(mimic_server_routes server/routes)
-target_link_libraries(mimic_server_routes PUBLIC mimic_server_app mimic_plan mimic_dmp PRIVATE mimic_features mimic_recording)
+target_link_libraries(mimic_server_routes PUBLIC mimic_server_app mimic_plan mimic_dmp PRIVATE mimic_features mimic_promp mimic_recording)
 mimic_warnings(mimic_server_routes)

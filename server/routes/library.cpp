@@ -5,6 +5,7 @@
 #include "server/http/caching.hpp"
 #include "server/http/query.hpp"
 #include "server/routes/routes.hpp"
+#include "server/routes/versions_from_demos.hpp"
 #include "server/routes/views.hpp"
 
 namespace mimic::server {
@@ -246,6 +247,7 @@ void add_library_routes(Router& router, App& app) {
   router.add(http::verb::post, "/v1/libraries/{lib}/skills/{skill}/versions", [&app, &store](Request& r) {
     const std::string lib = lib_of(r), skill = skill_of(r);
     const Json body = json_body(r);
+    if (body.is_object() && body.contains("demos")) return learn_version_from_demos(app, lib, skill, body);
     if (!body.is_object() || !body.contains("demo"))
       throw ApiError(http::status::bad_request, "invalid_field", "demo (an integer demo id) is required", "demo");
     const std::int64_t demo_id = positive_id(body["demo"], "demo");

@@ -19,6 +19,7 @@
 #include "server/http/negotiation.hpp"
 #include "server/http/query.hpp"
 #include "server/routes/routes.hpp"
+#include "server/routes/served_distribution.hpp"
 #include "server/routes/trajectory_query.hpp"
 
 namespace mimic::server {
@@ -231,7 +232,8 @@ PreparedTrajectory prepare_trajectory(App& app, const Request& r) {
   for (const auto& [key, value] : r.query) {
     static const std::set<std::string> known = {"start", "goal", "start_velocity", "start_orientation", "goal_orientation", "duration", "tau", "dt",
                                                 "goal_tolerance", "continue_past_tau", "max_overtime", "start_time", "segment",
-                                                "format", "version", "alias", "precision", "limits", "time_scaling", "space"};
+                                                "format", "version", "alias", "precision", "limits", "time_scaling", "space",
+                                                "spread", "via"};
     if (!known.count(key))
       throw ApiError(http::status::bad_request, "invalid_parameter", "unknown query parameter '" + key + "'", key);
   }
@@ -246,8 +248,21 @@ void add_trajectory_routes(Router& router, App& app) {
   router.add(http::verb::get, "/v1/libraries/{lib}/skills/{skill}/trajectory", [&app](Request& r) {
     QueryReader q(r);
     const std::string format = format_of(r, joint_space_of(q));
-    const PreparedTrajectory prepared = prepare_trajectory(app, r);
+    PreparedTrajectory prepared = prepare_trajectory(app, r);
     const Resolved skill{prepared.version, prepared.digest, prepared.model};
+    // A version learned from several demos: its spread, its via-points (server/routes/served_distribution.hpp).
+    const DistributionRequest asked = distribution_request(q);
+    if (asked.spread && prepared.joint_space)
+      throw ApiError(http::status::bad_request, "invalid_parameter", "spread is of the Cartesian path: not with space=joint", "spread");
+    std::optional<Promp> distribution;
+    if (asked.any()) {
+      distribution = version_distribution(app, r.param("lib"), r.param("skill"), prepared.version, prepared.model->skill(),
+                                          asked.via.empty() ? "spread" : "via");
+      if (!asked.via.empty()) {
+        prepared.model = std::make_shared<const SkillModel>(condition_on(*distribution, asked.via, prepared.request));
+        prepared.digest += "|via=" + *q.text("via");
+      }
+    }
     const NumberFormat precision = precision_of(q);
     // The same build, digest, format and query give the same bytes: a matching If-None-Match
     // needs no rollout.
@@ -260,6 +275,13 @@ void add_trajectory_routes(Router& router, App& app) {
     set_cache_headers(res, etag, by_accept);
     std::string members;
     plan::append_limits_members(members, served_robot(), planned);
+    std::vector<SampleSpread> spread;
+    if (asked.spread) {
+      RolloutRequest as_served = prepared.request;  // the phase of a sample: its t over the served duration
+      as_served.duration = planned.requested_duration * planned.limited.scale.factor;
+      spread = served_spread(*distribution, as_served, traj);
+      append_spread_members(members, spread, precision);
+    }
     if (prepared.joint_space) {
       plan::JointTrajectory joints;
       try {
@@ -281,6 +303,7 @@ void add_trajectory_routes(Router& router, App& app) {
     } else if (format == "csv") {
       res.content_type = "text/csv";
       write_trajectory_csv(traj, res.body, precision);
+      if (asked.spread) res.body = with_spread_columns(res.body, spread, precision);
     } else if (format == "msgpack") {
       res.content_type = "application/msgpack";
       Json doc = to_json(traj);

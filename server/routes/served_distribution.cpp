@@ -1,0 +1,109 @@
+#include "server/routes/served_distribution.hpp"
+
+#include <sstream>
+
+#include "core/json_codec.hpp"
+#include "core/json_text.hpp"
+#include "learn/promp/promp_json.hpp"
+
+namespace mimic::server {
+namespace {
+
+ApiError bad(const std::string& field, const std::string& message) {
+  return ApiError(http::status::bad_request, "invalid_parameter", message, field);
+}
+
+std::vector<double> numbers(const std::string& text) {
+  std::vector<double> out;
+  std::size_t at = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', at);
+    const auto v = parse_finite(std::string_view(text).substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+    if (!v) throw bad("via", "'" + text + "' is not t,x,y,z[,sigma] (finite numbers, comma-separated)");
+    out.push_back(*v);
+    if (comma == std::string::npos) return out;
+    at = comma + 1;
+  }
+}
+
+}  // namespace
+
+DistributionRequest distribution_request(const QueryReader& q) {
+  DistributionRequest out;
+  if (q.has("spread")) {
+    const auto s = q.text("spread");
+    if (*s != "1" && *s != "0" && *s != "true" && *s != "false") throw bad("spread", "spread must be 1 or 0");
+    out.spread = *s == "1" || *s == "true";
+  }
+  if (const auto v = q.text("via")) {
+    std::size_t at = 0;
+    while (true) {
+      const std::size_t semicolon = v->find(';', at);
+      const std::vector<double> n = numbers(v->substr(at, semicolon == std::string::npos ? std::string::npos : semicolon - at));
+      if (n.size() != 4 && n.size() != 5) throw bad("via", "a via-point is t,x,y,z or t,x,y,z,sigma");
+      out.via.push_back({n[0], Vec3(n[1], n[2], n[3]), n.size() == 5 ? n[4] : 0.0});
+      if (out.via.size() > kMaxViaPoints) throw bad("via", "at most " + std::to_string(kMaxViaPoints) + " via-points");
+      if (semicolon == std::string::npos) break;
+      at = semicolon + 1;
+    }
+  }
+  return out;
+}
+
+Promp version_distribution(App& app, const std::string& library, const std::string& skill, std::int64_t version,
+                           const Skill& mean, const std::string& field) {
+  const auto document = app.store().version_distribution(library, skill, version);
+  if (!document)
+    throw ApiError(http::status::unprocessable_entity, "no_distribution",
+                   "version " + std::to_string(version) + " was learned from one demo: it has no distribution (" + field +
+                       " needs a version learned from several, docs/promp.md)",
+                   field);
+  return promp_from_json(parse_json_text(*document, "distribution"), mean);
+}
+
+void append_spread_members(std::string& members, const std::vector<SampleSpread>& spread, NumberFormat f) {
+  for (const char* name : {"position_std", "orientation_std"}) {
+    const bool position = name[0] == 'p';
+    members += ",\"";
+    members += name;
+    members += "\":[";
+    for (std::size_t i = 0; i < spread.size(); ++i) {
+      const Vec3& v = position ? spread[i].position_std : spread[i].orientation_std;
+      members += i ? ",[" : "[";
+      for (int a = 0; a < 3; ++a) {
+        if (a) members += ',';
+        append_number(members, v[a], f);
+      }
+      members += ']';
+    }
+    members += ']';
+  }
+}
+
+std::string with_spread_columns(const std::string& csv, const std::vector<SampleSpread>& spread, NumberFormat f) {
+  std::string out;
+  out.reserve(csv.size() + spread.size() * 60);
+  std::size_t at = 0, row = 0;
+  while (at < csv.size()) {
+    const std::size_t end = csv.find('\n', at);
+    const std::string_view line = std::string_view(csv).substr(at, end == std::string::npos ? std::string::npos : end - at);
+    out += line;
+    if (row == 0) {
+      out += ",sx,sy,sz,srx,sry,srz";
+    } else if (row - 1 < spread.size()) {
+      const SampleSpread& s = spread[row - 1];
+      for (const Vec3* v : {&s.position_std, &s.orientation_std})
+        for (int a = 0; a < 3; ++a) {
+          out += ',';
+          append_number(out, (*v)[a], f);
+        }
+    }
+    out += '\n';
+    ++row;
+    if (end == std::string::npos) break;
+    at = end + 1;
+  }
+  return out;
+}
+
+}  // namespace mimic::server

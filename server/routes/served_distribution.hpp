@@ -1,0 +1,40 @@
+#pragma once
+// What a trajectory request asks of a version learned from several demos (docs/promp.md, docs/api.md):
+// spread=1, the per-sample standard deviations of position and orientation beside the samples (JSON
+// members position_std and orientation_std; CSV columns); via=t,x,y,z[,sigma][;...], the most likely
+// trajectory of the distribution through those points. A version learned from one demo has no
+// distribution: either is a 422 naming the parameter.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/trajectory_writer.hpp"
+#include "learn/promp/promp.hpp"
+#include "learn/promp/served_spread.hpp"
+#include "learn/promp/via_points.hpp"
+#include "server/app/app.hpp"
+#include "server/http/query.hpp"
+
+namespace mimic::server {
+
+inline constexpr std::size_t kMaxViaPoints = 20;
+
+struct DistributionRequest {
+  bool spread = false;
+  std::vector<ViaPoint> via;
+  bool any() const { return spread || !via.empty(); }
+};
+
+// 400 naming spread or via for what does not parse.
+DistributionRequest distribution_request(const QueryReader& q);
+
+// The version's distribution around its mean skill; a 422 naming `field` for a one-demo version.
+Promp version_distribution(App& app, const std::string& library, const std::string& skill, std::int64_t version,
+                           const Skill& mean, const std::string& field);
+
+// ,"position_std":[[...],...],"orientation_std":[[...],...] (JSON members, appended).
+void append_spread_members(std::string& members, const std::vector<SampleSpread>& spread, NumberFormat f);
+// Six columns more on every line of a trajectory CSV (the header's names, then each sample's values).
+std::string with_spread_columns(const std::string& csv, const std::vector<SampleSpread>& spread, NumberFormat f);
+
+}  // namespace mimic::server
