@@ -11,6 +11,7 @@ add_executable(mimic
   pack_folder.cpp
   commands/learn.cpp
   commands/learn_together.cpp
+  commands/learn_params_arg.cpp
   commands/rollout.cpp
   commands/rollout_options.cpp
   commands/hands.cpp

@@ -111,6 +111,10 @@ add_test(NAME schema.documents_match_json_schemas
 # mimic learn with several demonstrations: one skill, its report, outliers named and left out.
 add_test(NAME cli.learn_together
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/learn_together_test.py $<TARGET_FILE:mimic> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+# mimic upload A B --learn and mimic versions learn --demo A --demo B against a mimicd.
+add_test(NAME cli.versions_learn_from_demos
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/versions_learn_test.py $<TARGET_FILE:mimic> $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+set_tests_properties(cli.versions_learn_from_demos PROPERTIES TIMEOUT 300)
 add_test(NAME cli.learn_rollout_and_bad_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:mimic> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "client/commands/commands.hpp"
+#include "client/commands/learn_params_arg.hpp"
 #include "client/commands/server_calls.hpp"
 #include "client/commands/server_options.hpp"
 #include "client/files.hpp"
@@ -15,17 +16,6 @@ namespace {
 using Json = nlohmann::json;
 
 std::string library_path(const std::string& name) { return "/v1/libraries/" + url_encode(name); }
-
-// Learning parameters: a value that reads as a JSON scalar (40, 0.1, true) is that, any other a
-// string (formulation=original).
-Json learn_params(const std::vector<std::string>& pairs) {
-  Json out = key_values(pairs, "--param");
-  for (auto& [key, value] : out.items()) {
-    const Json parsed = Json::parse(value.get<std::string>(), nullptr, false);
-    if (!parsed.is_discarded() && !parsed.is_object() && !parsed.is_array()) value = parsed;
-  }
-  return out;
-}
 
 void print_skill_line(const Json& s) {
   std::string aliases;
@@ -149,12 +139,24 @@ void add_skills(CLI::App& app) {
   });
 }
 
+// One line for a version learned from several demos, one more per outlier.
+void print_learned_from_demos(const std::string& ref, const Json& v) {
+  const Json& q = v["quality"]["distribution"];
+  std::printf("%s v%lld from %lld demos (%lld used): spread %.1f mm at mid-path, leave-one-out RMSE %.1f mm\n", ref.c_str(),
+              v["number"].get<long long>(), q["demos"].get<long long>(), q["used"].get<long long>(),
+              1000 * q["spread"]["middle"]["position"].get<double>(), 1000 * q["loo_rmse"].get<double>());
+  for (const Json& d : q["per_demo"])
+    if (d["outlier"].get<bool>())
+      std::printf("outlier: demo %lld: %s%s\n", v["lineage"]["demos"][d["index"].get<std::size_t>()]["demo_id"].get<long long>(),
+                  d["reason"].get<std::string>().c_str(), d["used"].get<bool>() ? "" : " (left out)");
+}
+
 void add_versions(CLI::App& app) {
   struct Options {
     std::string ref, description;
-    long long demo = 0;
+    std::vector<long long> demos;
     std::vector<std::string> params, tags;
-    bool skill_document = false, wait = false, archive = false, unarchive = false;
+    bool skill_document = false, wait = false, archive = false, unarchive = false, exclude_outliers = false;
     int timeout = 600;
   };
   auto o = std::make_shared<Options>();
@@ -210,20 +212,27 @@ void add_versions(CLI::App& app) {
     const Json v = call(c, "PATCH", r.path() + "/versions/" + std::to_string(version_number(r)), patch);
     json_output() ? print_json(v) : (void)std::printf("updated %s\n", o->ref.c_str());
   });
-  CLI::App* learn = versions->add_subcommand("learn", "Learn a new version of LIB/SKILL on the server from a demo");
+  CLI::App* learn = versions->add_subcommand("learn", "Learn a new version of LIB/SKILL on the server from a demo, or from several");
   learn->add_option("skill", o->ref, "LIB/SKILL")->required();
-  learn->add_option("--demo", o->demo, "The demo to learn from")->required()->check(CLI::PositiveNumber);
+  learn->add_option("--demo", o->demos, "The demo to learn from (repeat it: one version from several, docs/promp.md)")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  learn->add_flag("--exclude-outliers", o->exclude_outliers, "With several demos: learn without those flagged as outliers");
   learn->add_option("--param", o->params, "Learning parameter KEY=VALUE (repeatable), e.g. bases=40");
   learn->add_flag("--wait", o->wait, "Wait for the job and print the version");
   learn->add_option("--timeout", o->timeout, "Seconds to wait at most")->capture_default_str();
   learn->callback([learn, o, server] {
     refuse_listing_options(learn);
     HttpClient c = server->client();
-    Json body = {{"demo", o->demo}};
+    if (o->exclude_outliers && o->demos.size() < 2) throw InputError("--exclude-outliers", "needs several --demo");
+    Json body = o->demos.size() > 1 ? Json{{"demos", o->demos}} : Json{{"demo", o->demos.front()}};
+    if (o->exclude_outliers) body["exclude_outliers"] = true;
     if (!o->params.empty()) body["params"] = learn_params(o->params);
     const Json r = call(c, "POST", parse_skill_ref(o->ref, false).path() + "/versions", body);
     Json out = r;
-    if (!r["version"].is_null()) {
+    if (o->demos.size() > 1) {  // learned in the request (server/routes/versions_from_demos.hpp)
+      if (!json_output()) print_learned_from_demos(o->ref, r["version"]);
+    } else if (!r["version"].is_null()) {
       if (!json_output()) std::printf("%s v%lld exists already (same demo and parameters)\n", o->ref.c_str(), r["version"]["number"].get<long long>());
     } else if (!o->wait) {
       if (!json_output()) std::printf("learning %s: job %lld\n", o->ref.c_str(), r["job"]["id"].get<long long>());

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "client/commands/commands.hpp"
+#include "client/commands/learn_params_arg.hpp"
 #include "client/commands/server_calls.hpp"
 #include "client/commands/server_options.hpp"
 #include "client/output.hpp"
@@ -22,6 +23,7 @@ using Json = nlohmann::json;
 using recording::RecordingKind;
 
 struct UploadOptions {
+  std::vector<std::string> files;
   std::string file, learn, name, format;
   std::vector<std::string> params;
   bool wait = false, again = false;
@@ -85,7 +87,8 @@ bool ensure_library(HttpClient& c, const std::string& library) {
   return true;
 }
 
-void run_upload(const UploadOptions& o, const ServerOptions& server) {
+// One file: its demo (and job), and what --wait waited for; printed by the caller with --json.
+Json upload_one(const UploadOptions& o, const ServerOptions& server) {
   HttpClient c = server.client();
   TemporaryFile packed;
   const Body body = body_of(o, packed);
@@ -129,6 +132,42 @@ void run_upload(const UploadOptions& o, const ServerOptions& server) {
       throw;
     }
   }
+  return out;
+}
+
+// Several files: each uploaded and extracted in turn; with --learn, one version from all of them
+// (docs/promp.md), learned once every extraction is done.
+void run_upload(const UploadOptions& o, const ServerOptions& server) {
+  if (o.files.size() == 1) {
+    UploadOptions one = o;
+    one.file = o.files.front();
+    const Json out = upload_one(one, server);
+    if (json_output()) print_json(out);
+    return;
+  }
+  if (!o.name.empty()) throw InputError("--name", "names one demo: with several files each is named by its file");
+  Json uploads = Json::array(), ids = Json::array();
+  for (const std::string& file : o.files) {
+    UploadOptions one = o;
+    one.file = file;
+    one.learn.clear();
+    one.name = std::filesystem::path(file).filename().string();
+    one.wait = o.wait || !o.learn.empty();
+    uploads.push_back(upload_one(one, server));
+    ids.push_back(uploads.back()["upload"]["demo"]["id"]);
+  }
+  Json out = {{"uploads", uploads}};
+  if (!o.learn.empty()) {
+    HttpClient c = server.client();
+    const SkillRef ref = parse_skill_ref(o.learn, false);
+    out["created_library"] = ensure_library(c, ref.library);
+    Json body = {{"demos", ids}};
+    if (!o.params.empty()) body["params"] = learn_params(o.params);
+    const Json r = call(c, "POST", ref.path() + "/versions", body);
+    out["learned"] = {{"skill", o.learn}, {"version", r["version"]["number"]}, {"quality", r["version"]["quality"]["distribution"]}};
+    if (!json_output())
+      std::printf("learned %s v%lld from %zu demos\n", o.learn.c_str(), r["version"]["number"].get<long long>(), o.files.size());
+  }
   if (json_output()) print_json(out);
 }
 
@@ -138,12 +177,13 @@ void add_upload(CLI::App& app) {
   auto o = std::make_shared<UploadOptions>();
   CLI::App* cmd = app.add_subcommand("upload", "Upload a recording to mimicd (optionally learning a skill)");
   auto server = add_server_options(cmd);
-  cmd->add_option("file", o->file,
+  cmd->add_option("file", o->files,
                   "Recording: trajectory CSV, hand_track/demonstration JSON, an archive of frames (zip, tar, "
-                  ".tar.gz/.xz/.zst), a folder of frames or a RealSense .bag")
+                  ".tar.gz/.xz/.zst), a folder of frames or a RealSense .bag; several: each a demo, and with "
+                  "--learn one version from all (docs/promp.md)")
       ->required()
       ->check(CLI::ExistingPath);
-  cmd->add_option("--learn", o->learn, "Learn LIB/SKILL when extraction succeeds (LIB is created if missing)");
+  cmd->add_option("--learn", o->learn, "Learn LIB/SKILL when extraction succeeds (LIB is created if missing; several files: one version from all)");
   cmd->add_option("--name", o->name, "Name of the demo");
   cmd->add_option("--format", o->format, "csv, json, archive or bag (default: what the bytes are)");
   cmd->add_option("--param", o->params, "Learning parameter KEY=VALUE (repeatable), e.g. bases=40");
