@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "learn/dmp/learn_skill.hpp"
 #include "learn/promp/outliers.hpp"
+#include "learn/promp/promp_json.hpp"
 #include "learn/promp/promp.hpp"
 #include "learn/promp/served_spread.hpp"
 #include "learn/promp/via_points.hpp"
@@ -242,4 +243,23 @@ TEST(Promp, OneFormulationOnlyAndAtLeastTwoDemos) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "demos");
   }
+}
+
+TEST(Promp, TheStoredDistributionServesTheSameSpreadAndViaPoints) {
+  const Promp& p = five();
+  const Promp back = promp_from_json(Json::parse(distribution_json(p).dump()), p.mean);
+  RolloutRequest r;
+  r.start = Vec3(0.3, -0.2, 0.3);
+  r.goal = Vec3(0.5, 0.3, 0.1);
+  const Trajectory traj = rollout(SkillModel(p.mean), r);
+  const auto a = served_spread(p, r, traj), b = served_spread(back, r, traj);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_NEAR((a[i].position_std - b[i].position_std).norm(), 0, 1e-12);
+    EXPECT_NEAR((a[i].orientation_std - b[i].orientation_std).norm(), 0, 1e-12);
+  }
+  const ViaPoint via{2.0, Vec3(0.45, 0.05, 0.3), 0.001};
+  EXPECT_NEAR((parameters_of(condition_on(p, std::span(&via, 1), r)) - parameters_of(condition_on(back, std::span(&via, 1), r))).norm(),
+              0, 1e-9);
+  EXPECT_THROW(promp_from_json(Json::parse(R"({"samples":[[1,2]]})"), p.mean), InputError);
 }
