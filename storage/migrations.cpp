@@ -132,18 +132,28 @@ const char* const kWorkerKills = R"sql(
 ALTER TABLE jobs ADD COLUMN worker_kills {integer} NOT NULL DEFAULT 0;
 )sql";
 
-// A version learned from several demos (docs/promp.md): the demos (a JSON array of ids, in order)
-// and the distribution served with it (JSON, learn/promp/promp_document.hpp).
+// A version learned from several demos (docs/promp.md): the distribution served with it (JSON,
+// learn/promp/promp_json.hpp), and every demo it was learned from, in order (a demo in use is
+// not deleted: SqlStore::delete_demo).
 const char* const kVersionDistributions = R"sql(
 CREATE TABLE version_distributions (
   library  {name} NOT NULL,
   skill    {name} NOT NULL,
   version  {integer} NOT NULL,
-  demo_ids TEXT NOT NULL,
   document TEXT NOT NULL,
   PRIMARY KEY (library, skill, version),
   FOREIGN KEY (library, skill, version) REFERENCES versions(library, skill, number) ON DELETE CASCADE
 );
+CREATE TABLE version_demos (
+  library  {name} NOT NULL,
+  skill    {name} NOT NULL,
+  version  {integer} NOT NULL,
+  position {integer} NOT NULL,
+  demo_id  {integer} NOT NULL,
+  PRIMARY KEY (library, skill, version, position),
+  FOREIGN KEY (library, skill, version) REFERENCES versions(library, skill, number) ON DELETE CASCADE
+);
+CREATE INDEX version_demos_by_demo ON version_demos(demo_id);
 )sql";
 
 }  // namespace schema

@@ -67,7 +67,7 @@ class SkillStore {
                                                  const std::optional<LearnTarget>& learn) = 0;
   virtual DemoRow demo(std::int64_t id) = 0;
   virtual std::vector<DemoRow> demos(std::int64_t limit, std::int64_t after_id) = 0;
-  virtual void delete_demo(std::int64_t id) = 0;  // Conflict while a version depends on it
+  virtual void delete_demo(std::int64_t id) = 0;  // Conflict while a version depends on it (one of its demos)
   virtual bool recording_in_use(const std::string& sha256) = 0;
 
   // Jobs. A running job is leased: `by` (an instance) holds it until now + lease_seconds, and
@@ -156,10 +156,10 @@ class SkillStore {
   virtual ResolvedVersion resolve_version(const std::string& library, const std::string& skill,
                                           std::optional<std::int64_t> n, const std::optional<std::string>& alias) = 0;
   // A version learned from several demos (docs/promp.md), with its distribution (JSON) and the demos
-  // (a JSON array of ids): the new version, or the identical existing one (the same demo_id and
-  // params_digest, which names the demos). NotFound for a missing library.
+  // (each then kept from delete_demo): the new version, or the identical existing one (the same
+  // demo_id and params_digest, which names the demos). NotFound for a missing library.
   virtual VersionRow add_distribution_version(const std::string& library, const std::string& skill, const NewVersion& v,
-                                              const std::string& demo_ids_json, const std::string& document) = 0;
+                                              const std::vector<std::int64_t>& demo_ids, const std::string& document) = 0;
   // A version's distribution (JSON), none for a version learned from one demo.
   virtual std::optional<std::string> version_distribution(const std::string& library, const std::string& skill,
                                                           std::int64_t n) = 0;

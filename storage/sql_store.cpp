@@ -150,7 +150,8 @@ void SqlStore::delete_demo(std::int64_t id) {
   SqlTransaction tx(*c, d_.begin_write);
   if (c->query(std::string("SELECT 1 FROM demos WHERE id = $1") + d_.lock_rows, {id}).empty())
     throw NotFound("demo " + std::to_string(id) + " does not exist");
-  auto uses = c->query("SELECT library, skill, number FROM versions WHERE demo_id = $1 ORDER BY library, skill, number LIMIT 1", {id});
+  auto uses = c->query("SELECT library, skill, number FROM versions WHERE demo_id = $1 UNION "
+                       "SELECT library, skill, version FROM version_demos WHERE demo_id = $1 ORDER BY 1, 2, 3 LIMIT 1", {id});
   if (!uses.empty())
     throw Conflict("demo " + std::to_string(id) + " is the lineage of skill version " + uses.text(0, 0) + "/" +
                    uses.text(0, 1) + " v" + std::to_string(uses.integer(0, 2)) +

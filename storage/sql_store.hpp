@@ -98,7 +98,7 @@ class SqlStore : public SkillStore {
   VersionRow finish_learning(const Claimant& by, std::int64_t job_id, const NewVersion& v) override;
   // storage/sql_store_distributions.cpp
   VersionRow add_distribution_version(const std::string& library, const std::string& skill, const NewVersion& v,
-                                      const std::string& demo_ids_json, const std::string& document) override;
+                                      const std::vector<std::int64_t>& demo_ids, const std::string& document) override;
   std::optional<std::string> version_distribution(const std::string& library, const std::string& skill,
                                                   std::int64_t n) override;
   int requeue_interrupted() override;

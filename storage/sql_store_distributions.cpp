@@ -4,7 +4,7 @@
 namespace mimic::storage {
 
 VersionRow SqlStore::add_distribution_version(const std::string& lib, const std::string& skill, const NewVersion& v,
-                                              const std::string& demo_ids_json, const std::string& document) {
+                                              const std::vector<std::int64_t>& demo_ids, const std::string& document) {
   const auto forget = changing_resolutions();  // a new latest version
   auto c = connection();
   SqlTransaction tx(*c, d_.begin_write);
@@ -24,8 +24,11 @@ VersionRow SqlStore::add_distribution_version(const std::string& lib, const std:
     c->query("INSERT INTO versions (library, skill, number, demo_id, params, params_digest, skill_json, digest, quality, lineage) "
              "VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10)",
              {lib, skill, number, v.demo_id, v.params, v.params_digest, v.skill_json, v.digest, v.quality, v.lineage});
-    c->query("INSERT INTO version_distributions (library, skill, version, demo_ids, document) VALUES ($1, $2, $3, $4, $5)",
-             {lib, skill, number, demo_ids_json, document});
+    c->query("INSERT INTO version_distributions (library, skill, version, document) VALUES ($1, $2, $3, $4)",
+             {lib, skill, number, document});
+    for (std::size_t i = 0; i < demo_ids.size(); ++i)
+      c->query("INSERT INTO version_demos (library, skill, version, position, demo_id) VALUES ($1, $2, $3, $4, $5)",
+               {lib, skill, number, static_cast<std::int64_t>(i), demo_ids[i]});
   }
   auto r = c->query(std::string("SELECT ") + rows::kVersion.columns +
                         " FROM versions WHERE library = $1 AND skill = $2 AND number = $3",

@@ -85,7 +85,7 @@ Response learn_version_from_demos(App& app, const std::string& lib, const std::s
   v.lineage = dump_json(Json{{"demo_id", first.id}, {"demo_name", first.name}, {"recording_sha256", first.recording_sha256},
                              {"demos", lineage_demos}});
   const bool existed = store.find_version(lib, skill, *v.demo_id, v.params_digest).has_value();
-  const storage::VersionRow row = store.add_distribution_version(lib, skill, v, ids_json.dump(), distribution_json(promp).dump());
+  const storage::VersionRow row = store.add_distribution_version(lib, skill, v, ids, distribution_json(promp).dump());
   const bool created = !existed;
   Response res = json_response(created ? http::status::created : http::status::ok, {{"version", version_view(row, false)}, {"job", nullptr}});
   res.headers["Location"] = "/v1/libraries/" + lib + "/skills/" + skill + "/versions/" + std::to_string(row.number);

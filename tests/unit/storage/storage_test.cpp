@@ -284,7 +284,7 @@ TEST_P(Storage, AVersionFromSeveralDemosKeepsItsDistribution) {
   const VersionRow one = learn(s, "paper", "sponge-to-box", "s1", "p1");
   const VersionRow two = learn(s, "paper", "other", "s2", "p1");
   const NewVersion v = new_version(*one.demo_id, "p1+demos");
-  const std::string ids = "[" + std::to_string(*one.demo_id) + "," + std::to_string(*two.demo_id) + "]";
+  const std::vector<std::int64_t> ids = {*one.demo_id, *two.demo_id};
   const VersionRow made = s.add_distribution_version("paper", "sponge-to-box", v, ids, R"({"samples":[]})");
   EXPECT_EQ(made.number, 2);
   EXPECT_EQ(s.version_distribution("paper", "sponge-to-box", 2), R"({"samples":[]})");
@@ -293,8 +293,17 @@ TEST_P(Storage, AVersionFromSeveralDemosKeepsItsDistribution) {
   EXPECT_EQ(s.versions("paper", "sponge-to-box", {}).size(), 2u);
   EXPECT_EQ(s.latest_version("paper", "sponge-to-box"), 2);
   EXPECT_THROW(s.add_distribution_version("nowhere", "x", v, ids, "{}"), NotFound);
+  // Every demo of it stays while it does: the second is no other version's of this skill.
+  s.delete_skill("paper", "other");
+  try {
+    s.delete_demo(*two.demo_id);
+    ADD_FAILURE() << "a demo of a version was deleted";
+  } catch (const Conflict& e) {
+    EXPECT_NE(std::string(e.what()).find("paper/sponge-to-box v2"), std::string::npos) << e.what();
+  }
   s.delete_skill("paper", "sponge-to-box");
   EXPECT_FALSE(s.version_distribution("paper", "sponge-to-box", 2));
+  s.delete_demo(*two.demo_id);
 }
 
 TEST_P(Storage, AliasesTagsAndNotFound) {
