@@ -26,6 +26,7 @@ mimic_test(test_dmp LINKS mimic_dmp SOURCES unit/dmp/dmp_test.cpp unit/dmp/euler
   unit/dmp/spatial_scaling_test.cpp unit/dmp/finite_difference_test.cpp unit/dmp/unit_quat_log_test.cpp
   support/generalization.cpp)
 mimic_test(test_rollout_allocation LINKS mimic_dmp SOURCES unit/dmp/rollout_allocation_test.cpp)
+mimic_test(test_promp LINKS mimic_promp mimic_synth SOURCES unit/promp/promp_test.cpp unit/promp/alignment_test.cpp)
 mimic_test(test_features LINKS mimic_features SOURCES unit/features/depth_lookup_test.cpp unit/features/hand_features_test.cpp unit/features/mean_filter_test.cpp
   unit/features/gap_filling_test.cpp unit/features/demonstration_test.cpp unit/features/grasp_schedule_test.cpp
   unit/features/hand_fit_test.cpp unit/features/track_plot_test.cpp unit/features/palm_fit_test.cpp
@@ -82,6 +83,7 @@ mimic_test(test_server LINKS mimic_server mimic_storage_sqlite SOURCES unit/serv
 # The layers are held by the build: probes that include a header of a layer above their library
 # must fail to compile (tests/layers/check_layers.sh builds them; they are not part of `all`).
 foreach(probe own_header:mimic_dmp core_includes_learn:mimic_core learn_includes_storage:mimic_features
+              promp_includes_features:mimic_promp
               storage_includes_server:mimic_storage sim_includes_server:mimic_sim
               robot_includes_sim:mimic_robot robot_includes_server:mimic_robot server_includes_sim:mimic_server
               # server/'s own layers (server/CMakeLists.txt): http, metrics < data < jobs < app < routes, transport < grpc
@@ -119,6 +121,13 @@ add_test(NAME schema.documents_match_json_schemas
     "d=$(mktemp -d) && $<TARGET_FILE:emit_documents> $d && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_documents.py ${MIMIC_ROOT}/schema $d; rc=$?; rm -rf $d; exit $rc")
 
 # The CLI as a user runs it: outputs, and one-line errors that write nothing.
+# mimic learn with several demonstrations: one skill, its report, outliers named and left out.
+add_test(NAME cli.learn_together
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/learn_together_test.py $<TARGET_FILE:mimic> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+# mimic upload A B --learn and mimic versions learn --demo A --demo B against a mimicd.
+add_test(NAME cli.versions_learn_from_demos
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/versions_learn_test.py $<TARGET_FILE:mimic> $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+set_tests_properties(cli.versions_learn_from_demos PROPERTIES TIMEOUT 300)
 add_test(NAME cli.learn_rollout_and_bad_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:mimic> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 
@@ -173,6 +182,13 @@ add_test(NAME api.generated_client
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_generated_client.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(api.generated_client PROPERTIES TIMEOUT 300)
 # The same two API suites with mimicd on PostgreSQL (a database per server, tests/api/mimicd_harness.py).
+# A version learned from several demos: lineage, spread, via-points, outliers (both backends).
+add_test(NAME api.versions_from_demos
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_versions_from_demos.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+add_test(NAME api.versions_from_demos_postgresql
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_versions_from_demos.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+set_tests_properties(api.versions_from_demos PROPERTIES TIMEOUT 300)
+set_tests_properties(api.versions_from_demos_postgresql PROPERTIES TIMEOUT 300 ${MIMIC_POSTGRES_TEST_PROPERTIES})
 add_test(NAME api.mimicd_http_postgresql
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_api.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 add_test(NAME api.recordings_postgresql

@@ -10,7 +10,8 @@ add_subdirectory(track)
 add_library(mimic_features
   grasp_schedule.cpp
   demonstration_from.cpp
-  learn_from.cpp)
+  learn_from.cpp
+  prepared_demonstration.cpp)
 mimic_export_headers(mimic_features learn/features)
 target_link_libraries(mimic_features PUBLIC mimic_features_hand mimic_features_track mimic_core mimic_dmp)
 mimic_warnings(mimic_features)

@@ -9,7 +9,8 @@ add_library(mimic_commands_server
   trajectory_commands.cpp
   token_commands.cpp
   ops_commands.cpp
-  grpc_trajectory.cpp)
+  grpc_trajectory.cpp
+  learn_params_arg.cpp)
 mimic_export_headers(mimic_commands_server client/commands/server)
 target_link_libraries(mimic_commands_server PUBLIC mimic_commands PRIVATE mimic_recording mimic_grpc_proto)
 mimic_warnings(mimic_commands_server)
