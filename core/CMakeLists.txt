@@ -17,6 +17,10 @@ add_library(mimic_core
   trajectory_writer.cpp
   svg_plot.cpp
   pose_plot.cpp
+  obstacle.cpp
+  obstacle_distance.cpp
+  json_obstacle.cpp
+  gripper_shape.cpp
   build_info.cpp)
 mimic_export_headers(mimic_core core)
 target_link_libraries(mimic_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)

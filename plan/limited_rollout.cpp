@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "learn/avoidance/obstacle_coupling.hpp"
+
 namespace mimic::plan {
 
 PlanOptions plan_options(const std::optional<std::string>& limits, const std::optional<std::string>& time_scaling,
@@ -40,6 +42,7 @@ PlanOutcome outcome_of(const PlannedTrajectory& planned) {
   o.planned.limited.turned_about_approach = planned.limited.turned_about_approach;
   o.planned.requested_duration = planned.requested_duration;
   o.planned.limits_applied = planned.limits_applied;
+  o.planned.avoidance = planned.avoidance;
   return o;
 }
 
@@ -51,7 +54,16 @@ PlannedTrajectory replan(const SkillModel& model, const RolloutRequest& request,
   }
   PlannedTrajectory out = outcome.planned;
   const double factor = out.limited.scale.factor;
-  rollout_into(model, factor == 1 ? request : time_scaled(request, factor, model.skill().tau), out.limited.trajectory);
+  // Coupled as planning coupled it (the strength it chose).
+  std::optional<GripperShape> shape;
+  std::optional<avoidance::ObstacleCoupling> coupling;
+  RolloutRequest coupled = request;
+  if (out.avoidance && out.avoidance->lambda > 0) {
+    shape = gripper_shape_of(options.obstacles);
+    coupling.emplace(options.obstacles.obstacles, *shape, model.stiffness(), avoidance::CouplingGains{out.avoidance->lambda});
+    coupled.coupling = &*coupling;
+  }
+  rollout_into(model, factor == 1 ? coupled : time_scaled(coupled, factor, model.skill().tau), out.limited.trajectory);
   if (out.limits_applied) robot::ease_ends(out.limited.trajectory, check_options(request, options).ease);
   if (out.limited.turned_about_approach) robot::turn_about_approach(out.limited.trajectory);
   return out;
@@ -88,11 +100,20 @@ std::string plan_key(const RolloutRequest& r, const PlanOptions& o) {
   num(o.limits);
   num(o.check.time_scaling);
   num(o.check.joint_check);
+  if (!o.obstacles.obstacles.empty()) {
+    // The strength is what planning chooses, so the key holds what it chooses from.
+    const GripperShape shape = gripper_shape_of(o.obstacles);
+    avoidance::ObstacleCoupling(o.obstacles.obstacles, shape, 1.0).append_key(k);
+    if (o.obstacles.held_size) num(o.obstacles.held_size->x()), num(o.obstacles.held_size->y()), num(o.obstacles.held_size->z());
+    k += ';';
+  }
   return k;
 }
 
-PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest& request, const robot::Robot& robot,
-                                  const PlanOptions& options) {
+namespace {
+
+PlannedTrajectory plan_uncoupled(const SkillModel& model, const RolloutRequest& request, const robot::Robot& robot,
+                                 const PlanOptions& options) {
   PlannedTrajectory out;
   out.requested_duration = request.duration.value_or(model.skill().tau);
   out.limits_applied = options.limits;
@@ -107,6 +128,44 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
         rollout_into(model, factor == 1 ? request : time_scaled(request, factor, model.skill().tau), t);
       },
       check);
+  return out;
+}
+
+}  // namespace
+
+PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest& request, const robot::Robot& robot,
+                                  const PlanOptions& options) {
+  if (options.obstacles.obstacles.empty()) return plan_uncoupled(model, request, robot, options);
+  const std::vector<Obstacle>& obstacles = options.obstacles.obstacles;
+  const GripperShape shape = gripper_shape_of(options.obstacles, &robot);
+  // The least strength whose rollout keeps every margin (the rollout alone: cheap, and the same
+  // path the time-scaled one follows); else the one that comes nearest to keeping them.
+  Trajectory raw;
+  double chosen = 0, best_slack = -1e300;
+  for (const double lambda : coupling_schedule()) {
+    RolloutRequest r = request;
+    std::optional<avoidance::ObstacleCoupling> coupling;
+    if (lambda > 0) {
+      coupling.emplace(obstacles, shape, model.stiffness(), avoidance::CouplingGains{lambda});
+      r.coupling = &*coupling;
+    }
+    rollout_into(model, r, raw);
+    const double slack = avoidance::worst_slack(avoidance::clearances(raw, obstacles, shape), obstacles);
+    if (slack > best_slack) best_slack = slack, chosen = lambda;
+    if (slack >= 0) break;
+  }
+  RolloutRequest r = request;
+  std::optional<avoidance::ObstacleCoupling> coupling;
+  if (chosen > 0) {
+    coupling.emplace(obstacles, shape, model.stiffness(), avoidance::CouplingGains{chosen});
+    r.coupling = &*coupling;
+  }
+  PlannedTrajectory out = plan_uncoupled(model, r, robot, options);
+  AvoidanceOutcome a;
+  a.lambda = chosen;
+  a.clearances = avoidance::clearances(out.limited.trajectory, obstacles, shape);  // of what is served
+  a.clear = avoidance::worst_slack(a.clearances, obstacles) >= 0;
+  out.avoidance = std::move(a);
   return out;
 }
 

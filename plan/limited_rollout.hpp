@@ -8,6 +8,7 @@
 
 #include "learn/dmp/rollout.hpp"
 #include "learn/dmp/skill_model.hpp"
+#include "plan/obstacle_plan.hpp"
 #include "robot/limited_trajectory.hpp"
 
 namespace mimic::plan {
@@ -15,6 +16,7 @@ namespace mimic::plan {
 struct PlanOptions {
   bool limits = true;  // false: limits=none, the raw rollout
   robot::LimitOptions check;
+  ObstacleOptions obstacles;  // none: the plain rollout (plan/obstacle_plan.hpp)
 };
 
 // The values of the query parameters limits (the robot's name or none) and time_scaling
@@ -26,6 +28,7 @@ struct PlannedTrajectory {
   robot::LimitedTrajectory limited;  // trajectory, feasibility, scale, the arm's start
   double requested_duration = 0;     // s: the request's (or the demo's)
   bool limits_applied = true;
+  std::optional<AvoidanceOutcome> avoidance;  // with obstacles: their clearances
 };
 
 PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest& request, const robot::Robot& robot,

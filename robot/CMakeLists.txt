@@ -20,7 +20,8 @@ add_library(mimic_robot
   grasp_symmetry.cpp
   ease.cpp
   limit_check.cpp
-  limited_trajectory.cpp)
+  limited_trajectory.cpp
+  gripper_shape.cpp)
 mimic_export_headers(mimic_robot robot)
 target_include_directories(mimic_robot SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(mimic_robot PUBLIC mimic_core Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES})

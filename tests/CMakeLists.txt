@@ -21,10 +21,13 @@ endfunction()
 
 # (test_core links mimic_dmp for its fixtures: skills learned from the analytic demo.)
 mimic_test(test_core LINKS mimic_core mimic_dmp SOURCES unit/core/rotation_test.cpp unit/core/camera_test.cpp unit/core/learn_params_test.cpp
-  unit/core/json_codec_test.cpp unit/core/demonstration_csv_test.cpp unit/core/pose_plot_test.cpp)
+  unit/core/json_codec_test.cpp unit/core/demonstration_csv_test.cpp unit/core/pose_plot_test.cpp
+  unit/core/obstacle_test.cpp)
 mimic_test(test_dmp LINKS mimic_dmp SOURCES unit/dmp/dmp_test.cpp unit/dmp/euler_dmp_test.cpp
   unit/dmp/spatial_scaling_test.cpp unit/dmp/finite_difference_test.cpp unit/dmp/unit_quat_log_test.cpp
   support/generalization.cpp)
+# Obstacle avoidance: the coupling term, the seam in the rollout, the clearance report.
+mimic_test(test_avoidance LINKS mimic_avoidance SOURCES unit/avoidance/avoidance_test.cpp)
 mimic_test(test_rollout_allocation LINKS mimic_dmp SOURCES unit/dmp/rollout_allocation_test.cpp)
 mimic_test(test_features LINKS mimic_features SOURCES unit/features/depth_lookup_test.cpp unit/features/hand_features_test.cpp unit/features/mean_filter_test.cpp
   unit/features/gap_filling_test.cpp unit/features/demonstration_test.cpp unit/features/grasp_schedule_test.cpp
@@ -198,9 +201,12 @@ add_test(NAME recording.real_demonstrations
 set_tests_properties(recording.real_demonstrations PROPERTIES TIMEOUT 900)
 
 # The robot library: its limits, the joint path of a Cartesian path, the limit check, time scaling.
-mimic_test(test_robot LINKS mimic_robot SOURCES unit/robot/robot_test.cpp)
+mimic_test(test_robot LINKS mimic_robot SOURCES unit/robot/robot_test.cpp unit/robot/gripper_shape_test.cpp)
 # Trajectories within limits, randomized (random skills x start/goal pairs x durations), checked at 1 kHz.
-mimic_test(test_plan LINKS mimic_plan SOURCES unit/plan/plan_property_test.cpp)
+mimic_test(test_plan LINKS mimic_plan SOURCES unit/plan/plan_property_test.cpp unit/plan/obstacle_plan_test.cpp)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")  # fewer random cases where every rollout is ~5x slower
+  target_compile_definitions(test_plan PRIVATE MIMIC_SANITIZED)
+endif()
 # The simulator: the arm model against the DH table, finite differences and Bullet's dynamics.
 mimic_test(test_sim LINKS mimic_sim SOURCES unit/sim/sim_model_test.cpp unit/sim/sim_control_test.cpp unit/sim/sim_reflex_test.cpp)
 # mimic execute as a user runs it: the paper's task from a synthesized video on the simulated Panda.

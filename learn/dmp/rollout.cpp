@@ -134,6 +134,7 @@ void Rollout::reset(const RolloutRequest& r) {
   half_step_ = dmp_orientation_ ? Vec3(half * half * orientation_spring(f_now_)) : Vec3::Zero();
   map_ = step_map(K_, D_, tau_, h_, rk4_);
   c_now_ = drive(u0, s_, f_now_);
+  coupling_now_.setZero();
   euler_drive_now_ = euler_orientation_ ? euler_drive(s_, f_now_) : Vec3::Zero();
   grip_events_ = sk.grip_events;
   next_grip_ = 0;
@@ -185,8 +186,18 @@ void Rollout::substep() {
   }
   const Padded x = x_;
   const StepMap& m = map_;
-  x_ = m.p_xx * x + m.p_xv * v_ + m.g0_x * c0 + m.gm_x * cm + m.g1_x * c1;
-  v_ = m.p_vx * x + m.p_vv * v_ + m.g0_v * c0 + m.gm_v * cm + m.g1_v * c1;
+  if (request_.coupling) [[unlikely]] {
+    // Held over the sub-step: a constant drive, which the step map integrates exactly.
+    CouplingState state{u, x_.head<3>(), v_.head<3>(), goal_, last_orientation_, gripper_};
+    const Vec3 term = request_.coupling->term(state);
+    coupling_now_ = padded(term.allFinite() ? term : Vec3::Zero());
+    const Padded c = coupling_now_;
+    x_ = m.p_xx * x + m.p_xv * v_ + m.g0_x * (c0 + c) + m.gm_x * (cm + c) + m.g1_x * (c1 + c);
+    v_ = m.p_vx * x + m.p_vv * v_ + m.g0_v * (c0 + c) + m.gm_v * (cm + c) + m.g1_v * (c1 + c);
+  } else {
+    x_ = m.p_xx * x + m.p_xv * v_ + m.g0_x * c0 + m.gm_x * cm + m.g1_x * c1;
+    v_ = m.p_vx * x + m.p_vv * v_ + m.g0_v * c0 + m.gm_v * cm + m.g1_v * c1;
+  }
   if constexpr (euler_orientation) {
     // The same linear step as the position's, on the angles' own drive.
     const Vec3 euler_c0 = euler_drive_now_, euler_c1 = euler_drive(s_end, f_end), e = euler_;
@@ -223,7 +234,10 @@ void Rollout::emit(TrajectorySample& out) {
   out.t = request_.start_time + static_cast<double>(emitted_) * request_.dt;
   out.position = x_.head<3>();
   out.velocity = v_.head<3>() * inv_tau_;
-  out.acceleration = ((c_now_ - K_ * x_ - D_ * v_) * (inv_tau_ * inv_tau_)).head<3>();
+  if (request_.coupling) [[unlikely]]
+    out.acceleration = ((c_now_ + coupling_now_ - K_ * x_ - D_ * v_) * (inv_tau_ * inv_tau_)).head<3>();
+  else
+    out.acceleration = ((c_now_ - K_ * x_ - D_ * v_) * (inv_tau_ * inv_tau_)).head<3>();
   if (dmp_orientation_) {
     // q_error_ drifts from unit length by rounding only (exp gives unit quaternions), so one
     // Newton step of 1 / |q| normalizes it to double precision without a sqrt and a division,
@@ -244,6 +258,7 @@ void Rollout::emit(TrajectorySample& out) {
   }
   while (next_grip_ < grip_events_.size() && grip_events_[next_grip_].u <= u) gripper_ = grip_events_[next_grip_++].value;
   out.gripper = gripper_;
+  last_orientation_ = out.orientation;
   ++emitted_;
   const bool past_tau = emitted_ >= on_time_;
   const bool within = (x_.head<3>() - goal_).squaredNorm() <= request_.goal_tolerance * request_.goal_tolerance;

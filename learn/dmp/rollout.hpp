@@ -16,6 +16,7 @@
 #include <span>
 
 #include "core/trajectory.hpp"
+#include "learn/dmp/coupling.hpp"
 #include "learn/dmp/skill_model.hpp"
 #include "learn/dmp/spatial_scaling.hpp"
 #include "learn/dmp/step_map.hpp"
@@ -51,6 +52,9 @@ struct RolloutRequest {
   // a 0.1 ms one by under 1e-7 m and 1e-4 rad (a test holds it to that).
   double max_substep = 1e-2;
   std::size_t max_samples = 100000;
+  // A coupling term added while integrating (learn/dmp/coupling.hpp), not owned: it must outlive
+  // the rollout. None: the plain DMP.
+  const Coupling* coupling = nullptr;
 };
 
 class Rollout {
@@ -107,6 +111,8 @@ class Rollout {
   Vec3 euler_ = Vec3::Zero(), euler_tau_rate_ = Vec3::Zero();  // Euler angles, tau times their rates
   Forcing f_now_{};
   Padded c_now_ = Padded::Zero();  // drive(s_, f_now_), shared by the next step and the output
+  Padded coupling_now_ = Padded::Zero();  // the coupling term held over the last sub-step
+  Quat last_orientation_ = Quat::Identity();  // the last emitted sample's, for the coupling
   Vec3 euler_drive_now_ = Vec3::Zero();  // euler_drive(s_, f_now_)
   // The gripper schedule, walked forward as the phase advances.
   std::span<const GripEvent> grip_events_;

@@ -1,0 +1,46 @@
+#pragma once
+// The coupling term that steers a DMP around obstacles (docs/dmp.md#coupling-terms): the
+// gradient of Park et al.'s (2008) dynamic potential
+//   U = lambda (cos theta)^beta |v| / p   while approaching (cos theta = -v.n / |v| > 0), else 0,
+// with p the gripper's distance to the obstacle's margin (core/gripper_shape.hpp,
+// core/obstacle_distance.hpp) and n the direction that distance grows in. It pushes back along n
+// and turns the sideways part of the velocity further sideways (the nearest point taken as a
+// point obstacle), is zero at rest (the goal stays the DMP's attractor) and moving away, and is
+// bounded: the sum over obstacles never exceeds what the DMP's spring pulls from kMaxPull away.
+#include <vector>
+
+#include "core/gripper_shape.hpp"
+#include "core/obstacle.hpp"
+#include "learn/dmp/coupling.hpp"
+
+namespace mimic::avoidance {
+
+struct CouplingGains {
+  double lambda = 0.03;  // m^2 per unit phase: the potential's strength
+  double beta = 2;       // how narrow the cone of approach it acts in
+  // Metres: p is held at least this (the margin surface itself gives a finite, bounded push).
+  static constexpr double kMinDistance = 0.005;
+  // Metres: beyond this from the margin an obstacle adds nothing (a 1/p^2 push would be < 1e-3 of
+  // its value at kMinDistance).
+  static constexpr double kInfluence = 0.25;
+  // Metres: the term's bound, as the spring's pull K x from this far (docs/dmp.md#coupling-terms).
+  static constexpr double kMaxPull = 0.5;
+};
+
+class ObstacleCoupling final : public Coupling {
+ public:
+  // `stiffness`: the skill's K (the bound's scale). The obstacles and shape must outlive it.
+  ObstacleCoupling(const std::vector<Obstacle>& obstacles, const GripperShape& shape, double stiffness,
+                   CouplingGains gains = {});
+  Vec3 term(const CouplingState& state) const override;
+  void append_key(std::string& key) const override;
+
+ private:
+  const std::vector<Obstacle>* obstacles_;
+  const GripperShape* shape_;
+  CouplingGains gains_;
+  double bound_, reach_;
+  mutable std::vector<OrientedBox> scratch_;
+};
+
+}  // namespace mimic::avoidance

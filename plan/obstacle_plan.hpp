@@ -1,0 +1,45 @@
+#pragma once
+// Planning around the obstacles a request names (docs/obstacles.md): the rollout coupled with
+// learn/avoidance's term, its strength the least of a fixed schedule that keeps every margin
+// (none at all when the plain path keeps them: the demonstration's shape, unchanged), then
+// within the robot's limits as every plan is (plan/limited_rollout.hpp), and the clearance the
+// served trajectory keeps from each obstacle measured on that trajectory itself.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/gripper_shape.hpp"
+#include "core/obstacle.hpp"
+#include "learn/avoidance/clearance.hpp"
+#include "robot/gripper_shape.hpp"
+#include "robot/robot.hpp"
+
+namespace mimic::plan {
+
+struct ObstacleOptions {
+  std::vector<Obstacle> obstacles;
+  // obstacles_policy=best_effort: a path that keeps no margin is served (the best found) and
+  // says so; strict (the default): it is refused, a 422 naming the obstacle.
+  bool best_effort = false;
+  // held_size: the held object's sides in the TCP frame (robot/gripper_shape.hpp), default the
+  // paper's sponge; none: nothing held.
+  std::optional<Vec3> held_size = robot::default_held_size();
+};
+
+// The values of obstacles_policy and held_size as every face names them; throws InputError.
+bool obstacles_policy_best_effort(const std::optional<std::string>& policy);
+std::optional<Vec3> held_size_of(const std::string& text, const std::string& field);
+
+// The gripper that must clear them: the robot's (the Panda's without one), holding held_size.
+GripperShape gripper_shape_of(const ObstacleOptions& options, const robot::Robot* robot = nullptr);
+
+// The coupling's strengths tried in order (lambda, m^2 per unit phase; 0: uncoupled).
+const std::vector<double>& coupling_schedule();
+
+struct AvoidanceOutcome {
+  std::vector<avoidance::Clearance> clearances;  // of the served trajectory, per obstacle
+  bool clear = false;   // every margin kept
+  double lambda = 0;    // the coupling's strength the trajectory was made with (0: none)
+};
+
+}  // namespace mimic::plan

@@ -1,0 +1,158 @@
+// Planning around obstacles (plan/obstacle_plan.hpp), randomized as ruckig tests its generator:
+// random obstacles (spheres, boxes, cylinders, on or near the path) x random start/goal pairs
+// in the Panda's workspace. Every plan either keeps every margin, checked here by a reference
+// (points sampled on every face of the gripper's boxes at every sample: each at least the margin
+// from the obstacle, and never nearer than the clearance reported), or says it does not (what a
+// face answers with a 422); never a path through an obstacle reported clear. Within the robot's
+// limits either way. Without obstacles the plan is today's: the rollout within limits, as
+// robot/limited_trajectory.hpp makes it.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "learn/dmp/learn_skill.hpp"
+#include "plan/limited_rollout.hpp"
+#include "tests/support/smooth_demo.hpp"
+
+namespace mimic::plan {
+namespace {
+
+const robot::Robot& panda() { return robot::Robot::panda(); }
+const SkillModel& skill() {
+  static const SkillModel m(learn_skill(fixtures::hand_turn_demo(), LearnParams{}));
+  return m;
+}
+
+// The reference: the smallest distance of points on the gripper's boxes (a 5 x 5 grid on every
+// face) to the obstacle, over the trajectory: never less than the true distance.
+double sampled_clearance(const Trajectory& t, const Obstacle& o, const GripperShape& shape) {
+  double best = 1e9;
+  std::vector<OrientedBox> boxes;
+  for (const TrajectorySample& s : t.samples) {
+    if (point_distance(o, s.position).distance - shape.reach() > best) continue;
+    shape.place(s.position, s.orientation, gripper_closed(s.gripper), boxes);
+    for (const OrientedBox& b : boxes)
+      for (int f = 0; f < 6; ++f)
+        for (int i = 0; i <= 4; ++i)
+          for (int j = 0; j <= 4; ++j) {
+            Vec3 q;
+            const int axis = f / 2;
+            q[axis] = (f % 2 ? 1 : -1) * b.half_extents[axis];
+            q[(axis + 1) % 3] = (i / 2.0 - 1) * b.half_extents[(axis + 1) % 3];
+            q[(axis + 2) % 3] = (j / 2.0 - 1) * b.half_extents[(axis + 2) % 3];
+            best = std::min(best, point_distance(o, b.centre + b.rotation * q).distance);
+          }
+  }
+  return best;
+}
+
+TEST(ObstaclePlan, RandomObstaclesAreClearedOrTheAnswerSaysSo) {
+#ifdef MIMIC_SANITIZED
+  const int cases = 8;
+#else
+  const int cases = 30;
+#endif
+  std::mt19937 rng(3701);
+  std::uniform_real_distribution<double> u(0, 1);
+  const auto in = [&](double lo, double hi) { return lo + (hi - lo) * u(rng); };
+  int clear = 0, steered = 0, refused = 0;
+  for (int k = 0; k < cases; ++k) {
+    RolloutRequest r;
+    r.start = Vec3(in(0.3, 0.55), in(-0.35, -0.1), in(0.15, 0.3));
+    r.goal = Vec3(in(0.3, 0.55), in(0.1, 0.35), in(0.15, 0.3));
+    PlanOptions options;
+    const Trajectory plain = plan_trajectory(skill(), r, panda(), options).limited.trajectory;
+    const int count = 1 + static_cast<int>(rng() % 3);
+    for (int i = 0; i < count; ++i) {
+      // On the plain path, a little beside it, from a sample past the start's neighbourhood.
+      const Vec3 at = plain.samples[plain.size() / 5 + rng() % (plain.size() * 3 / 5)].position + Vec3(in(-0.04, 0.04), in(-0.04, 0.04), in(-0.04, 0.04));
+      Obstacle o;
+      o.margin = in(0.01, 0.03);
+      switch (rng() % 3) {
+        case 0: o.shape = Obstacle::Shape::sphere, o.radius = in(0.02, 0.05); break;
+        case 1: o.shape = Obstacle::Shape::box, o.half_extents = Vec3(in(0.01, 0.04), in(0.01, 0.04), in(0.01, 0.04)), o.yaw = in(-1.5, 1.5); break;
+        default: o.shape = Obstacle::Shape::cylinder, o.radius = in(0.015, 0.04), o.half_height = in(0.02, 0.06); break;
+      }
+      o.centre = at;
+      options.obstacles.obstacles.push_back(o);
+    }
+    PlannedTrajectory planned;
+    try {
+      planned = plan_trajectory(skill(), r, panda(), options);
+    } catch (const robot::LimitError&) {
+      ++refused;  // out of reach: a refusal, not a collision
+      continue;
+    }
+    ASSERT_TRUE(planned.avoidance);
+    EXPECT_TRUE(planned.limited.feasibility.within_limits()) << "case " << k;
+    const GripperShape shape = gripper_shape_of(options.obstacles);
+    const AvoidanceOutcome& a = *planned.avoidance;
+    ASSERT_EQ(a.clearances.size(), options.obstacles.obstacles.size());
+    bool kept = true;
+    for (std::size_t i = 0; i < a.clearances.size(); ++i) {
+      const Obstacle& o = options.obstacles.obstacles[i];
+      const double reference = sampled_clearance(planned.limited.trajectory, o, shape);
+      EXPECT_LE(a.clearances[i].distance, reference + 1e-9) << "case " << k << " obstacle " << i;
+      EXPECT_EQ(a.clearances[i].kept, a.clearances[i].distance >= o.margin);
+      if (a.clearances[i].kept) {
+        EXPECT_GE(reference, o.margin) << "case " << k << " obstacle " << i;
+      }
+      kept = kept && a.clearances[i].kept;
+    }
+    EXPECT_EQ(a.clear, kept);
+    clear += a.clear;
+    steered += a.lambda > 0;
+  }
+  std::printf("%d cases: %d clear, %d steered by the coupling, %d out of reach\n", cases, clear, steered, refused);
+  EXPECT_GT(steered, 0);
+  EXPECT_GE(clear, (cases - refused) * 2 / 3);
+}
+
+TEST(ObstaclePlan, WithoutObstaclesThePlanIsTodays) {
+  RolloutRequest r;
+  r.start = Vec3(0.4, -0.25, 0.2);
+  r.goal = Vec3(0.45, 0.25, 0.25);
+  const PlannedTrajectory planned = plan_trajectory(skill(), r, panda(), PlanOptions{});
+  EXPECT_FALSE(planned.avoidance);
+  const robot::LimitedTrajectory today = robot::limit_trajectory(
+      panda(), [&](double factor, Trajectory& t) { rollout_into(skill(), factor == 1 ? r : time_scaled(r, factor, skill().skill().tau), t); },
+      robot::LimitOptions{});
+  ASSERT_EQ(planned.limited.trajectory.size(), today.trajectory.size());
+  for (std::size_t i = 0; i < today.trajectory.size(); ++i) {
+    ASSERT_EQ(planned.limited.trajectory.samples[i].position, today.trajectory.samples[i].position) << i;
+    ASSERT_EQ(planned.limited.trajectory.samples[i].orientation.coeffs(), today.trajectory.samples[i].orientation.coeffs()) << i;
+  }
+}
+
+TEST(ObstaclePlan, AnObstacleOffThePathLeavesItAsItWas) {
+  RolloutRequest r;
+  r.start = Vec3(0.4, -0.25, 0.2);
+  r.goal = Vec3(0.45, 0.25, 0.25);
+  PlanOptions options;
+  const PlannedTrajectory plain = plan_trajectory(skill(), r, panda(), options);
+  Obstacle far;
+  far.shape = Obstacle::Shape::sphere;
+  far.centre = Vec3(-0.5, 0, 0.2);
+  far.radius = 0.05;
+  options.obstacles.obstacles.push_back(far);
+  const PlannedTrajectory planned = plan_trajectory(skill(), r, panda(), options);
+  ASSERT_TRUE(planned.avoidance);
+  EXPECT_TRUE(planned.avoidance->clear);
+  EXPECT_EQ(planned.avoidance->lambda, 0);
+  ASSERT_EQ(planned.limited.trajectory.size(), plain.limited.trajectory.size());
+  for (std::size_t i = 0; i < plain.limited.trajectory.size(); ++i)
+    ASSERT_EQ(planned.limited.trajectory.samples[i].position, plain.limited.trajectory.samples[i].position);
+}
+
+TEST(ObstaclePlan, PolicyAndHeldSizeAreChecked) {
+  EXPECT_FALSE(obstacles_policy_best_effort(std::nullopt));
+  EXPECT_TRUE(obstacles_policy_best_effort("best_effort"));
+  EXPECT_THROW(obstacles_policy_best_effort("maybe"), InputError);
+  EXPECT_FALSE(held_size_of("none", "held_size"));
+  EXPECT_EQ(*held_size_of("0.1,0.05,0.02", "held_size"), Vec3(0.1, 0.05, 0.02));
+  EXPECT_THROW(held_size_of("0.1,0.05", "held_size"), InputError);
+  EXPECT_THROW(held_size_of("0.1,0.05,-1", "held_size"), InputError);
+}
+
+}  // namespace
+}  // namespace mimic::plan
