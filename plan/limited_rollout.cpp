@@ -1,6 +1,8 @@
 #include "plan/limited_rollout.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <utility>
 
 #include "learn/avoidance/obstacle_coupling.hpp"
 
@@ -139,9 +141,11 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
   const std::vector<Obstacle>& obstacles = options.obstacles.obstacles;
   const GripperShape shape = gripper_shape_of(options.obstacles, &robot);
   // The least strength whose rollout keeps every margin (the rollout alone: cheap, and the same
-  // path the time-scaled one follows); else the one that comes nearest to keeping them.
+  // path the time-scaled one follows); failing that, the strengths tried from the one that
+  // comes nearest to keeping them. The first of these the robot can follow is planned (a strong
+  // push can take the arm out of reach: then a weaker one, down to the plain DMP).
   Trajectory raw;
-  double chosen = 0, best_slack = -1e300;
+  std::vector<std::pair<double, double>> tried;  // (slack, lambda)
   for (const double lambda : coupling_schedule()) {
     RolloutRequest r = request;
     std::optional<avoidance::ObstacleCoupling> coupling;
@@ -150,17 +154,27 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
       r.coupling = &*coupling;
     }
     rollout_into(model, r, raw);
-    const double slack = avoidance::worst_slack(avoidance::clearances(raw, obstacles, shape), obstacles);
-    if (slack > best_slack) best_slack = slack, chosen = lambda;
-    if (slack >= 0) break;
+    tried.emplace_back(avoidance::worst_slack(avoidance::clearances(raw, obstacles, shape), obstacles), lambda);
+    if (tried.back().first >= 0) break;
   }
-  RolloutRequest r = request;
-  std::optional<avoidance::ObstacleCoupling> coupling;
-  if (chosen > 0) {
-    coupling.emplace(obstacles, shape, model.stiffness(), avoidance::CouplingGains{chosen});
-    r.coupling = &*coupling;
+  std::stable_sort(tried.begin(), tried.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  PlannedTrajectory out;
+  double chosen = 0;
+  for (std::size_t i = 0; i < tried.size(); ++i) {
+    chosen = tried[i].second;
+    RolloutRequest r = request;
+    std::optional<avoidance::ObstacleCoupling> coupling;
+    if (chosen > 0) {
+      coupling.emplace(obstacles, shape, model.stiffness(), avoidance::CouplingGains{chosen});
+      r.coupling = &*coupling;
+    }
+    try {
+      out = plan_uncoupled(model, r, robot, options);
+      break;
+    } catch (const robot::LimitError&) {
+      if (i + 1 == tried.size()) throw;
+    }
   }
-  PlannedTrajectory out = plan_uncoupled(model, r, robot, options);
   AvoidanceOutcome a;
   a.lambda = chosen;
   a.clearances = avoidance::clearances(out.limited.trajectory, obstacles, shape);  // of what is served

@@ -1,6 +1,11 @@
 #include "plan/obstacle_plan.hpp"
 
 #include <charconv>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "core/trajectory_writer.hpp"
 
 #include "core/error.hpp"
 
@@ -36,6 +41,49 @@ const std::vector<double>& coupling_schedule() {
 
 GripperShape gripper_shape_of(const ObstacleOptions& options, const robot::Robot* robot) {
   return robot::gripper_shape(robot ? robot->description : robot::panda_description(), options.held_size);
+}
+
+std::optional<ObstacleRefusal> obstacle_refusal(const AvoidanceOutcome& a, const ObstacleOptions& options) {
+  if (a.clear || options.best_effort) return std::nullopt;
+  std::size_t worst = 0;
+  double worst_slack = 1e300;
+  for (std::size_t i = 0; i < a.clearances.size(); ++i) {
+    const double slack = a.clearances[i].distance - options.obstacles[i].margin;
+    if (slack < worst_slack) worst_slack = slack, worst = i;
+  }
+  const avoidance::Clearance& c = a.clearances[worst];
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "no path found keeps the margin of %s: the gripper comes within %.4f m of it (margin %.4f m) at t = %.3f s; "
+                "move the start or goal, lower the margin, or ask obstacles_policy=best_effort for the best path found",
+                obstacle_label(options.obstacles, worst).c_str(), c.distance, options.obstacles[worst].margin, c.t);
+  return ObstacleRefusal{"obstacles[" + std::to_string(worst) + "]", buf};
+}
+
+void append_obstacles_members(std::string& out, const AvoidanceOutcome& a, const ObstacleOptions& options) {
+  const auto number = [&](double v) { append_number(out, v, NumberFormat::fixed(6)); };
+  out += ",\"obstacles\":{\"policy\":\"";
+  out += options.best_effort ? "best_effort" : "strict";
+  out += "\",\"clear\":";
+  out += a.clear ? "true" : "false";
+  out += ",\"coupling_strength\":";
+  number(a.lambda);
+  out += ",\"clearances\":[";
+  for (std::size_t i = 0; i < a.clearances.size(); ++i) {
+    if (i) out += ',';
+    out += "{\"obstacle\":";
+    out += nlohmann::json(obstacle_label(options.obstacles, i)).dump();
+    out += ",\"clearance\":";
+    number(a.clearances[i].distance);
+    out += ",\"margin\":";
+    number(options.obstacles[i].margin);
+    out += ",\"t\":";
+    number(a.clearances[i].t);
+    out += ",\"kept\":";
+    out += a.clearances[i].kept ? "true" : "false";
+    out += '}';
+  }
+  out += "]}";
 }
 
 }  // namespace mimic::plan

@@ -42,4 +42,16 @@ struct AvoidanceOutcome {
   double lambda = 0;    // the coupling's strength the trajectory was made with (0: none)
 };
 
+// Where a strict request's path keeps no margin: the obstacle that comes nearest within it
+// (field obstacles[i]) and a message naming it, its clearance, margin and time of closest
+// approach. None when every margin is kept or the policy is best_effort.
+struct ObstacleRefusal {
+  std::string field, message;
+};
+std::optional<ObstacleRefusal> obstacle_refusal(const AvoidanceOutcome& a, const ObstacleOptions& options);
+
+// The reply's "obstacles" member, after a comma: the policy, whether every margin is kept, the
+// coupling's strength, and per obstacle its clearance, margin and time of closest approach.
+void append_obstacles_members(std::string& out, const AvoidanceOutcome& a, const ObstacleOptions& options);
+
 }  // namespace mimic::plan

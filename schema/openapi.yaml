@@ -974,6 +974,9 @@ paths:
           schema: {enum: [panda, none], default: panda}
           description: "panda: the trajectory is within the Panda's limits (joint position, velocity, acceleration, jerk, torque, torque rate; the tool's Cartesian velocity, acceleration and jerk; reach along the path), time-scaled where the duration asked for would break one, and the reply says how (time_scaling, feasibility). none: the raw DMP rollout, unchecked (robots Mimic does not describe). docs/robot.md."
         - {name: time_scaling, in: query, schema: {enum: ["on", "off"], default: "on"}, description: "off: a trajectory past a rate limit is not slowed but refused, 422 limit_exceeded naming the limit, its peak and the factor that would fit."}
+        - {name: obstacles, in: query, schema: {type: string}, description: "A JSON array of obstacles (obstacles.schema.json), URL-encoded: spheres, boxes and vertical cylinders in the base frame, each with its margin. The DMP is steered around them (docs/obstacles.md); the reply's obstacles member reports each one's clearance. A path that keeps no margin is a 422 obstacle_not_cleared naming the obstacle (field obstacles[i]) and the time of closest approach."}
+        - {name: obstacles_policy, in: query, schema: {enum: [strict, best_effort], default: strict}, description: "best_effort: a path that keeps no margin is served (the best found), its obstacles.clear false."}
+        - {name: held_size, in: query, schema: {type: string, default: "0.09,0.06,0.04"}, description: "sx,sy,sz in metres: the object the gripper holds while closed, a box centred on the TCP (x the fingers, y between the pads, z the approach), which must clear the obstacles too; default the paper's sponge. none: nothing held."}
         - {name: space, in: query, schema: {enum: [cartesian, joint], default: cartesian}, description: "joint: the arm's joint positions, velocities and accelerations along the trajectory, shaped as a ROS JointTrajectory (joint_trajectory.schema.json; json, csv or msgpack); 422 unreachable naming the first time out of reach."}
       responses:
         "200":
@@ -985,6 +988,7 @@ paths:
             X-Mimic-Time-Scale: {description: "Within the robot's limits: how much slower than asked the trajectory runs (1: as asked).", schema: {type: string}}
             X-Mimic-Binding-Limit: {description: "The limit that set the time scale, when it is above 1.", schema: {type: string}}
             X-Mimic-Within-Limits: {description: "true when the trajectory is within every limit of the robot.", schema: {type: string}}
+            X-Mimic-Obstacles-Clear: {description: "With obstacles: true when every margin is kept (false only under obstacles_policy=best_effort).", schema: {type: string}}
             ETag: {$ref: "#/components/headers/ETag"}
             Cache-Control: {$ref: "#/components/headers/CacheControl"}
           content:
@@ -1020,6 +1024,9 @@ paths:
                 precision: {oneOf: [{const: full}, {type: integer, minimum: 0, maximum: 15}], default: 9}
                 limits: {enum: [panda, none], default: panda, description: "As the GET route's limits, for every request."}
                 time_scaling: {enum: ["on", "off"], default: "on", description: "As the GET route's time_scaling, for every request."}
+                obstacles: {$ref: "obstacles.schema.json", description: "As the GET route's obstacles (a JSON array here, not text), for every request."}
+                obstacles_policy: {enum: [strict, best_effort], default: strict, description: "As the GET route's, for every request; under strict one request that keeps no margin refuses the batch (422 naming requests[i].obstacles[j])."}
+                held_size: {type: string, default: "0.09,0.06,0.04", description: "As the GET route's held_size, for every request."}
       responses:
         "200":
           description: One trajectory per request, in order.

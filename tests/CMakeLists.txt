@@ -116,6 +116,10 @@ add_test(NAME cli.learn_rollout_and_bad_input
 add_test(NAME api.mimicd_http
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_api.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(api.mimicd_http PROPERTIES TIMEOUT 300)
+# Obstacles in trajectory requests: cleared by their margins or a 422 naming them; without, the same bytes.
+add_test(NAME api.obstacles
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_obstacles_api.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+set_tests_properties(api.obstacles PROPERTIES TIMEOUT 300)
 # The served API document as tools read it: an independent validator (scripts/fetch_test_tools
 # installs the pinned npm package into MIMIC_TEST_TOOLS_DIR), operationIds, tags, examples.
 if(DEFINED ENV{MIMIC_CACHE_DIR})

@@ -7,6 +7,7 @@
 #include "core/build_info.hpp"
 #include "core/error.hpp"
 #include "core/json_codec.hpp"
+#include "core/json_obstacle.hpp"
 #include "core/json_reader.hpp"
 #include "core/pose_plot.hpp"
 #include "core/trajectory_writer.hpp"
@@ -134,12 +135,19 @@ plan::PlannedTrajectory run(const App& app, const SkillModel& model, RolloutRequ
   req.max_samples = app.config().max_trajectory_samples;
   check_size(app, req, model);
   const std::string key = digest + "|" + plan::plan_key(req, options);
+  // A strict request whose path keeps no margin: a 422 naming the obstacle (docs/obstacles.md).
+  const auto checked = [&](plan::PlannedTrajectory planned) {
+    if (planned.avoidance)
+      if (const auto refusal = plan::obstacle_refusal(*planned.avoidance, options.obstacles))
+        throw ApiError(http::status::unprocessable_entity, "obstacle_not_cleared", refusal->message, refusal->field);
+    return planned;
+  };
   try {
     if (options.limits)
-      if (const auto known = plan_memo().find(key)) return plan::replan(model, req, options, *known);
+      if (const auto known = plan_memo().find(key)) return checked(plan::replan(model, req, options, *known));
     plan::PlannedTrajectory planned = plan::plan_trajectory(model, req, served_robot(), options);
     if (options.limits) plan_memo().keep(key, plan::outcome_of(planned));
-    return planned;
+    return checked(std::move(planned));
   } catch (const robot::LimitError& e) {
     if (options.limits) {
       plan::PlanOutcome refused;
@@ -153,9 +161,27 @@ plan::PlannedTrajectory run(const App& app, const SkillModel& model, RolloutRequ
   }
 }
 
+// obstacles (a JSON array, schema/obstacles.schema.json), obstacles_policy and held_size, from
+// a query's text or a batch body's members alike; throws InputError naming the field.
+plan::ObstacleOptions obstacle_options(const std::optional<Json>& obstacles, const std::optional<std::string>& policy,
+                                       const std::optional<std::string>& held_size) {
+  plan::ObstacleOptions o;
+  if (obstacles) o.obstacles = obstacles_from_json(*obstacles, "obstacles");
+  o.best_effort = plan::obstacles_policy_best_effort(policy);
+  if (held_size) o.held_size = plan::held_size_of(*held_size, "held_size");
+  return o;
+}
+
 plan::PlanOptions plan_options_of(const QueryReader& q) {
   try {
-    return plan::plan_options(q.text("limits"), q.text("time_scaling"), served_robot());
+    plan::PlanOptions o = plan::plan_options(q.text("limits"), q.text("time_scaling"), served_robot());
+    std::optional<Json> obstacles;
+    if (const auto text = q.text("obstacles")) {
+      obstacles = Json::parse(*text, nullptr, false);
+      if (obstacles->is_discarded()) throw InputError("obstacles", "must be a JSON array of obstacles (URL-encoded)");
+    }
+    o.obstacles = obstacle_options(obstacles, q.text("obstacles_policy"), q.text("held_size"));
+    return o;
   } catch (const InputError& e) {
     throw ApiError(http::status::bad_request, "invalid_parameter", e.reason(), e.field());
   }
@@ -231,7 +257,8 @@ PreparedTrajectory prepare_trajectory(App& app, const Request& r) {
   for (const auto& [key, value] : r.query) {
     static const std::set<std::string> known = {"start", "goal", "start_velocity", "start_orientation", "goal_orientation", "duration", "tau", "dt",
                                                 "goal_tolerance", "continue_past_tau", "max_overtime", "start_time", "segment",
-                                                "format", "version", "alias", "precision", "limits", "time_scaling", "space"};
+                                                "format", "version", "alias", "precision", "limits", "time_scaling", "space",
+                                                "obstacles", "obstacles_policy", "held_size"};
     if (!known.count(key))
       throw ApiError(http::status::bad_request, "invalid_parameter", "unknown query parameter '" + key + "'", key);
   }
@@ -260,6 +287,10 @@ void add_trajectory_routes(Router& router, App& app) {
     set_cache_headers(res, etag, by_accept);
     std::string members;
     plan::append_limits_members(members, served_robot(), planned);
+    if (planned.avoidance) {
+      plan::append_obstacles_members(members, *planned.avoidance, prepared.plan.obstacles);
+      res.headers["X-Mimic-Obstacles-Clear"] = planned.avoidance->clear ? "true" : "false";  // CSV's one place for it
+    }
     if (prepared.joint_space) {
       plan::JointTrajectory joints;
       try {
@@ -344,6 +375,8 @@ void add_trajectory_routes(Router& router, App& app) {
         return body[name].get<std::string>();
       };
       options = plan::plan_options(text_field("limits"), text_field("time_scaling"), served_robot());
+      options.obstacles = obstacle_options(body.contains("obstacles") ? std::optional<Json>(body["obstacles"]) : std::nullopt,
+                                           text_field("obstacles_policy"), text_field("held_size"));
     } catch (const InputError& e) {
       throw ApiError(http::status::bad_request, "invalid_field", e.reason(), e.field());
     }
@@ -374,6 +407,7 @@ void add_trajectory_routes(Router& router, App& app) {
       }
       members.clear();
       plan::append_limits_members(members, served_robot(), planned);
+      if (planned.avoidance) plan::append_obstacles_members(members, *planned.avoidance, options.obstacles);
       write_trajectory_json(planned.limited.trajectory, one, precision, members);
       one.pop_back();  // the newline
       if (i == 0 && planned.limited.trajectory.size() > 0)  // the reply's size from its first trajectory's: one allocation, not doublings

@@ -55,7 +55,7 @@ TEST(ObstaclePlan, RandomObstaclesAreClearedOrTheAnswerSaysSo) {
   std::mt19937 rng(3701);
   std::uniform_real_distribution<double> u(0, 1);
   const auto in = [&](double lo, double hi) { return lo + (hi - lo) * u(rng); };
-  int clear = 0, steered = 0, refused = 0;
+  int clear = 0, steered = 0, refused = 0, blocked = 0;
   for (int k = 0; k < cases; ++k) {
     RolloutRequest r;
     r.start = Vec3(in(0.3, 0.55), in(-0.35, -0.1), in(0.15, 0.3));
@@ -100,12 +100,24 @@ TEST(ObstaclePlan, RandomObstaclesAreClearedOrTheAnswerSaysSo) {
       kept = kept && a.clearances[i].kept;
     }
     EXPECT_EQ(a.clear, kept);
+    // A request whose start or goal pose is itself within (a centimetre of) a margin has no
+    // clear path; the others should mostly find one.
+    Trajectory ends;
+    ends.samples = {planned.limited.trajectory.samples.front(), planned.limited.trajectory.samples.back()};
+    const std::vector<avoidance::Clearance> at_ends = avoidance::clearances(ends, options.obstacles.obstacles, shape);
+    bool open_ends = true;
+    for (std::size_t i = 0; i < at_ends.size(); ++i) open_ends = open_ends && at_ends[i].distance >= options.obstacles.obstacles[i].margin + 0.01;
+    if (!open_ends) {
+      ++blocked;
+      continue;
+    }
     clear += a.clear;
     steered += a.lambda > 0;
   }
-  std::printf("%d cases: %d clear, %d steered by the coupling, %d out of reach\n", cases, clear, steered, refused);
+  std::printf("%d cases: %d out of reach, %d with a start or goal pose at an obstacle; of the rest %d clear, %d steered by the coupling\n",
+              cases, refused, blocked, clear, steered);
   EXPECT_GT(steered, 0);
-  EXPECT_GE(clear, (cases - refused) * 2 / 3);
+  EXPECT_GE(clear, (cases - refused - blocked) * 3 / 4);
 }
 
 TEST(ObstaclePlan, WithoutObstaclesThePlanIsTodays) {
