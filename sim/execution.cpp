@@ -141,6 +141,11 @@ ExecutionReport execute(const Trajectory& trajectory, const std::optional<Scene>
     if (log_now && scene) {
       distance = sim.distance_to_obstacles();
       if (k >= 0) report.min_obstacle_distance = std::min(report.min_obstacle_distance, distance);
+      if (k >= 0 && payload && point.gripper_closed)  // what the gripper carries must clear them too
+        for (std::size_t i = 0; i < scene->objects.size(); ++i)
+          if (scene->objects[i].obstacle)
+            report.min_payload_obstacle_distance =
+                std::min(report.min_payload_obstacle_distance, sim.distance_between_objects(*payload, static_cast<int>(i)));
     }
     if (log && log_now) {
       ExecutionSample row;

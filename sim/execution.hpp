@@ -44,6 +44,8 @@ struct ExecutionReport {
   double orientation_rms = 0, orientation_max = 0;  // rad
   double final_position_error = 0;                  // m, at the end of the hold
   double min_obstacle_distance = 0;                 // m (negative: contact)
+  // m: the payload's, from obstacles, while the gripper holds it (+inf: never held, no obstacle)
+  double min_payload_obstacle_distance = std::numeric_limits<double>::infinity();
   double joint_limit_margin = 0;                    // rad, smallest while following
   double saturation_time = 0;                       // s with a torque or rate limit clipping (limit_torque)
   double duration = 0;                              // s of trajectory followed

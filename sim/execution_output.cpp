@@ -56,6 +56,7 @@ nlohmann::json execution_report_json(const ExecutionReport& r) {
                       {"start_q", std::vector<double>(r.start_q.data(), r.start_q.data() + kArmDof)}};
   j["min_obstacle_distance_mm"] =
       std::isfinite(r.min_obstacle_distance) ? nlohmann::json(r.min_obstacle_distance * 1e3) : nlohmann::json(nullptr);
+  if (std::isfinite(r.min_payload_obstacle_distance)) j["min_payload_obstacle_distance_mm"] = r.min_payload_obstacle_distance * 1e3;
   j["reflex"] = r.reflex ? nlohmann::json{{"name", r.reflex->name}, {"t", r.reflex->t}, {"detail", r.reflex->detail}}
                          : nlohmann::json(nullptr);
   if (r.has_task) {

@@ -376,6 +376,17 @@ double PandaSim::distance_to_object(int id) const {
   return distance_below(id, std::numeric_limits<double>::infinity());
 }
 
+double PandaSim::distance_between_objects(int a, int b) const {
+  const btRigidBody& x = *w_->objects.at(static_cast<std::size_t>(a));
+  const btRigidBody& y = *w_->objects.at(static_cast<std::size_t>(b));
+  const auto* sx = static_cast<const btConvexShape*>(x.getCollisionShape());
+  const auto* sy = static_cast<const btConvexShape*>(y.getCollisionShape());
+  btGjkEpaSolver2::sResults result;
+  if (!btGjkEpaSolver2::SignedDistance(sx, x.getWorldTransform(), sy, y.getWorldTransform(), btVector3(1, 0, 0), result))
+    return std::numeric_limits<double>::infinity();
+  return static_cast<double>(result.distance - sx->getMargin() - sy->getMargin());
+}
+
 // The robot's distance to object `id`, where it is below `bound` (else at least bound).
 double PandaSim::distance_below(int id, double bound) const {
   const World& w = *w_;

@@ -68,6 +68,8 @@ class PandaSim {
   double distance_to_obstacles() const;
   // The same for one object (obstacle or not).
   double distance_to_object(int id) const;
+  // Between two objects (a held payload and an obstacle), m, negative when penetrating.
+  double distance_between_objects(int a, int b) const;
 
  private:
   double distance_below(int id, double bound) const;

@@ -85,6 +85,7 @@ mimic_test(test_server LINKS mimic_server SOURCES unit/server/server_query_test.
 # The layers are held by the build: probes that include a header of a layer above their library
 # must fail to compile (tests/layers/check_layers.sh builds them; they are not part of `all`).
 foreach(probe own_header:mimic_dmp core_includes_learn:mimic_core learn_includes_storage:mimic_features
+              avoidance_includes_plan:mimic_avoidance dmp_includes_avoidance:mimic_dmp
               storage_includes_server:mimic_storage sim_includes_server:mimic_sim
               robot_includes_sim:mimic_robot robot_includes_server:mimic_robot server_includes_sim:mimic_server
               # server/'s own layers (server/CMakeLists.txt): http, metrics < data < jobs < app < routes, transport < grpc
@@ -213,6 +214,13 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")  # fewer random cases where every rollo
 endif()
 # The simulator: the arm model against the DH table, finite differences and Bullet's dynamics.
 mimic_test(test_sim LINKS mimic_sim SOURCES unit/sim/sim_model_test.cpp unit/sim/sim_control_test.cpp unit/sim/sim_reflex_test.cpp)
+# The paper scene with the cup moved along the path: cleared by the margin on the simulated Panda
+# when the request names it (plan/ and sim/ together); hit without.
+mimic_test(test_sim_obstacles LINKS mimic_sim mimic_plan SOURCES unit/sim/obstacle_scene_test.cpp)
+target_compile_definitions(test_sim_obstacles PRIVATE MIMIC_EXAMPLE_CSV="${MIMIC_ROOT}/examples/pick-and-place.csv")
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")  # the simulator is ~5x slower there: fewer places
+  target_compile_definitions(test_sim_obstacles PRIVATE MIMIC_SANITIZED)
+endif()
 # mimic execute as a user runs it: the paper's task from a synthesized video on the simulated Panda.
 add_test(NAME sim.execute_paper_task
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sim/execute_test.py $<TARGET_FILE:mimic> $<TARGET_FILE:mimicd>

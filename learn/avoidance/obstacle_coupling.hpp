@@ -19,7 +19,7 @@ struct CouplingGains {
   double lambda = 0.03;  // m^2 per unit phase: the potential's strength
   double beta = 2;       // how narrow the cone of approach it acts in
   // Metres: p is held at least this (the margin surface itself gives a finite, bounded push).
-  static constexpr double kMinDistance = 0.005;
+  static constexpr double kMinDistance = 0.02;
   // Metres: beyond this from the margin an obstacle adds nothing (a 1/p^2 push would be < 1e-3 of
   // its value at kMinDistance).
   static constexpr double kInfluence = 0.25;

@@ -135,6 +135,7 @@ void Rollout::reset(const RolloutRequest& r) {
   map_ = step_map(K_, D_, tau_, h_, rk4_);
   c_now_ = drive(u0, s_, f_now_);
   coupling_now_.setZero();
+  coupling_started_ = false;
   euler_drive_now_ = euler_orientation_ ? euler_drive(s_, f_now_) : Vec3::Zero();
   grip_events_ = sk.grip_events;
   next_grip_ = 0;
@@ -187,13 +188,19 @@ void Rollout::substep() {
   const Padded x = x_;
   const StepMap& m = map_;
   if (request_.coupling) [[unlikely]] {
-    // Held over the sub-step: a constant drive, which the step map integrates exactly.
+    // Evaluated at the sub-step's start and extrapolated linearly from the one before across it
+    // (the step map takes the drive at the start, middle and end): the coupled acceleration then
+    // steps by the term's second difference between sub-steps, not its first, so the path's jerk
+    // stays what a robot's torque-rate limit allows.
     CouplingState state{u, x_.head<3>(), v_.head<3>(), goal_, last_orientation_, gripper_};
     const Vec3 term = request_.coupling->term(state);
-    coupling_now_ = padded(term.allFinite() ? term : Vec3::Zero());
-    const Padded c = coupling_now_;
-    x_ = m.p_xx * x + m.p_xv * v_ + m.g0_x * (c0 + c) + m.gm_x * (cm + c) + m.g1_x * (c1 + c);
-    v_ = m.p_vx * x + m.p_vv * v_ + m.g0_v * (c0 + c) + m.gm_v * (cm + c) + m.g1_v * (c1 + c);
+    const Padded c = padded(term.allFinite() ? term : Vec3::Zero());
+    const Padded slope = coupling_started_ ? Padded(c - coupling_now_) : Padded(Padded::Zero());
+    coupling_now_ = c;
+    coupling_started_ = true;
+    const Padded c_mid = c + 0.5 * slope, c_end = c + slope;
+    x_ = m.p_xx * x + m.p_xv * v_ + m.g0_x * (c0 + c) + m.gm_x * (cm + c_mid) + m.g1_x * (c1 + c_end);
+    v_ = m.p_vx * x + m.p_vv * v_ + m.g0_v * (c0 + c) + m.gm_v * (cm + c_mid) + m.g1_v * (c1 + c_end);
   } else {
     x_ = m.p_xx * x + m.p_xv * v_ + m.g0_x * c0 + m.gm_x * cm + m.g1_x * c1;
     v_ = m.p_vx * x + m.p_vv * v_ + m.g0_v * c0 + m.gm_v * cm + m.g1_v * c1;

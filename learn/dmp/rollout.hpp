@@ -111,7 +111,8 @@ class Rollout {
   Vec3 euler_ = Vec3::Zero(), euler_tau_rate_ = Vec3::Zero();  // Euler angles, tau times their rates
   Forcing f_now_{};
   Padded c_now_ = Padded::Zero();  // drive(s_, f_now_), shared by the next step and the output
-  Padded coupling_now_ = Padded::Zero();  // the coupling term held over the last sub-step
+  Padded coupling_now_ = Padded::Zero();  // the coupling term at the last sub-step's start
+  bool coupling_started_ = false;
   Quat last_orientation_ = Quat::Identity();  // the last emitted sample's, for the coupling
   Vec3 euler_drive_now_ = Vec3::Zero();  // euler_drive(s_, f_now_)
   // The gripper schedule, walked forward as the phase advances.

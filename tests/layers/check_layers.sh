@@ -12,6 +12,7 @@ else
   echo "FAIL the control probe does not compile:"; echo "$out" | tail -5; fail=1
 fi
 for probe in core_includes_learn:learn/dmp/rollout.hpp learn_includes_storage:storage/skill_store.hpp \
+             avoidance_includes_plan:plan/limited_rollout.hpp dmp_includes_avoidance:learn/avoidance/obstacle_coupling.hpp \
              storage_includes_server:server/app/app.hpp sim_includes_server:server/app/app.hpp \
              robot_includes_sim:sim/panda_sim.hpp robot_includes_server:server/app/app.hpp server_includes_sim:sim/panda_sim.hpp \
              http_includes_app:server/app/app.hpp metrics_includes_http:server/http/api.hpp \
