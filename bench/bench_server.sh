@@ -1,6 +1,7 @@
 # Sourced by the load benchmarks: starts mimicd from $build on 127.0.0.1 (a free port, a scratch
 # data folder, stopped and removed at exit), learns the example skill as bench/pick, and writes
-# $work/targets: 512 trajectory requests (4 s at 100 Hz) for random start/goal pairs.
+# $work/targets: 512 trajectory requests (4 s at 100 Hz) for random start/goal pairs (with
+# OBSTACLES=N, N obstacles in each: bench/write_targets.py).
 # Sets work, pid, url; with BENCH_GRPC=1 the gRPC face listens too (its port in $work/grpc-port).
 work=$(mktemp -d)
 # BENCH_GRPC=1: the gRPC face too, its port in $work/grpc-port.
@@ -13,4 +14,4 @@ for _ in $(seq 100); do [[ -s $work/port ]] && break; sleep 0.1; done
 url="http://127.0.0.1:$(cat "$work/port")"
 curl -sf -XPOST "$url/v1/libraries" -H 'Content-Type: application/json' -d '{"name":"bench"}' >/dev/null
 "$build/client/mimic" upload examples/pick-and-place.csv --learn bench/pick --wait --server "$url" >/dev/null
-/usr/bin/python3 "$(dirname "${BASH_SOURCE[0]}")/write_targets.py" "$work/targets"
+/usr/bin/python3 "$(dirname "${BASH_SOURCE[0]}")/write_targets.py" "$work/targets" "${OBSTACLES:-0}"

@@ -2,6 +2,7 @@
 # Trajectory serving under load: mimicd on 127.0.0.1 with the example skill, 64 keep-alive
 # connections asking for 4 s trajectories at 100 Hz (JSON) for random start/goal pairs.
 # Target: >= 5,000 requests/s on 2 cores, p99 <= 10 ms. Bounded: stops by itself.
+# OBSTACLES=5 names five obstacles in every request (docs/obstacles.md; target >= 2,000 requests/s).
 # Usage: bench/trajectory_load.sh [BUILD_DIR] [SECONDS] [CONNECTIONS]
 # By default wrk asks as fast as it is answered (the throughput; its latency is then queueing at
 # saturation). RATE=5000 paces the same connections at 5,000 requests/s with bench/http_load

@@ -46,8 +46,8 @@ PointDistance local_cylinder_distance(const Vec3& q, double radius, double half_
   return out;
 }
 
-// The point of the obstacle nearest p (p itself when inside).
-Vec3 nearest_on(const Obstacle& o, const Vec3& p) {
+// The point of the obstacle nearest p (p itself when inside); r: its yaw's rotation.
+Vec3 nearest_on(const Obstacle& o, const Eigen::Matrix3d& r, const Vec3& p) {
   const Vec3 q = p - o.centre;
   switch (o.shape) {
     case Obstacle::Shape::sphere: {
@@ -55,14 +55,13 @@ Vec3 nearest_on(const Obstacle& o, const Vec3& p) {
       return n <= o.radius ? p : Vec3(o.centre + q * (o.radius / n));
     }
     case Obstacle::Shape::box: {
-      const Eigen::Matrix3d r = yaw_rotation(o.yaw);
       const Vec3 local = (r.transpose() * q).cwiseMax(-o.half_extents).cwiseMin(o.half_extents);
       return o.centre + r * local;
     }
     case Obstacle::Shape::cylinder: {
       Vec3 local = q;
-      const double r = std::hypot(q.x(), q.y());
-      if (r > o.radius) local.head<2>() *= o.radius / r;
+      const double from_axis = std::hypot(q.x(), q.y());
+      if (from_axis > o.radius) local.head<2>() *= o.radius / from_axis;
       local.z() = std::clamp(q.z(), -o.half_height, o.half_height);
       return o.centre + local;
     }
@@ -76,10 +75,10 @@ Vec3 nearest_on(const OrientedBox& b, const Vec3& p) {
 }
 
 // Half the width of the obstacle along the unit axis n (its support about its centre).
-double half_width(const Obstacle& o, const Vec3& n) {
+double half_width(const Obstacle& o, const Eigen::Matrix3d& r, const Vec3& n) {
   switch (o.shape) {
     case Obstacle::Shape::sphere: return o.radius;
-    case Obstacle::Shape::box: return (yaw_rotation(o.yaw).transpose() * n).cwiseAbs().dot(o.half_extents);
+    case Obstacle::Shape::box: return (r.transpose() * n).cwiseAbs().dot(o.half_extents);
     case Obstacle::Shape::cylinder: return o.radius * std::hypot(n.x(), n.y()) + o.half_height * std::abs(n.z());
   }
   return 0;
@@ -117,16 +116,16 @@ PointDistance box_distance(const OrientedBox& b, const Obstacle& o) {
   // face contacts (the faces' normals and the edges' cross products) and the line through a few
   // alternating projections, which converges on the nearest points.
   const Vec3 between = b.centre - o.centre;
+  const Eigen::Matrix3d obstacle_axes = o.shape == Obstacle::Shape::box ? yaw_rotation(o.yaw) : Eigen::Matrix3d::Identity();
   PointDistance best{-1e300, Vec3::UnitZ()};
   const auto consider = [&](Vec3 n) {
     const double len = n.norm();
     if (len < 1e-9) return;
     n /= len;
     if (n.dot(between) < 0) n = -n;
-    const double gap = n.dot(between) - half_width(b, n) - half_width(o, n);
+    const double gap = n.dot(between) - half_width(b, n) - half_width(o, obstacle_axes, n);
     if (gap > best.distance) best = {gap, n};
   };
-  Eigen::Matrix3d obstacle_axes = yaw_rotation(o.shape == Obstacle::Shape::box ? o.yaw : 0.0);
   for (int i = 0; i < 3; ++i) consider(b.rotation.col(i));
   for (int j = 0; j < 3; ++j) {
     if (o.shape == Obstacle::Shape::cylinder && j < 2) continue;  // a cylinder's one axis, z
@@ -135,7 +134,7 @@ PointDistance box_distance(const OrientedBox& b, const Obstacle& o) {
   }
   Vec3 p = b.centre;
   for (int k = 0; k < 6; ++k) {
-    const Vec3 on_obstacle = nearest_on(o, p);
+    const Vec3 on_obstacle = nearest_on(o, obstacle_axes, p);
     p = nearest_on(b, on_obstacle);
     consider(p - on_obstacle);
     if (o.shape == Obstacle::Shape::cylinder) consider(Vec3(p.x() - o.centre.x(), p.y() - o.centre.y(), 0));

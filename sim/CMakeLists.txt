@@ -10,7 +10,8 @@ add_library(mimic_sim
   scene.cpp
   reflexes.cpp
   execution.cpp
-  execution_output.cpp)
+  execution_output.cpp
+  scene_obstacles.cpp)
 mimic_export_headers(mimic_sim sim)
 target_link_libraries(mimic_sim PUBLIC mimic_robot Eigen3::Eigen PkgConfig::BULLET)
 mimic_warnings(mimic_sim)

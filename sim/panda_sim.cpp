@@ -270,6 +270,7 @@ PandaSim::~PandaSim() = default;
 int PandaSim::add_object(const SceneObject& o) {
   World& w = *w_;
   if (o.shape == SceneObject::Shape::box) w.shapes.push_back(std::make_unique<btBoxShape>(bt_vec(o.half_extents)));
+  else if (o.shape == SceneObject::Shape::sphere) w.shapes.push_back(std::make_unique<btSphereShape>(o.half_extents.x()));
   else w.shapes.push_back(std::make_unique<btCylinderShapeZ>(btVector3(o.half_extents.x(), o.half_extents.x(), o.half_extents.z())));
   btCollisionShape* shape = w.shapes.back().get();
   btVector3 inertia(0, 0, 0);

@@ -27,7 +27,7 @@ struct SimOptions {
 
 // A box or an upright cylinder (radius half_extents.x, half height half_extents.z).
 struct SceneObject {
-  enum class Shape { box, cylinder };
+  enum class Shape { box, cylinder, sphere };  // sphere: radius half_extents.x()
   std::string name;
   Shape shape = Shape::box;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();

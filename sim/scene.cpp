@@ -174,7 +174,8 @@ Scene scene_from_json(const nlohmann::json& j) {
     const std::string shape = o.contains("shape") ? string(o["shape"], join(at, "shape")) : "box";
     if (shape == "box") out.shape = SceneObject::Shape::box;
     else if (shape == "cylinder") out.shape = SceneObject::Shape::cylinder;
-    else throw InputError(join(at, "shape"), "must be box or cylinder, not " + shape);
+    else if (shape == "sphere") out.shape = SceneObject::Shape::sphere;
+    else throw InputError(join(at, "shape"), "must be box, cylinder or sphere, not " + shape);
     const Vec3 size = vec3(member(o, "size", at), join(at, "size"));
     if (!(size.minCoeff() > 0) || size.maxCoeff() > 100) throw InputError(join(at, "size"), "each side must be in (0, 100] m");
     out.half_extents = 0.5 * size;
@@ -214,7 +215,7 @@ nlohmann::json scene_to_json(const Scene& s) {
   Json objects = Json::array();
   for (const auto& o : s.objects) {
     objects.push_back({{"name", o.name},
-                       {"shape", o.shape == SceneObject::Shape::box ? "box" : "cylinder"},
+                       {"shape", o.shape == SceneObject::Shape::box ? "box" : o.shape == SceneObject::Shape::sphere ? "sphere" : "cylinder"},
                        {"size", vec3_json(2 * o.half_extents)},
                        {"position", vec3_json(o.pose.translation())},
                        {"orientation", quat_json(Quat(o.pose.linear()))},

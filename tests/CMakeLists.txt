@@ -121,6 +121,10 @@ set_tests_properties(api.mimicd_http PROPERTIES TIMEOUT 300)
 add_test(NAME api.obstacles
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_obstacles_api.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(api.obstacles PROPERTIES TIMEOUT 300)
+# Obstacles on mimic trajectory, rollout and execute (the scene gets them).
+add_test(NAME cli.obstacles
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/obstacles_cli_test.py $<TARGET_FILE:mimic> $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+set_tests_properties(cli.obstacles PROPERTIES TIMEOUT 300)
 # The served API document as tools read it: an independent validator (scripts/fetch_test_tools
 # installs the pinned npm package into MIMIC_TEST_TOOLS_DIR), operationIds, tags, examples.
 if(DEFINED ENV{MIMIC_CACHE_DIR})

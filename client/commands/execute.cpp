@@ -19,6 +19,7 @@
 #include "core/error.hpp"
 #include "core/json_codec.hpp"
 #include "plan/limits_json.hpp"
+#include "sim/scene_obstacles.hpp"
 #include "sim/execution.hpp"
 #include "sim/execution_output.hpp"
 #include "sim/scene.hpp"
@@ -74,10 +75,17 @@ Fetched fetch(const Options& o, const ServerOptions& server) {
   return {trajectory_from_json(doc), scaling_of(doc)};
 }
 
+// The scene, with the request's obstacles in it (--obstacles: the ones the trajectory was
+// steered around are there to collide with, and the report's clearance is theirs too).
 std::optional<sim::Scene> load_scene(const Options& o, const Trajectory& t) {
-  if (o.scene == "none") return std::nullopt;
-  if (o.scene == "paper") return sim::paper_scene(t);
-  return sim::scene_from_json(read_json_file(o.scene, "--scene"));
+  const std::vector<Obstacle> obstacles = obstacles_of(o.rollout);
+  std::optional<sim::Scene> scene;
+  if (o.scene == "paper") scene = sim::paper_scene(t);
+  else if (o.scene != "none") scene = sim::scene_from_json(read_json_file(o.scene, "--scene"));
+  if (obstacles.empty()) return scene;
+  if (!scene) scene.emplace();
+  sim::add_obstacles(*scene, obstacles);
+  return scene;
 }
 
 }  // namespace

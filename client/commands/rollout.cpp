@@ -57,6 +57,11 @@ void run(const Options& o) {
   if (format.empty()) format = o.output.ends_with(".json") ? "json" : "csv";
   std::string members, text;
   plan::append_limits_members(members, robot, planned);
+  if (planned.avoidance) {  // as mimicd answers: refused where no margin is kept, unless best_effort
+    if (const auto refusal = plan::obstacle_refusal(*planned.avoidance, options.obstacles))
+      throw InputError("--obstacles", refusal->field + ": " + refusal->message);
+    plan::append_obstacles_members(members, *planned.avoidance, options.obstacles);
+  }
   if (joints && format == "json") plan::write_joint_trajectory_json(*joints, members, text, NumberFormat::full());
   else if (joints) plan::write_joint_trajectory_csv(*joints, text, NumberFormat::full());
   else if (format == "json") write_trajectory_json(traj, text, NumberFormat::full(), members);

@@ -5,7 +5,9 @@
 
 #include "client/cli_values.hpp"
 #include "client/http/http_client.hpp"
+#include "client/files.hpp"
 #include "core/error.hpp"
+#include "core/json_obstacle.hpp"
 
 namespace mimic::cli {
 namespace {
@@ -40,16 +42,38 @@ void add_rollout_options(CLI::App* cmd, RolloutOptions& o, PointsNeeded needed, 
       ->check(CLI::IsMember({"panda", "none"}));
   cmd->add_option("--time-scaling", o.time_scaling, "on (the default) or off: refuse a trajectory past a limit instead of slowing it")
       ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--obstacles", o.obstacles,
+                  "A JSON file of obstacles in the base frame (spheres, boxes, vertical cylinders, each with a margin): "
+                  "the path is steered around them, or refused naming the one it cannot clear (docs/obstacles.md)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--obstacles-policy", o.obstacles_policy, "strict (the default: refuse a path that keeps no margin) or best_effort")
+      ->check(CLI::IsMember({"strict", "best_effort"}));
+  cmd->add_option("--held-size", o.held_size, "sx,sy,sz (m): the object held while closed, which must clear too (default the paper's sponge); none");
   if (with_space)
     cmd->add_option("--space", o.space, "cartesian (the default) or joint: joint positions, velocities, accelerations (ROS JointTrajectory)")
         ->check(CLI::IsMember({"cartesian", "joint"}));
 }
 
-plan::PlanOptions plan_options(const RolloutOptions& o) {
+std::vector<Obstacle> obstacles_of(const RolloutOptions& o) {
+  if (o.obstacles.empty()) return {};
+  const nlohmann::json j = read_json_file(o.obstacles, "--obstacles");
   try {
-    return plan::plan_options(o.limits.empty() ? std::nullopt : std::optional<std::string>(o.limits),
-                              o.time_scaling.empty() ? std::nullopt : std::optional<std::string>(o.time_scaling),
-                              robot::Robot::panda());
+    return obstacles_from_json(j, "obstacles");
+  } catch (const InputError& e) {
+    throw InputError("--obstacles", e.field() + " " + e.reason());
+  }
+}
+
+plan::PlanOptions plan_options(const RolloutOptions& o) {
+  std::vector<Obstacle> obstacles = obstacles_of(o);
+  try {
+    plan::PlanOptions p = plan::plan_options(o.limits.empty() ? std::nullopt : std::optional<std::string>(o.limits),
+                                             o.time_scaling.empty() ? std::nullopt : std::optional<std::string>(o.time_scaling),
+                                             robot::Robot::panda());
+    p.obstacles.obstacles = std::move(obstacles);
+    p.obstacles.best_effort = plan::obstacles_policy_best_effort(o.obstacles_policy.empty() ? std::nullopt : std::optional<std::string>(o.obstacles_policy));
+    if (!o.held_size.empty()) p.obstacles.held_size = plan::held_size_of(o.held_size, "held_size");
+    return p;
   } catch (const InputError& e) {
     std::string option = "--" + e.field();
     std::replace(option.begin(), option.end(), '_', '-');
@@ -95,6 +119,9 @@ std::string rollout_query(const RolloutOptions& o) {
   text("limits", o.limits);
   text("time_scaling", o.time_scaling);
   text("space", o.space);
+  if (!o.obstacles.empty()) text("obstacles", obstacles_to_json(obstacles_of(o)).dump());
+  text("obstacles_policy", o.obstacles_policy);
+  text("held_size", o.held_size);
   return q;
 }
 

@@ -4,9 +4,11 @@
 // offline or into the trajectory query the server reads (docs/api.md, the same names).
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "core/obstacle.hpp"
 #include "learn/dmp/rollout.hpp"
 #include "plan/limited_rollout.hpp"
 
@@ -19,7 +21,13 @@ struct RolloutOptions {
   // The robot's limits (docs/robot.md): --limits panda|none, --time-scaling on|off, --space
   // cartesian|joint; empty: the defaults (within the Panda's limits, time-scaled, Cartesian).
   std::string limits, time_scaling, space;
+  // Obstacles (docs/obstacles.md): --obstacles FILE (a JSON array, schema/obstacles.schema.json),
+  // --obstacles-policy strict|best_effort, --held-size sx,sy,sz|none; empty: none, strict, the sponge.
+  std::string obstacles, obstacles_policy, held_size;
 };
+
+// The obstacles of --obstacles (empty: none); an error names the option.
+std::vector<Obstacle> obstacles_of(const RolloutOptions& o);
 
 // Which of --start and --goal a command requires: `mimic rollout` the start (the goal defaults to
 // the demo's), `mimic trajectory` both, `mimic execute` both with a skill and none with a file

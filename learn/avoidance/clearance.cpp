@@ -10,6 +10,8 @@ PointDistance shape_distance(const GripperShape& shape, const Vec3& position, co
   shape.place(position, orientation, closed, scratch);
   PointDistance best{std::numeric_limits<double>::infinity(), Vec3::UnitZ()};
   for (const OrientedBox& b : scratch) {
+    // The box lies within its half diagonal of its centre: nothing of it nearer than this.
+    if (point_distance(obstacle, b.centre).distance - b.half_extents.norm() >= best.distance) continue;
     const PointDistance d = box_distance(b, obstacle);
     if (d.distance < best.distance) best = d;
   }

@@ -22,7 +22,7 @@ struct CouplingGains {
   static constexpr double kMinDistance = 0.02;
   // Metres: beyond this from the margin an obstacle adds nothing (a 1/p^2 push would be < 1e-3 of
   // its value at kMinDistance).
-  static constexpr double kInfluence = 0.25;
+  static constexpr double kInfluence = 0.15;
   // Metres: the term's bound, as the spring's pull K x from this far (docs/dmp.md#coupling-terms).
   static constexpr double kMaxPull = 0.5;
 };
