@@ -56,6 +56,9 @@ Request trajectory_request(const grpc::ServerContext& ctx, const v1::TrajectoryR
   if (t.has_segment()) q["segment"] = number(t.segment());
   if (t.has_limits()) q["limits"] = t.limits();
   if (t.has_time_scaling()) q["time_scaling"] = t.time_scaling();
+  if (t.has_obstacles()) q["obstacles"] = t.obstacles();
+  if (t.has_obstacles_policy()) q["obstacles_policy"] = t.obstacles_policy();
+  if (t.has_held_size()) q["held_size"] = t.held_size();
   set_auth(ctx, r);
   return r;
 }
@@ -338,6 +341,7 @@ grpc::Status SkillLibraryService::GetTrajectory(Ctx* c, const v1::TrajectoryRequ
   out->set_within_limits(planned.limits_applied && planned.limited.feasibility.within_limits());  // (unchecked: false)
   std::string members;
   plan::append_limits_members(members, served_robot(), planned);
+  if (planned.avoidance) plan::append_obstacles_members(members, *planned.avoidance, served.prepared.plan.obstacles);
   members[0] = '{';
   members += '}';
   out->set_limits_json(members);

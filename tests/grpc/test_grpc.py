@@ -239,6 +239,17 @@ class Grpc(unittest.TestCase):
         raw = api.GetTrajectory(pb.TrajectoryRequest(lib="arm", skill="reach", start=vec(START), goal=vec(GOAL), duration=0.6, limits="none"))
         self.assertEqual((raw.within_limits, json.loads(raw.limits_json)["limits"]), (False, "none"))
         self.assertLess(raw.t[-1], q.t[-1])
+        # Obstacles as the HTTP query's (docs/obstacles.md): far off, the same path and its
+        # clearance reported; at the goal refused naming it; a bad one named.
+        far = json.dumps([{"shape": "sphere", "position": [-0.5, 0, 0.3], "radius": 0.05}])
+        plain = api.GetTrajectory(pb.TrajectoryRequest(lib="arm", skill="reach", start=vec(START), goal=vec(GOAL)))
+        clear = api.GetTrajectory(pb.TrajectoryRequest(lib="arm", skill="reach", start=vec(START), goal=vec(GOAL), obstacles=far))
+        self.assertEqual(list(clear.position), list(plain.position))
+        self.assertTrue(json.loads(clear.limits_json)["obstacles"]["clear"])
+        at_goal = json.dumps([{"shape": "sphere", "position": list(GOAL), "radius": 0.03}])
+        self.refused(I, "obstacles[0]", api.GetTrajectory, pb.TrajectoryRequest(lib="arm", skill="reach", start=vec(START), goal=vec(GOAL), obstacles=at_goal))
+        self.refused(I, "obstacles[0].radius", api.GetTrajectory,
+                     pb.TrajectoryRequest(lib="arm", skill="reach", start=vec(START), goal=vec(GOAL), obstacles='[{"shape":"sphere","position":[0,0,0]}]'))
         # Export, import elsewhere, then the deletes.
         doc = json.loads(api.ExportLibrary(pb.LibraryRef(lib="arm")).json)
         self.assertEqual(doc["kind"], "library_export")
