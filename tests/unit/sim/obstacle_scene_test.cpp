@@ -43,7 +43,7 @@ sim::Scene scene_with_cup(const Trajectory& t, const Obstacle& cup) {
 }
 
 // Disabled: it does not hold yet (docs/obstacles.md#the-paper-scene has the figures). Measured
-// (cd build/ci && tests/test_sim_obstacles --gtest_also_run_disabled_tests): of 48 runs (60
+// (the test_sim_obstacles binary with --gtest_also_run_disabled_tests): of 48 runs (60
 // places, 12 with the cup at the start pose skipped) the plan keeps the margin in 41, the arm
 // keeps it in the simulator in 47, the held sponge in 37; but 15 runs trip the Panda's
 // torque-rate reflex (the impedance controller's feedback on the coupled path's sharper turns,
