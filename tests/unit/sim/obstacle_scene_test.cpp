@@ -45,7 +45,7 @@ sim::Scene scene_with_cup(const Trajectory& t, const Obstacle& cup) {
 // Disabled: it does not hold yet (docs/obstacles.md#the-paper-scene has the figures). Measured
 // (the test_sim_obstacles binary with --gtest_also_run_disabled_tests): of 48 runs (60
 // places, 12 with the cup at the start pose skipped) the plan keeps the margin in 41, the arm
-// keeps it in the simulator in 47, the held sponge in 37; but 15 runs trip the Panda's
+// keeps it in the simulator in 48, the held sponge in 37; but 14 runs trip the Panda's
 // torque-rate reflex (the impedance controller's feedback on the coupled path's sharper turns,
 // which plan/'s torque-rate check of the joint path does not see) and the sponge is placed in
 // 22. The simulated grasp also drops the sponge with the paper's own cup merely moved off the path.
