@@ -270,6 +270,7 @@ PandaSim::~PandaSim() = default;
 int PandaSim::add_object(const SceneObject& o) {
   World& w = *w_;
   if (o.shape == SceneObject::Shape::box) w.shapes.push_back(std::make_unique<btBoxShape>(bt_vec(o.half_extents)));
+  else if (o.shape == SceneObject::Shape::sphere) w.shapes.push_back(std::make_unique<btSphereShape>(o.half_extents.x()));
   else w.shapes.push_back(std::make_unique<btCylinderShapeZ>(btVector3(o.half_extents.x(), o.half_extents.x(), o.half_extents.z())));
   btCollisionShape* shape = w.shapes.back().get();
   btVector3 inertia(0, 0, 0);
@@ -374,6 +375,17 @@ double PandaSim::distance_to_obstacles() const {
 
 double PandaSim::distance_to_object(int id) const {
   return distance_below(id, std::numeric_limits<double>::infinity());
+}
+
+double PandaSim::distance_between_objects(int a, int b) const {
+  const btRigidBody& x = *w_->objects.at(static_cast<std::size_t>(a));
+  const btRigidBody& y = *w_->objects.at(static_cast<std::size_t>(b));
+  const auto* sx = static_cast<const btConvexShape*>(x.getCollisionShape());
+  const auto* sy = static_cast<const btConvexShape*>(y.getCollisionShape());
+  btGjkEpaSolver2::sResults result;
+  if (!btGjkEpaSolver2::SignedDistance(sx, x.getWorldTransform(), sy, y.getWorldTransform(), btVector3(1, 0, 0), result))
+    return std::numeric_limits<double>::infinity();
+  return static_cast<double>(result.distance - sx->getMargin() - sy->getMargin());
 }
 
 // The robot's distance to object `id`, where it is below `bound` (else at least bound).

@@ -21,10 +21,13 @@ endfunction()
 
 # (test_core links mimic_dmp for its fixtures: skills learned from the analytic demo.)
 mimic_test(test_core LINKS mimic_core mimic_dmp SOURCES unit/core/rotation_test.cpp unit/core/camera_test.cpp unit/core/learn_params_test.cpp
-  unit/core/json_codec_test.cpp unit/core/demonstration_csv_test.cpp unit/core/pose_plot_test.cpp)
+  unit/core/json_codec_test.cpp unit/core/demonstration_csv_test.cpp unit/core/pose_plot_test.cpp
+  unit/core/obstacle_test.cpp)
 mimic_test(test_dmp LINKS mimic_dmp SOURCES unit/dmp/dmp_test.cpp unit/dmp/euler_dmp_test.cpp
   unit/dmp/spatial_scaling_test.cpp unit/dmp/finite_difference_test.cpp unit/dmp/unit_quat_log_test.cpp
   support/generalization.cpp)
+# Obstacle avoidance: the coupling term, the seam in the rollout, the clearance report.
+mimic_test(test_avoidance LINKS mimic_avoidance SOURCES unit/avoidance/avoidance_test.cpp)
 mimic_test(test_rollout_allocation LINKS mimic_dmp SOURCES unit/dmp/rollout_allocation_test.cpp)
 mimic_test(test_promp LINKS mimic_promp mimic_synth SOURCES unit/promp/promp_test.cpp unit/promp/alignment_test.cpp)
 mimic_test(test_features LINKS mimic_features SOURCES unit/features/depth_lookup_test.cpp unit/features/hand_features_test.cpp unit/features/mean_filter_test.cpp
@@ -84,6 +87,7 @@ mimic_test(test_server LINKS mimic_server mimic_storage_sqlite SOURCES unit/serv
 # must fail to compile (tests/layers/check_layers.sh builds them; they are not part of `all`).
 foreach(probe own_header:mimic_dmp core_includes_learn:mimic_core learn_includes_storage:mimic_features
               promp_includes_features:mimic_promp
+              avoidance_includes_plan:mimic_avoidance dmp_includes_avoidance:mimic_dmp
               storage_includes_server:mimic_storage sim_includes_server:mimic_sim
               robot_includes_sim:mimic_robot robot_includes_server:mimic_robot server_includes_sim:mimic_server
               # server/'s own layers (server/CMakeLists.txt): http, metrics < data < jobs < app < routes, transport < grpc
@@ -135,6 +139,14 @@ add_test(NAME cli.learn_rollout_and_bad_input
 add_test(NAME api.mimicd_http
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_api.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(api.mimicd_http PROPERTIES TIMEOUT 300)
+# Obstacles in trajectory requests: cleared by their margins or a 422 naming them; without, the same bytes.
+add_test(NAME api.obstacles
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_obstacles_api.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+set_tests_properties(api.obstacles PROPERTIES TIMEOUT 300)
+# Obstacles on mimic trajectory, rollout and execute (the scene gets them).
+add_test(NAME cli.obstacles
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/obstacles_cli_test.py $<TARGET_FILE:mimic> $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+set_tests_properties(cli.obstacles PROPERTIES TIMEOUT 300)
 # The served API document as tools read it: an independent validator (scripts/fetch_test_tools
 # installs the pinned npm package into MIMIC_TEST_TOOLS_DIR), operationIds, tags, examples.
 if(DEFINED ENV{MIMIC_CACHE_DIR})
@@ -227,11 +239,21 @@ add_test(NAME recording.real_demonstrations
 set_tests_properties(recording.real_demonstrations PROPERTIES TIMEOUT 900)
 
 # The robot library: its limits, the joint path of a Cartesian path, the limit check, time scaling.
-mimic_test(test_robot LINKS mimic_robot SOURCES unit/robot/robot_test.cpp)
+mimic_test(test_robot LINKS mimic_robot SOURCES unit/robot/robot_test.cpp unit/robot/gripper_shape_test.cpp)
 # Trajectories within limits, randomized (random skills x start/goal pairs x durations), checked at 1 kHz.
-mimic_test(test_plan LINKS mimic_plan SOURCES unit/plan/plan_property_test.cpp)
+mimic_test(test_plan LINKS mimic_plan SOURCES unit/plan/plan_property_test.cpp unit/plan/obstacle_plan_test.cpp)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")  # fewer random cases where every rollout is ~5x slower
+  target_compile_definitions(test_plan PRIVATE MIMIC_SANITIZED)
+endif()
 # The simulator: the arm model against the DH table, finite differences and Bullet's dynamics.
 mimic_test(test_sim LINKS mimic_sim SOURCES unit/sim/sim_model_test.cpp unit/sim/sim_control_test.cpp unit/sim/sim_reflex_test.cpp)
+# The paper scene with the cup moved along the path: cleared by the margin on the simulated Panda
+# when the request names it (plan/ and sim/ together); hit without.
+mimic_test(test_sim_obstacles LINKS mimic_sim mimic_plan SOURCES unit/sim/obstacle_scene_test.cpp)
+target_compile_definitions(test_sim_obstacles PRIVATE MIMIC_EXAMPLE_CSV="${MIMIC_ROOT}/examples/pick-and-place.csv")
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")  # the simulator is ~5x slower there: fewer places
+  target_compile_definitions(test_sim_obstacles PRIVATE MIMIC_SANITIZED)
+endif()
 # mimic execute as a user runs it: the paper's task from a synthesized video on the simulated Panda.
 add_test(NAME sim.execute_paper_task
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sim/execute_test.py $<TARGET_FILE:mimic> $<TARGET_FILE:mimicd>
