@@ -298,31 +298,11 @@ VersionRow SqlStore::finish_learning(const Claimant& by, std::int64_t job_id, co
   if (!job.library || !job.skill) throw Conflict("job " + std::to_string(job_id) + " is not a learn job");
   const std::string& lib = *job.library;
   const std::string& skill = *job.skill;
-  if (c->query("SELECT 1 FROM libraries WHERE name = $1", {lib}).empty())
-    throw NotFound("library '" + lib + "' does not exist");
-  c->query("INSERT INTO skills (library, name) VALUES ($1, $2) ON CONFLICT DO NOTHING", {lib, skill});
-  // The skill's row locked: instances learning versions of one skill at once take turns here,
-  // so each gets its own number.
-  c->query(std::string("SELECT 1 FROM skills WHERE library = $1 AND name = $2") + d_.lock_rows, {lib, skill});
-  std::int64_t number = 0;
-  if (auto e = c->query("SELECT number FROM versions WHERE library = $1 AND skill = $2 AND demo_id = $3 AND params_digest = $4",
-                        {lib, skill, v.demo_id, v.params_digest});
-      !e.empty())
-    number = e.integer(0, 0);
-  if (number == 0) {
-    number = c->query("SELECT COALESCE(MAX(number), 0) + 1 FROM versions WHERE library = $1 AND skill = $2", {lib, skill})
-                 .integer(0, 0);
-    c->query("INSERT INTO versions (library, skill, number, demo_id, params, params_digest, skill_json, digest, quality, lineage) "
-             "VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10)",
-             {lib, skill, number, v.demo_id, v.params, v.params_digest, v.skill_json, v.digest, v.quality, v.lineage});
-  }
+  const std::int64_t number = rows::number_version(*c, d_, lib, skill, v).number;
   c->query(std::string("UPDATE jobs SET state = 'done', result_version = $1, error = NULL, lease_until = NULL, updated_at = ") +
                d_.now + " WHERE id = $2",
            {number, job_id});
-  auto r = c->query(std::string("SELECT ") + rows::kVersion.columns +
-                        " FROM versions WHERE library = $1 AND skill = $2 AND number = $3",
-                    {lib, skill, number});
-  VersionRow out = rows::version(r, 0);
+  VersionRow out = rows::version_numbered(*c, lib, skill, number);
   tx.commit();
   return out;
 }

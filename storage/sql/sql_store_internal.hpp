@@ -33,5 +33,37 @@ inline VersionRow version(const SqlRows& r, int i) { return read_row(r, i, kVers
 // A listing's limit as a parameter: -1 (all) as the largest LIMIT both dialects take.
 inline std::int64_t limit_of(std::int64_t limit) { return limit < 0 ? INT64_MAX : limit; }
 
+// The version (lib, skill) gets for `v`, inside the caller's write transaction: the existing one
+// learned from the same demo and parameters, else the next number, inserted (`inserted` says which).
+// The library must exist (NotFound); the skill's row is made and locked, so instances learning
+// versions of one skill at once take turns here and each gets its own number.
+struct NumberedVersion {
+  std::int64_t number = 0;
+  bool inserted = false;
+};
+inline NumberedVersion number_version(SqlConnection& c, const SqlDialect& d, const std::string& lib,
+                                      const std::string& skill, const NewVersion& v) {
+  if (c.query("SELECT 1 FROM libraries WHERE name = $1", {lib}).empty())
+    throw NotFound("library '" + lib + "' does not exist");
+  c.query("INSERT INTO skills (library, name) VALUES ($1, $2) ON CONFLICT DO NOTHING", {lib, skill});
+  c.query(std::string("SELECT 1 FROM skills WHERE library = $1 AND name = $2") + d.lock_rows, {lib, skill});
+  if (auto e = c.query("SELECT number FROM versions WHERE library = $1 AND skill = $2 AND demo_id = $3 AND params_digest = $4",
+                       {lib, skill, v.demo_id, v.params_digest});
+      !e.empty())
+    return {e.integer(0, 0), false};
+  const std::int64_t number =
+      c.query("SELECT COALESCE(MAX(number), 0) + 1 FROM versions WHERE library = $1 AND skill = $2", {lib, skill}).integer(0, 0);
+  c.query("INSERT INTO versions (library, skill, number, demo_id, params, params_digest, skill_json, digest, quality, lineage) "
+          "VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10)",
+          {lib, skill, number, v.demo_id, v.params, v.params_digest, v.skill_json, v.digest, v.quality, v.lineage});
+  return {number, true};
+}
+
+inline VersionRow version_numbered(SqlConnection& c, const std::string& lib, const std::string& skill, std::int64_t number) {
+  auto r = c.query(std::string("SELECT ") + kVersion.columns + " FROM versions WHERE library = $1 AND skill = $2 AND number = $3",
+                   {lib, skill, number});
+  return version(r, 0);
+}
+
 }  // namespace rows
 }  // namespace mimic::storage
