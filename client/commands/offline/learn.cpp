@@ -32,17 +32,9 @@ struct LearnOptions {
 };
 
 Skill learn_from_file(const std::string& path, const LearnParams& params) {
-  const std::string content = read_file(path);
-  if (path.ends_with(".json")) {
-    Json j;
-    try {
-      j = Json::parse(content);
-    } catch (const Json::parse_error& e) {
-      throw InputError(path, std::string("is not valid JSON: ") + e.what());
-    }
-    return learn_from_track(hand_track_from_json(j), params);
-  }
-  return learn_from_trajectory(demonstration_from_csv(content), params);
+  LearningInput in = read_learning_input(path);
+  if (auto* track = std::get_if<HandTrack>(&in)) return learn_from_track(std::move(*track), params);
+  return learn_from_trajectory(std::get<Demonstration>(std::move(in)), params);
 }
 
 // Several demonstrations: their distribution's mean (docs/promp.md), the report beside it.

@@ -12,18 +12,24 @@ namespace {
 
 // One input as `mimic learn` would fit it (learn/features/prepared_demonstration.hpp).
 PreparedDemonstration prepare(const std::string& path, const LearnParams& params) {
+  LearningInput in = read_learning_input(path);
+  if (auto* track = std::get_if<HandTrack>(&in)) return prepare_track(std::move(*track), params);
+  return prepare_trajectory(std::get<Demonstration>(std::move(in)), params);
+}
+
+}  // namespace
+
+LearningInput read_learning_input(const std::string& path) {
   const std::string content = read_file(path);
-  if (!path.ends_with(".json")) return prepare_trajectory(demonstration_from_csv(content), params);
+  if (!path.ends_with(".json")) return demonstration_from_csv(content);
   Json j;
   try {
     j = Json::parse(content);
   } catch (const Json::parse_error& e) {
     throw InputError(path, std::string("is not valid JSON: ") + e.what());
   }
-  return prepare_track(hand_track_from_json(j), params);
+  return hand_track_from_json(j);
 }
-
-}  // namespace
 
 Together learn_together(const std::vector<std::string>& files, const LearnParams& params, bool exclude_outliers) {
   std::vector<Demonstration> demos;
