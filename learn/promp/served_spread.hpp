@@ -14,6 +14,7 @@
 #include "learn/dmp/rollout.hpp"
 #include "learn/promp/promp.hpp"
 #include "learn/promp/response_table.hpp"
+#include "learn/promp/via_points.hpp"
 
 namespace mimic {
 
@@ -27,5 +28,12 @@ SampleSpread mean_frame_spread(const Promp& promp, const ResponseTable& table, d
 // One per sample of `trajectory`, rolled out from promp.mean with `request` (after any time scaling:
 // the phase of a sample is its t over the request's duration).
 std::vector<SampleSpread> served_spread(const Promp& promp, const RolloutRequest& request, const Trajectory& trajectory);
+
+// The same for a trajectory rolled out from `given.mean` (conditioned on via-points): the position's
+// band is the posterior's, T J Sigma' J^T T^T with T now from the conditioned skill (the identity
+// where the request named the start and goal it was conditioned on). The orientation is not
+// conditioned (a via-point names a position): its spread is promp's.
+std::vector<SampleSpread> served_spread(const Promp& promp, const ConditionedDistribution& given,
+                                        const RolloutRequest& request, const Trajectory& trajectory);
 
 }  // namespace mimic

@@ -21,11 +21,14 @@ void check(const ViaPoint& v, std::size_t index, double duration) {
   if (!std::isfinite(v.sigma) || v.sigma < 0) throw InputError("via", which + "sigma must be >= 0");
 }
 
-}  // namespace
+// The observations the points and the request's start and goal make: y = H theta + noise.
+struct Observations {
+  Eigen::MatrixXd H;
+  Eigen::VectorXd y, noise;
+};
 
-Skill condition_on(const Promp& promp, std::span<const ViaPoint> points, const RolloutRequest& request) {
+Observations observations(const Promp& promp, std::span<const ViaPoint> points, const RolloutRequest& request) {
   const Skill& m = promp.mean;
-  if (points.empty()) return m;
   const double duration = request.duration.value_or(m.tau);
   for (std::size_t k = 0; k < points.size(); ++k) check(points[k], k, duration);
   const ResponseTable table(m);
@@ -64,12 +67,38 @@ Skill condition_on(const Promp& promp, std::span<const ViaPoint> points, const R
       y[r] = (*request.goal)[a];
     }
   }
+  return {std::move(H), std::move(y), std::move(noise)};
+}
+
+// theta' (and Sigma' when asked) given the observations.
+ConditionedDistribution conditioned(const Promp& promp, std::span<const ViaPoint> points, const RolloutRequest& request,
+                                    bool with_covariance) {
+  const Observations o = observations(promp, points, request);
+  const Eigen::VectorXd& mu = promp.weights.mean;
   const Eigen::MatrixXd sigma = promp.weights.covariance();
-  const Eigen::MatrixXd sht = sigma * H.transpose();
-  Eigen::MatrixXd gram = H * sht;
-  gram.diagonal() += noise;
-  const Eigen::VectorXd theta = mu + sht * gram.fullPivLu().solve(y - H * mu);
-  return with_parameters(m, theta);
+  const Eigen::MatrixXd sht = sigma * o.H.transpose();
+  Eigen::MatrixXd gram = o.H * sht;
+  gram.diagonal() += o.noise;
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(gram);
+  ConditionedDistribution out{with_parameters(promp.mean, mu + sht * lu.solve(o.y - o.H * mu)), {}};
+  if (with_covariance) {
+    out.covariance = sigma - sht * lu.solve(sht.transpose());
+    out.covariance = 0.5 * (out.covariance + out.covariance.transpose());  // symmetric to rounding
+  }
+  return out;
+}
+
+}  // namespace
+
+Skill condition_on(const Promp& promp, std::span<const ViaPoint> points, const RolloutRequest& request) {
+  if (points.empty()) return promp.mean;
+  return conditioned(promp, points, request, false).mean;
+}
+
+ConditionedDistribution condition_distribution(const Promp& promp, std::span<const ViaPoint> points,
+                                               const RolloutRequest& request) {
+  if (points.empty()) return {promp.mean, promp.weights.covariance()};
+  return conditioned(promp, points, request, true);
 }
 
 }  // namespace mimic

@@ -28,4 +28,16 @@ struct ViaPoint {
 // 10 m, a negative sigma).
 Skill condition_on(const Promp& promp, std::span<const ViaPoint> points, const RolloutRequest& request);
 
+// The conditioned distribution whole: its mean (condition_on's skill) and its covariance, the
+// posterior's (Paraschos 2013, eq. 5)
+//   Sigma' = Sigma - Sigma H^T (H Sigma H^T + diag(sigma^2))^-1 H Sigma,
+// which is what the band served with via-points is (learn/promp/served_spread.hpp): near zero at an
+// exact point and at a named start and goal, growing away from them, never wider than Sigma's.
+struct ConditionedDistribution {
+  Skill mean;
+  Eigen::MatrixXd covariance;  // over theta, as WeightDistribution::covariance()
+};
+ConditionedDistribution condition_distribution(const Promp& promp, std::span<const ViaPoint> points,
+                                               const RolloutRequest& request);
+
 }  // namespace mimic

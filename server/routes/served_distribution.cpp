@@ -61,6 +61,32 @@ Promp version_distribution(App& app, const std::string& library, const std::stri
   return promp_from_json(parse_json_text(*document, "distribution"), mean);
 }
 
+ServedDistribution apply_distribution(App& app, const std::string& library, const std::string& skill,
+                                      PreparedTrajectory& prepared, const DistributionRequest& asked,
+                                      const std::string& via_text) {
+  ServedDistribution out;
+  if (!asked.any()) return out;
+  out.promp = version_distribution(app, library, skill, prepared.version, prepared.model->skill(),
+                                   asked.via.empty() ? "spread" : "via");
+  if (asked.via.empty()) return out;
+  if (asked.spread) {
+    out.given = condition_distribution(*out.promp, asked.via, prepared.request);
+    prepared.model = std::make_shared<const SkillModel>(out.given->mean);
+  } else {
+    prepared.model = std::make_shared<const SkillModel>(condition_on(*out.promp, asked.via, prepared.request));
+  }
+  prepared.digest += "|via=" + via_text;
+  return out;
+}
+
+std::vector<SampleSpread> spread_of(const ServedDistribution& d, const PreparedTrajectory& prepared,
+                                    const plan::PlannedTrajectory& planned) {
+  RolloutRequest as_served = prepared.request;
+  as_served.duration = planned.requested_duration * planned.limited.scale.factor;
+  const Trajectory& traj = planned.limited.trajectory;
+  return d.given ? served_spread(*d.promp, *d.given, as_served, traj) : served_spread(*d.promp, as_served, traj);
+}
+
 void append_spread_members(std::string& members, const std::vector<SampleSpread>& spread, NumberFormat f) {
   for (const char* name : {"position_std", "orientation_std"}) {
     const bool position = name[0] == 'p';

@@ -14,6 +14,7 @@
 #include "learn/promp/via_points.hpp"
 #include "server/app/app.hpp"
 #include "server/http/query.hpp"
+#include "server/routes/trajectory_query.hpp"
 
 namespace mimic::server {
 
@@ -31,6 +32,22 @@ DistributionRequest distribution_request(const QueryReader& q);
 // The version's distribution around its mean skill; a 422 naming `field` for a one-demo version.
 Promp version_distribution(App& app, const std::string& library, const std::string& skill, std::int64_t version,
                            const Skill& mean, const std::string& field);
+
+// What spread and via make of a prepared trajectory, as the HTTP route and the gRPC face both serve
+// it: with via-points, the conditioned skill in place of the version's (its digest marked with
+// `via_text`, the points as asked), and for a spread the distribution it is drawn from (the
+// conditioned one with via-points: its band is the posterior's). Nothing asked: nothing changed.
+struct ServedDistribution {
+  std::optional<Promp> promp;
+  std::optional<ConditionedDistribution> given;  // with via-points
+};
+ServedDistribution apply_distribution(App& app, const std::string& library, const std::string& skill,
+                                      PreparedTrajectory& prepared, const DistributionRequest& asked,
+                                      const std::string& via_text);
+// Each served sample's spread (after any time scaling: the phase of a sample is its t over the
+// served duration).
+std::vector<SampleSpread> spread_of(const ServedDistribution& d, const PreparedTrajectory& prepared,
+                                    const plan::PlannedTrajectory& planned);
 
 // ,"position_std":[[...],...],"orientation_std":[[...],...] (JSON members, appended).
 void append_spread_members(std::string& members, const std::vector<SampleSpread>& spread, NumberFormat f);

@@ -280,15 +280,8 @@ void add_trajectory_routes(Router& router, App& app) {
     const DistributionRequest asked = distribution_request(q);
     if (asked.spread && prepared.joint_space)
       throw ApiError(http::status::bad_request, "invalid_parameter", "spread is of the Cartesian path: not with space=joint", "spread");
-    std::optional<Promp> distribution;
-    if (asked.any()) {
-      distribution = version_distribution(app, r.param("lib"), r.param("skill"), prepared.version, prepared.model->skill(),
-                                          asked.via.empty() ? "spread" : "via");
-      if (!asked.via.empty()) {
-        prepared.model = std::make_shared<const SkillModel>(condition_on(*distribution, asked.via, prepared.request));
-        prepared.digest += "|via=" + *q.text("via");
-      }
-    }
+    const ServedDistribution distribution =
+        apply_distribution(app, r.param("lib"), r.param("skill"), prepared, asked, q.text("via").value_or(""));
     const NumberFormat precision = precision_of(q);
     // The same build, digest, format and query give the same bytes: a matching If-None-Match
     // needs no rollout.
@@ -303,9 +296,7 @@ void add_trajectory_routes(Router& router, App& app) {
     plan::append_limits_members(members, served_robot(), planned);
     std::vector<SampleSpread> spread;
     if (asked.spread) {
-      RolloutRequest as_served = prepared.request;  // the phase of a sample: its t over the served duration
-      as_served.duration = planned.requested_duration * planned.limited.scale.factor;
-      spread = served_spread(*distribution, as_served, traj);
+      spread = spread_of(distribution, prepared, planned);
       append_spread_members(members, spread, precision);
     }
     if (planned.avoidance) {
