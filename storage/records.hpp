@@ -51,6 +51,9 @@ struct JobRow {
   std::int64_t attempts = 0;
   std::string created_at, updated_at;
   std::optional<std::string> lease_owner, lease_until;  // while running: who holds it, until when
+  // A learn job from several demos (docs/promp.md): {"demos": [ids], "exclude_outliers": bool}
+  // (JSON; demo_id is the first of them); none for one demo.
+  std::optional<std::string> demo_set;
 };
 
 struct LibraryRow {
@@ -93,6 +96,10 @@ struct VersionRow {
 struct NewVersion {
   std::optional<std::int64_t> demo_id;
   std::string params, params_digest, skill_json, digest, quality, lineage;
+  // Learned from several demos (docs/promp.md): the distribution (JSON) stored beside it, and the
+  // demos, each then kept from delete_demo.
+  std::optional<std::string> distribution = std::nullopt;
+  std::vector<std::int64_t> demo_ids = {};
 };
 
 // An API token (docs/api.md#tokens): its secret is never stored, only the secret's sha256.

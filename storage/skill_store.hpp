@@ -47,6 +47,7 @@ struct Claimant {
 struct LearnTarget {
   std::string library, skill;
   std::string params;  // JSON
+  std::optional<std::string> demo_set = std::nullopt;  // several demos: JobRow::demo_set
 };
 
 class SkillStore {
@@ -105,7 +106,9 @@ class SkillStore {
   // A queued job ends failed with `error_json` (its demo too, for an extraction) and is returned;
   // Conflict when it is running or has ended (a claim and a cancel never both win), NotFound.
   virtual JobRow cancel_job(std::int64_t job_id, const std::string& error_json) = 0;
-  // Learning finished: the new version (or the identical existing one), job done.
+  // Learning finished: the new version (or the identical existing one), job done. A version from
+  // several demos (v.distribution) is stored with its distribution and demos as
+  // add_distribution_version stores them.
   virtual VersionRow finish_learning(const Claimant& by, std::int64_t job_id, const NewVersion& v) = 0;
   // After a restart: running jobs (and their demos) no one holds go back to the queue: SQLite,
   // every one (one server per data folder); PostgreSQL, those whose lease has run out. Returns how many.
@@ -175,9 +178,13 @@ class SkillStore {
                             const std::string& alias) = 0;
 
   // Export / import of a whole library (skills, versions, aliases, tags) as one document.
+  // A version learned from several demos carries its distribution (docs/promp.md); its demos stay
+  // behind (an import names none: demo_id is null, as for every imported version), their names and
+  // recordings' sha256 in its lineage.
   struct SkillExport {
     SkillRow skill;
     std::vector<VersionRow> versions;
+    std::map<std::int64_t, std::string> distributions = {};  // version number -> document (JSON)
   };
   struct LibraryExport {
     LibraryRow library;

@@ -156,6 +156,12 @@ CREATE TABLE version_demos (
 CREATE INDEX version_demos_by_demo ON version_demos(demo_id);
 )sql";
 
+// A learn job from several demos (docs/promp.md): the demos and whether outliers are left out, as
+// JSON {"demos": [ids], "exclude_outliers": bool}; NULL for a job learning from one demo.
+const char* const kJobDemoSets = R"sql(
+ALTER TABLE jobs ADD COLUMN demo_set TEXT;
+)sql";
+
 }  // namespace schema
 
 namespace {

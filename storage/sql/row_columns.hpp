@@ -34,11 +34,11 @@ inline constexpr Table kDemo{
                &DemoRow::content, &DemoRow::created_at, &DemoRow::updated_at)};
 
 inline constexpr Table kJob{"id, kind, demo_id, state, library, skill, params, result_version, error, attempts, "
-                            "created_at, updated_at, next_job, lease_owner, lease_until",
+                            "created_at, updated_at, next_job, lease_owner, lease_until, demo_set",
                             std::tuple(&JobRow::id, &JobRow::kind, &JobRow::demo_id, &JobRow::state, &JobRow::library,
                                        &JobRow::skill, &JobRow::params, &JobRow::result_version, &JobRow::error,
                                        &JobRow::attempts, &JobRow::created_at, &JobRow::updated_at, &JobRow::next_job,
-                                       &JobRow::lease_owner, &JobRow::lease_until)};
+                                       &JobRow::lease_owner, &JobRow::lease_until, &JobRow::demo_set)};
 
 inline constexpr Table kVersion{
     "library, skill, number, demo_id, params, params_digest, skill_json, digest, quality, lineage, created_at, "

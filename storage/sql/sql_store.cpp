@@ -52,9 +52,9 @@ void require_lease(SqlConnection& c, const SqlDialect& d, std::int64_t job_id, c
 }
 
 JobRow insert_learn_job(SqlConnection& c, std::int64_t demo_id, const LearnTarget& t) {
-  auto r = c.query(std::string("INSERT INTO jobs (kind, demo_id, state, library, skill, params) VALUES "
-                               "('learn', $1, 'queued', $2, $3, $4) RETURNING ") + rows::kJob.columns,
-                   {demo_id, t.library, t.skill, t.params});
+  auto r = c.query(std::string("INSERT INTO jobs (kind, demo_id, state, library, skill, params, demo_set) VALUES "
+                               "('learn', $1, 'queued', $2, $3, $4, $5) RETURNING ") + rows::kJob.columns,
+                   {demo_id, t.library, t.skill, t.params, t.demo_set});
   return rows::job(r, 0);
 }
 
@@ -298,7 +298,9 @@ VersionRow SqlStore::finish_learning(const Claimant& by, std::int64_t job_id, co
   if (!job.library || !job.skill) throw Conflict("job " + std::to_string(job_id) + " is not a learn job");
   const std::string& lib = *job.library;
   const std::string& skill = *job.skill;
-  const std::int64_t number = rows::number_version(*c, d_, lib, skill, v).number;
+  const rows::NumberedVersion n = rows::number_version(*c, d_, lib, skill, v);
+  if (n.inserted && v.distribution) rows::insert_distribution(*c, lib, skill, n.number, *v.distribution, v.demo_ids);
+  const std::int64_t number = n.number;
   c->query(std::string("UPDATE jobs SET state = 'done', result_version = $1, error = NULL, lease_until = NULL, updated_at = ") +
                d_.now + " WHERE id = $2",
            {number, job_id});

@@ -10,13 +10,7 @@ VersionRow SqlStore::add_distribution_version(const std::string& lib, const std:
   SqlTransaction tx(*c, d_.begin_write);
   const rows::NumberedVersion n = rows::number_version(*c, d_, lib, skill, v);  // as finish_learning numbers it
   const std::int64_t number = n.number;
-  if (n.inserted) {
-    c->query("INSERT INTO version_distributions (library, skill, version, document) VALUES ($1, $2, $3, $4)",
-             {lib, skill, number, document});
-    for (std::size_t i = 0; i < demo_ids.size(); ++i)
-      c->query("INSERT INTO version_demos (library, skill, version, position, demo_id) VALUES ($1, $2, $3, $4, $5)",
-               {lib, skill, number, static_cast<std::int64_t>(i), demo_ids[i]});
-  }
+  if (n.inserted) rows::insert_distribution(*c, lib, skill, number, document, demo_ids);
   VersionRow out = rows::version_numbered(*c, lib, skill, number);
   tx.commit();
   return out;

@@ -59,6 +59,16 @@ inline NumberedVersion number_version(SqlConnection& c, const SqlDialect& d, con
   return {number, true};
 }
 
+// A version from several demos: its distribution and its demos (in order), beside its row.
+inline void insert_distribution(SqlConnection& c, const std::string& lib, const std::string& skill, std::int64_t number,
+                                const std::string& document, const std::vector<std::int64_t>& demo_ids) {
+  c.query("INSERT INTO version_distributions (library, skill, version, document) VALUES ($1, $2, $3, $4)",
+          {lib, skill, number, document});
+  for (std::size_t i = 0; i < demo_ids.size(); ++i)
+    c.query("INSERT INTO version_demos (library, skill, version, position, demo_id) VALUES ($1, $2, $3, $4, $5)",
+            {lib, skill, number, static_cast<std::int64_t>(i), demo_ids[i]});
+}
+
 inline VersionRow version_numbered(SqlConnection& c, const std::string& lib, const std::string& skill, std::int64_t number) {
   auto r = c.query(std::string("SELECT ") + kVersion.columns + " FROM versions WHERE library = $1 AND skill = $2 AND number = $3",
                    {lib, skill, number});

@@ -327,7 +327,11 @@ SkillStore::LibraryExport SqlStore::export_library(const std::string& name) {
     auto vs = c->query(std::string("SELECT ") + rows::kVersion.columns +
                            " FROM versions WHERE library = $1 AND skill = $2 ORDER BY number",
                        {name, s});
-    out.skills.push_back({load_skill(*c, name, s), rows::read_rows(vs, rows::kVersion)});
+    SkillExport e{load_skill(*c, name, s), rows::read_rows(vs, rows::kVersion)};
+    auto ds = c->query("SELECT version, document FROM version_distributions WHERE library = $1 AND skill = $2 ORDER BY version",
+                       {name, s});
+    for (int k = 0; k < ds.size(); ++k) e.distributions[ds.integer(k, 0)] = ds.text(k, 1);
+    out.skills.push_back(std::move(e));
   }
   tx.commit();
   return out;
@@ -352,6 +356,8 @@ void SqlStore::import_library(const LibraryExport& doc) {
                "$10, $11, $12, $13)",
                {lib, s.skill.name, v.number, v.params, v.params_digest, v.skill_json, v.digest, v.quality, v.lineage,
                 v.created_at, v.description, v.tags, v.archived ? 1 : 0});
+    for (const auto& [number, document] : s.distributions)  // after its version (the foreign key); no demos
+      rows::insert_distribution(*c, lib, s.skill.name, number, document, {});
     for (const auto& [alias, n] : s.skill.aliases)
       c->query("INSERT INTO aliases (library, skill, alias, version) VALUES ($1, $2, $3, $4)", {lib, s.skill.name, alias, n});
     for (const auto& [k, v] : s.skill.tags)

@@ -10,7 +10,8 @@ namespace {
 const SqlDialect kSqlite{
     .types = {.id = "INTEGER PRIMARY KEY AUTOINCREMENT", .integer = "INTEGER", .name = "TEXT"},
     .migrations = {{schema::kLibrary}, {schema::kDefaultAlias}, {schema::kVersionNotes}, {schema::kLeases},
-                   {schema::kTokens}, {schema::kArchived}, {schema::kWorkerKills}, {schema::kVersionDistributions}},
+                   {schema::kTokens}, {schema::kArchived}, {schema::kWorkerKills}, {schema::kVersionDistributions},
+                   {schema::kJobDemoSets}},
     .version_read = "PRAGMA user_version",
     .version_set = "PRAGMA user_version = ",
     .now = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')",

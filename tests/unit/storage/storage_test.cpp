@@ -306,6 +306,42 @@ TEST_P(Storage, AVersionFromSeveralDemosKeepsItsDistribution) {
   s.delete_demo(*two.demo_id);
 }
 
+// A learn job from several demos (docs/promp.md): queued naming them, finished with the distribution
+// and the demos stored as add_distribution_version stores them; an export carries the distribution
+// and an import restores it (without the demos, which stay behind).
+TEST_P(Storage, ALearnJobFromSeveralDemosKeepsTheDistributionAndAnExportCarriesIt) {
+  SkillStore& s = store();
+  SkillStore& t = store();
+  s.create_library("paper", "");
+  const VersionRow one = learn(s, "paper", "a", "m1", "p1");
+  const VersionRow two = learn(s, "paper", "b", "m2", "p1");
+  const std::string set = R"({"demos":[)" + std::to_string(*one.demo_id) + "," + std::to_string(*two.demo_id) +
+                          R"(],"exclude_outliers":false})";
+  const JobRow queued = s.enqueue_learn(*one.demo_id, {"paper", "many", "{}", set});
+  EXPECT_EQ(queued.demo_set, set);
+  const auto job = s.claim_job(kWorker);
+  ASSERT_TRUE(job);
+  EXPECT_EQ(std::pair(job->id, job->demo_set), std::pair(queued.id, std::optional(set)));
+  NewVersion v = new_version(*one.demo_id, "p1+demos");
+  v.distribution = R"({"samples":[[1]]})";
+  v.demo_ids = {*one.demo_id, *two.demo_id};
+  EXPECT_EQ(s.finish_learning(kWorker, job->id, v).number, 1);
+  EXPECT_EQ(s.job(job->id).result_version, 1);
+  EXPECT_EQ(s.version_distribution("paper", "many", 1), v.distribution);
+  EXPECT_FALSE(s.version_distribution("paper", "a", 1));
+  s.delete_skill("paper", "b");
+  EXPECT_THROW(s.delete_demo(*two.demo_id), Conflict);  // one of the version's demos
+  EXPECT_FALSE(s.enqueue_learn(*one.demo_id, {"paper", "a", "{}"}).demo_set);  // one demo: no set
+  const auto doc = s.export_library("paper");
+  ASSERT_EQ(doc.skills.size(), 2u);
+  EXPECT_EQ(doc.skills[0].distributions.size(), 0u);  // "a", from one demo
+  EXPECT_EQ(doc.skills[1].distributions.at(1), v.distribution);
+  t.import_library(doc);
+  EXPECT_EQ(t.version_distribution("paper", "many", 1), v.distribution);
+  EXPECT_FALSE(t.version_distribution("paper", "a", 1));
+  EXPECT_EQ(t.export_library("paper").skills[1].distributions, doc.skills[1].distributions);
+}
+
 TEST_P(Storage, AliasesTagsAndNotFound) {
   SkillStore& s = store();
   s.create_library("lib", "");
