@@ -163,6 +163,8 @@ components:
         created_at: {type: string}
         updated_at: {type: string}
         links: {type: object}
+        demos: {type: array, items: {type: integer}, description: "A learn job from several demos (docs/promp.md): every one, in order (demo is the first). Absent for one demo."}
+        exclude_outliers: {type: boolean, description: "A learn job from several demos: whether the outliers are left out. Absent for one demo."}
     DemoCreated:
       type: object
       additionalProperties: false
@@ -249,7 +251,7 @@ components:
             demo: {type: integer}
             params: {$ref: "learn_params.schema.json"}
         - type: object
-          description: "One version from several extracted demos: their distribution (docs/promp.md), learned in the request."
+          description: "One version from several extracted demos: their distribution (docs/promp.md), learned by a job as one demo's version is."
           additionalProperties: false
           required: [demos]
           properties:
@@ -341,6 +343,9 @@ components:
                     created_at: {type: string}
                     description: {type: string}
                     tags: {type: object, additionalProperties: {type: string}}
+                    distribution:
+                      type: object
+                      description: "A version learned from several demos (docs/promp.md): the distribution its spread and via-points are served from (the per-demo parameters, the orientation's spread by phase, the grasp timing). Absent for one demo, and in exports made before it was carried: such a version imports and serves its mean only."
                     archived: {type: boolean, default: false}
 security:
   - {}
@@ -866,14 +871,8 @@ paths:
           content:
             application/json:
               schema: {type: object, required: [version, job], properties: {version: {$ref: "#/components/schemas/Version"}, job: {type: "null"}}}
-        "201":
-          description: Learned from several demos (in the request).
-          headers: {Location: {schema: {type: string}}}
-          content:
-            application/json:
-              schema: {type: object, required: [version, job], properties: {version: {$ref: "#/components/schemas/Version"}, job: {type: "null"}}}
         "202":
-          description: Learning queued; poll the job.
+          description: Learning queued (from one demo or several); poll the job.
           headers: {Location: {schema: {type: string}}}
           content:
             application/json:
@@ -1033,7 +1032,7 @@ paths:
           description: "panda: the trajectory is within the Panda's limits (joint position, velocity, acceleration, jerk, torque, torque rate; the tool's Cartesian velocity, acceleration and jerk; reach along the path), time-scaled where the duration asked for would break one, and the reply says how (time_scaling, feasibility). none: the raw DMP rollout, unchecked (robots Mimic does not describe). docs/robot.md."
         - {name: time_scaling, in: query, schema: {enum: ["on", "off"], default: "on"}, description: "off: a trajectory past a rate limit is not slowed but refused, 422 limit_exceeded naming the limit, its peak and the factor that would fit."}
         - {name: spread, in: query, schema: {enum: ["0", "1", "true", "false"], default: "0"}, description: "1: per-sample standard deviations beside the samples (JSON position_std and orientation_std; CSV columns sx,sy,sz,srx,sry,srz). Only for a version learned from several demos (else 422 naming spread); not with space=joint."}
-        - {name: via, in: query, schema: {type: string}, description: "t,x,y,z[,sigma] (seconds, metres; sigma default 0: exact), several separated by ';' (at most 20): the most likely trajectory of the distribution through them (docs/promp.md). Only for a version learned from several demos (else 422 naming via)."}
+        - {name: via, in: query, schema: {type: string}, description: "t,x,y,z[,sigma] (seconds, metres; sigma default 0: exact), several separated by ';' (at most 20): the most likely trajectory of the distribution through them (docs/promp.md); with spread=1 the band is the conditioned distribution's (narrow at the points, the named start and goal). Only for a version learned from several demos (else 422 naming via)."}
         - {name: obstacles, in: query, schema: {type: string}, description: "A JSON array of obstacles (obstacles.schema.json), URL-encoded: spheres, boxes and vertical cylinders in the base frame, each with its margin. The DMP is steered around them (docs/obstacles.md); the reply's obstacles member reports each one's clearance. A path that keeps no margin is a 422 obstacle_not_cleared naming the obstacle (field obstacles[i]) and the time of closest approach."}
         - {name: obstacles_policy, in: query, schema: {enum: [strict, best_effort], default: strict}, description: "best_effort: a path that keeps no margin is served (the best found), its obstacles.clear false."}
         - {name: held_size, in: query, schema: {type: string, default: "0.09,0.06,0.04"}, description: "sx,sy,sz in metres: the object the gripper holds while closed, a box centred on the TCP (x the fingers, y between the pads, z the approach), which must clear the obstacles too; default the paper's sponge. none: nothing held."}

@@ -169,10 +169,14 @@ SpreadAt spread_at(const Promp& promp, double u) {
   return {s.position_std.norm(), s.orientation_std.norm()};
 }
 
-Promp learn_promp(std::span<const Demonstration> demos, const LearnParams& params, const PrompOptions& options) {
+void check_promp_params(const LearnParams& params) {
   if (params.formulation != Formulation::scaled)
     throw InputError("formulation", "a distribution over several demonstrations is over the scaled form's "
                                     "parameters: use formulation=scaled (the default)");
+}
+
+Promp learn_promp(std::span<const Demonstration> demos, const LearnParams& params, const PrompOptions& options) {
+  check_promp_params(params);
   std::vector<Demonstration> all(demos.begin(), demos.end());
   Learned first = learn_set(all, params, options);
   first.promp.used.resize(all.size());

@@ -60,6 +60,10 @@ struct Promp {
   PrompQuality quality;
 };
 
+// What learn_promp refuses of the params alone, before any demonstration is read (a server checks it
+// at the request): InputError naming "formulation" for another than the scaled form.
+void check_promp_params(const LearnParams& params);
+
 // Throws InputError: "demos" (fewer than 2, an invalid one), "formulation" (the distribution is over
 // the scaled form's parameters), or what fit_skill throws.
 Promp learn_promp(std::span<const Demonstration> demos, const LearnParams& params, const PrompOptions& options = {});

@@ -67,6 +67,10 @@ Promp promp_from_json(const Json& j, Skill mean) {
     for (const Json& v : j.at("orientation_std")) p.orientation_std.emplace_back(v.at(0), v.at(1), v.at(2));
     if (p.profile_u.size() != p.orientation_std.size() || p.profile_u.size() < 2)
       throw InputError("distribution", "profile_u and orientation_std differ in length");
+    // Read back by phase (served_spread's interpolation): strictly increasing, as learning writes it
+    // (an imported document is held to it).
+    for (std::size_t k = 1; k < p.profile_u.size(); ++k)
+      if (!(p.profile_u[k] > p.profile_u[k - 1])) throw InputError("distribution", "profile_u is not strictly increasing");
     p.used = j.at("used").get<std::vector<std::size_t>>();
   } catch (const Json::exception& e) {
     throw InputError("distribution", std::string("is not a distribution document: ") + e.what());

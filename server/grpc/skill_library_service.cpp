@@ -9,6 +9,8 @@
 #include "server/grpc/rest_bridge.hpp"
 #include "plan/limits_json.hpp"
 #include "server/app/upload_sink.hpp"
+#include "server/http/query.hpp"
+#include "server/routes/served_distribution.hpp"
 #include "server/routes/trajectory_query.hpp"
 
 namespace mimic::server {
@@ -59,6 +61,15 @@ Request trajectory_request(const grpc::ServerContext& ctx, const v1::TrajectoryR
   if (t.has_obstacles()) q["obstacles"] = t.obstacles();
   if (t.has_obstacles_policy()) q["obstacles_policy"] = t.obstacles_policy();
   if (t.has_held_size()) q["held_size"] = t.held_size();
+  if (t.has_spread()) q["spread"] = t.spread() ? "1" : "0";
+  if (t.via_size() > 0) {  // the query's t,x,y,z[,sigma];... with every double as it was sent
+    std::string& via = q["via"];
+    for (const v1::ViaPoint& v : t.via()) {
+      if (!via.empty()) via += ';';
+      via += number(v.t()) + "," + vec3(v.position());
+      if (v.has_sigma()) via += "," + number(v.sigma());
+    }
+  }
   set_auth(ctx, r);
   return r;
 }
@@ -86,10 +97,12 @@ void fill(v1::Setpoint& sp, const TrajectorySample& s) {
   sp.set_gripper(s.gripper);
 }
 
-// The trajectory a request asks for, as the HTTP route computes it; or the status refusing it.
+// The trajectory a request asks for, as the HTTP route computes it (spread and via-points too); or
+// the status refusing it.
 struct Served {
   PreparedTrajectory prepared;
   plan::PlannedTrajectory planned;
+  std::vector<SampleSpread> spread;  // with spread
   std::optional<grpc::Status> refused;
   const Trajectory& trajectory() const { return planned.limited.trajectory; }
 };
@@ -104,7 +117,12 @@ Served serve(App& app, const grpc::ServerContext& ctx, const v1::TrajectoryReque
   } else {
     try {
       out.prepared = prepare_trajectory(app, r);
+      const DistributionRequest asked = distribution_request(QueryReader(r));
+      const auto via = r.query.find("via");
+      const ServedDistribution distribution = apply_distribution(app, t.lib(), t.skill(), out.prepared, asked,
+                                                                 via == r.query.end() ? "" : via->second);
       out.planned = roll_out(app, out.prepared);
+      if (asked.spread) out.spread = spread_of(distribution, out.prepared, out.planned);
     } catch (...) {
       const Response failure = current_failure(r);
       status = static_cast<int>(failure.status);
@@ -283,7 +301,14 @@ grpc::Status SkillLibraryService::DeleteSkill(Ctx* c, const v1::SkillRef* in, v1
   return call(c, verb::delete_, kSkill, *in, nullptr);
 }
 grpc::Status SkillLibraryService::LearnVersion(Ctx* c, const v1::LearnVersionRequest* in, v1::LearnVersionResponse* out) {
-  Json body = {{"demo", in->demo()}};
+  Json body = Json::object();
+  if (in->demos_size() > 0) {  // several (docs/promp.md); demo too is the route's 400 naming demos
+    body["demos"] = Json(std::vector<std::int64_t>(in->demos().begin(), in->demos().end()));
+    if (in->demo() != 0) body["demo"] = in->demo();
+  } else {
+    body["demo"] = in->demo();
+  }
+  if (in->has_exclude_outliers()) body["exclude_outliers"] = in->exclude_outliers();
   if (in->has_params()) {
     std::string params;
     (void)google::protobuf::util::MessageToJsonString(in->params(), &params);
@@ -366,6 +391,14 @@ grpc::Status SkillLibraryService::GetTrajectory(Ctx* c, const v1::TrajectoryRequ
     add3(out->mutable_angular_velocity(), s.angular_velocity);
     out->add_gripper(s.gripper);
   }
+  if (!served.spread.empty()) {
+    out->mutable_position_std()->Reserve(3 * n);
+    out->mutable_orientation_std()->Reserve(3 * n);
+    for (const SampleSpread& s : served.spread) {
+      add3(out->mutable_position_std(), s.position_std);
+      add3(out->mutable_orientation_std(), s.orientation_std);
+    }
+  }
   return grpc::Status::OK;
 }
 
@@ -382,6 +415,10 @@ grpc::Status SkillLibraryService::StreamTrajectory(Ctx* c, const v1::StreamTraje
       if (stopping_) return grpc::Status(grpc::StatusCode::UNAVAILABLE, "the server is stopping");
     }
     fill(sp, samples[i]);
+    if (i < served.spread.size()) {
+      set(sp.mutable_position_std(), served.spread[i].position_std);
+      set(sp.mutable_orientation_std(), served.spread[i].orientation_std);
+    }
     sp.set_index(static_cast<std::int64_t>(i));
     sp.set_version(served.prepared.version);
     sp.set_last(i + 1 == samples.size());

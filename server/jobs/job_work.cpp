@@ -21,6 +21,7 @@
 #include "learn/recording/open_recording.hpp"
 #include "server/data/data_dir.hpp"
 #include "server/data/demo_frames.hpp"
+#include "server/jobs/learn_from_demos.hpp"
 
 namespace mimic::server {
 namespace fs = std::filesystem;
@@ -37,7 +38,7 @@ Json JobInput::header() const {
   return {{"kind", kind},         {"params", params},         {"format", format},
           {"recording", recording}, {"scratch", scratch},     {"models_dir", models_dir},
           {"keep_free_bytes", keep_free_bytes}, {"frames_dir", frames_dir}, {"content_kind", content_kind},
-          {"content_bytes", content.size()}};
+          {"exclude_outliers", exclude_outliers}, {"content_bytes", content.size()}};
 }
 
 JobInput JobInput::from_header(const Json& j) {
@@ -51,6 +52,7 @@ JobInput JobInput::from_header(const Json& j) {
   in.keep_free_bytes = j.at("keep_free_bytes").get<std::uint64_t>();
   in.frames_dir = j.at("frames_dir").get<std::string>();
   in.content_kind = j.at("content_kind").get<std::string>();
+  in.exclude_outliers = j.value("exclude_outliers", false);
   return in;
 }
 
@@ -301,11 +303,12 @@ JobOutcome learn(const JobInput& in) {
 }  // namespace
 
 JobOutcome do_job(const JobInput& in, HandModelsProvider& models, const JobProgress& progress, const DemoLimits& limits) {
-  const bool learning = in.kind == "learn";
+  const bool learning = in.kind == "learn" || in.kind == "learn_demos";
   const char* input_code = learning ? "unlearnable" : "unusable_recording";
   JobOutcome out;
   try {
-    if (learning) return learn(in);
+    if (in.kind == "learn") return learn(in);
+    if (in.kind == "learn_demos") return learn_from_demos(in);
     if (in.kind == "frames") {
       write_frame_cache(in.recording, in.scratch, in.frames_dir);
       JobOutcome done;

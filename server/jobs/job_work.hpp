@@ -53,7 +53,9 @@ struct DemoLimits {
 };
 
 struct JobInput {
-  std::string kind;                 // "extract", "learn", or "frames" (a recording's frame cache, server/data/demo_frames.hpp)
+  // "extract", "learn", "learn_demos" (several demos, server/jobs/learn_from_demos.hpp) or "frames"
+  // (a recording's frame cache, server/data/demo_frames.hpp)
+  std::string kind;
   std::string params = "{}";        // the learning parameters (JSON)
   // extract:
   std::string format;               // csv, json, archive, bag
@@ -64,7 +66,8 @@ struct JobInput {
   std::string frames_dir;           // frames: the folder to write the cache into
   // learn:
   std::string content_kind;         // "hand_track" or "demonstration"
-  std::string content;              // the demo's content (JSON)
+  std::string content;              // the demo's content (JSON); learn_demos: every demo's
+  bool exclude_outliers = false;    // learn_demos
 
   nlohmann::json header() const;    // every field but `content` (sent apart, as raw bytes)
   static JobInput from_header(const nlohmann::json& j);

@@ -229,7 +229,7 @@ JobOutcome JobExecutor::run(const JobInput& input, const JobProgress& progress) 
 }
 
 JobOutcome JobExecutor::run_in_worker(const JobInput& input, const JobProgress& progress) {
-  const bool learning = input.kind == "learn";
+  const bool learning = input.kind == "learn" || input.kind == "learn_demos";
   const std::string input_code = learning ? "unlearnable" : "unusable_recording";
   const std::string failed_code = learning ? "learning_failed" : "extraction_failed";
   const std::string what = learning ? "learning from this demo" : "reading this recording";

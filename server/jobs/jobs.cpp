@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "core/json/json_codec.hpp"
 #include "core/json/json_text.hpp"
+#include "server/jobs/learn_from_demos.hpp"
 
 namespace mimic::server {
 namespace fs = std::filesystem;
@@ -84,6 +85,13 @@ void run_extract(const storage::Claimant& by, const storage::JobRow& job, storag
 
 void run_learn(const storage::Claimant& by, const storage::JobRow& job, storage::SkillStore& store, JobExecutor& executor) {
   recording_failures(by, store, job.id, "unlearnable", "learning_failed", [&] {
+    if (job.demo_set) {  // several demos: one version with its distribution (docs/promp.md)
+      const DemoSetJob in = demo_set_job(job, store);
+      const JobOutcome out = executor.run(in.input, {});
+      if (record_failure(by, job, store, out)) return;
+      store.finish_learning(by, job.id, version_from_demos(job, in, out));
+      return;
+    }
     const storage::DemoRow demo = store.demo(job.demo_id);
     if (demo.status != storage::Status::done || !demo.content)
       throw InputError("demo", "demo " + std::to_string(demo.id) + " has no extracted content");

@@ -33,5 +33,5 @@ add_library(mimic_server_routes
   ${OPENAPI_CPP}
   ${WEB_ASSETS_CPP})
 mimic_export_headers(mimic_server_routes server/routes)
-target_link_libraries(mimic_server_routes PUBLIC mimic_server_app mimic_plan mimic_dmp PRIVATE mimic_features mimic_promp mimic_recording)
+target_link_libraries(mimic_server_routes PUBLIC mimic_server_app mimic_plan mimic_dmp mimic_promp PRIVATE mimic_features mimic_recording)
 mimic_warnings(mimic_server_routes)

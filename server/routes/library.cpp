@@ -1,6 +1,7 @@
 // Libraries, skills, versions (MLflow-registry semantics), aliases, tags, export and import.
 #include "core/json/json_codec.hpp"
 #include "core/json/json_reader.hpp"
+#include "learn/promp/promp_json.hpp"
 #include "server/data/data_dir.hpp"
 #include "server/http/caching.hpp"
 #include "server/http/query.hpp"
@@ -27,7 +28,7 @@ Json export_document(const storage::SkillStore::LibraryExport& e) {
   Json skills = Json::array();
   for (const auto& s : e.skills) {
     Json versions = Json::array();
-    for (const auto& v : s.versions)
+    for (const auto& v : s.versions) {
       versions.push_back({{"number", v.number},
                           {"params", Json::parse(v.params)},
                           {"params_digest", v.params_digest},
@@ -39,6 +40,10 @@ Json export_document(const storage::SkillStore::LibraryExport& e) {
                           {"description", v.description},
                           {"tags", Json::parse(v.tags)},
                           {"archived", v.archived}});
+      // Learned from several demos: the distribution it serves spread and via-points from (docs/promp.md).
+      if (const auto d = s.distributions.find(v.number); d != s.distributions.end())
+        versions.back()["distribution"] = Json::parse(d->second);
+    }
     skills.push_back({{"name", s.skill.name},
                       {"description", s.skill.description},
                       {"created_at", s.skill.created_at},
@@ -78,7 +83,7 @@ storage::SkillStore::LibraryExport import_document(const Json& j) {
       storage::VersionRow row;
       row.number = integer(member(v, "number", vp), join(vp, "number"));
       const Json& skill_doc = member(v, "skill", vp);
-      skill_from_json(skill_doc);  // a skill this build can roll out
+      const Skill skill = skill_from_json(skill_doc);  // a skill this build can roll out
       row.skill_json = skill_doc.dump();
       row.digest = string(member(v, "digest", vp), join(vp, "digest"));
       if (sha256_hex(row.skill_json) != row.digest)
@@ -95,6 +100,15 @@ storage::SkillStore::LibraryExport import_document(const Json& j) {
         row.tags = v["tags"].dump();
       }
       row.archived = v.contains("archived") && boolean(v["archived"], join(vp, "archived"));
+      // A distribution this build serves from (an export made before distributions were carried has none).
+      if (v.contains("distribution")) {
+        try {
+          promp_from_json(v["distribution"], skill);
+        } catch (const InputError& bad) {
+          throw InputError(join(vp, "distribution"), bad.reason());
+        }
+        s.distributions[row.number] = v["distribution"].dump();
+      }
       s.versions.push_back(std::move(row));
     }
     if (skills[i].contains("aliases"))

@@ -24,22 +24,29 @@ Json demo_view(const storage::DemoRow& d) {
 Json job_view(const storage::JobRow& j) {
   Json target = nullptr;
   if (j.library && j.skill) target = {{"library", *j.library}, {"skill", *j.skill}};
-  return {{"id", j.id},
-          {"kind", storage::to_string(j.kind)},
-          {"state", storage::to_string(j.state)},
-          {"demo", j.demo_id},
-          {"learn", target},
-          {"params", parsed_or_null(j.params)},
-          {"result_version", j.result_version ? Json(*j.result_version) : Json(nullptr)},
-          {"next_job", j.next_job ? Json(*j.next_job) : Json(nullptr)},
-          {"error", parsed_or_null(j.error)},
-          {"attempts", j.attempts},
-          // Which instance holds a running job, and until when (docs/postgresql.md).
-          {"lease", j.lease_owner && j.state == storage::Status::running ? Json{{"owner", *j.lease_owner}, {"until", j.lease_until ? Json(*j.lease_until) : Json(nullptr)}}
-                                  : Json(nullptr)},
-          {"created_at", j.created_at},
-          {"updated_at", j.updated_at},
-          {"links", {{"self", job_url(j.id)}, {"demo", "/v1/demos/" + std::to_string(j.demo_id)}}}};
+  Json view = {{"id", j.id},
+               {"kind", storage::to_string(j.kind)},
+               {"state", storage::to_string(j.state)},
+               {"demo", j.demo_id},
+               {"learn", target},
+               {"params", parsed_or_null(j.params)},
+               {"result_version", j.result_version ? Json(*j.result_version) : Json(nullptr)},
+               {"next_job", j.next_job ? Json(*j.next_job) : Json(nullptr)},
+               {"error", parsed_or_null(j.error)},
+               {"attempts", j.attempts},
+               // Which instance holds a running job, and until when (docs/postgresql.md).
+               {"lease", j.lease_owner && j.state == storage::Status::running ? Json{{"owner", *j.lease_owner}, {"until", j.lease_until ? Json(*j.lease_until) : Json(nullptr)}}
+                                       : Json(nullptr)},
+               {"created_at", j.created_at},
+               {"updated_at", j.updated_at},
+               {"links", {{"self", job_url(j.id)}, {"demo", "/v1/demos/" + std::to_string(j.demo_id)}}}};
+  // A learn job from several demos (docs/promp.md) names them (`demo` is the first).
+  if (j.demo_set)
+    if (const Json set = Json::parse(*j.demo_set, nullptr, false); set.is_object()) {
+      view["demos"] = set.value("demos", Json::array());
+      view["exclude_outliers"] = set.value("exclude_outliers", false);
+    }
+  return view;
 }
 
 Json library_view(const storage::LibraryRow& l) {

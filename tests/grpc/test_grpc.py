@@ -8,6 +8,7 @@ kill -9 during a streamed upload storing nothing. Then the Python example of exa
 cpp_contract.cpp calls every RPC too.
 Usage: test_grpc.py MIMICD MIMIC PROTO_DIR EXAMPLE_CSV EXAMPLE_PY CPP_CONTRACT"""
 import json
+import math
 import os
 import shutil
 import signal
@@ -264,6 +265,72 @@ class Grpc(unittest.TestCase):
         # Every RPC of the service was called.
         methods = set(pb.DESCRIPTOR.services_by_name["SkillLibrary"].methods_by_name)
         self.assertEqual(methods - api.called, set(), "RPCs this test never called")
+
+    def test_spread_and_via_points_as_rest_serves_them(self):
+        """A version learned from several demos (docs/promp.md): LearnVersion with demos is a job as
+        for one; spread and via give the doubles the HTTP face gives; a via on a one-demo version is
+        INVALID_ARGUMENT naming via, as HTTP's 422."""
+        api, I = self.api, grpc.StatusCode.INVALID_ARGUMENT
+        rows = [line.split(",") for line in open(CSV).read().splitlines() if line[:1].isdigit()]
+        ids = []
+        for k, (speed, bump) in enumerate([(1.0, 0.0), (0.9, 0.02), (1.1, -0.015)]):
+            # The example slower or faster, bent sideways at mid-path: known variation.
+            lines = ["t,x,y,z,qw,qx,qy,qz,grip"]
+            for r in rows:
+                u = float(r[0]) / float(rows[-1][0])
+                lines.append(",".join([f"{float(r[0]) / speed:.6f}", r[1], f"{float(r[2]) + bump * math.sin(math.pi * u):.6f}", *r[3:]]))
+            data = ("\n".join(lines) + "\n").encode()
+            up = self.upload(data, format="csv", name=f"several-{k}", size=len(data))
+            self.assertEqual(self.watch(up.job.id)[-1].state, "done")
+            ids.append(up.demo.id)
+        api.CreateLibrary(pb.CreateLibraryRequest(name="many"))
+        one = api.LearnVersion(pb.LearnVersionRequest(lib="many", skill="pick", demo=ids[0]))
+        self.assertEqual(self.watch(one.job.id)[-1].result_version, 1)
+        learned = api.LearnVersion(pb.LearnVersionRequest(lib="many", skill="pick", demos=ids))
+        self.assertEqual((learned.job.kind, list(learned.job.demos), learned.job.exclude_outliers), ("learn", ids, False))
+        self.assertEqual(self.watch(learned.job.id)[-1].result_version, 2)
+        self.assertEqual(api.LearnVersion(pb.LearnVersionRequest(lib="many", skill="pick", demos=ids)).version.number, 2)
+        self.refused(I, "demos", api.LearnVersion, pb.LearnVersionRequest(lib="many", skill="pick", demos=[ids[0]]))
+        self.refused(grpc.StatusCode.NOT_FOUND, "demos", api.LearnVersion, pb.LearnVersionRequest(lib="many", skill="pick", demos=[ids[0], 999999]))
+
+        rest_query = "/v1/libraries/many/skills/pick/trajectory?version=2&precision=full&dt=0.01&start=" + \
+            ",".join(map(repr, START)) + "&goal=" + ",".join(map(repr, GOAL))
+        request = pb.TrajectoryRequest(lib="many", skill="pick", version=2, start=vec(START), goal=vec(GOAL), dt=0.01, spread=True)
+        t = api.GetTrajectory(request)
+        rest = self.server.request("GET", rest_query + "&spread=1").json()
+        triples = lambda column: [list(column[i:i + 3]) for i in range(0, len(column), 3)]  # noqa: E731
+        self.assertEqual(list(t.t), rest["t"])
+        self.assertEqual(triples(t.position_std), rest["position_std"])
+        self.assertEqual(triples(t.orientation_std), rest["orientation_std"])
+        self.assertGreater(max(math.hypot(*s) for s in rest["position_std"]), 0.003)
+        stream = list(api.StreamTrajectory(pb.StreamTrajectoryRequest(trajectory=request)))
+        self.assertEqual([[s.position_std.x, s.position_std.y, s.position_std.z] for s in stream], rest["position_std"])
+        plain = api.GetTrajectory(pb.TrajectoryRequest(lib="many", skill="pick", version=2, start=vec(START), goal=vec(GOAL), dt=0.01))
+        self.assertEqual((list(plain.position), list(plain.position_std)), (list(t.position), []))
+        # Via-points: the conditioned trajectory and its band, the same doubles as HTTP's.
+        k = len(rest["t"]) // 2
+        p = rest["position"][k]
+        points = [pb.ViaPoint(t=rest["t"][k], position=vec((p[0], p[1] + 0.01, p[2]))),
+                  pb.ViaPoint(t=rest["t"][k // 2], position=vec(rest["position"][k // 2]), sigma=0.002)]
+        via_text = ";".join([f"{rest['t'][k]!r},{p[0]!r},{p[1] + 0.01!r},{p[2]!r}",
+                             ",".join(map(repr, [rest["t"][k // 2], *rest["position"][k // 2], 0.002]))])
+        request.via.extend(points)
+        request.limits = "none"  # the points as given, whatever the arm would make of them
+        v = api.GetTrajectory(request)
+        rest_via = self.server.request("GET", rest_query + "&limits=none&spread=1&via=" + via_text).json()
+        self.assertEqual(triples(v.position), rest_via["position"])
+        self.assertEqual(triples(v.position_std), rest_via["position_std"])
+        self.assertNotEqual(list(v.position), list(t.position))
+        # A version learned from one demo has no distribution: as HTTP's 422, naming the field.
+        for field, extra in (("via", {"via": points[:1]}), ("spread", {"spread": True})):
+            self.refused(I, field, api.GetTrajectory, pb.TrajectoryRequest(lib="many", skill="pick", version=1, start=vec(START), goal=vec(GOAL), **extra))
+            self.refused(I, field, api.StreamTrajectory, pb.StreamTrajectoryRequest(
+                trajectory=pb.TrajectoryRequest(lib="many", skill="pick", version=1, start=vec(START), goal=vec(GOAL), **extra)))
+        http_one = self.server.request("GET", "/v1/libraries/many/skills/pick/trajectory?version=1&start=" + ",".join(map(repr, START)) +
+                                       "&goal=" + ",".join(map(repr, GOAL)) + "&via=" + via_text.split(";")[0])
+        self.assertEqual((http_one.status, http_one.json()["field"]), (422, "via"))
+        self.refused(I, "via", api.GetTrajectory, pb.TrajectoryRequest(lib="many", skill="pick", version=2, start=vec(START), goal=vec(GOAL),
+                                                                       via=[pb.ViaPoint(t=999, position=vec(GOAL))]))
 
     def test_auth_takes_the_token_from_the_metadata_with_the_http_scopes(self):
         api = self.api

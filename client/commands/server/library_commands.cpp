@@ -230,8 +230,9 @@ void add_versions(CLI::App& app) {
     if (!o->params.empty()) body["params"] = learn_params(o->params);
     const Json r = call(c, "POST", parse_skill_ref(o->ref, false).path() + "/versions", body);
     Json out = r;
-    if (o->demos.size() > 1) {  // learned in the request (server/routes/versions_from_demos.hpp)
-      if (!json_output()) print_learned_from_demos(o->ref, r["version"]);
+    if (o->demos.size() > 1) {  // its job waited for (it takes milliseconds), as upload --learn does
+      out["version"] = learned_version(c, parse_skill_ref(o->ref, false).path(), r, o->timeout);
+      if (!json_output()) print_learned_from_demos(o->ref, out["version"]);
     } else if (!r["version"].is_null()) {
       if (!json_output()) std::printf("%s v%lld exists already (same demo and parameters)\n", o->ref.c_str(), r["version"]["number"].get<long long>());
     } else if (!o->wait) {

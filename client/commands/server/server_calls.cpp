@@ -65,4 +65,10 @@ nlohmann::json wait_for_job(HttpClient& c, long long id, int timeout_s) {
   throw ExitStatus{kExitTaskFailed, "job " + std::to_string(id) + " did not finish within " + std::to_string(timeout_s) + " s"};
 }
 
+nlohmann::json learned_version(HttpClient& c, const std::string& skill_path, const nlohmann::json& reply, int timeout_s) {
+  if (!reply["version"].is_null()) return reply["version"];
+  const nlohmann::json job = wait_for_job(c, reply["job"]["id"].get<long long>(), timeout_s);
+  return call(c, "GET", skill_path + "/versions/" + std::to_string(job["result_version"].get<long long>()));
+}
+
 }  // namespace mimic::cli

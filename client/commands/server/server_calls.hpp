@@ -22,5 +22,8 @@ nlohmann::json all_pages(HttpClient& c, const std::string& path, const std::stri
 // Polls job `id` until it is done; an extraction shows the demo's frames as it goes. A failed
 // job, or one still running after `timeout_s`, ends the command with exit status 3.
 nlohmann::json wait_for_job(HttpClient& c, long long id, int timeout_s);
+// The version a POST .../versions answered (`reply`: {version, job}): the one named, or the one its
+// job learned, waited for (at most timeout_s) and fetched from `skill_path` (/v1/libraries/L/skills/S).
+nlohmann::json learned_version(HttpClient& c, const std::string& skill_path, const nlohmann::json& reply, int timeout_s);
 
 }  // namespace mimic::cli

@@ -163,10 +163,10 @@ void run_upload(const UploadOptions& o, const ServerOptions& server) {
     out["created_library"] = ensure_library(c, ref.library);
     Json body = {{"demos", ids}};
     if (!o.params.empty()) body["params"] = learn_params(o.params);
-    const Json r = call(c, "POST", ref.path() + "/versions", body);
-    out["learned"] = {{"skill", o.learn}, {"version", r["version"]["number"]}, {"quality", r["version"]["quality"]["distribution"]}};
+    const Json v = learned_version(c, ref.path(), call(c, "POST", ref.path() + "/versions", body), o.timeout);
+    out["learned"] = {{"skill", o.learn}, {"version", v["number"]}, {"quality", v["quality"]["distribution"]}};
     if (!json_output())
-      std::printf("learned %s v%lld from %zu demos\n", o.learn.c_str(), r["version"]["number"].get<long long>(), o.files.size());
+      std::printf("learned %s v%lld from %zu demos\n", o.learn.c_str(), v["number"].get<long long>(), o.files.size());
   }
   if (json_output()) print_json(out);
 }
