@@ -1,7 +1,7 @@
 // bench_promp: learning one skill from several demonstrations (learn/promp/, docs/promp.md): five
 // synthesized demonstrations of about 4 s at 30 Hz (learn/synth/varied_task.hpp), aligned, fit,
 // their distribution and its quality report; and the parts a served request adds (the spread of a
-// 4 s trajectory at 100 Hz, one via-point). Target: learning <= 50 ms (issue 36).
+// 4 s trajectory at 100 Hz, one via-point, the band given a via-point). Target: learning <= 50 ms (issue 36).
 #include <benchmark/benchmark.h>
 
 #include "learn/dmp/rollout.hpp"
@@ -44,6 +44,21 @@ void BM_ViaPoint(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(condition_on(p, std::span(&v, 1), r));
 }
 BENCHMARK(BM_ViaPoint)->Unit(benchmark::kMillisecond);
+
+// spread=1 with a via-point: the conditioned distribution and its band over the conditioned 4 s
+// trajectory at 100 Hz (a full covariance through J at every sample).
+void BM_ConditionedSpread(benchmark::State& state) {
+  const Promp p = learn_promp(demos(), LearnParams{});
+  const RolloutRequest r;
+  const ViaPoint v{2.0, Vec3(0.45, 0.0, 0.3), 0};
+  const ConditionedDistribution given = condition_distribution(p, std::span(&v, 1), r);
+  const Trajectory traj = rollout(SkillModel(given.mean), r);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(condition_distribution(p, std::span(&v, 1), r));
+    benchmark::DoNotOptimize(served_spread(p, given, r, traj));
+  }
+}
+BENCHMARK(BM_ConditionedSpread)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
