@@ -14,6 +14,7 @@
 #include "core/json/json_codec.hpp"
 #include "server/data/data_dir.hpp"
 #include "server/jobs/jobs.hpp"
+#include "server/jobs/learn_from_demos.hpp"
 #include "storage/sqlite/sqlite_store.hpp"
 
 using namespace mimic;
@@ -22,12 +23,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// 2 s at 30 Hz: a minimum-jerk reach of 0.3 m in x with a 5 cm bump in z.
-std::string reach_csv() {
+// 2 s at 30 Hz: a minimum-jerk reach of 0.3 m in x with a `bump` (5 cm) in z.
+std::string reach_csv(double bump = 0.05) {
   std::string csv = "t,x,y,z\n";
   for (int i = 0; i <= 60; ++i) {
     const double u = i / 60.0, s = u * u * u * (10 - 15 * u + 6 * u * u);
-    csv += std::to_string(2 * u) + "," + std::to_string(0.3 + 0.3 * s) + ",0," + std::to_string(0.2 + 0.05 * std::sin(std::numbers::pi * u)) + "\n";
+    csv += std::to_string(2 * u) + "," + std::to_string(0.3 + 0.3 * s) + ",0," + std::to_string(0.2 + bump * std::sin(std::numbers::pi * u)) + "\n";
   }
   return csv;
 }
@@ -149,4 +150,38 @@ TEST_F(Jobs, ALearnJobThatCannotLearnFailsNamingTheParameterAndStoresNoVersion) 
   EXPECT_EQ(error_of(learn)["code"], "unlearnable");
   EXPECT_EQ(error_of(learn)["field"], "orientation_feature");
   EXPECT_THROW(store_->version("lib", "skill", 1), storage::NotFound);
+}
+
+// A learn job from several demos (docs/promp.md) runs as one demo's does: its version stored with
+// the distribution and every demo in its lineage; what learning refuses fails the job naming the
+// field, and stores nothing.
+TEST_F(Jobs, ALearnJobFromSeveralDemosStoresItsDistributionOrFailsNamingTheField) {
+  std::vector<std::int64_t> ids;
+  for (const double bump : {0.04, 0.05, 0.065}) {
+    ids.push_back(upload(reach_csv(bump), "csv").demo.id);
+    EXPECT_EQ(run_next().state, storage::Status::done);  // extraction
+    EXPECT_EQ(run_next().state, storage::Status::done);  // its own version of lib/skill
+  }
+  const DemoSet set{ids, false};
+  store_->enqueue_learn(ids.front(), {"lib", "many", "{}", set.json()});
+  const storage::JobRow learn = run_next();
+  ASSERT_EQ(learn.state, storage::Status::done) << learn.error.value_or("");
+  EXPECT_EQ(learn.result_version, 1);
+  const storage::VersionRow v = store_->version("lib", "many", 1);
+  EXPECT_EQ(v.params_digest, demo_set_params_digest("{}", set));
+  EXPECT_EQ(Json::parse(v.quality)["distribution"]["demos"], 3);
+  const Json lineage = Json::parse(v.lineage);
+  ASSERT_EQ(lineage["demos"].size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(lineage["demos"][i]["demo_id"], ids[i]);
+  const auto distribution = store_->version_distribution("lib", "many", 1);
+  ASSERT_TRUE(distribution);
+  EXPECT_EQ(Json::parse(*distribution)["samples"].size(), 3u);
+  EXPECT_THROW(store_->delete_demo(ids[2]), storage::Conflict);  // one of its demos
+
+  store_->enqueue_learn(ids.front(), {"lib", "other", R"({"formulation":"original"})", set.json()});
+  const storage::JobRow refused = run_next();
+  EXPECT_EQ(refused.state, storage::Status::failed);
+  EXPECT_EQ(error_of(refused)["code"], "unlearnable");
+  EXPECT_EQ(error_of(refused)["field"], "formulation");
+  EXPECT_THROW(store_->version("lib", "other", 1), storage::NotFound);
 }
