@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """mimic admin migrate: a library learned by mimicd on SQLite is copied into PostgreSQL and back
 into a new data folder; a mimicd on the copy serves the same versions (same digests) and the same
-trajectory bytes. A copy onto a library that exists, or from nowhere, is refused in one line
+trajectory bytes, a version learned from both demos its same spread (the distribution copied too). A copy onto a library that exists, or from nowhere, is refused in one line
 with nothing written.
 Needs the test PostgreSQL (MIMIC_TEST_POSTGRES_URL_FILE, tests/support/postgres.sh).
 Usage: admin_migrate_test.py MIMIC MIMICD EXAMPLE_CSV"""
@@ -39,7 +39,10 @@ class AdminMigrate(unittest.TestCase):
         try:
             versions = s.request("GET", "/v1/libraries/lab/skills/pick/versions").json()["versions"]
             skill = s.request("GET", "/v1/libraries/lab/skills/pick").json()
-            return {v["number"]: v["digest"] for v in versions}, skill["aliases"], s.request("GET", TRAJECTORY).body
+            spread = s.request("GET", TRAJECTORY + "&version=3&spread=1")
+            self.assertEqual(spread.status, 200, spread.body)
+            return ({v["number"]: v["digest"] for v in versions}, skill["aliases"], s.request("GET", TRAJECTORY + "&version=2").body,
+                    spread.body)
         finally:
             s.stop()
             s.close_log()
@@ -50,19 +53,23 @@ class AdminMigrate(unittest.TestCase):
         s = Server(MIMICD, data_dir=self.source, args=["--database", ""]).start()
         try:
             self.assertEqual(s.request("POST", "/v1/libraries", {"name": "lab"}).status, 201)
+            demos = []
             for i in range(2):
                 up = s.request("POST", f"/v1/demos?format=csv&learn=lab/pick&name=d{i}", csv, content_type="text/csv").json()
                 s.wait_job(s.wait_job(up["job"]["id"])["next_job"])
+                demos.append(up["demo"]["id"])
+            learned = s.request("POST", "/v1/libraries/lab/skills/pick/versions", {"demos": demos})
+            self.assertEqual((learned.status, s.wait_job(learned.json()["job"]["id"])["result_version"]), (202, 3), learned.body)
             self.assertEqual(s.request("PUT", "/v1/libraries/lab/skills/pick/aliases/stable", {"version": 1}).status, 200)
         finally:
             s.stop()
             s.close_log()
         before = self.served(self.source)
-        self.assertEqual(len(before[0]), 2)
+        self.assertEqual(len(before[0]), 3)
 
         there = mimic("admin", "migrate", "--from", self.source, "--to", self.database)
         self.assertEqual(there.returncode, 0, there.stderr)
-        self.assertIn("copied 1 library (1 skills, 2 versions); every version's digest verified", there.stdout)
+        self.assertIn("copied 1 library (1 skills, 3 versions); every version's digest verified", there.stdout)
         again = mimic("admin", "migrate", "--from", self.source, "--to", self.database)
         self.assertEqual(again.returncode, 1, again.stderr)
         self.assertEqual(len(again.stderr.strip().splitlines()), 1, again.stderr)
