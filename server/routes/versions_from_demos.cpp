@@ -4,8 +4,6 @@
 
 #include "core/error.hpp"
 #include "core/json/json_codec.hpp"
-#include "core/json/json_text.hpp"
-#include "server/data/data_dir.hpp"
 #include "learn/promp/promp.hpp"
 #include "server/jobs/learn_from_demos.hpp"
 #include "server/routes/views.hpp"
