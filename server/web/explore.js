@@ -2,12 +2,17 @@
 // Fig. 5 panels (x, y, z, yaw, pitch, roll, gripper over time; the demonstration against the
 // generated trajectory), the robot's limits (the tool's speeds and accelerations against them,
 // samples past a limit marked, every limit's peak and margin), a 3D view of both paths,
-// downloads, and the same query as curl and mimic.
-import { api, enc, skillPath, token } from './api.js';
+// downloads, and the same query as curl and mimic. For a version learned from several demos, the
+// band the server gives (spread=1) and the demos aligned behind the mean (explore_spread.js); with
+// obstacles in the request, them drawn in 3D and each one's clearance (explore_obstacles.js).
+import { ApiError, api, enc, skillPath, token } from './api.js';
 import { append, code, download, h, num, table } from './dom.js';
 import { current } from './page.js';
 import { COLORS, linePlot } from './plot.js';
 import { pathView } from './view3d.js';
+import { clearanceSection, obstacleFields, parseObstacles, refusalSection } from './explore_obstacles.js';
+import { obstacleShapes } from './obstacle_shapes.js';
+import { alignedDemos, positionBand, spreadNote } from './explore_spread.js';
 
 // Z-Y-X Euler angles of a unit quaternion [w, x, y, z] (docs/conventions.md: yaw about z, then
 // pitch about y, then roll about x; pitch in [-pi/2, pi/2]).
@@ -35,6 +40,7 @@ function unwrap(series) {
 }
 
 const FIELDS = ['start', 'goal', 'start_orientation', 'goal_orientation', 'duration', 'dt', 'limits'];
+const OBSTACLE_FIELDS = ['obstacles', 'obstacles_policy', 'held_size'];
 
 function parseList(text, n) {
   const parts = text.split(',').map(s => Number(s.trim()));
@@ -55,19 +61,24 @@ function demoSeries(content, duration) {
   return { t: t.map(x => (x - t0) / span * duration), pos, quat, grip };
 }
 
-function panels(traj, demo) {
+// aligned: the demos aligned on the common clock, each [{ t, pos, grip }] (explore_spread.js), drawn
+// thin behind; the band (position only: x, y, z) from the reply's position_std.
+function panels(traj, demo, aligned) {
   const t = traj.t;
   const angles = traj.orientation.map(eulerZYX);
   const dAngles = demo ? demo.quat.map(eulerZYX) : [];
-  const panel = (title, unit, gen, dem, id, step = false) => linePlot({ title, yLabel: unit, id, height: 170,
-    series: [demo ? { name: 'demonstration', x: demo.t, y: dem, color: COLORS.demo, dash: '5 3', step } : null,
+  const behind = pick => (aligned || []).map((a, i) => ({ name: 'aligned demos', legend: i === 0, x: a.t, y: pick(a), color: a.outlier ? '#e8a09b' : '#b8c4d6', width: 1 }));
+  const panel = (title, unit, gen, dem, id, step = false, k = null) => linePlot({ title, yLabel: unit, id, height: 170,
+    bands: k !== null && traj.position_std ? [positionBand(traj, k)] : [],
+    series: [...(k !== null ? behind(a => a.pos.map(p => p[k])) : id === 'plot-gripper' ? behind(a => a.grip) : []),
+      demo && !aligned ? { name: 'demonstration', x: demo.t, y: dem, color: COLORS.demo, dash: '5 3', step } : null,
       { name: 'generated', x: t, y: gen, color: COLORS.generated, step }].filter(Boolean) });
   const axis = k => traj.position.map(p => p[k]);
   const dAxis = k => demo ? demo.pos.map(p => p[k]) : [];
   const angle = k => unwrap(angles.map(a => a[k]));
   const dAngle = k => unwrap(dAngles.map(a => a[k]));
   return h('div', { class: 'panels', id: 'fig5' },
-    panel('X', 'm', axis(0), dAxis(0), 'plot-x'), panel('Y', 'm', axis(1), dAxis(1), 'plot-y'), panel('Z', 'm', axis(2), dAxis(2), 'plot-z'),
+    panel('X', 'm', axis(0), dAxis(0), 'plot-x', false, 0), panel('Y', 'm', axis(1), dAxis(1), 'plot-y', false, 1), panel('Z', 'm', axis(2), dAxis(2), 'plot-z', false, 2),
     panel('Yaw', 'rad', angle(0), dAngle(0), 'plot-yaw'), panel('Pitch', 'rad', angle(1), dAngle(1), 'plot-pitch'), panel('Roll', 'rad', angle(2), dAngle(2), 'plot-roll'),
     panel('Gripper', '1 closed', traj.gripper, demo ? demo.grip : [], 'plot-gripper', true));
 }
@@ -120,23 +131,31 @@ export async function explorePage(lib, skill, n, queryText, gen) {
     duration: given.get('duration') || '',
     dt: given.get('dt') || '0.01',
     limits: given.get('limits') || '',
+    obstacles: given.get('obstacles') || '',
+    obstacles_policy: given.get('obstacles_policy') || '',
+    held_size: given.get('held_size') || '',
   };
+  const several = Boolean(version.quality?.distribution);  // learned from several demos: it has a spread
   const inputs = Object.fromEntries(FIELDS.map(f => [f, h('input', { id: `q-${f}`, name: f, value: initial[f],
     placeholder: { start: 'x,y,z', goal: 'x,y,z', start_orientation: 'w,x,y,z (optional)', goal_orientation: 'w,x,y,z (optional)', duration: `${num(doc.tau, 2)} s (the demo's)`, dt: '0.01', limits: 'panda (or none: the raw DMP)' }[f] })]));
   const out = h('div', { id: 'explore-result' });
+  const ends = ['start', 'goal'].map(f => parseList(initial[f], 3) || doc.position[f]);
+  const obstacleForm = obstacleFields(initial, ends[0].map((v, k) => (v + ends[1][k]) / 2));
   const form = h('form', { id: 'explore-form', onsubmit: e => {
     e.preventDefault();
     const q = new URLSearchParams();
     for (const f of FIELDS) if (inputs[f].value.trim()) q.set(f, inputs[f].value.trim());
+    for (const [f, v] of Object.entries(obstacleForm.values())) if (v) q.set(f, v);
     location.hash = `#/skills/${enc(lib)}/${enc(skill)}/versions/${n}/explore?${q}`;
   } },
   h('div', { class: 'form-row' }, FIELDS.map(f => h('label', {}, f.replace('_', ' '), inputs[f]))),
+  obstacleForm.element,
   h('button', { type: 'submit', id: 'explore-submit' }, 'Generate'));
   const section = h('section', {},
     h('p', { class: 'crumbs' }, h('a', { href: '#/' }, 'Library'), ' / ', h('a', { href: `#/skills/${enc(lib)}/${enc(skill)}` }, `${lib}/${skill}`), ' / ',
       h('a', { href: `#/skills/${enc(lib)}/${enc(skill)}/versions/${n}` }, `v${n}`)),
     h('h1', {}, `Trajectories of ${lib}/${skill} v${n}`),
-    h('p', { class: 'muted' }, `Learned from a demonstration from [${doc.position.start.map(v => num(v, 3)).join(', ')}] to [${doc.position.goal.map(v => num(v, 3)).join(', ')}] in ${num(doc.tau, 2)} s.`),
+    h('p', { class: 'muted' }, `Learned from ${several ? `${version.quality.distribution.used} demonstrations (their mean)` : 'a demonstration'} from [${doc.position.start.map(v => num(v, 3)).join(', ')}] to [${doc.position.goal.map(v => num(v, 3)).join(', ')}] in ${num(doc.tau, 2)} s.`),
     form, out);
 
   const query = new URLSearchParams({ version: String(n) });
@@ -147,15 +166,41 @@ export async function explorePage(lib, skill, n, queryText, gen) {
     if (f.endsWith('orientation') && !parseList(v, 4)) { out.append(h('p', { class: 'error' }, `${f} must be w,x,y,z`)); return section; }
     query.set(f, v);
   }
+  const parsed = parseObstacles(initial.obstacles);
+  if (parsed.error) { out.append(h('p', { class: 'error', id: 'obstacles-error' }, parsed.error)); return section; }
+  const obstacles = parsed.list;
+  if (obstacles.length) {
+    query.set('obstacles', JSON.stringify(obstacles));
+    for (const f of ['obstacles_policy', 'held_size']) if (initial[f]) query.set(f, initial[f]);
+  }
+  if (several) query.set('spread', '1');
   const path = `${skillPath(lib, skill)}/trajectory?${query}`;
-  const [traj, demoContent, robot] = await Promise.all([
-    api(`${path}&format=json`),
+  // A strict request that keeps no margin is a 422 naming the obstacle: the best path is asked for
+  // again (best_effort) to show where it comes closest. Any other refusal is shown with the form.
+  let refusal = null;
+  const trajectory = api(`${path}&format=json`).catch(async err => {
+    if (!(err instanceof ApiError)) throw err;
+    refusal = err;
+    if (err.code !== 'obstacle_not_cleared') return null;
+    const best = new URLSearchParams(query);
+    best.set('obstacles_policy', 'best_effort');
+    return api(`${skillPath(lib, skill)}/trajectory?${best}&format=json`).catch(() => null);
+  });
+  const [traj, demoContent, robot, aligned] = await Promise.all([
+    trajectory,
     version.demo ? api(`/v1/demos/${version.demo}/track?format=json`).catch(() => null) : null,
-    api('/v1/robot')]);
+    api('/v1/robot'),
+    several ? alignedDemos(lib, skill, n) : null]);
   if (!current(gen)) return section;
+  if (refusal) {
+    out.append(refusal.code === 'obstacle_not_cleared' ? refusalSection(refusal, obstacles, traj)
+      : h('p', { class: 'error', id: 'trajectory-error' }, refusal.describe()));
+    if (!traj) return section;
+  }
   const duration = traj.t[traj.t.length - 1] - traj.t[0];
   const served = traj.time_scaling ? traj.time_scaling.duration : Number(initial.duration) || doc.tau;
   const demo = demoContent ? demoSeries(demoContent, served) : null;
+  const behind = aligned ? aligned.map(a => ({ ...a, t: a.t.map(x => x / (a.t.at(-1) || 1) * served) })) : null;
   const url = `${location.origin}${path}`;
   const auth = token() ? ' -H "Authorization: Bearer $MIMIC_TOKEN"' : '';
   const flags = FIELDS.filter(f => query.has(f)).map(f => ` --${f.replace('_', '-')} ${query.get(f)}`).join('');
@@ -169,14 +214,19 @@ export async function explorePage(lib, skill, n, queryText, gen) {
         download(`${skill}-v${n}.csv`, 'text/csv', await res.text());
       } }, 'Download CSV')),
     h('h2', {}, 'Fig. 5: demonstration and generated'),
-    panels(traj, demo),
+    several ? spreadNote(traj, behind) : null,
+    panels(traj, demo, behind),
     h('h2', {}, `Limits of the ${robot.name}`),
     limitsSection(traj, robot),
-    h('h2', {}, 'Paths in 3D'),
-    pathView([demo ? { name: 'demonstration', points: demo.pos, color: COLORS.demo } : null,
-      { name: 'generated', points: traj.position, color: COLORS.generated }].filter(Boolean), { id: 'explore-3d' }),
+    obstacles.length ? [h('h2', {}, 'Obstacles'), clearanceSection(traj, obstacles)] : null,
+    h('h2', {}, obstacles.length ? 'Paths and obstacles in 3D' : 'Paths in 3D'),
+    pathView([demo && !behind ? { name: 'demonstration', points: demo.pos, color: COLORS.demo } : null,
+      ...(behind || []).map((a, i) => ({ name: i ? `aligned demo ${i}` : 'aligned demos', points: a.pos, color: a.outlier ? '#e8a09b' : '#b8c4d6', legend: i === 0 })),
+      { name: refusal ? 'best path found (not served)' : 'generated', points: traj.position, color: refusal ? '#b42318' : COLORS.generated }].filter(Boolean),
+    { id: 'explore-3d', shapes: obstacleShapes(obstacles, traj.obstacles?.clearances.map(c => c.kept)) }),
     h('h2', {}, 'The same query'),
     code(`curl -s '${url}&format=csv'${auth} -o trajectory.csv`),
-    code(`mimic trajectory ${lib}/${skill}:${n}${flags} --server ${location.origin}${token() ? ' --token "$MIMIC_TOKEN"' : ''} -o trajectory.csv`)]);
+    obstacles.length ? code(`cat > obstacles.json <<'EOF'\n[${obstacles.map(o => JSON.stringify(o)).join(',\n ')}]\nEOF`) : null,
+    code(`mimic trajectory ${lib}/${skill}:${n}${flags}${obstacles.length ? ' --obstacles obstacles.json' : ''}${OBSTACLE_FIELDS.slice(1).filter(f => query.has(f)).map(f => ` --${f.replace('_', '-')} ${query.get(f)}`).join('')} --server ${location.origin}${token() ? ' --token "$MIMIC_TOKEN"' : ''} -o trajectory.csv`)]);
   return section;
 }

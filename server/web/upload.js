@@ -1,8 +1,10 @@
 // Upload: a recording dropped (or chosen) on the page goes to POST /v1/demos with the skill to
 // learn and its parameters; the page then follows the demo and its jobs until the version exists.
+// Several recordings at once learn one version from them all (upload_many.js, docs/promp.md).
 import { api, all, enc, upload } from './api.js';
 import { code, h, when } from './dom.js';
 import { current, notify, onLeave } from './page.js';
+import { learnFromMany } from './upload_many.js';
 
 // The upload's format from the file's name (the server checks it against the bytes).
 export function formatOf(name) {
@@ -22,18 +24,39 @@ const PARAMS = [
   ['grasp_threshold', 'text', 'Grasp threshold in metres, or auto'],
 ];
 
+// The learning parameters as the versions body's params (numbers as numbers).
+function paramsBody(params) {
+  const out = {};
+  for (const [key, input] of params) {
+    if (!input.value) continue;
+    const numeric = input.type === 'number' || (key === 'grasp_threshold' && input.value !== 'auto');
+    out[key] = numeric ? Number(input.value) : input.value;
+  }
+  return out;
+}
+
 export async function uploadPage(gen) {
-  const file = h('input', { type: 'file', id: 'upload-file', accept: '.zip,.tar,.gz,.tgz,.xz,.zst,.bag,.csv,.json' });
+  const file = h('input', { type: 'file', id: 'upload-file', multiple: true, accept: '.zip,.tar,.gz,.tgz,.xz,.zst,.bag,.csv,.json' });
   const chosen = h('p', { class: 'muted', id: 'upload-chosen' }, 'No file chosen.');
-  let picked = null;
-  const pick = f => { picked = f; chosen.textContent = f ? `${f.name} (${(f.size / 1e6).toFixed(2)} MB, sent as ${formatOf(f.name)[0]})` : 'No file chosen.'; };
-  file.addEventListener('change', () => pick(file.files[0]));
+  const exclude = h('input', { type: 'checkbox', id: 'upload-exclude-outliers' });
+  const excludeLabel = h('label', { class: 'check', hidden: true, title: 'docs/promp.md#outliers' }, exclude,
+    'Leave out demonstrations far from the others (exclude_outliers: more than 3 of their spreads away)');
+  let picked = [];
+  const pick = list => {
+    picked = [...list];
+    const describe = f => `${f.name} (${(f.size / 1e6).toFixed(2)} MB, sent as ${formatOf(f.name)[0]})`;
+    chosen.textContent = !picked.length ? 'No file chosen.' : picked.length === 1 ? describe(picked[0])
+      : `${picked.length} recordings, learned as one version: ${picked.map(describe).join(', ')}`;
+    excludeLabel.hidden = picked.length < 3;  // no outlier is named among 2 (docs/promp.md#outliers)
+    submit.textContent = picked.length > 1 ? `Upload ${picked.length} and learn one version` : 'Upload and learn';
+  };
+  file.addEventListener('change', () => pick(file.files));
   const drop = h('div', { class: 'dropzone', id: 'dropzone', tabindex: 0 },
-    h('p', {}, 'Drop a recording here: an archive of frames (zip, tar, tar.gz, tar.xz, tar.zst), a RealSense .bag, or a trajectory CSV / JSON.'),
-    h('label', { class: 'button secondary' }, 'Choose a file', file), chosen);
+    h('p', {}, 'Drop recordings here: an archive of frames (zip, tar, tar.gz, tar.xz, tar.zst), a RealSense .bag, or a trajectory CSV / JSON. Several demonstrations of one task learn one version from them all.'),
+    h('label', { class: 'button secondary' }, 'Choose files', file), chosen);
   drop.addEventListener('dragover', e => { e.preventDefault(); drop.classList.add('over'); });
   drop.addEventListener('dragleave', () => drop.classList.remove('over'));
-  drop.addEventListener('drop', e => { e.preventDefault(); drop.classList.remove('over'); pick(e.dataTransfer.files[0]); });
+  drop.addEventListener('drop', e => { e.preventDefault(); drop.classList.remove('over'); pick(e.dataTransfer.files); });
   const libraries = await all('/v1/libraries', 'libraries').catch(() => []);
   const lib = h('input', { id: 'upload-library', required: true, placeholder: 'library', list: 'known-libraries', value: libraries[0]?.name || 'lab' });
   const skill = h('input', { id: 'upload-skill', required: true, placeholder: 'skill', value: 'new-skill' });
@@ -49,23 +72,32 @@ export async function uploadPage(gen) {
   const submit = h('button', { type: 'submit', id: 'upload-submit' }, 'Upload and learn');
   const form = h('form', { id: 'upload-form', onsubmit: async e => {
     e.preventDefault();
-    if (!picked) { notify('Choose a recording first.'); return; }
-    const [format, type] = formatOf(picked.name);
-    const query = new URLSearchParams({ format, learn: `${lib.value}/${skill.value}` });
-    if (name.value) query.set('name', name.value);
-    for (const [key, input] of params) if (input.value) query.set(key, input.value);
+    if (!picked.length) { notify('Choose a recording first.'); return; }
+    const learning = new URLSearchParams();
+    for (const [key, input] of params) if (input.value) learning.set(key, input.value);
     submit.disabled = true;
-    bar.hidden = false;
-    log.replaceChildren(h('p', {}, `Uploading ${picked.name}…`));
     try {
       // The library is made on the way, as `mimic upload --learn` does.
       if (!libraries.some(l => l.name === lib.value)) {
         await api('/v1/libraries', { method: 'POST', body: { name: lib.value } }).catch(err => { if (err.status !== 409) throw err; });
       }
-      const reply = await upload(`/v1/demos?${query}`, picked, type, (done, total) => { bar.max = total; bar.value = done; });
+      if (picked.length > 1) {
+        const files = picked.map(f => { const [format, type] = formatOf(f.name); return { file: f, format, type }; });
+        await learnFromMany({ gen, files, lib: lib.value, skill: skill.value, params: paramsBody(params),
+          excludeOutliers: exclude.checked && !excludeLabel.hidden, log });
+        return;
+      }
+      const picked1 = picked[0];
+      const [format, type] = formatOf(picked1.name);
+      const query = new URLSearchParams({ format, learn: `${lib.value}/${skill.value}` });
+      if (name.value) query.set('name', name.value);
+      for (const [key, value] of learning) query.set(key, value);
+      bar.hidden = false;
+      log.replaceChildren(h('p', {}, `Uploading ${picked1.name}…`));
+      const reply = await upload(`/v1/demos?${query}`, picked1, type, (done, total) => { bar.max = total; bar.value = done; });
       log.append(h('p', {}, 'Stored as ', h('a', { href: `#/demos/${reply.demo.id}`, id: 'upload-demo-link' }, `demo #${reply.demo.id}`),
         reply.reused ? ' (the same recording was uploaded before: its demo again)' : '', '.'),
-      code(`mimic upload ${picked.name} --learn ${lib.value}/${skill.value} --wait`));
+      code(`mimic upload ${picked1.name} --learn ${lib.value}/${skill.value} --wait`));
       follow(reply.demo.id, gen, log);
     } catch (err) {
       notify(err.describe ? err.describe() : String(err));
@@ -78,8 +110,9 @@ export async function uploadPage(gen) {
   h('datalist', { id: 'known-libraries' }, libraries.map(l => h('option', { value: l.name }))),
   h('div', { class: 'form-row' }, h('label', {}, 'Library', lib), h('label', {}, 'Skill', skill), h('label', {}, 'Demo name', name)),
   h('details', {}, h('summary', {}, 'Learning parameters'), h('div', { class: 'form-row' }, params.map(p => p[2]))),
+  excludeLabel,
   submit, bar);
-  return h('section', {}, h('h1', {}, 'Upload a demonstration'), form, log);
+  return h('section', {}, h('h1', {}, 'Upload demonstrations'), form, log);
 }
 
 // Follows the demo's jobs until the learned version exists (or a job fails).

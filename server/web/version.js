@@ -3,6 +3,7 @@
 import { api, enc, skillPath, token } from './api.js';
 import { code, facts, flatten, h, table, when } from './dom.js';
 import { notify } from './page.js';
+import { distributionReport } from './distribution_report.js';
 
 function value(v) {
   if (v === null || v === undefined) return '—';
@@ -46,7 +47,8 @@ export async function versionPage(lib, skill, n) {
     facts([
       ['Aliases', aliasList],
       ['Digest', h('code', { id: 'digest' }, v.digest)],
-      ['Demo', v.demo ? h('a', { href: `#/demos/${v.demo}` }, `#${v.demo}`) : '— (imported)'],
+      lineage.demos ? ['Demos', lineage.demos.map((d, i) => [i ? ', ' : '', h('a', { href: `#/demos/${d.demo_id}` }, `#${d.demo_id}`)])]
+        : ['Demo', v.demo ? h('a', { href: `#/demos/${v.demo}` }, `#${v.demo}`) : '— (imported)'],
       ['Recording sha256', h('code', {}, lineage.recording_sha256 || lineage.recording?.sha256 || '—')],
       ['Created', when(v.created_at)],
       ['Archived', v.archived ? 'yes: not served by an alias or as the latest' : 'no'],
@@ -54,6 +56,7 @@ export async function versionPage(lib, skill, n) {
     ]),
     quick,
     h('h2', {}, 'Parameters'), keyValues(v.params, 'params-table'),
+    v.quality?.distribution ? [h('h2', {}, 'Demonstrations'), distributionReport(lib, skill, v)] : null,
     h('h2', {}, 'Quality'), keyValues(v.quality, 'quality-table'),
     h('h2', {}, 'Lineage'), keyValues(lineage, 'lineage-table'),
     Object.keys(v.tags || {}).length ? [h('h2', {}, 'Tags'), keyValues(v.tags, 'tags-table')] : null,

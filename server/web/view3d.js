@@ -3,11 +3,14 @@
 // it starts and ends, without a 3D library.
 import { h } from './dom.js';
 
-// paths: [{ name, points: [[x, y, z], ...], color }].
-export function pathView(paths, { id, height = 320 } = {}) {
-  const canvas = h('canvas', { class: 'view3d', id, tabindex: 0, 'aria-label': '3D view of ' + paths.map(p => p.name).join(', ') + ' (drag to turn)' });
+// paths: [{ name, points: [[x, y, z], ...], color, legend (false: not named on the canvas) }]; shapes: wire frames drawn with them
+// ([{ name, lines: [[[x, y, z], ...], ...], color, dash, label: [x, y, z] (where its name goes) }],
+// the obstacles of obstacle_shapes.js). The canvas lists what it drew in data-paths and data-shapes.
+export function pathView(paths, { id, height = 320, shapes = [] } = {}) {
+  const canvas = h('canvas', { class: 'view3d', id, tabindex: 0, 'aria-label': '3D view of ' + paths.map(p => p.name).concat(shapes.filter(s => s.label).map(s => s.name)).join(', ') + ' (drag to turn)',
+    dataset: { paths: JSON.stringify(paths.map(p => p.name)), shapes: JSON.stringify(shapes.map(s => s.name)) } });
   let yaw = -0.7, pitch = 0.5;
-  const all = paths.flatMap(p => p.points);
+  const all = paths.flatMap(p => p.points).concat(shapes.flatMap(s => s.lines.flat()));
   const lo = [0, 1, 2].map(k => Math.min(...all.map(p => p[k])));
   const hi = [0, 1, 2].map(k => Math.max(...all.map(p => p[k])));
   const centre = lo.map((l, k) => (l + hi[k]) / 2);
@@ -46,7 +49,19 @@ export function pathView(paths, { id, height = 320 } = {}) {
       ctx.beginPath(); ctx.moveTo(...origin); ctx.lineTo(...end); ctx.stroke();
       ctx.fillText(name, end[0] + 3, end[1] - 3);
     }
-    paths.forEach((path, i) => {
+    for (const shape of shapes) {
+      ctx.strokeStyle = shape.color; ctx.lineWidth = 1.2;
+      ctx.setLineDash(shape.dash || []);
+      for (const line of shape.lines) {
+        ctx.beginPath();
+        line.forEach((p, k) => { const q = project(p); if (k) ctx.lineTo(...q); else ctx.moveTo(...q); });
+        ctx.stroke();
+      }
+      ctx.setLineDash([]);
+      if (shape.label) { const q = project(shape.label); ctx.fillStyle = shape.color; ctx.fillText(shape.name, q[0] + 4, q[1]); }
+    }
+    let named = 0;
+    paths.forEach(path => {
       ctx.strokeStyle = path.color; ctx.lineWidth = 2;
       ctx.beginPath();
       path.points.forEach((p, k) => { const q = project(p); if (k) ctx.lineTo(...q); else ctx.moveTo(...q); });
@@ -58,7 +73,7 @@ export function pathView(paths, { id, height = 320 } = {}) {
         ctx.beginPath(); ctx.arc(q[0], q[1], mark === 'start' ? 4 : 6, 0, 2 * Math.PI); ctx.fill();
       }
       ctx.fillStyle = path.color;
-      ctx.fillText(path.name, 10, 18 + 16 * i);
+      if (path.legend !== false) ctx.fillText(path.name, 10, 18 + 16 * named++);
     });
     ctx.fillStyle = '#666';
     ctx.fillText(`drag to turn · ${(extent * 100).toFixed(1)} cm across`, 10, hgt - 8);

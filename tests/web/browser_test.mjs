@@ -2,7 +2,9 @@
 // in tests/tools/node). mimicd runs on 127.0.0.1 with a data folder of its own and a token.
 //   upload a synthesized demonstration through the page, follow its jobs, open the new version,
 //   explore a trajectory and hold the plotted numbers to the API's, set an alias, meet a 401,
-//   read the API page; every page without console errors or failed requests, at 1280x800 and at
+//   read the API page; several recordings learned as one version (the outlier named and left
+//   out, the explorer's band and aligned demos: several_demos_checks.mjs); obstacles in the
+//   explorer (obstacle_checks.mjs); every page without console errors or failed requests, at 1280x800 and at
 //   390x844 (screenshots in --out), and none wider than a phone.
 // With --bench: each page's load time with 100 versions in the library, printed (bench/web_pages.sh).
 //
@@ -12,6 +14,8 @@ import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
+import { severalDemos } from './several_demos_checks.mjs';
+import { obstacles } from './obstacle_checks.mjs';
 
 const args = Object.fromEntries(process.argv.slice(2).reduce((acc, a, i, all) => {
   if (a.startsWith('--')) acc.push([a.slice(2), all[i + 1] && !all[i + 1].startsWith('--') ? all[i + 1] : true]);
@@ -312,6 +316,11 @@ async function tests(browser, base, call) {
   await navigate(page, () => page.click('#token-dialog button[value=save]'));
   allowed.splice(0);
 
+  // Several demonstrations of one task (issue 36), and obstacles in the explorer (issue 37).
+  const helpers = { page, base, call, work, args, check, eventually, counted, goto, navigate, shoot, allowed, waitJob };
+  const several = await severalDemos(helpers);
+  const scene = await obstacles(helpers, (await call('GET', '/v1/libraries/perf/skills/many/versions/1')).demo);
+
   // The API page: every operation of the served document.
   const openapi = await call('GET', '/v1/openapi.json');
   const operations = Object.values(openapi.paths).flatMap(item => Object.keys(item).filter(m => ['get', 'put', 'post', 'delete', 'patch'].includes(m))).length;
@@ -320,7 +329,8 @@ async function tests(browser, base, call) {
 
   // Every page at both sizes: no errors, nothing wider than the window.
   const pages = { library: '#/', skill: '#/skills/perf/many', version: '#/skills/perf/many/versions/7', demos: '#/demos',
-    demo: `#/demos/${demoId}`, upload: '#/upload', explore: `#/skills/web/from-video/versions/1/explore?${q}`, api: '#/api' };
+    demo: `#/demos/${demoId}`, upload: '#/upload', explore: `#/skills/web/from-video/versions/1/explore?${q}`, api: '#/api',
+    'version-several': several.several, 'explore-band': several.band, 'explore-obstacles': scene.obstacles };
   for (const [w, hgt, label] of [[1280, 800, 'desktop'], [390, 844, 'phone']]) {
     await page.setViewportSize({ width: w, height: hgt });
     for (const [name, hash] of Object.entries(pages)) {

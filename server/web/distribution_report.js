@@ -1,0 +1,58 @@
+// The quality report of a version learned from several demos (quality.distribution, docs/promp.md):
+// every demonstration with its alignment cost, its distance from the others in units of their
+// spread (an outlier past 3, with the server's reason), whether it was learned from and its
+// leave-one-out error; and, where an outlier was learned from, the same demos learned again
+// without it (exclude_outliers).
+import { api, enc, skillPath } from './api.js';
+import { h, num, table } from './dom.js';
+import { notify } from './page.js';
+
+const mm = metres => `${num(metres * 1000, 1)} mm`;
+
+// The demos of the version (lineage.demos[i] is input i of the report).
+function demoLink(lineage, i) {
+  const d = lineage?.demos?.[i];
+  return d ? h('a', { href: `#/demos/${d.demo_id}` }, `#${d.demo_id}${d.demo_name ? ` ${d.demo_name}` : ''}`) : `input ${i}`;
+}
+
+export function distributionReport(lib, skill, v) {
+  const q = v.quality?.distribution;
+  if (!q) return null;
+  const rows = q.per_demo || [];
+  const outliers = rows.filter(d => d.outlier);
+  const learnedFromOutlier = outliers.some(d => d.used);
+  const again = learnedFromOutlier ? h('button', { type: 'button', id: 'exclude-outliers-button', onclick: async () => {
+    again.disabled = true;
+    try {
+      const demos = v.lineage.demos.map(d => d.demo_id);
+      const reply = await api(`${skillPath(lib, skill)}/versions`, { method: 'POST', body: { demos, params: v.params, exclude_outliers: true } });
+      // The version itself (201, 200), or a job to learn it (202): the job's page is the demo's.
+      if (reply.version) location.hash = `#/skills/${enc(lib)}/${enc(skill)}/versions/${reply.version.number}`;
+      else { notify(`learning without the outliers: job #${reply.job.id}`, 'ok'); location.hash = `#/demos/${demos[0]}`; }
+    } catch (err) { notify(err.describe ? err.describe() : String(err)); again.disabled = false; }
+  } }, `Learn again without ${outliers.length === 1 ? 'the outlier' : `the ${outliers.length} outliers`}`) : null;
+  const summary = outliers.length
+    ? h('p', { id: 'outlier-summary', class: learnedFromOutlier ? 'error' : '' },
+      `${outliers.length} of ${q.demos} demonstrations ${outliers.length === 1 ? 'is an outlier' : 'are outliers'}: `,
+      outliers.map((d, k) => [k ? '; ' : '', demoLink(v.lineage, d.index), ': ', d.reason || `${num(d.outlier_distance, 1)} of the others' spreads away`]),
+      learnedFromOutlier ? '. This version learned from them.' : '. Left out of this version (exclude_outliers).')
+    : h('p', { id: 'outlier-summary', class: 'muted' }, q.demos >= 3
+      ? `No outlier: every demonstration is within 3 of the others' spreads of their mean.`
+      : 'With 2 demonstrations no outlier can be named (docs/promp.md#outliers).');
+  return h('div', { id: 'distribution-report' },
+    h('p', {}, `Learned from ${q.used} of ${q.demos} demonstrations, aligned onto input ${q.reference} (mean alignment cost ${mm(q.alignment_cost)} per pair); `,
+      `spread ${mm(q.spread.start.position)} / ${mm(q.spread.middle.position)} / ${mm(q.spread.end.position)} at start, middle and end; `,
+      `leave-one-out error ${mm(q.loo_rmse)} mean, ${mm(q.loo_max)} worst.`),
+    summary, again,
+    table([
+      ['Input', d => String(d.index)],
+      ['Demo', d => demoLink(v.lineage, d.index)],
+      ['Duration', d => `${num(d.duration, 2)} s`],
+      ['Alignment cost', d => mm(d.alignment_cost)],
+      ['Distance (others\' spreads)', d => d.outlier ? h('strong', { class: 'error' }, num(d.outlier_distance, 2)) : num(d.outlier_distance, 2)],
+      ['Leave-one-out', d => mm(d.loo_rmse)],
+      ['Used', d => d.used ? 'yes' : h('span', { class: 'error' }, 'left out')],
+      ['Why', d => [d.outlier ? h('span', { class: 'error' }, `outlier: ${d.reason || 'more than 3 of the others\' spreads away'}`) : '',
+        d.grasp_differs ? `${d.outlier ? '; ' : ''}its grasp schedule differs from the one learned` : ''].filter(Boolean)],
+    ], rows, { id: 'demos-report-table' }));
+}

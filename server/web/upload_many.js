@@ -1,0 +1,107 @@
+// Several recordings, one skill (docs/promp.md, docs/web.md#upload): each file is uploaded as a
+// demo of its own (its own progress bar, its own error), each demo followed until it is extracted,
+// then one version is learned from every demo that was (POST .../versions with demos: [ids]).
+// The server may answer that POST with the version (201, or 200: the same one again) or with a
+// job to follow (202), as it answers one demo's learning; both are followed to the version.
+import { api, enc, skillPath, upload } from './api.js';
+import { code, h } from './dom.js';
+import { current, onLeave } from './page.js';
+
+// One row per file: its name, a progress bar and a state line (ids: upload-file-{i}, ...).
+export function fileRow(file, i, format) {
+  const bar = h('progress', { max: 1, value: 0, id: `upload-file-progress-${i}` });
+  const state = h('span', { class: 'muted', id: `upload-file-state-${i}` }, `${format}, ${(file.size / 1e6).toFixed(2)} MB: waiting`);
+  const row = h('li', { id: `upload-file-${i}`, class: 'upload-file' }, h('strong', {}, file.name), ' ', state, bar);
+  return { row, bar, state, set: (text, kind = 'muted') => { state.textContent = text; state.className = kind; } };
+}
+
+// Waits while the view is shown: `fn` again every `ms` until it returns a value other than undefined.
+function until(gen, ms, fn) {
+  return new Promise((resolve, reject) => {
+    let timer = null;
+    onLeave(() => { clearTimeout(timer); reject(new Error('left the page')); });
+    const tick = async () => {
+      if (!current(gen)) return;
+      let value;
+      try { value = await fn(); } catch (err) { if (err.final) { reject(err); return; } value = undefined; }  // a failed poll: try again
+      if (value !== undefined) resolve(value);
+      else timer = setTimeout(tick, ms);
+    };
+    tick();
+  });
+}
+
+// A demo until it is extracted (its id) or failed (null, the reason in its row).
+function extracted(gen, id, row) {
+  return until(gen, 500, async () => {
+    const demo = await api(`/v1/demos/${id}`);
+    const p = demo.progress || {};
+    if (p.frames_total) { row.bar.max = p.frames_total; row.bar.value = p.frames_done; }
+    if (demo.status === 'done') { row.bar.value = row.bar.max; row.set(`demo #${id}: extracted`, 'ok'); return id; }
+    if (demo.status === 'failed') { row.set(`demo #${id}: extraction failed: ${demo.error?.message || demo.error?.code || 'see the demo'}`, 'error'); return null; }
+    row.set(`demo #${id}: ${demo.status}${p.frames_total ? ` (${p.frames_done} of ${p.frames_total} frames)` : ''}`);
+    return undefined;
+  });
+}
+
+// The learned version's number from POST .../versions' reply: the version itself, or its job's.
+function learnedVersion(gen, reply, line) {
+  if (reply.version) return Promise.resolve(reply.version.number);
+  return until(gen, 500, async () => {
+    const job = await api(`/v1/jobs/${reply.job.id}`);
+    if (job.state === 'done') return job.result_version;
+    if (job.state === 'failed') throw Object.assign(new Error(`${job.error?.code}: ${job.error?.message}`), { final: true });
+    line.textContent = `learning (job #${job.id}): ${job.state}`;
+    return undefined;
+  });
+}
+
+// Uploads `files` ([{ file, format, type }]) to demos, then learns lib/skill from them all with
+// `params` (the versions body's: an upload takes learning parameters only with ?learn=).
+export async function learnFromMany({ gen, files, lib, skill, params, excludeOutliers, log }) {
+  const list = h('ol', { id: 'upload-files' });
+  const rows = files.map((f, i) => fileRow(f.file, i, f.format));
+  list.append(...rows.map(r => r.row));
+  const line = h('p', { id: 'upload-state' }, `Uploading ${files.length} recordings…`);
+  log.replaceChildren(list, line);
+  const ids = [];
+  // One after another: each upload gets the link to itself, and the server extracts them in order.
+  for (const [i, f] of files.entries()) {
+    const row = rows[i];
+    row.set('uploading');
+    try {
+      const q = new URLSearchParams({ format: f.format, name: f.file.name });
+      const reply = await upload(`/v1/demos?${q}`, f.file, f.type, (done, total) => { row.bar.max = total; row.bar.value = done; });
+      row.row.dataset.demo = reply.demo.id;
+      row.set(`demo #${reply.demo.id}${reply.reused ? ' (uploaded before: its demo again)' : ''}: extracting`);
+      ids.push([i, reply.demo.id]);
+    } catch (err) {
+      row.set(`not uploaded: ${err.describe ? err.describe() : String(err)}`, 'error');
+    }
+  }
+  const done = [];
+  for (const [i, id] of ids) {
+    const got = await extracted(gen, id, rows[i]);
+    if (got !== null && !done.includes(got)) done.push(got);
+  }
+  if (!current(gen)) return;
+  if (done.length < 2) {
+    line.replaceChildren(h('span', { class: 'error' }, `${done.length} of ${files.length} recordings became demos: a version needs at least 2. See each file above.`));
+    return;
+  }
+  const left = files.length - done.length;
+  line.textContent = `Learning ${lib}/${skill} from ${done.length} demos${left ? ` (${left} of the files left out: see above)` : ''}…`;
+  try {
+    const body = { demos: done, params };
+    if (excludeOutliers) body.exclude_outliers = true;
+    const reply = await api(`${skillPath(lib, skill)}/versions`, { method: 'POST', body });
+    const n = await learnedVersion(gen, reply, line);
+    const href = `#/skills/${enc(lib)}/${enc(skill)}/versions/${n}`;
+    line.replaceChildren('Learned ', h('a', { href, id: 'upload-version-link' }, `${lib}/${skill} v${n}`),
+      ` from demos ${done.map(d => `#${d}`).join(', ')}${left ? `; ${left} of the files left out` : ''}.`);
+    log.append(code(`mimic versions learn ${lib}/${skill}${done.map(d => ` --demo ${d}`).join('')}${excludeOutliers ? ' --exclude-outliers' : ''}`));
+  } catch (err) {
+    if (err.message === 'left the page') return;
+    line.replaceChildren(h('span', { class: 'error' }, `Learning from demos ${done.map(d => `#${d}`).join(', ')} failed: ${err.describe ? err.describe() : err.message}`));
+  }
+}
