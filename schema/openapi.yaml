@@ -954,6 +954,59 @@ paths:
         "404": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
         "415": {$ref: "#/components/responses/Error"}
+  /v1/libraries/{lib}/skills/{skill}/versions/{n}/aligned_demos:
+    parameters:
+      - {$ref: "#/components/parameters/lib"}
+      - {$ref: "#/components/parameters/skill"}
+      - {name: n, in: path, required: true, schema: {type: integer, minimum: 1}, example: 2}
+    get:
+      operationId: getAlignedDemos
+      tags: [versions]
+      summary: The demos a version learned from several was learned from, aligned in time on one clock
+      description: |
+        Each demo of the version's lineage, prepared with the version's params as learning
+        prepares it, warped onto the common clock by the alignment learning uses (dynamic time
+        warping on position, orientation and grasp; docs/promp.md#time-alignment): every input,
+        an outlier left out by exclude_outliers too, in its own frame (not sent to a request's
+        start and goal). What the web face's explorer draws behind the served band. A version
+        learned from one demo is a 422 no_distribution naming version.
+      responses:
+        "200":
+          description: The aligned demos.
+          headers:
+            ETag: {$ref: "#/components/headers/ETag"}
+            Cache-Control: {$ref: "#/components/headers/CacheControl"}
+          content:
+            application/json:
+              schema:
+                type: object
+                additionalProperties: false
+                required: [version, reference, t, demos]
+                properties:
+                  version: {type: integer}
+                  reference: {type: integer, description: "Index (in the lineage's demos) of the alignment's reference: the demo of median duration."}
+                  t: {type: array, items: {type: number}, description: "The common clock, seconds from 0: the demos' mean pace."}
+                  demos:
+                    type: array
+                    items:
+                      type: object
+                      additionalProperties: false
+                      required: [index, demo_id, used, outlier, position, grip, alignment_cost]
+                      properties:
+                        index: {type: integer}
+                        demo_id: {type: integer}
+                        used: {type: boolean, description: "Learned from (false: left out by exclude_outliers)."}
+                        outlier: {type: boolean}
+                        position: {type: array, items: {type: array, items: {type: number}, minItems: 3, maxItems: 3}, description: "Metres, base frame, one per sample of t."}
+                        grip: {type: array, items: {type: number}, description: "1 closed, 0 open, one per sample of t."}
+                        alignment_cost: {type: number, description: "Metres: the mean pair cost of its warp onto the reference (0 for the reference)."}
+        "304": {$ref: "#/components/responses/NotModified"}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
   /v1/libraries/{lib}/skills/{skill}/aliases/{alias}:
     parameters: [{$ref: "#/components/parameters/lib"}, {$ref: "#/components/parameters/skill"}, {$ref: "#/components/parameters/alias"}]
     get:

@@ -200,6 +200,10 @@ add_test(NAME api.versions_from_demos
 add_test(NAME api.versions_from_demos_postgresql
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_versions_from_demos.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(api.versions_from_demos PROPERTIES TIMEOUT 300)
+# A version's demos aligned on one clock (what the web explorer draws behind the band).
+add_test(NAME api.aligned_demos
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_aligned_demos.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
+set_tests_properties(api.aligned_demos PROPERTIES TIMEOUT 300)
 set_tests_properties(api.versions_from_demos_postgresql PROPERTIES TIMEOUT 300 ${MIMIC_POSTGRES_TEST_PROPERTIES})
 add_test(NAME api.mimicd_http_postgresql
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_api.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)

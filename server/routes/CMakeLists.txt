@@ -27,6 +27,7 @@ add_library(mimic_server_routes
   tokens.cpp
   trajectory.cpp
   versions_from_demos.cpp
+  aligned_demos.cpp
   served_distribution.cpp
   web.cpp
   views.cpp

@@ -9,6 +9,7 @@ void add_routes(App& app) {
   add_demo_routes(r, app);
   add_library_routes(r, app);
   add_trajectory_routes(r, app);
+  add_aligned_demo_routes(r, app);
   add_web_routes(r, app);
 }
 

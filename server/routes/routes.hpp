@@ -15,5 +15,6 @@ void add_demo_routes(Router& r, App& app);        // demos.cpp: uploads, demos, 
 void add_library_routes(Router& r, App& app);     // library.cpp: libraries, skills, versions, aliases
 void add_trajectory_routes(Router& r, App& app);  // trajectory.cpp
 void add_web_routes(Router& r, App& app);         // web.cpp: the web face's files
+void add_aligned_demo_routes(Router& r, App& app);  // aligned_demos.cpp: a version's demos aligned in time
 
 }  // namespace mimic::server

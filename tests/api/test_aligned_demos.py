@@ -1,0 +1,101 @@
+#!/usr/bin/python3
+"""GET .../versions/{n}/aligned_demos (docs/promp.md#time-alignment, docs/api.md), each reply held to
+the OpenAPI document: the demos of a version learned from several, aligned on one clock. Five
+showings of the example (made here: three at the example's path with an uneven pace, two moved
+sideways at mid-path) and one on another path: every demo comes back in the lineage's order with
+the report's outlier and used flags, on the common clock; a showing that only differs in pace lies
+on the reference once aligned (within 5 mm), where by its own clock it is centimetres off; an
+excluded outlier is still served, used false; a one-demo version is a 422 naming version.
+Usage: test_aligned_demos.py MIMICD_BINARY EXAMPLE_CSV"""
+import math
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mimicd_harness import ServerTestCase  # noqa: E402
+
+MIMICD, EXAMPLE = sys.argv[1], sys.argv[2]
+ROWS = [[float(v) for v in line.split(",")] for line in open(EXAMPLE).read().splitlines() if line and line[0].isdigit()]
+DURATION = ROWS[-1][0]
+
+
+def showing(pace, bump=0.0, lift=0.0):
+    """The example's samples at its own times, on a clock t' = T (u + pace sin(2 pi u) / (2 pi))
+    (uneven, the same length), `bump` metres in y and `lift` in z over the middle half."""
+    out = ["t,x,y,z,qw,qx,qy,qz,grip"]
+    for r in ROWS:
+        u = r[0] / DURATION
+        w = 0.5 * (1 + math.cos(2 * math.pi * (u - 0.5) / 0.5)) if 0.25 <= u <= 0.75 else 0.0
+        t = DURATION * (u + pace * math.sin(2 * math.pi * u) / (2 * math.pi))
+        vals = [t, r[1], r[2] + bump * w, r[3] + lift * w, *r[4:8], r[8]]
+        out.append(",".join(f"{v:.6f}" for v in vals))
+    return ("\n".join(out) + "\n").encode()
+
+
+def example_at(t):
+    """The example's position at time t (linear between its samples)."""
+    i = max(1, min(len(ROWS) - 1, next((j for j, r in enumerate(ROWS) if r[0] >= t), len(ROWS) - 1)))
+    a, b = ROWS[i - 1], ROWS[i]
+    w = min(1.0, max(0.0, (t - a[0]) / (b[0] - a[0])))
+    return [a[k] + w * (b[k] - a[k]) for k in (1, 2, 3)]
+
+
+def unaligned_gap(pace):
+    """How far a showing of `pace` is from the example when both are compared at the same fraction
+    of their own duration (what drawing them by phase, without alignment, would show)."""
+    return max(math.dist(r[1:4], example_at(DURATION * (r[0] / DURATION + pace * math.sin(2 * math.pi * r[0] / DURATION) / (2 * math.pi))))
+               for r in ROWS)
+
+
+class AlignedDemos(ServerTestCase):
+    MIMICD = MIMICD
+
+    def upload(self, body, name):
+        r = self.call("POST", f"/v1/demos?name={name}", body, 202, content_type="text/csv")
+        self.assertEqual(self.server.wait_job(r.json()["job"]["id"])["state"], "done")
+        return r.json()["demo"]["id"]
+
+    def test_the_demos_of_a_version_aligned_on_one_clock(self):
+        self.server.request("POST", "/v1/libraries", {"name": "al"})
+        demos = [self.upload(showing(p, b), f"s{i}") for i, (p, b) in
+                 enumerate([(0.0, 0.0), (0.3, 0.0), (-0.3, 0.0), (0.0, 0.02), (0.0, -0.02)])]
+        demos.append(self.upload(showing(0.0, lift=0.2), "another-path"))
+        path = "/v1/libraries/al/skills/pick/versions"
+        v = self.call("POST", path, {"demos": demos}, 201).json()["version"]
+        report = v["quality"]["distribution"]
+        doc = self.call("GET", f"{path}/{v['number']}/aligned_demos", status=200).json()
+        self.assertEqual([d["demo_id"] for d in doc["demos"]], demos)
+        self.assertEqual([d["outlier"] for d in doc["demos"]], [d["outlier"] for d in report["per_demo"]])
+        self.assertEqual([d["outlier"] for d in doc["demos"]], [False] * 5 + [True])
+        self.assertEqual(doc["reference"], report["reference"])
+        n = len(doc["t"])
+        self.assertGreater(n, 10)
+        self.assertTrue(all(b > a for a, b in zip(doc["t"], doc["t"][1:])), "the common clock increases")
+        for d in doc["demos"]:
+            self.assertEqual((len(d["position"]), len(d["grip"])), (n, n))
+        # Showings 1 and 2 differ from 0 only in pace: aligned, they lie on it; by their own clocks
+        # (the phase of their own samples) they do not.
+        ref = doc["demos"][0]["position"]
+        for k in (1, 2):
+            aligned = max(math.dist(a, b) for a, b in zip(doc["demos"][k]["position"], ref))
+            self.assertLess(aligned, 0.005, f"showing {k} aligned is {aligned * 1000:.1f} mm off")
+            by_phase = unaligned_gap((0.3, -0.3)[k - 1])
+            self.assertGreater(by_phase, 3 * aligned, f"by their own clocks they are {by_phase * 1000:.1f} mm apart")
+        # The same again: the body's tag answers a 304.
+        first = self.call("GET", f"{path}/{v['number']}/aligned_demos", status=200)
+        self.call("GET", f"{path}/{v['number']}/aligned_demos", status=304, headers={"If-None-Match": first.headers["etag"]})
+
+        # Learned without the outlier: it is still served, not used.
+        kept = self.call("POST", path, {"demos": demos, "exclude_outliers": True}, 201).json()["version"]
+        doc = self.call("GET", f"{path}/{kept['number']}/aligned_demos", status=200).json()
+        self.assertEqual([d["used"] for d in doc["demos"]], [True] * 5 + [False])
+
+        # One demo: no distribution, no aligned demos; a version that is not there: 404.
+        single = self.call("POST", path, {"demo": demos[0]}, 202).json()
+        number = self.server.wait_job(single["job"]["id"])["result_version"]
+        self.error(self.call("GET", f"{path}/{number}/aligned_demos", status=422), 422, "version", "no_distribution")
+        self.call("GET", f"{path}/99/aligned_demos", status=404)
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1])
