@@ -123,6 +123,11 @@ class Api(ServerTestCase):
         exported = self.call("GET", "/v1/libraries/described/export", status=200).json()
         self.assertEqual(exported["skills"][0]["versions"][0]["tags"], {"cell": "3"})
 
+    def test_a_one_demo_version_has_no_aligned_demos(self):
+        # Versions learned from several demos: tests/api/test_aligned_demos.py.
+        self.learned_skill(lib="single", skill="pick")
+        self.error(self.call("GET", "/v1/libraries/single/skills/pick/versions/1/aligned_demos", status=422), 422, "version", "no_distribution")
+
     def test_unpinned_requests_follow_the_default_alias(self):
         demo, v1 = self.learned_skill(lib="defaults", skill="pick")
         base = "/v1/libraries/defaults/skills/pick"
