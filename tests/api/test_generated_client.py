@@ -133,6 +133,7 @@ class GeneratedClientCallsEveryRoute(ServerTestCase):
         self.assertEqual(self.wait(api, job["job"]["id"])["result_version"], 2)
         self.assertEqual([v["number"] for v in self.expect(api.listVersions(lib="gen", skill="reach"), 200)["versions"]], [1, 2])
         self.expect(api.getVersion(lib="gen", skill="reach", n=1), 200)
+        self.assertEqual(self.expect(api.getAlignedDemos(lib="gen", skill="reach", n=1), 422)["field"], "version")  # one demo
         self.expect(api.updateVersion(lib="gen", skill="reach", n=1, body={"description": "first"}), 200)
         self.assertTrue(self.expect(api.updateVersion(lib="gen", skill="reach", n=2, body={"archived": True}), 200)["archived"])
         self.expect(api.setAlias(lib="gen", skill="reach", alias="stable", body={"version": 1}), 200)
