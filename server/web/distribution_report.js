@@ -6,6 +6,7 @@
 import { api, enc, skillPath } from './api.js';
 import { h, num, table } from './dom.js';
 import { notify } from './page.js';
+import { learnedVersion } from './learned_version.js';
 
 const mm = metres => `${num(metres * 1000, 1)} mm`;
 
@@ -15,7 +16,7 @@ function demoLink(lineage, i) {
   return d ? h('a', { href: `#/demos/${d.demo_id}` }, `#${d.demo_id}${d.demo_name ? ` ${d.demo_name}` : ''}`) : `input ${i}`;
 }
 
-export function distributionReport(lib, skill, v) {
+export function distributionReport(lib, skill, v, gen) {
   const q = v.quality?.distribution;
   if (!q) return null;
   const rows = q.per_demo || [];
@@ -26,10 +27,14 @@ export function distributionReport(lib, skill, v) {
     try {
       const demos = v.lineage.demos.map(d => d.demo_id);
       const reply = await api(`${skillPath(lib, skill)}/versions`, { method: 'POST', body: { demos, params: v.params, exclude_outliers: true } });
-      // The version itself (201, 200), or a job to learn it (202): the job's page is the demo's.
-      if (reply.version) location.hash = `#/skills/${enc(lib)}/${enc(skill)}/versions/${reply.version.number}`;
-      else { notify(`learning without the outliers: job #${reply.job.id}`, 'ok'); location.hash = `#/demos/${demos[0]}`; }
-    } catch (err) { notify(err.describe ? err.describe() : String(err)); again.disabled = false; }
+      if (reply.job) notify(`learning without the outliers: job #${reply.job.id}`, 'ok');
+      const number = await learnedVersion(gen, reply);
+      location.hash = `#/skills/${enc(lib)}/${enc(skill)}/versions/${number}`;
+    } catch (err) {
+      if (err.message === 'left the page') return;
+      notify(err.describe ? err.describe() : String(err));
+      again.disabled = false;
+    }
   } }, `Learn again without ${outliers.length === 1 ? 'the outlier' : `the ${outliers.length} outliers`}`) : null;
   const summary = outliers.length
     ? h('p', { id: 'outlier-summary', class: learnedFromOutlier ? 'error' : '' },

@@ -5,7 +5,8 @@
 // job to follow (202), as it answers one demo's learning; both are followed to the version.
 import { api, enc, skillPath, upload } from './api.js';
 import { code, h } from './dom.js';
-import { current, onLeave } from './page.js';
+import { current } from './page.js';
+import { learnedVersion, until } from './learned_version.js';
 
 // One row per file: its name, a progress bar and a state line (ids: upload-file-{i}, ...).
 export function fileRow(file, i, format) {
@@ -13,22 +14,6 @@ export function fileRow(file, i, format) {
   const state = h('span', { class: 'muted', id: `upload-file-state-${i}` }, `${format}, ${(file.size / 1e6).toFixed(2)} MB: waiting`);
   const row = h('li', { id: `upload-file-${i}`, class: 'upload-file' }, h('strong', {}, file.name), ' ', state, bar);
   return { row, bar, state, set: (text, kind = 'muted') => { state.textContent = text; state.className = kind; } };
-}
-
-// Waits while the view is shown: `fn` again every `ms` until it returns a value other than undefined.
-function until(gen, ms, fn) {
-  return new Promise((resolve, reject) => {
-    let timer = null;
-    onLeave(() => { clearTimeout(timer); reject(new Error('left the page')); });
-    const tick = async () => {
-      if (!current(gen)) return;
-      let value;
-      try { value = await fn(); } catch (err) { if (err.final) { reject(err); return; } value = undefined; }  // a failed poll: try again
-      if (value !== undefined) resolve(value);
-      else timer = setTimeout(tick, ms);
-    };
-    tick();
-  });
 }
 
 // A demo until it is extracted (its id) or failed (null, the reason in its row).
@@ -40,18 +25,6 @@ function extracted(gen, id, row) {
     if (demo.status === 'done') { row.bar.value = row.bar.max; row.set(`demo #${id}: extracted`, 'ok'); return id; }
     if (demo.status === 'failed') { row.set(`demo #${id}: extraction failed: ${demo.error?.message || demo.error?.code || 'see the demo'}`, 'error'); return null; }
     row.set(`demo #${id}: ${demo.status}${p.frames_total ? ` (${p.frames_done} of ${p.frames_total} frames)` : ''}`);
-    return undefined;
-  });
-}
-
-// The learned version's number from POST .../versions' reply: the version itself, or its job's.
-function learnedVersion(gen, reply, line) {
-  if (reply.version) return Promise.resolve(reply.version.number);
-  return until(gen, 500, async () => {
-    const job = await api(`/v1/jobs/${reply.job.id}`);
-    if (job.state === 'done') return job.result_version;
-    if (job.state === 'failed') throw Object.assign(new Error(`${job.error?.code}: ${job.error?.message}`), { final: true });
-    line.textContent = `learning (job #${job.id}): ${job.state}`;
     return undefined;
   });
 }
@@ -80,10 +53,12 @@ export async function learnFromMany({ gen, files, lib, skill, params, excludeOut
     }
   }
   const done = [];
-  for (const [i, id] of ids) {
-    const got = await extracted(gen, id, rows[i]);
-    if (got !== null && !done.includes(got)) done.push(got);
-  }
+  try {
+    for (const [i, id] of ids) {
+      const got = await extracted(gen, id, rows[i]);
+      if (got !== null && !done.includes(got)) done.push(got);
+    }
+  } catch { return; }  // the page was left: nothing more to show
   if (!current(gen)) return;
   if (done.length < 2) {
     line.replaceChildren(h('span', { class: 'error' }, `${done.length} of ${files.length} recordings became demos: a version needs at least 2. See each file above.`));
@@ -95,7 +70,7 @@ export async function learnFromMany({ gen, files, lib, skill, params, excludeOut
     const body = { demos: done, params };
     if (excludeOutliers) body.exclude_outliers = true;
     const reply = await api(`${skillPath(lib, skill)}/versions`, { method: 'POST', body });
-    const n = await learnedVersion(gen, reply, line);
+    const n = await learnedVersion(gen, reply, text => { line.textContent = text; });
     const href = `#/skills/${enc(lib)}/${enc(skill)}/versions/${n}`;
     line.replaceChildren('Learned ', h('a', { href, id: 'upload-version-link' }, `${lib}/${skill} v${n}`),
       ` from demos ${done.map(d => `#${d}`).join(', ')}${left ? `; ${left} of the files left out` : ''}.`);

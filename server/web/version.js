@@ -17,7 +17,7 @@ function keyValues(obj, id) {
   return rows.length ? table([['Name', ([k]) => h('code', {}, k)], ['Value', ([, v]) => value(v)]], rows, { id }) : h('p', { class: 'muted' }, 'none');
 }
 
-export async function versionPage(lib, skill, n) {
+export async function versionPage(lib, skill, n, gen) {
   const [v, info] = await Promise.all([api(`${skillPath(lib, skill)}/versions/${n}`), api(skillPath(lib, skill))]);
   const aliases = Object.entries(info.aliases || {}).filter(([, to]) => to === n).map(([a]) => a);
   const archive = h('button', { type: 'button', class: 'secondary', id: 'archive-button', onclick: async () => {
@@ -56,7 +56,7 @@ export async function versionPage(lib, skill, n) {
     ]),
     quick,
     h('h2', {}, 'Parameters'), keyValues(v.params, 'params-table'),
-    v.quality?.distribution ? [h('h2', {}, 'Demonstrations'), distributionReport(lib, skill, v)] : null,
+    v.quality?.distribution ? [h('h2', {}, 'Demonstrations'), distributionReport(lib, skill, v, gen)] : null,
     h('h2', {}, 'Quality'), keyValues(v.quality, 'quality-table'),
     h('h2', {}, 'Lineage'), keyValues(lineage, 'lineage-table'),
     Object.keys(v.tags || {}).length ? [h('h2', {}, 'Tags'), keyValues(v.tags, 'tags-table')] : null,
