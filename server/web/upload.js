@@ -48,6 +48,7 @@ export async function uploadPage(gen) {
     chosen.textContent = !picked.length ? 'No file chosen.' : picked.length === 1 ? describe(picked[0])
       : `${picked.length} recordings, learned as one version: ${picked.map(describe).join(', ')}`;
     excludeLabel.hidden = picked.length < 3;  // no outlier is named among 2 (docs/promp.md#outliers)
+    nameLabel.hidden = picked.length > 1;  // several: each demo is named by its file
     submit.textContent = picked.length > 1 ? `Upload ${picked.length} and learn one version` : 'Upload and learn';
   };
   file.addEventListener('change', () => pick(file.files));
@@ -61,6 +62,7 @@ export async function uploadPage(gen) {
   const lib = h('input', { id: 'upload-library', required: true, placeholder: 'library', list: 'known-libraries', value: libraries[0]?.name || 'lab' });
   const skill = h('input', { id: 'upload-skill', required: true, placeholder: 'skill', value: 'new-skill' });
   const name = h('input', { id: 'upload-name', placeholder: 'demo name (optional)' });
+  const nameLabel = h('label', {}, 'Demo name', name);
   const params = PARAMS.map(([key, kind, help]) => {
     const input = Array.isArray(kind)
       ? h('select', { id: `param-${key}`, name: key }, kind.map(o => h('option', { value: o }, o || 'default')))
@@ -108,7 +110,7 @@ export async function uploadPage(gen) {
   } },
   drop,
   h('datalist', { id: 'known-libraries' }, libraries.map(l => h('option', { value: l.name }))),
-  h('div', { class: 'form-row' }, h('label', {}, 'Library', lib), h('label', {}, 'Skill', skill), h('label', {}, 'Demo name', name)),
+  h('div', { class: 'form-row' }, h('label', {}, 'Library', lib), h('label', {}, 'Skill', skill), nameLabel),
   h('details', {}, h('summary', {}, 'Learning parameters'), h('div', { class: 'form-row' }, params.map(p => p[2]))),
   excludeLabel,
   submit, bar);

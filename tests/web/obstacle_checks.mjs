@@ -2,7 +2,8 @@
 // its helpers (`t`): an obstacle added with the form's button, a cup under the carry typed in and
 // cleared (the reply's clearance shown per obstacle, the cup drawn in 3D with its margin), an
 // obstacle at the goal refused (the 422's named obstacle and time of closest approach, the best
-// path found drawn in its place), and obstacles that are not JSON refused before any request.
+// path found drawn in its place), a bad value's 400 naming the field, and obstacles that are not
+// JSON refused before any request.
 const START = [0.37, -0.34, 0.22], GOAL = [0.51, 0.11, 0.31];
 const mm = m => `${(m * 1000).toFixed(1)} mm`;
 
@@ -54,6 +55,14 @@ export async function obstacles(t, exampleDemo) {
   await eventually('its clearance is marked as not kept', () => page.textContent('#clearance-table tbody tr td:last-child'), s => s === 'NOT KEPT');
   await shoot(page, 'desktop-explore-refused');
   allowed.splice(allowed.indexOf('422'), 2);
+
+  // A bad value: the server's 400 naming the field, shown with the form.
+  allowed.push('400', 'status of 400');
+  await goto(page, base, `${explore}?${q}&obstacles=${encodeURIComponent(JSON.stringify([{ shape: 'sphere', position: GOAL, radius: -1 }]))}`);
+  await eventually('a bad radius is the server\'s 400 naming obstacles[0].radius', () => page.textContent('#trajectory-error'),
+    s => s.includes('(obstacles[0].radius) [400 '));
+  await counted(page, '#explore-form', 1, 'and the form stays to put it right');
+  allowed.splice(allowed.indexOf('400'), 2);
 
   // Not JSON: said before any request is made.
   await goto(page, base, `${explore}?${q}&obstacles=${encodeURIComponent('[{"shape": "sphere",')}`);

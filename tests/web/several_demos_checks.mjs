@@ -33,10 +33,10 @@ export async function severalDemos(t) {
   // Seven files at once: six learned as one version, the broken one refused on its own row.
   await goto(page, base, '#/upload');
   await page.setInputFiles('#upload-file', [...files, broken]);
-  await eventually('seven files chosen: one version from them all, outliers may be left out',
+  await eventually('seven files chosen: one version from them all, outliers may be left out, each demo named by its file',
     () => page.evaluate(() => [document.getElementById('upload-chosen').textContent, document.getElementById('upload-submit').textContent,
-      document.getElementById('upload-exclude-outliers').closest('label').hidden]),
-    ([chosen, button, hidden]) => chosen.startsWith('7 recordings') && button === 'Upload 7 and learn one version' && hidden === false);
+      document.getElementById('upload-exclude-outliers').closest('label').hidden, document.getElementById('upload-name').closest('label').hidden]),
+    ([chosen, button, hidden, nameHidden]) => chosen.startsWith('7 recordings') && button === 'Upload 7 and learn one version' && hidden === false && nameHidden === true);
   await page.fill('#upload-library', 'web');
   await page.fill('#upload-skill', 'from-six');
   await page.click('#upload-submit');
