@@ -56,13 +56,24 @@ class AlignedDemos(ServerTestCase):
         self.assertEqual(self.server.wait_job(r.json()["job"]["id"])["state"], "done")
         return r.json()["demo"]["id"]
 
+    def learned(self, path, body):
+        """POST .../versions with demos: the version, whether it is learned in the request (201) or
+        by a job (202, followed to its end)."""
+        r = self.call("POST", path, body)
+        self.assertIn(r.status, (201, 202), repr(r))
+        if r.status == 201:
+            return r.json()["version"]
+        done = self.server.wait_job(r.json()["job"]["id"])
+        self.assertEqual(done["state"], "done", done)
+        return self.call("GET", f"{path}/{done['result_version']}", status=200).json()
+
     def test_the_demos_of_a_version_aligned_on_one_clock(self):
         self.server.request("POST", "/v1/libraries", {"name": "al"})
         demos = [self.upload(showing(p, b), f"s{i}") for i, (p, b) in
                  enumerate([(0.0, 0.0), (0.3, 0.0), (-0.3, 0.0), (0.0, 0.02), (0.0, -0.02)])]
         demos.append(self.upload(showing(0.0, lift=0.2), "another-path"))
         path = "/v1/libraries/al/skills/pick/versions"
-        v = self.call("POST", path, {"demos": demos}, 201).json()["version"]
+        v = self.learned(path, {"demos": demos})
         report = v["quality"]["distribution"]
         doc = self.call("GET", f"{path}/{v['number']}/aligned_demos", status=200).json()
         self.assertEqual([d["demo_id"] for d in doc["demos"]], demos)
@@ -87,7 +98,7 @@ class AlignedDemos(ServerTestCase):
         self.call("GET", f"{path}/{v['number']}/aligned_demos", status=304, headers={"If-None-Match": first.headers["etag"]})
 
         # Learned without the outlier: it is still served, not used.
-        kept = self.call("POST", path, {"demos": demos, "exclude_outliers": True}, 201).json()["version"]
+        kept = self.learned(path, {"demos": demos, "exclude_outliers": True})
         doc = self.call("GET", f"{path}/{kept['number']}/aligned_demos", status=200).json()
         self.assertEqual([d["used"] for d in doc["demos"]], [True] * 5 + [False])
 
