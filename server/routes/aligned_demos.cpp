@@ -1,5 +1,9 @@
 #include "server/routes/aligned_demos.hpp"
 
+#include <deque>
+#include <map>
+#include <mutex>
+
 #include "core/json/json_codec.hpp"
 #include "core/json/json_text.hpp"
 #include "learn/features/prepared_demonstration.hpp"
@@ -19,11 +23,53 @@ Demonstration prepared(const storage::DemoRow& d, const LearnParams& params) {
       .demo;
 }
 
+// The bodies served lately, by version (its content and its demos never change; a number reused
+// after a library is deleted and learned again has another digest or creation time): the explorer
+// asks again on every view, and aligning many long demos takes longer than reading them.
+class AlignedMemo {
+ public:
+  std::optional<std::string> find(const std::string& key) {
+    std::lock_guard lock(mutex_);
+    const auto it = bodies_.find(key);
+    return it == bodies_.end() ? std::nullopt : std::optional(it->second);
+  }
+  void keep(const std::string& key, const std::string& body) {
+    if (body.size() > kMaxBytes / 4) return;  // a few large ones would crowd out the rest
+    std::lock_guard lock(mutex_);
+    if (!bodies_.emplace(key, body).second) return;
+    order_.push_back(key);
+    bytes_ += body.size();
+    while (bytes_ > kMaxBytes) {  // the oldest go first
+      bytes_ -= bodies_.at(order_.front()).size();
+      bodies_.erase(order_.front());
+      order_.pop_front();
+    }
+  }
+
+ private:
+  static constexpr std::size_t kMaxBytes = 16u << 20;  // 16 MiB: a few dozen versions of five demos
+  std::size_t bytes_ = 0;
+  std::mutex mutex_;
+  std::map<std::string, std::string> bodies_;
+  std::deque<std::string> order_;
+};
+
+AlignedMemo& memo() {
+  static AlignedMemo m;
+  return m;
+}
+
 }  // namespace
 
 Response aligned_demos(App& app, const std::string& lib, const std::string& skill, std::int64_t n) {
   storage::SkillStore& store = app.store();
   const storage::VersionRow v = store.version(lib, skill, n);
+  const std::string key = lib + '\n' + skill + '\n' + std::to_string(n) + '\n' + v.digest + '\n' + v.created_at;
+  if (auto body = memo().find(key)) {
+    Response res = json_response(http::status::ok, Json::object());
+    res.body = std::move(*body);
+    return res;
+  }
   const Json lineage = parse_json_text(v.lineage, "lineage");
   const Json quality = parse_json_text(v.quality, "quality");
   if (!lineage.contains("demos") || !quality.contains("distribution"))
@@ -51,7 +97,9 @@ Response aligned_demos(App& app, const std::string& lib, const std::string& skil
     rows[i]["grip"] = a.grip;
     rows[i]["alignment_cost"] = aligned.cost[i];
   }
-  return json_response(http::status::ok, {{"version", n}, {"reference", aligned.reference}, {"t", aligned.t}, {"demos", rows}});
+  Response res = json_response(http::status::ok, {{"version", n}, {"reference", aligned.reference}, {"t", aligned.t}, {"demos", rows}});
+  memo().keep(key, res.body);
+  return res;
 }
 
 void add_aligned_demo_routes(Router& router, App& app) {

@@ -5,7 +5,8 @@ showings of the example (made here: three at the example's path with an uneven p
 sideways at mid-path) and one on another path: every demo comes back in the lineage's order with
 the report's outlier and used flags, on the common clock; a showing that only differs in pace lies
 on the reference once aligned (within 5 mm), where by its own clock it is centimetres off; an
-excluded outlier is still served, used false; a one-demo version is a 422 naming version.
+excluded outlier is still served, used false; a number reused after the library is deleted and
+learned again serves its own demos; a one-demo version is a 422 naming version.
 Usage: test_aligned_demos.py MIMICD_BINARY EXAMPLE_CSV"""
 import math
 import os
@@ -75,7 +76,8 @@ class AlignedDemos(ServerTestCase):
         path = "/v1/libraries/al/skills/pick/versions"
         v = self.learned(path, {"demos": demos})
         report = v["quality"]["distribution"]
-        doc = self.call("GET", f"{path}/{v['number']}/aligned_demos", status=200).json()
+        reply = self.call("GET", f"{path}/{v['number']}/aligned_demos", status=200)
+        doc = reply.json()
         self.assertEqual([d["demo_id"] for d in doc["demos"]], demos)
         self.assertEqual([d["outlier"] for d in doc["demos"]], [d["outlier"] for d in report["per_demo"]])
         self.assertEqual([d["outlier"] for d in doc["demos"]], [False] * 5 + [True])
@@ -93,14 +95,24 @@ class AlignedDemos(ServerTestCase):
             self.assertLess(aligned, 0.005, f"showing {k} aligned is {aligned * 1000:.1f} mm off")
             by_phase = unaligned_gap((0.3, -0.3)[k - 1])
             self.assertGreater(by_phase, 3 * aligned, f"by their own clocks they are {by_phase * 1000:.1f} mm apart")
-        # The same again: the body's tag answers a 304.
-        first = self.call("GET", f"{path}/{v['number']}/aligned_demos", status=200)
-        self.call("GET", f"{path}/{v['number']}/aligned_demos", status=304, headers={"If-None-Match": first.headers["etag"]})
+        # The same again (from the memo of bodies served lately): the same bytes, and its tag a 304.
+        again = self.call("GET", f"{path}/{v['number']}/aligned_demos", status=200)
+        self.assertEqual(again.body, reply.body)
+        self.call("GET", f"{path}/{v['number']}/aligned_demos", status=304, headers={"If-None-Match": reply.headers["etag"]})
 
         # Learned without the outlier: it is still served, not used.
         kept = self.learned(path, {"demos": demos, "exclude_outliers": True})
         doc = self.call("GET", f"{path}/{kept['number']}/aligned_demos", status=200).json()
         self.assertEqual([d["used"] for d in doc["demos"]], [True] * 5 + [False])
+
+        # The library deleted and learned again from other demos: its version 1 is another, and so
+        # are its aligned demos (not what was served for the number before).
+        self.call("DELETE", "/v1/libraries/al", status=204)
+        self.server.request("POST", "/v1/libraries", {"name": "al"})
+        again = self.learned(path, {"demos": demos[1:4]})
+        self.assertEqual(again["number"], v["number"])
+        redone = self.call("GET", f"{path}/{again['number']}/aligned_demos", status=200).json()
+        self.assertEqual([d["demo_id"] for d in redone["demos"]], demos[1:4])
 
         # One demo: no distribution, no aligned demos; a version that is not there: 404.
         single = self.call("POST", path, {"demo": demos[0]}, 202).json()
