@@ -26,4 +26,9 @@ PreparedDemonstration prepare_trajectory(const Demonstration& given, const Learn
   return p;
 }
 
+PreparedDemonstration prepare_content(std::string_view kind, const Json& content, const LearnParams& params) {
+  return kind == "hand_track" ? prepare_track(hand_track_from_json(content), params)
+                              : prepare_trajectory(demonstration_from_json(content), params);
+}
+
 }  // namespace mimic

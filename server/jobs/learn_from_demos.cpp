@@ -37,8 +37,7 @@ JobOutcome learn_from_demos(const JobInput& in) {
   LearnParams used = params;
   for (const Json& d : list) {
     const Json& content = d.at("content");
-    PreparedDemonstration p = d.at("kind") == "hand_track" ? prepare_track(hand_track_from_json(content), params)
-                                                            : prepare_trajectory(demonstration_from_json(content), params);
+    PreparedDemonstration p = prepare_content(d.at("kind").get<std::string>(), content, params);
     if (demos.empty()) used = p.used;
     demos.push_back(std::move(p.demo));
   }

@@ -18,9 +18,7 @@ namespace {
 // A stored demo's content prepared as POST .../versions with demos prepares it (versions_from_demos.cpp).
 Demonstration prepared(const storage::DemoRow& d, const LearnParams& params) {
   const Json content = parse_json_text(*d.content, "content");
-  return (*d.content_kind == "hand_track" ? prepare_track(hand_track_from_json(content), params)
-                                            : prepare_trajectory(demonstration_from_json(content), params))
-      .demo;
+  return prepare_content(*d.content_kind, content, params).demo;
 }
 
 // The bodies served lately, by version (its content and its demos never change; a number reused
