@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
@@ -15,6 +16,13 @@ namespace {
 
 using namespace mimic::json_detail;
 constexpr double deg = std::numbers::pi / 180;
+// The Franka Hand about the TCP (robot/panda.urdf): the pads' bottom 9.7 mm below it, the
+// palm's underside 45.9 mm above it (its box's face at z_hand 0.0575, the TCP at 0.1034); the
+// fingers open 4 cm each and close at 0.1 m/s (sim/execution.cpp, PandaSim::set_gripper_target).
+constexpr double kPadBelowTcp = 0.0097;
+constexpr double kPalmAboveTcp = 0.0459;
+constexpr double kPalmClearance = 0.005;
+constexpr double kFingerOpen = 0.04, kFingerSpeed = 0.1;
 
 Eigen::Isometry3d pose(const Eigen::Vector3d& p, double yaw, double pitch = 0) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -65,23 +73,34 @@ Scene paper_scene(const Trajectory& trajectory) {
   scene.objects.push_back(box("table", pose({0.45, 0, -0.025}, 0), {1.3, 1.5, 0.05}));
 
   // The sponge, its long side along the TCP's x (the hand's fingers) when the gripper closes,
-  // its centre at the lowest the TCP goes while the gripper closes and holds before the lift (a
-  // generalized trajectory can still sink after the close; centred there, the pads close on it
-  // a little above its middle and the held sponge is pressed into its stand only by what is left
-  // of the sinking, the largest tracking error of a run, under 1 cm). It lies where the TCP is when the
-  // fingertips come down past its top: a generalized trajectory drifts sideways on its way down
-  // (the DMP's pull toward a new goal), and a finger landing on the sponge would push it off;
-  // drift after that only slides it between the open fingers, on a stand wide enough to keep it.
-  // Closed from the first sample (a demonstration that begins holding its object): the sponge is
-  // between the pads there, held from the start, on no stand.
+  // at the height the pads close on it: the lowest the TCP goes from the moment the closing
+  // pads reach its sides (the fingers close at kFingerSpeed from kFingerOpen) for the second
+  // after, so the held sponge is never pressed into its stand and the pads, which reach from
+  // kPadBelowTcp below the TCP to about as far above it, grip its middle. A demonstrated hand
+  // closes as it lifts (the example skill's rises 3.5 cm while its fingers close): a sponge
+  // at the lowest the open hand came, as before, lay under the pads when they met and was
+  // pinched by its top edge or missed (the drops of docs/obstacles.md#the-paper-scene). Not
+  // higher, though, than the open hand came down over it in the second before the close leaves
+  // room under its palm (kPalmAboveTcp, kPalmClearance): there the pads grip it lower on their
+  // faces. It lies where the TCP is when the fingertips come down past its top: a generalized
+  // trajectory drifts sideways on its way down (the DMP's pull toward a new goal), and a finger
+  // landing on the sponge would push it off; drift after that only slides it between the open
+  // fingers, on a stand wide enough to keep it. Closed from the first sample (a demonstration
+  // that begins holding its object): the sponge is between the pads there, held from the start,
+  // on no stand.
   const bool held_from_start = close == 0;
+  const Eigen::Vector3d sponge_size(0.09, 0.06, 0.04);
+  const double contact = s[close].t + (kFingerOpen - 0.5 * sponge_size.y()) / kFingerSpeed;
   Eigen::Vector3d grasp = s[close].position;
-  for (std::size_t i = close; !held_from_start && i < std::min(open, s.size()) && s[i].t <= s[close].t + 1.0; ++i)
-    grasp.z() = std::min(grasp.z(), s[i].position.z());
-  // ...and as low as the open fingers come in the second before the close (a movement eased onto
-  // the grasp, or one that overshoots it, dips there): its stand must be under their tips.
-  for (std::size_t i = close; !held_from_start && i-- > 0 && s[i].t >= s[close].t - 1.0;)
-    grasp.z() = std::min(grasp.z(), s[i].position.z());
+  if (!held_from_start) {
+    grasp.z() = std::numeric_limits<double>::infinity();
+    for (std::size_t i = close; i < std::min(open, s.size()) && s[i].t <= contact + 1.0; ++i)
+      if (s[i].t >= contact) grasp.z() = std::min(grasp.z(), s[i].position.z());
+    if (!std::isfinite(grasp.z())) grasp.z() = s[close].position.z();  // opened again before the pads met it
+    double lowest_open = s[close].position.z();
+    for (std::size_t i = close; i-- > 0 && s[i].t >= s[close].t - 1.0;) lowest_open = std::min(lowest_open, s[i].position.z());
+    grasp.z() = std::min(grasp.z(), lowest_open + kPalmAboveTcp - kPalmClearance - 0.5 * sponge_size.z());
+  }
   const Eigen::Matrix3d tcp = tcp_from_gripper(s[close].orientation).toRotationMatrix();
   // The sponge lies on a stand (or the table) beneath it: a gripper whose approach (the TCP's z)
   // points up at the close comes from below, its hand under the sponge, where the stand is. No
@@ -96,14 +115,12 @@ Scene paper_scene(const Trajectory& trajectory) {
     throw InputError("trajectory", buf);
   }
   const double sponge_yaw = std::atan2(tcp(1, 0), tcp(0, 0));
-  const Eigen::Vector3d sponge_size(0.09, 0.06, 0.04);
-  constexpr double fingertip_below_tcp = 0.0097;  // pad bottom, z_hand 0.1131 vs TCP 0.1034
   const double sponge_top = grasp.z() + 0.5 * sponge_size.z();
   if (grasp.z() < 0.5 * sponge_size.z())
     throw InputError("trajectory", "the gripper closes too low to pinch a sponge on the table (TCP z " +
                                        std::to_string(grasp.z()) + " m)");
   std::size_t dip = close;
-  while (dip > 0 && s[dip - 1].position.z() - fingertip_below_tcp < sponge_top) --dip;
+  while (dip > 0 && s[dip - 1].position.z() - kPadBelowTcp < sponge_top) --dip;
   const Eigen::Vector3d sponge_centre(s[dip].position.x(), s[dip].position.y(), sponge_top - 0.5 * sponge_size.z());
   SceneObject sponge = box("sponge", pose(sponge_centre, sponge_yaw), sponge_size);
   sponge.mass = 0.03;

@@ -1,5 +1,6 @@
 #include "learn/avoidance/obstacle_coupling.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -14,6 +15,20 @@ ObstacleCoupling::ObstacleCoupling(const std::vector<Obstacle>& obstacles, const
 }
 
 Vec3 ObstacleCoupling::term(const CouplingState& s) const {
+  const Vec3 raw = potential_term(s);
+  if (!started_ || !(s.phase_time > last_phase_)) {
+    filtered_ = raw;
+  } else {
+    // Exact for a term held over the step: the same path at any sub-step size and time scale.
+    const double a = 1 - std::exp(-(s.phase_time - last_phase_) / CouplingGains::kSmoothing);
+    filtered_ += a * (raw - filtered_);
+  }
+  started_ = true;
+  last_phase_ = s.phase_time;
+  return filtered_;
+}
+
+Vec3 ObstacleCoupling::potential_term(const CouplingState& s) const {
   const double speed = s.phase_velocity.norm();
   if (speed < 1e-9) return Vec3::Zero();
   Vec3 total = Vec3::Zero();
@@ -30,7 +45,9 @@ Vec3 ObstacleCoupling::term(const CouplingState& s) const {
     const double cos_theta = approach / speed;
     // -grad U: the radial part lambda cos^b |v| / p^2 n, and the turning part
     // lambda b cos^(b-1) (v - (v.n) n) / p^2 (grad n of a point obstacle at the nearest point).
-    const double scale = gains_.lambda / (p * p);
+    // Faded out toward the edge of its influence (smoothstep), so it starts from zero.
+    const double edge = std::clamp((CouplingGains::kInfluence - p_raw) / CouplingGains::kTaper, 0.0, 1.0);
+    const double scale = gains_.lambda / (p * p) * edge * edge * (3 - 2 * edge);
     const Vec3 sideways = s.phase_velocity + approach * n;
     total += scale * (std::pow(cos_theta, gains_.beta) * speed * n + gains_.beta * std::pow(cos_theta, gains_.beta - 1) * sideways);
   }
