@@ -114,6 +114,12 @@ std::string plan_key(const RolloutRequest& r, const PlanOptions& o) {
 
 namespace {
 
+// m: beyond each margin, what the strength is chosen to keep where it can: the tracking error of
+// an impedance-controlled arm (docs/simulator.md: up to 9 mm on the paper task, a few mm on a
+// carry), so the arm, not only its target, keeps the margin. A path that keeps the margins only
+// is still clear (the margin is the request's).
+constexpr double kTrackingAllowance = 0.015;
+
 PlannedTrajectory plan_uncoupled(const SkillModel& model, const RolloutRequest& request, const robot::Robot& robot,
                                  const PlanOptions& options) {
   PlannedTrajectory out;
@@ -140,8 +146,9 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
   if (options.obstacles.obstacles.empty()) return plan_uncoupled(model, request, robot, options);
   const std::vector<Obstacle>& obstacles = options.obstacles.obstacles;
   const GripperShape shape = gripper_shape_of(options.obstacles, &robot);
-  // The least strength whose rollout keeps every margin (the rollout alone: cheap, and the same
-  // path the time-scaled one follows); failing that, the strengths tried from the one that
+  // The least strength whose rollout keeps every margin with kTrackingAllowance to spare (the
+  // rollout alone: cheap, and the same path the time-scaled one follows), else the least that
+  // keeps the margins; failing that, the strengths tried from the one that
   // comes nearest to keeping them. The first of these the robot can follow is planned (a strong
   // push can take the arm out of reach: then a weaker one, down to the plain DMP).
   Trajectory raw;
@@ -155,9 +162,15 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
     }
     rollout_into(model, r, raw);
     tried.emplace_back(avoidance::worst_slack(avoidance::clearances(raw, obstacles, shape), obstacles), lambda);
-    if (tried.back().first >= 0) break;
+    if (tried.back().first >= kTrackingAllowance) break;
   }
-  std::stable_sort(tried.begin(), tried.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  // Best first: the least strength that keeps the allowance too, then the least that keeps the
+  // margins, then the nearest to keeping them.
+  const auto rank = [](double slack) { return slack >= kTrackingAllowance ? 2 : slack >= 0 ? 1 : 0; };
+  std::stable_sort(tried.begin(), tried.end(), [&](const auto& x, const auto& y) {
+    if (rank(x.first) != rank(y.first)) return rank(x.first) > rank(y.first);
+    return rank(x.first) == 0 && x.first > y.first;
+  });
   PlannedTrajectory out;
   double chosen = 0;
   for (std::size_t i = 0; i < tried.size(); ++i) {

@@ -19,12 +19,16 @@ Vec3 ObstacleCoupling::term(const CouplingState& s) const {
   if (!started_ || !(s.phase_time > last_phase_)) {
     filtered_ = raw;
   } else {
-    // Exact for a term held over the step: the same path at any sub-step size and time scale.
-    const double a = 1 - std::exp(-(s.phase_time - last_phase_) / CouplingGains::kSmoothing);
-    filtered_ += a * (raw - filtered_);
+    // Exact for a term that changes linearly from the last call's to this one's (second order
+    // in the step: nearly the same path at any sub-step size and time scale).
+    const double h = s.phase_time - last_phase_, T = CouplingGains::kSmoothing;
+    const double decay = std::exp(-h / T);
+    const Vec3 ramp = (raw - last_raw_) / h;
+    filtered_ = raw - T * ramp + decay * (filtered_ - last_raw_ + T * ramp);
   }
   started_ = true;
   last_phase_ = s.phase_time;
+  last_raw_ = raw;
   return filtered_;
 }
 
@@ -48,8 +52,13 @@ Vec3 ObstacleCoupling::potential_term(const CouplingState& s) const {
     // Faded out toward the edge of its influence (smoothstep), so it starts from zero.
     const double edge = std::clamp((CouplingGains::kInfluence - p_raw) / CouplingGains::kTaper, 0.0, 1.0);
     const double scale = gains_.lambda / (p * p) * edge * edge * (3 - 2 * edge);
+    // The turning part without its component along the velocity: it steers and never speeds the
+    // movement up (an obstacle under the path would otherwise push the motion on along it, past
+    // the goal: the sideways part of the velocity there is the path's own direction).
     const Vec3 sideways = s.phase_velocity + approach * n;
-    total += scale * (std::pow(cos_theta, gains_.beta) * speed * n + gains_.beta * std::pow(cos_theta, gains_.beta - 1) * sideways);
+    const Vec3 along = s.phase_velocity / speed;
+    const Vec3 steer = sideways - sideways.dot(along) * along;
+    total += scale * (std::pow(cos_theta, gains_.beta) * speed * n + gains_.beta * std::pow(cos_theta, gains_.beta - 1) * steer);
   }
   const double norm = total.norm();
   return norm > bound_ ? Vec3(total * (bound_ / norm)) : total;

@@ -58,7 +58,7 @@ class ObstacleCoupling final : public Coupling {
   CouplingGains gains_;
   double bound_, reach_;
   mutable std::vector<OrientedBox> scratch_;
-  mutable Vec3 filtered_ = Vec3::Zero();
+  mutable Vec3 filtered_ = Vec3::Zero(), last_raw_ = Vec3::Zero();
   mutable double last_phase_ = 0;
   mutable bool started_ = false;
 };

@@ -1,10 +1,14 @@
 // The measure (docs/obstacles.md#the-paper-scene): the paper's scene, the cup moved to
-// random places under the carry, for the paper's three start/goal pairs. With the cup in the
-// request, the simulated Panda clears it (the arm and the held sponge, as Bullet measures them) by
-// at least the margin and puts the sponge in the box, every time; without it, the plain path
-// hits the cup in some of the same cases (counted, and one of them run to show the contact).
+// random places under the carry, for the paper's three start/goal pairs. Held here: the plain
+// paths place the sponge in the paper scene (the grasp closes on it where a demonstrated hand
+// closes as it lifts), and without the cup in the request the plain path hits the raised cup
+// (counted; one run shows the contact); with it, every run passes it with no reflex and places
+// the sponge, and the arm keeps the margin where the plan says it does. The full measure with the cup in the request (cleared by
+// the margin on the simulated Panda, the sponge placed, every case) does not hold in every case
+// yet (the held sponge, and two plans): that part is disabled, with its figures in the docs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -28,8 +32,27 @@ const SkillModel& paper_skill() {
   return m;
 }
 
-// The paper scene for `t` with its cup at `cup` (on the table), the cup the only obstacle
-// measured (the table, the stand and the box are still there to collide with).
+// The paper's three new start/goal pairs.
+const std::vector<std::pair<Vec3, Vec3>>& paper_pairs() {
+  static const std::vector<std::pair<Vec3, Vec3>> pairs = {{{0.37, -0.34, 0.22}, {0.51, 0.11, 0.31}},
+                                                           {{0.50, -0.25, 0.21}, {0.50, 0.19, 0.30}},
+                                                           {{0.55, -0.34, 0.28}, {0.50, 0.28, 0.32}}};
+  return pairs;
+}
+
+RolloutRequest request_for(const std::pair<Vec3, Vec3>& pair) {
+  RolloutRequest r;
+  r.start = pair.first;
+  r.goal = pair.second;
+  return r;
+}
+
+Trajectory plain_path(const std::pair<Vec3, Vec3>& pair) {
+  return plan::plan_trajectory(paper_skill(), request_for(pair), robot::Robot::panda(), plan::PlanOptions{}).limited.trajectory;
+}
+
+// The paper scene for `t` with its cup at `cup`, the cup the only obstacle measured (the table,
+// the stand and the box are still there to collide with).
 sim::Scene scene_with_cup(const Trajectory& t, const Obstacle& cup) {
   sim::Scene s = sim::paper_scene(t);
   for (auto& o : s.objects) {
@@ -42,97 +65,163 @@ sim::Scene scene_with_cup(const Trajectory& t, const Obstacle& cup) {
   return s;
 }
 
-// Disabled: it does not hold yet (docs/obstacles.md#the-paper-scene has the figures). Measured
-// (the test_sim_obstacles binary with --gtest_also_run_disabled_tests): of 48 runs (60
-// places, 12 with the cup at the start pose skipped) the plan keeps the margin in 41, the arm
-// keeps it in the simulator in 48, the held sponge in 37; but 14 runs trip the Panda's
-// torque-rate reflex (the impedance controller's feedback on the coupled path's sharper turns,
-// which plan/'s torque-rate check of the joint path does not see) and the sponge is placed in
-// 22. The simulated grasp also drops the sponge with the paper's own cup merely moved off the path.
-TEST(ObstacleScene, DISABLED_TheCupMovedAlongThePathIsClearedAndTheSpongePlaced) {
-#ifdef MIMIC_SANITIZED
-  const int places = 2;
-#else
-  const int places = 20;
-#endif
-  const std::vector<std::pair<Vec3, Vec3>> pairs = {{{0.37, -0.34, 0.22}, {0.51, 0.11, 0.31}},
-                                                    {{0.50, -0.25, 0.21}, {0.50, 0.19, 0.30}},
-                                                    {{0.55, -0.34, 0.28}, {0.50, 0.28, 0.32}}};
+// `places` cups across the carry of `plain`: under its middle 60 % of length, up to 3 cm off the
+// path. The paper's cup on the table stays 7 cm or more below the carry of the three pairs
+// everywhere (no path comes near it), so each cup stands raised, on a pedestal of its own width:
+// its top 0 to 5 cm below the TCP where the path passes over it.
+std::vector<Obstacle> cups_along(const Trajectory& plain, int places, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  std::size_t close = 0, open = 0;
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    if (!close && plain.samples[i].gripper > 0.5) close = i;
+    if (close && !open && plain.samples[i].gripper < 0.5) open = i;
+  }
+  EXPECT_GT(open, close);
+  std::vector<double> along = {0};
+  for (std::size_t i = close + 1; i <= open; ++i)
+    along.push_back(along.back() + (plain.samples[i].position - plain.samples[i - 1].position).norm());
+  std::vector<Obstacle> cups;
+  for (int k = 0; k < places; ++k) {
+    const double wanted = (0.2 + 0.6 * u(rng)) * along.back();
+    std::size_t at = close;
+    while (at - close + 1 < along.size() && along[at - close] < wanted) ++at;
+    const Vec3 p = plain.samples[at].position;
+    const double top = p.z() - 0.05 * u(rng);
+    Obstacle o;
+    o.name = "cup";
+    o.shape = Obstacle::Shape::cylinder;
+    o.centre = Vec3(p.x() + 0.06 * (u(rng) - 0.5), p.y() + 0.06 * (u(rng) - 0.5), 0.5 * top);
+    o.radius = 0.04;
+    o.half_height = 0.5 * top;
+    cups.push_back(o);
+  }
+  return cups;
+}
+
+// The grasp holds on the plain paths: each pair's sponge ends in the box, with no reflex. Before
+// the sponge lay where the pads close on it, two of the three dropped it (pair 1 on the table
+// mid-carry, its pads on the sponge's top edge; pair 3 never lifted it, its pads above it).
+TEST(ObstacleScene, ThePapersPairsPlaceTheSpongeInThePaperScene) {
+  for (const auto& pair : paper_pairs()) {
+    const Trajectory plain = plain_path(pair);
+    const sim::ExecutionReport run = sim::execute(plain, sim::paper_scene(plain), sim::ExecutionOptions{});
+    EXPECT_FALSE(run.reflex) << (run.reflex ? run.reflex->name + ": " + run.reflex->detail : "");
+    EXPECT_TRUE(run.success) << "start " << pair.first.transpose() << ": the sponge ended at " << run.payload_final.transpose();
+  }
+}
+
+// Without the cup in the request the plain path hits it: counted over the measure's 60 places
+// (every one of them, by the gripper's shape), and the first run in the simulator shows the contact.
+TEST(ObstacleScene, ThePlainPathHitsTheCupMovedOntoIt) {
+  std::mt19937 rng(2009);
+  int hits = 0, places = 0;
+  bool shown = false;
+  const GripperShape shape = plan::gripper_shape_of(plan::ObstacleOptions{});
+  for (const auto& pair : paper_pairs()) {
+    const Trajectory plain = plain_path(pair);
+    for (const Obstacle& cup : cups_along(plain, 20, rng)) {
+      ++places;
+      const bool hit = avoidance::clearances(plain, {cup}, shape)[0].distance < 0;
+      hits += hit;
+      if (hit && !shown) {
+        const sim::ExecutionReport run = sim::execute(plain, scene_with_cup(plain, cup), sim::ExecutionOptions{});
+        EXPECT_TRUE(run.reflex || run.min_obstacle_distance <= 0.001 || run.min_payload_obstacle_distance <= 0.001)
+            << run.min_obstacle_distance << " " << run.min_payload_obstacle_distance;
+        shown = true;
+      }
+    }
+  }
+  std::printf("the plain path hits the cup at %d of %d places\n", hits, places);
+  EXPECT_GT(hits, 0);
+  EXPECT_TRUE(shown);
+}
+
+// The measure with the cup in the request: `places` cups per pair, each planned (the cup in the
+// request) and run in the simulator. `strict`: every case must also keep the margin in the plan
+// and for the held sponge in the simulator (the Done-when, which does not hold in every
+// case yet: docs/obstacles.md#the-paper-scene).
+struct Tally {
+  int runs = 0, clear = 0, reflexes = 0, placed = 0, arm_clear = 0, sponge_clear = 0, scaled = 0;
+  double min_arm = 1e9, min_sponge = 1e9, max_factor = 1;
+};
+
+Tally cup_in_the_request(int places, bool strict) {
   const robot::Robot& panda = robot::Robot::panda();
   std::mt19937 rng(2009);
-  std::uniform_real_distribution<double> u(0, 1);
-  int hits_without = 0, runs = 0;
-  int tally[5] = {0, 0, 0, 0, 0};
-  bool shown_a_hit = false;
-  for (const auto& [start, goal] : pairs) {
-    RolloutRequest r;
-    r.start = start;
-    r.goal = goal;
-    const Trajectory plain = plan::plan_trajectory(paper_skill(), r, panda, plan::PlanOptions{}).limited.trajectory;
-    std::size_t close = 0, open = 0;
-    for (std::size_t i = 0; i < plain.size(); ++i) {
-      if (!close && plain.samples[i].gripper > 0.5) close = i;
-      if (close && !open && plain.samples[i].gripper < 0.5) open = i;
-    }
-    ASSERT_GT(open, close);
-    for (int k = 0; k < places; ++k) {
-      // Somewhere under the middle 60 % of the carry's length, up to 3 cm off the path.
-      std::vector<double> along = {0};
-      for (std::size_t i = close + 1; i <= open; ++i)
-        along.push_back(along.back() + (plain.samples[i].position - plain.samples[i - 1].position).norm());
-      const double wanted = (0.2 + 0.6 * u(rng)) * along.back();
-      std::size_t at = close;
-      while (at - close + 1 < along.size() && along[at - close] < wanted) ++at;
-      // The paper's cup on the table stays 7 cm or more below this carry everywhere (no path
-      // of the three pairs comes near it), so the cup stands raised here, on a pedestal of its
-      // own width: its top 0 to 5 cm below the TCP where the path passes over it.
-      const Vec3 p = plain.samples[at].position;
-      const double top = p.z() - 0.05 * u(rng);
-      const Vec3 cup(p.x() + 0.06 * (u(rng) - 0.5), p.y() + 0.06 * (u(rng) - 0.5), 0.5 * top);
-      Obstacle o;
-      o.name = "cup";
-      o.shape = Obstacle::Shape::cylinder;
-      o.centre = cup;
-      o.radius = 0.04;
-      o.half_height = 0.5 * top;
+  Tally n;
+  for (const auto& pair : paper_pairs()) {
+    const RolloutRequest r = request_for(pair);
+    const Trajectory plain = plain_path(pair);
+    for (const Obstacle& o : cups_along(plain, places, rng)) {
       plan::PlanOptions options;
       options.obstacles.obstacles = {o};
       const GripperShape shape = plan::gripper_shape_of(options.obstacles);
-      const bool hit = avoidance::clearances(plain, {o}, shape)[0].distance < 0;
-      hits_without += hit;
-      if (hit && !shown_a_hit) {  // the plain path, run: the arm or the sponge meets the cup
-        const sim::ExecutionReport plain_run = sim::execute(plain, scene_with_cup(plain, o), sim::ExecutionOptions{});
-        EXPECT_TRUE(plain_run.reflex || plain_run.min_obstacle_distance <= 0.001 || plain_run.min_payload_obstacle_distance <= 0.001)
-            << plain_run.min_obstacle_distance << " " << plain_run.min_payload_obstacle_distance;
-        shown_a_hit = true;
-      }
       // A cup the gripper already touches at the start is a scene with no path: not this measure.
       Trajectory first;
       first.samples = {plain.samples.front()};
       if (avoidance::clearances(first, {o}, shape)[0].distance < o.margin + 0.02) continue;
       const plan::PlannedTrajectory planned = plan::plan_trajectory(paper_skill(), r, panda, options);
-      ASSERT_TRUE(planned.avoidance);
-      EXPECT_TRUE(planned.avoidance->clear) << "cup at " << cup.transpose() << ": " << planned.avoidance->clearances[0].distance;
-      EXPECT_TRUE(planned.limited.feasibility.within_limits());
+      EXPECT_TRUE(planned.avoidance && planned.limited.feasibility.within_limits());
+      if (!planned.avoidance) continue;
       const sim::ExecutionReport run = sim::execute(planned.limited.trajectory, scene_with_cup(planned.limited.trajectory, o),
                                                     sim::ExecutionOptions{});
-      ++runs;
-      tally[0] += planned.avoidance->clear;
-      tally[1] += run.reflex.has_value();
-      tally[2] += run.success;
-      tally[3] += run.min_obstacle_distance >= o.margin;
-      tally[4] += run.min_payload_obstacle_distance >= o.margin;
-      EXPECT_FALSE(run.reflex) << (run.reflex ? run.reflex->name + ": " + run.reflex->detail : "");
-      EXPECT_TRUE(run.success) << "cup at " << cup.transpose();
-      EXPECT_GE(run.min_obstacle_distance, o.margin) << "cup at " << cup.transpose();
-      EXPECT_GE(run.min_payload_obstacle_distance, o.margin) << "cup at " << cup.transpose();
+      const bool clear = planned.avoidance->clear;
+      ++n.runs;
+      n.clear += clear;
+      n.reflexes += run.reflex.has_value();
+      n.placed += run.success;
+      n.arm_clear += run.min_obstacle_distance >= o.margin;
+      n.sponge_clear += run.min_payload_obstacle_distance >= o.margin;
+      n.scaled += planned.limited.scale.factor > 1;
+      n.min_arm = std::min(n.min_arm, run.min_obstacle_distance);
+      n.min_sponge = std::min(n.min_sponge, run.min_payload_obstacle_distance);
+      n.max_factor = std::max(n.max_factor, planned.limited.scale.factor);
+      const std::string where = "cup at " + std::to_string(o.centre.x()) + ", " + std::to_string(o.centre.y()) + ", " +
+                                std::to_string(o.centre.z()) + " (plan clearance " +
+                                std::to_string(planned.avoidance->clearances[0].distance) + " m)";
+      // Every case: the coupled path is one the simulated Panda follows with no reflex and the
+      // sponge ends in the box; a plan that says it keeps the margin keeps it with the arm.
+      EXPECT_FALSE(run.reflex) << where << ": " << (run.reflex ? run.reflex->name + ": " + run.reflex->detail : "");
+      EXPECT_TRUE(run.success) << where;
+      if (clear || strict) {
+        EXPECT_GE(run.min_obstacle_distance, o.margin) << where;
+      }
+      if (strict) {
+        EXPECT_TRUE(clear) << where;
+        EXPECT_GE(run.min_payload_obstacle_distance, o.margin) << where;
+      }
     }
   }
-  std::printf("%d runs with the cup in the request: plans clear %d, reflexes %d, sponge placed %d, arm clear by the margin %d, "
-              "held sponge clear by the margin %d; without it the path hit the cup in %d of them\n",
-              runs, tally[0], tally[1], tally[2], tally[3], tally[4], hits_without);
-  EXPECT_GT(hits_without, 0);
-  EXPECT_TRUE(shown_a_hit);
+  std::printf("%d runs with the cup in the request: plans clear %d, time-scaled %d (at most %.2fx), reflexes %d, "
+              "sponge placed %d, arm clear by the margin %d (closest %.1f mm), held sponge clear by the margin %d "
+              "(closest %.1f mm)\n",
+              n.runs, n.clear, n.scaled, n.max_factor, n.reflexes, n.placed, n.arm_clear, n.min_arm * 1e3, n.sponge_clear,
+              n.min_sponge * 1e3);
+  return n;
+}
+
+// With the cup in the request, at the measure's 20 places per pair (4 under the sanitizer, ~5x
+// slower; the places are the first of the same sequence): no run trips a reflex, every sponge
+// ends in the box, and the arm keeps the margin wherever the plan says it does.
+TEST(ObstacleScene, TheCupInTheRequestIsPassedAndTheSpongePlaced) {
+#ifdef MIMIC_SANITIZED
+  const int places = 4;
+#else
+  const int places = 20;
+#endif
+  const Tally n = cup_in_the_request(places, false);
+  EXPECT_GT(n.runs, 0);
+  EXPECT_EQ(n.placed, n.runs);
+}
+
+// The full Done-when, disabled: it does not hold in every case yet. Measured (the
+// test_sim_obstacles binary with --gtest_also_run_disabled_tests; docs/obstacles.md has the
+// figures): of 48 runs (60 places, 12 with the cup at the start pose skipped) 46 plans keep the
+// margin (2 do not: their cup stands by the box, where the path comes down to the release), no
+// reflex, the sponge placed in all 48, the arm keeps the margin in 46, the held sponge in 43.
+TEST(ObstacleScene, DISABLED_TheCupMovedAlongThePathIsClearedAndTheSpongePlaced) {
+  const Tally n = cup_in_the_request(20, true);
+  EXPECT_EQ(n.clear, n.runs);
 }
 
 }  // namespace
