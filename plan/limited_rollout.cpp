@@ -114,11 +114,13 @@ std::string plan_key(const RolloutRequest& r, const PlanOptions& o) {
 
 namespace {
 
-// m: beyond each margin, what the strength is chosen to keep where it can: the tracking error of
-// an impedance-controlled arm (docs/simulator.md: up to 9 mm on the paper task, a few mm on a
-// carry), so the arm, not only its target, keeps the margin. A path that keeps the margins only
-// is still clear (the margin is the request's).
-constexpr double kTrackingAllowance = 0.015;
+// m: beyond each margin, what the strength is chosen to keep where it can (docs/obstacles.md#allowance):
+// what the plan's model of the gripper does not know, the arm's tracking error (a few mm on a
+// carry, docs/simulator.md) and where in the pads the held object hangs (their faces are
+// 18.5 mm tall; the paper scene's sponge hangs up to 17 mm below the TCP where a hand closes as
+// it lifts, sim/scene.cpp). A path that keeps the margins only is still clear: the margin is the
+// request's.
+constexpr double kExecutionAllowance = 0.015;
 
 PlannedTrajectory plan_uncoupled(const SkillModel& model, const RolloutRequest& request, const robot::Robot& robot,
                                  const PlanOptions& options) {
@@ -146,7 +148,7 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
   if (options.obstacles.obstacles.empty()) return plan_uncoupled(model, request, robot, options);
   const std::vector<Obstacle>& obstacles = options.obstacles.obstacles;
   const GripperShape shape = gripper_shape_of(options.obstacles, &robot);
-  // The least strength whose rollout keeps every margin with kTrackingAllowance to spare (the
+  // The least strength whose rollout keeps every margin with kExecutionAllowance to spare (the
   // rollout alone: cheap, and the same path the time-scaled one follows), else the least that
   // keeps the margins; failing that, the strengths tried from the one that
   // comes nearest to keeping them. The first of these the robot can follow is planned (a strong
@@ -162,11 +164,11 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
     }
     rollout_into(model, r, raw);
     tried.emplace_back(avoidance::worst_slack(avoidance::clearances(raw, obstacles, shape), obstacles), lambda);
-    if (tried.back().first >= kTrackingAllowance) break;
+    if (tried.back().first >= kExecutionAllowance) break;
   }
   // Best first: the least strength that keeps the allowance too, then the least that keeps the
   // margins, then the nearest to keeping them.
-  const auto rank = [](double slack) { return slack >= kTrackingAllowance ? 2 : slack >= 0 ? 1 : 0; };
+  const auto rank = [](double slack) { return slack >= kExecutionAllowance ? 2 : slack >= 0 ? 1 : 0; };
   std::stable_sort(tried.begin(), tried.end(), [&](const auto& x, const auto& y) {
     if (rank(x.first) != rank(y.first)) return rank(x.first) > rank(y.first);
     return rank(x.first) == 0 && x.first > y.first;

@@ -5,14 +5,15 @@
 // with p the gripper's distance to the obstacle's margin (core/obstacles/gripper_shape.hpp,
 // core/obstacles/obstacle_distance.hpp) and n the direction that distance grows in. It pushes back along n
 // and turns the sideways part of the velocity further sideways (the nearest point taken as a
-// point obstacle), is zero at rest (the goal stays the DMP's attractor) and moving away, and is
+// point obstacle; the turning applied across the velocity only, so it steers and never speeds
+// the movement up), is zero at rest (the goal stays the DMP's attractor) and moving away, and is
 // bounded: the sum over obstacles never exceeds what the DMP's spring pulls from kMaxPull away.
 // Smooth: the potential tapers to zero over the outer kTaper of its influence, and the term the
 // rollout gets is the potential's gradient low-passed in phase time (kSmoothing): the nearest
 // part of the gripper, and so the direction n, can change at once (the hand, a finger, the held
 // sponge take turns), and a step in the term is a step in the path's acceleration, which a
 // torque-controlled arm answers with a torque step its rate limit forbids
-// (docs/obstacles.md#smooth).
+// (docs/dmp.md#coupling-terms).
 #include <vector>
 
 #include "core/obstacles/gripper_shape.hpp"
