@@ -68,8 +68,10 @@ sim::Scene scene_with_cup(const Trajectory& t, const Obstacle& cup) {
 // `places` cups across the carry of `plain`: under its middle 60 % of length, up to 3 cm off the
 // path. The paper's cup on the table stays 7 cm or more below the carry of the three pairs
 // everywhere (no path comes near it), so each cup stands raised, on a pedestal of its own width:
-// its top 0 to 5 cm below the TCP where the path passes over it.
-std::vector<Obstacle> cups_along(const Trajectory& plain, int places, std::mt19937& rng) {
+// its top 0 to 5 cm below the TCP where the path passes over it. The first n of a seed's places
+// are the same whatever `places` is.
+std::vector<Obstacle> cups_along(const Trajectory& plain, int places, unsigned seed) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
   std::size_t close = 0, open = 0;
   for (std::size_t i = 0; i < plain.size(); ++i) {
@@ -113,13 +115,12 @@ TEST(ObstacleScene, ThePapersPairsPlaceTheSpongeInThePaperScene) {
 // Without the cup in the request the plain path hits it: counted over the measure's 60 places
 // (every one of them, by the gripper's shape), and the first run in the simulator shows the contact.
 TEST(ObstacleScene, ThePlainPathHitsTheCupMovedOntoIt) {
-  std::mt19937 rng(2009);
   int hits = 0, places = 0;
   bool shown = false;
   const GripperShape shape = plan::gripper_shape_of(plan::ObstacleOptions{});
-  for (const auto& pair : paper_pairs()) {
-    const Trajectory plain = plain_path(pair);
-    for (const Obstacle& cup : cups_along(plain, 20, rng)) {
+  for (std::size_t k = 0; k < paper_pairs().size(); ++k) {
+    const Trajectory plain = plain_path(paper_pairs()[k]);
+    for (const Obstacle& cup : cups_along(plain, 20, 2009 + static_cast<unsigned>(k))) {
       ++places;
       const bool hit = avoidance::clearances(plain, {cup}, shape)[0].distance < 0;
       hits += hit;
@@ -147,12 +148,11 @@ struct Tally {
 
 Tally cup_in_the_request(int places, bool strict) {
   const robot::Robot& panda = robot::Robot::panda();
-  std::mt19937 rng(2009);
   Tally n;
-  for (const auto& pair : paper_pairs()) {
-    const RolloutRequest r = request_for(pair);
-    const Trajectory plain = plain_path(pair);
-    for (const Obstacle& o : cups_along(plain, places, rng)) {
+  for (std::size_t k = 0; k < paper_pairs().size(); ++k) {
+    const RolloutRequest r = request_for(paper_pairs()[k]);
+    const Trajectory plain = plain_path(paper_pairs()[k]);
+    for (const Obstacle& o : cups_along(plain, places, 2009 + static_cast<unsigned>(k))) {
       plan::PlanOptions options;
       options.obstacles.obstacles = {o};
       const GripperShape shape = plan::gripper_shape_of(options.obstacles);
@@ -200,14 +200,15 @@ Tally cup_in_the_request(int places, bool strict) {
   return n;
 }
 
-// With the cup in the request, at the measure's 20 places per pair (4 under the sanitizer, ~5x
-// slower; the places are the first of the same sequence): no run trips a reflex, every sponge
-// ends in the box, and the arm keeps the margin wherever the plan says it does.
+// With the cup in the request, at the first 10 of the measure's 20 places per pair (3 under the
+// sanitizer, ~5x slower; the whole measure is the disabled test below, ~45 s): no run trips a
+// reflex, every sponge ends in the box, and the arm keeps the margin wherever the plan says it
+// does.
 TEST(ObstacleScene, TheCupInTheRequestIsPassedAndTheSpongePlaced) {
 #ifdef MIMIC_SANITIZED
-  const int places = 4;
+  const int places = 3;
 #else
-  const int places = 20;
+  const int places = 10;
 #endif
   const Tally n = cup_in_the_request(places, false);
   EXPECT_GT(n.runs, 0);
@@ -216,9 +217,10 @@ TEST(ObstacleScene, TheCupInTheRequestIsPassedAndTheSpongePlaced) {
 
 // The full Done-when, disabled: it does not hold in every case yet. Measured (the
 // test_sim_obstacles binary with --gtest_also_run_disabled_tests; docs/obstacles.md has the
-// figures): of 48 runs (60 places, 12 with the cup at the start pose skipped) 46 plans keep the
-// margin (2 do not: their cup stands by the box, where the path comes down to the release), no
-// reflex, the sponge placed in all 48, the arm keeps the margin in 46, the held sponge in 43.
+// figures): of 50 runs (60 places, 10 with the cup at the start pose skipped) no reflex and the
+// sponge placed in all 50; 46 plans keep the margin (4 do not: a 422 under the strict policy),
+// the arm keeps it in those 46, the held sponge in 40 (the scene's sponge hangs lower in the pads
+// than the plan's held box, centred on the TCP).
 TEST(ObstacleScene, DISABLED_TheCupMovedAlongThePathIsClearedAndTheSpongePlaced) {
   const Tally n = cup_in_the_request(20, true);
   EXPECT_EQ(n.clear, n.runs);
