@@ -63,6 +63,36 @@ BENCHMARK(BM_Rollout_4s_100Hz)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Plan_CartesianLimits)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Plan_AllLimits)->Unit(benchmark::kMicrosecond);
 
+// bench/write_targets.py's five obstacles for a request (a cup under the middle of its carry,
+// spheres, a box and a cylinder beside it), best_effort: a fresh plan around them, as mimicd
+// makes one for a request it has not seen (docs/performance.md#obstacles).
+std::vector<Obstacle> five_obstacles(const Vec3& s, const Vec3& g) {
+  const Vec3 mid = 0.5 * (s + g);
+  const double top = mid.z() - 0.02;
+  std::vector<Obstacle> o(5);
+  o[0].shape = Obstacle::Shape::cylinder, o[0].centre = Vec3(mid.x(), mid.y(), top / 2), o[0].radius = 0.04, o[0].half_height = top / 2;
+  o[1].shape = Obstacle::Shape::sphere, o[1].centre = mid + Vec3(0.25, 0, 0), o[1].radius = 0.05;
+  o[2].shape = Obstacle::Shape::box, o[2].centre = Vec3(mid.x() - 0.25, mid.y(), 0.1), o[2].half_extents = Vec3(0.05, 0.1, 0.1),
+  o[2].yaw = 0.3;
+  o[3].shape = Obstacle::Shape::sphere, o[3].centre = g + Vec3(0, 0.2, 0.1), o[3].radius = 0.04, o[3].margin = 0.01;
+  o[4].shape = Obstacle::Shape::cylinder, o[4].centre = Vec3(s.x() + 0.2, s.y(), 0.1), o[4].radius = 0.05, o[4].half_height = 0.1;
+  return o;
+}
+void BM_Plan_FiveObstacles(benchmark::State& state) {
+  const auto reqs = requests();
+  std::vector<plan::PlanOptions> options(reqs.size());
+  for (std::size_t k = 0; k < reqs.size(); ++k) {
+    options[k].obstacles.obstacles = five_obstacles(*reqs[k].start, *reqs[k].goal);
+    options[k].obstacles.best_effort = true;
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % reqs.size();
+    benchmark::DoNotOptimize(plan::plan_trajectory(example(), reqs[k], robot::Robot::panda(), options[k]));
+  }
+}
+BENCHMARK(BM_Plan_FiveObstacles)->Unit(benchmark::kMicrosecond);
+
 void BM_Parts(benchmark::State& state) {
   const auto reqs = requests();
   const robot::Robot& panda = robot::Robot::panda();

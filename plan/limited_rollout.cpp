@@ -122,6 +122,17 @@ namespace {
 // request's.
 constexpr double kExecutionAllowance = 0.015;
 
+// Some obstacle is within its margin of the gripper at the goal, posed as the plain rollout
+// ends there (its last sample's orientation and gripper, at the goal itself).
+bool goal_within_a_margin(const SkillModel& model, const RolloutRequest& request, const Trajectory& plain,
+                          const std::vector<Obstacle>& obstacles, const GripperShape& shape) {
+  if (plain.samples.empty()) return false;
+  Trajectory at_goal;
+  at_goal.samples = {plain.samples.back()};
+  at_goal.samples[0].position = request.goal.value_or(model.skill().goal);
+  return avoidance::worst_slack(avoidance::clearances(at_goal, obstacles, shape), obstacles) < 0;
+}
+
 PlannedTrajectory plan_uncoupled(const SkillModel& model, const RolloutRequest& request, const robot::Robot& robot,
                                  const PlanOptions& options) {
   PlannedTrajectory out;
@@ -150,9 +161,12 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
   const GripperShape shape = gripper_shape_of(options.obstacles, &robot);
   // The least strength whose rollout keeps every margin with kExecutionAllowance to spare (the
   // rollout alone: cheap, and the same path the time-scaled one follows), else the least that
-  // keeps the margins; failing that, the strengths tried from the one that
-  // comes nearest to keeping them. The first of these the robot can follow is planned (a strong
-  // push can take the arm out of reach: then a weaker one, down to the plain DMP).
+  // keeps the margins; failing that, the strengths tried from the one that comes nearest to
+  // keeping them. The first of these the robot can follow is planned (a strong push can take the
+  // arm out of reach: then a weaker one, down to the plain DMP). An obstacle within its margin of
+  // the gripper at the goal itself is kept by no path that does the task: a coupled rollout
+  // "keeps" it only by stopping short, braked on its approach, so the plain path is the answer
+  // there, and not clear.
   Trajectory raw;
   std::vector<std::pair<double, double>> tried;  // (slack, lambda)
   for (const double lambda : coupling_schedule()) {
@@ -165,6 +179,7 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
     rollout_into(model, r, raw);
     tried.emplace_back(avoidance::worst_slack(avoidance::clearances(raw, obstacles, shape), obstacles), lambda);
     if (tried.back().first >= kExecutionAllowance) break;
+    if (lambda == 0 && goal_within_a_margin(model, request, raw, obstacles, shape)) break;
   }
   // Best first: the least strength that keeps the allowance too, then the least that keeps the
   // margins, then the nearest to keeping them.

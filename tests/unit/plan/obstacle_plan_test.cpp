@@ -11,6 +11,7 @@
 #include <random>
 
 #include "learn/dmp/learn_skill.hpp"
+#include "learn/avoidance/obstacle_coupling.hpp"
 #include "plan/limited_rollout.hpp"
 #include "tests/support/smooth_demo.hpp"
 
@@ -154,6 +155,35 @@ TEST(ObstaclePlan, AnObstacleOffThePathLeavesItAsItWas) {
   ASSERT_EQ(planned.limited.trajectory.size(), plain.limited.trajectory.size());
   for (std::size_t i = 0; i < plain.limited.trajectory.size(); ++i)
     ASSERT_EQ(planned.limited.trajectory.samples[i].position, plain.limited.trajectory.samples[i].position);
+}
+
+// An obstacle on the goal: every coupling brakes the path short of it (there it keeps the
+// margin, but is no path for the task), so the answer is the best path that reaches it, not
+// clear (a 422 under the strict policy), never a path that stops short reported as clear.
+TEST(ObstaclePlan, AnObstacleOnTheGoalIsNotClearedByStoppingShort) {
+  RolloutRequest r;
+  r.start = Vec3(0.37, -0.34, 0.22);
+  r.goal = Vec3(0.51, 0.11, 0.31);
+  Obstacle on_goal;
+  on_goal.shape = Obstacle::Shape::sphere;
+  on_goal.centre = *r.goal;
+  on_goal.radius = 0.03;
+  PlanOptions options;
+  options.obstacles.obstacles.push_back(on_goal);
+  options.obstacles.best_effort = true;
+  const PlannedTrajectory planned = plan_trajectory(skill(), r, panda(), options);
+  ASSERT_TRUE(planned.avoidance);
+  EXPECT_FALSE(planned.avoidance->clear);
+  // At the goal as the plain path is (within the 1 cm a braked approach may lag).
+  const double plain = plan_trajectory(skill(), r, panda(), PlanOptions{}).limited.trajectory.goal_distance;
+  EXPECT_LE(planned.limited.trajectory.goal_distance, plain + 0.011) << planned.avoidance->lambda;
+  // A coupled rollout alone does stop short of it, keeping the margin.
+  const GripperShape shape = gripper_shape_of(options.obstacles);
+  const avoidance::ObstacleCoupling c(options.obstacles.obstacles, shape, skill().stiffness(), avoidance::CouplingGains{0.3});
+  RolloutRequest coupled = r;
+  coupled.coupling = &c;
+  const Trajectory short_of_it = rollout(skill(), coupled);
+  EXPECT_GT(short_of_it.goal_distance, 0.03);
 }
 
 TEST(ObstaclePlan, PolicyAndHeldSizeAreChecked) {

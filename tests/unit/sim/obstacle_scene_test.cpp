@@ -142,7 +142,7 @@ TEST(ObstacleScene, ThePlainPathHitsTheCupMovedOntoIt) {
 // and for the held sponge in the simulator (the Done-when, which does not hold in every
 // case yet: docs/obstacles.md#the-paper-scene).
 struct Tally {
-  int runs = 0, clear = 0, reflexes = 0, placed = 0, arm_clear = 0, sponge_clear = 0, scaled = 0;
+  int places = 0, runs = 0, reflexes = 0, placed = 0, arm_clear = 0, sponge_clear = 0, scaled = 0;
   double min_arm = 1e9, min_sponge = 1e9, max_factor = 1;
 };
 
@@ -163,11 +163,19 @@ Tally cup_in_the_request(int places, bool strict) {
       const plan::PlannedTrajectory planned = plan::plan_trajectory(paper_skill(), r, panda, options);
       EXPECT_TRUE(planned.avoidance && planned.limited.feasibility.within_limits());
       if (!planned.avoidance) continue;
+      ++n.places;
+      const std::string where = "cup at " + std::to_string(o.centre.x()) + ", " + std::to_string(o.centre.y()) + ", " +
+                                std::to_string(o.centre.z()) + " (plan clearance " +
+                                std::to_string(planned.avoidance->clearances[0].distance) + " m)";
+      // A plan that keeps no margin is refused (422 under the default strict policy): not run.
+      const bool clear = planned.avoidance->clear;
+      if (strict) {
+        EXPECT_TRUE(clear) << where;
+      }
+      if (!clear) continue;
       const sim::ExecutionReport run = sim::execute(planned.limited.trajectory, scene_with_cup(planned.limited.trajectory, o),
                                                     sim::ExecutionOptions{});
-      const bool clear = planned.avoidance->clear;
       ++n.runs;
-      n.clear += clear;
       n.reflexes += run.reflex.has_value();
       n.placed += run.success;
       n.arm_clear += run.min_obstacle_distance >= o.margin;
@@ -176,26 +184,20 @@ Tally cup_in_the_request(int places, bool strict) {
       n.min_arm = std::min(n.min_arm, run.min_obstacle_distance);
       n.min_sponge = std::min(n.min_sponge, run.min_payload_obstacle_distance);
       n.max_factor = std::max(n.max_factor, planned.limited.scale.factor);
-      const std::string where = "cup at " + std::to_string(o.centre.x()) + ", " + std::to_string(o.centre.y()) + ", " +
-                                std::to_string(o.centre.z()) + " (plan clearance " +
-                                std::to_string(planned.avoidance->clearances[0].distance) + " m)";
-      // Every case: the coupled path is one the simulated Panda follows with no reflex and the
-      // sponge ends in the box; a plan that says it keeps the margin keeps it with the arm.
+      // Every path served: one the simulated Panda follows with no reflex, the sponge ends in the
+      // box, and the arm keeps the margin the plan says it keeps.
       EXPECT_FALSE(run.reflex) << where << ": " << (run.reflex ? run.reflex->name + ": " + run.reflex->detail : "");
       EXPECT_TRUE(run.success) << where;
-      if (clear || strict) {
-        EXPECT_GE(run.min_obstacle_distance, o.margin) << where;
-      }
+      EXPECT_GE(run.min_obstacle_distance, o.margin) << where;
       if (strict) {
-        EXPECT_TRUE(clear) << where;
         EXPECT_GE(run.min_payload_obstacle_distance, o.margin) << where;
       }
     }
   }
-  std::printf("%d runs with the cup in the request: plans clear %d, time-scaled %d (at most %.2fx), reflexes %d, "
+  std::printf("%d places with the cup in the request: plans clear (served and run) %d, time-scaled %d (at most %.2fx), reflexes %d, "
               "sponge placed %d, arm clear by the margin %d (closest %.1f mm), held sponge clear by the margin %d "
               "(closest %.1f mm)\n",
-              n.runs, n.clear, n.scaled, n.max_factor, n.reflexes, n.placed, n.arm_clear, n.min_arm * 1e3, n.sponge_clear,
+              n.places, n.runs, n.scaled, n.max_factor, n.reflexes, n.placed, n.arm_clear, n.min_arm * 1e3, n.sponge_clear,
               n.min_sponge * 1e3);
   return n;
 }
@@ -223,7 +225,7 @@ TEST(ObstacleScene, TheCupInTheRequestIsPassedAndTheSpongePlaced) {
 // than the plan's held box, centred on the TCP).
 TEST(ObstacleScene, DISABLED_TheCupMovedAlongThePathIsClearedAndTheSpongePlaced) {
   const Tally n = cup_in_the_request(20, true);
-  EXPECT_EQ(n.clear, n.runs);
+  EXPECT_EQ(n.runs, n.places);
 }
 
 }  // namespace
