@@ -2,10 +2,10 @@
 // random places under the carry, for the paper's three start/goal pairs. Held here: the plain
 // paths place the sponge in the paper scene (the grasp closes on it where a demonstrated hand
 // closes as it lifts), and without the cup in the request the plain path hits the raised cup
-// (counted; one run shows the contact); with it, every run passes it with no reflex and places
-// the sponge, and the arm keeps the margin where the plan says it does. The full measure with the cup in the request (cleared by
+// (counted; one run shows the contact); with it, every plan served (one that keeps the margin)
+// runs with no reflex, places the sponge, and the arm keeps the margin. The full measure with the cup in the request (cleared by
 // the margin on the simulated Panda, the sponge placed, every case) does not hold in every case
-// yet (the held sponge, and two plans): that part is disabled, with its figures in the docs.
+// yet (the held sponge, and refused plans): that part is disabled, with its figures in the docs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -166,7 +166,8 @@ Tally cup_in_the_request(int places, bool strict) {
       ++n.places;
       const std::string where = "cup at " + std::to_string(o.centre.x()) + ", " + std::to_string(o.centre.y()) + ", " +
                                 std::to_string(o.centre.z()) + " (plan clearance " +
-                                std::to_string(planned.avoidance->clearances[0].distance) + " m)";
+                                std::to_string(planned.avoidance->clearances[0].distance) + " m, coupling " +
+                                std::to_string(planned.avoidance->lambda) + ")";
       // A plan that keeps no margin is refused (422 under the default strict policy): not run.
       const bool clear = planned.avoidance->clear;
       if (strict) {
@@ -203,9 +204,9 @@ Tally cup_in_the_request(int places, bool strict) {
 }
 
 // With the cup in the request, at the first 10 of the measure's 20 places per pair (3 under the
-// sanitizer, ~5x slower; the whole measure is the disabled test below, ~45 s): no run trips a
-// reflex, every sponge ends in the box, and the arm keeps the margin wherever the plan says it
-// does.
+// sanitizer, ~5x slower; the whole measure is the disabled test below, ~30 s): every plan that
+// keeps the margin (what a strict server serves) runs with no reflex, its sponge ends in the box,
+// and the arm keeps the margin.
 TEST(ObstacleScene, TheCupInTheRequestIsPassedAndTheSpongePlaced) {
 #ifdef MIMIC_SANITIZED
   const int places = 3;
@@ -219,10 +220,11 @@ TEST(ObstacleScene, TheCupInTheRequestIsPassedAndTheSpongePlaced) {
 
 // The full Done-when, disabled: it does not hold in every case yet. Measured (the
 // test_sim_obstacles binary with --gtest_also_run_disabled_tests; docs/obstacles.md has the
-// figures): of 50 runs (60 places, 10 with the cup at the start pose skipped) no reflex and the
-// sponge placed in all 50; 46 plans keep the margin (4 do not: a 422 under the strict policy),
-// the arm keeps it in those 46, the held sponge in 40 (the scene's sponge hangs lower in the pads
-// than the plan's held box, centred on the TCP).
+// figures): of 50 places (60, 10 with the cup at the start pose skipped) 39 plans keep the margin
+// and all 39 run with no reflex, the sponge placed and the arm clear; 11 are refused (10 with the
+// cup within its margin of the gripper at the goal itself); the held sponge keeps the margin in
+// 34 of the 39 (the scene's sponge hangs lower in the pads than the plan's held box, centred on
+// the TCP).
 TEST(ObstacleScene, DISABLED_TheCupMovedAlongThePathIsClearedAndTheSpongePlaced) {
   const Tally n = cup_in_the_request(20, true);
   EXPECT_EQ(n.runs, n.places);
