@@ -49,7 +49,7 @@ double sampled_clearance(const Trajectory& t, const Obstacle& o, const GripperSh
 
 TEST(ObstaclePlan, RandomObstaclesAreClearedOrTheAnswerSaysSo) {
 #ifdef MIMIC_SANITIZED
-  const int cases = 8;
+  const int cases = 16;
 #else
   const int cases = 30;
 #endif
@@ -102,9 +102,10 @@ TEST(ObstaclePlan, RandomObstaclesAreClearedOrTheAnswerSaysSo) {
     }
     EXPECT_EQ(a.clear, kept);
     // A request whose start or goal pose is itself within (a centimetre of) a margin has no
-    // clear path; the others should mostly find one.
+    // clear path; the others should mostly find one. The poses the plain path starts and ends
+    // at: a coupled path held off the goal is not at it (nor served: plan/limited_rollout.cpp).
     Trajectory ends;
-    ends.samples = {planned.limited.trajectory.samples.front(), planned.limited.trajectory.samples.back()};
+    ends.samples = {plain.samples.front(), plain.samples.back()};
     const std::vector<avoidance::Clearance> at_ends = avoidance::clearances(ends, options.obstacles.obstacles, shape);
     bool open_ends = true;
     for (std::size_t i = 0; i < at_ends.size(); ++i) open_ends = open_ends && at_ends[i].distance >= options.obstacles.obstacles[i].margin + 0.01;
