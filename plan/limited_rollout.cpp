@@ -114,6 +114,25 @@ std::string plan_key(const RolloutRequest& r, const PlanOptions& o) {
 
 namespace {
 
+// m: beyond each margin, what the strength is chosen to keep where it can (docs/obstacles.md#allowance):
+// what the plan's model of the gripper does not know, the arm's tracking error (a few mm on a
+// carry, docs/simulator.md) and where in the pads the held object hangs (their faces are
+// 18.5 mm tall; the paper scene's sponge hangs up to 17 mm below the TCP where a hand closes as
+// it lifts, sim/scene.cpp). A path that keeps the margins only is still clear: the margin is the
+// request's.
+constexpr double kExecutionAllowance = 0.015;
+
+// Some obstacle is within its margin of the gripper at the goal, posed as the plain rollout
+// ends there (its last sample's orientation and gripper, at the goal itself).
+bool goal_within_a_margin(const SkillModel& model, const RolloutRequest& request, const Trajectory& plain,
+                          const std::vector<Obstacle>& obstacles, const GripperShape& shape) {
+  if (plain.samples.empty()) return false;
+  Trajectory at_goal;
+  at_goal.samples = {plain.samples.back()};
+  at_goal.samples[0].position = request.goal.value_or(model.skill().goal);
+  return avoidance::worst_slack(avoidance::clearances(at_goal, obstacles, shape), obstacles) < 0;
+}
+
 PlannedTrajectory plan_uncoupled(const SkillModel& model, const RolloutRequest& request, const robot::Robot& robot,
                                  const PlanOptions& options) {
   PlannedTrajectory out;
@@ -140,10 +159,14 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
   if (options.obstacles.obstacles.empty()) return plan_uncoupled(model, request, robot, options);
   const std::vector<Obstacle>& obstacles = options.obstacles.obstacles;
   const GripperShape shape = gripper_shape_of(options.obstacles, &robot);
-  // The least strength whose rollout keeps every margin (the rollout alone: cheap, and the same
-  // path the time-scaled one follows); failing that, the strengths tried from the one that
-  // comes nearest to keeping them. The first of these the robot can follow is planned (a strong
-  // push can take the arm out of reach: then a weaker one, down to the plain DMP).
+  // The least strength whose rollout keeps every margin with kExecutionAllowance to spare (the
+  // rollout alone: cheap, and the same path the time-scaled one follows), else the least that
+  // keeps the margins; failing that, the strengths tried from the one that comes nearest to
+  // keeping them. The first of these the robot can follow is planned (a strong push can take the
+  // arm out of reach: then a weaker one, down to the plain DMP). An obstacle within its margin of
+  // the gripper at the goal itself is kept by no path that does the task: a coupled rollout
+  // "keeps" it only by stopping short, braked on its approach, so the plain path is the answer
+  // there, and not clear.
   Trajectory raw;
   std::vector<std::pair<double, double>> tried;  // (slack, lambda)
   for (const double lambda : coupling_schedule()) {
@@ -155,9 +178,16 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
     }
     rollout_into(model, r, raw);
     tried.emplace_back(avoidance::worst_slack(avoidance::clearances(raw, obstacles, shape), obstacles), lambda);
-    if (tried.back().first >= 0) break;
+    if (tried.back().first >= kExecutionAllowance) break;
+    if (lambda == 0 && goal_within_a_margin(model, request, raw, obstacles, shape)) break;
   }
-  std::stable_sort(tried.begin(), tried.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  // Best first: the least strength that keeps the allowance too, then the least that keeps the
+  // margins, then the nearest to keeping them.
+  const auto rank = [](double slack) { return slack >= kExecutionAllowance ? 2 : slack >= 0 ? 1 : 0; };
+  std::stable_sort(tried.begin(), tried.end(), [&](const auto& x, const auto& y) {
+    if (rank(x.first) != rank(y.first)) return rank(x.first) > rank(y.first);
+    return rank(x.first) == 0 && x.first > y.first;
+  });
   PlannedTrajectory out;
   double chosen = 0;
   for (std::size_t i = 0; i < tried.size(); ++i) {

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "learn/dmp/learn_skill.hpp"
+#include "learn/avoidance/obstacle_coupling.hpp"
 #include "plan/limited_rollout.hpp"
 #include "tests/support/smooth_demo.hpp"
 
@@ -48,7 +49,7 @@ double sampled_clearance(const Trajectory& t, const Obstacle& o, const GripperSh
 
 TEST(ObstaclePlan, RandomObstaclesAreClearedOrTheAnswerSaysSo) {
 #ifdef MIMIC_SANITIZED
-  const int cases = 8;
+  const int cases = 16;
 #else
   const int cases = 30;
 #endif
@@ -101,9 +102,10 @@ TEST(ObstaclePlan, RandomObstaclesAreClearedOrTheAnswerSaysSo) {
     }
     EXPECT_EQ(a.clear, kept);
     // A request whose start or goal pose is itself within (a centimetre of) a margin has no
-    // clear path; the others should mostly find one.
+    // clear path; the others should mostly find one. The poses the plain path starts and ends
+    // at: a coupled path held off the goal is not at it (nor served: plan/limited_rollout.cpp).
     Trajectory ends;
-    ends.samples = {planned.limited.trajectory.samples.front(), planned.limited.trajectory.samples.back()};
+    ends.samples = {plain.samples.front(), plain.samples.back()};
     const std::vector<avoidance::Clearance> at_ends = avoidance::clearances(ends, options.obstacles.obstacles, shape);
     bool open_ends = true;
     for (std::size_t i = 0; i < at_ends.size(); ++i) open_ends = open_ends && at_ends[i].distance >= options.obstacles.obstacles[i].margin + 0.01;
@@ -154,6 +156,35 @@ TEST(ObstaclePlan, AnObstacleOffThePathLeavesItAsItWas) {
   ASSERT_EQ(planned.limited.trajectory.size(), plain.limited.trajectory.size());
   for (std::size_t i = 0; i < plain.limited.trajectory.size(); ++i)
     ASSERT_EQ(planned.limited.trajectory.samples[i].position, plain.limited.trajectory.samples[i].position);
+}
+
+// An obstacle on the goal: every coupling brakes the path short of it (there it keeps the
+// margin, but is no path for the task), so the answer is the best path that reaches it, not
+// clear (a 422 under the strict policy), never a path that stops short reported as clear.
+TEST(ObstaclePlan, AnObstacleOnTheGoalIsNotClearedByStoppingShort) {
+  RolloutRequest r;
+  r.start = Vec3(0.37, -0.34, 0.22);
+  r.goal = Vec3(0.51, 0.11, 0.31);
+  Obstacle on_goal;
+  on_goal.shape = Obstacle::Shape::sphere;
+  on_goal.centre = *r.goal;
+  on_goal.radius = 0.03;
+  PlanOptions options;
+  options.obstacles.obstacles.push_back(on_goal);
+  options.obstacles.best_effort = true;
+  const PlannedTrajectory planned = plan_trajectory(skill(), r, panda(), options);
+  ASSERT_TRUE(planned.avoidance);
+  EXPECT_FALSE(planned.avoidance->clear);
+  // At the goal as the plain path is (within the 1 cm a braked approach may lag).
+  const double plain = plan_trajectory(skill(), r, panda(), PlanOptions{}).limited.trajectory.goal_distance;
+  EXPECT_LE(planned.limited.trajectory.goal_distance, plain + 0.011) << planned.avoidance->lambda;
+  // A coupled rollout alone does stop short of it, keeping the margin.
+  const GripperShape shape = gripper_shape_of(options.obstacles);
+  const avoidance::ObstacleCoupling c(options.obstacles.obstacles, shape, skill().stiffness(), avoidance::CouplingGains{0.3});
+  RolloutRequest coupled = r;
+  coupled.coupling = &c;
+  const Trajectory short_of_it = rollout(skill(), coupled);
+  EXPECT_GT(short_of_it.goal_distance, 0.03);
 }
 
 TEST(ObstaclePlan, PolicyAndHeldSizeAreChecked) {
