@@ -10,9 +10,10 @@ simulator stop with a reflex, as a Panda would.
 --require-all: issue 34's Done-when: every pair served (a refusal fails, though it must still name
 why) and position RMS <= 5 mm. Without it a pair may be refused (naming why) and the position RMS
 may reach 10 mm: the 10 pairs drawn by default all hold 5 mm, but a pair drawn by --pairs 2
-(task_2's first) is tracked at 9.6 mm, its arm 0.14 rad from joint 2's limit (docs/robot.md).
+(task_2's first) is tracked at 9.6 mm in the paper scene (0.09 mm with --scene none: the open
+fingers land on the sponge; docs/robot.md, "Wider draws"). --seed draws other pairs (default 34).
 
-Usage: real_skills_test.py MIMIC REAL_DIR [--pairs N] [--require-all]"""
+Usage: real_skills_test.py MIMIC REAL_DIR [--pairs N] [--seed S] [--require-all]"""
 import json
 import math
 import os
@@ -24,6 +25,7 @@ import tempfile
 
 mimic, real = sys.argv[1], pathlib.Path(sys.argv[2])
 pairs = int(sys.argv[sys.argv.index("--pairs") + 1]) if "--pairs" in sys.argv else 10
+seed = int(sys.argv[sys.argv.index("--seed") + 1]) if "--seed" in sys.argv else 34
 require_all = "--require-all" in sys.argv
 RMS_MM = 5 if require_all else 10
 failures = []
@@ -97,7 +99,7 @@ def point(p):
 
 with tempfile.TemporaryDirectory(prefix="mimic-real-limits-") as tmp:
     tmp = pathlib.Path(tmp)
-    rng = random.Random(34)
+    rng = random.Random(seed)
     served = refused = 0
     rows = []
     tasks = ("task_1", "task_2", "together")
@@ -167,6 +169,16 @@ with tempfile.TemporaryDirectory(prefix="mimic-real-limits-") as tmp:
                   and rep.get("task", {}).get("success") and rep["task"].get("held"))
             rows.append((name, "served", f"factor {scale['factor']:.2f} ({scale['binding_limit']}), rms {rep.get('position_rms_mm', math.nan):.2f} mm "
                                          f"{rep.get('orientation_rms_deg', math.nan):.2f} deg, reflex {rep.get('reflex')}, task {rep.get('task')}"))
+            if rep.get("position_rms_mm", math.inf) > 5:
+                # Over the Done-when's 5 mm: the arm must still track the trajectory itself within it
+                # (free of the scene), so that what is left is contact with the scene's objects (the
+                # open fingers on the sponge, docs/robot.md "Wider draws"), never the control or the plan.
+                free = tmp / f"{task}.{i}.free.json"
+                r2 = run("execute", "--trajectory", traj, "--scene", "none", "--report", free)
+                fr = json.loads(free.read_text()) if free.exists() else {}
+                check(r2.returncode == 0 and fr.get("reflex") is None and fr.get("position_rms_mm", math.inf) <= 5,
+                      f"{name}: tracked at {fr.get('position_rms_mm', math.nan):.2f} mm <= 5 without the scene "
+                      f"({rep['position_rms_mm']:.2f} mm in it) ({r2.stderr.strip()[-160:]})")
             check(ok, f"{name}: executed with no reflex, rms {rep.get('position_rms_mm', math.nan):.2f} mm <= {RMS_MM}, "
                       f"{rep.get('orientation_rms_deg', math.nan):.2f} deg <= 2, held at the goal ({r.stdout.strip()[-160:]} {r.stderr.strip()[-160:]})")
     print(f"\n{served} served, {refused} refused of {served + refused} pairs")
