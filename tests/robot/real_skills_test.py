@@ -30,6 +30,12 @@ require_all = "--require-all" in sys.argv
 RMS_MM = 5 if require_all else 10
 failures = []
 LIMITS = None
+# Pairs that were refused once and must be served (always run, beside the random draws): task_2's
+# from the far corner, whose made orientation passes near the shoulder's singularity from every
+# start (over 100x the duration) and whose orientation turned by pi about the approach does not
+# (1.83x and 2.07x; robot/grasp_symmetry.hpp, docs/robot.md "The gripper's symmetry").
+REGRESSION = {"task_2": [([0.5697, -0.3405, 0.3729], [0.5906, 0.2426, 0.2343]),
+                         ([0.5813, -0.2356, 0.2916], [0.5468, 0.3069, 0.2025])]}
 
 
 def check(ok, what):
@@ -126,10 +132,14 @@ with tempfile.TemporaryDirectory(prefix="mimic-real-limits-") as tmp:
             rep = json.loads(report.read_text()) if report.exists() else {}
             check(r.returncode == 3 and "stopped by a reflex: " in r.stderr and rep.get("reflex"),
                   f"the raw replay stops the simulated Panda with a reflex (exit {r.returncode}: {r.stderr.strip()[-200:]})")
+        draws = []
         for i in range(pairs):
             start = [rng.uniform(0.35, 0.6), rng.uniform(-0.35, -0.1), rng.uniform(0.25, 0.4)]
             goal = [rng.uniform(0.35, 0.6), rng.uniform(0.1, 0.35), rng.uniform(0.2, 0.4)]
-            name = f"{task} pair {i} ({point(start)} -> {point(goal)})"
+            draws.append((f"pair {i}", start, goal))
+        draws += [(f"regression {k}", s, g) for k, (s, g) in enumerate(REGRESSION.get(task, []))]
+        for i, (label, start, goal) in enumerate(draws):
+            name = f"{task} {label} ({point(start)} -> {point(goal)})"
             traj = tmp / f"{task}.{i}.json"
             r = run("rollout", skill, "--start", point(start), "--goal", point(goal), "--dt", "0.001", "-o", traj)
             if r.returncode != 0:
@@ -140,8 +150,8 @@ with tempfile.TemporaryDirectory(prefix="mimic-real-limits-") as tmp:
                 # the allowed factor cures (a path through a near-singular pose); any other rate is slowed.
                 check(r.returncode == 1 and ("joint_position" in reason or "reach" in reason or "x allowed" in reason),
                       f"{name}: refused as a robot would need ({reason[:220]})")
-                if require_all:
-                    check(False, f"{name}: served (--require-all)")
+                if require_all or label.startswith("regression"):
+                    check(False, f"{name}: served ({'a regression pair' if label.startswith('regression') else '--require-all'})")
                 continue
             served += 1
             doc = json.loads(traj.read_text())
@@ -184,7 +194,7 @@ with tempfile.TemporaryDirectory(prefix="mimic-real-limits-") as tmp:
     print(f"\n{served} served, {refused} refused of {served + refused} pairs")
     for row in rows:
         print("  " + " | ".join(row))
-    check(served + refused == len(tasks) * pairs, "every pair either served within the limits or refused")
+    check(served + refused == len(tasks) * pairs + sum(map(len, REGRESSION.values())), "every pair either served within the limits or refused")
 
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
