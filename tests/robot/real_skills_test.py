@@ -12,6 +12,7 @@ why) and position RMS <= 5 mm. Without it a pair may be refused (naming why) and
 may reach 10 mm: the 10 pairs drawn by default all hold 5 mm, but a pair drawn by --pairs 2
 (task_2's first) is tracked at 9.6 mm in the paper scene (0.09 mm with --scene none: the open
 fingers land on the sponge; docs/robot.md, "Wider draws"). --seed draws other pairs (default 34).
+REGRESSION's pairs run beside the draws and must be served whatever the options.
 
 Usage: real_skills_test.py MIMIC REAL_DIR [--pairs N] [--seed S] [--require-all]"""
 import json
