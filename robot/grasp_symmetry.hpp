@@ -4,8 +4,10 @@
 // symmetry"). Where the demonstrated orientation leaves a joint's range (a hand turned past
 // joint 7's reach), the turned one may fit: its wrist is pi away. One choice for a whole
 // trajectory, never a flip mid-way, made by construction: the demonstrated orientation while its
-// joint path keeps the planning's margin inside every range; else the one whose path reaches
-// further and then keeps the larger margin. What is served is then the turned orientation, so the
+// joint path keeps the planning's margin inside every range with no more than kSearchPostureAbove
+// of slowing (a path near a singularity needs more; the turned wrist may pass it far away); else
+// the one whose path reaches further, then keeps the margin, then needs the least slowing, then
+// keeps the larger margin. What is served is then the turned orientation, so the
 // served trajectory is what the robot does.
 #include <optional>
 
@@ -25,7 +27,8 @@ struct SymmetricStart {
   bool turned = false;   // the chosen one is the trajectory turned about the approach
 };
 // path_start (robot/path_ik.hpp) for `trajectory` as it is and, when that path leaves the ranges
-// by `margin`, for it turned; the choice above. nullopt: neither's first pose is in reach.
+// by `margin` or needs more than kSearchPostureAbove of slowing, for it turned; the choice above.
+// nullopt: neither's first pose is in reach.
 std::optional<SymmetricStart> symmetric_path_start(const Robot& robot, const Trajectory& trajectory, std::size_t stride,
                                                    double margin);
 
