@@ -10,9 +10,11 @@ simulator stop with a reflex, as a Panda would.
 --require-all: issue 34's Done-when: every pair served (a refusal fails, though it must still name
 why) and position RMS <= 5 mm. Without it a pair may be refused (naming why) and the position RMS
 may reach 10 mm: the 10 pairs drawn by default all hold 5 mm, but a pair drawn by --pairs 2
-(task_2's first) is tracked at 9.6 mm, its arm 0.14 rad from joint 2's limit (docs/robot.md).
+(task_2's first) is tracked at 9.6 mm in the paper scene (0.09 mm with --scene none: the open
+fingers land on the sponge; docs/robot.md, "Wider draws"). --seed draws other pairs (default 34).
+REGRESSION's pairs run beside the draws and must be served whatever the options.
 
-Usage: real_skills_test.py MIMIC REAL_DIR [--pairs N] [--require-all]"""
+Usage: real_skills_test.py MIMIC REAL_DIR [--pairs N] [--seed S] [--require-all]"""
 import json
 import math
 import os
@@ -24,10 +26,17 @@ import tempfile
 
 mimic, real = sys.argv[1], pathlib.Path(sys.argv[2])
 pairs = int(sys.argv[sys.argv.index("--pairs") + 1]) if "--pairs" in sys.argv else 10
+seed = int(sys.argv[sys.argv.index("--seed") + 1]) if "--seed" in sys.argv else 34
 require_all = "--require-all" in sys.argv
 RMS_MM = 5 if require_all else 10
 failures = []
 LIMITS = None
+# Pairs that were refused once and must be served (always run, beside the random draws): task_2's
+# from the far corner, whose made orientation passes near the shoulder's singularity from every
+# start (over 100x the duration) and whose orientation turned by pi about the approach does not
+# (1.83x and 2.07x; robot/grasp_symmetry.hpp, docs/robot.md "The gripper's symmetry").
+REGRESSION = {"task_2": [([0.5697, -0.3405, 0.3729], [0.5906, 0.2426, 0.2343]),
+                         ([0.5813, -0.2356, 0.2916], [0.5468, 0.3069, 0.2025])]}
 
 
 def check(ok, what):
@@ -97,7 +106,7 @@ def point(p):
 
 with tempfile.TemporaryDirectory(prefix="mimic-real-limits-") as tmp:
     tmp = pathlib.Path(tmp)
-    rng = random.Random(34)
+    rng = random.Random(seed)
     served = refused = 0
     rows = []
     tasks = ("task_1", "task_2", "together")
@@ -124,10 +133,14 @@ with tempfile.TemporaryDirectory(prefix="mimic-real-limits-") as tmp:
             rep = json.loads(report.read_text()) if report.exists() else {}
             check(r.returncode == 3 and "stopped by a reflex: " in r.stderr and rep.get("reflex"),
                   f"the raw replay stops the simulated Panda with a reflex (exit {r.returncode}: {r.stderr.strip()[-200:]})")
+        draws = []
         for i in range(pairs):
             start = [rng.uniform(0.35, 0.6), rng.uniform(-0.35, -0.1), rng.uniform(0.25, 0.4)]
             goal = [rng.uniform(0.35, 0.6), rng.uniform(0.1, 0.35), rng.uniform(0.2, 0.4)]
-            name = f"{task} pair {i} ({point(start)} -> {point(goal)})"
+            draws.append((f"pair {i}", start, goal))
+        draws += [(f"regression {k}", s, g) for k, (s, g) in enumerate(REGRESSION.get(task, []))]
+        for i, (label, start, goal) in enumerate(draws):
+            name = f"{task} {label} ({point(start)} -> {point(goal)})"
             traj = tmp / f"{task}.{i}.json"
             r = run("rollout", skill, "--start", point(start), "--goal", point(goal), "--dt", "0.001", "-o", traj)
             if r.returncode != 0:
@@ -138,8 +151,8 @@ with tempfile.TemporaryDirectory(prefix="mimic-real-limits-") as tmp:
                 # the allowed factor cures (a path through a near-singular pose); any other rate is slowed.
                 check(r.returncode == 1 and ("joint_position" in reason or "reach" in reason or "x allowed" in reason),
                       f"{name}: refused as a robot would need ({reason[:220]})")
-                if require_all:
-                    check(False, f"{name}: served (--require-all)")
+                if require_all or label.startswith("regression"):
+                    check(False, f"{name}: served ({'a regression pair' if label.startswith('regression') else '--require-all'})")
                 continue
             served += 1
             doc = json.loads(traj.read_text())
@@ -167,12 +180,22 @@ with tempfile.TemporaryDirectory(prefix="mimic-real-limits-") as tmp:
                   and rep.get("task", {}).get("success") and rep["task"].get("held"))
             rows.append((name, "served", f"factor {scale['factor']:.2f} ({scale['binding_limit']}), rms {rep.get('position_rms_mm', math.nan):.2f} mm "
                                          f"{rep.get('orientation_rms_deg', math.nan):.2f} deg, reflex {rep.get('reflex')}, task {rep.get('task')}"))
+            if rep.get("position_rms_mm", math.inf) > 5:
+                # Over the Done-when's 5 mm: the arm must still track the trajectory itself within it
+                # (free of the scene), so that what is left is contact with the scene's objects (the
+                # open fingers on the sponge, docs/robot.md "Wider draws"), never the control or the plan.
+                free = tmp / f"{task}.{i}.free.json"
+                r2 = run("execute", "--trajectory", traj, "--scene", "none", "--report", free)
+                fr = json.loads(free.read_text()) if free.exists() else {}
+                check(r2.returncode == 0 and fr.get("reflex") is None and fr.get("position_rms_mm", math.inf) <= 5,
+                      f"{name}: tracked at {fr.get('position_rms_mm', math.nan):.2f} mm <= 5 without the scene "
+                      f"({rep['position_rms_mm']:.2f} mm in it) ({r2.stderr.strip()[-160:]})")
             check(ok, f"{name}: executed with no reflex, rms {rep.get('position_rms_mm', math.nan):.2f} mm <= {RMS_MM}, "
                       f"{rep.get('orientation_rms_deg', math.nan):.2f} deg <= 2, held at the goal ({r.stdout.strip()[-160:]} {r.stderr.strip()[-160:]})")
     print(f"\n{served} served, {refused} refused of {served + refused} pairs")
     for row in rows:
         print("  " + " | ".join(row))
-    check(served + refused == len(tasks) * pairs, "every pair either served within the limits or refused")
+    check(served + refused == len(tasks) * pairs + sum(map(len, REGRESSION.values())), "every pair either served within the limits or refused")
 
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
