@@ -194,18 +194,18 @@ set_tests_properties(api.recordings PROPERTIES TIMEOUT 600)
 add_test(NAME api.generated_client
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_generated_client.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(api.generated_client PROPERTIES TIMEOUT 300)
-# The same two API suites with mimicd on PostgreSQL (a database per server, tests/api/mimicd_harness.py).
 # A version learned from several demos: lineage, spread, via-points, outliers (both backends).
 add_test(NAME api.versions_from_demos
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_versions_from_demos.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 add_test(NAME api.versions_from_demos_postgresql
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_versions_from_demos.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(api.versions_from_demos PROPERTIES TIMEOUT 300)
+set_tests_properties(api.versions_from_demos_postgresql PROPERTIES TIMEOUT 300 ${MIMIC_POSTGRES_TEST_PROPERTIES})
 # A version's demos aligned on one clock (what the web explorer draws behind the band).
 add_test(NAME api.aligned_demos
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_aligned_demos.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 set_tests_properties(api.aligned_demos PROPERTIES TIMEOUT 300)
-set_tests_properties(api.versions_from_demos_postgresql PROPERTIES TIMEOUT 300 ${MIMIC_POSTGRES_TEST_PROPERTIES})
+# The same two API suites with mimicd on PostgreSQL (a database per server, tests/api/mimicd_harness.py).
 add_test(NAME api.mimicd_http_postgresql
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/test_api.py $<TARGET_FILE:mimicd> ${MIMIC_ROOT}/examples/pick-and-place.csv)
 add_test(NAME api.recordings_postgresql
@@ -299,6 +299,9 @@ set_tests_properties(grpc.contract PROPERTIES TIMEOUT 600)
 # app.js, imports the pages; they import page.js for the state they share, never the router).
 add_test(NAME web.imports_without_a_circle
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/web/check_imports.py ${MIMIC_ROOT}/server/web)
+
+# The explorer's plots find their range by a loop, not by spreading every value as arguments.
+add_test(NAME web.bounds_of_long_series COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/web/bounds_test.mjs)
 
 # The web face in Debian's headless Chromium (tests/web/browser_test.mjs, playwright-core from
 # MIMIC_TEST_TOOLS_DIR): upload, jobs, versions, the explorer against the API, an alias, a 401,

@@ -97,6 +97,14 @@ void fill(v1::Setpoint& sp, const TrajectorySample& s) {
   sp.set_gripper(s.gripper);
 }
 
+// A via-point's position is a message field: absent, it would read as the base's origin, which the
+// query's text form cannot even say. Refused as the query's via parser refuses a bad point.
+void check_via_positions(const v1::TrajectoryRequest& t) {
+  for (int k = 0; k < t.via_size(); ++k)
+    if (!t.via(k).has_position())
+      throw InputError("via", "point " + std::to_string(k + 1) + ": the position is missing");
+}
+
 // The trajectory a request asks for, as the HTTP route computes it (spread and via-points too); or
 // the status refusing it.
 struct Served {
@@ -116,6 +124,7 @@ Served serve(App& app, const grpc::ServerContext& ctx, const v1::TrajectoryReque
     out.refused = grpc_status(*denied);
   } else {
     try {
+      check_via_positions(t);
       out.prepared = prepare_trajectory(app, r);
       const DistributionRequest asked = distribution_request(QueryReader(r));
       const auto via = r.query.find("via");

@@ -1,6 +1,7 @@
 // Line plots as SVG, drawn from the numbers the API returned. Each series' <path> carries those
 // numbers (data-x, data-y) and the <svg> its axis ranges and plot box (data-x-range, data-y-range,
 // data-box), so what is drawn can be checked against the API (tests/web/).
+import { bounds } from './bounds.js';
 import { h, svg } from './dom.js';
 
 export const COLORS = { demo: '#888888', generated: '#1f5fbf', raw: '#c0c0c0', filtered: '#d0342c', accent: '#ffb000' };
@@ -27,8 +28,8 @@ export function linePlot({ title, xLabel = 't [s]', yLabel = '', series, hlines 
   const box = { left: 56, right: width - 12, top: 24, bottom: height - 34 };
   const xs = series.flatMap(s => s.x).concat(bands.flatMap(b => b.x)).filter(Number.isFinite);
   const ys = series.flatMap(s => s.y).concat(hlines.map(l => l.y), bands.flatMap(b => b.lo.concat(b.hi))).filter(Number.isFinite);
-  let [x0, x1] = xs.length ? [Math.min(...xs), Math.max(...xs)] : [0, 1];
-  let [y0, y1] = ys.length ? [Math.min(...ys), Math.max(...ys)] : [0, 1];
+  let [x0, x1] = xs.length ? bounds(xs) : [0, 1];
+  let [y0, y1] = ys.length ? bounds(ys) : [0, 1];
   if (x1 === x0) x1 = x0 + 1;
   if (y1 - y0 < 1e-9) { y0 -= 0.5; y1 += 0.5; }
   const pad = (y1 - y0) * 0.06;

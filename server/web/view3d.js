@@ -1,6 +1,7 @@
 // A 3D view of paths (the wrist, a trajectory) on a canvas: an orthographic projection turned by
 // dragging (or the arrow keys), with the base frame's axes. Enough to see a path's shape and where
 // it starts and ends, without a 3D library.
+import { bounds } from './bounds.js';
 import { h } from './dom.js';
 
 // paths: [{ name, points: [[x, y, z], ...], color, legend (false: not named on the canvas) }]; shapes: wire frames drawn with them
@@ -11,8 +12,8 @@ export function pathView(paths, { id, height = 320, shapes = [] } = {}) {
     dataset: { paths: JSON.stringify(paths.map(p => p.name)), shapes: JSON.stringify(shapes.map(s => s.name)) } });
   let yaw = -0.7, pitch = 0.5;
   const all = paths.flatMap(p => p.points).concat(shapes.flatMap(s => s.lines.flat()));
-  const lo = [0, 1, 2].map(k => Math.min(...all.map(p => p[k])));
-  const hi = [0, 1, 2].map(k => Math.max(...all.map(p => p[k])));
+  const axis = [0, 1, 2].map(k => bounds(all.map(p => p[k])));
+  const lo = axis.map(b => b[0]), hi = axis.map(b => b[1]);
   const centre = lo.map((l, k) => (l + hi[k]) / 2);
   const extent = Math.max(...hi.map((v, k) => v - lo[k]), 1e-3);
   // The view's rotation (about z, then tilted toward the viewer), unscaled.
@@ -26,7 +27,8 @@ export function pathView(paths, { id, height = 320, shapes = [] } = {}) {
   // Fits what is drawn (the paths and the axes) to the canvas, whichever way it is turned.
   const fit = (w, hgt, extra) => {
     const pts = all.concat(extra).map(turn);
-    const lo2 = [0, 1].map(k => Math.min(...pts.map(p => p[k]))), hi2 = [0, 1].map(k => Math.max(...pts.map(p => p[k])));
+    const flat = [0, 1].map(k => bounds(pts.map(p => p[k])));
+    const lo2 = flat.map(b => b[0]), hi2 = flat.map(b => b[1]);
     const s = 0.85 * Math.min(w / Math.max(hi2[0] - lo2[0], 1e-6), hgt / Math.max(hi2[1] - lo2[1], 1e-6));
     const mid = [0, 1].map(k => (lo2[k] + hi2[k]) / 2);
     project = p => { const [a, b] = turn(p); return [w / 2 + (a - mid[0]) * s, hgt / 2 - (b - mid[1]) * s]; };

@@ -17,7 +17,7 @@ extern const char* const kTokens;        // API tokens with scopes, their secret
 extern const char* const kArchived;      // archived versions
 extern const char* const kWorkerKills;   // how often a job's worker was killed before it finished
 extern const char* const kVersionDistributions;  // a version learned from several demos: its distribution
-extern const char* const kJobDemoSets;   // a learn job from several demos: which
+extern const char* const kJobDemoSets;   // a learn job from several demos: the demos it learns from
 }  // namespace schema
 
 // Brings the database to the dialect's latest version; returns it. Throws the connection's own

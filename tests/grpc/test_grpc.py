@@ -331,6 +331,10 @@ class Grpc(unittest.TestCase):
         self.assertEqual((http_one.status, http_one.json()["field"]), (422, "via"))
         self.refused(I, "via", api.GetTrajectory, pb.TrajectoryRequest(lib="many", skill="pick", version=2, start=vec(START), goal=vec(GOAL),
                                                                        via=[pb.ViaPoint(t=999, position=vec(GOAL))]))
+        # A point without its position is not the base's origin: refused naming via.
+        missing = self.refused(I, "via", api.GetTrajectory, pb.TrajectoryRequest(lib="many", skill="pick", version=2, start=vec(START), goal=vec(GOAL),
+                                                                                 via=[pb.ViaPoint(t=rest["t"][k])]))
+        self.assertIn("position is missing", missing.message)
 
     def test_auth_takes_the_token_from_the_metadata_with_the_http_scopes(self):
         api = self.api

@@ -230,7 +230,7 @@ void add_versions(CLI::App& app) {
     if (!o->params.empty()) body["params"] = learn_params(o->params);
     const Json r = call(c, "POST", parse_skill_ref(o->ref, false).path() + "/versions", body);
     Json out = r;
-    if (o->demos.size() > 1) {  // its job waited for (it takes milliseconds), as upload --learn does
+    if (o->demos.size() > 1) {  // its job waited for (about half a second, the job's round trip), as upload --learn does
       out["version"] = learned_version(c, parse_skill_ref(o->ref, false).path(), r, o->timeout);
       if (!json_output()) print_learned_from_demos(o->ref, out["version"]);
     } else if (!r["version"].is_null()) {
