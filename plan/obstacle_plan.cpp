@@ -8,6 +8,7 @@
 #include "core/csv/trajectory_writer.hpp"
 
 #include "core/error.hpp"
+#include "plan/held_grip.hpp"
 
 namespace mimic::plan {
 
@@ -40,7 +41,10 @@ const std::vector<double>& coupling_schedule() {
 }
 
 GripperShape gripper_shape_of(const ObstacleOptions& options, const robot::Robot* robot) {
-  return robot::gripper_shape(robot ? robot->description : robot::panda_description(), options.held_size);
+  const robot::RobotDescription& description = robot ? robot->description : robot::panda_description();
+  GripperShape shape = robot::gripper_shape(description, std::nullopt);
+  if (options.held_size) shape.held = held_box_in_grip(description, *options.held_size);
+  return shape;
 }
 
 std::optional<ObstacleRefusal> obstacle_refusal(const AvoidanceOutcome& a, const ObstacleOptions& options) {

@@ -45,12 +45,14 @@ class Obstacles(ServerTestCase):
         return self.call("GET", f"{BASE}/trajectory?start={q(START)}&goal={q(GOAL)}{extra}", status=status)
 
     def cup_under_the_carry(self):
-        """A cup (8 cm across) under the middle of the plain path, its top 3 cm below the TCP there:
-        the held sponge (4 cm high, centred on the TCP) would touch it."""
+        """A cup (8 cm across) under the middle of the plain path, its top 6 cm below the TCP there:
+        within its 2 cm margin of the held sponge, which the plan holds wherever a grasp can (its
+        bottom down to 4.95 cm below the TCP: 4 cm high, hanging from the pads' bottom edge,
+        docs/obstacles.md#the-gripper)."""
         plain = self.trajectory().json()
         mid = len(plain["t"]) // 2
         x, y, z = plain["position"][mid]
-        top = z - 0.03
+        top = z - 0.06
         return {"name": "cup", "shape": "cylinder", "position": [x, y, top / 2], "radius": 0.04, "height": top, "margin": 0.02}
 
     def test_without_obstacles_the_same_bytes(self):

@@ -3,9 +3,10 @@
 // paths place the sponge in the paper scene (the grasp closes on it where a demonstrated hand
 // closes as it lifts), and without the cup in the request the plain path hits the raised cup
 // (counted; one run shows the contact); with it, every plan served (one that keeps the margin)
-// runs with no reflex, places the sponge, and the arm keeps the margin. The full measure with the cup in the request (cleared by
-// the margin on the simulated Panda, the sponge placed, every case) does not hold in every case
-// yet (the held sponge, and refused plans): that part is disabled, with its figures in the docs.
+// runs with no reflex, places the sponge, and the arm and the held sponge keep the margin. The
+// full measure with the cup in the request (every case cleared by the margin on the simulated
+// Panda, the sponge placed) does not hold in every case yet (refused plans): that part is
+// disabled, with its figures in the docs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -65,12 +66,35 @@ sim::Scene scene_with_cup(const Trajectory& t, const Obstacle& cup) {
   return s;
 }
 
-// `places` cups across the carry of `plain`: under its middle 60 % of length, up to 3 cm off the
-// path. The paper's cup on the table stays 7 cm or more below the carry of the three pairs
-// everywhere (no path comes near it), so each cup stands raised, on a pedestal of its own width:
-// its top 0 to 5 cm below the TCP where the path passes over it. The first n of a seed's places
-// are the same whatever `places` is.
-std::vector<Obstacle> cups_along(const Trajectory& plain, int places, unsigned seed) {
+// Whether the gripper keeps the cup's margin, as the planner measures it (plan::gripper_shape_of,
+// avoidance::clearances), at the poses the task fixes: the start and the goal (open there), and
+// where `plain` closes on the sponge and where it lets it go (holding it: the held box, every
+// place the grasp can hold it). A cup within its margin there is on the task's places, not
+// across the path: no path that picks the sponge up and puts it down there keeps it.
+bool clear_at_the_tasks_poses(const Trajectory& plain, const Vec3& goal, const Obstacle& cup) {
+  const GripperShape shape = plan::gripper_shape_of(plan::ObstacleOptions{});
+  std::size_t close = 0, open = 0;
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    if (!close && plain.samples[i].gripper > 0.5) close = i;
+    if (close && !open && plain.samples[i].gripper < 0.5) open = i;
+  }
+  TrajectorySample at_goal = plain.samples.back();
+  at_goal.position = goal;  // where the planner's goal rule poses it
+  for (const TrajectorySample& pose : {plain.samples.front(), plain.samples[close], plain.samples[open - 1], at_goal}) {
+    Trajectory one;
+    one.samples = {pose};
+    if (avoidance::clearances(one, {cup}, shape)[0].distance < cup.margin) return false;
+  }
+  return true;
+}
+
+// `places` cups across the carry of `plain` (docs/obstacles.md#the-paper-scene): drawn under its
+// middle 60 % of length, up to 3 cm off the path, and kept where the gripper keeps the cup's
+// margin at the task's poses (clear_at_the_tasks_poses). The paper's cup on the table stays 7 cm or
+// more below the carry of the three pairs everywhere (no path comes near it), so each cup stands
+// raised, on a pedestal of its own width: its top 0 to 5 cm below the TCP where the path passes
+// over it. The first n of a seed's places are the same whatever `places` is.
+std::vector<Obstacle> cups_along(const Trajectory& plain, const Vec3& goal, int places, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
   std::size_t close = 0, open = 0;
@@ -83,7 +107,7 @@ std::vector<Obstacle> cups_along(const Trajectory& plain, int places, unsigned s
   for (std::size_t i = close + 1; i <= open; ++i)
     along.push_back(along.back() + (plain.samples[i].position - plain.samples[i - 1].position).norm());
   std::vector<Obstacle> cups;
-  for (int k = 0; k < places; ++k) {
+  for (int draws = 0; static_cast<int>(cups.size()) < places && draws < 20 * places; ++draws) {
     const double wanted = (0.2 + 0.6 * u(rng)) * along.back();
     std::size_t at = close;
     while (at - close + 1 < along.size() && along[at - close] < wanted) ++at;
@@ -95,8 +119,9 @@ std::vector<Obstacle> cups_along(const Trajectory& plain, int places, unsigned s
     o.centre = Vec3(p.x() + 0.06 * (u(rng) - 0.5), p.y() + 0.06 * (u(rng) - 0.5), 0.5 * top);
     o.radius = 0.04;
     o.half_height = 0.5 * top;
-    cups.push_back(o);
+    if (clear_at_the_tasks_poses(plain, goal, o)) cups.push_back(o);
   }
+  EXPECT_EQ(static_cast<int>(cups.size()), places);
   return cups;
 }
 
@@ -120,7 +145,7 @@ TEST(ObstacleScene, ThePlainPathHitsTheCupMovedOntoIt) {
   const GripperShape shape = plan::gripper_shape_of(plan::ObstacleOptions{});
   for (std::size_t k = 0; k < paper_pairs().size(); ++k) {
     const Trajectory plain = plain_path(paper_pairs()[k]);
-    for (const Obstacle& cup : cups_along(plain, 20, 2009 + static_cast<unsigned>(k))) {
+    for (const Obstacle& cup : cups_along(plain, paper_pairs()[k].second, 20, 2009 + static_cast<unsigned>(k))) {
       ++places;
       const bool hit = avoidance::clearances(plain, {cup}, shape)[0].distance < 0;
       hits += hit;
@@ -138,9 +163,8 @@ TEST(ObstacleScene, ThePlainPathHitsTheCupMovedOntoIt) {
 }
 
 // The measure with the cup in the request: `places` cups per pair, each planned (the cup in the
-// request) and run in the simulator. `strict`: every case must also keep the margin in the plan
-// and for the held sponge in the simulator (the Done-when, which does not hold in every
-// case yet: docs/obstacles.md#the-paper-scene).
+// request) and run in the simulator. `strict`: every plan must also keep the margin (the issue's
+// Done-when, which does not hold in every case yet: docs/obstacles.md#the-paper-scene).
 struct Tally {
   int places = 0, runs = 0, reflexes = 0, placed = 0, arm_clear = 0, sponge_clear = 0, scaled = 0;
   double min_arm = 1e9, min_sponge = 1e9, max_factor = 1;
@@ -152,14 +176,9 @@ Tally cup_in_the_request(int places, bool strict) {
   for (std::size_t k = 0; k < paper_pairs().size(); ++k) {
     const RolloutRequest r = request_for(paper_pairs()[k]);
     const Trajectory plain = plain_path(paper_pairs()[k]);
-    for (const Obstacle& o : cups_along(plain, places, 2009 + static_cast<unsigned>(k))) {
+    for (const Obstacle& o : cups_along(plain, paper_pairs()[k].second, places, 2009 + static_cast<unsigned>(k))) {
       plan::PlanOptions options;
       options.obstacles.obstacles = {o};
-      const GripperShape shape = plan::gripper_shape_of(options.obstacles);
-      // A cup the gripper already touches at the start is a scene with no path: not this measure.
-      Trajectory first;
-      first.samples = {plain.samples.front()};
-      if (avoidance::clearances(first, {o}, shape)[0].distance < o.margin + 0.02) continue;
       const plan::PlannedTrajectory planned = plan::plan_trajectory(paper_skill(), r, panda, options);
       EXPECT_TRUE(planned.avoidance && planned.limited.feasibility.within_limits());
       if (!planned.avoidance) continue;
@@ -186,13 +205,12 @@ Tally cup_in_the_request(int places, bool strict) {
       n.min_sponge = std::min(n.min_sponge, run.min_payload_obstacle_distance);
       n.max_factor = std::max(n.max_factor, planned.limited.scale.factor);
       // Every path served: one the simulated Panda follows with no reflex, the sponge ends in the
-      // box, and the arm keeps the margin the plan says it keeps.
+      // box, and the arm and the held sponge keep the margin the plan says they keep (the plan
+      // holds the sponge wherever a grasp can: plan/held_grip.hpp).
       EXPECT_FALSE(run.reflex) << where << ": " << (run.reflex ? run.reflex->name + ": " + run.reflex->detail : "");
       EXPECT_TRUE(run.success) << where;
       EXPECT_GE(run.min_obstacle_distance, o.margin) << where;
-      if (strict) {
-        EXPECT_GE(run.min_payload_obstacle_distance, o.margin) << where;
-      }
+      EXPECT_GE(run.min_payload_obstacle_distance, o.margin) << where;
     }
   }
   std::printf("%d places with the cup in the request: plans clear (served and run) %d, time-scaled %d (at most %.2fx), reflexes %d, "
@@ -204,9 +222,9 @@ Tally cup_in_the_request(int places, bool strict) {
 }
 
 // With the cup in the request, at the first 10 of the measure's 20 places per pair (3 under the
-// sanitizer, ~5x slower; the whole measure is the disabled test below, ~30 s): every plan that
+// sanitizer, ~5x slower; the whole measure is the disabled test below, ~25 s): every plan that
 // keeps the margin (what a strict server serves) runs with no reflex, its sponge ends in the box,
-// and the arm keeps the margin.
+// and the arm and the held sponge keep the margin.
 TEST(ObstacleScene, TheCupInTheRequestIsPassedAndTheSpongePlaced) {
 #ifdef MIMIC_SANITIZED
   const int places = 3;
@@ -220,11 +238,11 @@ TEST(ObstacleScene, TheCupInTheRequestIsPassedAndTheSpongePlaced) {
 
 // The full Done-when, disabled: it does not hold in every case yet. Measured (the
 // test_sim_obstacles binary with --gtest_also_run_disabled_tests; docs/obstacles.md has the
-// figures): of 50 places (60, 10 with the cup at the start pose skipped) 39 plans keep the margin
-// and all 39 run with no reflex, the sponge placed and the arm clear; 11 are refused (10 with the
-// cup within its margin of the gripper at the goal itself); the held sponge keeps the margin in
-// 34 of the 39 (the scene's sponge hangs lower in the pads than the plan's held box, centred on
-// the TCP).
+// figures): of the 60 places 36 plans keep the margin and all 36 run with no reflex, the sponge
+// placed, the arm and the held sponge clear by the margin; 24 are refused: the coupling lifts the
+// held sponge (which the plan holds wherever a grasp can, down to 49.5 mm below the TCP) too
+// little over a cup whose top is up to level with the TCP: 16 at the schedule's strongest, 8
+// where the stronger paths are ones the arm cannot follow.
 TEST(ObstacleScene, DISABLED_TheCupMovedAlongThePathIsClearedAndTheSpongePlaced) {
   const Tally n = cup_in_the_request(20, true);
   EXPECT_EQ(n.runs, n.places);
