@@ -116,10 +116,9 @@ namespace {
 
 // m: beyond each margin, what the strength is chosen to keep where it can (docs/obstacles.md#allowance):
 // what the plan's model of the gripper does not know, the arm's tracking error (a few mm on a
-// carry, docs/simulator.md) and where in the pads the held object hangs (their faces are
-// 18.5 mm tall; the paper scene's sponge hangs up to 17 mm below the TCP where a hand closes as
-// it lifts, sim/scene.cpp). A path that keeps the margins only is still clear: the margin is the
-// request's.
+// carry, docs/simulator.md); chosen when the held box was centred on the TCP, to cover the
+// object hanging lower in the pads too, which the held box now does (plan/held_grip.hpp). A path
+// that keeps the margins only is still clear: the margin is the request's.
 constexpr double kExecutionAllowance = 0.015;
 
 // Some obstacle is within its margin of the gripper at the goal, posed as the plain rollout

@@ -36,7 +36,9 @@ class ObstaclesCli(unittest.TestCase):
         assert plain.returncode == 0, plain.stderr
         t = json.loads(plain.stdout)
         x, y, z = t["position"][len(t["t"]) // 2]
-        cls.cup = [{"name": "cup", "shape": "cylinder", "position": [x, y, (z - 0.03) / 2], "radius": 0.04, "height": z - 0.03}]
+        # Its top 6 cm below the TCP mid-carry: within its 2 cm margin of the held sponge, which the
+        # plan holds wherever a grasp can (down to 4.95 cm below the TCP, docs/obstacles.md#held-object).
+        cls.cup = [{"name": "cup", "shape": "cylinder", "position": [x, y, (z - 0.06) / 2], "radius": 0.04, "height": z - 0.06}]
         cls.cup_file = os.path.join(cls.home, "cup.json")
         json.dump(cls.cup, open(cls.cup_file, "w"))
 

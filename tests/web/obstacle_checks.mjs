@@ -17,8 +17,10 @@ export async function obstacles(t, exampleDemo) {
   const api = `/v1/libraries/perf/skills/paper/trajectory?version=1&${q}&dt=0.01&format=json`;
   const plain = await call('GET', api);
   const mid = plain.position[Math.floor(plain.t.length / 2)];
-  // A cup under the middle of the carry, its top 3 cm below the TCP: the held sponge would touch it.
-  const cup = { name: 'cup', shape: 'cylinder', position: [mid[0], mid[1], (mid[2] - 0.03) / 2], radius: 0.04, height: mid[2] - 0.03, margin: 0.02 };
+  // A cup under the middle of the carry, its top 6 cm below the TCP: within its margin of the held
+  // sponge, which the plan holds wherever a grasp can (down to 4.95 cm below the TCP,
+  // docs/obstacles.md#held-object).
+  const cup = { name: 'cup', shape: 'cylinder', position: [mid[0], mid[1], (mid[2] - 0.06) / 2], radius: 0.04, height: mid[2] - 0.06, margin: 0.02 };
 
   await goto(page, base, `${explore}?${q}`);
   await page.click('#add-cylinder');
