@@ -242,7 +242,7 @@ TEST(ObstacleScene, TheCupInTheRequestIsPassedAndTheSpongePlaced) {
 // placed, the arm and the held sponge clear by the margin; 24 are refused: the coupling lifts the
 // held sponge (which the plan holds wherever a grasp can, down to 49.5 mm below the TCP) too
 // little over a cup whose top is up to level with the TCP: 16 at the schedule's strongest, 8
-// where the stronger paths are ones the arm cannot follow.
+// at a weaker one (the stronger paths come no nearer, or the arm cannot follow them).
 TEST(ObstacleScene, DISABLED_TheCupMovedAlongThePathIsClearedAndTheSpongePlaced) {
   const Tally n = cup_in_the_request(20, true);
   EXPECT_EQ(n.runs, n.places);
