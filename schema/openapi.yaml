@@ -963,12 +963,14 @@ paths:
       tags: [versions]
       summary: The demos a version learned from several was learned from, aligned in time on one clock
       description: |
-        Each demo of the version's lineage, prepared with the version's params as learning
-        prepares it, warped onto the common clock by the alignment learning uses (dynamic time
-        warping on position, orientation and grasp; docs/promp.md#time-alignment): every input,
-        an outlier left out by exclude_outliers too, in its own frame (not sent to a request's
-        start and goal). What the web face's explorer draws behind the served band. A version
-        learned from one demo is a 422 no_distribution naming version.
+        Each demo of the version's lineage as learning aligned it, kept with the version's
+        distribution when it was learned (prepared as learning prepared it, warped onto the learned
+        clock by dynamic time warping on position, orientation and grasp; docs/promp.md#time-alignment):
+        every input, an outlier left out by exclude_outliers too (warped onto the learned reference),
+        in its own frame (not sent to a request's start and goal). What the web face's explorer
+        draws behind the served band. Exported and imported with the distribution. A version
+        learned from one demo, or imported from an export made before aligned demos were kept, is a
+        422 no_distribution naming version.
       responses:
         "200":
           description: The aligned demos.
@@ -983,8 +985,8 @@ paths:
                 required: [version, reference, t, demos]
                 properties:
                   version: {type: integer}
-                  reference: {type: integer, description: "Index (in the lineage's demos) of the alignment's reference: the demo of median duration."}
-                  t: {type: array, items: {type: number}, description: "The common clock, seconds from 0: the demos' mean pace."}
+                  reference: {type: integer, description: "Index (in the lineage's demos) of the alignment's reference: the learned demo of median duration."}
+                  t: {type: array, items: {type: number}, description: "The learned clock, seconds from 0: the learned demos' mean pace."}
                   demos:
                     type: array
                     items:
@@ -993,7 +995,7 @@ paths:
                       required: [index, demo_id, used, outlier, position, grip, alignment_cost]
                       properties:
                         index: {type: integer}
-                        demo_id: {type: integer}
+                        demo_id: {type: [integer, "null"], description: "The local demo; null for a version imported or migrated from another store (its lineage's ids name that store's demos)."}
                         used: {type: boolean, description: "Learned from (false: left out by exclude_outliers)."}
                         outlier: {type: boolean}
                         position: {type: array, items: {type: array, items: {type: number}, minItems: 3, maxItems: 3}, description: "Metres, base frame, one per sample of t."}

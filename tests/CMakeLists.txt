@@ -30,7 +30,7 @@ mimic_test(test_dmp LINKS mimic_dmp SOURCES unit/dmp/dmp_test.cpp unit/dmp/euler
 mimic_test(test_avoidance LINKS mimic_avoidance SOURCES unit/avoidance/avoidance_test.cpp)
 mimic_test(test_rollout_allocation LINKS mimic_dmp SOURCES unit/dmp/rollout_allocation_test.cpp)
 mimic_test(test_promp LINKS mimic_promp mimic_synth SOURCES unit/promp/promp_test.cpp unit/promp/alignment_test.cpp
-  unit/promp/conditioned_spread_test.cpp)
+  unit/promp/conditioned_spread_test.cpp unit/promp/stored_distribution_test.cpp)
 mimic_test(test_features LINKS mimic_features SOURCES unit/features/depth_lookup_test.cpp unit/features/hand_features_test.cpp unit/features/mean_filter_test.cpp
   unit/features/gap_filling_test.cpp unit/features/demonstration_test.cpp unit/features/grasp_schedule_test.cpp
   unit/features/hand_fit_test.cpp unit/features/track_plot_test.cpp unit/features/palm_fit_test.cpp

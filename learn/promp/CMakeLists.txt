@@ -10,7 +10,8 @@ add_library(mimic_promp
   promp.cpp
   served_spread.cpp
   via_points.cpp
-  promp_json.cpp)
+  promp_json.cpp
+  aligned_set_json.cpp)
 mimic_export_headers(mimic_promp learn/promp)
 target_link_libraries(mimic_promp PUBLIC mimic_dmp)
 mimic_warnings(mimic_promp)

@@ -158,6 +158,15 @@ Learned learn_set(const std::vector<Demonstration>& demos, const LearnParams& pa
     q.loo_max = std::max(q.loo_max, rmse);
   }
   q.loo_rmse = loo_sum / static_cast<double>(n);
+  p.aligned.t = al.t;
+  p.aligned.reference = al.reference;
+  p.aligned.cost = al.cost;
+  for (const Demonstration& d : al.demos) {
+    p.aligned.position.push_back(d.position);
+    p.aligned.grip.push_back(d.grip);
+  }
+  p.aligned.used.assign(n, true);
+  for (const DemoQuality& dq : q.per_demo) p.aligned.outlier.push_back(dq.outlier);
   return out;
 }
 
@@ -212,6 +221,33 @@ Promp learn_promp(std::span<const Demonstration> demos, const LearnParams& param
   p.quality.demos = all.size();
   p.quality.used = used.size();
   p.quality.reference = used[again.aligned.reference];
+  // Every input on the learned clock: the kept as the second pass aligned them, the left out warped
+  // onto its reference (learn/promp/time_alignment.hpp).
+  AlignedSet set;
+  set.t = p.aligned.t;
+  set.reference = p.quality.reference;
+  set.position.resize(all.size());
+  set.grip.resize(all.size());
+  set.cost.assign(all.size(), 0);
+  for (std::size_t k = 0; k < used.size(); ++k) {
+    set.position[used[k]] = std::move(p.aligned.position[k]);
+    set.grip[used[k]] = std::move(p.aligned.grip[k]);
+    set.cost[used[k]] = p.aligned.cost[k];
+  }
+  const Demonstration& reference = kept[again.aligned.reference];
+  for (std::size_t d = 0; d < all.size(); ++d) {
+    if (std::find(used.begin(), used.end(), d) != used.end()) continue;
+    const Warp w = warp_onto(reference, all[d], options.alignment);
+    const Demonstration on_clock = resample(all[d], w.source_time, set.t);
+    set.position[d] = on_clock.position;
+    set.grip[d] = on_clock.grip;
+    set.cost[d] = w.cost;
+  }
+  for (const DemoQuality& dq : p.quality.per_demo) {
+    set.used.push_back(dq.used);
+    set.outlier.push_back(dq.outlier);
+  }
+  p.aligned = std::move(set);
   return std::move(p);
 }
 

@@ -48,6 +48,19 @@ struct PrompQuality {
   std::vector<DemoQuality> per_demo;  // by input index
 };
 
+// The input demonstrations as learning aligned them (docs/promp.md, "Stored and served"), by input
+// index, on the learned clock `t` (the kept demonstrations' when outliers were excluded; an excluded
+// one is warped onto the learned reference and sampled on that clock). In their own frame.
+struct AlignedSet {
+  std::vector<double> t;
+  std::size_t reference = 0;  // input index
+  std::vector<std::vector<Vec3>> position;
+  std::vector<std::vector<double>> grip;
+  std::vector<double> cost;  // metres: mean pair cost of its warp onto the reference
+  std::vector<bool> used, outlier;  // as the quality report's per_demo says
+  bool empty() const { return t.empty(); }
+};
+
 struct Promp {
   Skill mean;
   WeightDistribution weights;
@@ -58,6 +71,7 @@ struct Promp {
   GraspTiming grasp;
   std::vector<std::size_t> used;  // input indices learned from
   PrompQuality quality;
+  AlignedSet aligned;  // empty when read from a distribution stored before it was kept
 };
 
 // What learn_promp refuses of the params alone, before any demonstration is read (a server checks it

@@ -86,6 +86,21 @@ Demonstration resample(const Demonstration& demo, std::span<const double> at, st
   return out;
 }
 
+Warp warp_onto(const Demonstration& ref, const Demonstration& other, const AlignmentOptions& options) {
+  const std::vector<double> ref_t = relative_times(ref);
+  const std::size_t n = ref.size();
+  const double ref_step = ref_t.back() / static_cast<double>(n - 1);
+  const auto half = static_cast<std::size_t>(std::lround(options.warp_smoothing / ref_step));
+  const double rho = options.metres_per_radian, gamma = options.metres_per_grip;
+  const WarpPath path = dynamic_time_warp(n, other.size(), [&](std::size_t i, std::size_t j) {
+    const double dp = (ref.position[i] - other.position[j]).squaredNorm();
+    const double dq = rho * angular_distance(ref.orientation[i], other.orientation[j]);
+    const double dg = gamma * (ref.grip[i] - other.grip[j]);
+    return std::sqrt(dp + dq * dq + dg * dg);
+  });
+  return {warp_from_path(path, n, relative_times(other), half), path.cost / static_cast<double>(path.pairs.size())};
+}
+
 AlignedDemos align_demonstrations(std::span<const Demonstration> demos, const AlignmentOptions& options) {
   if (demos.size() < 2)
     throw InputError("demos", "a distribution needs at least 2 demonstrations; got " + std::to_string(demos.size()));
@@ -104,28 +119,18 @@ AlignedDemos align_demonstrations(std::span<const Demonstration> demos, const Al
   AlignedDemos out;
   out.reference = order[(demos.size() - 1) / 2];
   const Demonstration& ref = demos[out.reference];
-  const std::vector<double> ref_t = relative_times(ref);
   const std::size_t n = ref.size();
-  const double ref_step = ref_t.back() / static_cast<double>(n - 1);
-  const auto half = static_cast<std::size_t>(std::lround(options.warp_smoothing / ref_step));
 
   out.source_time.resize(demos.size());
   out.cost.assign(demos.size(), 0);
   for (std::size_t d = 0; d < demos.size(); ++d) {
     if (d == out.reference) {
-      out.source_time[d] = ref_t;
+      out.source_time[d] = relative_times(ref);
       continue;
     }
-    const Demonstration& other = demos[d];
-    const double rho = options.metres_per_radian, gamma = options.metres_per_grip;
-    const WarpPath path = dynamic_time_warp(n, other.size(), [&](std::size_t i, std::size_t j) {
-      const double dp = (ref.position[i] - other.position[j]).squaredNorm();
-      const double dq = rho * angular_distance(ref.orientation[i], other.orientation[j]);
-      const double dg = gamma * (ref.grip[i] - other.grip[j]);
-      return std::sqrt(dp + dq * dq + dg * dg);
-    });
-    out.cost[d] = path.cost / static_cast<double>(path.pairs.size());
-    out.source_time[d] = warp_from_path(path, n, relative_times(other), half);
+    Warp w = warp_onto(ref, demos[d], options);
+    out.cost[d] = w.cost;
+    out.source_time[d] = std::move(w.source_time);
   }
   out.t.assign(n, 0);
   for (std::size_t k = 0; k < n; ++k) {

@@ -38,6 +38,14 @@ struct AlignedDemos {
 // InputError naming "demos".
 AlignedDemos align_demonstrations(std::span<const Demonstration> demos, const AlignmentOptions& options = {});
 
+// One demonstration warped onto a reference (each valid): its own time at each reference sample and
+// the mean pair cost of the warp path (metres). What align_demonstrations does for each demo.
+struct Warp {
+  std::vector<double> source_time;
+  double cost = 0;
+};
+Warp warp_onto(const Demonstration& reference, const Demonstration& other, const AlignmentOptions& options = {});
+
 // A demonstration sampled at times `at` (seconds from its first sample, within its duration):
 // positions and grip interpolated linearly, orientations by slerp. Its times are `clock`.
 Demonstration resample(const Demonstration& demo, std::span<const double> at, std::span<const double> clock);

@@ -28,6 +28,7 @@ add_library(mimic_server_routes
   trajectory.cpp
   versions_from_demos.cpp
   aligned_demos.cpp
+  imported_report.cpp
   served_distribution.cpp
   web.cpp
   views.cpp

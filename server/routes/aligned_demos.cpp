@@ -1,13 +1,8 @@
 #include "server/routes/aligned_demos.hpp"
 
-#include <deque>
-#include <map>
-#include <mutex>
-
-#include "core/json/json_codec.hpp"
+#include "core/error.hpp"
 #include "core/json/json_text.hpp"
-#include "learn/features/prepared_demonstration.hpp"
-#include "learn/promp/time_alignment.hpp"
+#include "learn/promp/aligned_set_json.hpp"
 #include "server/http/caching.hpp"
 #include "server/http/query.hpp"
 #include "server/routes/routes.hpp"
@@ -15,46 +10,20 @@
 namespace mimic::server {
 namespace {
 
-// A stored demo's content prepared as POST .../versions with demos prepares it (versions_from_demos.cpp).
-Demonstration prepared(const storage::DemoRow& d, const LearnParams& params) {
-  const Json content = parse_json_text(*d.content, "content");
-  return prepare_content(*d.content_kind, content, params).demo;
-}
-
-// The bodies served lately, by version (its content and its demos never change; a number reused
-// after a library is deleted and learned again has another digest or creation time): the explorer
-// asks again on every view, and aligning many long demos takes longer than reading them.
-class AlignedMemo {
- public:
-  std::optional<std::string> find(const std::string& key) {
-    std::lock_guard lock(mutex_);
-    const auto it = bodies_.find(key);
-    return it == bodies_.end() ? std::nullopt : std::optional(it->second);
+// The local demo ids of the version's inputs, in order, or nulls: a version imported (or migrated)
+// from another store has no local demos (its `demo` is null), and its lineage's ids name the
+// origin's demos, not this store's (docs/promp.md#stored-and-served).
+std::vector<Json> local_demo_ids(const storage::VersionRow& v, std::size_t count) {
+  std::vector<Json> ids(count, nullptr);
+  if (!v.demo_id) return ids;
+  const Json lineage = Json::parse(v.lineage, nullptr, false);
+  if (!lineage.is_object() || !lineage.contains("demos") || !lineage["demos"].is_array() || lineage["demos"].size() != count)
+    return ids;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Json& d = lineage["demos"][i];
+    if (d.is_object() && d.contains("demo_id") && d["demo_id"].is_number_integer()) ids[i] = d["demo_id"];
   }
-  void keep(const std::string& key, const std::string& body) {
-    if (body.size() > kMaxBytes / 4) return;  // a few large ones would crowd out the rest
-    std::lock_guard lock(mutex_);
-    if (!bodies_.emplace(key, body).second) return;
-    order_.push_back(key);
-    bytes_ += body.size();
-    while (bytes_ > kMaxBytes) {  // the oldest go first
-      bytes_ -= bodies_.at(order_.front()).size();
-      bodies_.erase(order_.front());
-      order_.pop_front();
-    }
-  }
-
- private:
-  static constexpr std::size_t kMaxBytes = 16u << 20;  // 16 MiB: a few dozen versions of five demos
-  std::size_t bytes_ = 0;
-  std::mutex mutex_;
-  std::map<std::string, std::string> bodies_;
-  std::deque<std::string> order_;
-};
-
-AlignedMemo& memo() {
-  static AlignedMemo m;
-  return m;
+  return ids;
 }
 
 }  // namespace
@@ -62,42 +31,35 @@ AlignedMemo& memo() {
 Response aligned_demos(App& app, const std::string& lib, const std::string& skill, std::int64_t n) {
   storage::SkillStore& store = app.store();
   const storage::VersionRow v = store.version(lib, skill, n);
-  const std::string key = lib + '\n' + skill + '\n' + std::to_string(n) + '\n' + v.digest + '\n' + v.created_at;
-  if (auto body = memo().find(key)) {
-    Response res = json_response(http::status::ok, Json::object());
-    res.body = std::move(*body);
-    return res;
-  }
-  const Json lineage = parse_json_text(v.lineage, "lineage");
-  const Json quality = parse_json_text(v.quality, "quality");
-  if (!lineage.contains("demos") || !quality.contains("distribution"))
+  const auto document = store.version_distribution(lib, skill, n);
+  const Json distribution = document ? parse_json_text(*document, "distribution") : Json();
+  if (!distribution.is_object() || !distribution.contains("aligned"))
     throw ApiError(http::status::unprocessable_entity, "no_distribution",
-                   "version " + std::to_string(n) + " was learned from one demo: it has no aligned demos (docs/promp.md)", "version");
-  const LearnParams params = learn_params_from_json(parse_json_text(v.params, "params"));
-  std::vector<Demonstration> demos;
+                   "version " + std::to_string(n) +
+                       (document ? " keeps no aligned demos (imported from an export made before they were kept)"
+                                 : " was learned from one demo: it has no aligned demos") + " (docs/promp.md)",
+                   "version");
+  AlignedSet set;
+  try {
+    set = aligned_set_from_json(distribution["aligned"]);
+  } catch (const InputError& e) {  // validated when stored; a store edited by hand
+    throw ApiError(http::status::unprocessable_entity, "no_distribution",
+                   "version " + std::to_string(n) + "'s stored aligned demos are not valid: " + e.reason(), "version");
+  }
+  const std::vector<Json> ids = local_demo_ids(v, set.position.size());
   Json rows = Json::array();
-  const Json& per_demo = quality["distribution"]["per_demo"];
-  for (std::size_t i = 0; i < lineage["demos"].size(); ++i) {
-    const std::int64_t id = lineage["demos"][i].at("demo_id").get<std::int64_t>();
-    const storage::DemoRow d = store.demo(id);  // kept while a version names it (docs/promp.md#stored-and-served)
-    if (d.status != storage::Status::done || !d.content || !d.content_kind)
-      throw ApiError(http::status::conflict, "demo_not_ready", "demo " + std::to_string(id) + " has no extracted content", "version");
-    demos.push_back(prepared(d, params));
-    const Json report = i < per_demo.size() ? per_demo[i] : Json::object();
-    rows.push_back({{"index", i}, {"demo_id", id}, {"used", report.value("used", true)}, {"outlier", report.value("outlier", false)}});
-  }
-  const AlignedDemos aligned = align_demonstrations(demos);
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const Demonstration& a = aligned.demos[i];
+  for (std::size_t i = 0; i < set.position.size(); ++i) {
     Json position = Json::array();
-    for (const Vec3& p : a.position) position.push_back({p.x(), p.y(), p.z()});
-    rows[i]["position"] = std::move(position);
-    rows[i]["grip"] = a.grip;
-    rows[i]["alignment_cost"] = aligned.cost[i];
+    for (const Vec3& p : set.position[i]) position.push_back({p.x(), p.y(), p.z()});
+    rows.push_back({{"index", i},
+                    {"demo_id", ids[i]},
+                    {"used", bool(set.used[i])},
+                    {"outlier", bool(set.outlier[i])},
+                    {"position", std::move(position)},
+                    {"grip", set.grip[i]},
+                    {"alignment_cost", set.cost[i]}});
   }
-  Response res = json_response(http::status::ok, {{"version", n}, {"reference", aligned.reference}, {"t", aligned.t}, {"demos", rows}});
-  memo().keep(key, res.body);
-  return res;
+  return json_response(http::status::ok, {{"version", n}, {"reference", set.reference}, {"t", set.t}, {"demos", rows}});
 }
 
 void add_aligned_demo_routes(Router& router, App& app) {

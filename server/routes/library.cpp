@@ -5,6 +5,7 @@
 #include "server/data/data_dir.hpp"
 #include "server/http/caching.hpp"
 #include "server/http/query.hpp"
+#include "server/routes/imported_report.hpp"
 #include "server/routes/routes.hpp"
 #include "server/routes/versions_from_demos.hpp"
 #include "server/routes/views.hpp"
@@ -109,6 +110,8 @@ storage::SkillStore::LibraryExport import_document(const Json& j) {
         }
         s.distributions[row.number] = v["distribution"].dump();
       }
+      check_imported_report(member(v, "quality", vp), member(v, "lineage", vp),
+                            v.contains("distribution") ? &v["distribution"] : nullptr, vp);
       s.versions.push_back(std::move(row));
     }
     if (skills[i].contains("aliases"))

@@ -6,8 +6,11 @@ sideways at mid-path) and one on another path: every demo comes back in the line
 the report's outlier and used flags, on the common clock; a showing that only differs in pace lies
 on the reference once aligned (within 5 mm), where by its own clock it is centimetres off; an
 excluded outlier is still served, used false; a number reused after the library is deleted and
-learned again serves its own demos; a one-demo version is a 422 naming version.
+learned again serves its own demos; a one-demo version is a 422 naming version. Exported and
+imported, a version serves the same aligned demos (no local demo ids: null); an import whose report
+or aligned demos are not what the routes read is a 422 naming the field and stores nothing.
 Usage: test_aligned_demos.py MIMICD_BINARY EXAMPLE_CSV"""
+import json
 import math
 import os
 import sys
@@ -58,12 +61,8 @@ class AlignedDemos(ServerTestCase):
         return r.json()["demo"]["id"]
 
     def learned(self, path, body):
-        """POST .../versions with demos: the version, whether it is learned in the request (201) or
-        by a job (202, followed to its end)."""
-        r = self.call("POST", path, body)
-        self.assertIn(r.status, (201, 202), repr(r))
-        if r.status == 201:
-            return r.json()["version"]
+        """POST .../versions with demos: a job (202), followed to its end; the version it made."""
+        r = self.call("POST", path, body, 202)
         done = self.server.wait_job(r.json()["job"]["id"])
         self.assertEqual(done["state"], "done", done)
         return self.call("GET", f"{path}/{done['result_version']}", status=200).json()
@@ -95,7 +94,7 @@ class AlignedDemos(ServerTestCase):
             self.assertLess(aligned, 0.005, f"showing {k} aligned is {aligned * 1000:.1f} mm off")
             by_phase = unaligned_gap((0.3, -0.3)[k - 1])
             self.assertGreater(by_phase, 3 * aligned, f"by their own clocks they are {by_phase * 1000:.1f} mm apart")
-        # The same again (from the memo of bodies served lately): the same bytes, and its tag a 304.
+        # The same again (read from the stored distribution): the same bytes, and its tag a 304.
         again = self.call("GET", f"{path}/{v['number']}/aligned_demos", status=200)
         self.assertEqual(again.body, reply.body)
         self.call("GET", f"{path}/{v['number']}/aligned_demos", status=304, headers={"If-None-Match": reply.headers["etag"]})
@@ -119,6 +118,54 @@ class AlignedDemos(ServerTestCase):
         number = self.server.wait_job(single["job"]["id"])["result_version"]
         self.error(self.call("GET", f"{path}/{number}/aligned_demos", status=422), 422, "version", "no_distribution")
         self.call("GET", f"{path}/99/aligned_demos", status=404)
+
+    def test_exported_and_imported_it_serves_the_same_aligned_demos(self):
+        self.server.request("POST", "/v1/libraries", {"name": "ex"})
+        demos = [self.upload(showing(p, b), f"x{i}") for i, (p, b) in enumerate([(0.0, 0.0), (0.3, 0.01), (-0.3, -0.01)])]
+        demos.append(self.upload(showing(0.0, lift=0.2), "x-another-path"))
+        path = "/v1/libraries/ex/skills/pick/versions"
+        v = self.learned(path, {"demos": demos, "exclude_outliers": True})
+        here = self.call("GET", f"{path}/{v['number']}/aligned_demos", status=200).json()
+        self.assertEqual([d["used"] for d in here["demos"]], [True] * 3 + [False])
+        # The learned clock: the kept demos', the mean skill's duration.
+        self.assertAlmostEqual(here["t"][-1], v["quality"]["tau"], places=9)
+        doc = self.call("GET", "/v1/libraries/ex/export", status=200).json()
+        doc["library"]["name"] = "im"
+        self.call("POST", "/v1/libraries/import", doc, 201)
+        there_version = self.call("GET", f"/v1/libraries/im/skills/pick/versions/{v['number']}", status=200).json()
+        self.assertIsNone(there_version["demo"])  # no local demos: the web face links none
+        there = self.call("GET", f"/v1/libraries/im/skills/pick/versions/{v['number']}/aligned_demos", status=200).json()
+        self.assertEqual([d["demo_id"] for d in there["demos"]], [None] * 4)  # the lineage's ids are the origin's
+        for d in here["demos"]:
+            d["demo_id"] = None
+        self.assertEqual(there, here)
+
+        # An export made before aligned demos were kept imports; it serves none (422 naming version).
+        versions = doc["skills"][0]["versions"]
+        good = versions[0]
+        old = {**good, "distribution": {k: x for k, x in good["distribution"].items() if k != "aligned"}}
+        doc["library"]["name"] = "old"
+        doc["skills"][0]["versions"] = [old]
+        self.call("POST", "/v1/libraries/import", doc, 201)
+        self.error(self.call("GET", f"/v1/libraries/old/skills/pick/versions/{v['number']}/aligned_demos", status=422),
+                   422, "version", "no_distribution")
+
+        # Hostile documents: a 422 naming the field, nothing stored.
+        def hostile(edit, field):
+            bad = json.loads(json.dumps(good))
+            edit(bad)
+            doc["library"]["name"] = "hostile"
+            doc["skills"][0]["versions"] = [bad]
+            self.error(self.call("POST", "/v1/libraries/import", doc, 422), 422, field)
+            self.call("GET", "/v1/libraries/hostile", status=404)
+
+        vp = "skills[0].versions[0]"
+        hostile(lambda b: b["quality"].__setitem__("distribution", {}), f"{vp}.quality.distribution")
+        hostile(lambda b: b["lineage"].__setitem__("demos", 3), f"{vp}.lineage.demos")
+        hostile(lambda b: b["lineage"]["demos"].pop(), f"{vp}.quality.distribution.per_demo")
+        hostile(lambda b: b["distribution"]["aligned"]["t"].reverse(), f"{vp}.distribution")
+        hostile(lambda b: b["distribution"]["aligned"]["demos"][1]["grip"].pop(), f"{vp}.distribution")
+        hostile(lambda b: b["distribution"]["aligned"]["demos"].pop(), f"{vp}.distribution.aligned")
 
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1])
