@@ -10,10 +10,13 @@ import { learnedVersion } from './learned_version.js';
 
 const mm = metres => `${num(metres * 1000, 1)} mm`;
 
-// The demos of the version (lineage.demos[i] is input i of the report).
-function demoLink(lineage, i) {
-  const d = lineage?.demos?.[i];
-  return d ? h('a', { href: `#/demos/${d.demo_id}` }, `#${d.demo_id}${d.demo_name ? ` ${d.demo_name}` : ''}`) : `input ${i}`;
+// The demos of the version (lineage.demos[i] is input i of the report). An imported version has no
+// local demos (v.demo is null): its lineage's ids name the origin's demos, so they are not linked.
+function demoLink(v, i) {
+  const d = v.lineage?.demos?.[i];
+  if (!d) return `input ${i}`;
+  const label = `#${d.demo_id}${d.demo_name ? ` ${d.demo_name}` : ''}`;
+  return v.demo != null ? h('a', { href: `#/demos/${d.demo_id}` }, label) : `${label} (of the store it was imported from)`;
 }
 
 export function distributionReport(lib, skill, v, gen) {
@@ -22,7 +25,11 @@ export function distributionReport(lib, skill, v, gen) {
   const rows = q.per_demo || [];
   const outliers = rows.filter(d => d.outlier);
   const learnedFromOutlier = outliers.some(d => d.used);
-  const again = learnedFromOutlier ? h('button', { type: 'button', id: 'exclude-outliers-button', onclick: async () => {
+  const local = v.demo != null;
+  const again = learnedFromOutlier && !local
+    ? h('p', { id: 'exclude-outliers-unavailable', class: 'muted' },
+      'Learning again without the outliers needs the demos themselves: this version was imported, and its demos are not in this store.')
+    : learnedFromOutlier ? h('button', { type: 'button', id: 'exclude-outliers-button', onclick: async () => {
     again.disabled = true;
     try {
       const demos = v.lineage.demos.map(d => d.demo_id);
@@ -39,7 +46,7 @@ export function distributionReport(lib, skill, v, gen) {
   const summary = outliers.length
     ? h('p', { id: 'outlier-summary', class: learnedFromOutlier ? 'error' : '' },
       `${outliers.length} of ${q.demos} demonstrations ${outliers.length === 1 ? 'is an outlier' : 'are outliers'}: `,
-      outliers.map((d, k) => [k ? '; ' : '', demoLink(v.lineage, d.index), ': ', d.reason || `${num(d.outlier_distance, 1)} of the others' spreads away`]),
+      outliers.map((d, k) => [k ? '; ' : '', demoLink(v, d.index), ': ', d.reason || `${num(d.outlier_distance, 1)} of the others' spreads away`]),
       learnedFromOutlier ? '. This version learned from them.' : '. Left out of this version (exclude_outliers).')
     : h('p', { id: 'outlier-summary', class: 'muted' }, q.demos >= 3
       ? `No outlier: every demonstration is within 3 of the others' spreads of their mean.`
@@ -51,7 +58,7 @@ export function distributionReport(lib, skill, v, gen) {
     summary, again,
     table([
       ['Input', d => String(d.index)],
-      ['Demo', d => demoLink(v.lineage, d.index)],
+      ['Demo', d => demoLink(v, d.index)],
       ['Duration', d => `${num(d.duration, 2)} s`],
       ['Alignment cost', d => mm(d.alignment_cost)],
       ['Distance (others\' spreads)', d => d.outlier ? h('strong', { class: 'error' }, num(d.outlier_distance, 2)) : num(d.outlier_distance, 2)],

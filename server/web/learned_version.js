@@ -1,6 +1,6 @@
-// POST .../versions' reply followed to the version it learns: the version itself (201, or 200 for
-// the same demos and params again), or a job that learns it (202: as one demo's learning is, and as
-// learning from several may become), polled while the view is shown (docs/web.md).
+// POST .../versions' reply followed to the version it learns: a job that learns it (202, for one
+// demo and for several), polled while the view is shown, or the version itself (200: the same demos
+// and params learned before) (docs/web.md).
 import { api } from './api.js';
 import { current, onLeave } from './page.js';
 

@@ -1,8 +1,8 @@
 // Several recordings, one skill (docs/promp.md, docs/web.md#upload): each file is uploaded as a
 // demo of its own (its own progress bar, its own error), each demo followed until it is extracted,
 // then one version is learned from every demo that was (POST .../versions with demos: [ids]).
-// The server may answer that POST with the version (201, or 200: the same one again) or with a
-// job to follow (202), as it answers one demo's learning; both are followed to the version.
+// The server answers that POST with a job to follow (202), as it answers one demo's learning, or
+// with the version (200: the same demos and params learned before); both lead to the version.
 import { api, enc, skillPath, upload } from './api.js';
 import { code, h } from './dom.js';
 import { current } from './page.js';

@@ -2,7 +2,8 @@
 // run by browser_test.mjs with its helpers (`t`): several files uploaded through the page at once,
 // one of them broken (its extraction's error on its own row, the rest learned from), one on another path (named an outlier
 // on the version page with its distance, and left out by the page's button); the explorer's band
-// (mean +- 2 std) held to spread=1's numbers and the aligned demos behind it to the API's.
+// (mean +- 2 std) held to spread=1's numbers and the aligned demos behind it to the API's; imported
+// elsewhere, the version links none of its origin's demos and offers no learning again.
 import fs from 'node:fs';
 import path from 'node:path';
 
@@ -68,6 +69,20 @@ export async function severalDemos(t) {
   check(v2.quality.distribution.used === 5 && v2.quality.distribution.per_demo[5].used === false, 'version 2 learned from the five, the outlier left out');
   await eventually('version 2\'s page says the outlier was left out', () => page.textContent('#outlier-summary'), s => s.includes('Left out of this version'));
   await counted(page, '#exclude-outliers-button', 0, 'no button to leave out what is already left out');
+
+  // Imported into another library: its demos are not in this store (its `demo` is null), so the page
+  // links none of the lineage's ids (the origin's) and offers no learning again without the outlier.
+  const exported = await call('GET', '/v1/libraries/web/export');
+  exported.library.name = 'web-imported';
+  exported.skills = exported.skills.filter(s => s.name === 'from-six');
+  await call('POST', '/v1/libraries/import', exported);
+  check((await call('GET', '/v1/libraries/web-imported/skills/from-six/versions/1')).demo === null, 'the imported version has no local demo');
+  await goto(page, base, '#/skills/web-imported/from-six/versions/1');
+  await eventually('the imported version names its outlier, unlinked', () => page.$eval('#outlier-summary', e => [e.textContent, e.querySelectorAll('a').length]),
+    ([s, links]) => s.includes('another-path.csv') && s.includes('of the store it was imported from') && links === 0);
+  await counted(page, '#demos-report-table a', 0, 'no demo of the report linked');
+  await counted(page, '#exclude-outliers-button', 0, 'no learning again from demos this store does not have');
+  await eventually('the page says why it cannot learn again', () => page.textContent('#exclude-outliers-unavailable'), s => s.includes('its demos are not in this store'));
 
   // The explorer (at the mean's own start and goal, where the aligned demos lie around the band):
   // the band is the served mean +- 2 std, the aligned demos behind it the API's.
