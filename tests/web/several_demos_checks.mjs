@@ -72,10 +72,11 @@ export async function severalDemos(t) {
 
   // Imported into another library: its demos are not in this store (its `demo` is null), so the page
   // links none of the lineage's ids (the origin's) and offers no learning again without the outlier.
-  const exported = await call('GET', '/v1/libraries/web/export');
-  exported.library.name = 'web-imported';
-  exported.skills = exported.skills.filter(s => s.name === 'from-six');
-  await call('POST', '/v1/libraries/import', exported);
+  // As text: a parse and print in JavaScript may write a number otherwise, and the digests would differ.
+  const exported = await page.evaluate(async () => (await fetch('/v1/libraries/web/export',
+    { headers: { Authorization: `Bearer ${sessionStorage.getItem('mimic.token')}` } })).text());
+  check(exported.split('"name":"web"').length === 2, 'the export names its library once');
+  await call('POST', '/v1/libraries/import', exported.replace('"name":"web"', '"name":"web-imported"'));
   check((await call('GET', '/v1/libraries/web-imported/skills/from-six/versions/1')).demo === null, 'the imported version has no local demo');
   await goto(page, base, '#/skills/web-imported/from-six/versions/1');
   await eventually('the imported version names its outlier, unlinked', () => page.$eval('#outlier-summary', e => [e.textContent, e.querySelectorAll('a').length]),
