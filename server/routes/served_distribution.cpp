@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "core/error.hpp"
 #include "core/json/json_codec.hpp"
 #include "core/json/json_text.hpp"
 #include "learn/promp/promp_json.hpp"
@@ -58,7 +59,12 @@ Promp version_distribution(App& app, const std::string& library, const std::stri
                    "version " + std::to_string(version) + " was learned from one demo: it has no distribution (" + field +
                        " needs a version learned from several, docs/promp.md)",
                    field);
-  return promp_from_json(parse_json_text(*document, "distribution"), mean);
+  // Its aligned demos are the explorer's (aligned_demos.cpp), not the spread's: left unbuilt.
+  const Json j = Json::parse(*document, [](int depth, Json::parse_event_t event, const Json& parsed) {
+    return !(depth == 1 && event == Json::parse_event_t::key && parsed == "aligned");
+  }, false);
+  if (j.is_discarded()) throw InputError("distribution", "the stored distribution is not JSON");
+  return promp_from_json(j, mean);
 }
 
 ServedDistribution apply_distribution(App& app, const std::string& library, const std::string& skill,
