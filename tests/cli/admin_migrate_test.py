@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """mimic admin migrate: a library learned by mimicd on SQLite is copied into PostgreSQL and back
 into a new data folder; a mimicd on the copy serves the same versions (same digests) and the same
-trajectory bytes, a version learned from both demos its same spread (the distribution copied too). A copy onto a library that exists, or from nowhere, is refused in one line
+trajectory bytes, a version learned from both demos its same spread and aligned demos (the
+distribution copied too; no local demo ids). A copy onto a library that exists, or from nowhere, is refused in one line
 with nothing written.
 Needs the test PostgreSQL (MIMIC_TEST_POSTGRES_URL_FILE, tests/support/postgres.sh).
 Usage: admin_migrate_test.py MIMIC MIMICD EXAMPLE_CSV"""
@@ -41,8 +42,10 @@ class AdminMigrate(unittest.TestCase):
             skill = s.request("GET", "/v1/libraries/lab/skills/pick").json()
             spread = s.request("GET", TRAJECTORY + "&version=3&spread=1")
             self.assertEqual(spread.status, 200, spread.body)
+            aligned = s.request("GET", "/v1/libraries/lab/skills/pick/versions/3/aligned_demos")
+            self.assertEqual(aligned.status, 200, aligned.body)
             return ({v["number"]: v["digest"] for v in versions}, skill["aliases"], s.request("GET", TRAJECTORY + "&version=2").body,
-                    spread.body)
+                    spread.body, aligned.json())
         finally:
             s.stop()
             s.close_log()
@@ -78,7 +81,12 @@ class AdminMigrate(unittest.TestCase):
         back = mimic("--json", "admin", "migrate", "--from", self.database, "--to", self.copy)
         self.assertEqual(back.returncode, 0, back.stderr)
         self.assertIn('"digests_verified":true', back.stdout.replace(" ", ""))
-        self.assertEqual(self.served(self.copy), before)
+        after = self.served(self.copy)
+        self.assertEqual(after[:4], before[:4])
+        # The aligned demos as learning kept them; the copy has no local demos, so no demo ids.
+        self.assertEqual([d.pop("demo_id") for d in after[4]["demos"]], [None, None])
+        self.assertEqual([d.pop("demo_id") for d in before[4]["demos"]], demos)
+        self.assertEqual(after[4], before[4])
 
         nowhere = mimic("admin", "migrate", "--from", os.path.join(self.work, "missing"), "--to", self.copy)
         self.assertEqual(nowhere.returncode, 1, nowhere.stderr)
