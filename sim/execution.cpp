@@ -15,7 +15,7 @@ namespace mimic::sim {
 using namespace mimic::robot;  // the model, the description, the inverse kinematics (robot/)
 
 namespace {
-constexpr double kFingerOpen = 0.04;  // m per finger
+constexpr double kFingerOpen = PandaSim::kFingerOpen;
 // m: within this of an obstacle the arm is in contact (Bullet's contact breaking threshold is
 // larger; a millimetre is inside any gap the run's log shows between contacts).
 constexpr double kTouching = 0.001;

@@ -87,7 +87,7 @@ struct PandaSim::World {
   std::array<int, kArmDof> arm_link{};
   std::vector<int> finger_links;
   std::vector<btMultiBodyJointMotor*> finger_motors;
-  double finger_target = 0, finger_force = 0, finger_speed = 0.1;
+  double finger_target = 0, finger_force = 0, finger_speed = PandaSim::kFingerSpeed;
   // The robot's convex pieces, for distances: collider and its compound child.
   struct Piece {
     const btCollisionObject* object;

@@ -57,8 +57,12 @@ class PandaSim {
 
   // Torques for the next step only (Bullet clears them after each step).
   void apply_arm_torque(const JointVector& tau);
+  // The Franka Hand's fingers (robot/panda.urdf): each opens this far from the centre, and moves
+  // at this speed by default.
+  static constexpr double kFingerOpen = 0.04;   // m per finger
+  static constexpr double kFingerSpeed = 0.1;   // m/s
   // Fingers move toward `each` at up to `speed` m/s, pushing with at most `max_force` N.
-  void set_gripper_target(double each, double max_force, double speed = 0.1);
+  void set_gripper_target(double each, double max_force, double speed = kFingerSpeed);
   void step();
   double time() const { return time_; }
   double time_step() const { return options_.time_step; }

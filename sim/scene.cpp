@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "core/json/json_reader.hpp"
+#include "sim/panda_sim.hpp"
 #include "sim/trajectory_target.hpp"
 
 namespace mimic::sim {
@@ -18,11 +19,11 @@ using namespace mimic::json_detail;
 constexpr double deg = std::numbers::pi / 180;
 // The Franka Hand about the TCP (robot/panda.urdf): the pads' bottom 9.7 mm below it, the
 // palm's underside 45.9 mm above it (its box's face at z_hand 0.0575, the TCP at 0.1034); the
-// fingers open 4 cm each and close at 0.1 m/s (sim/execution.cpp, PandaSim::set_gripper_target).
+// fingers open 4 cm each and close at 0.1 m/s (PandaSim::kFingerOpen, kFingerSpeed).
 constexpr double kPadBelowTcp = 0.0097;
 constexpr double kPalmAboveTcp = 0.0459;
 constexpr double kPalmClearance = 0.005;
-constexpr double kFingerOpen = 0.04, kFingerSpeed = 0.1;
+constexpr double kFingerOpen = PandaSim::kFingerOpen, kFingerSpeed = PandaSim::kFingerSpeed;
 
 Eigen::Isometry3d pose(const Eigen::Vector3d& p, double yaw, double pitch = 0) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();

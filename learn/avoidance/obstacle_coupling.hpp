@@ -47,7 +47,8 @@ class ObstacleCoupling final : public Coupling {
                    CouplingGains gains = {});
   // The filtered term: each call advances the filter from the last call's phase (a rollout calls
   // once per sub-step, in order); a call at a phase not after the last starts it afresh at the
-  // unfiltered term (a new rollout, or a single evaluation).
+  // unfiltered term (a new rollout, or a single evaluation). The filter is state behind a const
+  // face (Coupling's): one instance serves one rollout at a time, never two threads at once.
   Vec3 term(const CouplingState& state) const override;
   // The unfiltered term at one state: -grad U, tapered and bounded.
   Vec3 potential_term(const CouplingState& state) const;

@@ -7,6 +7,7 @@
 #include "core/json/json_codec.hpp"
 #include "core/json/json_text.hpp"
 #include "server/jobs/learn_from_demos.hpp"
+#include "server/jobs/version_documents.hpp"
 
 namespace mimic::server {
 namespace fs = std::filesystem;
@@ -111,11 +112,8 @@ void run_learn(const storage::Claimant& by, const storage::JobRow& job, storage:
     v.params_digest = sha256_hex(to_json(params).dump());
     v.skill_json = out.payload;
     v.digest = sha256_hex(v.skill_json);
-    Json quality = to_json(skill.quality);
-    quality["demo_samples"] = skill.demo_samples;
-    quality["tau"] = skill.tau;
-    v.quality = quality.dump();
-    v.lineage = dump_json(Json{{"demo_id", demo.id}, {"demo_name", demo.name}, {"recording_sha256", demo.recording_sha256}});
+    v.quality = version_quality(skill).dump();
+    v.lineage = dump_json(demo_lineage(demo));
     store.finish_learning(by, job.id, v);
   });
 }

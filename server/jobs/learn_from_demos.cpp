@@ -7,6 +7,7 @@
 #include "learn/promp/promp.hpp"
 #include "learn/promp/promp_json.hpp"
 #include "server/data/data_dir.hpp"
+#include "server/jobs/version_documents.hpp"
 
 namespace mimic::server {
 
@@ -45,9 +46,7 @@ JobOutcome learn_from_demos(const JobInput& in) {
   PrompOptions options;
   options.exclude_outliers = in.exclude_outliers;
   const Promp promp = learn_promp(demos, used, options);
-  Json quality = to_json(promp.mean.quality);
-  quality["demo_samples"] = promp.mean.demo_samples;
-  quality["tau"] = promp.mean.tau;
+  Json quality = version_quality(promp.mean);
   quality["distribution"] = to_json(promp.quality);
   // In the payload, not the report: the distribution holds a profile per sample of the common clock,
   // past what the worker's answer line may carry.
@@ -72,7 +71,7 @@ DemoSetJob demo_set_job(const storage::JobRow& job, storage::SkillStore& store) 
       throw InputError("demos", "demo " + std::to_string(id) + " has no extracted content");
     if (content.size() > 1) content += ',';
     content += R"({"kind":)" + Json(*d.content_kind).dump() + R"(,"content":)" + *d.content + "}";
-    out.lineage_demos.push_back({{"demo_id", id}, {"demo_name", d.name}, {"recording_sha256", d.recording_sha256}});
+    out.lineage_demos.push_back(demo_lineage(d));
     if (id == out.set.demos.front()) out.first = d;
   }
   content += "]";
@@ -89,8 +88,9 @@ storage::NewVersion version_from_demos(const storage::JobRow& job, const DemoSet
   v.skill_json = learned.at("skill").dump();
   v.digest = sha256_hex(v.skill_json);
   v.quality = learned.at("quality").dump();
-  v.lineage = dump_json(Json{{"demo_id", in.first.id}, {"demo_name", in.first.name},
-                             {"recording_sha256", in.first.recording_sha256}, {"demos", in.lineage_demos}});
+  Json lineage = demo_lineage(in.first);
+  lineage["demos"] = in.lineage_demos;
+  v.lineage = dump_json(lineage);
   v.distribution = learned.at("distribution").dump();
   v.demo_ids = in.set.demos;
   return v;

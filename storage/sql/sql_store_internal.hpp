@@ -45,6 +45,11 @@ inline NumberedVersion number_version(SqlConnection& c, const SqlDialect& d, con
                                       const std::string& skill, const NewVersion& v) {
   if (c.query("SELECT 1 FROM libraries WHERE name = $1", {lib}).empty())
     throw NotFound("library '" + lib + "' does not exist");
+  // A version from several demos names each: one deleted while its job ran is refused here, the
+  // rows locked so that no delete passes between this check and the version_demos rows.
+  for (const std::int64_t id : v.demo_ids)
+    if (c.query(std::string("SELECT 1 FROM demos WHERE id = $1") + d.lock_rows, {id}).empty())
+      throw NotFound("demo " + std::to_string(id) + " does not exist (deleted while the version was learned)");
   c.query("INSERT INTO skills (library, name) VALUES ($1, $2) ON CONFLICT DO NOTHING", {lib, skill});
   c.query(std::string("SELECT 1 FROM skills WHERE library = $1 AND name = $2") + d.lock_rows, {lib, skill});
   if (auto e = c.query("SELECT number FROM versions WHERE library = $1 AND skill = $2 AND demo_id = $3 AND params_digest = $4",

@@ -232,7 +232,9 @@ TEST(ObstacleScene, TheCupInTheRequestIsPassedAndTheSpongePlaced) {
   const int places = 10;
 #endif
   const Tally n = cup_in_the_request(places, false);
-  EXPECT_GT(n.runs, 0);
+  // A planner that refused its way out would pass the checks above: at least half the places are
+  // served (measured 17 of 30 here, 8 of 9 under the sanitizer, 36 of 60 in the whole measure).
+  EXPECT_GE(2 * n.runs, n.places);
   EXPECT_EQ(n.placed, n.runs);
 }
 

@@ -342,6 +342,28 @@ TEST_P(Storage, ALearnJobFromSeveralDemosKeepsTheDistributionAndAnExportCarriesI
   EXPECT_EQ(t.export_library("paper").skills[1].distributions, doc.skills[1].distributions);
 }
 
+// A demo deleted while a learn job from several demos ran (nothing names it yet, so the delete is
+// allowed): the job's version is refused, not stored naming a demo that is gone.
+TEST_P(Storage, ADemoDeletedWhileItsSeveralDemoJobRanIsNotNamedByAVersion) {
+  SkillStore& s = store();
+  s.create_library("paper", "");
+  const VersionRow one = learn(s, "paper", "a", "m1", "p1");
+  const VersionRow two = learn(s, "paper", "b", "m2", "p1");
+  s.delete_skill("paper", "b");
+  const std::string set = R"({"demos":[)" + std::to_string(*one.demo_id) + "," + std::to_string(*two.demo_id) +
+                          R"(],"exclude_outliers":false})";
+  s.enqueue_learn(*one.demo_id, {"paper", "many", "{}", set});
+  const auto job = s.claim_job(kWorker);
+  ASSERT_TRUE(job);
+  s.delete_demo(*two.demo_id);
+  NewVersion v = new_version(*one.demo_id, "p1+demos");
+  v.distribution = R"({"samples":[[1]]})";
+  v.demo_ids = {*one.demo_id, *two.demo_id};
+  EXPECT_THROW(s.finish_learning(kWorker, job->id, v), NotFound);
+  EXPECT_FALSE(s.version_distribution("paper", "many", 1));
+  EXPECT_FALSE(s.job(job->id).result_version);
+}
+
 TEST_P(Storage, AliasesTagsAndNotFound) {
   SkillStore& s = store();
   s.create_library("lib", "");
