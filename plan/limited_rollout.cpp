@@ -117,7 +117,7 @@ namespace {
 // m: beyond each margin, what the strength is chosen to keep where it can (docs/obstacles.md#allowance):
 // what the plan's model of the gripper does not know, the arm's tracking error (a few mm on a
 // carry, docs/simulator.md); chosen when the held box was centred on the TCP, to cover the
-// object hanging lower in the pads too, which the held box now does (plan/held_grip.hpp). A path
+// object hanging lower in the pads too, which the held box now does (robot/held_grip.hpp). A path
 // that keeps the margins only is still clear: the margin is the request's.
 constexpr double kExecutionAllowance = 0.015;
 

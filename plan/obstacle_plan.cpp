@@ -8,7 +8,6 @@
 #include "core/csv/trajectory_writer.hpp"
 
 #include "core/error.hpp"
-#include "plan/held_grip.hpp"
 
 namespace mimic::plan {
 
@@ -42,9 +41,7 @@ const std::vector<double>& coupling_schedule() {
 
 GripperShape gripper_shape_of(const ObstacleOptions& options, const robot::Robot* robot) {
   const robot::RobotDescription& description = robot ? robot->description : robot::panda_description();
-  GripperShape shape = robot::gripper_shape(description, std::nullopt);
-  if (options.held_size) shape.held = held_box_in_grip(description, *options.held_size);
-  return shape;
+  return robot::gripper_shape(description, options.held_size);
 }
 
 std::optional<ObstacleRefusal> obstacle_refusal(const AvoidanceOutcome& a, const ObstacleOptions& options) {

@@ -22,7 +22,7 @@ struct ObstacleOptions {
   // says so; strict (the default): it is refused, a 422 naming the obstacle.
   bool best_effort = false;
   // held_size: the held object's sides in the TCP frame (robot/gripper_shape.hpp), default the
-  // paper's sponge; none: nothing held. Where in the grip it sits: plan/held_grip.hpp.
+  // paper's sponge; none: nothing held. Where in the grip it sits: robot/held_grip.hpp.
   std::optional<Vec3> held_size = robot::default_held_size();
 };
 
@@ -31,7 +31,7 @@ bool obstacles_policy_best_effort(const std::optional<std::string>& policy);
 std::optional<Vec3> held_size_of(const std::string& text, const std::string& field);
 
 // The gripper that must clear them: the robot's (the Panda's without one), holding held_size
-// wherever a grasp can hold it (plan/held_grip.hpp).
+// wherever a grasp can hold it (robot/held_grip.hpp).
 GripperShape gripper_shape_of(const ObstacleOptions& options, const robot::Robot* robot = nullptr);
 
 // The coupling's strengths tried in order (lambda, m^2 per unit phase; 0: uncoupled).

@@ -21,6 +21,7 @@ add_library(mimic_robot
   ease.cpp
   limit_check.cpp
   limited_trajectory.cpp
+  held_grip.cpp
   gripper_shape.cpp)
 mimic_export_headers(mimic_robot robot)
 target_include_directories(mimic_robot SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})

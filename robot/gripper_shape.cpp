@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "robot/held_grip.hpp"
 #include "robot/tool_frame.hpp"
 
 namespace mimic::robot {
@@ -54,18 +55,8 @@ GripperShape gripper_shape(const RobotDescription& robot, const std::optional<Ve
       out.parts.push_back(b);
     }
   }
-  if (held) {
-    ToolBox b;
-    b.pose = Eigen::Isometry3d(tcp_in_gripper());  // the TCP frame, at the trajectory's point
-    b.half_extents = 0.5 * *held;
-    out.held = b;
-  }
+  if (held) out.held = held_box_in_grip(robot, *held, tcp_link);
   return out;
-}
-
-const GripperShape& panda_gripper_shape() {
-  static const GripperShape shape = gripper_shape(panda_description(), default_held_size());
-  return shape;
 }
 
 }  // namespace mimic::robot

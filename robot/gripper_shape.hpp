@@ -10,17 +10,15 @@
 
 namespace mimic::robot {
 
-// The paper's sponge (9 x 6 x 4 cm, sim/scene.hpp) as the gripper holds it: centred on the TCP,
-// its long side along the TCP's x (the hand's fingers). What a request holds when it says nothing.
+// The paper's sponge (9 x 6 x 4 cm, sim/scene.hpp) as the gripper holds it: its long side along
+// the TCP's x (the hand's fingers). What a request holds when it says nothing.
 Vec3 default_held_size();
 
 // `held`: the held object's sides in the TCP frame (x the fingers, y between the pads, z the
-// approach), centred on the TCP; none: nothing is held. Throws std::runtime_error when the
-// description has no link named tcp_link.
+// approach), boxed wherever a grasp can hold it (robot/held_grip.hpp); none: nothing is held.
+// Throws std::runtime_error when the description has no link named tcp_link (or, holding, its
+// hand has no fingers).
 GripperShape gripper_shape(const RobotDescription& robot, const std::optional<Vec3>& held,
                            const char* tcp_link = "panda_tcp");
-
-// The Panda's, with the default held object, built once.
-const GripperShape& panda_gripper_shape();
 
 }  // namespace mimic::robot

@@ -244,9 +244,9 @@ add_test(NAME recording.real_demonstrations
 set_tests_properties(recording.real_demonstrations PROPERTIES TIMEOUT 900)
 
 # The robot library: its limits, the joint path of a Cartesian path, the limit check, time scaling.
-mimic_test(test_robot LINKS mimic_robot SOURCES unit/robot/robot_test.cpp unit/robot/gripper_shape_test.cpp)
+mimic_test(test_robot LINKS mimic_robot SOURCES unit/robot/robot_test.cpp unit/robot/gripper_shape_test.cpp unit/robot/held_grip_test.cpp)
 # Trajectories within limits, randomized (random skills x start/goal pairs x durations), checked at 1 kHz.
-mimic_test(test_plan LINKS mimic_plan SOURCES unit/plan/plan_property_test.cpp unit/plan/obstacle_plan_test.cpp unit/plan/held_grip_test.cpp)
+mimic_test(test_plan LINKS mimic_plan SOURCES unit/plan/plan_property_test.cpp unit/plan/obstacle_plan_test.cpp)
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")  # fewer random cases where every rollout is ~5x slower
   target_compile_definitions(test_plan PRIVATE MIMIC_SANITIZED)
 endif()

@@ -197,5 +197,20 @@ TEST(ObstaclePlan, PolicyAndHeldSizeAreChecked) {
   EXPECT_THROW(held_size_of("0.1,0.05,-1", "held_size"), InputError);
 }
 
+// Every plan steers, sizes and reports clearance with the robot's own gripper and held box
+// (robot/held_grip.hpp), the held object as the request sizes it or nothing.
+TEST(ObstaclePlan, ThePlansGripperIsTheRobotsHoldingTheRequestedObject) {
+  ObstacleOptions options;
+  ASSERT_TRUE(options.held_size);
+  const GripperShape shape = gripper_shape_of(options);
+  const GripperShape robots = robot::gripper_shape(robot::panda_description(), options.held_size);
+  ASSERT_TRUE(shape.held && robots.held);
+  EXPECT_TRUE(shape.held->pose.isApprox(robots.held->pose));
+  EXPECT_TRUE(shape.held->half_extents.isApprox(robots.held->half_extents));
+  EXPECT_EQ(shape.parts.size(), robots.parts.size());
+  options.held_size.reset();
+  EXPECT_FALSE(gripper_shape_of(options).held);
+}
+
 }  // namespace
 }  // namespace mimic::plan

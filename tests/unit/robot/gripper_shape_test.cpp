@@ -16,7 +16,7 @@ Quat pointing_down() {
 }
 
 TEST(GripperShape, ThePandasHandAndFingersFromItsDescription) {
-  const GripperShape& g = panda_gripper_shape();
+  const GripperShape g = gripper_shape(panda_description(), default_held_size());
   ASSERT_EQ(g.parts.size(), 5u);  // the hand's box, two boxes per finger
   ASSERT_TRUE(g.held);
   std::vector<OrientedBox> boxes;
@@ -39,12 +39,17 @@ TEST(GripperShape, ThePandasHandAndFingersFromItsDescription) {
   }
   EXPECT_NEAR(lowest, 0.3 + 0.1034 - 0.0584 - 0.04525 - 0.00925, 1e-9);
   EXPECT_NEAR(widest, 0.04 + 0.0076 + 0.0076, 1e-3);
-  // Closed: the held sponge too, centred on the TCP, its long side along the TCP's x.
+  // Closed: the held sponge too, its long side along the TCP's x, from the palm's face
+  // (0.1034 - 0.0575 above the TCP) down to a sponge's height below the fingertips
+  // (robot/held_grip.hpp).
   g.place({0.5, 0, 0.3}, pointing_down(), true, boxes);
   ASSERT_EQ(boxes.size(), 6u);
-  EXPECT_TRUE(boxes[5].centre.isApprox(Vec3(0.5, 0, 0.3)));
   const Vec3 held = (boxes[5].rotation * boxes[5].half_extents.asDiagonal()).cwiseAbs().rowwise().sum();
-  EXPECT_TRUE(held.isApprox(Vec3(0.045, 0.03, 0.02), 1e-9)) << held.transpose();
+  EXPECT_NEAR(boxes[5].centre.z() + held.z(), 0.3 + 0.1034 - 0.0575, 1e-9);
+  EXPECT_NEAR(boxes[5].centre.z() - held.z(), lowest - 0.04, 1e-9);
+  EXPECT_TRUE(boxes[5].centre.head<2>().isApprox(Eigen::Vector2d(0.5, 0), 1e-9)) << boxes[5].centre.transpose();
+  EXPECT_NEAR(held.x(), 0.045, 1e-9);
+  EXPECT_NEAR(held.y(), 0.03, 1e-9);
   EXPECT_GT(g.reach(), 0.1);
   EXPECT_LT(g.reach(), 0.2);
 }

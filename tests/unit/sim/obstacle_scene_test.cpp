@@ -206,7 +206,7 @@ Tally cup_in_the_request(int places, bool strict) {
       n.max_factor = std::max(n.max_factor, planned.limited.scale.factor);
       // Every path served: one the simulated Panda follows with no reflex, the sponge ends in the
       // box, and the arm and the held sponge keep the margin the plan says they keep (the plan
-      // holds the sponge wherever a grasp can: plan/held_grip.hpp).
+      // holds the sponge wherever a grasp can: robot/held_grip.hpp).
       EXPECT_FALSE(run.reflex) << where << ": " << (run.reflex ? run.reflex->name + ": " + run.reflex->detail : "");
       EXPECT_TRUE(run.success) << where;
       EXPECT_GE(run.min_obstacle_distance, o.margin) << where;

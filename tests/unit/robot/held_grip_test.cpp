@@ -1,15 +1,15 @@
-// Where the plan holds the held object (plan/held_grip.hpp): every place a grasp can hold it,
+// Where the held object is held (robot/held_grip.hpp): every place a grasp can hold it,
 // from the Panda's description. Checked against the description's own numbers (robot/panda.urdf:
 // fingers from z_hand 0.0584, pads down to 0.1129, palm face at 0.0575, the TCP at 0.1034) and
 // against a grasp: an object of the held size placed anywhere it touches the fingers and stays
 // below the palm lies inside the box.
 #include <gtest/gtest.h>
 
-#include "plan/held_grip.hpp"
-#include "plan/obstacle_plan.hpp"
+#include "robot/gripper_shape.hpp"
+#include "robot/held_grip.hpp"
 #include "robot/tool_frame.hpp"
 
-namespace mimic::plan {
+namespace mimic::robot {
 namespace {
 
 // The box's extent along the TCP's approach ([top, bottom], + toward the fingertips) and its
@@ -19,7 +19,7 @@ struct InTcp {
   Vec3 half;
 };
 InTcp in_tcp(const ToolBox& b) {
-  const Eigen::Isometry3d tcp(robot::tcp_in_gripper());
+  const Eigen::Isometry3d tcp(tcp_in_gripper());
   const Eigen::Isometry3d at = tcp.inverse() * b.pose;
   EXPECT_TRUE(at.linear().isApprox(Eigen::Matrix3d::Identity(), 1e-12));
   EXPECT_NEAR(at.translation().x(), 0, 1e-12);
@@ -29,7 +29,7 @@ InTcp in_tcp(const ToolBox& b) {
 
 TEST(HeldGrip, ThePandasBoxSpansEveryPlaceTheSpongeCanHang) {
   const Vec3 sponge(0.09, 0.06, 0.04);
-  const InTcp box = in_tcp(held_box_in_grip(robot::panda_description(), sponge));
+  const InTcp box = in_tcp(held_box_in_grip(panda_description(), sponge));
   const double palm = 0.0575 - 0.1034, fingers_top = 0.0584 - 0.1034, pads_bottom = 0.0584 + 0.04525 + 0.00925 - 0.1034;
   // Its top against the palm (the sponge is taller than the fingers' reach above the palm's gap),
   // its bottom a sponge's height below the fingertips: it hangs by its top edge there.
@@ -50,21 +50,19 @@ TEST(HeldGrip, AThinObjectHangsWithinAThinnerBox) {
   // A sheet thinner than the 0.9 mm between the palm's face and the fingers' top sits no higher
   // than its own thickness above them: the box is the fingers' span grown by it each way.
   const Vec3 sheet(0.05, 0.01, 0.0005);
-  const InTcp box = in_tcp(held_box_in_grip(robot::panda_description(), sheet));
+  const InTcp box = in_tcp(held_box_in_grip(panda_description(), sheet));
   EXPECT_NEAR(box.top, 0.0584 - 0.1034 - 0.0005, 1e-9);
   EXPECT_NEAR(box.bottom, 0.0584 + 0.04525 + 0.00925 - 0.1034 + 0.0005, 1e-9);
 }
 
-TEST(HeldGrip, ThePlansGripperHoldsItThere) {
-  ObstacleOptions options;
-  const GripperShape shape = gripper_shape_of(options);
+TEST(HeldGrip, TheGripperShapeHoldsItThere) {
+  const GripperShape shape = gripper_shape(panda_description(), default_held_size());
   ASSERT_TRUE(shape.held);
-  const ToolBox expected = held_box_in_grip(robot::panda_description(), *options.held_size);
+  const ToolBox expected = held_box_in_grip(panda_description(), default_held_size());
   EXPECT_TRUE(shape.held->pose.isApprox(expected.pose));
   EXPECT_TRUE(shape.held->half_extents.isApprox(expected.half_extents));
-  options.held_size.reset();
-  EXPECT_FALSE(gripper_shape_of(options).held);
+  EXPECT_FALSE(gripper_shape(panda_description(), std::nullopt).held);
 }
 
 }  // namespace
-}  // namespace mimic::plan
+}  // namespace mimic::robot
