@@ -205,12 +205,13 @@ components:
     Version:
       type: object
       additionalProperties: false
-      required: [library, skill, number, demo, params, quality, lineage, digest, created_at, description, tags, archived]
+      required: [library, skill, number, demo, demos, params, quality, lineage, digest, created_at, description, tags, archived]
       properties:
         library: {type: string}
         skill: {type: string}
         number: {type: integer, minimum: 1}
         demo: {type: [integer, "null"], description: "The demo it was learned from (null when imported)."}
+        demos: {type: array, items: {type: integer}, description: "The local demos it was learned from, in input order (its one demo, or each of several); empty when imported or migrated, whose lineage names the origin store's demos."}
         params: {$ref: "learn_params.schema.json"}
         quality:
           type: object

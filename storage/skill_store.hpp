@@ -166,6 +166,11 @@ class SkillStore {
   // A version's distribution (JSON), none for a version learned from one demo.
   virtual std::optional<std::string> version_distribution(const std::string& library, const std::string& skill,
                                                           std::int64_t n) = 0;
+  // The local demos a version was learned from, in input order: its one demo, or each of several
+  // (as add_distribution_version stored them); none for an imported (or migrated) version, whose
+  // demos are another store's. NotFound for a missing version.
+  virtual std::vector<std::int64_t> version_demos(const std::string& library, const std::string& skill,
+                                                  std::int64_t n) = 0;
   // The version an identical (demo, params) already produced, if any.
   virtual std::optional<VersionRow> find_version(const std::string& library, const std::string& skill,
                                                  std::int64_t demo_id, const std::string& params_digest) = 0;

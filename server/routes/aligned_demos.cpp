@@ -8,29 +8,12 @@
 #include "server/routes/routes.hpp"
 
 namespace mimic::server {
-namespace {
-
-// The local demo ids of the version's inputs, in order, or nulls: a version imported (or migrated)
-// from another store has no local demos (its `demo` is null), and its lineage's ids name the
-// origin's demos, not this store's (docs/promp.md#stored-and-served).
-std::vector<Json> local_demo_ids(const storage::VersionRow& v, std::size_t count) {
-  std::vector<Json> ids(count, nullptr);
-  if (!v.demo_id) return ids;
-  const Json lineage = Json::parse(v.lineage, nullptr, false);
-  if (!lineage.is_object() || !lineage.contains("demos") || !lineage["demos"].is_array() || lineage["demos"].size() != count)
-    return ids;
-  for (std::size_t i = 0; i < count; ++i) {
-    const Json& d = lineage["demos"][i];
-    if (d.is_object() && d.contains("demo_id") && d["demo_id"].is_number_integer()) ids[i] = d["demo_id"];
-  }
-  return ids;
-}
-
-}  // namespace
 
 Response aligned_demos(App& app, const std::string& lib, const std::string& skill, std::int64_t n) {
   storage::SkillStore& store = app.store();
-  const storage::VersionRow v = store.version(lib, skill, n);
+  // The local demos of its inputs, in order (a 404 for a missing version): none for a version imported
+  // (or migrated) from another store, whose lineage names the origin's demos, not this store's.
+  const std::vector<std::int64_t> local = store.version_demos(lib, skill, n);
   const auto document = store.version_distribution(lib, skill, n);
   const Json distribution = document ? parse_json_text(*document, "distribution") : Json();
   if (!distribution.is_object() || !distribution.contains("aligned"))
@@ -46,13 +29,13 @@ Response aligned_demos(App& app, const std::string& lib, const std::string& skil
     throw ApiError(http::status::unprocessable_entity, "no_distribution",
                    "version " + std::to_string(n) + "'s stored aligned demos are not valid: " + e.reason(), "version");
   }
-  const std::vector<Json> ids = local_demo_ids(v, set.position.size());
+  const bool linked = local.size() == set.position.size();
   Json rows = Json::array();
   for (std::size_t i = 0; i < set.position.size(); ++i) {
     Json position = Json::array();
     for (const Vec3& p : set.position[i]) position.push_back({p.x(), p.y(), p.z()});
     rows.push_back({{"index", i},
-                    {"demo_id", ids[i]},
+                    {"demo_id", linked ? Json(local[i]) : Json(nullptr)},
                     {"used", bool(set.used[i])},
                     {"outlier", bool(set.outlier[i])},
                     {"position", std::move(position)},

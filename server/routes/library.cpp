@@ -275,7 +275,7 @@ void add_library_routes(Router& router, App& app) {
       throw ApiError(http::status::conflict, "demo_failed", "demo " + std::to_string(demo_id) + " failed extraction; upload it again", "demo");
     if (demo.status == storage::Status::done)
       if (auto existing = store.find_version(lib, skill, demo_id, sha256_hex(to_json(params).dump())))
-        return json_response(http::status::ok, {{"version", version_view(*existing, false)}, {"job", nullptr}});
+        return json_response(http::status::ok, {{"version", version_view(store, *existing, false)}, {"job", nullptr}});
     app.require_job_capacity();
     const storage::JobRow job = store.enqueue_learn(demo_id, {lib, skill, to_json(params).dump()});
     app.jobs().notify();
@@ -287,14 +287,14 @@ void add_library_routes(Router& router, App& app) {
     const auto page = page_of(QueryReader(r), true);
     Json items = Json::array();
     const auto rows = store.versions(lib_of(r), skill_of(r), page);
-    for (const auto& v : rows) items.push_back(version_view(v, false));
+    for (const auto& v : rows) items.push_back(version_view(store, v, false));
     return json_response(http::status::ok, {{"versions", items}, {"next_after", next_after(rows, page, [](const auto& v) { return Json(v.number); })}});
   });
   router.add(http::verb::get, "/v1/libraries/{lib}/skills/{skill}/versions/{n}", [&store](Request& r) {
     const bool include = QueryReader(r).boolean("include_skill").value_or(false);
     // The tag is the body's own: the view carries more than the skill's digest (number, lineage,
     // created_at), and a library deleted and learned again reuses version numbers.
-    Response res = json_response(http::status::ok, version_view(store.version(lib_of(r), skill_of(r), version_of(r)), include));
+    Response res = json_response(http::status::ok, version_view(store, store.version(lib_of(r), skill_of(r), version_of(r)), include));
     const std::string etag = entity_tag({res.body});
     if (auto unchanged = not_modified(r, etag, false)) return *unchanged;
     set_cache_headers(res, etag, false);
@@ -324,7 +324,7 @@ void add_library_routes(Router& router, App& app) {
     }
     if (archived) store.set_archived(lib, skill, n, *archived);  // first: a refusal changes nothing
     store.update_version(lib, skill, n, description, tags);
-    return json_response(http::status::ok, version_view(store.version(lib, skill, n), false));
+    return json_response(http::status::ok, version_view(store, store.version(lib, skill, n), false));
   });
   router.add(http::verb::put, "/v1/libraries/{lib}/skills/{skill}/aliases/{alias}", [&store](Request& r) {
     const std::string lib = lib_of(r), skill = skill_of(r), alias = r.param("alias");

@@ -61,7 +61,7 @@ Response learn_version_from_demos(App& app, const std::string& lib, const std::s
   }
   const std::string params_json = to_json(params).dump();
   if (auto existing = store.find_version(lib, skill, set.demos.front(), demo_set_params_digest(params_json, set)))
-    return json_response(http::status::ok, {{"version", version_view(*existing, false)}, {"job", nullptr}});
+    return json_response(http::status::ok, {{"version", version_view(store, *existing, false)}, {"job", nullptr}});
   app.require_job_capacity();
   const storage::JobRow job = store.enqueue_learn(set.demos.front(), {lib, skill, params_json, set.json()});
   app.jobs().notify();

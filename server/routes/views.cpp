@@ -65,11 +65,12 @@ Json skill_view(const storage::SkillRow& s) {
           {"default_alias", s.default_alias ? Json(*s.default_alias) : Json(nullptr)}};
 }
 
-Json version_view(const storage::VersionRow& v, bool include_skill) {
+Json version_view(const storage::VersionRow& v, bool include_skill, const std::vector<std::int64_t>& demos) {
   Json j = {{"library", v.library},
             {"skill", v.skill},
             {"number", v.number},
             {"demo", v.demo_id ? Json(*v.demo_id) : Json(nullptr)},
+            {"demos", demos},
             {"params", Json::parse(v.params)},
             {"quality", Json::parse(v.quality)},
             {"lineage", Json::parse(v.lineage)},
@@ -80,6 +81,10 @@ Json version_view(const storage::VersionRow& v, bool include_skill) {
             {"archived", v.archived}};
   if (include_skill) j["skill_document"] = Json::parse(v.skill_json);
   return j;
+}
+
+Json version_view(storage::SkillStore& store, const storage::VersionRow& v, bool include_skill) {
+  return version_view(v, include_skill, store.version_demos(v.library, v.skill, v.number));
 }
 
 }  // namespace mimic::server

@@ -10,13 +10,15 @@ import { learnedVersion } from './learned_version.js';
 
 const mm = metres => `${num(metres * 1000, 1)} mm`;
 
-// The demos of the version (lineage.demos[i] is input i of the report). An imported version has no
-// local demos (v.demo is null): its lineage's ids name the origin's demos, so they are not linked.
+// The demos of the version (v.demos[i], this store's, is input i of the report; lineage.demos[i] its
+// name). An imported version has no local demos (v.demos is empty): its lineage's ids name the
+// origin's demos, so they are not linked.
 function demoLink(v, i) {
   const d = v.lineage?.demos?.[i];
-  if (!d) return `input ${i}`;
-  const label = `#${d.demo_id}${d.demo_name ? ` ${d.demo_name}` : ''}`;
-  return v.demo != null ? h('a', { href: `#/demos/${d.demo_id}` }, label) : `${label} (of the store it was imported from)`;
+  const id = v.demos?.[i];
+  if (!d && id == null) return `input ${i}`;
+  const label = `#${id ?? d.demo_id}${d?.demo_name ? ` ${d.demo_name}` : ''}`;
+  return id != null ? h('a', { href: `#/demos/${id}` }, label) : `${label} (of the store it was imported from)`;
 }
 
 export function distributionReport(lib, skill, v, gen) {
@@ -25,14 +27,14 @@ export function distributionReport(lib, skill, v, gen) {
   const rows = q.per_demo || [];
   const outliers = rows.filter(d => d.outlier);
   const learnedFromOutlier = outliers.some(d => d.used);
-  const local = v.demo != null;
+  const local = (v.demos?.length ?? 0) > 0;
   const again = learnedFromOutlier && !local
     ? h('p', { id: 'exclude-outliers-unavailable', class: 'muted' },
       'Learning again without the outliers needs the demos themselves: this version was imported, and its demos are not in this store.')
     : learnedFromOutlier ? h('button', { type: 'button', id: 'exclude-outliers-button', onclick: async () => {
     again.disabled = true;
     try {
-      const demos = v.lineage.demos.map(d => d.demo_id);
+      const demos = v.demos;
       const reply = await api(`${skillPath(lib, skill)}/versions`, { method: 'POST', body: { demos, params: v.params, exclude_outliers: true } });
       if (reply.job) notify(`learning without the outliers: job #${reply.job.id}`, 'ok');
       const number = await learnedVersion(gen, reply);

@@ -47,8 +47,8 @@ export async function versionPage(lib, skill, n, gen) {
     facts([
       ['Aliases', aliasList],
       ['Digest', h('code', { id: 'digest' }, v.digest)],
-      // Imported (v.demo null): the lineage's ids name the origin's demos, not this store's.
-      lineage.demos ? ['Demos', v.demo != null ? lineage.demos.map((d, i) => [i ? ', ' : '', h('a', { href: `#/demos/${d.demo_id}` }, `#${d.demo_id}`)])
+      // v.demos: this store's demos; imported (none), the lineage's ids name the origin's demos.
+      lineage.demos ? ['Demos', v.demos?.length ? v.demos.map((id, i) => [i ? ', ' : '', h('a', { href: `#/demos/${id}` }, `#${id}`)])
         : [lineage.demos.map(d => `#${d.demo_id}`).join(', '), ' (imported: of the store it came from)']]
         : ['Demo', v.demo ? h('a', { href: `#/demos/${v.demo}` }, `#${v.demo}`) : '— (imported)'],
       ['Recording sha256', h('code', {}, lineage.recording_sha256 || lineage.recording?.sha256 || '—')],

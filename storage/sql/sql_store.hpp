@@ -101,6 +101,7 @@ class SqlStore : public SkillStore {
                                       const std::vector<std::int64_t>& demo_ids, const std::string& document) override;
   std::optional<std::string> version_distribution(const std::string& library, const std::string& skill,
                                                   std::int64_t n) override;
+  std::vector<std::int64_t> version_demos(const std::string& library, const std::string& skill, std::int64_t n) override;
   int requeue_interrupted() override;
   std::map<std::string, std::int64_t> job_counts() override;
 

@@ -1,4 +1,4 @@
-// SqlStore: versions learned from several demos and their distributions (docs/promp.md).
+// SqlStore: versions learned from several demos, their distributions and their demos (docs/promp.md).
 #include "storage/sql/sql_store_internal.hpp"
 
 namespace mimic::storage {
@@ -22,6 +22,27 @@ std::optional<std::string> SqlStore::version_distribution(const std::string& lib
                     {lib, skill, n});
   if (r.empty()) return std::nullopt;
   return r.text(0, 0);
+}
+
+std::vector<std::int64_t> SqlStore::version_demos(const std::string& lib, const std::string& skill, std::int64_t n) {
+  SqlRows r;
+  {
+    auto c = connection();
+    // One row per demo of several (by position), or one with none beside the version's own demo.
+    r = c->query("SELECT v.demo_id, d.demo_id FROM versions v LEFT JOIN version_demos d "
+                 "ON d.library = v.library AND d.skill = v.skill AND d.version = v.number "
+                 "WHERE v.library = $1 AND v.skill = $2 AND v.number = $3 ORDER BY d.position",
+                 {lib, skill, n});
+  }
+  if (r.empty()) {
+    version(lib, skill, n);  // its NotFound names what is missing (the library, the skill or the version)
+    throw NotFound("skill '" + lib + "/" + skill + "' has no version " + std::to_string(n));
+  }
+  std::vector<std::int64_t> out;
+  for (int i = 0; i < r.size(); ++i)
+    if (!r.is_null(i, 1)) out.push_back(r.integer(i, 1));
+  if (out.empty() && !r.is_null(0, 0)) out.push_back(r.integer(0, 0));
+  return out;
 }
 
 }  // namespace mimic::storage

@@ -74,6 +74,7 @@ class AlignedDemos(ServerTestCase):
         demos.append(self.upload(showing(0.0, lift=0.2), "another-path"))
         path = "/v1/libraries/al/skills/pick/versions"
         v = self.learned(path, {"demos": demos})
+        self.assertEqual(v["demos"], demos)  # the store's, in input order
         report = v["quality"]["distribution"]
         reply = self.call("GET", f"{path}/{v['number']}/aligned_demos", status=200)
         doc = reply.json()
@@ -133,7 +134,7 @@ class AlignedDemos(ServerTestCase):
         doc["library"]["name"] = "im"
         self.call("POST", "/v1/libraries/import", doc, 201)
         there_version = self.call("GET", f"/v1/libraries/im/skills/pick/versions/{v['number']}", status=200).json()
-        self.assertIsNone(there_version["demo"])  # no local demos: the web face links none
+        self.assertEqual((there_version["demo"], there_version["demos"]), (None, []))  # no local demos: the web face links none
         there = self.call("GET", f"/v1/libraries/im/skills/pick/versions/{v['number']}/aligned_demos", status=200).json()
         self.assertEqual([d["demo_id"] for d in there["demos"]], [None] * 4)  # the lineage's ids are the origin's
         for d in here["demos"]:

@@ -145,10 +145,13 @@ void print_learned_from_demos(const std::string& ref, const Json& v) {
   std::printf("%s v%lld from %lld demos (%lld used): spread %.1f mm at mid-path, leave-one-out RMSE %.1f mm\n", ref.c_str(),
               v["number"].get<long long>(), q["demos"].get<long long>(), q["used"].get<long long>(),
               1000 * q["spread"]["middle"]["position"].get<double>(), 1000 * q["loo_rmse"].get<double>());
+  const Json demos = v.value("demos", Json::array());  // this store's, by input index
   for (const Json& d : q["per_demo"])
-    if (d["outlier"].get<bool>())
-      std::printf("outlier: demo %lld: %s%s\n", v["lineage"]["demos"][d["index"].get<std::size_t>()]["demo_id"].get<long long>(),
-                  d["reason"].get<std::string>().c_str(), d["used"].get<bool>() ? "" : " (left out)");
+    if (d["outlier"].get<bool>()) {
+      const std::size_t i = d["index"].get<std::size_t>();
+      const std::string which = i < demos.size() ? "demo " + std::to_string(demos[i].get<long long>()) : "input " + std::to_string(i);
+      std::printf("outlier: %s: %s%s\n", which.c_str(), d["reason"].get<std::string>().c_str(), d["used"].get<bool>() ? "" : " (left out)");
+    }
 }
 
 void add_versions(CLI::App& app) {

@@ -277,16 +277,20 @@ TEST_P(Storage, VersionsAreNumberedPerSkillAndIdenticalInputReturnsTheExistingOn
 }
 
 // A version learned from several demos (docs/promp.md): numbered with the others, its distribution
-// stored beside it and gone with it; the same demos and params again return it.
+// and its demos (in input order) stored beside it and gone with it; the same demos and params again
+// return it.
 TEST_P(Storage, AVersionFromSeveralDemosKeepsItsDistribution) {
   SkillStore& s = store();
   s.create_library("paper", "");
   const VersionRow one = learn(s, "paper", "sponge-to-box", "s1", "p1");
   const VersionRow two = learn(s, "paper", "other", "s2", "p1");
   const NewVersion v = new_version(*one.demo_id, "p1+demos");
-  const std::vector<std::int64_t> ids = {*one.demo_id, *two.demo_id};
+  const std::vector<std::int64_t> ids = {*two.demo_id, *one.demo_id};  // in input order, not by id
   const VersionRow made = s.add_distribution_version("paper", "sponge-to-box", v, ids, R"({"samples":[]})");
   EXPECT_EQ(made.number, 2);
+  EXPECT_EQ(s.version_demos("paper", "sponge-to-box", 2), ids);
+  EXPECT_EQ(s.version_demos("paper", "sponge-to-box", 1), std::vector{*one.demo_id});  // from one demo
+  EXPECT_THROW(s.version_demos("paper", "sponge-to-box", 3), NotFound);
   EXPECT_EQ(s.version_distribution("paper", "sponge-to-box", 2), R"({"samples":[]})");
   EXPECT_FALSE(s.version_distribution("paper", "sponge-to-box", 1));
   EXPECT_EQ(s.add_distribution_version("paper", "sponge-to-box", v, ids, "{}").number, 2);
@@ -338,6 +342,8 @@ TEST_P(Storage, ALearnJobFromSeveralDemosKeepsTheDistributionAndAnExportCarriesI
   EXPECT_EQ(doc.skills[1].distributions.at(1), v.distribution);
   t.import_library(doc);
   EXPECT_EQ(t.version_distribution("paper", "many", 1), v.distribution);
+  EXPECT_EQ(t.version_demos("paper", "many", 1), std::vector<std::int64_t>{});  // its demos are the origin's
+  EXPECT_EQ(s.version_demos("paper", "many", 1), v.demo_ids);
   EXPECT_FALSE(t.version_distribution("paper", "a", 1));
   EXPECT_EQ(t.export_library("paper").skills[1].distributions, doc.skills[1].distributions);
 }
