@@ -1,11 +1,13 @@
 // bench_promp: learning one skill from several demonstrations (learn/promp/, docs/promp.md): five
 // synthesized demonstrations of about 4 s at 30 Hz (learn/synth/varied_task.hpp), aligned, fit,
 // their distribution and its quality report; and the parts a served request adds (the spread of a
-// 4 s trajectory at 100 Hz, one via-point, the band given a via-point). Target: learning <= 50 ms (issue 36).
+// 4 s trajectory at 100 Hz, one via-point, the band given a via-point, the stored distribution parsed
+// back). Target: learning <= 50 ms (issue 36).
 #include <benchmark/benchmark.h>
 
 #include "learn/dmp/rollout.hpp"
 #include "learn/promp/promp.hpp"
+#include "learn/promp/promp_json.hpp"
 #include "learn/promp/served_spread.hpp"
 #include "learn/promp/via_points.hpp"
 #include "learn/synth/varied_task.hpp"
@@ -59,6 +61,21 @@ void BM_ConditionedSpread(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ConditionedSpread)->Unit(benchmark::kMillisecond);
+
+// What a spread or via request cost before distributions were kept (server/data/version_memo.hpp):
+// the stored document parsed back, its aligned demos skipped as the server skips them.
+void BM_ParseStoredDistribution(benchmark::State& state) {
+  const Promp p = learn_promp(demos(), LearnParams{});
+  const std::string document = distribution_json(p).dump();
+  for (auto _ : state) {
+    const Json j = Json::parse(document, [](int depth, Json::parse_event_t event, const Json& parsed) {
+      return !(depth == 1 && event == Json::parse_event_t::key && parsed == "aligned");
+    });
+    benchmark::DoNotOptimize(promp_from_json(j, p.mean));
+  }
+  state.counters["document_kB"] = static_cast<double>(document.size()) / 1000;
+}
+BENCHMARK(BM_ParseStoredDistribution)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -3,6 +3,9 @@
 # connections asking for 4 s trajectories at 100 Hz (JSON) for random start/goal pairs.
 # Target: >= 5,000 requests/s on 2 cores, p99 <= 10 ms. Bounded: stops by itself.
 # OBSTACLES=5 names five obstacles in every request (docs/obstacles.md; target >= 2,000 requests/s).
+# SPREAD=1 asks every request for its spread, VIA=1 for a via-point, of bench/pick learned from five
+# variations (DEMOS=5 alone: the same version's plain trajectories); MIMIC_DISTRIBUTION_MEMO=0 has
+# the server read and parse the distribution for every request (docs/performance.md#spread-and-via).
 # Usage: bench/trajectory_load.sh [BUILD_DIR] [SECONDS] [CONNECTIONS]
 # By default wrk asks as fast as it is answered (the throughput; its latency is then queueing at
 # saturation). RATE=5000 paces the same connections at 5,000 requests/s with bench/http_load

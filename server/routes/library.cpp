@@ -7,6 +7,7 @@
 #include "server/http/query.hpp"
 #include "server/routes/imported_report.hpp"
 #include "server/routes/routes.hpp"
+#include "server/routes/served_distribution.hpp"
 #include "server/routes/versions_from_demos.hpp"
 #include "server/routes/views.hpp"
 
@@ -195,6 +196,7 @@ void add_library_routes(Router& router, App& app) {
   });
   router.add(http::verb::delete_, "/v1/libraries/{lib}", [&store](Request& r) {
     store.delete_library(lib_of(r));
+    forget_distributions(r.param("lib"), std::nullopt);  // a library imported again may reuse its versions' digests
     return Response{http::status::no_content, "application/json", "", {}};
   });
   router.add(http::verb::get, "/v1/libraries/{lib}/export", [&store](Request& r) {
@@ -229,6 +231,7 @@ void add_library_routes(Router& router, App& app) {
   });
   router.add(http::verb::delete_, "/v1/libraries/{lib}/skills/{skill}", [&store](Request& r) {
     store.delete_skill(lib_of(r), skill_of(r));
+    forget_distributions(r.param("lib"), r.param("skill"));
     return Response{http::status::no_content, "", "", {}};
   });
   router.add(http::verb::patch, "/v1/libraries/{lib}/skills/{skill}", [&store](Request& r) {

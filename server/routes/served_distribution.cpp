@@ -1,11 +1,13 @@
 #include "server/routes/served_distribution.hpp"
 
+#include <cstdlib>
 #include <sstream>
 
 #include "core/error.hpp"
 #include "core/json/json_codec.hpp"
 #include "core/json/json_text.hpp"
 #include "learn/promp/promp_json.hpp"
+#include "server/data/version_memo.hpp"
 
 namespace mimic::server {
 namespace {
@@ -51,20 +53,41 @@ DistributionRequest distribution_request(const QueryReader& q) {
   return out;
 }
 
-Promp version_distribution(App& app, const std::string& library, const std::string& skill, std::int64_t version,
-                           const Skill& mean, const std::string& field) {
-  const auto document = app.store().version_distribution(library, skill, version);
-  if (!document)
-    throw ApiError(http::status::unprocessable_entity, "no_distribution",
-                   "version " + std::to_string(version) + " was learned from one demo: it has no distribution (" + field +
-                       " needs a version learned from several, docs/promp.md)",
-                   field);
-  // Its aligned demos are the explorer's (aligned_demos.cpp), not the spread's: left unbuilt.
-  const Json j = Json::parse(*document, [](int depth, Json::parse_event_t event, const Json& parsed) {
-    return !(depth == 1 && event == Json::parse_event_t::key && parsed == "aligned");
-  }, false);
-  if (j.is_discarded()) throw InputError("distribution", "the stored distribution is not JSON");
-  return promp_from_json(j, mean);
+namespace {
+
+// Distributions of the versions served lately (~100 KB each for a skill from five demos); set
+// MIMIC_DISTRIBUTION_MEMO=0 to read and parse one for every request.
+VersionMemo<Promp>& distribution_memo() {
+  static VersionMemo<Promp> memo([] {
+    const char* v = std::getenv("MIMIC_DISTRIBUTION_MEMO");
+    return v && std::string(v) == "0" ? std::size_t{0} : std::size_t{256};
+  }());
+  return memo;
+}
+
+}  // namespace
+
+std::shared_ptr<const Promp> version_distribution(App& app, const std::string& library, const std::string& skill,
+                                                  std::int64_t version, const std::string& digest, const Skill& mean,
+                                                  const std::string& field) {
+  return distribution_memo().get({library, skill, version, digest}, [&] {
+    const auto document = app.store().version_distribution(library, skill, version);
+    if (!document)
+      throw ApiError(http::status::unprocessable_entity, "no_distribution",
+                     "version " + std::to_string(version) + " was learned from one demo: it has no distribution (" + field +
+                         " needs a version learned from several, docs/promp.md)",
+                     field);
+    // Its aligned demos are the explorer's (aligned_demos.cpp), not the spread's: left unbuilt.
+    const Json j = Json::parse(*document, [](int depth, Json::parse_event_t event, const Json& parsed) {
+      return !(depth == 1 && event == Json::parse_event_t::key && parsed == "aligned");
+    }, false);
+    if (j.is_discarded()) throw InputError("distribution", "the stored distribution is not JSON");
+    return promp_from_json(j, mean);
+  });
+}
+
+void forget_distributions(const std::string& library, const std::optional<std::string>& skill) {
+  distribution_memo().forget(library, skill);
 }
 
 ServedDistribution apply_distribution(App& app, const std::string& library, const std::string& skill,
@@ -72,7 +95,7 @@ ServedDistribution apply_distribution(App& app, const std::string& library, cons
                                       const std::string& via_text) {
   ServedDistribution out;
   if (!asked.any()) return out;
-  out.promp = version_distribution(app, library, skill, prepared.version, prepared.model->skill(),
+  out.promp = version_distribution(app, library, skill, prepared.version, prepared.digest, prepared.model->skill(),
                                    asked.via.empty() ? "spread" : "via");
   if (asked.via.empty()) return out;
   if (asked.spread) {

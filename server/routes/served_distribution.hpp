@@ -5,6 +5,7 @@
 // trajectory of the distribution through those points. A version learned from one demo has no
 // distribution: either is a 422 naming the parameter.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,16 +30,21 @@ struct DistributionRequest {
 // 400 naming spread or via for what does not parse.
 DistributionRequest distribution_request(const QueryReader& q);
 
-// The version's distribution around its mean skill; a 422 naming `field` for a one-demo version.
-Promp version_distribution(App& app, const std::string& library, const std::string& skill, std::int64_t version,
-                           const Skill& mean, const std::string& field);
+// The version's distribution around its mean skill (`digest`: the version's, as resolved), read and
+// parsed once and then kept (server/data/version_memo.hpp; MIMIC_DISTRIBUTION_MEMO=0 parses every
+// request afresh, as bench/trajectory_load.sh compares); a 422 naming `field` for a one-demo version.
+std::shared_ptr<const Promp> version_distribution(App& app, const std::string& library, const std::string& skill,
+                                                  std::int64_t version, const std::string& digest, const Skill& mean,
+                                                  const std::string& field);
+// After this instance deleted a library (skill: nullopt) or a skill: the distributions kept of it go.
+void forget_distributions(const std::string& library, const std::optional<std::string>& skill);
 
 // What spread and via make of a prepared trajectory, as the HTTP route and the gRPC face both serve
 // it: with via-points, the conditioned skill in place of the version's (its digest marked with
 // `via_text`, the points as asked), and for a spread the distribution it is drawn from (the
 // conditioned one with via-points: its band is the posterior's). Nothing asked: nothing changed.
 struct ServedDistribution {
-  std::optional<Promp> promp;
+  std::shared_ptr<const Promp> promp;
   std::optional<ConditionedDistribution> given;  // with via-points
 };
 ServedDistribution apply_distribution(App& app, const std::string& library, const std::string& skill,

@@ -8,9 +8,10 @@ per-sample standard deviations to JSON and CSV; via= passes the point, and with 
 is the conditioned one (closed at the point); a one-demo version answers spread and via with a 422
 naming them, and serves exactly what it served before; a sixth on another path is an outlier, left
 out with exclude_outliers; a demo that does not exist is a 404 naming demos, nothing stored; the
-library exported and imported elsewhere serves the same spread and via-points, its lineage kept,
-and an export of before distributions were carried still imports. Usage:
+library exported and imported elsewhere serves the same spread and via-points, its lineage kept
+(deleted and imported again with another distribution, it serves the new one), and an export of before distributions were carried still imports. Usage:
 test_versions_from_demos.py MIMICD_BINARY EXAMPLE_CSV"""
+import copy
 import math
 import os
 import sys
@@ -174,6 +175,20 @@ class VersionsFromDemos(ServerTestCase):
         lineage = self.call("GET", "/v1/libraries/back/skills/pick/versions/2", status=200).json()["lineage"]
         self.assertEqual([d["demo_id"] for d in lineage["demos"]], demos)
         self.assertEqual(lineage, self.call("GET", "/v1/libraries/out/skills/pick/versions/2", status=200).json()["lineage"])
+        # Distributions are parsed once and kept (server/data/version_memo.hpp): a library deleted is not
+        # served from them, nor one imported again under its name with the same skill documents (the
+        # same digests) and another distribution, here twice the orientation's spread.
+        self.call("DELETE", "/v1/libraries/back", status=204)
+        self.call("GET", f"/v1/libraries/back/skills/pick/{query}", status=404)
+        wider = copy.deepcopy(doc)
+        stored = wider["skills"][0]["versions"][1]["distribution"]
+        stored["orientation_std"] = [[2 * a for a in s] for s in stored["orientation_std"]]
+        self.call("POST", "/v1/libraries/import", wider, 201)
+        served = self.call("GET", f"/v1/libraries/back/skills/pick/{query}", status=200).json()
+        self.assertEqual(served["position"], mean["position"])
+        before, after = (math.hypot(*r["orientation_std"][n // 2]) for r in (mean, served))
+        self.assertGreater(before, 0)
+        self.assertAlmostEqual(after, 2 * before, delta=1e-6 * before)
         # An export made before distributions were carried imports; that version serves its mean only.
         for v in versions:
             v.pop("distribution", None)
