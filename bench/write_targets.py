@@ -4,8 +4,8 @@ per line, the same every run (seed 1). With OBSTACLES (a count, 1 to 5) each req
 many obstacles (docs/obstacles.md): a cup under the middle of its carry, then spheres, a box and
 a cylinder beside the path; obstacles_policy=best_effort, so every reply is a trajectory (its
 obstacles member says whether every margin was kept). With SPREAD=1 in the environment each asks
-for its spread (spread=1); with VIA=1, for a via-point 5 cm above the middle of its start and goal
-at mid-movement (a version learned from several demos: bench/learn_from_variants.py).
+for its spread (spread=1); with VIA=1, for a via-point at mid-movement 15 cm above the middle of its start and goal (near the carry's top,
+where the mean passes within a few cm; a version learned from several demos: bench/learn_from_variants.py).
 Usage: write_targets.py FILE [OBSTACLES]"""
 import json, os, random, sys, urllib.parse
 random.seed(1)
@@ -36,5 +36,5 @@ with open(sys.argv[1], "w") as f:
         if spread:
             extra += "&spread=1"
         if via:
-            extra += "&via=2," + fmt([(a + b) / 2 for a, b in zip(s, g)][:2] + [max(s[2], g[2]) + 0.05])
+            extra += "&via=2," + fmt([(a + b) / 2 for a, b in zip(s, g)][:2] + [max(s[2], g[2]) + 0.15])
         f.write(f"/v1/libraries/bench/skills/pick/trajectory?start={fmt(s)}&goal={fmt(g)}&duration=4&dt=0.01&continue_past_tau=false{extra}\n")
