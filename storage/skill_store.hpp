@@ -171,6 +171,10 @@ class SkillStore {
   // demos are another store's. NotFound for a missing version.
   virtual std::vector<std::int64_t> version_demos(const std::string& library, const std::string& skill,
                                                   std::int64_t n) = 0;
+  // The same for every version numbered first to last, in one query (a listing's page), by number;
+  // a number with no version is absent.
+  virtual std::map<std::int64_t, std::vector<std::int64_t>> version_demos(const std::string& library, const std::string& skill,
+                                                                          std::int64_t first, std::int64_t last) = 0;
   // The version an identical (demo, params) already produced, if any.
   virtual std::optional<VersionRow> find_version(const std::string& library, const std::string& skill,
                                                  std::int64_t demo_id, const std::string& params_digest) = 0;

@@ -290,7 +290,13 @@ void add_library_routes(Router& router, App& app) {
     const auto page = page_of(QueryReader(r), true);
     Json items = Json::array();
     const auto rows = store.versions(lib_of(r), skill_of(r), page);
-    for (const auto& v : rows) items.push_back(version_view(store, v, false));
+    // Every version's demos in one query: a page's numbers are consecutive (versions are never deleted one by one).
+    const auto demos = rows.empty() ? std::map<std::int64_t, std::vector<std::int64_t>>{}
+                                    : store.version_demos(r.param("lib"), r.param("skill"), rows.front().number, rows.back().number);
+    for (const auto& v : rows) {
+      const auto found = demos.find(v.number);
+      items.push_back(version_view(v, false, found == demos.end() ? std::vector<std::int64_t>{} : found->second));
+    }
     return json_response(http::status::ok, {{"versions", items}, {"next_after", next_after(rows, page, [](const auto& v) { return Json(v.number); })}});
   });
   router.add(http::verb::get, "/v1/libraries/{lib}/skills/{skill}/versions/{n}", [&store](Request& r) {

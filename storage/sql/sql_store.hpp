@@ -102,6 +102,8 @@ class SqlStore : public SkillStore {
   std::optional<std::string> version_distribution(const std::string& library, const std::string& skill,
                                                   std::int64_t n) override;
   std::vector<std::int64_t> version_demos(const std::string& library, const std::string& skill, std::int64_t n) override;
+  std::map<std::int64_t, std::vector<std::int64_t>> version_demos(const std::string& library, const std::string& skill,
+                                                                  std::int64_t first, std::int64_t last) override;
   int requeue_interrupted() override;
   std::map<std::string, std::int64_t> job_counts() override;
 

@@ -24,25 +24,30 @@ std::optional<std::string> SqlStore::version_distribution(const std::string& lib
   return r.text(0, 0);
 }
 
-std::vector<std::int64_t> SqlStore::version_demos(const std::string& lib, const std::string& skill, std::int64_t n) {
-  SqlRows r;
-  {
-    auto c = connection();
-    // One row per demo of several (by position), or one with none beside the version's own demo.
-    r = c->query("SELECT v.demo_id, d.demo_id FROM versions v LEFT JOIN version_demos d "
-                 "ON d.library = v.library AND d.skill = v.skill AND d.version = v.number "
-                 "WHERE v.library = $1 AND v.skill = $2 AND v.number = $3 ORDER BY d.position",
-                 {lib, skill, n});
+std::map<std::int64_t, std::vector<std::int64_t>> SqlStore::version_demos(const std::string& lib, const std::string& skill,
+                                                                          std::int64_t first, std::int64_t last) {
+  auto c = connection();
+  // One row per demo of several (by position), or one with none beside the version's own demo.
+  const auto r = c->query("SELECT v.number, v.demo_id, d.demo_id FROM versions v LEFT JOIN version_demos d "
+                          "ON d.library = v.library AND d.skill = v.skill AND d.version = v.number "
+                          "WHERE v.library = $1 AND v.skill = $2 AND v.number BETWEEN $3 AND $4 ORDER BY v.number, d.position",
+                          {lib, skill, first, last});
+  std::map<std::int64_t, std::vector<std::int64_t>> out;
+  for (int i = 0; i < r.size(); ++i) {
+    std::vector<std::int64_t>& ids = out[r.integer(i, 0)];
+    if (!r.is_null(i, 2)) ids.push_back(r.integer(i, 2));
+    else if (!r.is_null(i, 1)) ids.push_back(r.integer(i, 1));  // from one demo (imported: none)
   }
-  if (r.empty()) {
+  return out;
+}
+
+std::vector<std::int64_t> SqlStore::version_demos(const std::string& lib, const std::string& skill, std::int64_t n) {
+  auto found = version_demos(lib, skill, n, n);
+  if (found.empty()) {
     version(lib, skill, n);  // its NotFound names what is missing (the library, the skill or the version)
     throw NotFound("skill '" + lib + "/" + skill + "' has no version " + std::to_string(n));
   }
-  std::vector<std::int64_t> out;
-  for (int i = 0; i < r.size(); ++i)
-    if (!r.is_null(i, 1)) out.push_back(r.integer(i, 1));
-  if (out.empty() && !r.is_null(0, 0)) out.push_back(r.integer(0, 0));
-  return out;
+  return std::move(found.begin()->second);
 }
 
 }  // namespace mimic::storage

@@ -119,6 +119,8 @@ class AlignedDemos(ServerTestCase):
         number = self.server.wait_job(single["job"]["id"])["result_version"]
         self.error(self.call("GET", f"{path}/{number}/aligned_demos", status=422), 422, "version", "no_distribution")
         self.call("GET", f"{path}/99/aligned_demos", status=404)
+        listed = self.call("GET", path, status=200).json()["versions"]
+        self.assertEqual([x["demos"] for x in listed], [demos[1:4], [demos[0]]])  # each version's own, a page in one query
 
     def test_exported_and_imported_it_serves_the_same_aligned_demos(self):
         self.server.request("POST", "/v1/libraries", {"name": "ex"})

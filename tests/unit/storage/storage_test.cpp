@@ -291,6 +291,8 @@ TEST_P(Storage, AVersionFromSeveralDemosKeepsItsDistribution) {
   EXPECT_EQ(s.version_demos("paper", "sponge-to-box", 2), ids);
   EXPECT_EQ(s.version_demos("paper", "sponge-to-box", 1), std::vector{*one.demo_id});  // from one demo
   EXPECT_THROW(s.version_demos("paper", "sponge-to-box", 3), NotFound);
+  using Demos = std::map<std::int64_t, std::vector<std::int64_t>>;
+  EXPECT_EQ(s.version_demos("paper", "sponge-to-box", 1, 9), (Demos{{1, {*one.demo_id}}, {2, ids}}));  // a listing's page
   EXPECT_EQ(s.version_distribution("paper", "sponge-to-box", 2), R"({"samples":[]})");
   EXPECT_FALSE(s.version_distribution("paper", "sponge-to-box", 1));
   EXPECT_EQ(s.add_distribution_version("paper", "sponge-to-box", v, ids, "{}").number, 2);
