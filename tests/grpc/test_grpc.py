@@ -289,7 +289,8 @@ class Grpc(unittest.TestCase):
         learned = api.LearnVersion(pb.LearnVersionRequest(lib="many", skill="pick", demos=ids))
         self.assertEqual((learned.job.kind, list(learned.job.demos), learned.job.exclude_outliers), ("learn", ids, False))
         self.assertEqual(self.watch(learned.job.id)[-1].result_version, 2)
-        self.assertEqual(api.LearnVersion(pb.LearnVersionRequest(lib="many", skill="pick", demos=ids)).version.number, 2)
+        again = api.LearnVersion(pb.LearnVersionRequest(lib="many", skill="pick", demos=ids)).version
+        self.assertEqual((again.number, list(again.demos)), (2, ids))
         self.refused(I, "demos", api.LearnVersion, pb.LearnVersionRequest(lib="many", skill="pick", demos=[ids[0]]))
         self.refused(grpc.StatusCode.NOT_FOUND, "demos", api.LearnVersion, pb.LearnVersionRequest(lib="many", skill="pick", demos=[ids[0], 999999]))
 
