@@ -82,7 +82,8 @@ mimic_test(test_storage LINKS mimic_storage mimic_storage_sqlite mimic_storage_p
   PROPERTIES ${MIMIC_POSTGRES_TEST_PROPERTIES})
 mimic_test(test_server LINKS mimic_server mimic_storage_sqlite SOURCES unit/server/server_query_test.cpp unit/server/server_router_test.cpp
   unit/server/server_caching_test.cpp unit/server/server_negotiation_test.cpp unit/server/jobs_test.cpp
-  unit/server/data_dir_test.cpp unit/server/job_worker_test.cpp unit/server/job_work_test.cpp unit/server/request_policy_test.cpp)
+  unit/server/data_dir_test.cpp unit/server/job_worker_test.cpp unit/server/job_work_test.cpp unit/server/request_policy_test.cpp
+  unit/server/version_memo_test.cpp)
 
 # The layers are held by the build: probes that include a header of a layer above their library
 # must fail to compile (tests/layers/check_layers.sh builds them; they are not part of `all`).
