@@ -55,7 +55,8 @@ DistributionRequest distribution_request(const QueryReader& q) {
 
 namespace {
 
-// Distributions of the versions served lately (~100 KB each for a skill from five demos); set
+// Distributions of the versions served lately (~20 kB each for a skill from five demos, its aligned
+// demos not built); set
 // MIMIC_DISTRIBUTION_MEMO=0 to read and parse one for every request.
 VersionMemo<Promp>& distribution_memo() {
   static VersionMemo<Promp> memo([] {
