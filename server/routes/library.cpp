@@ -7,6 +7,7 @@
 #include "server/http/query.hpp"
 #include "server/routes/imported_report.hpp"
 #include "server/routes/routes.hpp"
+#include "server/routes/served_distribution.hpp"
 #include "server/routes/versions_from_demos.hpp"
 #include "server/routes/views.hpp"
 
@@ -195,6 +196,7 @@ void add_library_routes(Router& router, App& app) {
   });
   router.add(http::verb::delete_, "/v1/libraries/{lib}", [&store](Request& r) {
     store.delete_library(lib_of(r));
+    forget_distributions(r.param("lib"), std::nullopt);  // a library imported again may reuse its versions' digests
     return Response{http::status::no_content, "application/json", "", {}};
   });
   router.add(http::verb::get, "/v1/libraries/{lib}/export", [&store](Request& r) {
@@ -229,6 +231,7 @@ void add_library_routes(Router& router, App& app) {
   });
   router.add(http::verb::delete_, "/v1/libraries/{lib}/skills/{skill}", [&store](Request& r) {
     store.delete_skill(lib_of(r), skill_of(r));
+    forget_distributions(r.param("lib"), r.param("skill"));
     return Response{http::status::no_content, "", "", {}};
   });
   router.add(http::verb::patch, "/v1/libraries/{lib}/skills/{skill}", [&store](Request& r) {
@@ -275,7 +278,7 @@ void add_library_routes(Router& router, App& app) {
       throw ApiError(http::status::conflict, "demo_failed", "demo " + std::to_string(demo_id) + " failed extraction; upload it again", "demo");
     if (demo.status == storage::Status::done)
       if (auto existing = store.find_version(lib, skill, demo_id, sha256_hex(to_json(params).dump())))
-        return json_response(http::status::ok, {{"version", version_view(*existing, false)}, {"job", nullptr}});
+        return json_response(http::status::ok, {{"version", version_view(store, *existing, false)}, {"job", nullptr}});
     app.require_job_capacity();
     const storage::JobRow job = store.enqueue_learn(demo_id, {lib, skill, to_json(params).dump()});
     app.jobs().notify();
@@ -287,14 +290,20 @@ void add_library_routes(Router& router, App& app) {
     const auto page = page_of(QueryReader(r), true);
     Json items = Json::array();
     const auto rows = store.versions(lib_of(r), skill_of(r), page);
-    for (const auto& v : rows) items.push_back(version_view(v, false));
+    // Every version's demos in one query: a page's numbers are consecutive (versions are never deleted one by one).
+    const auto demos = rows.empty() ? std::map<std::int64_t, std::vector<std::int64_t>>{}
+                                    : store.version_demos(r.param("lib"), r.param("skill"), rows.front().number, rows.back().number);
+    for (const auto& v : rows) {
+      const auto found = demos.find(v.number);
+      items.push_back(version_view(v, false, found == demos.end() ? std::vector<std::int64_t>{} : found->second));
+    }
     return json_response(http::status::ok, {{"versions", items}, {"next_after", next_after(rows, page, [](const auto& v) { return Json(v.number); })}});
   });
   router.add(http::verb::get, "/v1/libraries/{lib}/skills/{skill}/versions/{n}", [&store](Request& r) {
     const bool include = QueryReader(r).boolean("include_skill").value_or(false);
     // The tag is the body's own: the view carries more than the skill's digest (number, lineage,
     // created_at), and a library deleted and learned again reuses version numbers.
-    Response res = json_response(http::status::ok, version_view(store.version(lib_of(r), skill_of(r), version_of(r)), include));
+    Response res = json_response(http::status::ok, version_view(store, store.version(lib_of(r), skill_of(r), version_of(r)), include));
     const std::string etag = entity_tag({res.body});
     if (auto unchanged = not_modified(r, etag, false)) return *unchanged;
     set_cache_headers(res, etag, false);
@@ -324,7 +333,7 @@ void add_library_routes(Router& router, App& app) {
     }
     if (archived) store.set_archived(lib, skill, n, *archived);  // first: a refusal changes nothing
     store.update_version(lib, skill, n, description, tags);
-    return json_response(http::status::ok, version_view(store.version(lib, skill, n), false));
+    return json_response(http::status::ok, version_view(store, store.version(lib, skill, n), false));
   });
   router.add(http::verb::put, "/v1/libraries/{lib}/skills/{skill}/aliases/{alias}", [&store](Request& r) {
     const std::string lib = lib_of(r), skill = skill_of(r), alias = r.param("alias");
