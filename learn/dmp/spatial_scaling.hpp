@@ -31,6 +31,13 @@ SpatialScaling spatial_scaling(const Vec3& demo_vector, double extent, const Vec
 // heading), the smallest rotation.
 Mat3 rotation_onto(const Vec3& a, const Vec3& b);
 
+// The blend b(u) = 10u^3 - 15u^4 + 6u^5 that carries r: 0 at the start, 1 from u = 1 on.
+inline double blend(double u) {
+  if (u >= 1) return 1;
+  if (u <= 0) return 0;
+  return u * u * u * (10 - 15 * u + 6 * u * u);
+}
+
 // The blend's share of the drive at phase time u (per metre of r): b'' + D b' - K (1 - b),
 // derivatives by u; zero from u = 1 on.
 inline double blend_drive(double u, double K, double D) {

@@ -4,10 +4,11 @@
 // sigma,
 //   theta' = mu + Sigma H^T (H Sigma H^T + diag(sigma^2))^-1 (y - H mu),
 // H the rows of the position's linear map at the points' phases (learn/promp/response_table.hpp).
-// A start or goal the request names is one more observation, held exactly (the start parameter,
-// the goal parameter, and for a goal also the position at u = 1): the distribution, not a spatial scaling, then carries the movement there,
-// and its rollout for the same request is the conditioned skill at its own start and goal. A
-// request naming neither lets the start and goal move as much as the demonstrations' did. sigma = 0
+// A request that names a start or goal is carried there by the spatial scaling, as a plain one is
+// (learn/dmp/spatial_scaling.hpp): the points are taken back into the mean's frame by the same map,
+// and the mean's start, goal and position at u = 1 are held at the mean's own, so a point on the
+// plain path leaves it unchanged. A request naming neither lets the start and goal move as much as
+// the demonstrations' did. sigma = 0
 // is exact (the covariance's ridge makes H Sigma H^T invertible). With fewer demonstrations than
 // the observed coordinates plus one, the ridge (in proportion to each parameter's own variance)
 // shapes what the demonstrations do not.

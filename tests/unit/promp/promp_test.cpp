@@ -147,6 +147,52 @@ TEST(Promp, ViaPointFollowsTheRequestsStartAndGoal) {
   EXPECT_LT((traj.samples.back().position - *r.goal).norm(), 0.005);
 }
 
+// A new start and goal far from the demonstrations' (the plain path turned, scaled and shifted
+// by the spatial scaling): a via-point on that plain path leaves it unchanged, and one a served
+// standard deviation beside it passes it and bends the path little elsewhere. The
+// via-points are carried into the mean's frame by the same map as the plain path
+// (learn/promp/via_points.hpp); held as exact observations of a start and goal the demonstrations
+// never came near, they had bent the path by tens of centimetres.
+TEST(Promp, ViaPointOnThePlainPathOfANewStartAndGoalLeavesItAndOneBesideItBendsItLittle) {
+  const Promp& p = five();
+  RolloutRequest r;
+  r.dt = 1e-3;
+  r.continue_past_tau = false;
+  r.start = Vec3(0.45, -0.25, 0.25);
+  r.goal = Vec3(0.55, 0.2, 0.15);
+  ASSERT_GT((*r.start - p.mean.start).norm(), 0.1);
+  const Trajectory plain = rollout(SkillModel(p.mean), r);
+  const auto spread = served_spread(p, r, plain);
+  for (double share : {0.3, 0.5, 0.7}) {
+    const double t = share * p.mean.tau;
+    const auto k = static_cast<std::size_t>(std::lround(t / r.dt));
+    const ViaPoint on{t, plain.samples[k].position, 0};
+    const Trajectory same = rollout(SkillModel(condition_on(p, std::span(&on, 1), r)), r);
+    ASSERT_EQ(same.size(), plain.size());
+    double worst = 0;
+    for (std::size_t i = 0; i < plain.size(); ++i)
+      worst = std::max(worst, (same.samples[i].position - plain.samples[i].position).norm());
+    EXPECT_LT(worst, 1e-4) << "at " << share;
+
+    int axis = 0;
+    spread[k].position_std.maxCoeff(&axis);
+    Vec3 beside = plain.samples[k].position;
+    beside[axis] += spread[k].position_std[axis];
+    const ViaPoint off{t, beside, 0};
+    const Trajectory bent = rollout(SkillModel(condition_on(p, std::span(&off, 1), r)), r);
+    EXPECT_LT((position_at(bent, t) - beside).norm(), 0.001) << "at " << share;
+    EXPECT_LT((bent.samples.front().position - *r.start).norm(), 1e-9);
+    EXPECT_LT((bent.samples.back().position - *r.goal).norm(), (plain.samples.back().position - *r.goal).norm() + 1e-4);
+    // Within three served standard deviations of the plain path, and where the demonstrations
+    // barely vary (at the goal they agree within 0.1 mm), within a tenth of the point's offset:
+    // what the ridge shapes where they say nothing (docs/promp.md).
+    for (std::size_t i = 0; i < std::min(bent.size(), plain.size()); ++i)
+      ASSERT_LE((bent.samples[i].position - plain.samples[i].position).norm(),
+                3 * spread[i].position_std.norm() + 0.1 * spread[k].position_std[axis])
+          << "at " << share << ", t=" << bent.samples[i].t;
+  }
+}
+
 TEST(Promp, ViaPointOutsideTheMovementIsRefusedNamingVia) {
   const RolloutRequest r;
   for (const ViaPoint& v : {ViaPoint{0, Vec3(0.4, 0, 0.3), 0}, ViaPoint{9, Vec3(0.4, 0, 0.3), 0},
