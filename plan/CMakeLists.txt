@@ -5,7 +5,8 @@ add_library(mimic_plan
   limited_rollout.cpp
   limits_json.cpp
   joint_trajectory.cpp
-  obstacle_plan.cpp)
+  obstacle_plan.cpp
+  obstacle_detour.cpp)
 mimic_export_headers(mimic_plan plan)
 target_link_libraries(mimic_plan PUBLIC mimic_dmp mimic_avoidance mimic_robot)
 mimic_warnings(mimic_plan)

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "learn/avoidance/obstacle_coupling.hpp"
+#include "plan/obstacle_detour.hpp"
 
 namespace mimic::plan {
 
@@ -66,6 +67,8 @@ PlannedTrajectory replan(const SkillModel& model, const RolloutRequest& request,
     coupled.coupling = &*coupling;
   }
   rollout_into(model, factor == 1 ? coupled : time_scaled(coupled, factor, model.skill().tau), out.limited.trajectory);
+  if (out.avoidance && !out.avoidance->detours.empty())
+    avoidance::apply_detours(out.limited.trajectory, out.avoidance->detours, factor * request.duration.value_or(model.skill().tau));
   if (out.limits_applied) robot::ease_ends(out.limited.trajectory, check_options(request, options).ease);
   if (out.limited.turned_about_approach) robot::turn_about_approach(out.limited.trajectory);
   return out;
@@ -132,13 +135,16 @@ bool goal_within_a_margin(const SkillModel& model, const RolloutRequest& request
   return avoidance::worst_slack(avoidance::clearances(at_goal, obstacles, shape), obstacles) < 0;
 }
 
+// The request's rollout within the robot's limits, with `detours` added to it in its phase time
+// (so every time-scaled rollout gets the same path).
 PlannedTrajectory plan_uncoupled(const SkillModel& model, const RolloutRequest& request, const robot::Robot& robot,
-                                 const PlanOptions& options) {
+                                 const PlanOptions& options, const std::vector<avoidance::Detour>& detours = {}) {
   PlannedTrajectory out;
   out.requested_duration = request.duration.value_or(model.skill().tau);
   out.limits_applied = options.limits;
   if (!options.limits) {
     rollout_into(model, request, out.limited.trajectory);
+    if (!detours.empty()) avoidance::apply_detours(out.limited.trajectory, detours, out.requested_duration);
     return out;
   }
   const robot::LimitOptions check = check_options(request, options);
@@ -146,10 +152,18 @@ PlannedTrajectory plan_uncoupled(const SkillModel& model, const RolloutRequest& 
       robot,
       [&](double factor, Trajectory& t) {
         rollout_into(model, factor == 1 ? request : time_scaled(request, factor, model.skill().tau), t);
+        if (!detours.empty()) avoidance::apply_detours(t, detours, factor * out.requested_duration);
       },
       check);
   return out;
 }
+
+// One way of making the path: a coupling strength (0: none), or the plain rollout with detours.
+struct Candidate {
+  double slack = 0;  // m: the rollout's smallest clearance less its margin
+  double lambda = 0;
+  std::vector<avoidance::Detour> detours;
+};
 
 }  // namespace
 
@@ -167,7 +181,8 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
   // "keeps" it only by stopping short, braked on its approach, so the plain path is the answer
   // there, and not clear.
   Trajectory raw;
-  std::vector<std::pair<double, double>> tried;  // (slack, lambda)
+  std::vector<Candidate> tried;
+  std::optional<PlannedTrajectory> ready;  // the last candidate tried, already planned
   for (const double lambda : coupling_schedule()) {
     RolloutRequest r = request;
     std::optional<avoidance::ObstacleCoupling> coupling;
@@ -176,36 +191,61 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
       r.coupling = &*coupling;
     }
     rollout_into(model, r, raw);
-    tried.emplace_back(avoidance::worst_slack(avoidance::clearances(raw, obstacles, shape), obstacles), lambda);
-    if (tried.back().first >= kExecutionAllowance) break;
-    if (lambda == 0 && goal_within_a_margin(model, request, raw, obstacles, shape)) break;
+    tried.push_back({avoidance::worst_slack(avoidance::clearances(raw, obstacles, shape), obstacles), lambda, {}});
+    if (tried.back().slack >= kExecutionAllowance) break;
+    if (lambda == 0) {
+      if (goal_within_a_margin(model, request, raw, obstacles, shape)) break;
+      // The plain path with detours where it comes within a margin (plan/obstacle_detour.hpp):
+      // tried before the coupling, as it keeps the demonstration's path everywhere else and
+      // ends where the plain path ends.
+      DetourSearch found = find_detours(raw, request.duration.value_or(model.skill().tau), obstacles, shape, kExecutionAllowance);
+      if (!found.detours.empty()) {
+        tried.push_back({found.worst_slack, 0, std::move(found.detours)});
+        if (tried.back().slack >= kExecutionAllowance) {
+          // Planned now: a detour the arm cannot follow (out of reach, high over the carry)
+          // leaves the coupling to be tried.
+          try {
+            ready = plan_uncoupled(model, request, robot, options, tried.back().detours);
+            break;
+          } catch (const robot::LimitError&) {
+            tried.pop_back();
+          }
+        }
+      }
+    }
   }
-  // Best first: the least strength that keeps the allowance too, then the least that keeps the
+  // Best first: the first tried that keeps the allowance too, then the first that keeps the
   // margins, then the nearest to keeping them.
   const auto rank = [](double slack) { return slack >= kExecutionAllowance ? 2 : slack >= 0 ? 1 : 0; };
-  std::stable_sort(tried.begin(), tried.end(), [&](const auto& x, const auto& y) {
-    if (rank(x.first) != rank(y.first)) return rank(x.first) > rank(y.first);
-    return rank(x.first) == 0 && x.first > y.first;
-  });
+  if (!ready)
+    std::stable_sort(tried.begin(), tried.end(), [&](const Candidate& x, const Candidate& y) {
+      if (rank(x.slack) != rank(y.slack)) return rank(x.slack) > rank(y.slack);
+      return rank(x.slack) == 0 && x.slack > y.slack;
+    });
   PlannedTrajectory out;
-  double chosen = 0;
-  for (std::size_t i = 0; i < tried.size(); ++i) {
-    chosen = tried[i].second;
+  std::size_t chosen = 0;
+  if (ready) {
+    chosen = tried.size() - 1;
+    out = std::move(*ready);
+  }
+  for (std::size_t i = 0; i < tried.size() && !ready; ++i) {
+    chosen = i;
     RolloutRequest r = request;
     std::optional<avoidance::ObstacleCoupling> coupling;
-    if (chosen > 0) {
-      coupling.emplace(obstacles, shape, model.stiffness(), avoidance::CouplingGains{chosen});
+    if (tried[i].lambda > 0) {
+      coupling.emplace(obstacles, shape, model.stiffness(), avoidance::CouplingGains{tried[i].lambda});
       r.coupling = &*coupling;
     }
     try {
-      out = plan_uncoupled(model, r, robot, options);
+      out = plan_uncoupled(model, r, robot, options, tried[i].detours);
       break;
     } catch (const robot::LimitError&) {
       if (i + 1 == tried.size()) throw;
     }
   }
   AvoidanceOutcome a;
-  a.lambda = chosen;
+  a.lambda = tried[chosen].lambda;
+  a.detours = std::move(tried[chosen].detours);
   a.clearances = avoidance::clearances(out.limited.trajectory, obstacles, shape);  // of what is served
   a.clear = avoidance::worst_slack(a.clearances, obstacles) >= 0;
   out.avoidance = std::move(a);

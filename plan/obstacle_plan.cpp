@@ -84,7 +84,23 @@ void append_obstacles_members(std::string& out, const AvoidanceOutcome& a, const
     out += a.clearances[i].kept ? "true" : "false";
     out += '}';
   }
-  out += "]}";
+  out += ']';
+  if (!a.detours.empty()) {
+    out += ",\"detours\":[";
+    for (std::size_t i = 0; i < a.detours.size(); ++i) {
+      if (i) out += ',';
+      out += "{\"obstacle\":";
+      out += nlohmann::json(obstacle_label(options.obstacles, a.detours[i].obstacle)).dump();
+      out += ",\"offset\":[";
+      for (int k = 0; k < 3; ++k) {
+        if (k) out += ',';
+        number(a.detours[i].offset[k]);
+      }
+      out += "]}";
+    }
+    out += ']';
+  }
+  out += '}';
 }
 
 }  // namespace mimic::plan

@@ -11,6 +11,7 @@
 #include "core/obstacles/gripper_shape.hpp"
 #include "core/obstacles/obstacle.hpp"
 #include "learn/avoidance/clearance.hpp"
+#include "learn/avoidance/detour.hpp"
 #include "robot/gripper_shape.hpp"
 #include "robot/robot.hpp"
 
@@ -41,6 +42,8 @@ struct AvoidanceOutcome {
   std::vector<avoidance::Clearance> clearances;  // of the served trajectory, per obstacle
   bool clear = false;   // every margin kept
   double lambda = 0;    // the coupling's strength the trajectory was made with (0: none)
+  // The detours added to the (uncoupled) rollout, in its phase time (plan/obstacle_detour.hpp).
+  std::vector<avoidance::Detour> detours;
 };
 
 // Where a strict request's path keeps no margin: the obstacle that comes nearest within it
@@ -52,7 +55,8 @@ struct ObstacleRefusal {
 std::optional<ObstacleRefusal> obstacle_refusal(const AvoidanceOutcome& a, const ObstacleOptions& options);
 
 // The reply's "obstacles" member, after a comma: the policy, whether every margin is kept, the
-// coupling's strength, and per obstacle its clearance, margin and time of closest approach.
+// coupling's strength, and per obstacle its clearance, margin and time of closest approach;
+// with detours, each one's obstacle and offset.
 void append_obstacles_members(std::string& out, const AvoidanceOutcome& a, const ObstacleOptions& options);
 
 }  // namespace mimic::plan

@@ -26,8 +26,8 @@ mimic_test(test_core LINKS mimic_core mimic_dmp SOURCES unit/core/rotation_test.
 mimic_test(test_dmp LINKS mimic_dmp SOURCES unit/dmp/dmp_test.cpp unit/dmp/euler_dmp_test.cpp
   unit/dmp/spatial_scaling_test.cpp unit/dmp/finite_difference_test.cpp unit/dmp/unit_quat_log_test.cpp
   support/generalization.cpp)
-# Obstacle avoidance: the coupling term, the seam in the rollout, the clearance report.
-mimic_test(test_avoidance LINKS mimic_avoidance SOURCES unit/avoidance/avoidance_test.cpp)
+# Obstacle avoidance: the coupling term, the seam in the rollout, the clearance report, the detour.
+mimic_test(test_avoidance LINKS mimic_avoidance SOURCES unit/avoidance/avoidance_test.cpp unit/avoidance/detour_test.cpp)
 mimic_test(test_rollout_allocation LINKS mimic_dmp SOURCES unit/dmp/rollout_allocation_test.cpp)
 mimic_test(test_promp LINKS mimic_promp mimic_synth SOURCES unit/promp/promp_test.cpp unit/promp/alignment_test.cpp
   unit/promp/conditioned_spread_test.cpp unit/promp/stored_distribution_test.cpp)

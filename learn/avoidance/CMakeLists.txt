@@ -4,6 +4,7 @@
 # gripper keeps from each. Core's obstacles and gripper shape below it; no robot, no I/O.
 add_library(mimic_avoidance
   obstacle_coupling.cpp
+  detour.cpp
   clearance.cpp)
 mimic_export_headers(mimic_avoidance learn/avoidance)
 target_link_libraries(mimic_avoidance PUBLIC mimic_dmp mimic_core)

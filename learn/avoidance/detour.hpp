@@ -1,0 +1,38 @@
+#pragma once
+// A detour: a smooth, compactly supported deformation added to a rollout where its local
+// steering (learn/avoidance/obstacle_coupling.hpp) cannot clear an obstacle, such as a cup below
+// the carry that the held object hangs into (docs/dmp.md#detours, docs/obstacles.md#detours).
+//   x'(u) = x(u) + w(u) offset,   u = t / tau (phase time)
+// with w rising from 0 to 1 over [begin, full], 1 over [full, held], falling to 0 over [held, end],
+// each ramp the C3 smoothstep S(s) = s^4 (35 - 84 s + 70 s^2 - 20 s^3): w and its first three
+// derivatives are zero at the ramps' ends, so outside [begin, end] the rollout is untouched, the
+// path's velocity, acceleration and jerk are continuous (a torque-controlled arm answers a step in
+// either of the last two with a torque step, docs/dmp.md#coupling-terms), and the deformation
+// scales with the rollout: in phase time, a rollout made slower by a factor gets the same path.
+#include <vector>
+
+#include "core/trajectory.hpp"
+
+namespace mimic::avoidance {
+
+struct Detour {
+  // Phase times (t / tau), begin <= full <= held <= end.
+  double begin = 0, full = 0, held = 0, end = 0;
+  Vec3 offset = Vec3::Zero();  // m: the displacement over [full, held]
+  std::size_t obstacle = 0;    // the index of the obstacle it clears (what replies name)
+};
+
+// w and its first two derivatives in phase time at u.
+struct DetourWeight {
+  double w = 0, dw = 0, ddw = 0;
+};
+DetourWeight detour_weight(const Detour& d, double u);
+
+// Adds the detours to `t`'s positions, velocities and accelerations; `tau` s: the rollout's
+// duration (its phase time is t / tau). Samples outside every detour's support are unchanged.
+void apply_detours(Trajectory& t, const std::vector<Detour>& detours, double tau);
+
+// Appends the text that identifies them (plan memos key on what planning decided).
+void append_detours_key(std::string& key, const std::vector<Detour>& detours);
+
+}  // namespace mimic::avoidance

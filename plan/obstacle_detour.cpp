@@ -1,0 +1,137 @@
+#include "plan/obstacle_detour.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <utility>
+
+#include "learn/avoidance/clearance.hpp"
+
+namespace mimic::plan {
+namespace {
+
+// Unit phase: the shortest ramp a detour rises or falls over (its acceleration grows as the
+// inverse square of it; the time scaling keeps any within the robot's limits).
+constexpr double kMinRamp = 0.05;
+// m: the bisection stops within this of the least height.
+constexpr double kHeightTolerance = 1e-3;
+// m: what a detour that cannot keep the spare keeps beyond the margin on the rollout's samples,
+// so the served samples (time-scaled, on another grid) keep the margin too.
+constexpr double kServedSpare = 1e-3;
+
+double top_of(const Obstacle& o) {
+  switch (o.shape) {
+    case Obstacle::Shape::sphere: return o.centre.z() + o.radius;
+    case Obstacle::Shape::cylinder: return o.centre.z() + o.half_height;
+    case Obstacle::Shape::box: return o.centre.z() + o.half_extents.z();
+  }
+  return o.centre.z();
+}
+
+// The radius of a ball about the centre holding the obstacle.
+double bounding_radius(const Obstacle& o) {
+  switch (o.shape) {
+    case Obstacle::Shape::sphere: return o.radius;
+    case Obstacle::Shape::cylinder: return std::hypot(o.radius, o.half_height);
+    case Obstacle::Shape::box: return o.half_extents.norm();
+  }
+  return 0;
+}
+
+double slack_of(const Trajectory& t, const Obstacle& o, const GripperShape& shape) {
+  return avoidance::clearances(t, {o}, shape)[0].distance - o.margin;
+}
+
+}  // namespace
+
+DetourSearch find_detours(const Trajectory& path, double tau, const std::vector<Obstacle>& obstacles,
+                          const GripperShape& shape, double spare) {
+  DetourSearch out;
+  const std::size_t n = path.size();
+  Trajectory work = path, trial;
+  std::vector<bool> detoured(obstacles.size(), false);
+  std::vector<OrientedBox> boxes;
+  const double u_first = path.samples.front().t / tau, u_last = std::min(1.0, path.samples.back().t / tau);
+  for (;;) {
+    const std::vector<avoidance::Clearance> c = avoidance::clearances(work, obstacles, shape);
+    std::size_t worst = 0;
+    for (std::size_t i = 1; i < c.size(); ++i)
+      if (c[i].distance - obstacles[i].margin < c[worst].distance - obstacles[worst].margin) worst = i;
+    out.worst_slack = c[worst].distance - obstacles[worst].margin;
+    if (out.worst_slack >= spare || detoured[worst]) break;
+    detoured[worst] = true;
+    const Obstacle& o = obstacles[worst];
+    // The sample of closest approach and the grip phase it lies in.
+    std::size_t at = 0;
+    while (at + 1 < n && work.samples[at].t < c[worst].t) ++at;
+    const bool closed = gripper_closed(work.samples[at].gripper);
+    std::size_t first = at, last = at;
+    while (first > 0 && gripper_closed(work.samples[first - 1].gripper) == closed) --first;
+    while (last + 1 < n && gripper_closed(work.samples[last + 1].gripper) == closed) ++last;
+    // The detour is zero at the phase's neighbours (where the gripper changes) and at the ends.
+    avoidance::Detour d;
+    d.begin = first > 0 ? work.samples[first - 1].t / tau : u_first;
+    d.end = last + 1 < n ? work.samples[last + 1].t / tau : u_last;
+    if (d.end - d.begin < 2 * kMinRamp) break;
+    // Full height over the samples that do not keep the margin and the spare.
+    std::size_t near_first = at, near_last = at;
+    for (std::size_t k = first; k <= last; ++k) {
+      const TrajectorySample& s = work.samples[k];
+      if (point_distance(o, s.position).distance - shape.reach() >= o.margin + spare) continue;
+      if (avoidance::shape_distance(shape, s.position, s.orientation, closed, o, boxes).distance >= o.margin + spare) continue;
+      near_first = std::min(near_first, k), near_last = std::max(near_last, k);
+    }
+    d.full = std::max(work.samples[near_first].t / tau, d.begin + kMinRamp);
+    d.held = std::min(work.samples[near_last].t / tau, d.end - kMinRamp);
+    if (d.full > d.held) d.full = d.held = std::clamp(work.samples[at].t / tau, d.begin + kMinRamp, d.end - kMinRamp);
+    // The directions that clear: up (over an obstacle below the carry) and away from the
+    // obstacle across the path (the separating direction less its part along the velocity).
+    const TrajectorySample& s = work.samples[at];
+    std::vector<Vec3> directions = {Vec3::UnitZ()};
+    {
+      const Vec3 away = avoidance::shape_distance(shape, s.position, s.orientation, closed, o, boxes).direction;
+      const double speed = s.velocity.norm();
+      const Vec3 across = speed > 1e-9 ? Vec3(away - away.dot(s.velocity / speed) * (s.velocity / speed)) : away;
+      if (across.norm() > 1e-6 && across.normalized().dot(Vec3::UnitZ()) < 0.99) directions.push_back(across.normalized());
+    }
+    // Per direction, the least height that keeps the margin and the spare (else the margin and
+    // kServedSpare), up to what moves the gripper's whole reach off the obstacle's bounding ball
+    // from its nearest point; the direction that keeps the spare with the least height is taken,
+    // else the one that keeps the margin with the least.
+    const auto slack_at = [&](const Vec3& dir, double h) {
+      trial = work;
+      avoidance::Detour t = d;
+      t.offset = h * dir;
+      avoidance::apply_detours(trial, {t}, tau);
+      return slack_of(trial, o, shape);
+    };
+    const double bound = shape.reach() + bounding_radius(o) + o.margin + spare;
+    std::optional<std::pair<int, double>> best;  // (keeps the spare, height) of the best direction
+    for (const Vec3& dir : directions) {
+      const double at_bound = slack_at(dir, bound);
+      if (std::getenv("DBG_DETOUR")) std::fprintf(stderr, "detour: slack %.4f at t %.2f (z %.3f top %.3f) phase [%.3f %.3f %.3f %.3f] dir %.2f %.2f %.2f at_bound %.4f\n", out.worst_slack, c[worst].t, s.position.z(), top_of(o), d.begin, d.full, d.held, d.end, dir.x(), dir.y(), dir.z(), at_bound);
+      if (at_bound < kServedSpare) continue;
+      const int keeps_spare = at_bound >= spare;
+      const double want = keeps_spare ? spare : kServedSpare;
+      double lo = 0, hi = bound;
+      while (hi - lo > kHeightTolerance) {
+        const double mid = 0.5 * (lo + hi);
+        (slack_at(dir, mid) >= want ? hi : lo) = mid;
+      }
+      if (!best || keeps_spare > best->first || (keeps_spare == best->first && hi < best->second)) {
+        best = std::pair(keeps_spare, hi);
+        d.offset = hi * dir;
+      }
+    }
+    if (!best) break;
+    d.obstacle = worst;
+    avoidance::apply_detours(work, {d}, tau);
+    out.detours.push_back(d);
+  }
+  if (out.detours.empty()) out.worst_slack = avoidance::worst_slack(avoidance::clearances(path, obstacles, shape), obstacles);
+  return out;
+}
+
+}  // namespace mimic::plan
