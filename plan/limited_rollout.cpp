@@ -163,6 +163,8 @@ struct Candidate {
   double slack = 0;  // m: the rollout's smallest clearance less its margin
   double lambda = 0;
   std::vector<avoidance::Detour> detours;
+  std::optional<PlannedTrajectory> planned;  // where already planned within the limits
+  bool reaches = true;  // ends at the goal as the plain rollout does
 };
 
 }  // namespace
@@ -182,7 +184,7 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
   // there, and not clear.
   Trajectory raw;
   std::vector<Candidate> tried;
-  std::optional<PlannedTrajectory> ready;  // the last candidate tried, already planned
+  double plain_goal_distance = 0;  // m: where the plain rollout ends, or the tolerance if nearer
   for (const double lambda : coupling_schedule()) {
     RolloutRequest r = request;
     std::optional<avoidance::ObstacleCoupling> coupling;
@@ -191,45 +193,60 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
       r.coupling = &*coupling;
     }
     rollout_into(model, r, raw);
-    tried.push_back({avoidance::worst_slack(avoidance::clearances(raw, obstacles, shape), obstacles), lambda, {}});
-    if (tried.back().slack >= kExecutionAllowance) break;
+    // A coupled rollout braked short of the goal (farther than the request's tolerance, where
+    // the plain one is within it) does not do the task: it keeps no margin that counts.
+    if (lambda == 0) plain_goal_distance = std::max(raw.goal_distance, request.goal_tolerance);
+    const bool reaches = raw.goal_distance <= plain_goal_distance;
+    tried.push_back({avoidance::worst_slack(avoidance::clearances(raw, obstacles, shape), obstacles), lambda, {}, {}, reaches});
+    if (reaches && tried.back().slack >= kExecutionAllowance) break;
     if (lambda == 0) {
       if (goal_within_a_margin(model, request, raw, obstacles, shape)) break;
-      // The plain path with detours where it comes within a margin (plan/obstacle_detour.hpp):
-      // tried before the coupling, as it keeps the demonstration's path everywhere else and
-      // ends where the plain path ends.
-      DetourSearch found = find_detours(raw, request.duration.value_or(model.skill().tau), obstacles, shape, kExecutionAllowance);
-      if (!found.detours.empty()) {
-        tried.push_back({found.worst_slack, 0, std::move(found.detours)});
-        if (tried.back().slack >= kExecutionAllowance) {
-          // Planned now: a detour the arm cannot follow (out of reach, high over the carry)
-          // leaves the coupling to be tried.
-          try {
-            ready = plan_uncoupled(model, request, robot, options, tried.back().detours);
-            break;
-          } catch (const robot::LimitError&) {
-            tried.pop_back();
-          }
+      // The plain path with detours where it comes within a margin (plan/obstacle_detour.hpp),
+      // tried before the coupling: it keeps the demonstration's path everywhere else and ends
+      // where the plain path ends. Each is planned at once; one the arm cannot follow (out of
+      // reach high over the carry) is dropped and the search tried again the other way, then
+      // keeping the margins only; the first the arm follows is a candidate, and if it keeps the
+      // allowance too, the plan.
+      const double tau = request.duration.value_or(model.skill().tau);
+      std::vector<avoidance::Detour> last;
+      for (const auto& [directions, spare] : {std::pair(detour_any, kExecutionAllowance), std::pair(detour_across, kExecutionAllowance),
+                                              std::pair(detour_up, kExecutionAllowance), std::pair(detour_any, 0.0),
+                                              std::pair(detour_across, 0.0), std::pair(detour_up, 0.0)}) {
+        DetourSearch found = find_detours(raw, tau, obstacles, shape, spare, directions);
+        if (found.detours.empty() || found.worst_slack < 0) continue;
+        std::string key, last_key;
+        avoidance::append_detours_key(key, found.detours);
+        avoidance::append_detours_key(last_key, last);
+        if (key == last_key) continue;  // the same detours as the last, which the arm cannot follow
+        last = found.detours;
+        try {
+          PlannedTrajectory planned = plan_uncoupled(model, request, robot, options, found.detours);
+          tried.push_back({found.worst_slack, 0, std::move(found.detours), std::move(planned), true});
+          break;
+        } catch (const robot::LimitError&) {
         }
       }
+      if (!tried.empty() && tried.back().planned && tried.back().slack >= kExecutionAllowance) break;
     }
   }
   // Best first: the first tried that keeps the allowance too, then the first that keeps the
-  // margins, then the nearest to keeping them.
-  const auto rank = [](double slack) { return slack >= kExecutionAllowance ? 2 : slack >= 0 ? 1 : 0; };
-  if (!ready)
-    std::stable_sort(tried.begin(), tried.end(), [&](const Candidate& x, const Candidate& y) {
-      if (rank(x.slack) != rank(y.slack)) return rank(x.slack) > rank(y.slack);
-      return rank(x.slack) == 0 && x.slack > y.slack;
-    });
+  // margins (each ending at the goal), then the nearest to keeping them, those that end at the
+  // goal first.
+  const auto rank = [](const Candidate& c) { return !c.reaches ? 0 : c.slack >= kExecutionAllowance ? 2 : c.slack >= 0 ? 1 : 0; };
+  std::stable_sort(tried.begin(), tried.end(), [&](const Candidate& x, const Candidate& y) {
+    if (rank(x) != rank(y)) return rank(x) > rank(y);
+    if (rank(x) > 0) return false;
+    if (x.reaches != y.reaches) return x.reaches;
+    return x.slack > y.slack;
+  });
   PlannedTrajectory out;
   std::size_t chosen = 0;
-  if (ready) {
-    chosen = tried.size() - 1;
-    out = std::move(*ready);
-  }
-  for (std::size_t i = 0; i < tried.size() && !ready; ++i) {
+  for (std::size_t i = 0; i < tried.size(); ++i) {
     chosen = i;
+    if (tried[i].planned) {
+      out = std::move(*tried[i].planned);
+      break;
+    }
     RolloutRequest r = request;
     std::optional<avoidance::ObstacleCoupling> coupling;
     if (tried[i].lambda > 0) {
@@ -247,7 +264,7 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
   a.lambda = tried[chosen].lambda;
   a.detours = std::move(tried[chosen].detours);
   a.clearances = avoidance::clearances(out.limited.trajectory, obstacles, shape);  // of what is served
-  a.clear = avoidance::worst_slack(a.clearances, obstacles) >= 0;
+  a.clear = tried[chosen].reaches && avoidance::worst_slack(a.clearances, obstacles) >= 0;
   out.avoidance = std::move(a);
   return out;
 }

@@ -1,9 +1,8 @@
 #include "plan/obstacle_detour.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <optional>
 #include <utility>
 
@@ -17,9 +16,10 @@ namespace {
 constexpr double kMinRamp = 0.05;
 // m: the bisection stops within this of the least height.
 constexpr double kHeightTolerance = 1e-3;
-// m: what a detour that cannot keep the spare keeps beyond the margin on the rollout's samples,
-// so the served samples (time-scaled, on another grid) keep the margin too.
-constexpr double kServedSpare = 1e-3;
+// Heights scanned up to the bound before the bisection.
+constexpr int kScan = 10;
+
+bool goes_up(const avoidance::Detour& d) { return d.offset.x() == 0 && d.offset.y() == 0; }
 
 double top_of(const Obstacle& o) {
   switch (o.shape) {
@@ -29,6 +29,8 @@ double top_of(const Obstacle& o) {
   }
   return o.centre.z();
 }
+
+double bottom_of(const Obstacle& o) { return 2 * o.centre.z() - top_of(o); }
 
 // The radius of a ball about the centre holding the obstacle.
 double bounding_radius(const Obstacle& o) {
@@ -40,14 +42,24 @@ double bounding_radius(const Obstacle& o) {
   return 0;
 }
 
+// The clearance less the margin, and less half the path's step at the closest sample: the
+// gripper's distance to an obstacle changes no faster than its point moves, so between that
+// sample and its neighbours (where a time-scaled path's samples fall) the served path comes at
+// most this much nearer.
 double slack_of(const Trajectory& t, const Obstacle& o, const GripperShape& shape) {
-  return avoidance::clearances(t, {o}, shape)[0].distance - o.margin;
+  const avoidance::Clearance c = avoidance::clearances(t, {o}, shape)[0];
+  std::size_t k = 0;
+  while (k + 1 < t.size() && t.samples[k].t < c.t) ++k;
+  double step = 0;
+  if (k > 0) step = std::max(step, (t.samples[k].position - t.samples[k - 1].position).norm());
+  if (k + 1 < t.size()) step = std::max(step, (t.samples[k + 1].position - t.samples[k].position).norm());
+  return c.distance - o.margin - 0.5 * step;
 }
 
 }  // namespace
 
 DetourSearch find_detours(const Trajectory& path, double tau, const std::vector<Obstacle>& obstacles,
-                          const GripperShape& shape, double spare) {
+                          const GripperShape& shape, double spare, unsigned allowed) {
   DetourSearch out;
   const std::size_t n = path.size();
   Trajectory work = path, trial;
@@ -86,20 +98,29 @@ DetourSearch find_detours(const Trajectory& path, double tau, const std::vector<
     d.full = std::max(work.samples[near_first].t / tau, d.begin + kMinRamp);
     d.held = std::min(work.samples[near_last].t / tau, d.end - kMinRamp);
     if (d.full > d.held) d.full = d.held = std::clamp(work.samples[at].t / tau, d.begin + kMinRamp, d.end - kMinRamp);
-    // The directions that clear: up (over an obstacle below the carry) and away from the
-    // obstacle across the path (the separating direction less its part along the velocity).
+    // The directions that clear: up, over the obstacle, and away from it across the path (the
+    // separating direction less its part along the velocity). Across is level unless the
+    // obstacle hangs above the gripper's point (its bottom higher): below the carry lies what the
+    // request does not name and the task does (the surface the object is picked from and put on),
+    // so a detour never pushes the gripper down toward it past an obstacle that stands on it.
     const TrajectorySample& s = work.samples[at];
-    std::vector<Vec3> directions = {Vec3::UnitZ()};
+    std::vector<Vec3> directions;
+    if (allowed & detour_up) directions.push_back(Vec3::UnitZ());
     {
       const Vec3 away = avoidance::shape_distance(shape, s.position, s.orientation, closed, o, boxes).direction;
       const double speed = s.velocity.norm();
-      const Vec3 across = speed > 1e-9 ? Vec3(away - away.dot(s.velocity / speed) * (s.velocity / speed)) : away;
-      if (across.norm() > 1e-6 && across.normalized().dot(Vec3::UnitZ()) < 0.99) directions.push_back(across.normalized());
+      Vec3 across = speed > 1e-9 ? Vec3(away - away.dot(s.velocity / speed) * (s.velocity / speed)) : away;
+      if (bottom_of(o) <= s.position.z()) across.z() = 0;
+      if ((allowed & detour_across) && across.norm() > 1e-6 && across.normalized().z() < 0.99)
+        directions.push_back(across.normalized());
     }
-    // Per direction, the least height that keeps the margin and the spare (else the margin and
-    // kServedSpare), up to what moves the gripper's whole reach off the obstacle's bounding ball
-    // from its nearest point; the direction that keeps the spare with the least height is taken,
-    // else the one that keeps the margin with the least.
+    // Per direction, the least height that keeps the margin and the spare (else the margin,
+    // between the samples too: slack_of), up to what moves the gripper's whole reach off the
+    // obstacle's bounding ball from its nearest point: the first of kScan heights evenly up to
+    // that bound that keeps it, then a bisection below it (the slack need not grow with the
+    // height all the way: a high detour rises fast, its samples far apart). The direction that
+    // keeps the spare with the least height is taken, else the one that keeps the margin with
+    // the least.
     const auto slack_at = [&](const Vec3& dir, double h) {
       trial = work;
       avoidance::Detour t = d;
@@ -110,12 +131,18 @@ DetourSearch find_detours(const Trajectory& path, double tau, const std::vector<
     const double bound = shape.reach() + bounding_radius(o) + o.margin + spare;
     std::optional<std::pair<int, double>> best;  // (keeps the spare, height) of the best direction
     for (const Vec3& dir : directions) {
-      const double at_bound = slack_at(dir, bound);
-      if (std::getenv("DBG_DETOUR")) std::fprintf(stderr, "detour: slack %.4f at t %.2f (z %.3f top %.3f) phase [%.3f %.3f %.3f %.3f] dir %.2f %.2f %.2f at_bound %.4f\n", out.worst_slack, c[worst].t, s.position.z(), top_of(o), d.begin, d.full, d.held, d.end, dir.x(), dir.y(), dir.z(), at_bound);
-      if (at_bound < kServedSpare) continue;
-      const int keeps_spare = at_bound >= spare;
-      const double want = keeps_spare ? spare : kServedSpare;
-      double lo = 0, hi = bound;
+      std::array<double, kScan + 1> scan{};
+      for (int k = 1; k <= kScan; ++k) scan[k] = slack_at(dir, bound * k / kScan);
+      int keeps_spare = 1;
+      double want = spare;
+      int lowest = 1;
+      while (lowest <= kScan && scan[lowest] < want) ++lowest;
+      if (lowest > kScan) {
+        keeps_spare = 0, want = 0, lowest = 1;
+        while (lowest <= kScan && scan[lowest] < want) ++lowest;
+      }
+      if (lowest > kScan) continue;
+      double lo = bound * (lowest - 1) / kScan, hi = bound * lowest / kScan;
       while (hi - lo > kHeightTolerance) {
         const double mid = 0.5 * (lo + hi);
         (slack_at(dir, mid) >= want ? hi : lo) = mid;
@@ -131,6 +158,12 @@ DetourSearch find_detours(const Trajectory& path, double tau, const std::vector<
     out.detours.push_back(d);
   }
   if (out.detours.empty()) out.worst_slack = avoidance::worst_slack(avoidance::clearances(path, obstacles, shape), obstacles);
+  return out;
+}
+
+unsigned directions_of(const std::vector<avoidance::Detour>& detours) {
+  unsigned out = 0;
+  for (const avoidance::Detour& d : detours) out |= goes_up(d) ? detour_up : detour_across;
   return out;
 }
 

@@ -24,7 +24,11 @@ struct DetourSearch {
 // `path`: a rollout of the request at its own duration `tau` (s). `spare`: what each detour's
 // height is chosen to keep beyond the margin; where no height up to the bound keeps it, the least
 // that keeps the margin; where none does, no detour for that obstacle (and the search ends).
+// `directions`: which a detour may take (where the arm cannot follow one, the other).
+enum DetourDirections : unsigned { detour_up = 1, detour_across = 2, detour_any = 3 };
 DetourSearch find_detours(const Trajectory& path, double tau, const std::vector<Obstacle>& obstacles,
-                          const GripperShape& shape, double spare);
+                          const GripperShape& shape, double spare, unsigned directions = detour_any);
+// The directions `detours` take.
+unsigned directions_of(const std::vector<avoidance::Detour>& detours);
 
 }  // namespace mimic::plan

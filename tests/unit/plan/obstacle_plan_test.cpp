@@ -56,7 +56,7 @@ TEST(ObstaclePlan, RandomObstaclesAreClearedOrTheAnswerSaysSo) {
   std::mt19937 rng(3701);
   std::uniform_real_distribution<double> u(0, 1);
   const auto in = [&](double lo, double hi) { return lo + (hi - lo) * u(rng); };
-  int clear = 0, steered = 0, refused = 0, blocked = 0;
+  int clear = 0, steered = 0, detoured = 0, refused = 0, blocked = 0;
   for (int k = 0; k < cases; ++k) {
     RolloutRequest r;
     r.start = Vec3(in(0.3, 0.55), in(-0.35, -0.1), in(0.15, 0.3));
@@ -100,7 +100,8 @@ TEST(ObstaclePlan, RandomObstaclesAreClearedOrTheAnswerSaysSo) {
       }
       kept = kept && a.clearances[i].kept;
     }
-    EXPECT_EQ(a.clear, kept);
+    // Clear: every margin kept by a path that ends at the goal as the plain path does.
+    EXPECT_EQ(a.clear, kept && (planned.limited.trajectory.reached_goal || !plain.reached_goal)) << "case " << k;
     // A request whose start or goal pose is itself within (a centimetre of) a margin has no
     // clear path; the others should mostly find one. The poses the plain path starts and ends
     // at: a coupled path held off the goal is not at it (nor served: plan/limited_rollout.cpp).
@@ -115,10 +116,18 @@ TEST(ObstaclePlan, RandomObstaclesAreClearedOrTheAnswerSaysSo) {
     }
     clear += a.clear;
     steered += a.lambda > 0;
+    detoured += !a.detours.empty();
+    // A path served as clear ends where the plain path does: at the goal within the request's
+    // tolerance, as plain paths are (Trajectory::reached_goal).
+    if (a.clear) {
+      EXPECT_TRUE(planned.limited.trajectory.reached_goal || !plain.reached_goal)
+          << "case " << k << ": " << planned.limited.trajectory.goal_distance << " m from the goal, coupling " << a.lambda;
+    }
   }
-  std::printf("%d cases: %d out of reach, %d with a start or goal pose at an obstacle; of the rest %d clear, %d steered by the coupling\n",
-              cases, refused, blocked, clear, steered);
-  EXPECT_GT(steered, 0);
+  std::printf("%d cases: %d out of reach, %d with a start or goal pose at an obstacle; of the rest %d clear, %d steered by the coupling, "
+              "%d with detours\n",
+              cases, refused, blocked, clear, steered, detoured);
+  EXPECT_GT(steered + detoured, 0);
   EXPECT_GE(clear, (cases - refused - blocked) * 3 / 4);
 }
 

@@ -166,7 +166,7 @@ TEST(ObstacleScene, ThePlainPathHitsTheCupMovedOntoIt) {
 // request) and run in the simulator. `strict`: every plan must also keep the margin (the issue's
 // Done-when, which does not hold in every case yet: docs/obstacles.md#the-paper-scene).
 struct Tally {
-  int places = 0, runs = 0, reflexes = 0, placed = 0, arm_clear = 0, sponge_clear = 0, scaled = 0;
+  int places = 0, runs = 0, reflexes = 0, placed = 0, arm_clear = 0, sponge_clear = 0, scaled = 0, detoured = 0, steered = 0;
   double min_arm = 1e9, min_sponge = 1e9, max_factor = 1;
 };
 
@@ -193,6 +193,11 @@ Tally cup_in_the_request(int places, bool strict) {
         EXPECT_TRUE(clear) << where;
       }
       if (!clear) continue;
+      // At the goal as the plain path is (within the request's goal tolerance, as plain paths).
+      EXPECT_TRUE(planned.limited.trajectory.reached_goal || !plain.reached_goal) << where << ": "
+          << planned.limited.trajectory.goal_distance << " m from the goal";
+      n.detoured += !planned.avoidance->detours.empty();
+      n.steered += planned.avoidance->lambda > 0;
       const sim::ExecutionReport run = sim::execute(planned.limited.trajectory, scene_with_cup(planned.limited.trajectory, o),
                                                     sim::ExecutionOptions{});
       ++n.runs;
@@ -208,15 +213,15 @@ Tally cup_in_the_request(int places, bool strict) {
       // box, and the arm and the held sponge keep the margin the plan says they keep (the plan
       // holds the sponge wherever a grasp can: robot/held_grip.hpp).
       EXPECT_FALSE(run.reflex) << where << ": " << (run.reflex ? run.reflex->name + ": " + run.reflex->detail : "");
-      EXPECT_TRUE(run.success) << where;
+      EXPECT_TRUE(run.success) << where << ": the sponge ended at " << run.payload_final.transpose();
       EXPECT_GE(run.min_obstacle_distance, o.margin) << where;
       EXPECT_GE(run.min_payload_obstacle_distance, o.margin) << where;
     }
   }
-  std::printf("%d places with the cup in the request: plans clear (served and run) %d, time-scaled %d (at most %.2fx), reflexes %d, "
+  std::printf("%d places with the cup in the request: plans clear (served and run) %d (%d with detours, %d steered), time-scaled %d (at most %.2fx), reflexes %d, "
               "sponge placed %d, arm clear by the margin %d (closest %.1f mm), held sponge clear by the margin %d "
               "(closest %.1f mm)\n",
-              n.places, n.runs, n.scaled, n.max_factor, n.reflexes, n.placed, n.arm_clear, n.min_arm * 1e3, n.sponge_clear,
+              n.places, n.runs, n.detoured, n.steered, n.scaled, n.max_factor, n.reflexes, n.placed, n.arm_clear, n.min_arm * 1e3, n.sponge_clear,
               n.min_sponge * 1e3);
   return n;
 }
