@@ -72,14 +72,18 @@ class Obstacles(ServerTestCase):
         j = r.json()
         o = j["obstacles"]
         self.assertEqual((o["policy"], o["clear"]), ("strict", True), o)
-        self.assertGreater(o["coupling_strength"], 0)
+        # Lifted over it by a detour (docs/obstacles.md#detours), or steered by the coupling.
+        self.assertTrue(o.get("detours") or o["coupling_strength"] > 0, o)
+        for d in o.get("detours", []):
+            self.assertEqual(d["obstacle"], "cup")
+            self.assertEqual(len(d["offset"]), 3)
         (c,) = o["clearances"]
         self.assertEqual(c["obstacle"], "cup")
         self.assertGreaterEqual(c["clearance"], 0.02)
         self.assertTrue(c["kept"])
         self.assertEqual(r.headers["x-mimic-obstacles-clear"], "true")
         self.assertTrue(j["feasibility"]["within_limits"])
-        self.assertTrue(j["reached_goal"] or j["goal_distance"] < 0.01)
+        self.assertTrue(j["reached_goal"], j["goal_distance"])
         # The path went over or around it: every sample at least the cup's radius + margin from its axis, or above its top.
         x, y, _ = cup["position"]
         for p in j["position"]:

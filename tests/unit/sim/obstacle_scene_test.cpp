@@ -2,11 +2,10 @@
 // random places under the carry, for the paper's three start/goal pairs. Held here: the plain
 // paths place the sponge in the paper scene (the grasp closes on it where a demonstrated hand
 // closes as it lifts), and without the cup in the request the plain path hits the raised cup
-// (counted; one run shows the contact); with it, every plan served (one that keeps the margin)
-// runs with no reflex, places the sponge, and the arm and the held sponge keep the margin. The
-// full measure with the cup in the request (every case cleared by the margin on the simulated
-// Panda, the sponge placed) does not hold in every case yet (refused plans): that part is
-// disabled, with its figures in the docs.
+// (counted; one run shows the contact); with it, every place is served (the plan keeps the
+// margin), runs with no reflex, places the sponge, and the arm and the held sponge keep the
+// margin: on the first places per pair in CI, on all 60 in the disabled full measure (its figures
+// in the docs).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -164,7 +163,7 @@ TEST(ObstacleScene, ThePlainPathHitsTheCupMovedOntoIt) {
 
 // The measure with the cup in the request: `places` cups per pair, each planned (the cup in the
 // request) and run in the simulator. `strict`: every plan must also keep the margin (the issue's
-// Done-when, which does not hold in every case yet: docs/obstacles.md#the-paper-scene).
+// Done-when: docs/obstacles.md#the-paper-scene).
 struct Tally {
   int places = 0, runs = 0, reflexes = 0, placed = 0, arm_clear = 0, sponge_clear = 0, scaled = 0, detoured = 0, steered = 0;
   double min_arm = 1e9, min_sponge = 1e9, max_factor = 1;
@@ -226,33 +225,33 @@ Tally cup_in_the_request(int places, bool strict) {
   return n;
 }
 
-// With the cup in the request, at the first 10 of the measure's 20 places per pair (3 under the
-// sanitizer, ~5x slower; the whole measure is the disabled test below, ~25 s): every plan that
-// keeps the margin (what a strict server serves) runs with no reflex, its sponge ends in the box,
-// and the arm and the held sponge keep the margin.
+// The Done-when with the cup in the request, at the first 5 of the measure's 20 places
+// per pair (2 under the sanitizer, ~5x slower; the whole measure is the disabled test below,
+// ~40 s): every place is served (a plan that keeps the margin: what a strict server serves, by
+// a detour over or beside the cup where the plain path does not keep it), runs with no reflex,
+// puts the sponge in the box, and the arm and the held sponge keep the margin.
 TEST(ObstacleScene, TheCupInTheRequestIsPassedAndTheSpongePlaced) {
 #ifdef MIMIC_SANITIZED
-  const int places = 3;
+  const int places = 2;
 #else
-  const int places = 10;
+  const int places = 5;
 #endif
-  const Tally n = cup_in_the_request(places, false);
-  // A planner that refused its way out would pass the checks above: at least half the places are
-  // served (measured 17 of 30 here, 8 of 9 under the sanitizer, 36 of 60 in the whole measure).
-  EXPECT_GE(2 * n.runs, n.places);
+  const Tally n = cup_in_the_request(places, true);
+  EXPECT_EQ(n.places, 3 * places);
+  EXPECT_EQ(n.runs, n.places);
   EXPECT_EQ(n.placed, n.runs);
 }
 
-// The full Done-when, disabled: it does not hold in every case yet. Measured (the
-// test_sim_obstacles binary with --gtest_also_run_disabled_tests; docs/obstacles.md has the
-// figures): of the 60 places 36 plans keep the margin and all 36 run with no reflex, the sponge
-// placed, the arm and the held sponge clear by the margin; 24 are refused: the coupling lifts the
-// held sponge (which the plan holds wherever a grasp can, down to 49.5 mm below the TCP) too
-// little over a cup whose top is up to level with the TCP: 16 at the schedule's strongest, 8
-// at a weaker one (the stronger paths come no nearer, or the arm cannot follow them).
+// The full Done-when, the 20 places per pair (the test_sim_obstacles binary with
+// --gtest_also_run_disabled_tests, ~40 s: disabled for the CI's time, the test above holds the
+// same on its first places; docs/obstacles.md has the figures): every one of the 60 plans keeps
+// the margin, and each runs with no reflex, the sponge placed, the arm and the held sponge clear
+// by the margin.
 TEST(ObstacleScene, DISABLED_TheCupMovedAlongThePathIsClearedAndTheSpongePlaced) {
   const Tally n = cup_in_the_request(20, true);
+  EXPECT_EQ(n.places, 60);
   EXPECT_EQ(n.runs, n.places);
+  EXPECT_EQ(n.placed, n.runs);
 }
 
 }  // namespace
