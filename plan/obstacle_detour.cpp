@@ -32,12 +32,12 @@ double top_of(const Obstacle& o) {
 
 double bottom_of(const Obstacle& o) { return 2 * o.centre.z() - top_of(o); }
 
-// The radius of a ball about the centre holding the obstacle.
-double bounding_radius(const Obstacle& o) {
+// The radius of a vertical cylinder about the centre holding the obstacle.
+double level_radius(const Obstacle& o) {
   switch (o.shape) {
-    case Obstacle::Shape::sphere: return o.radius;
-    case Obstacle::Shape::cylinder: return std::hypot(o.radius, o.half_height);
-    case Obstacle::Shape::box: return o.half_extents.norm();
+    case Obstacle::Shape::sphere:
+    case Obstacle::Shape::cylinder: return o.radius;
+    case Obstacle::Shape::box: return o.half_extents.head<2>().norm();
   }
   return 0;
 }
@@ -46,14 +46,26 @@ double bounding_radius(const Obstacle& o) {
 // gripper's distance to an obstacle changes no faster than its point moves, so between that
 // sample and its neighbours (where a time-scaled path's samples fall) the served path comes at
 // most this much nearer.
-double slack_of(const Trajectory& t, const Obstacle& o, const GripperShape& shape) {
-  const avoidance::Clearance c = avoidance::clearances(t, {o}, shape)[0];
-  std::size_t k = 0;
-  while (k + 1 < t.size() && t.samples[k].t < c.t) ++k;
+// `closest`: where to look first (the last call's closest sample), so that the bound by the
+// shape's reach skips most others at once (avoidance::clearances' minimum, found sooner).
+double slack_of(const Trajectory& t, const Obstacle& o, const GripperShape& shape, std::size_t& closest,
+                std::vector<OrientedBox>& boxes) {
+  const double reach = shape.reach();
+  const auto distance = [&](std::size_t k) {
+    const TrajectorySample& s = t.samples[k];
+    return avoidance::shape_distance(shape, s.position, s.orientation, gripper_closed(s.gripper), o, boxes).distance;
+  };
+  closest = std::min(closest, t.size() - 1);
+  double best = distance(closest);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (k == closest || point_distance(o, t.samples[k].position).distance - reach >= best) continue;
+    const double d = distance(k);
+    if (d < best) best = d, closest = k;
+  }
   double step = 0;
-  if (k > 0) step = std::max(step, (t.samples[k].position - t.samples[k - 1].position).norm());
-  if (k + 1 < t.size()) step = std::max(step, (t.samples[k + 1].position - t.samples[k].position).norm());
-  return c.distance - o.margin - 0.5 * step;
+  if (closest > 0) step = std::max(step, (t.samples[closest].position - t.samples[closest - 1].position).norm());
+  if (closest + 1 < t.size()) step = std::max(step, (t.samples[closest + 1].position - t.samples[closest].position).norm());
+  return best - o.margin - 0.5 * step;
 }
 
 }  // namespace
@@ -89,11 +101,13 @@ DetourSearch find_detours(const Trajectory& path, double tau, const std::vector<
     if (d.end - d.begin < 2 * kMinRamp) break;
     // Full height over the samples that do not keep the margin and the spare.
     std::size_t near_first = at, near_last = at;
+    double lowest_near = work.samples[at].position.z();
     for (std::size_t k = first; k <= last; ++k) {
       const TrajectorySample& s = work.samples[k];
       if (point_distance(o, s.position).distance - shape.reach() >= o.margin + spare) continue;
       if (avoidance::shape_distance(shape, s.position, s.orientation, closed, o, boxes).distance >= o.margin + spare) continue;
       near_first = std::min(near_first, k), near_last = std::max(near_last, k);
+      lowest_near = std::min(lowest_near, s.position.z());
     }
     d.full = std::max(work.samples[near_first].t / tau, d.begin + kMinRamp);
     d.held = std::min(work.samples[near_last].t / tau, d.end - kMinRamp);
@@ -116,27 +130,31 @@ DetourSearch find_detours(const Trajectory& path, double tau, const std::vector<
     }
     // Per direction, the least height that keeps the margin and the spare (else the margin,
     // between the samples too: slack_of), up to what moves the gripper's whole reach off the
-    // obstacle's bounding ball from its nearest point: the first of kScan heights evenly up to
-    // that bound that keeps it, then a bisection below it (the slack need not grow with the
+    // obstacle (below): the first of kScan heights evenly up to that bound that keeps it, then a bisection below it (the slack need not grow with the
     // height all the way: a high detour rises fast, its samples far apart). The direction that
     // keeps the spare with the least height is taken, else the one that keeps the margin with
     // the least.
+    std::size_t closest = at;
     const auto slack_at = [&](const Vec3& dir, double h) {
       trial = work;
       avoidance::Detour t = d;
       t.offset = h * dir;
       avoidance::apply_detours(trial, {t}, tau);
-      return slack_of(trial, o, shape);
+      return slack_of(trial, o, shape, closest, boxes);
     };
-    const double bound = shape.reach() + bounding_radius(o) + o.margin + spare;
     std::optional<std::pair<int, double>> best;  // (keeps the spare, height) of the best direction
     for (const Vec3& dir : directions) {
+      // Up: the gripper's whole reach above the obstacle's top from the lowest sample held;
+      // across: off the obstacle's level extent from its axis. Beyond a height that already
+      // keeps the spare the other way, nothing better.
+      double bound = o.margin + spare + shape.reach() + (dir.z() > 0.99 ? std::max(0.0, top_of(o) - lowest_near) : level_radius(o));
+      if (best && best->first) bound = std::min(bound, best->second);
+      // Scanned upward until a height keeps the spare (all of them where none does).
       std::array<double, kScan + 1> scan{};
-      for (int k = 1; k <= kScan; ++k) scan[k] = slack_at(dir, bound * k / kScan);
       int keeps_spare = 1;
       double want = spare;
       int lowest = 1;
-      while (lowest <= kScan && scan[lowest] < want) ++lowest;
+      while (lowest <= kScan && (scan[lowest] = slack_at(dir, bound * lowest / kScan)) < want) ++lowest;
       if (lowest > kScan) {
         keeps_spare = 0, want = 0, lowest = 1;
         while (lowest <= kScan && scan[lowest] < want) ++lowest;
