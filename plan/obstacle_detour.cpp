@@ -94,10 +94,13 @@ DetourSearch find_detours(const Trajectory& path, double tau, const std::vector<
     std::size_t first = at, last = at;
     while (first > 0 && gripper_closed(work.samples[first - 1].gripper) == closed) --first;
     while (last + 1 < n && gripper_closed(work.samples[last + 1].gripper) == closed) ++last;
-    // The detour is zero at the phase's neighbours (where the gripper changes) and at the ends.
+    // The detour is zero up to the phase's second sample and from its last but one (and at the
+    // start and goal): the samples either side of a gripper change, at this time scale or a
+    // slower one (whose samples either side of it lie within one step of it), are the plain
+    // path's, so the object is picked and put where the plain path picks and puts it.
     avoidance::Detour d;
-    d.begin = first > 0 ? work.samples[first - 1].t / tau : u_first;
-    d.end = last + 1 < n ? work.samples[last + 1].t / tau : u_last;
+    d.begin = first > 0 ? work.samples[std::min(first + 1, last)].t / tau : u_first;
+    d.end = last + 1 < n ? work.samples[last > first ? last - 1 : last].t / tau : u_last;
     if (d.end - d.begin < 2 * kMinRamp) break;
     // Full height over the samples that do not keep the margin and the spare.
     std::size_t near_first = at, near_last = at;

@@ -196,6 +196,73 @@ TEST(ObstaclePlan, AnObstacleOnTheGoalIsNotClearedByStoppingShort) {
   EXPECT_GT(short_of_it.goal_distance, 0.03);
 }
 
+// A cylinder standing under the middle of the path, its top 1 cm below the TCP there: the held
+// box (hanging below the TCP) overlaps it on the plain path, and the coupling's local steering is
+// not what clears it: a detour (plan/obstacle_detour.hpp) lifts the path over it. The detoured
+// plan keeps the margin, ends at the goal as the plain path does, and is the plain path (at the
+// same time scale, eased the same) wherever the detour is zero: the start, the goal, the poses
+// where the gripper closes and opens. A remembered outcome makes the same trajectory again.
+TEST(ObstaclePlan, ADetourLiftsThePathOverAnObstacleBelowItAndLeavesItsEnds) {
+  RolloutRequest r;
+  r.start = Vec3(0.4, -0.25, 0.2);
+  r.goal = Vec3(0.45, 0.25, 0.25);
+  const Trajectory plain = plan_trajectory(skill(), r, panda(), PlanOptions{}).limited.trajectory;
+  const Vec3 mid = plain.samples[plain.size() / 2].position;
+  Obstacle cup;
+  cup.name = "cup";
+  cup.shape = Obstacle::Shape::cylinder;
+  cup.radius = 0.03;
+  cup.half_height = 0.5 * (mid.z() - 0.01);
+  cup.centre = Vec3(mid.x(), mid.y(), cup.half_height);
+  PlanOptions options;
+  options.obstacles.obstacles = {cup};
+  const GripperShape shape = gripper_shape_of(options.obstacles);
+  ASSERT_LT(avoidance::clearances(plain, {cup}, shape)[0].distance, 0);
+  const PlannedTrajectory planned = plan_trajectory(skill(), r, panda(), options);
+  ASSERT_TRUE(planned.avoidance);
+  const AvoidanceOutcome& a = *planned.avoidance;
+  ASSERT_EQ(a.detours.size(), 1u);
+  EXPECT_EQ(a.lambda, 0);
+  EXPECT_TRUE(a.clear);
+  EXPECT_GE(a.clearances[0].distance, cup.margin);
+  EXPECT_EQ(a.detours[0].offset, Vec3(0, 0, a.detours[0].offset.z()));  // up, over it
+  EXPECT_GT(a.detours[0].offset.z(), 0.01);
+  EXPECT_TRUE(planned.limited.feasibility.within_limits());
+  EXPECT_TRUE(planned.limited.trajectory.reached_goal);
+  // The same plan without the detour: identical wherever the detour's weight is zero.
+  PlanOutcome undetoured = outcome_of(planned);
+  undetoured.planned.avoidance->detours.clear();
+  const Trajectory without = replan(skill(), r, options, undetoured).limited.trajectory;
+  const Trajectory& with = planned.limited.trajectory;
+  ASSERT_EQ(with.size(), without.size());
+  // The detour is added in the rollout's phase time, before the ends are eased (robot/ease.hpp:
+  // the eased start shifts the served samples' times by planned.limited.eased.start).
+  const double tau = planned.limited.scale.factor * skill().skill().tau;
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < with.size(); ++i) {
+    const double u = (with.samples[i].t - planned.limited.eased.start) / tau;
+    const avoidance::DetourWeight w = avoidance::detour_weight(a.detours[0], u);
+    if (w.w == 0 && w.dw == 0 && w.ddw == 0) {
+      ++same;
+      ASSERT_EQ(with.samples[i].position, without.samples[i].position) << i;
+      ASSERT_EQ(with.samples[i].velocity, without.samples[i].velocity) << i;
+    }
+    // Where the gripper changes, the detour is zero: the grasp and release poses are the plain path's.
+    if (i > 0 && gripper_closed(with.samples[i].gripper) != gripper_closed(with.samples[i - 1].gripper)) {
+      EXPECT_EQ(with.samples[i - 1].position, without.samples[i - 1].position) << i;
+      EXPECT_EQ(with.samples[i].position, without.samples[i].position) << i;
+    }
+  }
+  EXPECT_EQ(with.samples.front().position, without.samples.front().position);
+  EXPECT_EQ(with.samples.back().position, without.samples.back().position);
+  EXPECT_EQ(with.goal_distance, without.goal_distance);
+  EXPECT_GT(same, 2u);
+  // A remembered outcome (the server's plan memo) makes the same trajectory again.
+  const Trajectory again = replan(skill(), r, options, outcome_of(planned)).limited.trajectory;
+  ASSERT_EQ(again.size(), with.size());
+  for (std::size_t i = 0; i < with.size(); ++i) ASSERT_EQ(again.samples[i].position, with.samples[i].position) << i;
+}
+
 TEST(ObstaclePlan, PolicyAndHeldSizeAreChecked) {
   EXPECT_FALSE(obstacles_policy_best_effort(std::nullopt));
   EXPECT_TRUE(obstacles_policy_best_effort("best_effort"));
