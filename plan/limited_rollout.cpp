@@ -26,6 +26,12 @@ PlanOptions plan_options(const std::optional<std::string>& limits, const std::op
 
 namespace {
 
+// Units of tau: how long past tau a coupled rollout may settle onto the goal (a plain one: the
+// request's max_overtime, default 0.1). The coupling brakes an approach near an obstacle, and at
+// rest it is zero, so the DMP's spring then brings the path to the goal: given the time, a
+// coupled path ends within the request's goal_tolerance as a plain one does (docs/dmp.md#coupling-terms).
+constexpr double kCoupledOvertime = 0.5;
+
 // A moving start (replanning) continues the robot's motion, and a segment is not the end of one.
 robot::LimitOptions check_options(const RolloutRequest& request, const PlanOptions& options) {
   robot::LimitOptions check = options.check;
@@ -65,6 +71,7 @@ PlannedTrajectory replan(const SkillModel& model, const RolloutRequest& request,
     shape = gripper_shape_of(options.obstacles);
     coupling.emplace(options.obstacles.obstacles, *shape, model.stiffness(), avoidance::CouplingGains{out.avoidance->lambda});
     coupled.coupling = &*coupling;
+    coupled.max_overtime = std::max(coupled.max_overtime, kCoupledOvertime);
   }
   rollout_into(model, factor == 1 ? coupled : time_scaled(coupled, factor, model.skill().tau), out.limited.trajectory);
   if (out.avoidance && !out.avoidance->detours.empty())
@@ -191,6 +198,7 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
     if (lambda > 0) {
       coupling.emplace(obstacles, shape, model.stiffness(), avoidance::CouplingGains{lambda});
       r.coupling = &*coupling;
+      r.max_overtime = std::max(r.max_overtime, kCoupledOvertime);
     }
     rollout_into(model, r, raw);
     // A coupled rollout braked short of the goal (farther than the request's tolerance, where
@@ -252,6 +260,7 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
     if (tried[i].lambda > 0) {
       coupling.emplace(obstacles, shape, model.stiffness(), avoidance::CouplingGains{tried[i].lambda});
       r.coupling = &*coupling;
+      r.max_overtime = std::max(r.max_overtime, kCoupledOvertime);
     }
     try {
       out = plan_uncoupled(model, r, robot, options, tried[i].detours);
