@@ -52,7 +52,9 @@ export function clearanceSection(reply, list) {
   return h('div', { id: 'explore-obstacles' },
     h('p', { id: 'obstacles-summary', class: o.clear ? '' : 'error' },
       o.clear ? `Every margin kept (${o.policy}).` : `NOT CLEAR: served as the best path found (obstacles_policy=${o.policy}); the margins marked below are not kept.`,
-      ` Coupling strength ${num(o.coupling_strength, 4)}${o.coupling_strength === 0 ? ' (the plain DMP cleared them)' : ''}.`),
+      o.detours && o.detours.length
+        ? ` Detours (docs/obstacles.md#detours): ${o.detours.map(d => `${d.obstacle} by ${mm(Math.hypot(...d.offset))}${d.offset[0] === 0 && d.offset[1] === 0 ? ' up' : ' across'}`).join(', ')}.`
+        : ` Coupling strength ${num(o.coupling_strength, 4)}${o.coupling_strength === 0 ? ' (the plain DMP cleared them)' : ''}.`),
     table([
       ['Obstacle', c => c.obstacle],
       ['Shape', (c, i) => list[o.clearances.indexOf(c)]?.shape || ''],

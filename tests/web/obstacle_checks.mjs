@@ -32,14 +32,16 @@ export async function obstacles(t, exampleDemo) {
     text => JSON.stringify(JSON.parse(text)) === JSON.stringify([cup]));
   const avoided = await call('GET', `${api}&obstacles=${encodeURIComponent(JSON.stringify([cup]))}`);
   const c = avoided.obstacles.clearances[0];
-  check(avoided.obstacles.clear && c.kept && avoided.obstacles.coupling_strength > 0, 'the API steers around the cup and keeps its margin');
+  const detoured = (avoided.obstacles.detours || []).length > 0;
+  check(avoided.obstacles.clear && c.kept && (detoured || avoided.obstacles.coupling_strength > 0), 'the API leads the path over or around the cup and keeps its margin');
   await eventually('the explorer shows the cup\'s clearance as the reply has it', () => page.$$eval('#clearance-table tbody tr', trs => trs.map(tr => [...tr.cells].map(x => x.textContent))),
     rows => rows.length === 1 && rows[0][0] === 'cup' && rows[0][1] === 'cylinder' && rows[0][2] === mm(c.clearance) && rows[0][3] === mm(c.margin) &&
       rows[0][4] === `${c.t.toFixed(3)} s` && rows[0][5] === 'kept');
-  await eventually('the summary says every margin is kept', () => page.textContent('#obstacles-summary'), s => s.startsWith('Every margin kept'));
+  await eventually('the summary says every margin is kept, and how', () => page.textContent('#obstacles-summary'),
+    s => s.startsWith('Every margin kept') && (!detoured || s.includes('Detours') && s.includes('cup by')));
   await eventually('the 3D view draws the cup and its margin with the path', () => page.$eval('#explore-3d', c => [JSON.parse(c.dataset.shapes), JSON.parse(c.dataset.paths)]),
     ([shapes, paths]) => JSON.stringify(shapes) === '["cup","cup margin"]' && paths.includes('generated'));
-  await eventually('the plotted path is the one steered around the cup', () => page.$eval('#plot-z path[data-series="generated"]', p => JSON.parse(p.dataset.y)),
+  await eventually('the plotted path is the one led around the cup', () => page.$eval('#plot-z path[data-series="generated"]', p => JSON.parse(p.dataset.y)),
     z => z.length === avoided.t.length && z.every((v, i) => v === avoided.position[i][2]));
   await shoot(page, 'desktop-explore-obstacles');
 
