@@ -181,9 +181,10 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
   if (options.obstacles.obstacles.empty()) return plan_uncoupled(model, request, robot, options);
   const std::vector<Obstacle>& obstacles = options.obstacles.obstacles;
   const GripperShape shape = gripper_shape_of(options.obstacles, &robot);
-  // The least strength whose rollout keeps every margin with kExecutionAllowance to spare (the
-  // rollout alone: cheap, and the same path the time-scaled one follows), else the least that
-  // keeps the margins; failing that, the strengths tried from the one that comes nearest to
+  // The plain rollout if it keeps every margin with kExecutionAllowance to spare; else the plain
+  // rollout with detours that do (docs/dmp.md#detours); else the least strength whose rollout
+  // does (the rollout alone: cheap, and the same path the time-scaled one follows); else the
+  // first of these that keeps the margins; failing that, the strengths tried from the one that comes nearest to
   // keeping them. The first of these the robot can follow is planned (a strong push can take the
   // arm out of reach: then a weaker one, down to the plain DMP). An obstacle within its margin of
   // the gripper at the goal itself is kept by no path that does the task: a coupled rollout

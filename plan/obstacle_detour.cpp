@@ -19,7 +19,6 @@ constexpr double kHeightTolerance = 1e-3;
 // Heights scanned up to the bound before the bisection.
 constexpr int kScan = 10;
 
-bool goes_up(const avoidance::Detour& d) { return d.offset.x() == 0 && d.offset.y() == 0; }
 
 double top_of(const Obstacle& o) {
   switch (o.shape) {
@@ -179,12 +178,6 @@ DetourSearch find_detours(const Trajectory& path, double tau, const std::vector<
     out.detours.push_back(d);
   }
   if (out.detours.empty()) out.worst_slack = avoidance::worst_slack(avoidance::clearances(path, obstacles, shape), obstacles);
-  return out;
-}
-
-unsigned directions_of(const std::vector<avoidance::Detour>& detours) {
-  unsigned out = 0;
-  for (const avoidance::Detour& d : detours) out |= goes_up(d) ? detour_up : detour_across;
   return out;
 }
 

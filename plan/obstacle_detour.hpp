@@ -28,7 +28,5 @@ struct DetourSearch {
 enum DetourDirections : unsigned { detour_up = 1, detour_across = 2, detour_any = 3 };
 DetourSearch find_detours(const Trajectory& path, double tau, const std::vector<Obstacle>& obstacles,
                           const GripperShape& shape, double spare, unsigned directions = detour_any);
-// The directions `detours` take.
-unsigned directions_of(const std::vector<avoidance::Detour>& detours);
 
 }  // namespace mimic::plan

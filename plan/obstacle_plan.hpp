@@ -1,7 +1,8 @@
 #pragma once
-// Planning around the obstacles a request names (docs/obstacles.md): the rollout coupled with
-// learn/avoidance's term, its strength the least of a fixed schedule that keeps every margin
-// (none at all when the plain path keeps them: the demonstration's shape, unchanged), then
+// Planning around the obstacles a request names (docs/obstacles.md): the plain rollout where it
+// keeps every margin (the demonstration's shape, unchanged), else with detours over or around
+// them (plan/obstacle_detour.hpp), else coupled with learn/avoidance's term, its strength the
+// least of a fixed schedule that keeps every margin; then
 // within the robot's limits as every plan is (plan/limited_rollout.hpp), and the clearance the
 // served trajectory keeps from each obstacle measured on that trajectory itself.
 #include <optional>
