@@ -46,10 +46,11 @@ int LearnParams::track_filter_window(double frame_period) const {
 }
 
 bool is_learn_param(const std::string& key) {
-  static const std::array<const char*, 18> names = {
+  static const std::array<const char*, 19> names = {
       "bases", "stiffness", "damping", "alpha_s", "formulation", "regression", "ridge_lambda",
       "integrator", "filter_window", "grasp_threshold", "grasp_release_threshold", "grasp_measure",
-      "grasp_dwell", "max_hand_speed", "max_hand_angular_speed", "orientation", "orientation_feature", "max_gap"};
+      "grasp_dwell", "max_hand_speed", "max_hand_angular_speed", "orientation", "orientation_follows",
+      "orientation_feature", "max_gap"};
   for (const char* n : names)
     if (key == n) return true;
   return false;
@@ -94,6 +95,7 @@ const char* to_string(Integrator v) { return v == Integrator::rk4 ? "rk4" : "eul
 const char* to_string(OrientationMode v) {
   return v == OrientationMode::replay ? "replay" : v == OrientationMode::dmp ? "dmp" : "euler";
 }
+const char* to_string(OrientationFollows v) { return v == OrientationFollows::path ? "path" : "demo"; }
 const char* to_string(OrientationFeature v) {
   return v == OrientationFeature::paper ? "paper" : "palm";
 }
@@ -113,6 +115,9 @@ Integrator parse_integrator(const std::string& s, const std::string& field) {
 }
 OrientationMode parse_orientation_mode(const std::string& s, const std::string& field) {
   return parse_enum(s, field, std::array{OrientationMode::replay, OrientationMode::dmp, OrientationMode::euler});
+}
+OrientationFollows parse_orientation_follows(const std::string& s, const std::string& field) {
+  return parse_enum(s, field, std::array{OrientationFollows::path, OrientationFollows::demo});
 }
 OrientationFeature parse_orientation_feature(const std::string& s, const std::string& field) {
   return parse_enum(s, field, std::array{OrientationFeature::paper, OrientationFeature::palm});

@@ -24,6 +24,10 @@ enum class Integrator { rk4, euler };
 // quaternion DMP (Ude 2014) that reaches a requested goal orientation; euler: the paper's
 // conclusion, its modified DMP on the hand's yaw, pitch and roll (learn/dmp/euler_angles.hpp).
 enum class OrientationMode { replay, dmp, euler };
+// path (default): the served orientation turns with the path, by the rotation R of the scaled
+// form's T (the demo moved as a rigid whole, so the hand meets the object as demonstrated);
+// demo: the demo's orientation as it was, whatever the path's turn (the paper's). docs/dmp.md.
+enum class OrientationFollows { path, demo };
 // paper: yaw/pitch/roll from thumb tip, index tip and wrist (paper eq. 6, with atan2): degenerate
 // in a pinch, where thumb and index tips meet (docs/hand-3d.md);
 // palm (default): the frame of the palm plane through wrist, index MCP and pinky MCP.
@@ -62,6 +66,7 @@ struct LearnParams {
   // forearm's whole turn, about 180 deg, as fast as a person turns a hand that carries something).
   double max_hand_angular_speed = 10.0;
   OrientationMode orientation = OrientationMode::replay;
+  OrientationFollows orientation_follows = OrientationFollows::path;
   // Unset: palm when extracting; when learning from a track, the feature it was extracted with.
   std::optional<OrientationFeature> orientation_feature;
   double max_gap = 0.5;            // seconds: longest gap in a track that is interpolated
@@ -89,6 +94,7 @@ const char* to_string(Formulation v);
 const char* to_string(Regression v);
 const char* to_string(Integrator v);
 const char* to_string(OrientationMode v);
+const char* to_string(OrientationFollows v);
 const char* to_string(OrientationFeature v);
 const char* to_string(GraspMeasure v);
 // Each parse_* throws InputError(field, "must be one of ...") on an unknown name.
@@ -96,6 +102,7 @@ Formulation parse_formulation(const std::string& s, const std::string& field = "
 Regression parse_regression(const std::string& s, const std::string& field = "regression");
 Integrator parse_integrator(const std::string& s, const std::string& field = "integrator");
 OrientationMode parse_orientation_mode(const std::string& s, const std::string& field = "orientation");
+OrientationFollows parse_orientation_follows(const std::string& s, const std::string& field = "orientation_follows");
 OrientationFeature parse_orientation_feature(const std::string& s,
                                              const std::string& field = "orientation_feature");
 GraspMeasure parse_grasp_measure(const std::string& s, const std::string& field = "grasp_measure");

@@ -99,16 +99,29 @@ void Rollout::reset(const RolloutRequest& r) {
   on_time_ = static_cast<std::size_t>(std::floor((tau - r.start_time) / r.dt + 1e-9)) + 1;
   capacity_ = static_cast<std::size_t>(samples);
 
+  // The orientation's frame (docs/dmp.md#scaled-exactly): with orientation_follows=path the demo
+  // is moved as a rigid whole, its orientation turned by the rotation its path is turned by (R,
+  // or the turn that puts the demo's start at a requested start orientation), so the hand meets
+  // the object as it did in the demo. The orientation DMPs are equivariant under a constant
+  // rotation of the world, so they run in the demo's frame and only their output is turned.
+  const Quat demo_start = dmp_orientation_ ? sk.start_orientation : sk.profile.front();
+  const bool follows_path = sk.params.orientation_follows == OrientationFollows::path;
   const Quat q_start = r.start_orientation ? r.start_orientation->normalized()
-                                           : (dmp_orientation_ ? sk.start_orientation : sk.profile.front());
+                       : follows_path      ? Quat(Quat(scaling.rotation) * demo_start)
+                                           : demo_start;
   offset_ = q_start * sk.profile.front().conjugate();
-  q_goal_ = r.goal_orientation ? r.goal_orientation->normalized() : Quat(offset_ * sk.goal_orientation);
+  const Quat q_goal = r.goal_orientation ? r.goal_orientation->normalized() : Quat(offset_ * sk.goal_orientation);
   if (!dmp_orientation_) offset_.normalize();
+  frame_ = follows_path ? Quat(q_start * demo_start.conjugate()).normalized() : Quat::Identity();
+  q_goal_ = frame_.conjugate() * q_goal;
+  const Quat q_start_in_frame = frame_.conjugate() * q_start;
   if (euler_orientation_) {
     // The requested (or offset) orientations as the angles nearest the demo's own, so the
-    // rollout turns the short way; the demo's exact angles when none is asked for.
-    const bool asked = r.start_orientation || r.goal_orientation;
-    euler_start_ = r.start_orientation ? hand_euler_near(q_start, model_->euler_start()) : model_->euler_start();
+    // rollout turns the short way; the demo's exact angles when none is asked for (in the
+    // demo's frame, its own start).
+    const bool start_asked = r.start_orientation && !follows_path;
+    const bool asked = start_asked || r.goal_orientation;
+    euler_start_ = start_asked ? hand_euler_near(q_start_in_frame, model_->euler_start()) : model_->euler_start();
     euler_goal_ = asked ? hand_euler_near(q_goal_, model_->euler_goal() + (euler_start_ - model_->euler_start()))
                         : model_->euler_goal();
     euler_scale_ = K_ * (euler_goal_ - euler_start_);
@@ -120,7 +133,7 @@ void Rollout::reset(const RolloutRequest& r) {
   x_ = padded(start_);
   v_ = padded(tau * r.start_velocity.value_or(Vec3::Zero()));  // the state is tau x'.
   eta_.setZero();
-  q_error_ = q_goal_ * q_start.conjugate();
+  q_error_ = q_goal_ * q_start_in_frame.conjugate();
   euler_ = euler_start_;
   euler_tau_rate_.setZero();
   model_->forcing(u0, f_now_);
@@ -249,13 +262,13 @@ void Rollout::emit(TrajectorySample& out) {
     // q_error_ drifts from unit length by rounding only (exp gives unit quaternions), so one
     // Newton step of 1 / |q| normalizes it to double precision without a sqrt and a division,
     // which cost a sixth of a step here.
-    const Quat q = q_error_.conjugate() * q_goal_;
+    const Quat q = frame_ * (q_error_.conjugate() * q_goal_);
     out.orientation.coeffs() = (1.5 - 0.5 * q.squaredNorm()) * q.coeffs();
-    out.angular_velocity = eta_ * inv_tau_;
+    out.angular_velocity = frame_ * (eta_ * inv_tau_);
   } else if (euler_orientation_) {
     const GripperMotion motion = gripper_motion_from_hand_euler(euler_, euler_tau_rate_ * inv_tau_);
-    out.orientation = motion.orientation;
-    out.angular_velocity = motion.angular_velocity;
+    out.orientation = frame_ * motion.orientation;
+    out.angular_velocity = frame_ * motion.angular_velocity;
   } else {
     Quat q;
     Vec3 w_u;

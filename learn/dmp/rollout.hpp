@@ -32,7 +32,8 @@ struct RolloutRequest {
   static constexpr double kMaxStartSpeed = 10.0;
   std::optional<Vec3> start_velocity;
   // replay: the demo's profile turned to start here; dmp, euler: the orientation DMP starts here
-  // (and, with no goal_orientation, its goal turns with it).
+  // (and, with no goal_orientation, its goal turns with it). None: the demo's start orientation,
+  // turned with the path (the skill's orientation_follows=path, docs/dmp.md#scaled-exactly).
   std::optional<Quat> start_orientation;
   std::optional<Quat> goal_orientation;   // only with orientation=dmp or euler
   std::optional<double> duration;         // tau in seconds; default: the demo's duration
@@ -97,7 +98,8 @@ class Rollout {
   Eigen::Matrix4d transform_ = Eigen::Matrix4d::Identity();  // scaled: T and r (learn/dmp/spatial_scaling.hpp)
   Padded residual_ = Padded::Zero();
   StepMap map_;  // one sub-step of the chosen integrator on the linear part
-  Quat offset_ = Quat::Identity(), q_goal_ = Quat::Identity();
+  Quat offset_ = Quat::Identity(), q_goal_ = Quat::Identity();  // q_goal_ in frame_
+  Quat frame_ = Quat::Identity();  // the orientation DMPs' output turned by this (reset())
   Vec3 euler_start_ = Vec3::Zero(), euler_goal_ = Vec3::Zero(), euler_scale_ = Vec3::Zero();
   // State.
   double t_ = 0, s_ = 1;

@@ -34,7 +34,12 @@ SpatialScaling spatial_scaling(const Vec3& demo_vector, double extent, const Vec
   SpatialScaling out;
   const double a = demo_vector.norm(), b = new_vector.norm();
   if (a > 1e-9 && a >= kMinGoalVectorShare * extent) {
-    out.transform = b > 1e-12 ? Mat3((b / a) * rotation_onto(demo_vector, new_vector)) : Mat3::Zero();
+    if (b > 1e-12) {
+      out.rotation = rotation_onto(demo_vector, new_vector);
+      out.transform = (b / a) * out.rotation;
+    } else {
+      out.transform = Mat3::Zero();
+    }
   }
   out.residual = new_vector - out.transform * demo_vector;
   return out;

@@ -19,6 +19,9 @@ inline constexpr double kMinGoalVectorShare = 0.2;
 struct SpatialScaling {
   Mat3 transform = Mat3::Identity();  // T
   Vec3 residual = Vec3::Zero();       // r = (g - x0) - T (g_d - x0_d)
+  // R, T's rotation (T = (|b| / |a|) R): what the orientation turns by with the path
+  // (orientation_follows=path, docs/dmp.md). The identity where T is (a loop) or T = 0 (b = 0).
+  Mat3 rotation = Mat3::Identity();
 };
 
 // demo_vector: g_d - x0_d; extent: the farthest the demo gets from its start; new_vector: g - x0.

@@ -220,15 +220,23 @@ TEST(Dmp, ContinuationStopsAtTheCap) {
 }
 
 TEST(Dmp, ReplayKeepsTheDemosOrientationProfile) {
+  // The demo's profile at its own samples, turned by the path's rotation R (orientation_follows,
+  // tests/unit/dmp/orientation_follows_test.cpp); with orientation_follows=demo, the demo's itself.
   const Demonstration demo = fixtures::smooth_demo();
   const Skill s = learn_skill(demo, params());
   const SkillModel m(s);
   RolloutRequest r = shifted(s);
   r.dt = 1.0 / 30;
+  const Quat R(spatial_scaling(s.goal - s.start, s.extent, *r.goal - *r.start).rotation);
   const Trajectory t = rollout(m, r);
   ASSERT_EQ(t.size(), demo.size());
   for (std::size_t i = 0; i < t.size(); ++i)
-    EXPECT_LT(angular_distance(t.samples[i].orientation, demo.orientation[i]), 1e-6) << i;
+    EXPECT_LT(angular_distance(t.samples[i].orientation, R * demo.orientation[i]), 1e-6) << i;
+  LearnParams paper = params();
+  paper.orientation_follows = OrientationFollows::demo;
+  const Trajectory kept = rollout(SkillModel(learn_skill(demo, paper)), r);
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    EXPECT_LT(angular_distance(kept.samples[i].orientation, demo.orientation[i]), 1e-6) << i;
   // A requested start orientation rotates the whole profile so it starts there.
   const Quat turn = quat_z(30 * kDeg);
   r.start_orientation = turn * demo.orientation.front();
