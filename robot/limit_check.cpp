@@ -124,6 +124,14 @@ RateProfile::RateProfile(const Robot& robot, const Trajectory& trajectory, const
       add(Limit::rotational_acceleration, 2, -1, alpha.norm(), t[k]);
       if ((k == 0 && from_rest) || (k + 1 == n && to_rest)) add(Limit::rotational_jerk, 2, -1, alpha.norm() / period, t[k]);
       if (k > 0 && k + 1 < n) add(Limit::rotational_jerk, 3, -1, second_derivative(t, w, k).norm(), t[k]);
+      if (k > 0) {
+        // The mean rate over each step, which no peak within it is below: at a coarse dt the
+        // three-point estimates at the samples can miss a sharp peak between them that the
+        // samples' own differences show (a robot interpolating them would meet it).
+        const double h = t[k] - t[k - 1];
+        add(Limit::translational_acceleration, 2, -1, (s[k].velocity - s[k - 1].velocity).norm() / h, t[k]);
+        add(Limit::rotational_acceleration, 2, -1, (w[k] - w[k - 1]).norm() / h, t[k]);
+      }
     }
   }
 
