@@ -95,7 +95,9 @@ const char* to_string(Integrator v) { return v == Integrator::rk4 ? "rk4" : "eul
 const char* to_string(OrientationMode v) {
   return v == OrientationMode::replay ? "replay" : v == OrientationMode::dmp ? "dmp" : "euler";
 }
-const char* to_string(OrientationFollows v) { return v == OrientationFollows::path ? "path" : "demo"; }
+const char* to_string(OrientationFollows v) {
+  return v == OrientationFollows::path ? "path" : v == OrientationFollows::heading ? "heading" : "demo";
+}
 const char* to_string(OrientationFeature v) {
   return v == OrientationFeature::paper ? "paper" : "palm";
 }
@@ -117,7 +119,7 @@ OrientationMode parse_orientation_mode(const std::string& s, const std::string& 
   return parse_enum(s, field, std::array{OrientationMode::replay, OrientationMode::dmp, OrientationMode::euler});
 }
 OrientationFollows parse_orientation_follows(const std::string& s, const std::string& field) {
-  return parse_enum(s, field, std::array{OrientationFollows::path, OrientationFollows::demo});
+  return parse_enum(s, field, std::array{OrientationFollows::path, OrientationFollows::heading, OrientationFollows::demo});
 }
 OrientationFeature parse_orientation_feature(const std::string& s, const std::string& field) {
   return parse_enum(s, field, std::array{OrientationFeature::paper, OrientationFeature::palm});

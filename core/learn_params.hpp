@@ -26,8 +26,9 @@ enum class Integrator { rk4, euler };
 enum class OrientationMode { replay, dmp, euler };
 // path (default): the served orientation turns with the path, by the rotation R of the scaled
 // form's T (the demo moved as a rigid whole, so the hand meets the object as demonstrated);
-// demo: the demo's orientation as it was, whatever the path's turn (the paper's). docs/dmp.md.
-enum class OrientationFollows { path, demo };
+// heading: by R's turn about the vertical only (the demo's tilt against gravity kept); demo: the
+// demo's orientation as it was, whatever the path's turn (the paper's). docs/dmp.md.
+enum class OrientationFollows { path, heading, demo };
 // paper: yaw/pitch/roll from thumb tip, index tip and wrist (paper eq. 6, with atan2): degenerate
 // in a pinch, where thumb and index tips meet (docs/hand-3d.md);
 // palm (default): the frame of the palm plane through wrist, index MCP and pinky MCP.

@@ -105,10 +105,11 @@ void Rollout::reset(const RolloutRequest& r) {
   // the object as it did in the demo. The orientation DMPs are equivariant under a constant
   // rotation of the world, so they run in the demo's frame and only their output is turned.
   const Quat demo_start = dmp_orientation_ ? sk.start_orientation : sk.profile.front();
-  const bool follows_path = sk.params.orientation_follows == OrientationFollows::path;
+  const OrientationFollows follows = sk.params.orientation_follows;
+  const bool follows_path = follows != OrientationFollows::demo;
   const Quat q_start = r.start_orientation ? r.start_orientation->normalized()
-                       : follows_path      ? Quat(Quat(scaling.rotation) * demo_start)
-                                           : demo_start;
+                       : follows_path ? Quat(Quat(follows == OrientationFollows::path ? scaling.rotation : scaling.heading) * demo_start)
+                                      : demo_start;
   offset_ = q_start * sk.profile.front().conjugate();
   const Quat q_goal = r.goal_orientation ? r.goal_orientation->normalized() : Quat(offset_ * sk.goal_orientation);
   if (!dmp_orientation_) offset_.normalize();

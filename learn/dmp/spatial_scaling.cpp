@@ -1,5 +1,6 @@
 #include "learn/dmp/spatial_scaling.hpp"
 
+#include <cmath>
 #include <numbers>
 #include <optional>
 
@@ -37,6 +38,10 @@ SpatialScaling spatial_scaling(const Vec3& demo_vector, double extent, const Vec
     if (b > 1e-12) {
       out.rotation = rotation_onto(demo_vector, new_vector);
       out.transform = (b / a) * out.rotation;
+      const double level = 1e-6;
+      if (demo_vector.head<2>().norm() > level * a && new_vector.head<2>().norm() > level * b)
+        out.heading = Eigen::AngleAxisd(std::atan2(new_vector.y(), new_vector.x()) - std::atan2(demo_vector.y(), demo_vector.x()),
+                                        Vec3::UnitZ()).toRotationMatrix();
     } else {
       out.transform = Mat3::Zero();
     }

@@ -22,6 +22,9 @@ struct SpatialScaling {
   // R, T's rotation (T = (|b| / |a|) R): what the orientation turns by with the path
   // (orientation_follows=path, docs/dmp.md). The identity where T is (a loop) or T = 0 (b = 0).
   Mat3 rotation = Mat3::Identity();
+  // R's turn about the vertical alone (the heading of b less that of a; the identity where R is,
+  // or where a or b is vertical): orientation_follows=heading.
+  Mat3 heading = Mat3::Identity();
 };
 
 // demo_vector: g_d - x0_d; extent: the farthest the demo gets from its start; new_vector: g - x0.

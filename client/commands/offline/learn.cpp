@@ -121,7 +121,7 @@ void add_learn(CLI::App& app) {
   number("--grasp-dwell", "grasp_dwell", "A close or release held shorter is ignored, s (default 0.3)");
   text("--orientation", "orientation", "replay (default, the paper), dmp (quaternion DMP) or euler (Euler-angle DMP)");
   text("--orientation-follows", "orientation_follows",
-       "path (default: the orientation turns with the generalized path) or demo (the demo's, the paper's)");
+       "path (default: the orientation turns with the generalized path), heading (with its turn about the vertical only) or demo (the demo's, the paper's)");
   text("--orientation-feature", "orientation_feature", "palm or paper (default: the track's)");
   number("--max-gap", "max_gap", "Longest gap in a hand track to interpolate, s (default 0.5)");
   cmd->callback([o] { run(*o); });

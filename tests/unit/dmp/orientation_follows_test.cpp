@@ -1,7 +1,8 @@
 // orientation_follows (docs/dmp.md#scaled-exactly): with `path` (the default) the served
 // orientation turns with the generalized path by the rotation R of the scaled form's T, in every
-// orientation mode, so the hand meets the object as it did in the demo; with `demo` (the paper's)
-// it is the demo's whatever the path's turn; where T = I nothing turns.
+// orientation mode, so the hand meets the object as it did in the demo; with `heading` by R's
+// turn about the vertical only; with `demo` (the paper's) it is the demo's whatever the path's
+// turn; where T = I nothing turns.
 #include <gtest/gtest.h>
 
 #include <numbers>
@@ -49,6 +50,8 @@ TEST(OrientationFollows, DefaultIsThePathAndAnOldSkillDocumentReadsAsTheDemo) {
   // Learned before the parameter existed: it serves what it was learned to.
   doc["params"].erase("orientation_follows");
   EXPECT_EQ(skill_from_json(doc).params.orientation_follows, OrientationFollows::demo);
+  doc["params"]["orientation_follows"] = "heading";
+  EXPECT_EQ(skill_from_json(doc).params.orientation_follows, OrientationFollows::heading);
   doc["params"]["orientation_follows"] = "sideways";
   EXPECT_THROW(skill_from_json(doc), InputError);
 }
@@ -107,6 +110,31 @@ TEST(OrientationFollows, TheApproachInTheHandsFrameIsTheDemos) {
   }
   EXPECT_LT(worst_turned, 1e-6);
   EXPECT_GT(worst_kept, 30 * kDeg);
+}
+
+TEST(OrientationFollows, HeadingTurnsAboutTheVerticalAlone) {
+  // A goal turned 60 deg and 10 cm lower: R turns and tilts; `heading` turns every sample by the
+  // 60 deg about the vertical alone (the demo's tilt against gravity kept), `path` by R.
+  const Quat yaw(Eigen::AngleAxisd(60 * kDeg, Vec3::UnitZ()));
+  for (const OrientationMode mode : kModes) {
+    const Skill heading = learned(mode, OrientationFollows::heading), path = learned(mode, OrientationFollows::path),
+                fixed = learned(mode, OrientationFollows::demo);
+    RolloutRequest r = turned_goal(heading, 60, 1e-2);
+    *r.goal += Vec3(0, 0, -0.1);
+    const SpatialScaling sc = spatial_scaling(heading.goal - heading.start, heading.extent, *r.goal - *r.start);
+    ASSERT_LT(angular_distance(Quat(sc.heading), yaw), 1e-9);
+    ASSERT_GT(angular_distance(Quat(sc.rotation), yaw), 5 * kDeg);
+    const Trajectory h = rollout(SkillModel(heading), r), p = rollout(SkillModel(path), r), k = rollout(SkillModel(fixed), r);
+    for (std::size_t i = 0; i < h.size(); i += 5) {
+      EXPECT_LT(angular_distance(h.samples[i].orientation, yaw * k.samples[i].orientation), 1e-9) << to_string(mode) << " " << i;
+      EXPECT_LT(angular_distance(p.samples[i].orientation, Quat(sc.rotation) * k.samples[i].orientation), 1e-9)
+          << to_string(mode) << " " << i;
+    }
+  }
+  // A pure turn about the vertical: heading and path are the same rotation.
+  const Skill s = learned(OrientationMode::replay, OrientationFollows::heading);
+  const SpatialScaling flat = spatial_scaling(s.goal - s.start, s.extent, Eigen::AngleAxisd(1.0, Vec3::UnitZ()) * (s.goal - s.start));
+  EXPECT_LT(angular_distance(Quat(flat.heading), Quat(flat.rotation)), 1e-9);
 }
 
 TEST(OrientationFollows, NoTurnWhereTIsTheIdentity) {
