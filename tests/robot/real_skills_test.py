@@ -9,15 +9,18 @@ range, out of reach), never served past a limit. And the raw DMP of today (limit
 simulator stop with a reflex, as a Panda would.
 --require-all: issue 34's Done-when: every pair served (a refusal fails, though it must still name
 why) and position RMS <= 5 mm. Without it a pair may be refused (naming why) and the position RMS
-may reach 10 mm: the 10 pairs drawn by default all hold 5 mm, but a pair drawn by --pairs 2
-(task_2's first) is tracked at 9.6-11.6 mm in the paper scene, or stopped by a torque-rate reflex
-as the gripper drags the sponge (0.09 mm with --scene none: the open fingers land on the sponge;
-docs/robot.md, "Wider draws"). Without --require-all such a pair, one the arm tracks within 5 mm
-free of the scene, is named (SCENE) instead of failed, for at most half the pairs drawn per skill.
---seed draws other pairs (default 34).
+may reach 10 mm: the pairs drawn by default all hold 5 mm, but wider draws find pairs the scene's
+contact fails (docs/robot.md, "Wider draws"): with the orientation turned with the path
+(orientation_follows=path, the default) the arm, its hand tilted with the path, touches the sponge's stand
+(a torque-rate reflex, 0.07-0.12 mm free of the scene); with the demo's orientation kept
+(orientation_follows=demo) the open fingers land on the sponge. Without --require-all such a pair,
+one the arm tracks within 5 mm with no reflex free of the scene, is named (SCENE) instead of
+failed, for at most half the pairs drawn per skill.
+--seed draws other pairs (default 34). --orientation-follows MODE learns the skills with that
+setting instead of the default (to compare them: docs/robot.md "Wider draws").
 REGRESSION's pairs run beside the draws and must be served whatever the options.
 
-Usage: real_skills_test.py MIMIC REAL_DIR [--pairs N] [--seed S] [--require-all]"""
+Usage: real_skills_test.py MIMIC REAL_DIR [--pairs N] [--seed S] [--require-all] [--orientation-follows MODE]"""
 import json
 import math
 import os
@@ -31,6 +34,7 @@ mimic, real = sys.argv[1], pathlib.Path(sys.argv[2])
 pairs = int(sys.argv[sys.argv.index("--pairs") + 1]) if "--pairs" in sys.argv else 10
 seed = int(sys.argv[sys.argv.index("--seed") + 1]) if "--seed" in sys.argv else 34
 require_all = "--require-all" in sys.argv
+follows = ["--orientation-follows", sys.argv[sys.argv.index("--orientation-follows") + 1]] if "--orientation-follows" in sys.argv else []
 RMS_MM = 5 if require_all else 10
 failures = []
 contact = {}  # per skill: pairs whose run failed only by the scene's contact (lenient mode)
@@ -122,7 +126,7 @@ with tempfile.TemporaryDirectory(prefix="mimic-real-limits-") as tmp:
             r = run("track", real / "hrt1-pick-place" / task, "-o", track)
             check(r.returncode == 0, f"{task}: extract the hand track with default settings ({r.stderr.strip()[-200:]})")
             tracks = [track]
-        r = run("learn", *tracks, "-o", skill)
+        r = run("learn", *tracks, *follows, "-o", skill)
         check(r.returncode == 0, f"{task}: learn the skill with default settings ({r.stderr.strip()[-200:]})")
         if r.returncode:
             continue
