@@ -24,10 +24,10 @@ enum class Integrator { rk4, euler };
 // quaternion DMP (Ude 2014) that reaches a requested goal orientation; euler: the paper's
 // conclusion, its modified DMP on the hand's yaw, pitch and roll (learn/dmp/euler_angles.hpp).
 enum class OrientationMode { replay, dmp, euler };
-// path (default): the served orientation turns with the path, by the rotation R of the scaled
-// form's T (the demo moved as a rigid whole, so the hand meets the object as demonstrated);
-// heading: by R's turn about the vertical only (the demo's tilt against gravity kept); demo: the
-// demo's orientation as it was, whatever the path's turn (the paper's). docs/dmp.md.
+// demo (default, the paper's): the demo's orientation as it was, whatever the path's turn;
+// heading: turned with the path's heading, R's turn about the vertical (a scene on a level table
+// is the same scene turned so; the demo's tilt against gravity kept); path: by the whole rotation
+// R of the scaled form's T (the demo moved as a rigid whole). docs/dmp.md.
 enum class OrientationFollows { path, heading, demo };
 // paper: yaw/pitch/roll from thumb tip, index tip and wrist (paper eq. 6, with atan2): degenerate
 // in a pinch, where thumb and index tips meet (docs/hand-3d.md);
@@ -67,7 +67,7 @@ struct LearnParams {
   // forearm's whole turn, about 180 deg, as fast as a person turns a hand that carries something).
   double max_hand_angular_speed = 10.0;
   OrientationMode orientation = OrientationMode::replay;
-  OrientationFollows orientation_follows = OrientationFollows::path;
+  OrientationFollows orientation_follows = OrientationFollows::demo;
   // Unset: palm when extracting; when learning from a track, the feature it was extracted with.
   std::optional<OrientationFeature> orientation_feature;
   double max_gap = 0.5;            // seconds: longest gap in a track that is interpolated

@@ -459,10 +459,7 @@ class Api(ServerTestCase):
         self.assertGreaterEqual(d["t"][-1] - d["t"][0], s["duration"] - 1e-9)
         self.assertTrue(d["feasibility"]["within_limits"])
         binding = d["feasibility"]["peaks"][s["binding_limit"]]
-        # The factor is the least that fits, to within what the joint path's own change with the
-        # speed leaves (the nullspace pull acts in real time, docs/robot.md): 90 % here (94 % with
-        # the demo's orientation kept, orientation_follows=demo).
-        self.assertGreater(binding["peak"] / binding["limit"], 0.85)
+        self.assertGreater(binding["peak"] / binding["limit"], 0.9)  # the factor is the least that fits
         self.assertAlmostEqual(float(fast.headers["x-mimic-time-scale"]), s["factor"], delta=1e-5)
         self.assertEqual(fast.headers["x-mimic-binding-limit"], s["binding_limit"])
         self.assertEqual(fast.headers["x-mimic-within-limits"], "true")
@@ -567,32 +564,32 @@ class Api(ServerTestCase):
         self.assertEqual(doc["params"]["orientation"], "euler")
         self.assertEqual(len(doc["skill_document"]["orientation"]["euler_weights"]), 3)
         # A goal orientation 109 deg from the demo's: the paper's modified form arrives late, 2.6 deg
-        # short (docs/dmp.md#orientation-orientation), where the demo's own goal (turned with the
-        # path, orientation_follows=path: 97 deg from it) would leave all of it.
+        # short (docs/dmp.md#orientation-orientation), where the demo's own goal would leave all 109.
         goal = (0.5, 0.5, 0.5, 0.5)
         base = f"/v1/libraries/euler/skills/skill/trajectory?start={q(PAIRS[0][0])}&goal={q(PAIRS[0][1])}&version={version}"
 
         def degrees_left(t):
             dot = abs(sum(a * b for a, b in zip(t["orientation"][-1], goal)))
             return 2 * math.degrees(math.acos(min(1.0, dot)))
-        self.assertGreater(degrees_left(self.call("GET", base, status=200).json()), 90)
+        self.assertGreater(degrees_left(self.call("GET", base, status=200).json()), 100)
         self.assertLess(degrees_left(self.call("GET", base + f"&goal_orientation={q(goal)}", status=200).json()), 3.5)
 
-    def test_orientation_follows_the_path_unless_asked_for_the_demos(self):
+    def test_orientation_follows_the_heading_when_asked(self):
         """orientation_follows (docs/dmp.md "Scaled, exactly"): by default the served orientation
-        turns with the path; demo, asked on the upload's query or in a version's params, keeps the
-        demo's (the paper's); the skill document records it; a bad value is a 400 naming it."""
+        is the demo's (the paper's); heading, asked on the upload's query or in a version's params,
+        turns it with the path's heading; the skill document records it; a bad value is a 400
+        naming it."""
         self.server.request("POST", "/v1/libraries", {"name": "follows"})
-        r = self.call("POST", "/v1/demos?learn=follows/pick&name=example&orientation_follows=demo", CSV, 202, content_type="text/csv")
+        r = self.call("POST", "/v1/demos?learn=follows/pick&name=example&orientation_follows=heading", CSV, 202, content_type="text/csv")
         demo = r.json()["demo"]["id"]
         job = self.server.wait_job(self.server.wait_job(r.json()["job"]["id"])["next_job"])
-        kept = job["result_version"]
+        turned = job["result_version"]
         r = self.call("POST", "/v1/libraries/follows/skills/pick/versions", {"demo": demo}, 202)
-        turned = self.server.wait_job(r.json()["job"]["id"])["result_version"]
+        kept = self.server.wait_job(r.json()["job"]["id"])["result_version"]
         docs = {v: self.call("GET", f"/v1/libraries/follows/skills/pick/versions/{v}?include_skill=true", status=200).json()
                 for v in (kept, turned)}
         self.assertEqual(docs[kept]["params"]["orientation_follows"], "demo")
-        self.assertEqual(docs[turned]["params"]["orientation_follows"], "path")
+        self.assertEqual(docs[turned]["params"]["orientation_follows"], "heading")
         sk = docs[turned]["skill_document"]["position"]
         start, goal = PAIRS[0]
         heading = lambda a, b: math.degrees(math.atan2(b[1] - a[1], b[0] - a[0]))  # noqa: E731

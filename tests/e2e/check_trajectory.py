@@ -1,9 +1,7 @@
 #!/usr/bin/python3
 """Checks a trajectory served for a new start/goal against the same skill's trajectory for its own
 start and goal (the demo reproduced): it ends within 1 mm of its goal, its orientation profile is
-the demo's turned with the path (the same quaternion at the same time turned by one rotation,
-within 0.01 deg, and that rotation the one that turns the demo's start->goal onto the new one by
-its heading then its tilt: orientation_follows=path, docs/dmp.md "Scaled, exactly") and so is its grasp
+the demo's (replayed: the same quaternion at the same time, within 0.01 deg) and so is its grasp
 timing (the gripper channel closes and opens at the same times), and it arrives on time: within
 the goal tolerance by 1.05 tau (tau the demo's duration; settling is cut at 1.1 tau anyway). Prints one line: "ok: ..." or "bad: ...".
 
@@ -27,58 +25,15 @@ def switches(traj):
     return [round(traj["t"][i], 6) for i in range(1, len(g)) if (g[i] > 0.5) != (g[i - 1] > 0.5)]
 
 
-def qmul(a, b):
-    aw, ax, ay, az = a
-    bw, bx, by, bz = b
-    return [aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
-            aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw]
-
-
-def conj(q):
-    return [q[0], -q[1], -q[2], -q[3]]
-
-
-def sub(a, b):
-    return [x - y for x, y in zip(a, b)]
-
-
-def cross(a, b):
-    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-
-
-def unit(v):
-    n = math.sqrt(sum(x * x for x in v))
-    return [x / n for x in v]
-
-
-def level_frame(v):
-    """Columns: v's direction, the horizontal across it, and their cross (heading, then tilt)."""
-    x = unit(v)
-    y = unit(cross([0, 0, 1], x))
-    return [x, y, cross(x, y)]
-
-
-def rotate(q, v):
-    return qmul(qmul(q, [0, *v]), conj(q))[1:]
-
-
 problems = []
 end = new["position"][-1]
 miss = math.dist(end, goal)
 if miss > 1e-3:
     problems.append(f"ends {miss * 1e3:.2f} mm from its goal")
 common = min(len(new["t"]), len(own["t"]))
-turn = qmul(new["orientation"][0], conj(own["orientation"][0]))
-worst = max(angle_deg(new["orientation"][i], qmul(turn, own["orientation"][i])) for i in range(common))
+worst = max(angle_deg(new["orientation"][i], own["orientation"][i]) for i in range(common))
 if worst > 0.01:
-    problems.append(f"orientation differs from the demo's turned as a whole by up to {worst:.3f} deg")
-# The turn is the path's: it takes the demo's level frame of its start->goal onto the new one's
-# (1 mm left at the own trajectory's end is 0.2 deg of the 30 cm vector).
-fa = level_frame(sub(own["position"][-1], own["position"][0]))
-fb = level_frame(sub(goal, new["position"][0]))
-off = max(math.degrees(math.acos(max(-1.0, min(1.0, sum(p * q for p, q in zip(rotate(turn, a), b)))))) for a, b in zip(fa, fb))
-if off > 0.5:
-    problems.append(f"the orientation is turned {off:.2f} deg off the path's turn")
+    problems.append(f"orientation differs from the demo's by up to {worst:.3f} deg")
 if switches(new) != switches(own) or len(switches(new)) != 2:
     problems.append(f"grasp timing {switches(new)} vs the demo's {switches(own)}")
 # Settling stops at 1.1 tau whatever happens: on time means within the tolerance well before;
@@ -93,6 +48,5 @@ if new["t"][-1] > 1.05 * tau or not new["reached_goal"]:
 if problems:
     print("bad: " + "; ".join(problems))
 else:
-    print(f"ok: ends {miss * 1e3:.3f} mm from its goal, the demo's orientation profile turned with the path (max {worst:.4f} deg, "
-          f"{off:.2f} deg off the path's turn) "
+    print(f"ok: ends {miss * 1e3:.3f} mm from its goal, the demo's orientation profile (max {worst:.4f} deg) "
           f"and grasp timing (close/open at {switches(new)} s), {new['t'][-1]:.2f} s for tau {tau:.2f} s")

@@ -8,8 +8,8 @@
 #   3. the jobs polled to the end, their quality reports checked, a second version learned with
 #      other parameters, alias `stable` set, versions listed;
 #   4. for the paper's three new start/goal pairs, trajectories fetched with curl: each ends
-#      within 1 mm of its goal, keeps the demo's orientation profile (turned with the path) and
-#      grasp timing, and `mimic execute` succeeds with it in the paper scene;
+#      within 1 mm of its goal, keeps the demo's orientation profile and grasp timing, and
+#      `mimic execute` succeeds with it in the paper scene;
 #   5. reliability, on servers started here: kill -9 during an extraction, restart, the job
 #      completes and everything earlier is intact (PRAGMA integrity_check); export -> import into
 #      a second server gives byte-identical trajectories;

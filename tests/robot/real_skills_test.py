@@ -10,10 +10,11 @@ simulator stop with a reflex, as a Panda would.
 --require-all: issue 34's Done-when: every pair served (a refusal fails, though it must still name
 why) and position RMS <= 5 mm. Without it a pair may be refused (naming why) and the position RMS
 may reach 10 mm: the pairs drawn by default all hold 5 mm, but wider draws find pairs the scene's
-contact fails (docs/robot.md, "Wider draws"): with the orientation turned with the path
-(orientation_follows=path, the default) the arm, its hand tilted with the path, touches the sponge's stand
-(a torque-rate reflex, 0.07-0.12 mm free of the scene); with the demo's orientation kept
-(orientation_follows=demo) the open fingers land on the sponge. Without --require-all such a pair,
+contact fails (docs/robot.md, "Wider draws"): with the orientation turned with the whole path
+(orientation_follows=path) the arm, its hand tilted with the path, touches the sponge's stand
+(a torque-rate reflex, 0.07-0.12 mm free of the scene); with its heading or the demo's
+orientation kept (orientation_follows=demo, the default) the open fingers can land on the sponge
+where the path tilts. Without --require-all such a pair,
 one the arm tracks within 5 mm with no reflex free of the scene, is named (SCENE) instead of
 failed, for at most half the pairs drawn per skill.
 --seed draws other pairs (default 34). --orientation-follows MODE learns the skills with that

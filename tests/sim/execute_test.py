@@ -119,14 +119,8 @@ with tempfile.TemporaryDirectory(prefix="mimic-execute-") as tmp:
         sponge = next(o for o in scene["objects"] if o["name"] == "sponge")
         w, x, y, z = sponge["orientation"]
         yaw = math.degrees(2 * math.atan2(z, w)) % 180  # a box is the same turned by 180 deg
-        # The demo's 40 deg, turned with the path by the heading of its start->goal onto the new one
-        # (orientation_follows=path, docs/dmp.md "Scaled, exactly"); its tilt moves it by < 5 deg.
-        sk = json.loads(skill.read_text())["position"]
-        heading = lambda a, b: math.degrees(math.atan2(b[1] - a[1], b[0] - a[0]))  # noqa: E731
-        want = (40 + heading(start, goal) - heading(sk["start"], sk["goal"])) % 180
-        off = min(abs(yaw - want), 180 - abs(yaw - want))
-        check(off <= 5 and abs(x) < 1e-9 and abs(y) < 1e-9 and sorted(sponge["size"]) == [0.04, 0.06, 0.09],
-              f"pair {i}: a 9 x 6 x 4 cm sponge lying at {want:.1f} deg yaw (the demo's 40 turned with the path; {yaw:.1f})")
+        check(abs(yaw - 40) <= 5 and abs(x) < 1e-9 and abs(y) < 1e-9 and sorted(sponge["size"]) == [0.04, 0.06, 0.09],
+              f"pair {i}: a 9 x 6 x 4 cm sponge lying at 40 deg yaw (the demo's; {yaw:.1f})")
         floor = next(o for o in scene["objects"] if o["name"] == "box_floor")
         fw, fx, fy, fz = floor["orientation"]
         tilt = math.degrees(math.acos(max(-1.0, min(1.0, 1 - 2 * (fx * fx + fy * fy)))))

@@ -220,14 +220,16 @@ TEST(Dmp, ContinuationStopsAtTheCap) {
 }
 
 TEST(Dmp, ReplayKeepsTheDemosOrientationProfile) {
-  // The demo's profile at its own samples, turned by the path's rotation R (orientation_follows,
-  // tests/unit/dmp/orientation_follows_test.cpp); with orientation_follows=demo, the demo's itself.
+  // The demo's profile at its own samples (orientation_follows=demo, the default); turned by the
+  // path's heading with orientation_follows=heading (tests/unit/dmp/orientation_follows_test.cpp).
   const Demonstration demo = fixtures::smooth_demo();
-  const Skill s = learn_skill(demo, params());
+  LearnParams turned = params();
+  turned.orientation_follows = OrientationFollows::heading;
+  const Skill s = learn_skill(demo, turned);
   const SkillModel m(s);
   RolloutRequest r = shifted(s);
   r.dt = 1.0 / 30;
-  const Quat R(spatial_scaling(s.goal - s.start, s.extent, *r.goal - *r.start).rotation);
+  const Quat R(spatial_scaling(s.goal - s.start, s.extent, *r.goal - *r.start).heading);
   const Trajectory t = rollout(m, r);
   ASSERT_EQ(t.size(), demo.size());
   for (std::size_t i = 0; i < t.size(); ++i)

@@ -41,8 +41,8 @@ RolloutRequest turned_goal(const Skill& s, double deg, double dt) {
 constexpr OrientationMode kModes[] = {OrientationMode::replay, OrientationMode::dmp, OrientationMode::euler};
 }  // namespace
 
-TEST(OrientationFollows, DefaultIsThePathAndAnOldSkillDocumentReadsAsTheDemo) {
-  EXPECT_EQ(LearnParams{}.orientation_follows, OrientationFollows::path);
+TEST(OrientationFollows, DefaultIsTheDemoAsIsAnOldSkillDocument) {
+  EXPECT_EQ(LearnParams{}.orientation_follows, OrientationFollows::demo);
   const Skill s = learned(OrientationMode::replay, OrientationFollows::path);
   Json doc = to_json(s);
   EXPECT_EQ(doc["params"]["orientation_follows"], "path");
