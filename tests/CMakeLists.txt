@@ -304,6 +304,7 @@ add_test(NAME web.imports_without_a_circle
 
 # The explorer's plots find their range by a loop, not by spreading every value as arguments.
 add_test(NAME web.bounds_of_long_series COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/web/bounds_test.mjs)
+add_test(NAME web.euler_through_gimbal_lock COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/web/euler_test.mjs)
 
 # The web face in Debian's headless Chromium (tests/web/browser_test.mjs, playwright-core from
 # MIMIC_TEST_TOOLS_DIR): upload, jobs, versions, the explorer against the API, an alias, a 401,

@@ -13,15 +13,7 @@ import { pathView } from './view3d.js';
 import { clearanceSection, obstacleFields, parseObstacles, refusalSection } from './explore_obstacles.js';
 import { obstacleShapes } from './obstacle_shapes.js';
 import { alignedDemos, positionBand, spreadNote } from './explore_spread.js';
-
-// Z-Y-X Euler angles of a unit quaternion [w, x, y, z] (docs/conventions.md: yaw about z, then
-// pitch about y, then roll about x; pitch in [-pi/2, pi/2]).
-export function eulerZYX([w, x, y, z]) {
-  const yaw = Math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
-  const pitch = Math.asin(Math.max(-1, Math.min(1, 2 * (w * y - z * x))));
-  const roll = Math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
-  return [yaw, pitch, roll];
-}
+import { eulerSeriesZYX } from './euler.js';
 
 // No jumps of 2 pi between neighbours (as the server unwraps a track's angles).
 function unwrap(series) {
@@ -65,8 +57,8 @@ function demoSeries(content, duration) {
 // thin behind; the band (position only: x, y, z) from the reply's position_std.
 function panels(traj, demo, aligned) {
   const t = traj.t;
-  const angles = traj.orientation.map(eulerZYX);
-  const dAngles = demo ? demo.quat.map(eulerZYX) : [];
+  const angles = eulerSeriesZYX(traj.orientation);
+  const dAngles = demo ? eulerSeriesZYX(demo.quat) : [];
   const behind = pick => (aligned || []).map((a, i) => ({ name: 'aligned demos', legend: i === 0, x: a.t, y: pick(a), color: a.outlier ? '#e8a09b' : '#b8c4d6', width: 1 }));
   const panel = (title, unit, gen, dem, id, step = false, k = null) => linePlot({ title, yLabel: unit, id, height: 170,
     bands: k !== null && traj.position_std ? [positionBand(traj, k)] : [],
