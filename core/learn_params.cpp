@@ -46,10 +46,10 @@ int LearnParams::track_filter_window(double frame_period) const {
 }
 
 bool is_learn_param(const std::string& key) {
-  static const std::array<const char*, 19> names = {
+  static const std::array<const char*, 20> names = {
       "bases", "stiffness", "damping", "alpha_s", "formulation", "regression", "ridge_lambda",
       "integrator", "filter_window", "grasp_threshold", "grasp_release_threshold", "grasp_measure",
-      "grasp_dwell", "max_hand_speed", "max_hand_angular_speed", "orientation", "orientation_follows",
+      "grasp_dwell", "max_hand_speed", "max_hand_angular_speed", "orientation", "orientation_follows", "grip_approach",
       "orientation_feature", "max_gap"};
   for (const char* n : names)
     if (key == n) return true;
@@ -98,6 +98,7 @@ const char* to_string(OrientationMode v) {
 const char* to_string(OrientationFollows v) {
   return v == OrientationFollows::path ? "path" : v == OrientationFollows::heading ? "heading" : "demo";
 }
+const char* to_string(GripApproach v) { return v == GripApproach::hand ? "hand" : "path"; }
 const char* to_string(OrientationFeature v) {
   return v == OrientationFeature::paper ? "paper" : "palm";
 }
@@ -120,6 +121,9 @@ OrientationMode parse_orientation_mode(const std::string& s, const std::string& 
 }
 OrientationFollows parse_orientation_follows(const std::string& s, const std::string& field) {
   return parse_enum(s, field, std::array{OrientationFollows::path, OrientationFollows::heading, OrientationFollows::demo});
+}
+GripApproach parse_grip_approach(const std::string& s, const std::string& field) {
+  return parse_enum(s, field, std::array{GripApproach::hand, GripApproach::path});
 }
 OrientationFeature parse_orientation_feature(const std::string& s, const std::string& field) {
   return parse_enum(s, field, std::array{OrientationFeature::paper, OrientationFeature::palm});

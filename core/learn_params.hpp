@@ -29,6 +29,10 @@ enum class OrientationMode { replay, dmp, euler };
 // is the same scene turned so; the demo's tilt against gravity kept); path: by the whole rotation
 // R of the scaled form's T (the demo moved as a rigid whole). docs/dmp.md.
 enum class OrientationFollows { path, heading, demo };
+// hand (default): near where the gripper closes or opens the path turns as the hand does, so the
+// hand comes to the object as it did in the demo (learn/dmp/grip_approach.hpp); path: the scaled
+// path throughout (Koutras & Doulgeri's; skills learned before the choice existed). docs/dmp.md#grip-approach.
+enum class GripApproach { hand, path };
 // paper: yaw/pitch/roll from thumb tip, index tip and wrist (paper eq. 6, with atan2): degenerate
 // in a pinch, where thumb and index tips meet (docs/hand-3d.md);
 // palm (default): the frame of the palm plane through wrist, index MCP and pinky MCP.
@@ -68,6 +72,7 @@ struct LearnParams {
   double max_hand_angular_speed = 10.0;
   OrientationMode orientation = OrientationMode::replay;
   OrientationFollows orientation_follows = OrientationFollows::demo;
+  GripApproach grip_approach = GripApproach::hand;
   // Unset: palm when extracting; when learning from a track, the feature it was extracted with.
   std::optional<OrientationFeature> orientation_feature;
   double max_gap = 0.5;            // seconds: longest gap in a track that is interpolated
@@ -96,6 +101,7 @@ const char* to_string(Regression v);
 const char* to_string(Integrator v);
 const char* to_string(OrientationMode v);
 const char* to_string(OrientationFollows v);
+const char* to_string(GripApproach v);
 const char* to_string(OrientationFeature v);
 const char* to_string(GraspMeasure v);
 // Each parse_* throws InputError(field, "must be one of ...") on an unknown name.
@@ -104,6 +110,7 @@ Regression parse_regression(const std::string& s, const std::string& field = "re
 Integrator parse_integrator(const std::string& s, const std::string& field = "integrator");
 OrientationMode parse_orientation_mode(const std::string& s, const std::string& field = "orientation");
 OrientationFollows parse_orientation_follows(const std::string& s, const std::string& field = "orientation_follows");
+GripApproach parse_grip_approach(const std::string& s, const std::string& field = "grip_approach");
 OrientationFeature parse_orientation_feature(const std::string& s,
                                              const std::string& field = "orientation_feature");
 GraspMeasure parse_grasp_measure(const std::string& s, const std::string& field = "grasp_measure");

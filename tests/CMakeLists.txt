@@ -25,7 +25,7 @@ mimic_test(test_core LINKS mimic_core mimic_dmp SOURCES unit/core/rotation_test.
   unit/core/obstacle_test.cpp)
 mimic_test(test_dmp LINKS mimic_dmp SOURCES unit/dmp/dmp_test.cpp unit/dmp/euler_dmp_test.cpp
   unit/dmp/spatial_scaling_test.cpp unit/dmp/finite_difference_test.cpp unit/dmp/unit_quat_log_test.cpp
-  unit/dmp/orientation_follows_test.cpp
+  unit/dmp/orientation_follows_test.cpp unit/dmp/grip_approach_test.cpp
   support/generalization.cpp)
 # Obstacle avoidance: the coupling term, the seam in the rollout, the clearance report, the detour.
 mimic_test(test_avoidance LINKS mimic_avoidance SOURCES unit/avoidance/avoidance_test.cpp unit/avoidance/detour_test.cpp)

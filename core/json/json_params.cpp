@@ -23,6 +23,7 @@ Json to_json(const LearnParams& p) {
       {"max_hand_angular_speed", p.max_hand_angular_speed},
       {"orientation", to_string(p.orientation)},
       {"orientation_follows", to_string(p.orientation_follows)},
+      {"grip_approach", to_string(p.grip_approach)},
       {"max_gap", p.max_gap},
   };
   if (p.grasp_release_threshold) j["grasp_release_threshold"] = *p.grasp_release_threshold;
@@ -60,6 +61,7 @@ LearnParams learn_params_from_json(const Json& j, const LearnParams& base, const
       p.grasp_release_threshold = value.is_null() ? std::nullopt : std::optional(number(value, f));
     else if (key == "orientation") p.orientation = parse_orientation_mode(string(value, f), f);
     else if (key == "orientation_follows") p.orientation_follows = parse_orientation_follows(string(value, f), f);
+    else if (key == "grip_approach") p.grip_approach = parse_grip_approach(string(value, f), f);
     else if (key == "orientation_feature")
       p.orientation_feature = value.is_null() ? std::nullopt : std::optional(parse_orientation_feature(string(value, f), f));
     else if (key == "max_gap") p.max_gap = number(value, f);

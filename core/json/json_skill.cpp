@@ -71,11 +71,13 @@ Json to_json(const SkillQuality& q) {
 Skill skill_from_json(const Json& j) {
   check_header(j, "skill", kSkillSchemaVersion);
   Skill s;
-  // A skill learned before orientation_follows existed turned its orientation with nothing: it
-  // keeps serving what it was learned to (docs/dmp.md#scaled-exactly).
-  LearnParams before_follows;
-  before_follows.orientation_follows = OrientationFollows::demo;
-  s.params = learn_params_from_json(member(j, "params", ""), before_follows, "params");
+  // A skill learned before orientation_follows existed turned its orientation with nothing, and
+  // one learned before grip_approach its path with nothing near the grips: it keeps serving what
+  // it was learned to (docs/dmp.md#scaled-exactly, #grip-approach).
+  LearnParams before;
+  before.orientation_follows = OrientationFollows::demo;
+  before.grip_approach = GripApproach::path;
+  s.params = learn_params_from_json(member(j, "params", ""), before, "params");
   s.params.damping = s.params.damping_or_default();
   s.tau = number(member(j, "tau", ""), "tau");
   if (s.tau <= 0) throw InputError("tau", "must be positive");

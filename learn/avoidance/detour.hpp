@@ -3,15 +3,13 @@
 // steering (learn/avoidance/obstacle_coupling.hpp) cannot clear an obstacle, such as a cup below
 // the carry that the held object hangs into (docs/dmp.md#detours, docs/obstacles.md#detours).
 //   x'(u) = x(u) + w(u) offset,   u = t / tau (phase time)
-// with w rising from 0 to 1 over [begin, full], 1 over [full, held], falling to 0 over [held, end],
-// each ramp the C3 smoothstep S(s) = s^4 (35 - 84 s + 70 s^2 - 20 s^3): w and its first three
-// derivatives are zero at the ramps' ends, so outside [begin, end] the rollout is untouched, the
-// path's velocity, acceleration and jerk are continuous (a torque-controlled arm answers a step in
-// either of the last two with a torque step, docs/dmp.md#coupling-terms), and the deformation
-// scales with the rollout: in phase time, a rollout made slower by a factor gets the same path.
+// with w the plateau over [begin, full, held, end] (learn/dmp/plateau.hpp): outside [begin, end]
+// the rollout is untouched, the path's velocity, acceleration and jerk stay continuous
+// (docs/dmp.md#coupling-terms), and a rollout made slower by a factor gets the same path.
 #include <vector>
 
 #include "core/trajectory.hpp"
+#include "learn/dmp/plateau.hpp"
 
 namespace mimic::avoidance {
 
@@ -23,9 +21,7 @@ struct Detour {
 };
 
 // w and its first two derivatives in phase time at u.
-struct DetourWeight {
-  double w = 0, dw = 0, ddw = 0;
-};
+using DetourWeight = PlateauWeight;
 DetourWeight detour_weight(const Detour& d, double u);
 
 // Adds the detours to `t`'s positions, velocities and accelerations; `tau` s: the rollout's

@@ -6,6 +6,8 @@ add_library(mimic_dmp
   skill_model.cpp
   step_map.cpp
   spatial_scaling.cpp
+  plateau.cpp
+  grip_approach.cpp
   euler_angles.cpp
   orientation_spline.cpp
   rollout.cpp

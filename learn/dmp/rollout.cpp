@@ -116,6 +116,16 @@ void Rollout::reset(const RolloutRequest& r) {
   frame_ = follows_path ? Quat(q_start * demo_start.conjugate()).normalized() : Quat::Identity();
   q_goal_ = frame_.conjugate() * q_goal;
   const Quat q_start_in_frame = frame_.conjugate() * q_start;
+  // Near the grips the path turns as the hand does (learn/dmp/grip_approach.hpp): by the hand's turn
+  // W (the identity for orientation_follows=demo, R's heading for heading, R for path) less R.
+  // Not for a replanned segment: its T is taken from the state given, where the grip point's
+  // formula does not hold, and it starts from the served state as given.
+  grip_turn_.setZero();
+  if (form_ == Formulation::scaled && r.start_time == 0 && !model_->grip_neighbourhoods().empty()) {
+    const Quat hand_turn = (q_start * demo_start.conjugate()).normalized();
+    const Eigen::AngleAxisd undo(Mat3(hand_turn.toRotationMatrix() * scaling.rotation.transpose()));
+    if (undo.angle() > 1e-12) grip_turn_ = undo.angle() * undo.axis();
+  }
   if (euler_orientation_) {
     // The requested (or offset) orientations as the angles nearest the demo's own, so the
     // rollout turns the short way; the demo's exact angles when none is asked for (in the
@@ -259,6 +269,7 @@ void Rollout::emit(TrajectorySample& out) {
     out.acceleration = ((c_now_ + coupling_now_ - K_ * x_ - D_ * v_) * (inv_tau_ * inv_tau_)).head<3>();
   else
     out.acceleration = ((c_now_ - K_ * x_ - D_ * v_) * (inv_tau_ * inv_tau_)).head<3>();
+  if (!grip_turn_.isZero(0)) [[unlikely]] approach_grip_as_hand(u, out);
   if (dmp_orientation_) {
     // q_error_ drifts from unit length by rounding only (exp gives unit quaternions), so one
     // Newton step of 1 / |q| normalizes it to double precision without a sqrt and a division,
@@ -284,6 +295,20 @@ void Rollout::emit(TrajectorySample& out) {
   const bool past_tau = emitted_ >= on_time_;
   const bool within = (x_.head<3>() - goal_).squaredNorm() <= request_.goal_tolerance * request_.goal_tolerance;
   done_ = emitted_ >= capacity_ || (past_tau && (!request_.continue_past_tau || within));
+}
+
+// Inside a grip's neighbourhood, the path turned by W R^T about the grip point, which the plain
+// rollout reaches exactly at x0 + T (x_d - x0_d) + r b(u) (docs/dmp.md#grip-approach).
+void Rollout::approach_grip_as_hand(double u, TrajectorySample& out) const {
+  for (const GripNeighbourhood& n : model_->grip_neighbourhoods()) {
+    if (u <= n.window.begin || u >= n.window.end) continue;
+    GripTurn turn;
+    turn.centre = start_ + transform_.topLeftCorner<3, 3>() * n.from_start + blend(n.u) * residual_.head<3>();
+    turn.axis_angle = grip_turn_;
+    turn.weight = plateau_weight(n.window, u);
+    apply_grip_turn(out, turn, inv_tau_);
+    return;
+  }
 }
 
 void Rollout::next_into(TrajectorySample& out) {

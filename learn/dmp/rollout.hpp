@@ -80,6 +80,7 @@ class Rollout {
   template <OrientationMode Mode>
   void substep();
   void emit(TrajectorySample& out);
+  void approach_grip_as_hand(double u, TrajectorySample& out) const;
 
   const SkillModel* model_;
   RolloutRequest request_;
@@ -97,6 +98,8 @@ class Rollout {
   Padded K_goal_, scale_;  // scale_: (g - x0) (original) or K (g - x0) (modified)
   Eigen::Matrix4d transform_ = Eigen::Matrix4d::Identity();  // scaled: T and r (learn/dmp/spatial_scaling.hpp)
   Padded residual_ = Padded::Zero();
+  // theta k, W R^T: the turn of the path near the grips (learn/dmp/grip_approach.hpp); zero: none.
+  Vec3 grip_turn_ = Vec3::Zero();
   StepMap map_;  // one sub-step of the chosen integrator on the linear part
   Quat offset_ = Quat::Identity(), q_goal_ = Quat::Identity();  // q_goal_ in frame_
   Quat frame_ = Quat::Identity();  // the orientation DMPs' output turned by this (reset())

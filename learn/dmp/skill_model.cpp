@@ -53,6 +53,8 @@ SkillModel::SkillModel(Skill skill)
       node[static_cast<std::size_t>(kForcingChannels + c)] = dv * ds_du;
     }
   }
+  // Last: it rolls this model out (with no neighbourhoods yet, so the plain path).
+  grip_neighbourhoods_ = find_grip_neighbourhoods(*this);
 }
 
 const Eigen::Matrix<double, 3, Eigen::Dynamic>& SkillModel::weights(int channel) const {

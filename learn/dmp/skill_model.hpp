@@ -12,6 +12,7 @@
 
 #include "core/skill.hpp"
 #include "learn/dmp/basis.hpp"
+#include "learn/dmp/grip_approach.hpp"
 #include "learn/dmp/orientation_spline.hpp"
 
 namespace mimic {
@@ -48,6 +49,10 @@ class SkillModel {
   const Vec3& euler_start() const { return skill_.euler_start; }
   const Vec3& euler_goal() const { return skill_.euler_goal; }
 
+  // Where rollouts turn the path as the hand near its grips (learn/dmp/grip_approach.hpp): empty
+  // unless the skill does.
+  const std::vector<GripNeighbourhood>& grip_neighbourhoods() const { return grip_neighbourhoods_; }
+
  private:
   const Eigen::Matrix<double, 3, Eigen::Dynamic>& weights(int channel) const;
 
@@ -57,6 +62,7 @@ class SkillModel {
   // Per node: 6 values then 6 derivatives d/du.
   std::vector<std::array<double, 2 * kForcingChannels>> table_;
   OrientationSpline profile_;  // through the demo's orientation samples (hemisphere-continuous)
+  std::vector<GripNeighbourhood> grip_neighbourhoods_;  // from the model's own rollout, built last
 };
 
 // Inline, with the channel count fixed at compile time: called twice per rollout sub-step.

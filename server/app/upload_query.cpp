@@ -13,7 +13,8 @@ namespace {
 
 const std::set<std::string> kIntegerParams = {"bases", "filter_window"};
 const std::set<std::string> kTextParams = {"formulation", "regression", "integrator", "orientation",
-                                           "orientation_follows", "orientation_feature", "grasp_measure"};
+                                           "orientation_follows", "grip_approach", "orientation_feature",
+                                           "grasp_measure"};
 
 // Learning parameters given as query parameters (?bases=20&formulation=original).
 Json params_from_query(const Request& r, const std::set<std::string>& reserved) {

@@ -121,7 +121,9 @@ void add_learn(CLI::App& app) {
   number("--grasp-dwell", "grasp_dwell", "A close or release held shorter is ignored, s (default 0.3)");
   text("--orientation", "orientation", "replay (default, the paper), dmp (quaternion DMP) or euler (Euler-angle DMP)");
   text("--orientation-follows", "orientation_follows",
-       "path (default: the orientation turns with the generalized path), heading (with its turn about the vertical only) or demo (the demo's, the paper's)");
+       "demo (default: the demo's, the paper's), heading (turned with the path's turn about the vertical) or path (with the path's whole turn)");
+  text("--grip-approach", "grip_approach",
+       "hand (default: near each grip the path turns as the hand does, so the hand meets the object as in the demo) or path (the scaled path throughout)");
   text("--orientation-feature", "orientation_feature", "palm or paper (default: the track's)");
   number("--max-gap", "max_gap", "Longest gap in a hand track to interpolate, s (default 0.5)");
   cmd->callback([o] { run(*o); });

@@ -25,6 +25,7 @@ Skill learned(OrientationMode mode, OrientationFollows follows, const Demonstrat
   LearnParams p;
   p.orientation = mode;
   p.orientation_follows = follows;
+  p.grip_approach = GripApproach::path;  // the plain path: near the grips it turns with the hand (grip_approach_test.cpp)
   return learn_skill(demo, p);
 }
 

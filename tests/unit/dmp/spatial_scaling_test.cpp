@@ -18,6 +18,13 @@ LearnParams defaults_with(Formulation f) {
   p.formulation = f;
   return p;
 }
+// The scaled form's own path, which these tests hold to the demo's shape: with grip_approach=hand
+// (the default) the path near the grips turns with the hand instead (grip_approach_test.cpp).
+LearnParams plain_path() {
+  LearnParams p;
+  p.grip_approach = GripApproach::path;
+  return p;
+}
 }  // namespace
 
 TEST(SpatialScaling, DefaultFormulationIsScaled) { EXPECT_EQ(LearnParams{}.formulation, Formulation::scaled); }
@@ -74,7 +81,7 @@ TEST(SpatialScaling, DefaultsArriveOnTimeForTheBenchmarkShift) {
 
 TEST(SpatialScaling, RandomGoalsArriveOnTimeWithTheShapeRotatedAndScaled) {
   const Demonstration demo = fixtures::smooth_demo();
-  const Skill s = learn_skill(demo, LearnParams{});
+  const Skill s = learn_skill(demo, plain_path());
   const SkillModel m(s);
   const Vec3 a = s.goal - s.start;
   std::mt19937 rng(11);
@@ -96,7 +103,7 @@ TEST(SpatialScaling, MirroredGoalKeepsTheShapeTurnedAbout) {
   // The goal mirrored through the start: the demo's path turned half a turn (shape error in mm
   // against the demo; the modified form first heads the demo's way and overshoots).
   const Demonstration demo = fixtures::smooth_demo();
-  const Skill s = learn_skill(demo, LearnParams{});
+  const Skill s = learn_skill(demo, plain_path());
   const Vec3 a = s.goal - s.start;
   const auto g = fixtures::generalize(SkillModel(s), demo, s.start, s.start - a, rotation_onto(-a, a));
   EXPECT_LE(g.goal_error_at_tau, 0.5e-3);
@@ -165,9 +172,10 @@ TEST(SpatialScaling, RolloutIsTheDemoRolloutRotatedScaledAndBlended) {
   // The scaled form's claim, against the library's own rollouts: for any weights, the rollout to a
   // new start and goal is x0 + T (x_d(t) - x0_d) + r b(u), x_d the rollout to the demo's own
   // start and goal, b the minimum-jerk blend. Checked where T carries everything (r = 0) and on
-  // the loop, where T = I and r carries the change of goal.
+  // the loop, where T = I and r carries the change of goal. (With the grips kept level, the
+  // default, the path near a grip is turned back from this: tests/unit/dmp/grip_approach_test.cpp.)
   auto check = [](const Demonstration& demo, const Vec3& start, const Vec3& goal) -> double {
-    const Skill s = learn_skill(demo, LearnParams{});
+    const Skill s = learn_skill(demo, plain_path());
     const SkillModel m(s);
     RolloutRequest own, moved;
     own.dt = moved.dt = 1e-3;
