@@ -6,6 +6,7 @@
 #include <optional>
 #include <utility>
 
+#include "core/obstacles/obstacle_extent.hpp"
 #include "learn/avoidance/clearance.hpp"
 
 namespace mimic::plan {
@@ -19,27 +20,9 @@ constexpr double kHeightTolerance = 1e-3;
 // Heights scanned up to the bound before the bisection.
 constexpr int kScan = 10;
 
-
-double top_of(const Obstacle& o) {
-  switch (o.shape) {
-    case Obstacle::Shape::sphere: return o.centre.z() + o.radius;
-    case Obstacle::Shape::cylinder: return o.centre.z() + o.half_height;
-    case Obstacle::Shape::box: return o.centre.z() + o.half_extents.z();
-  }
-  return o.centre.z();
-}
-
-double bottom_of(const Obstacle& o) { return 2 * o.centre.z() - top_of(o); }
-
-// The radius of a vertical cylinder about the centre holding the obstacle.
-double level_radius(const Obstacle& o) {
-  switch (o.shape) {
-    case Obstacle::Shape::sphere:
-    case Obstacle::Shape::cylinder: return o.radius;
-    case Obstacle::Shape::box: return o.half_extents.head<2>().norm();
-  }
-  return 0;
-}
+// The heights of the obstacle's top and bottom (core/obstacles/obstacle_extent.hpp).
+double top_of(const Obstacle& o) { return o.centre.z() + half_width(o, Vec3::UnitZ()); }
+double bottom_of(const Obstacle& o) { return o.centre.z() - half_width(o, -Vec3::UnitZ()); }
 
 // The clearance less the margin, and less half the path's step at the closest sample: the
 // gripper's distance to an obstacle changes no faster than its point moves, so between that

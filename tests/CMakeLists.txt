@@ -22,7 +22,7 @@ endfunction()
 # (test_core links mimic_dmp for its fixtures: skills learned from the analytic demo.)
 mimic_test(test_core LINKS mimic_core mimic_dmp SOURCES unit/core/rotation_test.cpp unit/core/camera_test.cpp unit/core/learn_params_test.cpp
   unit/core/json_codec_test.cpp unit/core/demonstration_csv_test.cpp unit/core/pose_plot_test.cpp
-  unit/core/obstacle_test.cpp)
+  unit/core/obstacle_test.cpp unit/core/obstacle_extent_test.cpp)
 mimic_test(test_dmp LINKS mimic_dmp SOURCES unit/dmp/dmp_test.cpp unit/dmp/euler_dmp_test.cpp
   unit/dmp/spatial_scaling_test.cpp unit/dmp/finite_difference_test.cpp unit/dmp/unit_quat_log_test.cpp
   unit/dmp/orientation_follows_test.cpp

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/obstacles/obstacle_extent.hpp"
+
 namespace mimic {
 namespace {
-
-Eigen::Matrix3d yaw_rotation(double yaw) { return Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix(); }
 
 // The signed distance of a point q to the box [-h, h] (its own frame), with its gradient.
 PointDistance local_box_distance(const Vec3& q, const Vec3& h) {
@@ -74,16 +74,7 @@ Vec3 nearest_on(const OrientedBox& b, const Vec3& p) {
   return b.centre + b.rotation * local;
 }
 
-// Half the width of the obstacle along the unit axis n (its support about its centre).
-double half_width(const Obstacle& o, const Eigen::Matrix3d& r, const Vec3& n) {
-  switch (o.shape) {
-    case Obstacle::Shape::sphere: return o.radius;
-    case Obstacle::Shape::box: return (r.transpose() * n).cwiseAbs().dot(o.half_extents);
-    case Obstacle::Shape::cylinder: return o.radius * std::hypot(n.x(), n.y()) + o.half_height * std::abs(n.z());
-  }
-  return 0;
-}
-
+// The box's half width along the unit axis n (an obstacle's: core/obstacles/obstacle_extent.hpp).
 double half_width(const OrientedBox& b, const Vec3& n) { return (b.rotation.transpose() * n).cwiseAbs().dot(b.half_extents); }
 
 }  // namespace
@@ -96,7 +87,7 @@ PointDistance point_distance(const Obstacle& o, const Vec3& p) {
       return {n - o.radius, n > 1e-12 ? Vec3(q / n) : Vec3::UnitZ()};
     }
     case Obstacle::Shape::box: {
-      const Eigen::Matrix3d r = yaw_rotation(o.yaw);
+      const Eigen::Matrix3d r = obstacle_axes(o);
       PointDistance d = local_box_distance(r.transpose() * q, o.half_extents);
       d.direction = r * d.direction;
       return d;
@@ -116,25 +107,25 @@ PointDistance box_distance(const OrientedBox& b, const Obstacle& o) {
   // face contacts (the faces' normals and the edges' cross products) and the line through a few
   // alternating projections, which converges on the nearest points.
   const Vec3 between = b.centre - o.centre;
-  const Eigen::Matrix3d obstacle_axes = o.shape == Obstacle::Shape::box ? yaw_rotation(o.yaw) : Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d axes = obstacle_axes(o);
   PointDistance best{-1e300, Vec3::UnitZ()};
   const auto consider = [&](Vec3 n) {
     const double len = n.norm();
     if (len < 1e-9) return;
     n /= len;
     if (n.dot(between) < 0) n = -n;
-    const double gap = n.dot(between) - half_width(b, n) - half_width(o, obstacle_axes, n);
+    const double gap = n.dot(between) - half_width(b, n) - half_width(o, axes, n);
     if (gap > best.distance) best = {gap, n};
   };
   for (int i = 0; i < 3; ++i) consider(b.rotation.col(i));
   for (int j = 0; j < 3; ++j) {
     if (o.shape == Obstacle::Shape::cylinder && j < 2) continue;  // a cylinder's one axis, z
-    consider(obstacle_axes.col(j));
-    for (int i = 0; i < 3; ++i) consider(b.rotation.col(i).cross(obstacle_axes.col(j)));
+    consider(axes.col(j));
+    for (int i = 0; i < 3; ++i) consider(b.rotation.col(i).cross(axes.col(j)));
   }
   Vec3 p = b.centre;
   for (int k = 0; k < 6; ++k) {
-    const Vec3 on_obstacle = nearest_on(o, obstacle_axes, p);
+    const Vec3 on_obstacle = nearest_on(o, axes, p);
     p = nearest_on(b, on_obstacle);
     consider(p - on_obstacle);
     if (o.shape == Obstacle::Shape::cylinder) consider(Vec3(p.x() - o.centre.x(), p.y() - o.centre.y(), 0));
