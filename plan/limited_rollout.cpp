@@ -223,10 +223,7 @@ PlannedTrajectory plan_trajectory(const SkillModel& model, const RolloutRequest&
                                               std::pair(detour_across, 0.0), std::pair(detour_up, 0.0)}) {
         DetourSearch found = find_detours(raw, tau, obstacles, shape, spare, directions);
         if (found.detours.empty() || found.worst_slack < 0) continue;
-        std::string key, last_key;
-        avoidance::append_detours_key(key, found.detours);
-        avoidance::append_detours_key(last_key, last);
-        if (key == last_key) continue;  // the same detours as the last, which the arm cannot follow
+        if (found.detours == last) continue;  // the same detours as the last, which the arm cannot follow
         last = found.detours;
         try {
           PlannedTrajectory planned = plan_uncoupled(model, request, robot, options, found.detours);

@@ -20,6 +20,9 @@ struct Detour {
   double begin = 0, full = 0, held = 0, end = 0;
   Vec3 offset = Vec3::Zero();  // m: the displacement over [full, held]
   std::size_t obstacle = 0;    // the index of the obstacle it clears (what replies name)
+
+  // Every member, exactly: planning asks whether a search found the same detours again.
+  bool operator==(const Detour&) const = default;
 };
 
 // w and its first two derivatives in phase time at u.

@@ -1,10 +1,12 @@
 // The detour (learn/avoidance/detour.hpp): a deformation that is zero outside its support with
 // its first two derivatives (and its jerk: the C3 smoothstep), full over its plateau, whose
 // derivatives are the ones apply_detours adds to the samples' velocity and acceleration, and
-// which, in phase time, gives a rollout made slower by a factor the same path.
+// which, in phase time, gives a rollout made slower by a factor the same path; equal to another
+// only when every member is.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "learn/avoidance/detour.hpp"
 
@@ -100,6 +102,28 @@ TEST(Detour, KeyNamesEveryValue) {
   d.offset.z() += 1e-9;
   append_detours_key(b, {d});
   EXPECT_NE(a, b);
+}
+
+// Equal only when every member is, to the last bit: planning skips a search's detours when they
+// are the last ones again (plan/limited_rollout.cpp), and tries any that differ at all.
+TEST(Detour, EqualOnlyWhenEveryMemberIs) {
+  const Detour d = example();
+  EXPECT_EQ(d, example());
+  EXPECT_EQ(std::vector<Detour>({d, d}), std::vector<Detour>({example(), example()}));
+  const auto nudged = [&](auto change) {
+    Detour e = d;
+    change(e);
+    return e;
+  };
+  EXPECT_NE(d, nudged([](Detour& e) { e.begin = std::nextafter(e.begin, 1.0); }));
+  EXPECT_NE(d, nudged([](Detour& e) { e.full = std::nextafter(e.full, 1.0); }));
+  EXPECT_NE(d, nudged([](Detour& e) { e.held = std::nextafter(e.held, 1.0); }));
+  EXPECT_NE(d, nudged([](Detour& e) { e.end = std::nextafter(e.end, 1.0); }));
+  for (int axis = 0; axis < 3; ++axis)
+    EXPECT_NE(d, nudged([&](Detour& e) { e.offset[axis] = std::nextafter(e.offset[axis], 1.0); })) << axis;
+  EXPECT_NE(d, nudged([](Detour& e) { e.obstacle = 1; }));
+  EXPECT_NE(std::vector<Detour>({d}), std::vector<Detour>({d, d}));  // another count
+  EXPECT_NE(std::vector<Detour>{}, std::vector<Detour>({d}));
 }
 
 }  // namespace
