@@ -5,7 +5,9 @@
 // lives; the key holds the version's digest as the request resolved it, so a skill deleted and
 // learned again at the same number (another skill document) is another entry, and forget() drops a
 // library's or a skill's entries when this instance deletes it (docs/performance.md#spread-and-via).
-// Least recently used entries go first.
+// Least recently used entries go first. A build that began before a forget() is returned to its
+// caller but not kept: it may have read the version forget() was called for (a request still
+// parsing a skill when this instance deletes it would otherwise put the deleted entry back).
 #include <cstdint>
 #include <list>
 #include <memory>
@@ -32,16 +34,19 @@ class VersionMemo {
   template <class Make>
   std::shared_ptr<const T> get(const Key& key, Make&& make) {
     const std::string id = text_of(key);
+    std::uint64_t begun = 0;  // the forgets before this build
     {
       std::lock_guard lock(mutex_);
       if (auto it = index_.find(id); it != index_.end()) {
         order_.splice(order_.begin(), order_, it->second);
         return it->second->value;
       }
+      begun = forgets_;
     }
     auto value = std::make_shared<const T>(make());  // outside the lock: parsing takes milliseconds
     if (capacity_ == 0) return value;
     std::lock_guard lock(mutex_);
+    if (forgets_ != begun) return value;  // a forget since it began (the class's comment)
     if (auto it = index_.find(id); it != index_.end()) return it->second->value;
     order_.push_front({key.library, key.skill, id, value});
     index_[id] = order_.begin();
@@ -55,6 +60,7 @@ class VersionMemo {
   // After this instance deleted a library (skill: nullopt) or one skill: its entries go.
   void forget(const std::string& library, const std::optional<std::string>& skill) {
     std::lock_guard lock(mutex_);
+    ++forgets_;
     for (auto it = order_.begin(); it != order_.end();) {
       if (it->library == library && (!skill || it->skill == *skill)) {
         index_.erase(it->id);
@@ -81,6 +87,9 @@ class VersionMemo {
   };
   std::size_t capacity_;
   std::mutex mutex_;
+  // Every forget() counts, not only its library's or skill's: builds in flight across a delete
+  // (rare) go unkept and are built again, and nothing grows per name deleted.
+  std::uint64_t forgets_ = 0;
   std::list<Entry> order_;
   std::unordered_map<std::string, typename std::list<Entry>::iterator> index_;
 };

@@ -1,6 +1,7 @@
 // VersionMemo (server/data/version_memo.hpp): a value built once per version and digest, at most
 // `capacity` kept (least recently used out), nothing kept for a build that throws or at capacity 0,
-// and a library's or a skill's entries dropped by forget.
+// a library's or a skill's entries dropped by forget, and a build that a forget overtook
+// (forget called from inside the build: the race, interleaved by hand) not kept after it.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -48,4 +49,22 @@ TEST(VersionMemo, ForgetsALibraryOrOneSkill) {
   memo.forget("x", std::nullopt);
   EXPECT_EQ(memo.size(), 2u);  // y's two
   EXPECT_EQ(*memo.get({"y", "a", 1, "d"}, make), 3);
+}
+
+// A request still parsing a version when this instance deletes its skill (or library) must not
+// put the entry back after the delete's forget: the next request builds afresh.
+TEST(VersionMemo, ABuildAForgetOvertookIsNotKept) {
+  for (const std::optional<std::string>& skill : {std::optional<std::string>("a"), std::optional<std::string>()}) {
+    VersionMemo<int> memo(8);
+    Counted make;
+    const auto overtaken = [&] {
+      memo.forget("lib", skill);  // the delete, landing while this build runs
+      return make();
+    };
+    EXPECT_EQ(*memo.get({"lib", "a", 1, "d"}, overtaken), 1);  // its caller still gets its value
+    EXPECT_EQ(memo.size(), 0u);
+    EXPECT_EQ(*memo.get({"lib", "a", 1, "d"}, make), 2);  // not kept: built again
+    EXPECT_EQ(*memo.get({"lib", "a", 1, "d"}, make), 2);  // and that one, begun after the forget, kept
+    EXPECT_EQ(memo.size(), 1u);
+  }
 }
