@@ -1,8 +1,5 @@
 #include "learn/avoidance/detour.hpp"
 
-#include <cstdio>
-#include <string>
-
 namespace mimic::avoidance {
 namespace {
 
@@ -38,13 +35,6 @@ void apply_detours(Trajectory& t, const std::vector<Detour>& detours, double tau
       s.acceleration += (w.ddw * inv_tau * inv_tau) * d.offset;
     }
   }
-}
-
-void append_detours_key(std::string& key, const std::vector<Detour>& detours) {
-  char buf[192];
-  for (const Detour& d : detours)
-    key.append(buf, static_cast<std::size_t>(std::snprintf(buf, sizeof buf, "detour:%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g;", d.begin,
-                                                           d.full, d.held, d.end, d.offset.x(), d.offset.y(), d.offset.z())));
 }
 
 }  // namespace mimic::avoidance

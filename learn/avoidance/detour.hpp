@@ -35,7 +35,4 @@ DetourWeight detour_weight(const Detour& d, double u);
 // duration (its phase time is t / tau). Samples outside every detour's support are unchanged.
 void apply_detours(Trajectory& t, const std::vector<Detour>& detours, double tau);
 
-// Appends the text that identifies them (plan memos key on what planning decided).
-void append_detours_key(std::string& key, const std::vector<Detour>& detours);
-
 }  // namespace mimic::avoidance

@@ -95,15 +95,6 @@ TEST(Detour, AddsItsOffsetAndDerivativesInPhaseTime) {
   }
 }
 
-TEST(Detour, KeyNamesEveryValue) {
-  std::string a, b;
-  Detour d = example();
-  append_detours_key(a, {d});
-  d.offset.z() += 1e-9;
-  append_detours_key(b, {d});
-  EXPECT_NE(a, b);
-}
-
 // Equal only when every member is, to the last bit: planning skips a search's detours when they
 // are the last ones again (plan/limited_rollout.cpp), and tries any that differ at all.
 TEST(Detour, EqualOnlyWhenEveryMemberIs) {
