@@ -18,6 +18,9 @@ struct Detour {
   double begin = 0, full = 0, held = 0, end = 0;
   Vec3 offset = Vec3::Zero();  // m: the displacement over [full, held]
   std::size_t obstacle = 0;    // the index of the obstacle it clears (what replies name)
+
+  // Every member, exactly: planning asks whether a search found the same detours again.
+  bool operator==(const Detour&) const = default;
 };
 
 // w and its first two derivatives in phase time at u.
@@ -27,8 +30,5 @@ DetourWeight detour_weight(const Detour& d, double u);
 // Adds the detours to `t`'s positions, velocities and accelerations; `tau` s: the rollout's
 // duration (its phase time is t / tau). Samples outside every detour's support are unchanged.
 void apply_detours(Trajectory& t, const std::vector<Detour>& detours, double tau);
-
-// Appends the text that identifies them (plan memos key on what planning decided).
-void append_detours_key(std::string& key, const std::vector<Detour>& detours);
 
 }  // namespace mimic::avoidance
