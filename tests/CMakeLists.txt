@@ -305,6 +305,10 @@ add_test(NAME web.imports_without_a_circle
 # The explorer's plots find their range by a loop, not by spreading every value as arguments.
 add_test(NAME web.bounds_of_long_series COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/web/bounds_test.mjs)
 add_test(NAME web.euler_through_gimbal_lock COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/web/euler_test.mjs)
+# Beside them, each sample's rotation vector from the start (no singularity), and the generated
+# Euler angles on the demonstration's branch, not 2 pi from it after gimbal lock (docs/web.md).
+add_test(NAME web.rotation_vector_through_gimbal_lock COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/web/rotation_vector_test.mjs)
+add_test(NAME web.euler_on_the_demos_branch COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/web/euler_branches_test.mjs)
 
 # The web face in Debian's headless Chromium (tests/web/browser_test.mjs, playwright-core from
 # MIMIC_TEST_TOOLS_DIR): upload, jobs, versions, the explorer against the API, an alias, a 401,

@@ -1,7 +1,7 @@
 // Z-Y-X Euler angles for the explorer's plots (docs/conventions.md: yaw about z, then pitch about
 // y, then roll about x; pitch in [-pi/2, pi/2]).
 
-const qmul = ([aw, ax, ay, az], [bw, bx, by, bz]) => [
+export const qmul = ([aw, ax, ay, az], [bw, bx, by, bz]) => [
   aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
   aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw];
 
@@ -26,5 +26,42 @@ export function eulerSeriesZYX(quats) {
     if (Math.cos(a[1]) >= kGimbal) { yaw = a[0]; return a; }
     const undo = qmul([Math.cos(a[1] / 2), 0, -Math.sin(a[1] / 2), 0], qmul([Math.cos(yaw / 2), 0, 0, -Math.sin(yaw / 2)], q));
     return [yaw, a[1], 2 * Math.atan2(undo[1], undo[0])];
+  });
+}
+
+// No jumps of 2 pi between neighbours (as the server unwraps a track's angles): each sample the
+// turn of 2 pi nearest the previous finite one.
+export function unwrap(series) {
+  const out = [];
+  let offset = 0, prev;
+  for (const v of series) {
+    if (!Number.isFinite(v)) { out.push(v); continue; }
+    if (prev !== undefined) {
+      while (v + offset - prev > Math.PI) offset -= 2 * Math.PI;
+      while (v + offset - prev < -Math.PI) offset += 2 * Math.PI;
+    }
+    out.push((prev = v + offset));
+  }
+  return out;
+}
+
+// An unwrapped angle (at times t) moved by turns of 2 pi onto the branch of a reference series
+// (the demonstration, at times refT, unwrapped): it starts on the turn nearest the reference's
+// sample nearest in time, and moves to the nearest turn again wherever it has come more than
+// 3 pi / 2 from the reference. Leaving gimbal lock, where yaw and roll change by more than pi
+// between samples, each series' unwrap may take the other way round the pole: the two then
+// describe the same orientation 2 pi apart. Two angles that truly differ are less than pi apart
+// modulo 2 pi, never moved by this; two equal ones, moved, come back together.
+export function unwrapNear(series, t, ref, refT) {
+  const finite = refT.map((_, j) => j).filter(j => Number.isFinite(ref[j]));
+  if (!finite.length) return series.slice();
+  const turns = d => 2 * Math.PI * Math.round(d / (2 * Math.PI));
+  let j = 0, offset = null;
+  return series.map((v, i) => {
+    if (!Number.isFinite(v)) return v;
+    while (j + 1 < finite.length && Math.abs(refT[finite[j + 1]] - t[i]) <= Math.abs(refT[finite[j]] - t[i])) ++j;
+    const r = ref[finite[j]];
+    if (offset === null || Math.abs(v + offset - r) > 1.5 * Math.PI) offset = turns(r - v);
+    return v + offset;
   });
 }

@@ -1,10 +1,11 @@
 // The trajectory explorer: a start and goal (and orientations) for one version, the paper's
 // Fig. 5 panels (x, y, z, yaw, pitch, roll, gripper over time; the demonstration against the
-// generated trajectory), the robot's limits (the tool's speeds and accelerations against them,
-// samples past a limit marked, every limit's peak and margin), a 3D view of both paths,
-// downloads, and the same query as curl and mimic. For a version learned from several demos, the
-// band the server gives (spread=1) and the demos aligned behind the mean (explore_spread.js); with
-// obstacles in the request, them drawn in 3D and each one's clearance (explore_obstacles.js).
+// generated trajectory) and the orientation as a rotation vector from the start beside them, the
+// robot's limits (the tool's speeds and accelerations against them, samples past a limit marked,
+// every limit's peak and margin), a 3D view of both paths, downloads, and the same query as curl
+// and mimic. For a version learned from several demos, the band the server gives (spread=1) and
+// the demos aligned behind the mean (explore_spread.js); with obstacles in the request, them drawn
+// in 3D and each one's clearance (explore_obstacles.js).
 import { ApiError, api, enc, skillPath, token } from './api.js';
 import { append, code, download, h, num, table } from './dom.js';
 import { current } from './page.js';
@@ -13,23 +14,8 @@ import { pathView } from './view3d.js';
 import { clearanceSection, obstacleFields, parseObstacles, refusalSection } from './explore_obstacles.js';
 import { obstacleShapes } from './obstacle_shapes.js';
 import { alignedDemos, positionBand, spreadNote } from './explore_spread.js';
-import { eulerSeriesZYX } from './euler.js';
-
-// No jumps of 2 pi between neighbours (as the server unwraps a track's angles).
-function unwrap(series) {
-  const out = [];
-  let offset = 0;
-  series.forEach((v, i) => {
-    if (!Number.isFinite(v)) { out.push(v); return; }
-    const prev = out.slice(0, i).reverse().find(Number.isFinite);
-    if (prev !== undefined) {
-      while (v + offset - prev > Math.PI) offset -= 2 * Math.PI;
-      while (v + offset - prev < -Math.PI) offset += 2 * Math.PI;
-    }
-    out.push(v + offset);
-  });
-  return out;
-}
+import { eulerSeriesZYX, unwrap, unwrapNear } from './euler.js';
+import { rotationVectorSeries } from './rotation_vector.js';
 
 const FIELDS = ['start', 'goal', 'start_orientation', 'goal_orientation', 'duration', 'dt', 'limits'];
 const OBSTACLE_FIELDS = ['obstacles', 'obstacles_policy', 'held_size'];
@@ -67,12 +53,24 @@ function panels(traj, demo, aligned) {
       { name: 'generated', x: t, y: gen, color: COLORS.generated, step }].filter(Boolean) });
   const axis = k => traj.position.map(p => p[k]);
   const dAxis = k => demo ? demo.pos.map(p => p[k]) : [];
-  const angle = k => unwrap(angles.map(a => a[k]));
   const dAngle = k => unwrap(dAngles.map(a => a[k]));
+  // On the demonstration's branch, so that the two do not end 2 pi apart (euler.js).
+  const angle = k => (demo ? unwrapNear(unwrap(angles.map(a => a[k])), t, dAngle(k), demo.t) : unwrap(angles.map(a => a[k])));
   return h('div', { class: 'panels', id: 'fig5' },
     panel('X', 'm', axis(0), dAxis(0), 'plot-x', false, 0), panel('Y', 'm', axis(1), dAxis(1), 'plot-y', false, 1), panel('Z', 'm', axis(2), dAxis(2), 'plot-z', false, 2),
     panel('Yaw', 'rad', angle(0), dAngle(0), 'plot-yaw'), panel('Pitch', 'rad', angle(1), dAngle(1), 'plot-pitch'), panel('Roll', 'rad', angle(2), dAngle(2), 'plot-roll'),
     panel('Gripper', '1 closed', traj.gripper, demo ? demo.grip : [], 'plot-gripper', true));
+}
+
+// Beside the paper's Euler angles, the orientation as each sample's rotation vector from the first
+// (rotation_vector.js): no gimbal lock, so continuous where yaw and roll swing at pitch +-pi/2.
+function rotationVectorPanels(traj, demo) {
+  const gen = rotationVectorSeries(traj.orientation);
+  const dem = demo && demo.quat.length ? rotationVectorSeries(demo.quat) : null;
+  const panel = (axis, k) => linePlot({ title: `Turn from the start about ${axis}`, yLabel: 'rad', id: `plot-rotvec-${axis}`, height: 170,
+    series: [dem ? { name: 'demonstration', x: demo.t, y: dem.map(r => r[k]), color: COLORS.demo, dash: '5 3' } : null,
+      { name: 'generated', x: traj.t, y: gen.map(r => r[k]), color: COLORS.generated }].filter(Boolean) });
+  return h('div', { class: 'panels', id: 'rotation-vector' }, panel('x', 0), panel('y', 1), panel('z', 2));
 }
 
 // |v| of each sample's vector, and the rate of a column by central differences.
@@ -208,6 +206,11 @@ export async function explorePage(lib, skill, n, queryText, gen) {
     h('h2', {}, 'Fig. 5: demonstration and generated'),
     several ? spreadNote(traj, behind) : null,
     panels(traj, demo, behind),
+    h('h2', {}, 'Orientation as a rotation vector'),
+    h('p', { class: 'muted', id: 'rotation-vector-note' }, 'The turn from each curve\'s first orientation to each sample\'s: ',
+      'its axis (x, y, z of the base frame) times its angle in radians. It has no gimbal lock: where the pitch above nears ',
+      '\u00b1\u03c0/2 and yaw and roll swing, this stays continuous.'),
+    rotationVectorPanels(traj, demo && !behind ? demo : null),
     h('h2', {}, `Limits of the ${robot.name}`),
     limitsSection(traj, robot),
     obstacles.length ? [h('h2', {}, 'Obstacles'), clearanceSection(traj, obstacles)] : null,

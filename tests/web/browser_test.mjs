@@ -1,8 +1,8 @@
 // The web face in a real browser: Debian's Chromium, headless, driven by playwright-core (pinned
 // in tests/tools/node). mimicd runs on 127.0.0.1 with a data folder of its own and a token.
 //   upload a synthesized demonstration through the page, follow its jobs, open the new version,
-//   explore a trajectory and hold the plotted numbers to the API's, set an alias, meet a 401,
-//   read the API page; several recordings learned as one version (the outlier named and left
+//   explore a trajectory and hold the plotted numbers to the API's (rotation vectors too), set an
+//   alias, meet a 401, read the API page; several recordings learned as one version (the outlier named and left
 //   out, the explorer's band and aligned demos: several_demos_checks.mjs); obstacles in the
 //   explorer (obstacle_checks.mjs); every page without console errors or failed requests, at 1280x800 and at
 //   390x844 (screenshots in --out), and none wider than a phone.
@@ -16,6 +16,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { severalDemos } from './several_demos_checks.mjs';
 import { obstacles } from './obstacle_checks.mjs';
+import { rotationVectorSeries } from '../../server/web/rotation_vector.js';
 
 const args = Object.fromEntries(process.argv.slice(2).reduce((acc, a, i, all) => {
   if (a.startsWith('--')) acc.push([a.slice(2), all[i + 1] && !all[i + 1].startsWith('--') ? all[i + 1] : true]);
@@ -269,6 +270,17 @@ async function tests(browser, base, call) {
   await eventually('plot-gripper: the plotted gripper is the API\'s', () => plotted('plot-gripper', 'generated'),
     grip => grip.y.length === traj.gripper.length && grip.y.every((v, i) => v === traj.gripper[i]));
   await counted(page, '#fig5 path[data-series="demonstration"]', 7, 'every Fig. 5 panel has the demonstration beside the trajectory');
+  // Beside Fig. 5 the orientation as rotation vectors from the start: the served quaternions', and
+  // the demonstration's; the Euler curves of one orientation end on one branch, not 2 pi apart.
+  const turns = rotationVectorSeries(traj.orientation);
+  for (const [k, axis] of ['x', 'y', 'z'].entries())
+    await eventually(`plot-rotvec-${axis}: the rotation vectors of the API's quaternions`, () => plotted(`plot-rotvec-${axis}`, 'generated'),
+      p => p.y.length === turns.length && p.y.every((v, i) => Math.abs(v - turns[i][k]) < 1e-12) && p.y[0] === 0);
+  await counted(page, '#rotation-vector path[data-series="demonstration"]', 3, 'every rotation-vector panel has the demonstration');
+  for (const id of ['plot-yaw', 'plot-roll']) {
+    const [g, d] = [await plotted(id, 'generated'), await plotted(id, 'demonstration')];
+    check(Math.abs(g.y.at(-1) - d.y.at(-1)) < Math.PI, `${id}: the generated ends on the demonstration's branch (${g.y.at(-1).toFixed(2)}, ${d.y.at(-1).toFixed(2)})`);
+  }
   await eventually('the explorer gives the curl command of what it shows', () => page.locator('pre.code').first().textContent(),
     curl => curl.includes(`/v1/libraries/web/skills/from-video/trajectory?version=1&start=0.37%2C-0.34%2C0.22`));
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#download-csv')]);
