@@ -9,23 +9,49 @@ export const qmul = ([aw, ax, ay, az], [bw, bx, by, bz]) => [
 // or difference is, and atan2 of two rounding errors gives any yaw at all.
 const kGimbal = 1e-6;
 
-export function eulerZYX([w, x, y, z]) {
-  const yaw = Math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
-  const pitch = Math.asin(Math.max(-1, Math.min(1, 2 * (w * y - z * x))));
-  const roll = Math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
-  return [yaw, pitch, roll];
+const unit = q => { const n = Math.hypot(...q) || 1; return q.map(v => v / n); };
+const nearestTurn = (v, to) => to + Math.atan2(Math.sin(v - to), Math.cos(v - to));
+
+// The angles and cos pitch of the unit quaternion's rotation matrix, cos pitch as the length of
+// (cos yaw, sin yaw) cos pitch: not from asin, which reads a quaternion served to 9 decimals (off
+// unit by 1e-9) at the lock as a pitch 4e-5 from it, where rounding then picks yaw and roll.
+function decompose(q) {
+  const [w, x, y, z] = unit(q);
+  const sy = 2 * (w * z + x * y), cy = 1 - 2 * (y * y + z * z);
+  const c = Math.hypot(sy, cy);
+  return { yaw: Math.atan2(sy, cy), pitch: Math.atan2(2 * (w * y - z * x), c),
+    roll: Math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)), locked: c < kGimbal };
 }
 
-// One per quaternion, continuous where the orientation is: at gimbal lock the yaw is held at the
-// previous sample's and the roll is what that leaves (q = q_z(yaw) q_y(pitch) q_x(roll), exactly),
-// so a hand held pointing straight down plots as it moves, not as noise between -pi and pi.
+export function eulerZYX(q) {
+  const a = decompose(q);
+  return [a.yaw, a.pitch, a.roll];
+}
+
+// One per quaternion, continuous where the orientation is (docs/web.md#orientation-plots): in a
+// run of samples at gimbal lock the yaw goes from the one the run entered with to the one it
+// leaves with (held at the one it has if it has one; 0 if none), and the roll is what that leaves
+// (q = q_z(yaw) q_y(pitch) q_x(roll), exactly). So a hand held pointing straight down plots as it
+// moves, not as noise between -pi and pi, and leaves the lock without a jump in yaw and roll.
 export function eulerSeriesZYX(quats) {
-  let yaw = 0;
-  return quats.map(q => {
-    const a = eulerZYX(q);
-    if (Math.cos(a[1]) >= kGimbal) { yaw = a[0]; return a; }
-    const undo = qmul([Math.cos(a[1] / 2), 0, -Math.sin(a[1] / 2), 0], qmul([Math.cos(yaw / 2), 0, 0, -Math.sin(yaw / 2)], q));
-    return [yaw, a[1], 2 * Math.atan2(undo[1], undo[0])];
+  const raw = quats.map(decompose);
+  const yaws = raw.map(a => a.yaw);
+  for (let i = 0; i < raw.length; ++i) {
+    if (!raw[i].locked) continue;
+    let j = i;
+    while (j < raw.length && raw[j].locked) ++j;
+    const before = i > 0 ? yaws[i - 1] : null;
+    const after = j < raw.length ? (before === null ? yaws[j] : nearestTurn(yaws[j], before)) : null;
+    for (let k = i; k < j; ++k)
+      yaws[k] = before === null ? (after ?? 0) : after === null ? before : before + (after - before) * (k - i + 1) / (j - i + 1);
+    i = j - 1;
+  }
+  return quats.map((q, k) => {
+    const a = raw[k];
+    if (!a.locked) return [a.yaw, a.pitch, a.roll];
+    const yaw = yaws[k];
+    const undo = qmul([Math.cos(a.pitch / 2), 0, -Math.sin(a.pitch / 2), 0], qmul([Math.cos(yaw / 2), 0, 0, -Math.sin(yaw / 2)], unit(q)));
+    return [yaw, a.pitch, 2 * Math.atan2(undo[1], undo[0])];
   });
 }
 
@@ -48,9 +74,9 @@ export function unwrap(series) {
 // An unwrapped angle (at times t) moved by turns of 2 pi onto the branch of a reference series
 // (the demonstration, at times refT, unwrapped): it starts on the turn nearest the reference's
 // sample nearest in time, and moves to the nearest turn again wherever it has come more than
-// 3 pi / 2 from the reference. Leaving gimbal lock, where yaw and roll change by more than pi
-// between samples, each series' unwrap may take the other way round the pole: the two then
-// describe the same orientation 2 pi apart. Two angles that truly differ are less than pi apart
+// 3 pi / 2 from the reference. Passing near gimbal lock, where yaw and roll can change by more
+// than pi between samples, each series' unwrap may take the other way round the pole: the two
+// then describe the same orientation 2 pi apart. Two angles that truly differ are less than pi apart
 // modulo 2 pi, never moved by this; two equal ones, moved, come back together.
 export function unwrapNear(series, t, ref, refT) {
   const finite = refT.map((_, j) => j).filter(j => Number.isFinite(ref[j]));

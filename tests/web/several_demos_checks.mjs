@@ -101,6 +101,14 @@ export async function severalDemos(t) {
       ps => ps.map(p => JSON.parse(p.dataset.y))), ys => ys.length === 6 && ys.every((y, d) => y.every((v, i) => v === aligned.demos[d].position[i][k])));
   }
   check(traj.position_std.some(s => Math.hypot(...s) > 0.003), 'the served band is not empty (wider than 3 mm somewhere)');
+  // The example points straight down (pitch pi/2) for its first half, served to 9 decimals: yaw
+  // and roll plotted without noise there and without a jump where it leaves (a turn per sample
+  // is at most the rotational speed limit times dt, 0.025 rad; a step of up to 0.05 allows for
+  // Euler angles stretching near the pole).
+  for (const id of ['plot-yaw', 'plot-roll'])
+    await eventually(s => `${id}: continuous into and out of gimbal lock (largest step ${s?.toFixed?.(3)} rad)`,
+      () => page.$eval(`#${id} path[data-series="generated"]`, p => { const y = JSON.parse(p.dataset.y); return Math.max(...y.slice(1).map((v, i) => Math.abs(v - y[i]))); }),
+      s => s < 0.05);
   await eventually('the explorer says what the band is', () => page.textContent('#spread-note'), s => s.includes('mean ± 2 standard deviations') && s.includes('6 demonstrations aligned'));
   await shoot(page, 'desktop-explore-band');
   // A one-demo version has no band (spread=1 would be a 422).
