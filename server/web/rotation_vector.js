@@ -18,11 +18,15 @@ export function quatOfRotationVector(r) {
 // integer n (and q, -q are one rotation): the principal log (a in [0, pi]) jumps where the turn
 // passes pi, so each sample takes the n nearest the previous sample's vector, continuous as long
 // as the samples are (a turn past pi reads as |r| > pi, not as a flip to the other side).
+// A sample that is not a quaternion (a gap) is a gap, [NaN, NaN, NaN]; the first that is, the start.
 export function rotationVectorSeries(quats) {
-  if (!quats.length) return [];
-  const back = conj(unit(quats[0]));
+  const given = q => Array.isArray(q) && q.length === 4 && q.every(Number.isFinite) && q.some(v => v !== 0);
+  const first = quats.find(given);
+  if (!first) return quats.map(() => [NaN, NaN, NaN]);
+  const back = conj(unit(first));
   let prev = [0, 0, 0], axis = null;
   return quats.map(q => {
+    if (!given(q)) return [NaN, NaN, NaN];
     let [w, x, y, z] = qmul(unit(q), back);
     if (w < 0) [w, x, y, z] = [-w, -x, -y, -z];
     const s = Math.hypot(x, y, z);

@@ -55,4 +55,9 @@ const start = about(1, 0.7);
 const r2 = rotationVectorSeries([start, qmul(about(3, 0.5), start).map(v => -v)]);
 assert.ok(gap(r2[1], [0, 0, 0.5]) < 1e-12, `a turn about the base's z reads ${r2[1]}`);
 assert.deepEqual(rotationVectorSeries([]), []);
+
+// 5. A gap (no quaternion) is a gap, not the end of the curve: the samples after it go on.
+const gapped = rotationVectorSeries([null, turn[0], [NaN, 0, 0, 0], turn[10], turn[20]]);
+assert.ok(gapped[0].every(Number.isNaN) && gapped[2].every(Number.isNaN), 'a gap is drawn as a gap');
+assert.deepEqual([gapped[1], gapped[3], gapped[4]], [r[0], r[10], r[20]]);
 console.log('ok   rotation vectors from the start continuous through gimbal lock and past pi');
