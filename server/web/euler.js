@@ -55,6 +55,19 @@ export function eulerSeriesZYX(quats) {
   });
 }
 
+// The spans of time [from, to] where |pitch| is within `within` rad of pi/2 (angles from
+// eulerSeriesZYX at times t): there yaw and roll move 1 / cos pitch times faster than the tool
+// turns (1 / sin within or more), which the explorer says beside the plots.
+export function nearLockSpans(t, angles, within) {
+  const spans = [];
+  angles.forEach((a, k) => {
+    if (!(Math.abs(a[1]) > Math.PI / 2 - within)) return;
+    const last = spans.at(-1);
+    if (last && last.end === k - 1) { last.end = k; last.to = t[k]; } else spans.push({ from: t[k], to: t[k], end: k });
+  });
+  return spans.map(({ from, to }) => [from, to]);
+}
+
 // No jumps of 2 pi between neighbours (as the server unwraps a track's angles): each sample the
 // turn of 2 pi nearest the previous finite one.
 export function unwrap(series) {

@@ -14,7 +14,7 @@ import { pathView } from './view3d.js';
 import { clearanceSection, obstacleFields, parseObstacles, refusalSection } from './explore_obstacles.js';
 import { obstacleShapes } from './obstacle_shapes.js';
 import { alignedDemos, positionBand, spreadNote } from './explore_spread.js';
-import { eulerSeriesZYX, unwrap, unwrapNear } from './euler.js';
+import { eulerSeriesZYX, nearLockSpans, unwrap, unwrapNear } from './euler.js';
 import { rotationVectorSeries } from './rotation_vector.js';
 
 const FIELDS = ['start', 'goal', 'start_orientation', 'goal_orientation', 'duration', 'dt', 'limits'];
@@ -54,12 +54,29 @@ function panels(traj, demo, aligned) {
   const axis = k => traj.position.map(p => p[k]);
   const dAxis = k => demo ? demo.pos.map(p => p[k]) : [];
   const dAngle = k => unwrap(dAngles.map(a => a[k]));
-  // On the demonstration's branch, so that the two do not end 2 pi apart (euler.js).
-  const angle = k => (demo ? unwrapNear(unwrap(angles.map(a => a[k])), t, dAngle(k), demo.t) : unwrap(angles.map(a => a[k])));
-  return h('div', { class: 'panels', id: 'fig5' },
+  // The generated angles on the drawn demonstration's branch, so that the two do not end 2 pi
+  // apart (euler.js).
+  const angle = k => {
+    const own = unwrap(angles.map(a => a[k]));
+    return demo && !aligned ? unwrapNear(own, t, dAngle(k), demo.t) : own;
+  };
+  return [nearLockNote(t, angles), h('div', { class: 'panels', id: 'fig5' },
     panel('X', 'm', axis(0), dAxis(0), 'plot-x', false, 0), panel('Y', 'm', axis(1), dAxis(1), 'plot-y', false, 1), panel('Z', 'm', axis(2), dAxis(2), 'plot-z', false, 2),
     panel('Yaw', 'rad', angle(0), dAngle(0), 'plot-yaw'), panel('Pitch', 'rad', angle(1), dAngle(1), 'plot-pitch'), panel('Roll', 'rad', angle(2), dAngle(2), 'plot-roll'),
-    panel('Gripper', '1 closed', traj.gripper, demo ? demo.grip : [], 'plot-gripper', true));
+    panel('Gripper', '1 closed', traj.gripper, demo ? demo.grip : [], 'plot-gripper', true))];
+}
+
+// Where the generated pitch comes within 5 degrees of +-90 degrees (yaw and roll there move
+// 1 / sin 5 deg = 11 or more times faster than the tool turns), said above the panels, so that
+// their swings are not read as the tool's.
+const kNearLockDeg = 5;
+function nearLockNote(t, angles) {
+  const spans = nearLockSpans(t, angles, kNearLockDeg * Math.PI / 180);
+  if (!spans.length) return null;
+  const when = spans.slice(0, 3).map(([a, b]) => `${num(a, 2)} to ${num(b, 2)} s`).join(', ') + (spans.length > 3 ? ', ...' : '');
+  return h('p', { class: 'muted', id: 'gimbal-note' }, `From ${when} the pitch is within ${kNearLockDeg}° of ±90° (the tool pointing nearly straight down or up): `,
+    'there yaw and roll move more than ten times faster than the tool turns, and at 90° only their sum or difference is defined (gimbal lock). ',
+    'The rotation vector below the panels has no such singularity.');
 }
 
 // Beside the paper's Euler angles, the orientation as each sample's rotation vector from the first

@@ -16,6 +16,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { severalDemos } from './several_demos_checks.mjs';
 import { obstacles } from './obstacle_checks.mjs';
+import { eulerSeriesZYX, nearLockSpans } from '../../server/web/euler.js';
 import { rotationVectorSeries } from '../../server/web/rotation_vector.js';
 
 const args = Object.fromEntries(process.argv.slice(2).reduce((acc, a, i, all) => {
@@ -277,6 +278,12 @@ async function tests(browser, base, call) {
     await eventually(`plot-rotvec-${axis}: the rotation vectors of the API's quaternions`, () => plotted(`plot-rotvec-${axis}`, 'generated'),
       p => p.y.length === turns.length && p.y.every((v, i) => Math.abs(v - turns[i][k]) < 1e-12) && p.y[0] === 0);
   await counted(page, '#rotation-vector path[data-series="demonstration"]', 3, 'every rotation-vector panel has the demonstration');
+  // The synthesized hand points within a few degrees of straight down in the middle: the page says
+  // when, from the served quaternions.
+  const near = nearLockSpans(traj.t, eulerSeriesZYX(traj.orientation), 5 * Math.PI / 180);
+  if (check(near.length > 0, 'the served pitch comes within 5° of 90° (else the note is not shown)'))
+    await eventually(s => `the explorer says where the pitch nears 90° (${s})`, () => page.textContent('#gimbal-note'),
+      s => s.startsWith(`From ${near[0][0].toFixed(2)} to ${near[0][1].toFixed(2)} s`) && s.includes('within 5° of ±90°') && s.includes('rotation vector'));
   for (const id of ['plot-yaw', 'plot-roll']) {
     const [g, d] = [await plotted(id, 'generated'), await plotted(id, 'demonstration')];
     check(Math.abs(g.y.at(-1) - d.y.at(-1)) < Math.PI, `${id}: the generated ends on the demonstration's branch (${g.y.at(-1).toFixed(2)}, ${d.y.at(-1).toFixed(2)})`);

@@ -2,7 +2,7 @@
 // hand pointing straight down, pitch pi/2), where atan2 of rounding errors gives any yaw, and into
 // and out of it, as served (to 9 decimals).
 import assert from 'node:assert/strict';
-import { eulerSeriesZYX, eulerZYX } from '../../server/web/euler.js';
+import { eulerSeriesZYX, eulerZYX, nearLockSpans } from '../../server/web/euler.js';
 
 const qmul = ([aw, ax, ay, az], [bw, bx, by, bz]) => [
   aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
@@ -59,6 +59,16 @@ const through = Array.from({ length: 90 }, (_, k) => {
 });
 const passed = continuous(through, 0.05, 'in and out of the lock');
 passed.forEach((e, k) => assert.ok(Math.abs(e[0] - (0.3 + 0.03 * k)) < 1e-3, `in and out, sample ${k}: yaw ${e[0]}, not ${0.3 + 0.03 * k}`));
+
+// The spans near the lock the explorer names: where |pitch| is within the margin of pi/2, as
+// [first, last] times of each run.
+const times = through.map((_, k) => 0.1 * k);
+const spans = nearLockSpans(times, passed, 0.1);
+const inside = passed.map(e => Math.abs(e[1]) > Math.PI / 2 - 0.1);
+assert.equal(spans.length, 1, `one span near the lock, not ${JSON.stringify(spans)}`);
+assert.deepEqual(spans[0], [times[inside.indexOf(true)], times[inside.lastIndexOf(true)]]);
+assert.deepEqual(nearLockSpans([0, 1, 2, 3], [[0, 1.6, 0], [0, 0, 0], [0, -1.6, 0], [0, -1.6, 0]], 0.1), [[0, 0], [2, 3]]);
+assert.deepEqual(nearLockSpans([0, 1], [[0, 0.2, 0], [0, -0.3, 0]], 0.1), []);
 
 // Away from the lock it is the plain decomposition.
 const free = [fromEuler(0.4, 0.2, -0.7)];
