@@ -30,9 +30,9 @@ export function eulerZYX(q) {
 
 // One per quaternion, continuous where the orientation is (docs/web.md#orientation-plots): in a
 // run of samples at gimbal lock the yaw goes from the one the run entered with to the one it
-// leaves with (held at the one it has if it has one; 0 if none), and the roll is what that leaves
-// (q = q_z(yaw) q_y(pitch) q_x(roll), exactly). So a hand held pointing straight down plots as it
-// moves, not as noise between -pi and pi, and leaves the lock without a jump in yaw and roll.
+// leaves with (held at the one it has where it has one only; 0 where none), and the roll is what
+// that leaves (q = q_z(yaw) q_y(pitch) q_x(roll), exactly). So a hand held pointing straight
+// down plots as it moves, not as noise between -pi and pi, and leaves the lock without a jump.
 export function eulerSeriesZYX(quats) {
   const raw = quats.map(decompose);
   const yaws = raw.map(a => a.yaw);
@@ -89,8 +89,8 @@ export function unwrap(series) {
 // sample nearest in time, and moves to the nearest turn again wherever it has come more than
 // 3 pi / 2 from the reference. Passing near gimbal lock, where yaw and roll can change by more
 // than pi between samples, each series' unwrap may take the other way round the pole: the two
-// then describe the same orientation 2 pi apart. Two angles that truly differ are less than pi apart
-// modulo 2 pi, never moved by this; two equal ones, moved, come back together.
+// then describe the same orientation 2 pi apart. Once started, angles that truly differ by more
+// than pi / 2 (modulo 2 pi) are never moved; angles that agree, moved, come back together.
 export function unwrapNear(series, t, ref, refT) {
   const finite = refT.map((_, j) => j).filter(j => Number.isFinite(ref[j]));
   if (!finite.length) return series.slice();
