@@ -110,11 +110,12 @@ LimitedTrajectory limit_trajectory(const Robot& robot, const TrajectoryMaker& ma
     out.feasibility = slower.profile->at(1.0);
     out.scale = {factor, binding};
     const std::optional<TimeScale> more = slower.profile->least_factor();
-    if (out.feasibility.within_limits() || !more) return out;
-    // Within limit_fraction already, or a hair over it: a little slower still. The square of the
-    // factor asked for, since a rate near the eased ends falls only as 1 / factor (the ease's own
-    // time does not scale); up to 8 tries.
-    if (more->factor <= 1) return out;
+    // Served only within limit_fraction of every limit: a trajectory scaled to just under a limit
+    // is tracked over it (a tracking error of 0.1 % tripped joint 5's velocity reflex at 2.612
+    // against 2.61 rad/s, docs/robot.md). Over the fraction: a little slower still. The square of
+    // the factor asked for, since a rate near the eased ends falls only as 1 / factor (the ease's
+    // own time does not scale); up to 8 tries.
+    if (!more || more->factor <= 1) return out;
     factor *= more->factor * more->factor;
   }
   if (out.feasibility.within_limits()) return out;

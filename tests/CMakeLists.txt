@@ -271,7 +271,7 @@ set_tests_properties(sim.execute_paper_task PROPERTIES TIMEOUT 900)
 # within every limit at 1 kHz and executed without a reflex, 5 mm and 2 deg RMS, the toy held at
 # the goal (issue 34's Done-when); the raw DMP stopped by a reflex (tests/robot/real_skills_test.py).
 add_test(NAME robot.real_skills_within_limits
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/robot/real_skills_test.py $<TARGET_FILE:mimic> ${MIMIC_TESTDATA_DIR}/real ${MIMIC_REAL_PAIRS})
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/robot/real_skills_test.py $<TARGET_FILE:mimic> ${MIMIC_TESTDATA_DIR}/real ${MIMIC_REAL_PAIRS} --require-all)
 set_tests_properties(robot.real_skills_within_limits PROPERTIES TIMEOUT 900)
 
 # The paper's experiment end to end (tests/e2e/run.sh, the script the containers run too): curl

@@ -300,15 +300,27 @@ void Rollout::emit(TrajectorySample& out) {
 // Inside a grip's neighbourhood, the path turned by W R^T about the grip point, which the plain
 // rollout reaches exactly at x0 + T (x_d - x0_d) + r b(u) (docs/dmp.md#grip-approach).
 void Rollout::approach_grip_as_hand(double u, TrajectorySample& out) const {
-  for (const GripNeighbourhood& n : model_->grip_neighbourhoods()) {
-    if (u <= n.window.begin || u >= n.window.end) continue;
-    GripTurn turn;
-    turn.centre = start_ + transform_.topLeftCorner<3, 3>() * n.from_start + blend(n.u) * residual_.head<3>();
-    turn.axis_angle = grip_turn_;
-    turn.weight = plateau_weight(n.window, u);
-    apply_grip_turn(out, turn, inv_tau_);
-    return;
-  }
+  if (const GripNeighbourhood* n = grip_neighbourhood_at(u))
+    apply_grip_turn(out, {grip_point(*n), grip_turn_, plateau_weight(n->window, u)}, inv_tau_);
+}
+
+Vec3 Rollout::plain_position(const Vec3& served, double u) const {
+  const GripNeighbourhood* n = grip_neighbourhood_at(u);
+  if (!n) return served;
+  const double theta = grip_turn_.norm(), w = plateau_weight(n->window, u).w;
+  const Vec3 c = grip_point(*n);
+  return c + Eigen::AngleAxisd(-w * theta, grip_turn_ / theta) * (served - c);
+}
+
+const GripNeighbourhood* Rollout::grip_neighbourhood_at(double u) const {
+  if (grip_turn_.isZero(0)) return nullptr;
+  for (const GripNeighbourhood& n : model_->grip_neighbourhoods())
+    if (u > n.window.begin && u < n.window.end) return &n;
+  return nullptr;
+}
+
+Vec3 Rollout::grip_point(const GripNeighbourhood& n) const {
+  return start_ + transform_.topLeftCorner<3, 3>() * n.from_start + blend(n.u) * residual_.head<3>();
 }
 
 void Rollout::next_into(TrajectorySample& out) {

@@ -71,6 +71,9 @@ class Rollout {
   // Upper bound of the samples this request produces (to preallocate).
   std::size_t capacity() const { return capacity_; }
   double distance_to_goal() const { return (x_.head<3>() - goal_).norm(); }
+  // After reset(): a served position at phase time u taken back onto the plain scaled path, the
+  // turn near the grips undone (learn/dmp/grip_approach.hpp); the identity away from them.
+  Vec3 plain_position(const Vec3& served, double u) const;
 
  private:
   // tau v' = K (g - x) - D v + c(t): c(t), the part that does not depend on the state.
@@ -81,6 +84,8 @@ class Rollout {
   void substep();
   void emit(TrajectorySample& out);
   void approach_grip_as_hand(double u, TrajectorySample& out) const;
+  const GripNeighbourhood* grip_neighbourhood_at(double u) const;  // null: none, or no turn
+  Vec3 grip_point(const GripNeighbourhood& n) const;
 
   const SkillModel* model_;
   RolloutRequest request_;

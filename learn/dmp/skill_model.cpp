@@ -57,6 +57,10 @@ SkillModel::SkillModel(Skill skill)
   grip_neighbourhoods_ = find_grip_neighbourhoods(*this);
 }
 
+SkillModel::SkillModel(Skill skill, std::vector<GripNeighbourhood> grip_neighbourhoods) : SkillModel(std::move(skill)) {
+  grip_neighbourhoods_ = turns_path_at_grips(skill_.params) ? std::move(grip_neighbourhoods) : std::vector<GripNeighbourhood>{};
+}
+
 const Eigen::Matrix<double, 3, Eigen::Dynamic>& SkillModel::weights(int channel) const {
   if (channel < 3) return skill_.position_weights;
   return skill_.params.orientation == OrientationMode::euler ? skill_.euler_weights : skill_.orientation_weights;

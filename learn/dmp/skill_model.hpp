@@ -27,6 +27,10 @@ class SkillModel {
   static constexpr int kNodesPerUnit = 512;
 
   explicit SkillModel(Skill skill);
+  // With the grip neighbourhoods given, not found from this skill's own rollout: a skill
+  // conditioned on via-points turns its path about its distribution mean's grip points, the ones
+  // its via-points were taken back by (learn/promp/via_points.hpp).
+  SkillModel(Skill skill, std::vector<GripNeighbourhood> grip_neighbourhoods);
 
   const Skill& skill() const { return skill_; }
   const Basis& basis() const { return basis_; }

@@ -2,10 +2,12 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 
 #include "core/error.hpp"
+#include "learn/dmp/grip_approach.hpp"
 #include "learn/dmp/spatial_scaling.hpp"
 #include "learn/promp/response_table.hpp"
 
@@ -65,6 +67,15 @@ Observations observations(const Promp& promp, std::span<const ViaPoint> points, 
   const double duration = request.duration.value_or(m.tau);
   for (std::size_t k = 0; k < points.size(); ++k) check(points[k], k, duration);
   const RequestFrame frame = request_frame(m, request);
+  // Near the grips the served path is the plain one turned as the hand (learn/dmp/grip_approach.hpp):
+  // a point there is turned back first, by the mean's own turn for this request.
+  std::optional<SkillModel> mean_model;
+  std::optional<Rollout> served;
+  if (frame.moved && turns_path_at_grips(m.params)) {
+    mean_model.emplace(m);
+    served.emplace(*mean_model);
+    served->reset(request);
+  }
   const ResponseTable table(m);
   const int b = table.bases();
   const Eigen::VectorXd& mu = promp.weights.mean;
@@ -85,7 +96,7 @@ Observations observations(const Promp& promp, std::span<const ViaPoint> points, 
   };
   for (const ViaPoint& v : points) {
     const double u = v.t / duration;
-    position_rows(u, frame.to_mean(v.position, u), v.sigma / frame.scale);
+    position_rows(u, frame.to_mean(served ? served->plain_position(v.position, u) : v.position, u), v.sigma / frame.scale);
   }
   if (frame.moved) {
     // The spatial scaling carries the movement to the request's start and goal from the mean's
@@ -128,6 +139,11 @@ ConditionedDistribution conditioned(const Promp& promp, std::span<const ViaPoint
 Skill condition_on(const Promp& promp, std::span<const ViaPoint> points, const RolloutRequest& request) {
   if (points.empty()) return promp.mean;
   return conditioned(promp, points, request, false).mean;
+}
+
+SkillModel conditioned_model(const Promp& promp, Skill conditioned) {
+  if (!turns_path_at_grips(promp.mean.params)) return SkillModel(std::move(conditioned));
+  return SkillModel(std::move(conditioned), SkillModel(promp.mean).grip_neighbourhoods());
 }
 
 ConditionedDistribution condition_distribution(const Promp& promp, std::span<const ViaPoint> points,

@@ -29,6 +29,12 @@ struct ViaPoint {
 // 10 m, a negative sigma).
 Skill condition_on(const Promp& promp, std::span<const ViaPoint> points, const RolloutRequest& request);
 
+// A conditioned skill (condition_on's, or condition_distribution's mean) compiled for rollouts: near
+// the grips its path turns about the mean's grip points (learn/dmp/grip_approach.hpp), the ones the
+// via-points were taken back by, so a point on the served path is passed as exactly as the plain
+// one. (Compiled alone, it would turn about its own, which a point near a grip moves.)
+SkillModel conditioned_model(const Promp& promp, Skill conditioned);
+
 // The conditioned distribution whole: its mean (condition_on's skill) and its covariance, the
 // posterior's (Paraschos 2013, eq. 5)
 //   Sigma' = Sigma - Sigma H^T (H Sigma H^T + diag(sigma^2))^-1 H Sigma,

@@ -101,9 +101,9 @@ ServedDistribution apply_distribution(App& app, const std::string& library, cons
   if (asked.via.empty()) return out;
   if (asked.spread) {
     out.given = condition_distribution(*out.promp, asked.via, prepared.request);
-    prepared.model = std::make_shared<const SkillModel>(out.given->mean);
+    prepared.model = std::make_shared<const SkillModel>(conditioned_model(*out.promp, out.given->mean));
   } else {
-    prepared.model = std::make_shared<const SkillModel>(condition_on(*out.promp, asked.via, prepared.request));
+    prepared.model = std::make_shared<const SkillModel>(conditioned_model(*out.promp, condition_on(*out.promp, asked.via, prepared.request)));
   }
   prepared.digest += "|via=" + via_text;
   return out;

@@ -7,16 +7,10 @@ reflex, position RMS <= 5 mm, orientation RMS <= 2 deg, the toy held at the goal
 end holding it). A pair the Panda cannot do is refused by a 422 that names why (a joint past its
 range, out of reach), never served past a limit. And the raw DMP of today (limits none) makes the
 simulator stop with a reflex, as a Panda would.
---require-all: issue 34's Done-when: every pair served (a refusal fails, though it must still name
-why) and position RMS <= 5 mm. Without it a pair may be refused (naming why) and the position RMS
-may reach 10 mm: the pairs drawn by default all hold 5 mm, but wider draws find pairs the scene's
-contact fails (docs/robot.md, "Wider draws"): with the orientation turned with the whole path
-(orientation_follows=path) the arm, its hand tilted with the path, touches the sponge's stand
-(a torque-rate reflex, 0.07-0.12 mm free of the scene); with its heading or the demo's
-orientation kept (orientation_follows=demo, the default) the open fingers can land on the sponge
-where the path tilts. Without --require-all such a pair,
-one the arm tracks within 5 mm with no reflex free of the scene, is named (SCENE) instead of
-failed, for at most half the pairs drawn per skill.
+--require-all (as CTest runs it): issue 34's Done-when: every pair served (a refusal fails, though
+it must still name why). Without it a pair may be refused, naming why: wider draws (docs/robot.md,
+"Wider draws") reach starts the arm cannot take. Every served pair must execute within 5 mm; one
+that does not is also run free of the scene, to tell the scene's contact from the control.
 --seed draws other pairs (default 34). --orientation-follows MODE learns the skills with that
 setting instead of the default (to compare them: docs/robot.md "Wider draws").
 REGRESSION's pairs run beside the draws and must be served whatever the options.
@@ -36,9 +30,8 @@ pairs = int(sys.argv[sys.argv.index("--pairs") + 1]) if "--pairs" in sys.argv el
 seed = int(sys.argv[sys.argv.index("--seed") + 1]) if "--seed" in sys.argv else 34
 require_all = "--require-all" in sys.argv
 follows = ["--orientation-follows", sys.argv[sys.argv.index("--orientation-follows") + 1]] if "--orientation-follows" in sys.argv else []
-RMS_MM = 5 if require_all else 10
+RMS_MM = 5
 failures = []
-contact = {}  # per skill: pairs whose run failed only by the scene's contact (lenient mode)
 LIMITS = None
 # Pairs that were refused once and must be served (always run, beside the random draws): task_2's
 # from the far corner, whose made orientation passes near the shoulder's singularity from every
@@ -189,12 +182,10 @@ with tempfile.TemporaryDirectory(prefix="mimic-real-limits-") as tmp:
                   and rep.get("task", {}).get("success") and rep["task"].get("held"))
             rows.append((name, "served", f"factor {scale['factor']:.2f} ({scale['binding_limit']}), rms {rep.get('position_rms_mm', math.nan):.2f} mm "
                                          f"{rep.get('orientation_rms_deg', math.nan):.2f} deg, reflex {rep.get('reflex')}, task {rep.get('task')}"))
-            free_ok = False
-            if not ok or rep.get("position_rms_mm", math.inf) > 5:
-                # Over the Done-when's 5 mm, or stopped in the scene: the arm must still track the
-                # trajectory itself within 5 mm with no reflex (free of the scene), so that what is
-                # left is contact with the scene's objects (the open fingers on the sponge, docs/robot.md
-                # "Wider draws"), never the control or the plan.
+            if not ok:
+                # Over the Done-when's 5 mm, or stopped in the scene: run free of the scene too, so
+                # the report tells the scene's contact (docs/robot.md, "Wider draws") from the
+                # control or the plan.
                 free = tmp / f"{task}.{i}.free.json"
                 r2 = run("execute", "--trajectory", traj, "--scene", "none", "--report", free)
                 fr = json.loads(free.read_text()) if free.exists() else {}
@@ -203,14 +194,7 @@ with tempfile.TemporaryDirectory(prefix="mimic-real-limits-") as tmp:
                                f"({rep.get('position_rms_mm', math.nan):.2f} mm in it) ({r2.stderr.strip()[-160:]})")
             what = (f"{name}: executed with no reflex, rms {rep.get('position_rms_mm', math.nan):.2f} mm <= {RMS_MM}, "
                     f"{rep.get('orientation_rms_deg', math.nan):.2f} deg <= 2, held at the goal ({r.stdout.strip()[-160:]} {r.stderr.strip()[-160:]})")
-            if not ok and free_ok and not require_all and not label.startswith("regression"):
-                # Issue 34's open part: the run fails only by the scene's contact. Named, not failed,
-                # unless it is more than an exception (half the pairs drawn for the skill).
-                contact[task] = contact.get(task, 0) + 1
-                print(f"SCENE {what}: the trajectory tracked free of the scene; its fingers meet the sponge")
-                check(contact[task] * 2 <= pairs, f"{task}: at most half its pairs stopped by the scene's contact ({contact[task]})")
-            else:
-                check(ok, what)
+            check(ok, what)
     print(f"\n{served} served, {refused} refused of {served + refused} pairs")
     for row in rows:
         print("  " + " | ".join(row))

@@ -152,7 +152,9 @@ TEST(Promp, ViaPointFollowsTheRequestsStartAndGoal) {
 // standard deviation beside it passes it and bends the path little elsewhere. The
 // via-points are carried into the mean's frame by the same map as the plain path
 // (learn/promp/via_points.hpp); held as exact observations of a start and goal the demonstrations
-// never came near, they had bent the path by tens of centimetres.
+// never came near, they had bent the path by tens of centimetres. Near the grips the served path
+// turns as the hand does (learn/dmp/grip_approach.hpp): a point is turned back by the mean's turn,
+// and the conditioned skill turns about the mean's grip points (conditioned_model).
 TEST(Promp, ViaPointOnThePlainPathOfANewStartAndGoalLeavesItAndOneBesideItBendsItLittle) {
   const Promp& p = five();
   RolloutRequest r;
@@ -167,7 +169,7 @@ TEST(Promp, ViaPointOnThePlainPathOfANewStartAndGoalLeavesItAndOneBesideItBendsI
     const double t = share * p.mean.tau;
     const auto k = static_cast<std::size_t>(std::lround(t / r.dt));
     const ViaPoint on{t, plain.samples[k].position, 0};
-    const Trajectory same = rollout(SkillModel(condition_on(p, std::span(&on, 1), r)), r);
+    const Trajectory same = rollout(conditioned_model(p, condition_on(p, std::span(&on, 1), r)), r);
     ASSERT_EQ(same.size(), plain.size());
     double worst = 0;
     for (std::size_t i = 0; i < plain.size(); ++i)
@@ -179,7 +181,7 @@ TEST(Promp, ViaPointOnThePlainPathOfANewStartAndGoalLeavesItAndOneBesideItBendsI
     Vec3 beside = plain.samples[k].position;
     beside[axis] += spread[k].position_std[axis];
     const ViaPoint off{t, beside, 0};
-    const Trajectory bent = rollout(SkillModel(condition_on(p, std::span(&off, 1), r)), r);
+    const Trajectory bent = rollout(conditioned_model(p, condition_on(p, std::span(&off, 1), r)), r);
     EXPECT_LT((position_at(bent, t) - beside).norm(), 0.001) << "at " << share;
     EXPECT_LT((bent.samples.front().position - *r.start).norm(), 1e-9);
     EXPECT_LT((bent.samples.back().position - *r.goal).norm(), (plain.samples.back().position - *r.goal).norm() + 1e-4);
