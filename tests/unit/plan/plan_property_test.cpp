@@ -159,6 +159,13 @@ TEST(PlanProperty, EveryTrajectoryServedIsWithinEveryLimitAt1kHzContinuousAndNev
         EXPECT_GE(p.limited.scale.factor, 1);
         EXPECT_GE(t.samples.back().t - t.samples.front().t, duration - 1e-9) << "never shorter than asked";
         EXPECT_TRUE(p.limited.feasibility.within_limits());
+        // Time-scaled only to within limit_fraction of every limit, the rest kept for tracking (a
+        // trajectory scaled to just under a limit was tracked over it, docs/robot.md).
+        const double fraction = panda().limits.limit_fraction;
+        if (p.limited.scale.factor > 1) {
+          const robot::Limit l = p.limited.feasibility.worst();
+          EXPECT_LE(p.limited.feasibility.ratio(l), fraction + 1e-9) << robot::limit_name(l) << " factor " << p.limited.scale.factor;
+        }
         const Worst w = reference_check(t, p.limited.start_q);
         EXPECT_LE(w.ratio, 1.0) << "skill " << skill_case << " pair " << pair << ": " << w.what << " at " << w.ratio
                                 << " of its limit at t = " << w.t << " of " << t.samples.back().t
