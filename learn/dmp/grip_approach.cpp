@@ -9,8 +9,9 @@
 namespace mimic {
 namespace {
 
-// The demo rollout's samples per unit of phase: 2 mm at 1 m/s over a 2 s demo.
-constexpr double kSamplesPerUnit = 1000;
+// The demo rollout's samples per unit of phase: 8 mm apart at 1 m/s over a 2 s demo, fine enough
+// for where a window begins and ends; the grip point itself is interpolated (hermite below).
+constexpr double kSamplesPerUnit = 250;
 
 // The phase time, walking from sample `from` by `step` (+1 or -1) up to phase `limit`, where the
 // rollout first lies farther than `radius` from `c`; `limit` where it never does.

@@ -62,20 +62,14 @@ RequestFrame request_frame(const Skill& m, const RolloutRequest& request) {
   return f;
 }
 
-Observations observations(const Promp& promp, std::span<const ViaPoint> points, const RolloutRequest& request) {
+// `served`: the mean's rollout reset to the request, where its skill turns the path near the
+// grips (a point there is turned back first); none where it does not.
+Observations observations(const Promp& promp, std::span<const ViaPoint> points, const RolloutRequest& request,
+                          const Rollout* served) {
   const Skill& m = promp.mean;
   const double duration = request.duration.value_or(m.tau);
   for (std::size_t k = 0; k < points.size(); ++k) check(points[k], k, duration);
   const RequestFrame frame = request_frame(m, request);
-  // Near the grips the served path is the plain one turned as the hand (learn/dmp/grip_approach.hpp):
-  // a point there is turned back first, by the mean's own turn for this request.
-  std::optional<SkillModel> mean_model;
-  std::optional<Rollout> served;
-  if (frame.moved && turns_path_at_grips(m.params)) {
-    mean_model.emplace(m);
-    served.emplace(*mean_model);
-    served->reset(request);
-  }
   const ResponseTable table(m);
   const int b = table.bases();
   const Eigen::VectorXd& mu = promp.weights.mean;
@@ -118,15 +112,25 @@ Observations observations(const Promp& promp, std::span<const ViaPoint> points, 
 
 // theta' (and Sigma' when asked) given the observations.
 ConditionedDistribution conditioned(const Promp& promp, std::span<const ViaPoint> points, const RolloutRequest& request,
-                                    bool with_covariance) {
-  const Observations o = observations(promp, points, request);
+                                    bool with_covariance, const SkillModel* mean_model) {
+  // Near the grips the served path is the plain one turned as the hand (learn/dmp/grip_approach.hpp),
+  // by the mean's turn for this request.
+  std::optional<SkillModel> compiled;
+  std::optional<Rollout> served;
+  if (turns_path_at_grips(promp.mean.params)) {
+    if (!mean_model) mean_model = &compiled.emplace(promp.mean);
+    served.emplace(*mean_model);
+    served->reset(request);
+  }
+  const Observations o = observations(promp, points, request, served ? &*served : nullptr);
   const Eigen::VectorXd& mu = promp.weights.mean;
   const Eigen::MatrixXd sigma = promp.weights.covariance();
   const Eigen::MatrixXd sht = sigma * o.H.transpose();
   Eigen::MatrixXd gram = o.H * sht;
   gram.diagonal() += o.noise;
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(gram);
-  ConditionedDistribution out{with_parameters(promp.mean, mu + sht * lu.solve(o.y - o.H * mu)), {}};
+  ConditionedDistribution out{with_parameters(promp.mean, mu + sht * lu.solve(o.y - o.H * mu)), {}, {}};
+  if (mean_model) out.mean_grips = mean_model->grip_neighbourhoods();
   if (with_covariance) {
     out.covariance = sigma - sht * lu.solve(sht.transpose());
     out.covariance = 0.5 * (out.covariance + out.covariance.transpose());  // symmetric to rounding
@@ -138,18 +142,24 @@ ConditionedDistribution conditioned(const Promp& promp, std::span<const ViaPoint
 
 Skill condition_on(const Promp& promp, std::span<const ViaPoint> points, const RolloutRequest& request) {
   if (points.empty()) return promp.mean;
-  return conditioned(promp, points, request, false).mean;
+  return conditioned(promp, points, request, false, nullptr).mean;
 }
 
-SkillModel conditioned_model(const Promp& promp, Skill conditioned) {
-  if (!turns_path_at_grips(promp.mean.params)) return SkillModel(std::move(conditioned));
-  return SkillModel(std::move(conditioned), SkillModel(promp.mean).grip_neighbourhoods());
+SkillModel compiled_mean(ConditionedDistribution conditioned) {
+  if (!conditioned.mean_grips) return SkillModel(std::move(conditioned.mean));
+  return SkillModel(std::move(conditioned.mean), std::move(*conditioned.mean_grips));
+}
+
+SkillModel conditioned_model(const Promp& promp, std::span<const ViaPoint> points, const RolloutRequest& request,
+                             const SkillModel* mean_model) {
+  if (points.empty()) return SkillModel(promp.mean);
+  return compiled_mean(conditioned(promp, points, request, false, mean_model));
 }
 
 ConditionedDistribution condition_distribution(const Promp& promp, std::span<const ViaPoint> points,
-                                               const RolloutRequest& request) {
-  if (points.empty()) return {promp.mean, promp.weights.covariance()};
-  return conditioned(promp, points, request, true);
+                                               const RolloutRequest& request, const SkillModel* mean_model) {
+  if (points.empty()) return {promp.mean, promp.weights.covariance(), {}};
+  return conditioned(promp, points, request, true, mean_model);
 }
 
 }  // namespace mimic

@@ -12,7 +12,9 @@
 // is exact (the covariance's ridge makes H Sigma H^T invertible). With fewer demonstrations than
 // the observed coordinates plus one, the ridge (in proportion to each parameter's own variance)
 // shapes what the demonstrations do not.
+#include <optional>
 #include <span>
+#include <vector>
 
 #include "learn/dmp/rollout.hpp"
 #include "learn/promp/promp.hpp"
@@ -29,12 +31,6 @@ struct ViaPoint {
 // 10 m, a negative sigma).
 Skill condition_on(const Promp& promp, std::span<const ViaPoint> points, const RolloutRequest& request);
 
-// A conditioned skill (condition_on's, or condition_distribution's mean) compiled for rollouts: near
-// the grips its path turns about the mean's grip points (learn/dmp/grip_approach.hpp), the ones the
-// via-points were taken back by, so a point on the served path is passed as exactly as the plain
-// one. (Compiled alone, it would turn about its own, which a point near a grip moves.)
-SkillModel conditioned_model(const Promp& promp, Skill conditioned);
-
 // The conditioned distribution whole: its mean (condition_on's skill) and its covariance, the
 // posterior's (Paraschos 2013, eq. 5)
 //   Sigma' = Sigma - Sigma H^T (H Sigma H^T + diag(sigma^2))^-1 H Sigma,
@@ -43,8 +39,20 @@ SkillModel conditioned_model(const Promp& promp, Skill conditioned);
 struct ConditionedDistribution {
   Skill mean;
   Eigen::MatrixXd covariance;  // over theta, as WeightDistribution::covariance()
+  // The distribution mean's grip neighbourhoods (learn/dmp/grip_approach.hpp), where its skill
+  // turns its path near the grips: the points were taken back by the mean's turn about them.
+  std::optional<std::vector<GripNeighbourhood>> mean_grips;
 };
+// `mean_model`: promp.mean compiled, where the caller has it (a server keeps it); else compiled here.
 ConditionedDistribution condition_distribution(const Promp& promp, std::span<const ViaPoint> points,
-                                               const RolloutRequest& request);
+                                               const RolloutRequest& request, const SkillModel* mean_model = nullptr);
+
+// The conditioned mean compiled for rollouts: near the grips its path turns about the mean's grip
+// points, so a point on the served path is passed as exactly as on the plain one. (Compiled alone
+// it would turn about its own, which a point near a grip moves.)
+SkillModel compiled_mean(ConditionedDistribution conditioned);
+// condition_on's skill so compiled (what a server serves for via-points).
+SkillModel conditioned_model(const Promp& promp, std::span<const ViaPoint> points, const RolloutRequest& request,
+                             const SkillModel* mean_model = nullptr);
 
 }  // namespace mimic

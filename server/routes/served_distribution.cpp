@@ -100,10 +100,11 @@ ServedDistribution apply_distribution(App& app, const std::string& library, cons
                                    asked.via.empty() ? "spread" : "via");
   if (asked.via.empty()) return out;
   if (asked.spread) {
-    out.given = condition_distribution(*out.promp, asked.via, prepared.request);
-    prepared.model = std::make_shared<const SkillModel>(conditioned_model(*out.promp, out.given->mean));
+    // prepared.model is the version's skill compiled, the distribution's mean (promp_from_json).
+    out.given = condition_distribution(*out.promp, asked.via, prepared.request, prepared.model.get());
+    prepared.model = std::make_shared<const SkillModel>(compiled_mean(*out.given));
   } else {
-    prepared.model = std::make_shared<const SkillModel>(conditioned_model(*out.promp, condition_on(*out.promp, asked.via, prepared.request)));
+    prepared.model = std::make_shared<const SkillModel>(conditioned_model(*out.promp, asked.via, prepared.request, prepared.model.get()));
   }
   prepared.digest += "|via=" + via_text;
   return out;

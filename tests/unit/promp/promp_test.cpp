@@ -169,7 +169,7 @@ TEST(Promp, ViaPointOnThePlainPathOfANewStartAndGoalLeavesItAndOneBesideItBendsI
     const double t = share * p.mean.tau;
     const auto k = static_cast<std::size_t>(std::lround(t / r.dt));
     const ViaPoint on{t, plain.samples[k].position, 0};
-    const Trajectory same = rollout(conditioned_model(p, condition_on(p, std::span(&on, 1), r)), r);
+    const Trajectory same = rollout(conditioned_model(p, std::span(&on, 1), r), r);
     ASSERT_EQ(same.size(), plain.size());
     double worst = 0;
     for (std::size_t i = 0; i < plain.size(); ++i)
@@ -181,7 +181,7 @@ TEST(Promp, ViaPointOnThePlainPathOfANewStartAndGoalLeavesItAndOneBesideItBendsI
     Vec3 beside = plain.samples[k].position;
     beside[axis] += spread[k].position_std[axis];
     const ViaPoint off{t, beside, 0};
-    const Trajectory bent = rollout(conditioned_model(p, condition_on(p, std::span(&off, 1), r)), r);
+    const Trajectory bent = rollout(conditioned_model(p, std::span(&off, 1), r), r);
     EXPECT_LT((position_at(bent, t) - beside).norm(), 0.001) << "at " << share;
     EXPECT_LT((bent.samples.front().position - *r.start).norm(), 1e-9);
     EXPECT_LT((bent.samples.back().position - *r.goal).norm(), (plain.samples.back().position - *r.goal).norm() + 1e-4);
