@@ -33,7 +33,8 @@ struct RolloutRequest {
   std::optional<Vec3> start_velocity;
   // replay: the demo's profile turned to start here; dmp, euler: the orientation DMP starts here
   // (and, with no goal_orientation, its goal turns with it). None: the demo's start orientation,
-  // turned with the path (the skill's orientation_follows=path, docs/dmp.md#scaled-exactly).
+  // turned as the skill's orientation_follows says (docs/dmp.md#scaled-exactly). Near the grips
+  // the path turns as the hand does (docs/dmp.md#grip-approach).
   std::optional<Quat> start_orientation;
   std::optional<Quat> goal_orientation;   // only with orientation=dmp or euler
   std::optional<double> duration;         // tau in seconds; default: the demo's duration
