@@ -113,7 +113,9 @@ void Rollout::reset(const RolloutRequest& r) {
   offset_ = q_start * sk.profile.front().conjugate();
   const Quat q_goal = r.goal_orientation ? r.goal_orientation->normalized() : Quat(offset_ * sk.goal_orientation);
   if (!dmp_orientation_) offset_.normalize();
-  frame_ = follows_path ? Quat(q_start * demo_start.conjugate()).normalized() : Quat::Identity();
+  // W, the hand's turn from the demo's start: the frame of the DMPs' output where it follows the path.
+  const Quat hand_turn = Quat(q_start * demo_start.conjugate()).normalized();
+  frame_ = follows_path ? hand_turn : Quat::Identity();
   q_goal_ = frame_.conjugate() * q_goal;
   const Quat q_start_in_frame = frame_.conjugate() * q_start;
   // Near the grips the path turns as the hand does (learn/dmp/grip_approach.hpp): by the hand's turn
@@ -122,7 +124,6 @@ void Rollout::reset(const RolloutRequest& r) {
   // formula does not hold, and it starts from the served state as given.
   grip_turn_.setZero();
   if (form_ == Formulation::scaled && r.start_time == 0 && !model_->grip_neighbourhoods().empty()) {
-    const Quat hand_turn = (q_start * demo_start.conjugate()).normalized();
     const Eigen::AngleAxisd undo(Mat3(hand_turn.toRotationMatrix() * scaling.rotation.transpose()));
     if (undo.angle() > 1e-12) grip_turn_ = undo.angle() * undo.axis();
   }

@@ -27,7 +27,12 @@ OrientationSpline continuous_profile(const Skill& s) {
 
 }  // namespace
 
-SkillModel::SkillModel(Skill skill)
+SkillModel::SkillModel(Skill skill) : SkillModel(std::move(skill), nullptr) {}
+
+SkillModel::SkillModel(Skill skill, std::vector<GripNeighbourhood> grip_neighbourhoods)
+    : SkillModel(std::move(skill), &grip_neighbourhoods) {}
+
+SkillModel::SkillModel(Skill skill, std::vector<GripNeighbourhood>* given_grips)
     : skill_((check_consistent(skill), std::move(skill))),
       basis_(skill_.params.bases, skill_.params.alpha_s),
       damping_(skill_.params.damping_or_default()),
@@ -53,12 +58,9 @@ SkillModel::SkillModel(Skill skill)
       node[static_cast<std::size_t>(kForcingChannels + c)] = dv * ds_du;
     }
   }
-  // Last: it rolls this model out (with no neighbourhoods yet, so the plain path).
-  grip_neighbourhoods_ = find_grip_neighbourhoods(*this);
-}
-
-SkillModel::SkillModel(Skill skill, std::vector<GripNeighbourhood> grip_neighbourhoods) : SkillModel(std::move(skill)) {
-  grip_neighbourhoods_ = turns_path_at_grips(skill_.params) ? std::move(grip_neighbourhoods) : std::vector<GripNeighbourhood>{};
+  // Last: finding them rolls this model out (with no neighbourhoods yet, so the plain path).
+  if (!turns_path_at_grips(skill_.params)) return;
+  grip_neighbourhoods_ = given_grips ? std::move(*given_grips) : find_grip_neighbourhoods(*this);
 }
 
 const Eigen::Matrix<double, 3, Eigen::Dynamic>& SkillModel::weights(int channel) const {

@@ -58,6 +58,8 @@ class SkillModel {
   const std::vector<GripNeighbourhood>& grip_neighbourhoods() const { return grip_neighbourhoods_; }
 
  private:
+  // given_grips: the neighbourhoods to keep; null: found from this model's own rollout.
+  SkillModel(Skill skill, std::vector<GripNeighbourhood>* given_grips);
   const Eigen::Matrix<double, 3, Eigen::Dynamic>& weights(int channel) const;
 
   Skill skill_;
