@@ -607,6 +607,26 @@ class Api(ServerTestCase):
         self.assertIn(bad.status, (400, 422))
         self.assertIn("orientation_follows", bad.json()["field"])
 
+    def test_grip_approach_is_a_learning_parameter(self):
+        """grip_approach (docs/dmp.md#grip-approach): hand by default, path when asked on the
+        upload's query; the skill document records it; a bad value is a 4xx naming it, and the
+        library keeps what it had."""
+        self.server.request("POST", "/v1/libraries", {"name": "grip"})
+        r = self.call("POST", "/v1/demos?learn=grip/pick&name=example", CSV, 202, content_type="text/csv")
+        demo = r.json()["demo"]["id"]
+        hand = self.server.wait_job(self.server.wait_job(r.json()["job"]["id"])["next_job"])["result_version"]
+        r = self.call("POST", "/v1/libraries/grip/skills/pick/versions", {"demo": demo, "params": {"grip_approach": "path"}}, 202)
+        path = self.server.wait_job(r.json()["job"]["id"])["result_version"]
+        for v, want in ((hand, "hand"), (path, "path")):
+            doc = self.call("GET", f"/v1/libraries/grip/skills/pick/versions/{v}?include_skill=true", status=200).json()
+            self.assertEqual(doc["params"]["grip_approach"], want)
+            self.assertEqual(doc["skill_document"]["params"]["grip_approach"], want)
+        bad = self.call("POST", "/v1/demos?learn=grip/pick&name=example&grip_approach=sideways", CSV, content_type="text/csv")
+        self.assertIn(bad.status, (400, 422))
+        self.assertIn("grip_approach", bad.json()["field"])
+        versions = self.call("GET", "/v1/libraries/grip/skills/pick/versions", status=200).json()
+        self.assertEqual(len(versions["versions"]), 2)
+
     def test_export_import_gives_identical_trajectories(self):
         demo, _ = self.learned_skill("exp", "skill")
         self.call("PUT", "/v1/libraries/exp/skills/skill/aliases/stable", {"version": 1}, 200)
